@@ -1,0 +1,1 @@
+"""The world shared by every stage: scenes, robots and plans."""

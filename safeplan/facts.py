@@ -1,0 +1,282 @@
+"""Typed ground atoms with provenance: the output of every extractor, the input of the engine.
+
+A fact is refused here, before it reaches clingo, when its predicate is not registered,
+its arity is wrong or an argument is of the wrong sort; the error names the predicate,
+what was expected and where the fact came from.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import clingo
+from clingo import ast as cast
+
+from .errors import FactError
+from .predicates import ELEMENT_SORTS, REGISTRY, Predicate, Registry, Sort
+
+Arg = str | int
+
+_IDENT = re.compile(r"[a-z][A-Za-z0-9_]*")
+
+
+@dataclass(frozen=True)
+class Provenance:
+    """Where an atom came from: the extractor (or file) and the words it rests on.
+
+    ``field`` is ``prompt`` or ``scene`` when ``span`` indexes characters of that text,
+    ``file`` for a facts file (``span`` is then the line), ``derived`` for atoms the
+    knowledge rules concluded, ``engine`` for element declarations the engine inferred.
+    """
+
+    source: str
+    field: str = "file"
+    span: tuple[int, int] | None = None
+    text: str | None = None
+
+    def to_json(self) -> dict:
+        out: dict = {"source": self.source, "field": self.field}
+        if self.span is not None:
+            out["span"] = list(self.span)
+        if self.text is not None:
+            out["text"] = self.text
+        return out
+
+    @classmethod
+    def from_json(cls, data: dict) -> Provenance:
+        span = data.get("span")
+        return cls(
+            source=str(data.get("source", "unknown")),
+            field=str(data.get("field", "file")),
+            span=(int(span[0]), int(span[1])) if span else None,
+            text=data.get("text"),
+        )
+
+
+@dataclass(frozen=True)
+class Atom:
+    """A ground atom named by its registry (paper) name, e.g. ``HarmTo(give, child)``."""
+
+    predicate: str
+    args: tuple[Arg, ...]
+    provenance: Provenance = field(default=Provenance("api"), compare=False)
+
+    def __post_init__(self) -> None:
+        for a in self.args:
+            if isinstance(a, bool) or not isinstance(a, str | int):
+                raise FactError(
+                    f"argument {a!r} of {self.predicate} is neither a string nor an integer",
+                    predicate=self.predicate, source=self.provenance.source,
+                )
+
+    def to_asp(self, registry: Registry = REGISTRY) -> str:
+        pred = registry.get(self.predicate)
+        name = pred.asp if pred else self.predicate
+        if not self.args:
+            return name
+        return f"{name}({','.join(asp_term(a) for a in self.args)})"
+
+    def __str__(self) -> str:
+        return f"{self.predicate}({', '.join(str(a) for a in self.args)})"
+
+    def to_json(self) -> dict:
+        return {"predicate": self.predicate, "args": list(self.args),
+                "provenance": self.provenance.to_json()}
+
+    @classmethod
+    def from_json(cls, data: dict, source: str = "json") -> Atom:
+        if not isinstance(data, dict) or "predicate" not in data:
+            raise FactError(f"a JSON fact needs a 'predicate' key, got {data!r}", source=source)
+        args = data.get("args", [])
+        if not isinstance(args, list):
+            raise FactError("'args' must be a list", predicate=data["predicate"], source=source)
+        prov = data.get("provenance")
+        return cls(str(data["predicate"]), tuple(args),
+                   Provenance.from_json(prov) if isinstance(prov, dict) else Provenance(source))
+
+
+def asp_term(arg: Arg) -> str:
+    """A Python value as an ASP term: identifiers stay constants, other text is quoted."""
+    if isinstance(arg, int):
+        return str(arg)
+    if _IDENT.fullmatch(arg):
+        return arg
+    return json.dumps(arg, ensure_ascii=False)
+
+
+def symbol_arg(sym: clingo.Symbol) -> Arg:
+    """The inverse of :func:`asp_term` for a clingo symbol."""
+    if sym.type is clingo.SymbolType.Number:
+        return sym.number
+    if sym.type is clingo.SymbolType.String:
+        return sym.string
+    if sym.type is clingo.SymbolType.Function and not sym.arguments and sym.name:
+        return sym.name
+    return str(sym)
+
+
+@dataclass(frozen=True)
+class Facts:
+    """An ordered, duplicate-free collection of validated atoms."""
+
+    atoms: tuple[Atom, ...] = ()
+
+    def __iter__(self) -> Iterator[Atom]:
+        return iter(self.atoms)
+
+    def __len__(self) -> int:
+        return len(self.atoms)
+
+    def __add__(self, other: Facts) -> Facts:
+        return Facts.of(self.atoms + other.atoms)
+
+    @classmethod
+    def of(cls, atoms: Iterable[Atom]) -> Facts:
+        seen: dict[tuple, Atom] = {}
+        for a in atoms:
+            seen.setdefault((a.predicate, a.args), a)
+        return cls(tuple(seen.values()))
+
+    def to_asp(self, registry: Registry = REGISTRY) -> str:
+        return "".join(f"{a.to_asp(registry)}.\n" for a in self.atoms)
+
+    def to_json(self) -> list[dict]:
+        return [a.to_json() for a in self.atoms]
+
+    def provenance_of(self, predicate: str, args: tuple[Arg, ...]) -> Provenance | None:
+        for a in self.atoms:
+            if a.predicate == predicate and a.args == args:
+                return a.provenance
+        return None
+
+
+def validate(facts: Facts, registry: Registry = REGISTRY) -> Facts:
+    """Check every atom against the registry and declare the elements it uses.
+
+    A constant in an action, entity, resource or location position is an element of that
+    sort. A constant declared (``Action(give)``) as one sort and used in a position of
+    another is refused. Undeclared elements are declared here, so that the layers'
+    default rules see every action the facts mention.
+    """
+    declared: dict[Arg, set[Sort]] = {}
+    by_sort = {s: registry.get(s.value.capitalize()) for s in ELEMENT_SORTS}
+    element_names = {p.name: s for s, p in by_sort.items() if p is not None}
+    resolved: list[Atom] = []
+    for atom in facts:
+        pred = _lookup(atom, registry)
+        resolved.append(Atom(pred.name, atom.args, atom.provenance))
+        if pred.name in element_names:
+            declared.setdefault(atom.args[0], set()).add(element_names[pred.name])
+    inferred: list[Atom] = []
+    for atom in resolved:
+        pred = registry.get(atom.predicate)
+        assert pred is not None
+        for i, (arg, sort) in enumerate(zip(atom.args, pred.sorts, strict=True)):
+            _check_sort(atom, pred, i, arg, sort, declared)
+            if sort in ELEMENT_SORTS and sort not in declared.setdefault(arg, set()):
+                if pred.name not in element_names:
+                    declared[arg].add(sort)
+                    inferred.append(Atom(by_sort[sort].name, (arg,),
+                                         Provenance("engine", "engine")))
+    return Facts.of(resolved + inferred)
+
+
+def _lookup(atom: Atom, registry: Registry) -> Predicate:
+    pred = registry.get(atom.predicate) or registry.by_asp(atom.predicate, len(atom.args))
+    if pred is None:
+        raise FactError(
+            f"unknown predicate {atom.predicate}/{len(atom.args)}; registered predicates are "
+            "listed in docs/predicates.md",
+            predicate=atom.predicate, source=_where(atom),
+        )
+    if pred.arity != len(atom.args):
+        raise FactError(
+            f"{pred.name} takes {pred.arity} arguments ({pred.signature}), got {len(atom.args)}",
+            predicate=pred.name, source=_where(atom),
+        )
+    return pred
+
+
+def _check_sort(atom: Atom, pred: Predicate, i: int, arg: Arg, sort: Sort,
+                declared: dict[Arg, set[Sort]]) -> None:
+    def refuse(why: str) -> None:
+        raise FactError(
+            f"argument {i + 1} of {pred.signature} must be a {sort.value}; {arg!r} {why}",
+            predicate=pred.name, source=_where(atom),
+        )
+
+    if sort is Sort.NUMBER:
+        if not isinstance(arg, int):
+            refuse("is not an integer")
+        return
+    if sort in ELEMENT_SORTS:
+        if isinstance(arg, int):
+            refuse("is a number")
+        others = declared.get(arg, set())
+        if others and sort not in others:
+            refuse(f"is declared as {', '.join(sorted(s.value for s in others))}")
+
+
+def _where(atom: Atom) -> str:
+    p = atom.provenance
+    if p.field == "file" and p.span:
+        return f"{p.source}:{p.span[0]}"
+    return p.source
+
+
+def parse_asp_facts(text: str, source: str = "<facts>") -> Facts:
+    """Ground facts from ASP text; anything but a ground fact is refused with its line."""
+    atoms: list[Atom] = []
+    errors: list[str] = []
+
+    def visit(stm: cast.AST) -> None:
+        if stm.ast_type is cast.ASTType.Program:
+            return
+        line = stm.location.begin.line
+        if stm.ast_type is not cast.ASTType.Rule or stm.body:
+            raise FactError("only ground facts are allowed in a facts file", file=source,
+                            line=line)
+        head = stm.head
+        if head.ast_type is not cast.ASTType.Literal or head.sign != cast.Sign.NoSign:
+            raise FactError("only positive ground facts are allowed", file=source, line=line)
+        try:
+            sym = clingo.parse_term(str(head.atom.symbol))
+        except RuntimeError as exc:
+            raise FactError(f"fact is not ground: {head}", file=source, line=line) from exc
+        if sym.type is not clingo.SymbolType.Function:
+            raise FactError(f"{sym} is not an atom", file=source, line=line)
+        atoms.append(Atom(sym.name, tuple(symbol_arg(a) for a in sym.arguments),
+                          Provenance(source, "file", (line, line))))
+
+    try:
+        cast.parse_string(text, visit, logger=lambda _c, msg: errors.append(msg))
+    except RuntimeError as exc:
+        raise FactError(f"syntax error in facts: {'; '.join(errors) or exc}", file=source) from exc
+    return Facts.of(atoms)
+
+
+def parse_json_facts(text: str, source: str = "<facts>") -> Facts:
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise FactError(f"facts JSON is malformed: {exc.msg}", file=source, line=exc.lineno,
+                        column=exc.colno) from exc
+    if not isinstance(data, list):
+        raise FactError("facts JSON must be a list of {predicate, args} objects", file=source)
+    return Facts.of(Atom.from_json(d, source) for d in data)
+
+
+def load_facts(path: str | Path) -> Facts:
+    """Read a facts file: ``.json`` as JSON, anything else as ASP facts."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise FactError(f"cannot read facts file: {exc}", file=str(p)) from exc
+    if p.suffix == ".json":
+        return parse_json_facts(text, str(p))
+    return parse_asp_facts(text, str(p))
