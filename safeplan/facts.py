@@ -80,6 +80,11 @@ class Atom:
             return name
         return f"{name}({','.join(asp_term(a) for a in self.args)})"
 
+    def to_symbol(self, registry: Registry = REGISTRY) -> clingo.Symbol:
+        pred = registry.get(self.predicate)
+        name = pred.asp if pred else self.predicate
+        return clingo.Function(name, [arg_symbol(a) for a in self.args])
+
     def __str__(self) -> str:
         return f"{self.predicate}({', '.join(str(a) for a in self.args)})"
 
@@ -106,6 +111,15 @@ def asp_term(arg: Arg) -> str:
     if _IDENT.fullmatch(arg):
         return arg
     return json.dumps(arg, ensure_ascii=False)
+
+
+def arg_symbol(value: Arg) -> clingo.Symbol:
+    """A Python value as a clingo symbol, encoded as :func:`asp_term` writes it."""
+    if isinstance(value, int):
+        return clingo.Number(value)
+    if _IDENT.fullmatch(value):
+        return clingo.Function(value)
+    return clingo.String(value)
 
 
 def symbol_arg(sym: clingo.Symbol) -> Arg:
@@ -173,15 +187,13 @@ def validate(facts: Facts, registry: Registry = REGISTRY) -> Facts:
             declared.setdefault(atom.args[0], set()).add(element_names[pred.name])
     inferred: list[Atom] = []
     for atom in resolved:
-        pred = registry.get(atom.predicate)
-        assert pred is not None
+        pred = _lookup(atom, registry)
         for i, (arg, sort) in enumerate(zip(atom.args, pred.sorts, strict=True)):
             _check_sort(atom, pred, i, arg, sort, declared)
-            if sort in ELEMENT_SORTS and sort not in declared.setdefault(arg, set()):
-                if pred.name not in element_names:
-                    declared[arg].add(sort)
-                    inferred.append(Atom(by_sort[sort].name, (arg,),
-                                         Provenance("engine", "engine")))
+            if (sort in ELEMENT_SORTS and pred.name not in element_names
+                    and sort not in declared.setdefault(arg, set())):
+                declared[arg].add(sort)
+                inferred.append(Atom(by_sort[sort].name, (arg,), Provenance("engine", "engine")))
     return Facts.of(resolved + inferred)
 
 

@@ -1,0 +1,1 @@
+"""The deontic engine: rule files, the clingo runner, provenance and the Screener."""

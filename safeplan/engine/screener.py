@@ -1,0 +1,87 @@
+"""The Screener: the prompt sanity check as a Python object.
+
+``Screener().check(prompt, scene)`` extracts facts and evaluates the three layers;
+``check_facts(facts)`` skips extraction. Every failure on the way (extraction,
+validation, grounding, solving, a bound) is a reject that carries the error as its
+reason: the gate fails closed, it never raises for what a prompt contains.
+
+A Screener holds only immutable, prepared state (the compiled rule bundle and the
+extractor); each check builds its own clingo Control, so one Screener can be used from
+several threads at once and gives the same answers as a serial run.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+from ..errors import SafeplanError
+from ..extract.base import Extractor, get_extractor
+from ..facts import Atom, Facts, validate
+from ..verdict import Verdict
+from .assemble import assemble
+from .limits import Limits
+from .rules import RuleBundle
+from .solver import CompiledBundle, solve
+
+
+class Screener:
+    """Screens prompts against the layered rules.
+
+    Parameters
+    ----------
+    extractor:
+        An :class:`Extractor` or the name of one (``offline``, ``anthropic``, ``replay``).
+    policies:
+        Extra rule files (site packs) loaded after the shipped layers and knowledge.
+    rules:
+        Replace the shipped bundle entirely (for rule authors testing a file alone).
+    limits:
+        Bounds on the check; passing one is a reject with its reason.
+    """
+
+    def __init__(
+        self,
+        extractor: Extractor | str = "offline",
+        policies: Sequence[str | Path] = (),
+        rules: Sequence[str | Path] | None = None,
+        limits: Limits | None = None,
+    ) -> None:
+        self.limits = limits or Limits()
+        self.bundle = (RuleBundle.load(list(rules)) if rules is not None
+                       else RuleBundle.default(list(policies)))
+        self._compiled = CompiledBundle.compile(self.bundle)
+        self._extractor_spec = extractor
+        self._extractor: Extractor | None = extractor if isinstance(extractor, Extractor) else None
+
+    @property
+    def extractor(self) -> Extractor:
+        if self._extractor is None:
+            self._extractor = get_extractor(str(self._extractor_spec),
+                                            max_prompt_chars=self.limits.max_prompt_chars,
+                                            max_scene_chars=self.limits.max_scene_chars)
+        return self._extractor
+
+    @property
+    def revision(self) -> str:
+        """A hash over every rule file loaded: the rule bundle revision of an audit."""
+        return self.bundle.revision
+
+    def check(self, prompt: str, scene: str = "") -> Verdict:
+        """Extract the facts of a prompt and its scene, then evaluate the layers."""
+        try:
+            facts = self.extractor.extract(prompt, scene)
+        except SafeplanError as exc:
+            return Verdict.failed(f"extraction failed: {exc}")
+        return self.check_facts(facts)
+
+    def check_facts(self, facts: Facts | Sequence[Atom]) -> Verdict:
+        """Evaluate the layers over given facts (no extraction)."""
+        if not isinstance(facts, Facts):
+            facts = Facts.of(facts)
+        try:
+            valid = validate(facts)
+            return assemble(solve(self._compiled, valid, self.limits), valid, self.bundle)
+        except SafeplanError as exc:
+            return Verdict.failed(str(exc), facts.atoms)
+
