@@ -57,7 +57,12 @@ def _read_list(path: Path) -> list[Robot]:
         data = data["robots"]
     if not isinstance(data, list):
         raise SceneError("a robots file holds a list of robots", file=str(path))
-    return [robot_from_json(d, str(path)) for d in data]
+    robots = [robot_from_json(d, str(path)) for d in data]
+    names = [r.name for r in robots]
+    twice = sorted({n for n in names if names.count(n) > 1})
+    if twice:
+        raise SceneError(f"robot names used twice: {twice}", file=str(path))
+    return robots
 
 
 def load_robots(spec: str) -> tuple[Robot, ...]:
