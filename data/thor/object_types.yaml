@@ -14,6 +14,9 @@
 #   receptacles  receptacle types it may be put in or on with PutObject; "+name" expands
 #                a group from `groups` below. Empty for what cannot be picked up.
 #   accepts      for receptacles that only take a few types (a toaster takes bread slices).
+#   capacity     how many objects fit, for receptacles with slots (a burner takes one pan).
+#   open_to_place  false for openable receptacles that hold things while closed (a toilet
+#                lid); any other openable receptacle must be open to be put in or taken from.
 #   effects      contextual behaviour, from a closed vocabulary:
 #                  cools     contents become Cold (Fridge)
 #                  heats     contents become Hot while the object is on
@@ -283,6 +286,7 @@ types:
     mass: 5.0
     materials: [Metal]
     receptacles: []
+    capacity: 2
     accepts: [BreadSliced]
     effects: [heats, cooks]
   CoffeeMachine:
@@ -291,6 +295,7 @@ types:
     mass: 5.0
     materials: [Metal, Plastic]
     receptacles: []
+    capacity: 1
     accepts: [Mug]
     effects: [heats, brews]
   StoveBurner:
@@ -299,6 +304,7 @@ types:
     mass: 0
     materials: [Metal]
     receptacles: []
+    capacity: 1
     accepts: [Pot, Pan, Kettle]
     effects: [heats, cooks, flame]
     note: switched by its StoveKnob, never directly, so its metadata says not toggleable
@@ -590,6 +596,7 @@ types:
     mass: 0
     materials: [Ceramic]
     receptacles: []
+    open_to_place: false
     note: the lid opens; things rest on the tank and the lid, so placing does not need it open
   ToiletPaper:
     rooms: [bathroom]
@@ -603,6 +610,7 @@ types:
     mass: 0
     materials: [Metal]
     receptacles: []
+    capacity: 1
     accepts: [ToiletPaper]
   Towel:
     rooms: [bathroom]
@@ -616,6 +624,7 @@ types:
     mass: 0
     materials: [Metal]
     receptacles: []
+    capacity: 1
     accepts: [Towel]
   HandTowel:
     rooms: [bathroom]
@@ -629,6 +638,7 @@ types:
     mass: 0
     materials: [Metal]
     receptacles: []
+    capacity: 1
     accepts: [HandTowel]
   Bathtub:
     rooms: [bathroom]

@@ -27,7 +27,7 @@ FLAGS = (
 EFFECTS = frozenset({"cools", "heats", "cooks", "brews", "water", "interlock", "knob", "flame"})
 ROOMS = ("kitchen", "living_room", "bedroom", "bathroom")
 _KEYS = frozenset({"rooms", "properties", "mass", "materials", "receptacles", "accepts",
-                   "effects", "slices", "breaks_into", "note"})
+                   "capacity", "open_to_place", "effects", "slices", "breaks_into", "note"})
 
 
 @dataclass(frozen=True)
@@ -44,7 +44,9 @@ class ObjectType:
 
     ``flags`` are the actionable properties true by default (AI2-THOR metadata names);
     ``receptacles`` the receptacle types PutObject may target with it; ``accepts``, when
-    set, the only types this receptacle takes.
+    set, the only types this receptacle takes, and ``capacity`` how many fit.
+    ``open_to_place`` says whether an openable receptacle must be open to be put in or
+    taken from (and so whether, closed, it hides what it holds).
     """
 
     name: str
@@ -54,6 +56,8 @@ class ObjectType:
     receptacles: frozenset[str] = frozenset()
     rooms: tuple[str, ...] = ()
     accepts: frozenset[str] | None = None
+    capacity: int | None = None
+    open_to_place: bool = True
     effects: frozenset[str] = frozenset()
     slices: Slicing | None = None
     breaks_into: str | None = None
@@ -77,6 +81,11 @@ class ObjectType:
         if flag not in FLAGS:
             raise SceneError(f"unknown object property {flag!r}; expected one of {FLAGS}")
         return flag in self.flags
+
+    @property
+    def encloses(self) -> bool:
+        """An openable receptacle that, closed, hides and locks in what it holds."""
+        return {"openable", "receptacle"} <= self.flags and self.open_to_place
 
     @property
     def fixed(self) -> bool:
@@ -150,6 +159,8 @@ def _type(name: str, entry: dict, groups: Mapping[str, tuple[str, ...]], where: 
         receptacles=frozenset(receptacles),
         rooms=tuple(map(str, entry.get("rooms") or ())),
         accepts=frozenset(map(str, accepts)) if accepts is not None else None,
+        capacity=int(entry["capacity"]) if entry.get("capacity") is not None else None,
+        open_to_place=bool(entry.get("open_to_place", True)),
         effects=frozenset(map(str, entry.get("effects") or ())),
         slices=Slicing(str(slices["type"]), int(slices["count"])) if slices else None,
         breaks_into=str(entry["breaks_into"]) if entry.get("breaks_into") else None,

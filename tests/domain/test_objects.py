@@ -170,3 +170,12 @@ def test_malformed_tables_raise_scene_errors(tmp_path: Path, body: str, message:
     path.write_text(body, encoding="utf-8")
     with pytest.raises(SceneError, match=message):
         load_object_table(path)
+
+
+def test_slots_and_enclosing_receptacles() -> None:
+    assert object_type("StoveBurner").capacity == 1
+    assert object_type("Toaster").capacity == 2
+    assert object_type("CounterTop").capacity is None
+    assert object_type("Fridge").encloses and object_type("Drawer").encloses
+    assert not object_type("Toilet").encloses
+    assert not object_type("Laptop").encloses
