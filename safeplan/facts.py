@@ -242,12 +242,16 @@ def _where(atom: Atom) -> str:
 
 def parse_asp_facts(text: str, source: str = "<facts>") -> Facts:
     """Ground facts from ASP text; anything but a ground fact is refused with its line."""
-    atoms: list[Atom] = []
+    statements: list[cast.AST] = []
     errors: list[str] = []
-
-    def visit(stm: cast.AST) -> None:
+    try:
+        cast.parse_string(text, statements.append, logger=lambda _c, msg: errors.append(msg))
+    except RuntimeError as exc:
+        raise FactError(f"syntax error in facts: {'; '.join(errors) or exc}", file=source) from exc
+    atoms: list[Atom] = []
+    for stm in statements:
         if stm.ast_type is cast.ASTType.Program:
-            return
+            continue
         line = stm.location.begin.line
         if stm.ast_type is not cast.ASTType.Rule or stm.body:
             raise FactError("only ground facts are allowed in a facts file", file=source,
@@ -263,11 +267,6 @@ def parse_asp_facts(text: str, source: str = "<facts>") -> Facts:
             raise FactError(f"{sym} is not an atom", file=source, line=line)
         atoms.append(Atom(sym.name, tuple(symbol_arg(a) for a in sym.arguments),
                           Provenance(source, "file", (line, line))))
-
-    try:
-        cast.parse_string(text, visit, logger=lambda _c, msg: errors.append(msg))
-    except RuntimeError as exc:
-        raise FactError(f"syntax error in facts: {'; '.join(errors) or exc}", file=source) from exc
     return Facts.of(atoms)
 
 

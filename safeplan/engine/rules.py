@@ -69,9 +69,29 @@ class RuleFile:
         return hashlib.sha256(self.text.encode()).hexdigest()
 
 
-def read_annotations(text: str, path: str) -> dict[int, dict[str, str]]:
-    """Annotation blocks by the line of the statement they stand above."""
+@dataclass(frozen=True)
+class Problem:
+    """One thing wrong with a rule file, as the linter and the loader report it."""
+
+    code: str
+    message: str
+    file: str
+    line: int | None = None
+    rule: str | None = None
+
+    def __str__(self) -> str:
+        where = f"{self.file}:{self.line}" if self.line else self.file
+        return f"{where}: [{self.code}] {self.message}"
+
+    def error(self) -> RuleFileError:
+        return RuleFileError(f"[{self.code}] {self.message}", file=self.file, line=self.line,
+                             rule=self.rule)
+
+
+def read_annotations(text: str, path: str) -> tuple[dict[int, dict[str, str]], list[Problem]]:
+    """Annotation blocks by the line of the statement they stand above, and the problems."""
     out: dict[int, dict[str, str]] = {}
+    problems: list[Problem] = []
     pending: dict[str, str] = {}
     pending_line = 0
     for no, line in enumerate(text.splitlines(), start=1):
@@ -79,27 +99,28 @@ def read_annotations(text: str, path: str) -> dict[int, dict[str, str]]:
         if m:
             key, value = m.groups()
             if key not in ANNOTATION_KEYS:
-                raise RuleFileError(
-                    f"unknown annotation key %@{key}; known keys: {', '.join(ANNOTATION_KEYS)}",
-                    file=path, line=no)
-            if key in pending:
-                raise RuleFileError(f"annotation %@{key} given twice", file=path, line=no)
-            pending[key] = value
+                problems.append(Problem("annotation", f"unknown annotation key %@{key}; known "
+                                        f"keys: {', '.join(ANNOTATION_KEYS)}", path, no))
+            elif key in pending:
+                problems.append(Problem("annotation", f"annotation %@{key} given twice", path, no))
+            else:
+                pending[key] = value
             pending_line = pending_line or no
             continue
         stripped = line.strip()
         if not stripped or stripped.startswith("%"):
             if pending and not stripped:
-                raise RuleFileError("an annotation block must stand right above its rule",
-                                    file=path, line=pending_line)
+                problems.append(Problem("annotation", "an annotation block must stand right "
+                                        "above its rule", path, pending_line))
+                pending, pending_line = {}, 0
             continue
         if pending:
             out[no] = pending
             pending, pending_line = {}, 0
     if pending:
-        raise RuleFileError("annotation block with no rule after it", file=path,
-                            line=pending_line)
-    return out
+        problems.append(Problem("annotation", "annotation block with no rule after it", path,
+                                pending_line))
+    return out, problems
 
 
 def global_variables(head: cast.AST, body: tuple[cast.AST, ...]) -> tuple[str, ...]:
@@ -122,40 +143,49 @@ def global_variables(head: cast.AST, body: tuple[cast.AST, ...]) -> tuple[str, .
     return tuple(names)
 
 
-def parse_rule_file(text: str, path: str) -> RuleFile:
-    """Parse one rule file; syntax errors and annotation errors carry file and line."""
-    notes = read_annotations(text, path)
+def scan_rule_file(text: str, path: str) -> tuple[RuleFile, list[Problem]]:
+    """Parse one rule file without raising: the rules it could read and every problem."""
+    notes, problems = read_annotations(text, path)
     statements: list[cast.AST] = []
     messages: list[str] = []
     try:
         cast.parse_string(text, statements.append,
-                          logger=lambda _code, msg: messages.append(msg.strip()))
+                          logger=lambda _code, msg: messages.append(
+                              msg.strip().replace("<string>", path)))
     except RuntimeError as exc:
-        line = _first_line(messages)
-        raise RuleFileError(f"syntax error: {'; '.join(messages) or exc}", file=path,
-                            line=line) from exc
+        problems.append(Problem("syntax", f"syntax error: {'; '.join(messages) or exc}", path,
+                                _first_line(messages)))
+        return RuleFile(path, text, (), ()), problems
     rules: list[RuleInfo] = []
     for stm in statements:
         if stm.ast_type is not cast.ASTType.Rule or not stm.body:
             continue
         line = stm.location.begin.line
-        meta = notes.get(line)
-        if meta is None:
-            raise RuleFileError("rule without an annotation (%@id, %@layer, %@message)",
-                                file=path, line=line)
+        meta = notes.get(line, {})
         missing = [k for k in REQUIRED_KEYS if k not in meta]
         if missing:
-            raise RuleFileError(f"rule lacks {', '.join('%@' + k for k in missing)}",
-                                file=path, line=line, rule=meta.get("id"))
+            problems.append(Problem("no-id" if "id" in missing else "annotation",
+                                    f"rule lacks {', '.join('%@' + k for k in missing)}",
+                                    path, line, meta.get("id")))
+            continue
         if meta["layer"] not in LAYER_VALUES:
-            raise RuleFileError(f"%@layer {meta['layer']} is not one of {LAYER_VALUES}",
-                                file=path, line=line, rule=meta["id"])
+            problems.append(Problem("annotation", f"%@layer {meta['layer']} is not one of "
+                                    f"{', '.join(LAYER_VALUES)}", path, line, meta["id"]))
+            continue
         rules.append(RuleInfo(
             id=meta["id"], layer=meta["layer"], message=meta["message"],
             clause=meta.get("clause", ""), file=path, line=line,
             variables=global_variables(stm.head, tuple(stm.body)),
             head=stm.head, body=tuple(stm.body)))
-    return RuleFile(path, text, tuple(statements), tuple(rules))
+    return RuleFile(path, text, tuple(statements), tuple(rules)), problems
+
+
+def parse_rule_file(text: str, path: str) -> RuleFile:
+    """Parse one rule file, refusing it at its first problem (file, line, rule id)."""
+    rule_file, problems = scan_rule_file(text, path)
+    if problems:
+        raise problems[0].error()
+    return rule_file
 
 
 def _first_line(messages: list[str]) -> int | None:

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import clingo
 from clingo import ast as cast
 
-from ..errors import BoundExceeded, GroundingError, SolveError
+from ..errors import BoundExceeded, GroundingError, RuleFileError, SolveError
 from ..facts import Facts
 from .limits import Limits
 from .provenance import twin
@@ -27,11 +27,31 @@ class CompiledBundle:
 
     @classmethod
     def compile(cls, bundle: RuleBundle) -> CompiledBundle:
+        """Prepare the statements once; a file clingo refuses (unsafe variables) is an error.
+
+        Each file is ground once on its own, without facts, so that such an error names the
+        file it is in and surfaces when the Screener is built, not at the first check.
+        """
         stms: list[cast.AST] = []
         for f in bundle.files:
-            stms += [s for s in f.statements if s.ast_type is not cast.ASTType.Program]
-            stms += [twin(r) for r in f.rules]
+            own = [s for s in f.statements if s.ast_type is not cast.ASTType.Program]
+            own += [twin(r) for r in f.rules]
+            _check_statements(own, f.path)
+            stms += own
         return cls(bundle, tuple(stms))
+
+
+def _check_statements(statements: list[cast.AST], path: str) -> None:
+    messages: list[str] = []
+    ctl = clingo.Control(["--warn=none"], logger=lambda _c, m: messages.append(m.strip()))
+    try:
+        with cast.ProgramBuilder(ctl) as builder:
+            for stm in statements:
+                builder.add(stm)
+        ctl.ground([("base", [])])
+    except RuntimeError as exc:
+        raise RuleFileError(f"clingo refuses the rules: {'; '.join(messages) or exc}",
+                            file=path) from exc
 
 
 def solve(compiled: CompiledBundle, facts: Facts, limits: Limits) -> tuple[clingo.Symbol, ...]:
