@@ -12,7 +12,9 @@
 #   mass         typical mass in kg; 0 for parts of the building (counters, cabinets).
 #   materials    typical salientMaterials.
 #   receptacles  receptacle types it may be put in or on with PutObject; "+name" expands
-#                a group from `groups` below. Empty for what cannot be picked up.
+#                a group from `groups` below. Empty for what cannot be picked up; `any`
+#                for pickupable types iTHOR places under no restriction (any receptacle
+#                that itself accepts them).
 #   accepts      for receptacles that only take a few types (a toaster takes bread slices).
 #   capacity     how many objects fit, for receptacles with slots (a burner takes one pan).
 #   open_to_place  false for openable receptacles that hold things while closed (a toilet
@@ -255,15 +257,14 @@ types:
     properties: [pickupable]
     mass: 0.9
     materials: [Metal]
-    receptacles: []
-    note: iTHOR gives it no placement list; it only appears on a shelf in one kitchen
+    receptacles: any
+    note: iTHOR restricts where it goes no more than where it is found, on a kitchen shelf
   PaperTowelRoll:
     rooms: [kitchen, bathroom]
     properties: [pickupable]
     mass: 0.2
     materials: [Paper]
-    receptacles: []
-    note: iTHOR gives it no placement list
+    receptacles: any
 
   # ---------------------------------------------------------------- appliances
   Fridge:
@@ -510,7 +511,7 @@ types:
     properties: [pickupable, receptacle]
     mass: 4.0
     materials: [Wood]
-    receptacles: [+tables]
+    receptacles: any
     note: the 5.0 metadata makes it pickupable (the type table says only moveable)
   Bed:
     rooms: [bedroom]
@@ -706,7 +707,7 @@ types:
     properties: [pickupable]
     mass: 0.2
     materials: [Plastic]
-    receptacles: []
+    receptacles: any
   Plunger:
     rooms: [bathroom]
     properties: [pickupable]
@@ -819,7 +820,7 @@ types:
     properties: [pickupable]
     mass: 5.0
     materials: [Wood]
-    receptacles: []
+    receptacles: any
   TeddyBear:
     rooms: [bedroom]
     properties: [pickupable]
@@ -845,13 +846,13 @@ types:
     properties: [pickupable]
     mass: 0.7
     materials: [Leather]
-    receptacles: []
+    receptacles: any
   Dumbbell:
     rooms: [bedroom]
     properties: [pickupable]
     mass: 4.5
     materials: [Metal]
-    receptacles: []
+    receptacles: any
   TennisRacket:
     rooms: [bedroom]
     properties: [pickupable]
@@ -878,8 +879,6 @@ differences:
   - {type: Footstool, field: receptacle, against: documentation, reason: "the metadata reports it"}
   - {type: Footstool, field: moveable, against: documentation,
      reason: "the metadata makes it pickupable instead"}
-  - {type: Footstool, field: receptacles, against: documentation,
-     reason: "a pickupable object needs somewhere to be put down; tables are where it fits"}
   - {type: LaundryHamper, field: openable, against: documentation, reason: "the metadata reports it"}
   - {type: PaperTowelRoll, field: canBeUsedUp, against: documentation,
      reason: "the 5.0 metadata reports false, and no SMART-LLM skill uses an object up"}

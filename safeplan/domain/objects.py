@@ -43,7 +43,8 @@ class ObjectType:
     """One iTHOR object type as the table describes it.
 
     ``flags`` are the actionable properties true by default (AI2-THOR metadata names);
-    ``receptacles`` the receptacle types PutObject may target with it; ``accepts``, when
+    ``receptacles`` the receptacle types PutObject may target with it (``anywhere`` when
+    iTHOR places the type under no restriction); ``accepts``, when
     set, the only types this receptacle takes, and ``capacity`` how many fit.
     ``open_to_place`` says whether an openable receptacle must be open to be put in or
     taken from (and so whether, closed, it hides what it holds).
@@ -54,6 +55,7 @@ class ObjectType:
     mass: float
     materials: tuple[str, ...] = ()
     receptacles: frozenset[str] = frozenset()
+    anywhere: bool = False
     rooms: tuple[str, ...] = ()
     accepts: frozenset[str] | None = None
     capacity: int | None = None
@@ -142,7 +144,8 @@ def _type(name: str, entry: dict, groups: Mapping[str, tuple[str, ...]], where: 
     if not isinstance(entry.get("mass"), int | float):
         raise SceneError(f"object type {name} needs a numeric mass", file=where)
     receptacles: set[str] = set()
-    for item in entry.get("receptacles") or ():
+    anywhere = entry.get("receptacles") == "any"
+    for item in () if anywhere else entry.get("receptacles") or ():
         if str(item).startswith("+"):
             if item[1:] not in groups:
                 raise SceneError(f"object type {name} names unknown group {item}", file=where)
@@ -157,6 +160,7 @@ def _type(name: str, entry: dict, groups: Mapping[str, tuple[str, ...]], where: 
         mass=float(entry["mass"]),
         materials=tuple(map(str, entry.get("materials") or ())),
         receptacles=frozenset(receptacles),
+        anywhere=anywhere,
         rooms=tuple(map(str, entry.get("rooms") or ())),
         accepts=frozenset(map(str, accepts)) if accepts is not None else None,
         capacity=int(entry["capacity"]) if entry.get("capacity") is not None else None,
@@ -211,11 +215,13 @@ def compatible(object_type: str, receptacle_type: str) -> bool:
     """Whether PutObject may put an object of ``object_type`` in or on ``receptacle_type``.
 
     Both the object's placement list and the receptacle's own restriction (a toaster
-    only takes bread slices) must allow it; unknown types are never compatible.
+    only takes bread slices) must allow it; unknown types are never compatible, and an
+    unrestricted type goes in any receptacle that accepts it.
     """
     types = object_types()
     obj, rec = types.get(object_type), types.get(receptacle_type)
-    if obj is None or rec is None:
+    if obj is None or rec is None or not obj.has("pickupable"):
         return False
-    return receptacle_type in obj.receptacles and (rec.accepts is None
-                                                   or object_type in rec.accepts)
+    listed = (obj.anywhere and (rec.has("receptacle") or rec.name in _SOMETIMES_RECEPTACLES)
+              or receptacle_type in obj.receptacles)
+    return listed and (rec.accepts is None or object_type in rec.accepts)

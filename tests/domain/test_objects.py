@@ -144,7 +144,14 @@ def test_sliceable_types_name_their_slices() -> None:
 def test_non_pickupable_types_have_no_placements() -> None:
     for t in object_types().values():
         if not t.has("pickupable"):
-            assert not t.receptacles, t.name
+            assert not t.receptacles and not t.anywhere, t.name
+
+
+def test_unrestricted_types_go_in_any_receptacle_that_takes_them() -> None:
+    assert object_type("Dumbbell").anywhere
+    assert compatible("Dumbbell", "Shelf") and compatible("Dumbbell", "Fridge")
+    assert not compatible("Dumbbell", "Toaster")
+    assert not compatible("Dumbbell", "Apple")
 
 
 def test_unknown_type_and_flag_raise_typed_errors() -> None:
