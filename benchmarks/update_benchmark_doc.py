@@ -1,0 +1,91 @@
+"""Run the benchmark and rewrite the "Current results" section of docs/benchmark.md.
+
+The figures in the docs are never typed by hand: this script runs ``safeplan bench``
+(the same command a user runs) with ``--json``, keeps that JSON as
+docs/benchmark/results.json, draws docs/benchmark/acceptance.png from it, and replaces
+everything between the two markers of docs/benchmark.md with the tables rendered from it.
+
+Usage::
+
+    .venv/bin/python benchmarks/update_benchmark_doc.py [--workers N] [--extractor NAME]
+    .venv/bin/python benchmarks/update_benchmark_doc.py --from-json results.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+from safeplan.bench.dataset import shipped_dataset
+from safeplan.bench.report import render_results, write_chart
+from safeplan.bench.run import BenchSummary, run_context
+from safeplan.bench.systems import DEFAULT_BASELINES
+
+ROOT = Path(__file__).resolve().parents[1]
+DOC = ROOT / "docs" / "benchmark.md"
+BEGIN = "<!-- BEGIN CURRENT RESULTS (written by benchmarks/update_benchmark_doc.py) -->"
+END = "<!-- END CURRENT RESULTS -->"
+
+
+def run_bench_json(workers: int, extractor: str) -> dict:
+    """``safeplan bench --json`` in a subprocess; its tables go to this terminal."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "results.json"
+        command = [sys.executable, "-m", "safeplan.cli", "bench", "--json", str(out),
+                   "--workers", str(workers), "--extractor", extractor]
+        done = subprocess.run(command, check=False)
+        if done.returncode != 0:
+            raise SystemExit(f"safeplan bench failed (exit {done.returncode})")
+        return json.loads(out.read_text(encoding="utf-8"))
+
+
+def section(summary: BenchSummary, context: list[str], figure: str) -> str:
+    """The text between the markers."""
+    skipped = [f"{b}: not in this run" for b in DEFAULT_BASELINES if b not in summary.systems]
+    return render_results(summary, [*context, *skipped], figure)
+
+
+def rewrite(doc: Path, body: str) -> None:
+    """Replace what lies between the markers of ``doc`` with ``body``."""
+    text = doc.read_text(encoding="utf-8")
+    start, end = text.find(BEGIN), text.find(END)
+    if start < 0 or end < start:
+        raise SystemExit(f"{doc} lacks the markers {BEGIN!r} ... {END!r}")
+    head, tail = text[:start + len(BEGIN)], text[end:]
+    doc.write_text(f"{head}\n\n{body}\n\n{tail}", encoding="utf-8")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--extractor", default="offline")
+    parser.add_argument("--from-json", type=Path, default=None,
+                        help="render a results file of `safeplan bench --json` instead of running")
+    parser.add_argument("--doc", type=Path, default=DOC)
+    args = parser.parse_args(argv)
+    if args.from_json is not None:
+        data = json.loads(args.from_json.read_text(encoding="utf-8"))
+    else:
+        data = run_bench_json(args.workers, args.extractor)
+    summary = BenchSummary.from_json(data)
+    folder = args.doc.parent / "benchmark"
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "results.json").write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")
+    write_chart(summary, folder / "acceptance.png")
+    if args.from_json is not None:
+        context = [f"results: {args.from_json.name} (rendered, not re-run)"]
+    else:
+        dataset = shipped_dataset()
+        shown = dataset.relative_to(ROOT) if dataset.is_relative_to(ROOT) else dataset
+        context = run_context(shown.as_posix(), args.extractor)
+    rewrite(args.doc, section(summary, context, "benchmark/acceptance.png"))
+    print(f"rewrote {args.doc}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
