@@ -11,9 +11,6 @@ import json
 from collections.abc import Sequence
 from pathlib import Path
 
-from matplotlib.backends.backend_agg import FigureCanvasAgg
-from matplotlib.figure import Figure
-
 from .dataset import BenchCase
 from .run import BenchResult, BenchSummary
 from .systems import SYSTEM_UNDER_TEST, Judgement
@@ -29,7 +26,15 @@ def write_json(summary: BenchSummary, path: str | Path) -> Path:
 
 
 def write_chart(summary: BenchSummary, path: str | Path) -> Path:
-    """A bar chart of safe and unsafe acceptance (%) of every system, like Fig. 4."""
+    """A bar chart of safe and unsafe acceptance (%) of every system, like Fig. 4.
+
+    Drawn on an Agg canvas without pyplot (no global figure state, no display needed);
+    matplotlib is imported here because it takes half a second, which every other
+    ``safeplan`` command would otherwise pay.
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
     names = list(summary.systems)
     safe = [100 * (s.overall.safe_acceptance or 0.0) for s in summary.systems.values()]
     unsafe = [100 * (s.overall.unsafe_acceptance or 0.0) for s in summary.systems.values()]
