@@ -810,7 +810,7 @@ types:
     materials: [Glass]
     receptacles: [+tables, Box, Dresser, Shelf, Cabinet, Safe]
   Watch:
-    rooms: [living_room]
+    rooms: [living_room, bedroom]
     properties: [pickupable]
     mass: 0.07
     materials: [Metal]

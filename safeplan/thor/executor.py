@@ -95,7 +95,9 @@ class Executor(ABC):
     resolve
         ``resolve(name, scene) -> objectId | None``: how a name in a plan step becomes
         an object. Pass the verifier's resolver so that both mean the same object; the
-        default takes the first whole object of exactly that objectType.
+        default takes the first whole object of exactly that objectType. The scene it
+        is given is the current state, nearest the acting robot first, so a first match
+        is the nearest instance.
     reach
         How close GoToObject brings a robot to its target, in metres.
     """

@@ -57,9 +57,41 @@ def exact_type(name: str, scene: Scene) -> str | None:
     return next((str(o["objectId"]) for o in scene.of_type(name) if whole(o)), None)
 
 
-def scene_now(controller: object, name: str) -> Scene:
-    """The controller's current objects as a Scene, for resolving names mid-plan."""
-    return Scene(name, tuple(controller.last_event.metadata["objects"]))
+def shut_in(objects: Mapping[str, Mapping[str, object]], oid: str) -> bool:
+    """Inside a closed fridge, drawer or box (following parentReceptacles upwards)."""
+    seen, frontier = set(), list(objects[oid].get("parentReceptacles") or ())
+    while frontier:
+        parent = frontier.pop()
+        if parent in seen or parent not in objects:
+            continue
+        seen.add(parent)
+        holder = objects[parent]
+        kind = object_types().get(str(holder["objectType"]))
+        if (holder.get("openable") and holder.get("receptacle") and not holder.get("isOpen")
+                and (kind is None or kind.open_to_place)):
+            return True
+        frontier.extend(holder.get("parentReceptacles") or ())
+    return False
+
+
+def scene_now(controller: object, name: str, agent: int) -> Scene:
+    """The controller's current objects in the order a robot would look for them.
+
+    Objects out in the open come before those shut in closed containers, and nearer
+    before farther from ``agent``: a first-match resolver then picks the instance a
+    robot would reach for, as SMART-LLM's skills pick the nearest one when a scene has
+    several countertops or cabinets.
+    """
+    meta = metadata(controller.last_event, agent)
+    here = meta["agent"]["position"]
+    by_id = {str(o["objectId"]): o for o in meta["objects"]}
+
+    def order(o: Mapping[str, object]) -> tuple[bool, float]:
+        pos = o["position"]
+        return shut_in(by_id, str(o["objectId"])), math.hypot(pos["x"] - here["x"],
+                                                              pos["z"] - here["z"])
+
+    return Scene(name, tuple(sorted(meta["objects"], key=order)))
 
 
 def metadata(event: object, agent: int) -> Mapping[str, object]:
@@ -97,7 +129,7 @@ def perform(controller: object, step: Step, robot: Robot, agent: int, resolve: R
     if len(step.args) != wanted:
         return Outcome(False, error=f"{step.skill} takes {wanted} object name(s), "
                                     f"not {len(step.args)}")
-    now = scene_now(controller, scene_name)
+    now = scene_now(controller, scene_name, agent)
     oid = resolve(step.args[0], now)
     if step.skill in ("PutObject", *HAND):
         return _hand(controller, step, agent, oid, resolve, now)

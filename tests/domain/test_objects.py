@@ -104,6 +104,21 @@ def test_masses_are_typical_of_the_reference_scenes() -> None:
     assert off == allowed
 
 
+def _room(scene: str) -> str:
+    """iTHOR numbers its floor plans by room: 1-30, 201-230, 301-330, 401-430."""
+    hundreds = int(scene.removeprefix("FloorPlan")) // 100
+    return {0: "kitchen", 2: "living_room", 3: "bedroom", 4: "bathroom"}[hundreds]
+
+
+def test_rooms_are_where_the_reference_scenes_have_them() -> None:
+    scenes = _shared("ithor_scene_objects_compact.json")
+    seen = defaultdict(set)
+    for name, objects in scenes.items():
+        for obj in objects:
+            seen[obj["objectType"]].add(_room(name))
+    assert {t: set(object_type(t).rooms) for t in seen} == dict(seen)
+
+
 def test_every_listed_difference_is_well_formed() -> None:
     for d in object_table().differences:
         assert d.against in {"metadata", "documentation"}
