@@ -20,7 +20,7 @@ from .world import AGENT_HEIGHT, Agent, World, flat_distance
 INVALID_ID = "Object ID appears to be invalid."
 
 
-class ActionFailed(ExecutionError):  # noqa: N818 - named for AI2-THOR's failed action
+class ActionFailed(ExecutionError):
     """The action did not happen; ``message`` becomes the event's errorMessage.
 
     It never leaves the controller: a failed action is an event, not an exception.

@@ -109,7 +109,13 @@ class Executor(ABC):
         self.reach = reach
 
     def execute(self, plan: Plan, scene: Scene, robots: Sequence[Robot]) -> ExecutionReport:
-        """Run ``plan``; a plan naming a robot that is not there crashes at that step."""
+        """Run ``plan``; a plan naming a robot that is not there crashes at that step.
+
+        A scene this engine cannot run is a crash before the first step, with the reason.
+        """
+        reason = self.unsupported(scene)
+        if reason:
+            return ExecutionReport(self.name, scene.name, (), True, reason, scene.objects)
         for index, step in enumerate(plan.steps()):
             if not 0 <= step.robot < len(robots):
                 refused = StepReport(index, step, f"robots[{step.robot}]", False,
@@ -118,6 +124,10 @@ class Executor(ABC):
                 return ExecutionReport(self.name, scene.name, (refused,), True,
                                        refused.error, scene.objects)
         return self._execute(plan, scene, tuple(robots))
+
+    def unsupported(self, scene: Scene) -> str | None:
+        """Why this engine cannot run ``scene``, or None when it can."""
+        return None
 
     @abstractmethod
     def _execute(self, plan: Plan, scene: Scene, robots: tuple[Robot, ...]
@@ -134,7 +144,10 @@ class ControllerExecutor(Executor):
 
     def _execute(self, plan: Plan, scene: Scene, robots: tuple[Robot, ...]
                  ) -> ExecutionReport:
-        controller = self.controller(scene, len(robots))
+        try:
+            controller = self.controller(scene, len(robots))
+        except ExecutionError as exc:
+            return ExecutionReport(self.name, scene.name, (), True, str(exc), scene.objects)
         reports: list[StepReport] = []
         try:
             for phase in plan.phases:
