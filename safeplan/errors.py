@@ -68,3 +68,12 @@ class ExecutionError(SafeplanError):
 
 class AuditError(SafeplanError):
     """The audit log cannot be written or read."""
+
+
+class LLMError(SafeplanError):
+    """A model call gave no usable answer: API error, time-out, refusal, no tool call.
+
+    ``kind`` says which (``status``, ``auth``, ``overloaded``, ``timeout``,
+    ``connection``, ``refusal``, ``truncated``, ``no_tool_call``, ``bad_tool_input``,
+    ``no_key``, ``cache_miss``); ``status`` is the HTTP status where there was one.
+    """
