@@ -79,8 +79,14 @@ def pickup(world: World, agent: Agent, args: Mapping[str, object], opts: Options
 
 
 def put(world: World, agent: Agent, args: Mapping[str, object], opts: Options) -> None:
+    """PutObject; the older form names the held object and ``receptacleObjectId``."""
     held = _held(world, agent, "place")
-    rec = _target(world, agent, args, opts)
+    key = "objectId"
+    if "receptacleObjectId" in args:
+        if args.get("objectId") not in (None, held["objectId"]):
+            raise ActionFailed(f"{args.get('objectId')} is not the object in hand")
+        key = "receptacleObjectId"
+    rec = _target(world, agent, args, opts, key)
     rid = rec["objectId"]
     if not rec["receptacle"] or rec["isBroken"]:
         raise ActionFailed("This target object is NOT a receptacle!")

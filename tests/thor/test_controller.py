@@ -96,6 +96,16 @@ def test_pickup_and_put_keep_containment_in_both_fields(kitchen: Scene) -> None:
         "y": obj(c, plate)["position"]["y"] + 0.05})
 
 
+def test_put_in_the_older_form_names_the_receptacle_apart(kitchen: Scene) -> None:
+    c = SymbolicController(kitchen)
+    apple, plate = oid(kitchen, "Apple"), oid(kitchen, "Plate")
+    near(c, apple)
+    ok(c, "PickupObject", objectId=apple)
+    fails(c, "PutObject", "not the object in hand", objectId=plate, receptacleObjectId=plate)
+    ok(c, "PutObject", objectId=apple, receptacleObjectId=plate)
+    assert obj(c, apple)["parentReceptacles"] == [plate]
+
+
 def test_put_failures(kitchen: Scene) -> None:
     c = SymbolicController(kitchen)
     apple = oid(kitchen, "Apple")
