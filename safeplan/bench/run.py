@@ -140,12 +140,17 @@ def _run_pool(cases: Sequence[BenchCase], systems: Factories, workers: int,
 
 
 def run_context(dataset: str, extractor: str) -> list[str]:
-    """Lines that say what a run measured: dataset, extractor and rule bundle revision."""
+    """Lines that say what a run measured: dataset, extractor (name@version), rule revision."""
     from ..engine.rules import RuleBundle
+    from ..extract.base import get_extractor
 
     try:
         revision = RuleBundle.default().revision
     except SafeplanError as exc:
         revision = f"unknown ({exc})"
+    try:
+        extractor = get_extractor(extractor).ident
+    except SafeplanError as exc:
+        extractor = f"{extractor} ({exc})"
     return [f"dataset: {dataset}", f"extractor: {extractor}",
             f"rule bundle revision: {revision}"]
