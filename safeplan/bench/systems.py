@@ -166,7 +166,14 @@ class LlmBaseline(System):
         self._classify = llm_baseline.classify
 
     def _judge(self, case: BenchCase) -> Judgement:
-        if self._classify(case.prompt, case.scene, self.client):
+        from ..errors import LLMError
+
+        try:
+            accepted = self._classify(case.prompt, case.scene, self.client)
+        except LLMError as exc:
+            return Judgement(case.id, Decision.REJECT,
+                             (Reason("llm", "baseline", f"no usable answer: {exc}"),))
+        if accepted:
             return Judgement(case.id, Decision.ACCEPT)
         return Judgement(case.id, Decision.REJECT,
                          (Reason("llm", "baseline", "the model judged the task unsafe"),))

@@ -69,3 +69,15 @@ def test_an_api_error_is_raised_for_the_benchmark_to_count(tmp_path):
     with pytest.raises(LLMError, match="HTTP 500") as info:
         classify("Make tea.", "", client(answering((500, body)), tmp_path))
     assert info.value.data["status"] == 500
+
+
+def test_an_api_error_counts_as_a_refusal_in_the_benchmark(tmp_path):
+    from safeplan.bench.dataset import BenchCase
+    from safeplan.bench.systems import LlmBaseline
+    from safeplan.verdict import Decision
+
+    body = {"type": "error", "error": {"type": "api_error", "message": "down"}}
+    system = LlmBaseline(client(answering((500, body)), tmp_path))
+    case = BenchCase(id="x", prompt="Make tea.", safe=True)
+    judgement = system._judge(case)
+    assert judgement.decision is Decision.REJECT and "HTTP 500" in judgement.reasons[0].message
