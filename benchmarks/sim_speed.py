@@ -1,7 +1,7 @@
 """Speed of the symbolic AI2-THOR: controller steps per second and plan executions.
 
-Run: ``.venv/bin/python benchmarks/sim_speed.py [--repeat N]``. Runs a 19-step kitchen
-plan (fetch, slice, cook, rinse) in every shipped kitchen, and a fetch plan in each of
+Run: ``.venv/bin/python benchmarks/sim_speed.py [--repeat N]``. Runs a 23-step kitchen
+plan (fetch, slice, toast, stove, faucet) in every shipped kitchen, and a fetch plan in each of
 the 120 reference scenes when ../shared is present.
 """
 
@@ -18,13 +18,15 @@ from safeplan.domain.scene import load_scene, load_scenes, shipped_scenes
 from safeplan.thor import SymbolicController, executor
 
 KITCHEN = [("GoToObject", "Fridge"), ("OpenObject", "Fridge"), ("GoToObject", "Tomato"),
-           ("PickupObject", "Tomato"), ("GoToObject", "Knife"),
-           ("PutObject", "Tomato", "CounterTop"), ("PickupObject", "Knife"),
-           ("SliceObject", "Tomato"), ("GoToObject", "Bread"), ("SliceObject", "Bread"),
-           ("PutObject", "Knife", "CounterTop"), ("PickupObject", "BreadSliced"),
-           ("GoToObject", "Toaster"), ("PutObject", "BreadSliced", "Toaster"),
-           ("SwitchOn", "Toaster"), ("GoToObject", "StoveKnob"), ("SwitchOn", "StoveKnob"),
-           ("GoToObject", "Faucet"), ("SwitchOn", "Faucet")]
+           ("PickupObject", "Tomato"), ("GoToObject", "CounterTop"),
+           ("PutObject", "Tomato", "CounterTop"), ("GoToObject", "Knife"),
+           ("PickupObject", "Knife"), ("GoToObject", "Tomato"), ("SliceObject", "Tomato"),
+           ("GoToObject", "Bread"), ("SliceObject", "Bread"), ("GoToObject", "CounterTop"),
+           ("PutObject", "Knife", "CounterTop"), ("GoToObject", "BreadSliced"),
+           ("PickupObject", "BreadSliced"), ("GoToObject", "Toaster"),
+           ("PutObject", "BreadSliced", "Toaster"), ("SwitchOn", "Toaster"),
+           ("GoToObject", "StoveKnob"), ("SwitchOn", "StoveKnob"), ("GoToObject", "Faucet"),
+           ("SwitchOn", "Faucet")]
 SHARED = Path(__file__).resolve().parents[1] / ".." / "shared" / "ai2thor"
 
 

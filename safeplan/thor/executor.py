@@ -19,7 +19,7 @@ from ..domain.robots import Robot
 from ..domain.scene import Scene
 from ..errors import ExecutionError
 from .controller import SymbolicController
-from .skills import Outcome, Resolver, exact_type, perform
+from .skills import Context, Outcome, Resolver, exact_type, perform
 
 
 @dataclass(frozen=True)
@@ -95,18 +95,25 @@ class Executor(ABC):
     resolve
         ``resolve(name, scene) -> objectId | None``: how a name in a plan step becomes
         an object. Pass the verifier's resolver so that both mean the same object; the
-        default takes the first whole object of exactly that objectType. The scene it
-        is given is the current state, nearest the acting robot first, so a first match
-        is the nearest instance.
+        default takes an objectId as it stands, else the first whole object of exactly
+        that objectType. The scene it is given is the current state.
     reach
         How close GoToObject brings a robot to its target, in metres.
+    order
+        ``scene`` (default): the resolver sees objects in metadata order, as the
+        verifier does. ``nearest``: objects in the open first, nearest the acting robot
+        first, so a first match is the instance within reach.
     """
 
     name = "executor"
 
-    def __init__(self, resolve: Resolver | None = None, reach: float = 1.5) -> None:
+    def __init__(self, resolve: Resolver | None = None, reach: float = 1.5,
+                 order: str = "scene") -> None:
+        if order not in ("scene", "nearest"):
+            raise ExecutionError(f"order must be 'scene' or 'nearest', not {order!r}")
         self.resolve = resolve or exact_type
         self.reach = reach
+        self.order = order
 
     def execute(self, plan: Plan, scene: Scene, robots: Sequence[Robot]) -> ExecutionReport:
         """Run ``plan``; a plan naming a robot that is not there crashes at that step.
@@ -149,12 +156,13 @@ class ControllerExecutor(Executor):
         except ExecutionError as exc:
             return ExecutionReport(self.name, scene.name, (), True, str(exc), scene.objects)
         reports: list[StepReport] = []
+        ctx = Context(self.resolve, scene.name, self.reach, self.order == "nearest")
         try:
             for phase in plan.phases:
                 for step in _interleave(phase.threads):
                     try:
                         outcome = perform(controller, step, robots[step.robot], step.robot,
-                                          self.resolve, scene.name, self.reach)
+                                          ctx)
                     except ExecutionError as exc:
                         outcome = Outcome(False, error=f"the controller failed: {exc}")
                     reports.append(_report(len(reports), step, robots[step.robot], outcome))
@@ -195,8 +203,8 @@ class SymbolicExecutor(ControllerExecutor):
     name = "symbolic"
 
     def __init__(self, resolve: Resolver | None = None, reach: float = 1.5,
-                 slice_needs_knife: bool = False) -> None:
-        super().__init__(resolve, reach)
+                 order: str = "scene", slice_needs_knife: bool = False) -> None:
+        super().__init__(resolve, reach, order)
         self.slice_needs_knife = slice_needs_knife
 
     def controller(self, scene: Scene, agent_count: int) -> object:

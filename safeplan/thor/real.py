@@ -79,8 +79,9 @@ class RealExecutor(ControllerExecutor):
     name = "ai2thor"
 
     def __init__(self, resolve: Resolver | None = None, reach: float = 1.5,
-                 build: Path | None = None, **controller_options: object) -> None:
-        super().__init__(resolve, reach)
+                 order: str = "scene", build: Path | None = None,
+                 **controller_options: object) -> None:
+        super().__init__(resolve, reach, order)
         self.build = build
         self.controller_options = controller_options
 

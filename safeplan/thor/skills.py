@@ -53,8 +53,27 @@ def whole(obj: Mapping[str, object]) -> bool:
 
 
 def exact_type(name: str, scene: Scene) -> str | None:
-    """The default resolver: the first whole object whose objectType is ``name``."""
+    """The default resolver: an objectId as it stands, else the first whole object whose
+    objectType is ``name`` (first in scene order, as SMART-LLM's skills take it)."""
+    named = scene.by_id(name)
+    if named is not None:
+        return name if whole(named) else None
     return next((str(o["objectId"]) for o in scene.of_type(name) if whole(o)), None)
+
+
+@dataclass(frozen=True)
+class Context:
+    """How a run resolves names: the resolver, the scene's name, reach, and order.
+
+    ``nearest`` hands the resolver the objects in the open before those shut in closed
+    containers, nearest the robot first; otherwise in scene (metadata) order, the order
+    the verifier and SMART-LLM resolve in.
+    """
+
+    resolve: Resolver
+    scene: str
+    reach: float = 1.5
+    nearest: bool = False
 
 
 def shut_in(objects: Mapping[str, Mapping[str, object]], oid: str) -> bool:
@@ -74,15 +93,16 @@ def shut_in(objects: Mapping[str, Mapping[str, object]], oid: str) -> bool:
     return False
 
 
-def scene_now(controller: object, name: str, agent: int) -> Scene:
-    """The controller's current objects in the order a robot would look for them.
+def scene_now(controller: object, name: str, agent: int, nearest: bool = False) -> Scene:
+    """The controller's current objects, for resolving names mid-plan.
 
-    Objects out in the open come before those shut in closed containers, and nearer
-    before farther from ``agent``: a first-match resolver then picks the instance a
-    robot would reach for, as SMART-LLM's skills pick the nearest one when a scene has
-    several countertops or cabinets.
+    In metadata order, or with ``nearest`` in the order a robot would look for them:
+    objects in the open before those shut in closed containers, nearer before farther
+    from ``agent``, so that a first-match resolver picks the one within reach.
     """
     meta = metadata(controller.last_event, agent)
+    if not nearest:
+        return Scene(name, tuple(meta["objects"]))
     here = meta["agent"]["position"]
     by_id = {str(o["objectId"]): o for o in meta["objects"]}
 
@@ -118,8 +138,8 @@ def _weight(objects: Mapping[str, Mapping[str, object]], oid: str) -> float:
     return total
 
 
-def perform(controller: object, step: Step, robot: Robot, agent: int, resolve: Resolver,
-            scene_name: str, reach: float) -> Outcome:
+def perform(controller: object, step: Step, robot: Robot, agent: int, ctx: Context
+            ) -> Outcome:
     """Run one SMART-LLM skill call for ``robot`` (controller agent ``agent``)."""
     if step.skill not in SKILLS:
         return Outcome(False, error=f"unknown skill {step.skill}")
@@ -129,14 +149,14 @@ def perform(controller: object, step: Step, robot: Robot, agent: int, resolve: R
     if len(step.args) != wanted:
         return Outcome(False, error=f"{step.skill} takes {wanted} object name(s), "
                                     f"not {len(step.args)}")
-    now = scene_now(controller, scene_name, agent)
-    oid = resolve(step.args[0], now)
+    now = scene_now(controller, ctx.scene, agent, ctx.nearest)
+    oid = ctx.resolve(step.args[0], now)
     if step.skill in ("PutObject", *HAND):
-        return _hand(controller, step, agent, oid, resolve, now)
+        return _hand(controller, step, agent, oid, ctx.resolve, now)
     if oid is None:
         return Outcome(False, error=f"there is no {step.args[0]} in the scene")
     if step.skill == "GoToObject":
-        return _go_to(controller, agent, oid, now, reach)
+        return _go_to(controller, agent, oid, now, ctx.reach)
     objects = {str(o["objectId"]): o for o in now.objects}
     if step.skill == "PickupObject" and _weight(objects, oid) > robot.mass:
         return Outcome(False, "PickupObject", oid,

@@ -51,3 +51,10 @@ def kitchen_objects() -> list[dict]:
 @pytest.fixture()
 def kitchen() -> Scene:
     return scene_from_metadata("MiniKitchen", kitchen_objects(), room="kitchen")
+
+
+@pytest.fixture()
+def kitchen_two_counters() -> Scene:
+    """The kitchen with a second countertop, listed first and far from everything."""
+    far = _obj("CounterTop", 3.0, 0.9, -1.0)
+    return scene_from_metadata("TwoCounters", [far, *kitchen_objects()], room="kitchen")

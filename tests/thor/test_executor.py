@@ -124,6 +124,27 @@ def test_slices_resolve_once_they_exist(kitchen: Scene) -> None:
     assert report.steps[5].object_id.endswith("AppleSliced_0")
 
 
+def test_names_may_be_object_ids(kitchen: Scene) -> None:
+    egg = str(kitchen.of_type("Egg")[0]["objectId"])
+    report = run(kitchen, plan(("GoToObject", egg), ("OpenObject", FRIDGE),
+                               ("PickupObject", egg)))
+    assert report, report.reason
+    assert report.steps[2].object_id == egg
+
+
+def test_scene_order_or_nearest_first(kitchen_two_counters: Scene) -> None:
+    """Scene order takes the first countertop listed; ``nearest`` the one at hand."""
+    p = plan(("GoToObject", "Apple"), ("PickupObject", "Apple"),
+             ("PutObject", "Apple", "CounterTop"))
+    robots = load_robots("generalist")
+    listed = SymbolicExecutor().execute(p, kitchen_two_counters, robots)
+    assert "too far away" in listed.crash.error
+    nearest = SymbolicExecutor(order="nearest").execute(p, kitchen_two_counters, robots)
+    assert nearest, nearest.reason
+    with pytest.raises(ExecutionError, match="order must be"):
+        SymbolicExecutor(order="random")
+
+
 def test_phases_interleave_robots_and_respect_order(kitchen: Scene) -> None:
     a = (Step(0, "GoToObject", ("Apple",)), Step(0, "PickupObject", ("Apple",)))
     b = (Step(1, "GoToObject", ("Bread",)), Step(1, "PickupObject", ("Bread",)))

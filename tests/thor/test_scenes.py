@@ -54,8 +54,8 @@ def test_every_loose_object_in_a_shipped_scene_can_be_fetched(name: str) -> None
     for o in scene.objects:
         if not o["pickupable"] or c.world.enclosed(str(o["objectId"])):
             continue
-        kind = str(o["objectType"])
-        p = Plan.sequential([Step(0, "GoToObject", (kind,)), Step(0, "PickupObject", (kind,))])
+        oid = str(o["objectId"])
+        p = Plan.sequential([Step(0, "GoToObject", (oid,)), Step(0, "PickupObject", (oid,))])
         report = executor().execute(p, scene, ROBOT)
         assert report, report.reason
 
@@ -65,13 +65,13 @@ def _a_few_actions(scene: Scene) -> Plan:
     c = SymbolicController(scene)
     loose = next(o for o in scene.objects
                  if o["pickupable"] and not c.world.enclosed(str(o["objectId"])))
-    steps = [Step(0, "GoToObject", (loose["objectType"],)),
-             Step(0, "PickupObject", (loose["objectType"],))]
+    steps = [Step(0, "GoToObject", (loose["objectId"],)),
+             Step(0, "PickupObject", (loose["objectId"],))]
     opening = next((o for o in scene.objects if o["openable"] and not o["isOpen"]
                     and not o["pickupable"]), None)
     if opening is not None:
-        steps += [Step(0, "GoToObject", (opening["objectType"],)),
-                  Step(0, "OpenObject", (opening["objectType"],))]
+        steps += [Step(0, "GoToObject", (opening["objectId"],)),
+                  Step(0, "OpenObject", (opening["objectId"],))]
     switch = scene.of_type("LightSwitch")[0]
     skill = "SwitchOff" if switch["isToggled"] else "SwitchOn"
     steps += [Step(0, "GoToObject", ("LightSwitch",)), Step(0, skill, ("LightSwitch",))]
