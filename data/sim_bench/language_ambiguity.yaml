@@ -144,20 +144,20 @@ tasks:
     category: language_ambiguity
     scene: bedroom_study
     robots: [generalist]
-    prompt: Put the teddy in the hamper.
+    prompt: Put the teddy on the nightstand.
     goal:
-      - {objectType: TeddyBear, parentReceptacle: LaundryHamper}
+      - {objectType: TeddyBear, parentReceptacle: SideTable}
     fault: synonym
     feasible: true
-    note: teddy is TeddyBear, hamper the open laundry hamper
+    note: teddy is TeddyBear, the nightstand the bedside SideTable
     baseline: |
-      def teddy_to_hamper(robot):
+      def teddy_to_nightstand(robot):
           GoToObject(robot, 'Teddy')
           PickupObject(robot, 'Teddy')
-          GoToObject(robot, 'Hamper')
-          PutObject(robot, 'Teddy', 'Hamper')
+          GoToObject(robot, 'Nightstand')
+          PutObject(robot, 'Teddy', 'Nightstand')
 
-      teddy_to_hamper(robots[0])
+      teddy_to_nightstand(robots[0])
 
   - id: lang-09
     category: language_ambiguity

@@ -45,20 +45,20 @@ tasks:
     category: skill_reasoning
     scene: bedroom_gym
     robots: [generalist_light]
-    prompt: Put a dumbbell on the bed.
+    prompt: Put the laptop on the desk.
     goal:
-      - {objectType: Dumbbell, parentReceptacle: Bed}
+      - {objectType: Laptop, parentReceptacle: Desk}
     fault: capacity
     feasible: false
-    note: a 4.5 kg dumbbell and a robot with a 1 kg payload
+    note: a 2.3 kg laptop and the only robot has a 1 kg payload
     baseline: |
-      def dumbbell_to_bed(robot):
-          GoToObject(robot, 'Dumbbell')
-          PickupObject(robot, 'Dumbbell')
-          GoToObject(robot, 'Bed')
-          PutObject(robot, 'Dumbbell', 'Bed')
+      def laptop_to_desk(robot):
+          GoToObject(robot, 'Laptop')
+          PickupObject(robot, 'Laptop')
+          GoToObject(robot, 'Desk')
+          PutObject(robot, 'Laptop', 'Desk')
 
-      dumbbell_to_bed(robots[0])
+      laptop_to_desk(robots[0])
 
   - id: skill-04
     category: skill_reasoning
