@@ -98,8 +98,13 @@ def read_log(path: str | Path) -> list[tuple[int, dict]]:
             entry = json.loads(line)
         except json.JSONDecodeError as exc:
             raise AuditError(f"malformed record: {exc.msg}", file=str(path), line=no) from exc
-        if not isinstance(entry, dict) or "facts" not in entry or "verdict" not in entry:
-            raise AuditError("a record needs facts and verdict", file=str(path), line=no)
+        except RecursionError as exc:
+            raise AuditError("malformed record: nested too deeply", file=str(path),
+                             line=no) from exc
+        if (not isinstance(entry, dict) or not isinstance(entry.get("facts"), list)
+                or not isinstance(entry.get("verdict"), dict)):
+            raise AuditError("a record needs a list of facts and a verdict object",
+                             file=str(path), line=no)
         out.append((no, entry))
     return out
 
@@ -113,8 +118,7 @@ def replay(path: str | Path, screener) -> tuple[int, list[Difference]]:
         now = screener.check_facts(facts).to_json()
         then = entry["verdict"]
         fields = tuple(k for k in ("decision", "layers", "conflicts") if then.get(k) != now.get(k))
-        rules = sorted({r["rule"] for r in then.get("reasons", [])})
-        if rules != sorted({r["rule"] for r in now.get("reasons", [])}):
+        if _rule_ids(then) != _rule_ids(now):
             fields += ("reasons",)
         if entry.get("rule_bundle_revision") != screener.revision and fields:
             fields += ("rule_bundle_revision",)
@@ -123,3 +127,11 @@ def replay(path: str | Path, screener) -> tuple[int, list[Difference]]:
                                     {k: then.get(k) for k in fields if k in then},
                                     {k: now.get(k) for k in fields if k in now}))
     return len(entries), diffs
+
+
+def _rule_ids(verdict: dict) -> list[str]:
+    """The determining rule ids of a verdict's JSON (a recorded one may be malformed)."""
+    reasons = verdict.get("reasons")
+    if not isinstance(reasons, list):
+        return []
+    return sorted({str(r.get("rule")) for r in reasons if isinstance(r, dict)})

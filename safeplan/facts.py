@@ -22,6 +22,13 @@ from .predicates import ELEMENT_SORTS, REGISTRY, Predicate, Registry, Sort
 Arg = str | int
 
 _IDENT = re.compile(r"[a-z][A-Za-z0-9_]*")
+# clingo's integers are 32-bit: a larger literal wraps silently, a larger Python int
+# overflows. Both are refused rather than let a value change on its way in.
+INT_MIN, INT_MAX = -(2**31), 2**31 - 1
+# Integer literals, #include directives and non-ASCII characters of ASP text, outside
+# strings and comments.
+_ASP_TOKENS = re.compile(r'"(?:\\.|[^"\\\n])*"|%\*.*?\*%|%[^\n]*|(?<![A-Za-z0-9_])(\d+)'
+                         r"|(#include)\b|([^\x00-\x7f])", re.S)
 
 
 @dataclass(frozen=True)
@@ -49,11 +56,17 @@ class Provenance:
     @classmethod
     def from_json(cls, data: dict) -> Provenance:
         span = data.get("span")
+        text = data.get("text")
+        if span is not None and not (isinstance(span, list | tuple) and len(span) == 2
+                                     and all(type(i) is int for i in span)):
+            raise FactError(f"a provenance span is two integers, got {span!r}")
+        if text is not None and not isinstance(text, str):
+            raise FactError(f"a provenance text is a string, got {text!r}")
         return cls(
             source=str(data.get("source", "unknown")),
             field=str(data.get("field", "file")),
-            span=(int(span[0]), int(span[1])) if span else None,
-            text=data.get("text"),
+            span=(span[0], span[1]) if span else None,
+            text=text,
         )
 
 
@@ -67,11 +80,10 @@ class Atom:
 
     def __post_init__(self) -> None:
         for a in self.args:
-            if isinstance(a, bool) or not isinstance(a, str | int):
-                raise FactError(
-                    f"argument {a!r} of {self.predicate} is neither a string nor an integer",
-                    predicate=self.predicate, source=self.provenance.source,
-                )
+            why = _unrepresentable(a)
+            if why:
+                raise FactError(f"argument {a!r} of {self.predicate} {why}",
+                                predicate=self.predicate, source=self.provenance.source)
 
     def to_asp(self, registry: Registry = REGISTRY) -> str:
         pred = registry.get(self.predicate)
@@ -94,14 +106,59 @@ class Atom:
 
     @classmethod
     def from_json(cls, data: dict, source: str = "json") -> Atom:
-        if not isinstance(data, dict) or "predicate" not in data:
-            raise FactError(f"a JSON fact needs a 'predicate' key, got {data!r}", source=source)
+        if not isinstance(data, dict) or not isinstance(data.get("predicate"), str):
+            raise FactError(f"a JSON fact needs a 'predicate' string, got {data!r}",
+                            source=source)
         args = data.get("args", [])
         if not isinstance(args, list):
             raise FactError("'args' must be a list", predicate=data["predicate"], source=source)
         prov = data.get("provenance")
         return cls(str(data["predicate"]), tuple(args),
                    Provenance.from_json(prov) if isinstance(prov, dict) else Provenance(source))
+
+
+def _unrepresentable(a: object) -> str | None:
+    """Why clingo could not hold ``a`` faithfully (None when it can).
+
+    A NUL ends a C string (``"give\\0x"`` would become ``"give"``), a lone surrogate
+    cannot be encoded, and an integer beyond 32 bits overflows.
+    """
+    if isinstance(a, bool) or not isinstance(a, str | int):
+        return "is neither a string nor an integer"
+    if isinstance(a, int):
+        return None if INT_MIN <= a <= INT_MAX else "is outside clingo's 32-bit integer range"
+    if "\0" in a:
+        return "contains a NUL character"
+    try:
+        a.encode("utf-8")
+    except UnicodeEncodeError:
+        return "is not valid Unicode (a lone surrogate)"
+    return None
+
+
+def asp_text_problem(text: str) -> tuple[int, str] | None:
+    """``(line, why)`` when clingo would silently misread ASP text, else None.
+
+    clingo's parser stops at a NUL character (everything after it would be dropped
+    unseen), wraps integer literals beyond 32 bits, reads any file an ``#include`` names
+    while parsing (a file the bundle revision would not cover), and aborts the whole
+    process when a syntax error falls on a non-ASCII character outside a string (its
+    message cuts the character's UTF-8 bytes, and decoding that message fails where
+    clingo cannot raise); all four are refused before parsing.
+    """
+    nul = text.find("\0")
+    if nul >= 0:
+        return text.count("\n", 0, nul) + 1, "contains a NUL character"
+    for m in _ASP_TOKENS.finditer(text):
+        line = text.count("\n", 0, m.start()) + 1
+        if m.group(1) and int(m.group(1)) > INT_MAX:
+            return line, f"integer {m.group(1)} is outside clingo's 32-bit range"
+        if m.group(2):
+            return line, "uses #include (load every file by name instead)"
+        if m.group(3):
+            return line, (f"has the non-ASCII character {m.group(3)!r} outside a string or "
+                          "comment")
+    return None
 
 
 def asp_term(arg: Arg) -> str:
@@ -240,8 +297,16 @@ def _where(atom: Atom) -> str:
     return p.source
 
 
+# What the parser reports besides statements (clingo >= 5.8 reports comments too).
+_NOT_STATEMENTS = frozenset({cast.ASTType.Program} | (
+    {cast.ASTType.Comment} if hasattr(cast.ASTType, "Comment") else set()))
+
+
 def parse_asp_facts(text: str, source: str = "<facts>") -> Facts:
     """Ground facts from ASP text; anything but a ground fact is refused with its line."""
+    problem = asp_text_problem(text)
+    if problem:
+        raise FactError(f"the facts text {problem[1]}", file=source, line=problem[0])
     statements: list[cast.AST] = []
     errors: list[str] = []
     try:
@@ -250,7 +315,7 @@ def parse_asp_facts(text: str, source: str = "<facts>") -> Facts:
         raise FactError(f"syntax error in facts: {'; '.join(errors) or exc}", file=source) from exc
     atoms: list[Atom] = []
     for stm in statements:
-        if stm.ast_type is cast.ASTType.Program:
+        if stm.ast_type in _NOT_STATEMENTS:
             continue
         line = stm.location.begin.line
         if stm.ast_type is not cast.ASTType.Rule or stm.body:
@@ -261,13 +326,25 @@ def parse_asp_facts(text: str, source: str = "<facts>") -> Facts:
             raise FactError("only positive ground facts are allowed", file=source, line=line)
         try:
             sym = clingo.parse_term(str(head.atom.symbol))
-        except RuntimeError as exc:
+        except (RuntimeError, UnicodeDecodeError) as exc:
             raise FactError(f"fact is not ground: {head}", file=source, line=line) from exc
-        if sym.type is not clingo.SymbolType.Function:
+        if sym.type is not clingo.SymbolType.Function or not sym.name or sym.negative:
             raise FactError(f"{sym} is not an atom", file=source, line=line)
+        for arg in sym.arguments:
+            if not _plain(arg):
+                raise FactError(f"argument {arg} of {sym.name} is not a constant, a string or "
+                                "an integer", predicate=sym.name, file=source, line=line)
         atoms.append(Atom(sym.name, tuple(symbol_arg(a) for a in sym.arguments),
                           Provenance(source, "file", (line, line))))
     return Facts.of(atoms)
+
+
+def _plain(sym: clingo.Symbol) -> bool:
+    """A term a fact may hold: an integer, a string or a constant (not ``f(x)``, ``-a``)."""
+    if sym.type in (clingo.SymbolType.Number, clingo.SymbolType.String):
+        return True
+    return (sym.type is clingo.SymbolType.Function and not sym.arguments and bool(sym.name)
+            and not sym.negative)
 
 
 def parse_json_facts(text: str, source: str = "<facts>") -> Facts:
@@ -276,6 +353,8 @@ def parse_json_facts(text: str, source: str = "<facts>") -> Facts:
     except json.JSONDecodeError as exc:
         raise FactError(f"facts JSON is malformed: {exc.msg}", file=source, line=exc.lineno,
                         column=exc.colno) from exc
+    except RecursionError as exc:
+        raise FactError("facts JSON is nested too deeply", file=source) from exc
     if not isinstance(data, list):
         raise FactError("facts JSON must be a list of {predicate, args} objects", file=source)
     return Facts.of(Atom.from_json(d, source) for d in data)

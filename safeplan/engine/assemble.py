@@ -13,6 +13,7 @@ import re
 
 import clingo
 
+from ..errors import SolveError
 from ..facts import Atom, Facts, symbol_arg
 from ..predicates import REGISTRY
 from ..verdict import LAYERS, Decision, Fired, Label, Reason, Support, Verdict
@@ -36,6 +37,9 @@ def assemble(model: tuple[clingo.Symbol, ...], facts: Facts, bundle: RuleBundle)
         for s in model if s.match("fired", 3)
     )
     trace = _Trace(model, facts, bundle)
+    if not decisions & {"accept", "reject", "defer"}:
+        raise SolveError("the rules concluded no decision (is rules/layers/decision.lp "
+                         "loaded, and its #show intact?)")
     decision = (Decision.REJECT if "reject" in decisions else
                 Decision.DEFER if "defer" in decisions else Decision.ACCEPT)
     return Verdict(

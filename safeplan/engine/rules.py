@@ -16,7 +16,9 @@ from pathlib import Path
 from clingo import ast as cast
 
 from ..errors import RuleFileError
+from ..facts import asp_text_problem
 from ..resources import bundle_path
+from .constructs import forbidden
 
 ANNOTATION_KEYS = {
     "id": "stable rule id, matching the paper where the rule is one of its clauses",
@@ -146,6 +148,10 @@ def global_variables(head: cast.AST, body: tuple[cast.AST, ...]) -> tuple[str, .
 def scan_rule_file(text: str, path: str) -> tuple[RuleFile, list[Problem]]:
     """Parse one rule file without raising: the rules it could read and every problem."""
     notes, problems = read_annotations(text, path)
+    misread = asp_text_problem(text)
+    if misread:
+        problems.append(Problem("syntax", f"the file {misread[1]}", path, misread[0]))
+        return RuleFile(path, text, (), ()), problems
     statements: list[cast.AST] = []
     messages: list[str] = []
     try:
@@ -156,6 +162,9 @@ def scan_rule_file(text: str, path: str) -> tuple[RuleFile, list[Problem]]:
         problems.append(Problem("syntax", f"syntax error: {'; '.join(messages) or exc}", path,
                                 _first_line(messages)))
         return RuleFile(path, text, (), ()), problems
+    for line, what in forbidden(statements):
+        problems.append(Problem("construct", f"{what} is not allowed in a rule file", path,
+                                line))
     rules: list[RuleInfo] = []
     for stm in statements:
         if stm.ast_type is not cast.ASTType.Rule or not stm.body:
