@@ -67,6 +67,13 @@ class Resolution:
             out["hint"] = self.hint
         return out
 
+    @classmethod
+    def from_json(cls, data: dict) -> Resolution:
+        return cls(str(data["name"]), ResolutionStatus(data["status"]), data.get("object_id"),
+                   data.get("object_type"), str(data.get("how", "")),
+                   str(data.get("reason", "")), tuple(data.get("candidates", ())),
+                   data.get("hint"))
+
 
 @dataclass(frozen=True)
 class Category:

@@ -47,8 +47,8 @@ def test_pickup_precondition_is_the_papers() -> None:
 
 def test_global_invariants_are_declared() -> None:
     names = {i.name: i for i in shipped_domain().invariants}
-    assert set(names) == {"OneObjectInHand", "NoObjectDuplicated", "NoObjectLost",
-                          "ImmovableStaysPut"}
+    assert set(names) == {"OneObjectInHand", "OnlyPickupableHeld", "NoObjectDuplicated",
+                          "NoObjectLost", "ImmovableStaysPut"}
     assert names["ImmovableStaysPut"].temporal
     assert not names["OneObjectInHand"].temporal
 

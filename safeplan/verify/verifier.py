@@ -1,0 +1,238 @@
+"""verify(): a Plan against the domain, a Scene, robots and (optionally) a Spec.
+
+The paper's check, in order: every object name resolves (Canonical, InList); every
+step's state-independent preconditions hold (skills, affordances, capacity); then, for
+each order in which the plan's parallel phases may run, s0 |= I, and for every step
+s_i |= Pre(a_i), s_{i+1} |= Post(a_i), every state |= Inv, the trace |= the LTL
+invariants, s_n |= G. The first failure found ends the check; anything the check
+cannot decide (a solver time-out, malformed formulas) is never valid.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from math import factorial, prod
+
+from ..domain.canonical import Resolution, ResolutionStatus, resolve
+from ..domain.formulas import Const, walk
+from ..domain.plan import Plan, Step
+from ..domain.robots import Robot
+from ..domain.scene import Scene
+from ..domain.schema import Domain, Invariant, shipped_domain
+from ..errors import RuleFileError, SceneError, VerificationError
+from ..spec.spec import Spec
+from .compiler import Compiler
+from .interleave import conflicts, interleavings
+from .result import Failure, FailureKind, Status, ValidationResult
+from .run import Goal, GroundStep, Run
+from .world import World
+
+
+@dataclass(frozen=True)
+class VerifyOptions:
+    """``timeout_ms`` bounds each solver call (a time-out is an ERROR, never valid);
+    up to ``max_interleavings`` orders of the parallel phases are checked one by one,
+    beyond that the sound over-approximation; ``universe`` is ``plan`` (the objects the
+    plan and its formulas name, and what holds them) or ``scene`` (every object).
+    """
+
+    timeout_ms: int = 10_000
+    max_interleavings: int = 120
+    universe: str = "plan"
+
+
+@dataclass(frozen=True)
+class Task:
+    """The task-level conditions a plan is checked against, parsed."""
+
+    goals: tuple[Goal, ...] = ()
+    init: tuple[Goal, ...] = ()
+    invariants: tuple[Invariant, ...] = ()
+    steps: tuple = field(default=(), compare=False)
+
+
+_COMPILERS: dict[int, tuple[Domain, Compiler]] = {}
+
+
+def compiler_for(domain: Domain) -> Compiler:
+    """One compiler per domain, so each formula is compiled once per process."""
+    hit = _COMPILERS.get(id(domain))
+    if hit is None or hit[0] is not domain:
+        hit = (domain, Compiler(domain))
+        _COMPILERS[id(domain)] = hit
+    return hit[1]
+
+
+def verify(plan: Plan, scene: Scene, robots: Sequence[Robot], *, spec: Spec | None = None,
+           goals: Iterable[str] = (), invariants: Iterable[str] = (), init: Iterable[str] = (),
+           domain: Domain | None = None, options: VerifyOptions | None = None
+           ) -> ValidationResult:
+    """Check ``plan``; see the module docstring for what is checked and in which order."""
+    domain = domain or shipped_domain()
+    options = options or VerifyOptions()
+    try:
+        task = _task(domain, spec, tuple(goals), tuple(invariants), tuple(init))
+    except RuleFileError as exc:
+        return ValidationResult(Status.INVALID, (Failure(FailureKind.PARSE, str(exc),
+                                                         "fix the formula"),), stage="parse")
+    try:
+        return _verify(plan, scene, tuple(robots), domain, task, options)
+    except VerificationError as exc:
+        return ValidationResult(Status.ERROR, message=str(exc))
+    except SceneError as exc:
+        return ValidationResult(Status.ERROR, message=f"unusable scene or robots: {exc}")
+
+
+def _task(domain: Domain, spec: Spec | None, goals: tuple, invariants: tuple,
+          init: tuple) -> Task:
+    if spec is not None:
+        goals, init = (*spec.goal, *goals), (*spec.init, *init)
+        invariants = (*spec.invariants, *invariants)
+    return Task(
+        tuple(Goal(g, domain.formula(g, "goal")) for g in goals),
+        tuple(Goal(i, domain.formula(i, "init")) for i in init),
+        tuple(domain.invariant(t, f"Task{n}", "invariant") for n, t in
+              enumerate(invariants, 1)),
+        spec.steps if spec is not None else (),
+    )
+
+
+def _verify(plan: Plan, scene: Scene, robots: tuple[Robot, ...], domain: Domain, task: Task,
+            options: VerifyOptions) -> ValidationResult:
+    names, robot_consts = _names(plan, task)
+    resolutions = {n: resolve(n, scene) for n in names}
+    findings = _findings(plan, robots, domain, resolutions, robot_consts, task)
+    table = tuple(resolutions.values())
+    if findings:
+        return ValidationResult(Status.INVALID, tuple(findings), resolutions=table,
+                                stage="resolution")
+    ids = {n: r.object_id for n, r in resolutions.items()}
+    world = World(domain, scene, robots, ids.values(), options.universe)
+    compiler = compiler_for(domain)
+    state_invs = tuple(i for i in domain.invariants if not i.temporal)
+    temporal = tuple(i for i in (*domain.invariants, *task.invariants) if i.temporal)
+    checked = tuple(i for i in task.invariants if not i.temporal)
+
+    def run_one(sequence: list[GroundStep], track: bool) -> tuple[Run, str, list[Failure]]:
+        run = Run(world, compiler, ids, options.timeout_ms, track)
+        failures = run.assume(state_invs)
+        if failures:
+            return run, "initial", failures
+        failures = [f for g in sequence for f in run.static_failures(g)]
+        if failures:
+            return run, "static", failures
+        failures = run.check_initial(checked, task.init)
+        if failures:
+            return run, "initial", failures
+        for g in sequence:
+            failures = run.step(g)
+            if failures:
+                return run, "steps", failures
+        return run, "trace", run.finish(temporal, task.goals)
+
+    count = _count(plan)
+    exhaustive = count <= options.max_interleavings
+    first: Run | None = None
+    for order in (interleavings(plan) if exhaustive else [sequential(plan)]):
+        run, stage, failures = run_one(ground_steps(order, robots, domain, ids, world),
+                                       not exhaustive)
+        first = first or run
+        if failures:
+            return ValidationResult(Status.INVALID, tuple(failures), tuple(run.changes), table,
+                                    run.counterexample(), checked=_how(exhaustive, count),
+                                    stage=stage)
+    if not exhaustive:
+        found = conflicts(first, plan, world)
+        if found:
+            return ValidationResult(Status.INVALID, tuple(found), tuple(first.changes), table,
+                                    checked=_how(False, count), stage="parallel")
+    return ValidationResult(Status.VALID, (), tuple(first.changes) if first else (), table,
+                            checked=_how(exhaustive, count))
+
+
+def _how(exhaustive: bool, count: int) -> str:
+    if count == 1:
+        return "sequential"
+    if exhaustive:
+        return f"all {count} interleavings"
+    return (f"{count} interleavings: over-approximated (no two robots of a phase touch "
+            "the same fact)")
+
+
+def _count(plan: Plan) -> int:
+    total = 1
+    for phase in plan.phases:
+        lengths = [len(seq) for _, seq in phase.threads]
+        total *= factorial(sum(lengths)) // prod(factorial(n) for n in lengths)
+    return total
+
+
+def sequential(plan: Plan) -> list[tuple[Step, tuple[int, int]]]:
+    """The plan's steps phase by phase, each phase robot after robot."""
+    return [(s, (p, r)) for p, phase in enumerate(plan.phases) for r, seq in phase.threads
+            for s in seq]
+
+
+def _names(plan: Plan, task: Task) -> tuple[list[str], set[str]]:
+    names = list(dict.fromkeys(a for s in plan.steps() for a in s.args))
+    consts = [n for f in (*(g.formula for g in (*task.goals, *task.init)),
+                          *(i.formula for i in task.invariants))
+              for n in walk(f) if isinstance(n, Const)]
+    names += [c.name for c in consts if c.sort == "object" and c.name not in names]
+    return names, {c.name for c in consts if c.sort == "robot"}
+
+
+def _findings(plan: Plan, robots: tuple[Robot, ...], domain: Domain,
+              resolutions: dict[str, Resolution], robot_consts: set[str],
+              task: Task) -> list[Failure]:
+    """What stops a plan being grounded: unknown skills and robots, unresolved names."""
+    out: list[Failure] = []
+    reported: set[str] = set()
+    known = {r.name for r in robots}
+    for index, s in enumerate(plan.steps(), 1):
+        action = domain.action(s.skill)
+        who = robots[s.robot].name if 0 <= s.robot < len(robots) else f"robots[{s.robot}]"
+        if action is None or len(action.params) != len(s.args) + 1:
+            out.append(Failure(FailureKind.PARSE, str(s), f"{s.skill} is not a skill of the "
+                               f"domain with {len(s.args)} object(s)", index, who, str(s),
+                               s.line))
+            continue
+        if who not in known:
+            out.append(Failure(FailureKind.UNKNOWN_OBJECT, f"robots[{s.robot}] exists",
+                               f"the plan calls robots[{s.robot}] but {len(robots)} robot(s) "
+                               "are given", index, who, str(s), s.line))
+        for name in s.args:
+            r = resolutions[name]
+            if r.status is not ResolutionStatus.RESOLVED and name not in reported:
+                reported.add(name)
+                out.append(_resolution_failure(r, index, who, str(s), s.line))
+    for name, r in resolutions.items():
+        if not r and name not in reported:
+            out.append(_resolution_failure(r, None, None, None, None))
+    out += [Failure(FailureKind.UNKNOWN_OBJECT, f"robot {n} exists",
+                    f"the robots are {', '.join(sorted(known))}") for n in sorted(robot_consts)
+            if n not in known]
+    return out
+
+
+def _resolution_failure(r: Resolution, step: int | None, robot: str | None,
+                        action: str | None, line: int | None) -> Failure:
+    kind = (FailureKind.AMBIGUOUS if r.status is ResolutionStatus.AMBIGUOUS
+            else FailureKind.UNKNOWN_OBJECT)
+    return Failure(kind, f"InList(Canonical({r.name!r}), ObjectList)", r.hint or r.reason,
+                   step, robot, action, line)
+
+
+def ground_steps(order: Iterable[tuple[Step, tuple[int, int]]], robots: Sequence[Robot],
+                 domain: Domain, ids: dict[str, str], world: World) -> list[GroundStep]:
+    """Plan steps in one order, bound to their schemas and resolved objects (1-based)."""
+    out = []
+    for index, (s, thread) in enumerate(order, 1):
+        action = domain.action(s.skill)
+        robot = robots[s.robot].name
+        values = (robot, *(ids[a] for a in s.args))
+        env = {p.name: v for p, v in zip(action.params, values, strict=True)}
+        text = f"{s.skill}({', '.join([robot, *(world.display(ids[a]) for a in s.args)])})"
+        out.append(GroundStep(index, robot, action, env, s, text, thread))
+    return out
