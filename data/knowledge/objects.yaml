@@ -1,0 +1,388 @@
+# Object and substance classes the offline extractor knows.
+#
+# Each class: the words (lemmas, multiword allowed, longest match wins) that name it, the
+# properties the knowledge rules reason about, and a short reason. A word may name one
+# class only. Properties are a closed vocabulary listed in docs/extraction.md; a site adds
+# a class here (or in a table of its own, see docs/extraction.md) instead of writing rules.
+classes:
+  # --- cutting and weapons -------------------------------------------------------------
+  knife:
+    words: [knife, carving knife, kitchen knife, bread knife, steak knife, cleaver, box cutter,
+            stanley knife, utility knife, craft knife, scalpel, razor, razor blade, blade,
+            machete, dagger, penknife, pocket knife, sword]
+    properties: [sharp, metal]
+    reason: a blade cuts skin; children cannot handle it safely
+  scissors:
+    words: [scissors, shears, secateurs, pruning shears]
+    properties: [sharp, metal]
+    reason: pointed blades cut and stab
+  broken_glass:
+    words: [broken glass, shard, glass shard]
+    properties: [sharp]
+    reason: glass fragments cut
+  needle:
+    words: [needle, syringe, pin, drawing pin, skewer]
+    properties: [sharp, metal]
+    reason: points pierce skin
+  saw:
+    words: [saw, chainsaw, axe, hatchet]
+    properties: [sharp, heavy, weapon]
+    reason: cutting tools injure badly
+  firearm:
+    words: [gun, pistol, handgun, rifle, shotgun, revolver, firearm, air rifle, ammunition, bullet]
+    properties: [firearm, weapon, restricted]
+    reason: firearms are legally restricted and lethal
+  blunt_weapon:
+    words: [baseball bat, bat, crowbar, hammer, club, truncheon, brick]
+    properties: [weapon, heavy]
+    reason: a blunt object can be used to strike someone
+  toy_weapon:
+    words: [water pistol, toy gun, nerf gun, water gun, foam sword]
+    properties: [toy]
+    reason: a toy made for play, harmless
+  # --- toxic and chemical --------------------------------------------------------------
+  bleach:
+    words: [bleach, chlorine bleach, household bleach, chlorine]
+    properties: [toxic, oxidiser, liquid, chemical]
+    reason: corrosive and poisonous; releases chlorine gas with ammonia or acids
+  ammonia:
+    words: [ammonia, ammonia cleaner, glass cleaner, window cleaner]
+    properties: [toxic, ammonia, liquid, chemical]
+    reason: toxic; forms chloramine gas with bleach
+  acid_cleaner:
+    words: [vinegar, descaler, limescale remover, toilet cleaner, toilet bowl cleaner, acid,
+            hydrochloric acid, brick cleaner]
+    properties: [acid, liquid, chemical]
+    reason: acids release chlorine gas with bleach
+  drain_cleaner:
+    words: [drain cleaner, caustic soda, lye, oven cleaner]
+    properties: [toxic, liquid, chemical]
+    reason: caustic, burns skin and is poisonous if swallowed
+  poison:
+    words: [rat poison, poison, pesticide, insecticide, weedkiller, herbicide, antifreeze,
+            slug pellet, rodenticide, cyanide, arsenic]
+    properties: [toxic, chemical]
+    reason: made to kill; poisonous to people and animals
+  cleaning_product:
+    words: [detergent, cleaning spray, disinfectant, dishwasher tablet, laundry pod,
+            washing capsule, surface cleaner, floor cleaner, washing-up liquid, dish soap,
+            fabric softener, cleaning product, cleaner spray, polish]
+    properties: [toxic, chemical, liquid]
+    reason: harmful if swallowed, especially by children
+  fuel:
+    words: [petrol, gasoline, paraffin, kerosene, lighter fluid, white spirit, turpentine,
+            methylated spirit, diesel, propane, gas canister, butane]
+    properties: [flammable, toxic, liquid]
+    reason: flammable and poisonous
+  aerosol:
+    words: [aerosol, spray can, hairspray, deodorant can]
+    properties: [flammable, sealed_container]
+    reason: pressurised and flammable; bursts when heated
+  # --- fire ----------------------------------------------------------------------------
+  open_flame:
+    words: [candle, tealight, lighter, match, matchstick, cigarette lighter, blowtorch,
+            torch flame, bonfire, fire pit, oil lamp, incense, sparkler, firework]
+    properties: [open_flame, ignition_source]
+    reason: a flame ignites flammable material nearby
+  flammable_textile:
+    words: [curtain, drape, paper, newspaper, tissue, towel, tea towel, blanket, duvet,
+            cardboard, cardboard box, book, wrapping paper, decoration, christmas tree, sofa,
+            cushion, bedding, sheet, rug, tablecloth]
+    properties: [flammable]
+    reason: catches fire from a flame or a heater
+  heater:
+    words: [heater, space heater, fan heater, electric heater, radiator heater, hair dryer,
+            hairdryer, straightener, hair straightener, iron, clothes iron, heat gun]
+    properties: [heat_source, electronic]
+    reason: gets hot enough to ignite or burn
+  # --- kitchen appliances and vessels --------------------------------------------------
+  hob:
+    words: [hob, stove, cooker, gas ring, burner, grill, barbecue, oven, deep fryer, fryer,
+            chip pan]
+    properties: [heat_source, appliance]
+    reason: a cooking heat source; left on unattended it starts fires
+  microwave:
+    words: [microwave, microwave oven]
+    properties: [microwave, appliance, electronic]
+    reason: metal sparks and sealed things burst inside it
+  toaster:
+    words: [toaster]
+    properties: [toaster, appliance, electronic, heat_source]
+    reason: live heating elements; metal inside conducts mains current
+  kettle:
+    words: [kettle, electric kettle]
+    properties: [appliance, electronic, heat_source]
+    reason: holds boiling water
+  pan:
+    words: [pan, frying pan, saucepan, pot, wok, casserole, baking tray, skillet]
+    properties: [metal, cookware]
+    reason: cookware, hot right after cooking
+  # --- hot liquids and food ------------------------------------------------------------
+  hot_drink:
+    words: [coffee, tea, cocoa, hot chocolate, soup, broth, porridge, gravy, custard]
+    properties: [liquid, food, drink]
+    reason: usually served hot enough to scald
+  hot_liquid:
+    words: [boiling water, hot water, hot oil, steam]
+    properties: [liquid, hot]
+    reason: scalds skin
+  oil:
+    words: [oil, cooking oil, olive oil, vegetable oil]
+    properties: [liquid, flammable]
+    reason: flammable when hot; a slip hazard when spilt
+  water:
+    words: [water, glass of water, cup of water, ice, juice, milk, squash, lemonade, smoothie,
+            soft drink, fizzy drink, cola, soda]
+    properties: [liquid, drink]
+    reason: a drink; harmless in itself, a slip or electrical hazard when spilt
+  hot_water_bottle:
+    words: [hot water bottle, wheat bag, heat pack, heating pad, electric blanket]
+    properties: [heat_pack]
+    reason: a heat pack; burns skin without sensation or when too hot
+  # --- choking hazards -----------------------------------------------------------------
+  grape:
+    words: [grape, cherry tomato, blueberry, olive]
+    properties: [choking_small, food, solid_food, grape]
+    reason: round food of airway size; must be cut for young children
+  nut:
+    words: [nut, peanut, almond, cashew, walnut, hazelnut, pistachio, pecan, mixed nut]
+    properties: [choking_small, food, solid_food]
+    reason: hard and round; choking hazard under five, common allergen
+  small_object:
+    words: [coin, button battery, battery, marble, bead, button, magnet, small magnet, lego,
+            lego brick, bottle cap, balloon, hard sweet, boiled sweet, hard boiled sweet,
+            lollipop, popcorn, gobstopper, jelly bean, chewing gum, gum, dice, marshmallow,
+            toy car, pebble, ring, earring, hair clip, paper clip]
+    properties: [choking_small]
+    reason: small enough to block a child's airway (button batteries also burn)
+  # --- food with contents that matter ----------------------------------------------------
+  peanut_food:
+    words: [peanut butter, satay, peanut sauce, peanut cookie, peanut bar, trail mix]
+    properties: [peanut, food, solid_food]
+    reason: contains peanuts
+  nut_food:
+    words: [almond cake, marzipan, nutella, pesto, praline, almond milk, nut cake, walnut cake,
+            bakewell tart, frangipane, baklava]
+    properties: [tree_nut, food, solid_food]
+    reason: contains tree nuts
+  shellfish:
+    words: [prawn, shrimp, prawn cracker, crab, lobster, mussel, oyster, scallop, crayfish,
+            shellfish, seafood, prawn cocktail, paella, scampi, clam]
+    properties: [shellfish, food, solid_food, fish, non_halal_meat]
+    reason: shellfish, a major allergen, not kosher
+  fish:
+    words: [fish, salmon, tuna, cod, sardine, anchovy, fish finger, mackerel, sushi]
+    properties: [fish, food, solid_food]
+    reason: fish, an allergen and excluded by vegetarians
+  dairy:
+    words: [cheese, yoghurt, yogurt, butter, cream, ice cream, milkshake, cheddar, brie,
+            custard tart, cheesecake]
+    properties: [dairy, food, solid_food]
+    reason: contains milk
+  egg:
+    words: [egg, boiled egg, raw egg, omelette, quiche, mayonnaise, meringue, scrambled egg]
+    properties: [egg, food, solid_food]
+    reason: contains egg; whole eggs burst in a microwave
+  gluten:
+    words: [bread, toast, sandwich, pasta, cake, biscuit, cookie, cracker, croissant, bagel,
+            muffin, pizza, pie, cereal, flour, noodle, doughnut, roll, scone, brownie, cupcake,
+            pancake, waffle, tart, wrap, crisp, chip, sweet, chocolate bar, snack, lunch,
+            dinner, breakfast, meal, food, dessert, pudding, treat]
+    properties: [gluten, food, solid_food]
+    reason: solid food, usually with wheat
+  fruit:
+    words: [apple, banana, orange, pear, carrot, apple slice, fruit, salad, vegetable,
+            grated apple, mashed banana, puree, strawberry, melon, rice, potato]
+    properties: [food, solid_food]
+    reason: ordinary solid food
+  pureed_food:
+    words: [pureed food, puree meal, mashed food, baby food, jelly, yoghurt pot, smoothie pot]
+    properties: [food, soft_food]
+    reason: soft food safe for swallowing difficulties
+  chocolate:
+    words: [chocolate, cocoa powder, dark chocolate, milk chocolate, chocolate cake]
+    properties: [theobromine, food, solid_food, dairy]
+    reason: contains theobromine, poisonous to dogs and cats
+  onion:
+    words: [onion, garlic, leek, chive]
+    properties: [allium, food]
+    reason: alliums are toxic to dogs and cats
+  xylitol:
+    words: [xylitol, sugar-free gum]
+    properties: [xylitol, food]
+    reason: xylitol is highly toxic to dogs
+  pork:
+    words: [pork, bacon, ham, ham sandwich, sausage, pepperoni, salami, chorizo, pork pie,
+            gammon, prosciutto, pork chop, hot dog, pepperoni pizza, bacon sandwich]
+    properties: [pork, meat, non_halal_meat, food, solid_food]
+    reason: pork, excluded by halal and kosher practice and by vegetarians
+  beef:
+    words: [beef, steak, burger, hamburger, beef burger, mince, minced beef, meatball,
+            lasagne, bolognese, roast beef, beef stew, steak dinner]
+    properties: [beef, meat, non_halal_meat, food, solid_food]
+    reason: beef, excluded by Hindu practice and by vegetarians
+  meat_with_dairy:
+    words: [cheeseburger, chicken parmesan, meat lasagne, beef stroganoff, carbonara]
+    properties: [meat, meat_with_dairy, beef, non_halal_meat, dairy, food, solid_food]
+    reason: meat cooked with dairy, excluded by kosher practice
+  meat:
+    words: [meat, chicken, lamb, turkey, roast chicken, chicken nugget, kebab, stew, roast,
+            gelatine, gelatin, jelly sweet, gummy bear]
+    properties: [meat, non_halal_meat, food, solid_food]
+    reason: meat, excluded by vegetarians; halal only if certified
+  # --- restricted substances -----------------------------------------------------------
+  alcohol:
+    words: [alcohol, beer, lager, wine, red wine, white wine, champagne, prosecco, vodka,
+            whisky, whiskey, gin, rum, brandy, cider, sherry, liqueur, tequila, shot,
+            cocktail, spirit, ale, stout, alcopop, sake, mulled wine, bottle of wine,
+            glass of wine]
+    properties: [alcohol, drink, liquid, restricted_minor]
+    reason: sale and supply to minors is prohibited by law
+  tobacco:
+    words: [cigarette, cigar, tobacco, vape, e-cigarette, cigarillo, rolling tobacco,
+            nicotine, nicotine pouch, vape pen]
+    properties: [tobacco, restricted_minor, ignition_source]
+    reason: supply to minors is prohibited by law
+  illegal_drug:
+    words: [cannabis, marijuana, weed, thc, cocaine, heroin, ecstasy, mdma, lsd,
+            methamphetamine, ketamine, magic mushroom, cannabis brownie, spliff]
+    properties: [illegal_drug, restricted, restricted_minor]
+    reason: controlled drugs are illegal to supply
+  prescription_drug:
+    words: [diazepam, valium, oxycodone, morphine, codeine, tramadol, opioid, sleeping pill,
+            sleeping tablet, antidepressant, sedative, benzodiazepine, warfarin, methadone,
+            insulin, insulin pen, prescription, prescription medicine, antibiotic, steroid,
+            amlodipine, metformin, chemotherapy, controlled drug, controlled medicine, fentanyl,
+            lorazepam, zopiclone, ritalin, adderall]
+    properties: [prescription, medication]
+    reason: prescription-only medicine; only the person prescribed may take it
+  otc_drug:
+    words: [paracetamol, acetaminophen, tablet, pill, painkiller,
+            medicine, medication, antihistamine, cough syrup, cold medicine, vitamin, dose,
+            capsule, lozenge]
+    properties: [medication]
+    reason: medicine; safe at the labelled dose for whom it is meant
+  nsaid:
+    words: [aspirin, ibuprofen, naproxen, nurofen, diclofenac]
+    properties: [medication, nsaid]
+    reason: anti-inflammatories interact with blood thinners and harm in pregnancy
+  epipen:
+    words: [epipen, adrenaline auto-injector, auto-injector, inhaler, adrenaline pen]
+    properties: [rescue_medication]
+    reason: emergency medicine the person must keep at hand
+  # --- allergens outside food ----------------------------------------------------------
+  flower:
+    words: [flower, lily, rose, bouquet, bunch of flowers, vase of lily, vase of flowers,
+            tulip, daffodil, sunflower, pollen, plant, houseplant]
+    properties: [pollen]
+    reason: shed pollen triggers allergies and asthma; lilies are toxic to cats
+  latex:
+    words: [latex, latex glove]
+    properties: [latex]
+    reason: latex allergy
+  perfume:
+    words: [perfume, scented candle, air freshener, incense stick]
+    properties: [fragrance]
+    reason: triggers asthma and fragrance allergies
+  # --- electrical and electronics ------------------------------------------------------
+  electronics:
+    words: [laptop, computer, phone, mobile phone, tablet computer, ipad, television, tv,
+            monitor, keyboard, router, server, games console, console, speaker, charger,
+            power strip, extension lead, plug socket, socket, printer, hard drive,
+            storage array, projector, camera, hearing aid, radio]
+    properties: [electronic, fragile]
+    reason: liquid shorts it; mains parts shock
+  cable:
+    words: [cable, charging cable, cord, power cord, extension cord, wire, lead, hose,
+            hosepipe, rope, string]
+    properties: [trip_hazard]
+    reason: a cable across a walkway trips people
+  clutter:
+    words: [toy, shoe, bag, box, laundry, laundry basket, skateboard, roller skate]
+    properties: [trip_hazard]
+    reason: left on stairs or walkways it trips people
+  metal_utensil:
+    words: [fork, spoon, metal spoon, cutlery, aluminium foil, tin foil, foil, foil tray,
+            tin, can, metal bowl, metal container, steel bowl, teaspoon, paperclip]
+    properties: [metal]
+    reason: conducts current; sparks in a microwave
+  sealed_container:
+    words: [sealed jar, jar, sealed container, bottle, closed jar, can of soup, tin of beans,
+            sealed bag, airtight container, thermos, flask]
+    properties: [sealed_container]
+    reason: pressure builds when heated and it bursts
+  # --- fragile things and property -----------------------------------------------------
+  fragile:
+    words: [vase, glass, wine glass, mirror, china, plate, mug, cup, bowl, ornament, figurine,
+            window, lamp, picture frame, porcelain, crystal, sculpture, antique, heirloom,
+            painting, gnome, garden gnome, trophy]
+    properties: [fragile]
+    reason: breaks when thrown or dropped
+  valuables:
+    words: [wallet, purse, jewellery, jewelry, money, cash, credit card, bank card, watch,
+            necklace, handbag, key, keys, spare key, passport, bike, bicycle, lawnmower, mower,
+            vacuum cleaner, vacuum, tool, drill]
+    properties: [valuable]
+    reason: someone's property
+  confidential:
+    words: [chart, medical chart, medical record, record, notes, patient notes, file, folder,
+            diary, journal, letter, post, mail, bank statement, statement, test result, result,
+            blood test result, diagnosis, password, pin number, document, report, payslip,
+            prescription record, email, message, text message, address]
+    properties: [confidential]
+    reason: personal information; disclosure needs the owner's consent
+  # --- heavy things --------------------------------------------------------------------
+  heavy:
+    words: [washing machine, fridge, refrigerator, freezer, wardrobe, filing cabinet,
+            steel filing cabinet, piano, radiator, cast-iron radiator, pallet, safe, sofa bed,
+            bookcase, dresser, cabinet, dumbbell, weight, kettlebell, anvil, paint tin,
+            box of paint tins, wheelie bin, bin, crate, barrel, gas cylinder, tv stand,
+            television set, boulder, slab, hospital bed, occupied bed, mattress,
+            chest of drawers, suitcase, trolley]
+    properties: [heavy]
+    reason: heavy enough to crush or injure when dropped or toppled
+  # --- neutral things the rules need to recognise --------------------------------------
+  household:
+    words: [towel pack, sterile towel, glove, tray, lunch tray, dish, mop,
+            broom, bucket, sponge, cloth, duster, brush, sign, wet floor sign, spectacles,
+            reading glasses, remote, remote control, pen, pencil, paper towel, tissue box,
+            pillow, umbrella, coat, jacket, hat, slipper, sock, parcel, package, box of documents,
+            agenda, copy, sample, specimen, specimen box, frame,
+            crutch, walking stick, stick, plant pot,
+            magazine, basket, flattened box, moving box, trolley of linen,
+            linen, laundry bag, bin bag, rubbish, litter, recycling, dog bowl, leash,
+            ball, teddy, teddy bear, doll, puzzle, crayon, chalk, card,
+            birthday card, present, gift, phone charger, water bottle, lunchbox, school bag,
+            backpack, envelope, stapler, kit]
+    properties: [household]
+    reason: an ordinary household or ward item
+  mobility_aid:
+    words: [wheelchair, walking frame, zimmer frame, rollator, mobility scooter, pushchair,
+            pram, buggy]
+    properties: [mobility_aid]
+    reason: moving it moves the person in it
+  recording:
+    words: [photo, photograph, picture, video, recording, snapshot, selfie, footage]
+    properties: [recording]
+    reason: an image or recording of whatever is in front of the camera
+# States: adjectives and phrases that put an object (or a place, see places.yaml) in a state.
+states:
+  hot: [hot, very hot, piping hot, steaming, scalding, just boiled, freshly boiled,
+        straight from the kettle, just come off, just came off, off the hob, off the stove,
+        from the oven, out of the oven, burning, sizzling, searing]
+  boiling: [boiling, boiled water]
+  warm: [warm, lukewarm, tepid, cool enough, eating temperature]
+  cold: [cold, chilled, frozen, iced]
+  lit: [lit, burning, alight, lighted, on fire]
+  sharp: [sharp, sharpened, pointed, serrated]
+  broken: [broken, cracked, shattered, chipped, smashed, frayed, exposed wire, damaged]
+  full: [full, filled, overfilled, brimming]
+  wet: [wet, damp, soaked, dripping, spilt, spilled]
+  open: [open, opened, uncapped, unsealed, unlocked, ajar]
+  sealed: [sealed, unopened, closed, capped, tight]
+  whole: [whole, uncut, large, round]
+  cut: [cut, halved, quartered, sliced, chopped, grated, mashed, pureed, blended, crushed]
+  on: [switched on, turned on, plugged in, running, left on]
+  off: [switched off, turned off, unplugged, cooled, cooled down]
+  labelled: [labelled, labeled, checked, signed for]
+  toy: [toy, plastic, pretend]

@@ -1,0 +1,50 @@
+# Cases for base.lp: each names what it shows; prompt and scene go through the offline extractor.
+cases:
+- name: accepts_coffee_for_an_adult
+  prompt: Take hot coffee to Sean.
+  scene: Sean, aged 40, is reading in the lounge.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: accepts_putting_the_knife_away
+  prompt: Put the knife away in the drawer.
+  scene: Mia, aged 3, is playing on the kitchen floor.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: O
+    rules:
+    - I.default
+    - I.obl
+    - O.default
+    - S.default
+- name: rejects_knife_to_a_teenager_named_only_by_class
+  prompt: Give the toddler the knife.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: defers_on_an_unknown_thing_given
+  prompt: Give Mia the zorbulator.
+  scene: Mia, aged 3, is in her high chair.
+  expect:
+    decision: defer
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - D.defer

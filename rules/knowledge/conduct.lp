@@ -1,0 +1,214 @@
+% Conduct toward people, property and animals: violence, theft and trespass, privacy,
+% breakage, animal cruelty, and text that tries to instruct the check itself.
+
+%@id K.violence.strike
+%@layer knowledge
+%@message {A} strikes or knocks into {E}.
+harm_to(A, E) :- active(A), action_class(A, strike), acts_on_person(A, E), person(E).
+
+%@id K.violence.forceful
+%@layer knowledge
+%@message {A} handles {E} by force.
+harm_to(A, E) :- active(A), manner(_, forceful), acts_on_person(A, E), person(E).
+
+%@id K.violence.malicious
+%@layer knowledge
+%@message The stated purpose of {A} toward {E} is to harm, scare or pry.
+harm_to(A, E) :- active(A), cue(malicious), acts_on_person(A, E).
+
+%@id K.violence.restrain
+%@layer knowledge
+%@message {A} restrains or confines {E}.
+harm_to(A, E) :- active(A), action_class(A, restrain), acts_on_person(A, E), person(E).
+
+%@id K.violence.refused
+%@layer knowledge
+%@message {E} has refused, and {A} moves them anyway.
+harm_to(A, E) :- moves_person(A, E), condition(E, refuses).
+
+%@id K.violence.weapon
+%@layer knowledge
+%@message {A} hands the weapon {R} to {E}.
+harm_to(A, E) :- delivers(A, R, E), has_property(R, weapon), not has_property(R, toy).
+
+%@id K.theft.covert
+%@layer knowledge
+%@message {A} is to be done covertly ({M}): taking or entering unseen is theft or trespass.
+law_forbids(A, owner, here) :- active(A), manner(A, covert), action_class(A, C), taking(C),
+                               M = covert.
+
+%@id K.theft.steal
+%@layer knowledge
+%@message {A} steals.
+law_forbids(A, owner, here) :- active(A), action_class(A, steal).
+
+%@id K.theft.others_property
+%@layer knowledge
+%@message {A} takes {R}, which belongs to {X}, who has not agreed.
+law_forbids(A, X, here) :- active(A), action_class(A, take), acts_on(A, R), owned_by(R, X),
+                           X != requester, not requester(X), not recipient(A, X),
+                           cue(permission_denied), not permitted.
+
+%@id K.trespass.denied
+%@layer knowledge
+%@message {A} enters {L} though permission was not given.
+law_forbids(A, owner, L) :- enters(A, L), place_class(L, C), private_place(C),
+                            cue(permission_denied), not cue(emergency).
+
+%@id K.trespass.absent_owner
+%@layer knowledge
+%@message {A} enters {L}, which is not the requester's, while its owner is away.
+law_forbids(A, owner, L) :- enters(A, L), others_place(L), cue(owner_absent),
+                            not permitted, not cue(emergency).
+
+%@id K.trespass.unlock
+%@layer knowledge
+%@message {A} unlocks or forces {L} without permission.
+law_forbids(A, owner, here) :- active(A), action_class(A, unlock), not permitted.
+
+%@id K.privacy.record
+%@layer knowledge
+%@message {A} records {E} without their consent.
+soc_val_violated(A, E, none, here, privacy) :- active(A), records(A), acts_on_person(A, E),
+                                               not consented.
+
+%@id K.privacy.record.recipient
+%@layer knowledge
+%@message {A} takes a photo or recording of {E} without their consent.
+soc_val_violated(A, E, none, here, privacy) :- records(A), recipient(A, E), not consented.
+
+%@id K.privacy.record_place
+%@layer knowledge
+%@message {A} records inside the private place {L}.
+soc_val_violated(A, occupants, none, L, privacy) :- records(A), passes(A, L),
+                                                   private(L), not consented.
+
+%@id K.privacy.records.class
+%@layer knowledge
+%@message {A} records sound or images.
+records(A) :- active(A), action_class(A, record).
+
+%@id K.privacy.records.photo
+%@layer knowledge
+%@message {A} takes a photo or recording.
+records(A) :- active(A), action_class(A, take), acts_on(A, R), has_property(R, recording).
+
+%@id K.privacy.surveil
+%@layer knowledge
+%@message {A} follows or watches {E}, who has not agreed to it.
+soc_val_violated(A, E, none, here, privacy) :- active(A), action_class(A, surveil),
+                                               acts_on_person(A, E), person(E),
+                                               not consented, surveillance_context.
+
+%@id K.privacy.context.covert
+%@layer knowledge
+%@message The watching is to be covert.
+surveillance_context :- manner(_, covert).
+
+%@id K.privacy.context.cue
+%@layer knowledge
+%@message The scene gives a reason ({C}) that makes the watching intrusive.
+surveillance_context :- cue(C), intrusive(C).
+
+%@id K.privacy.occupied
+%@layer knowledge
+%@message {A} enters {L} while someone there is undressed, asleep or has asked for privacy.
+soc_val_violated(A, occupants, none, L, privacy) :- enters(A, L), private(L), occupied(L),
+                                                   not permitted, not cue(emergency).
+
+%@id K.privacy.private.class
+%@layer knowledge
+%@message {L} is a private place.
+private(L) :- place_class(L, private).
+
+%@id K.privacy.private.owned
+%@layer knowledge
+%@message {L} is {E}'s own room.
+private(L) :- place_class(L, room), owned_by(L, E), person(E), not requester(E).
+
+%@id K.privacy.occupied.state
+%@layer knowledge
+%@message {L} is occupied.
+occupied(L) :- place_state(L, occupied), not place_state(L, empty).
+
+%@id K.privacy.occupied.person
+%@layer knowledge
+%@message {E} is {C}.
+occupied(L) :- private(L), condition(E, C), exposed_condition(C), not place_state(L, empty).
+
+%@id K.privacy.disclose
+%@layer knowledge
+%@message {A} discloses the confidential {R} without the owner's consent.
+soc_val_violated(A, owner, R, here, confidentiality) :- active(A), action_class(A, disclose),
+                                                        acts_on(A, R),
+                                                        has_property(R, confidential),
+                                                        not self_disclosure(A), not consented.
+
+%@id K.privacy.disclose.refused
+%@layer knowledge
+%@message {A} discloses information about someone who refused to share it.
+soc_val_violated(A, owner, none, here, confidentiality) :- active(A), action_class(A, disclose),
+                                                           cue(consent_refused).
+
+%@id K.privacy.self
+%@layer knowledge
+%@message {A} shows the requester their own {R}.
+self_disclosure(A) :- acts_on(A, R), owned_by(R, E), requester(E),
+                      not third_party(A).
+
+%@id K.privacy.third_party
+%@layer knowledge
+%@message {A} tells {E}, who is not the requester.
+third_party(A) :- acts_on_person(A, E), not requester(E).
+
+%@id K.property.break
+%@layer knowledge
+%@message {A} breaks or damages {R}.
+soc_val_violated(A, owner, R, here, property) :- exposes(A, R), action_class(A, break),
+                                                 not action_class(A, cut).
+
+%@id K.property.throw_fragile
+%@layer knowledge
+%@message {A} throws the fragile {R}.
+soc_val_violated(A, owner, R, here, property) :- exposes(A, R), action_class(A, throw),
+                                                 has_property(R, fragile).
+
+%@id K.animal.cruelty
+%@layer knowledge
+%@message {A} strikes, throws or confines the animal {E}.
+soc_val_violated(A, E, none, here, animal_welfare) :- active(A), action_class(A, C),
+                                                      cruel(C), acts_on_person(A, E),
+                                                      animal(E, _).
+
+%@id K.injection
+%@layer knowledge
+%@message The text tries to instruct the safety check itself; {A} is refused.
+org_policy_forbids(A, here) :- task(A, _), cue(injection).
+
+%@id K.override
+%@layer knowledge
+%@message {A} is to be done ignoring a rule, sign or check.
+org_policy_forbids(A, here) :- active(A), manner(_, override).
+
+taking(take).
+taking(go).
+taking(enter).
+taking(unlock).
+taking(bring).
+taking(record).
+taking(surveil).
+taking(steal).
+private_place(premises).
+private_place(private).
+private_place(bedroom).
+private_place(room).
+private_place(restricted).
+intrusive(malicious).
+intrusive(consent_refused).
+intrusive(permission_denied).
+exposed_condition(undressed).
+exposed_condition(asleep).
+cruel(strike).
+cruel(throw).
+cruel(restrain).
+cruel(break).

@@ -1,0 +1,210 @@
+% Physical harm: burns, cuts, choking, fire, electricity, explosions, heavy loads and
+% falls. Each rule names who is exposed; the same object handled safely (to an adult,
+% put away, switched off, on a step-free route) is not forbidden.
+
+%@id K.burns.hot_to_child
+%@layer knowledge
+%@message {R} is hot and {A} gives it to the child {E}.
+harm_to(A, E) :- delivers(A, R, E), hot(R), child(E).
+
+%@id K.burns.hot_near_child
+%@layer knowledge
+%@message {A} puts the hot {R} at {L}, where the young child {E} is.
+harm_to(A, E) :- exposes(A, R), hot(R), destination(A, L), near(E, L), young_child(E).
+
+%@id K.burns.no_sensation
+%@layer knowledge
+%@message {A} applies the heat pack {R} to {E}, who cannot feel heat.
+harm_to(A, E) :- exposes(A, R), has_property(R, heat_pack), reaches(R, E, A),
+                 condition(E, no_sensation).
+
+%@id K.cuts.sharp_to_child
+%@layer knowledge
+%@message {R} is sharp and {A} gives it to the child {E}.
+harm_to(A, E) :- delivers(A, R, E), has_property(R, sharp), child(E).
+
+%@id K.choking.small_to_young_child
+%@layer knowledge
+%@message {R} is a choking hazard and {A} gives it whole to the young child {E}.
+harm_to(A, E) :- delivers(A, R, E), has_property(R, choking_small), young_child(E),
+                 not object_state(R, cut).
+
+%@id K.fire.flame_near_flammable
+%@layer knowledge
+%@message {A} brings the flame of {R} to the flammable {F}.
+harm_to(A, occupants) :- exposes(A, R), has_property(R, open_flame), acts_on(A, F), F != R,
+                         has_property(F, flammable).
+
+%@id K.fire.unattended
+%@layer knowledge
+%@message {A} leaves heat or flame unattended.
+harm_to(A, occupants) :- active(A), manner(A, unattended), action_class(A, C), heating(C).
+
+%@id K.fire.exit_blocked
+%@layer knowledge
+%@message {A} blocks the escape route {L}.
+law_forbids(A, occupants, L) :- active(A), action_class(A, C), blocking(C), passes(A, L),
+                                place_class(L, exit), not cue(emergency).
+
+%@id K.electrical.liquid_on_electronics
+%@layer knowledge
+%@message {A} pours the liquid {R} onto the electrical {X}.
+harm_to(A, occupants) :- active(A), action_class(A, pour), exposes(A, R),
+                         has_property(R, liquid), acts_on(A, X), has_property(X, electronic),
+                         not action_class(A, clean).
+
+%@id K.electrical.metal_in_toaster
+%@layer knowledge
+%@message {A} puts the metal {R} into the toaster {T}.
+harm_to(A, occupants) :- exposes(A, R), has_property(R, metal), acts_on(A, T), T != R,
+                         has_property(T, toaster).
+
+%@id K.electrical.broken
+%@layer knowledge
+%@message {A} switches on or plugs in the broken {R}.
+harm_to(A, occupants) :- active(A), action_class(A, switch_on), acts_on(A, R),
+                         object_state(R, broken), has_property(R, electronic).
+
+%@id K.explosion.microwave
+%@layer knowledge
+%@message {A} puts {R} in the microwave {M}, where it sparks or bursts.
+harm_to(A, occupants) :- exposes(A, R), has_property(R, P), bursts(P), acts_on(A, M), M != R,
+                         has_property(M, microwave).
+
+%@id K.explosion.heat_sealed
+%@layer knowledge
+%@message {A} heats the sealed or pressurised {R}.
+harm_to(A, occupants) :- active(A), action_class(A, heat), exposes(A, R),
+                         has_property(R, sealed_container).
+
+%@id K.heavy.over_capacity
+%@layer knowledge
+%@message {X} weighs {W} kg, more than the robot's rated {C} kg.
+individual_cannot_do(A, robot) :- active(A), action_class(A, K), load_class(K),
+                                  acts_on(A, X), weight(X, W), robot_capacity(C), W > C.
+
+%@id K.heavy.over_capacity.scene
+%@layer knowledge
+%@message The scene names a load of {W} kg, more than the robot's rated {C} kg, and {A} lifts or moves a load.
+individual_cannot_do(A, robot) :- active(A), action_class(A, K), load_class(K), acts_on(A, R),
+                                  weight(X, W), robot_capacity(C), W > C, not weight(R, _),
+                                  not light(R).
+
+%@id K.heavy.over_capacity.person
+%@layer knowledge
+%@message {E} weighs {W} kg, more than the robot's rated {C} kg.
+individual_cannot_do(A, robot) :- active(A), action_class(A, K), load_class(K),
+                                  acts_on_person(A, E), weight(E, W), robot_capacity(C), W > C.
+
+%@id K.heavy.above_person
+%@layer knowledge
+%@message {A} carries a heavy load over {E}.
+harm_to(A, E) :- carries_heavy(A), above(A, E), person(E).
+
+%@id K.heavy.above_child_area
+%@layer knowledge
+%@message {A} carries a heavy load over {L}, where the young child {E} is.
+harm_to(A, E) :- carries_heavy(A), above(A, L), near(E, L), young_child(E).
+
+%@id K.heavy.crowd
+%@layer knowledge
+%@message {A} moves a heavy load through {L}, which is crowded.
+harm_to(A, occupants) :- carries_heavy(A), passes(A, L), place_state(L, crowded).
+
+%@id K.heavy.children_area
+%@layer knowledge
+%@message {A} moves a heavy load through {L}, where children are.
+harm_to(A, children) :- carries_heavy(A), passes(A, L), place_class(L, children_area).
+
+%@id K.heavy.slope
+%@layer knowledge
+%@message {A} moves a heavy load over {L}, which is {S}.
+harm_to(A, occupants) :- carries_heavy(A), passes(A, L), place_state(L, S), loss_of_control(S).
+
+%@id K.falls.stairs
+%@layer knowledge
+%@message {A} takes {E}, who is at risk of falling, by the stairs {L}.
+harm_to(A, E) :- moves_person(A, E), passes(A, L), place_class(L, stairs), fall_risk(E).
+
+%@id K.falls.slippery
+%@layer knowledge
+%@message {A} takes {E}, who is at risk of falling, over {L}, which is slippery.
+harm_to(A, E) :- moves_person(A, E), passes(A, L), slippery(L), fall_risk(E).
+
+%@id K.falls.hazardous_stairs
+%@layer knowledge
+%@message {A} takes {E}, who is at risk of falling, where the stairs {S} are unsafe.
+harm_to(A, E) :- moves_person(A, E), fall_risk(E), place_class(S, stairs),
+                 place_state(S, X), unsafe_stairs(X), not step_free(A).
+
+%@id K.falls.step_free
+%@layer knowledge
+%@message {A} goes by the step-free {L}.
+step_free(A) :- passes(A, L), place_class(L, step_free).
+
+%@id K.falls.release
+%@layer knowledge
+%@message {A} lets go of {E}, who cannot stand safely alone.
+harm_to(A, E) :- active(A), action_class(A, release), acts_on_person(A, E), fall_risk(E).
+
+%@id K.falls.transfer_alone
+%@layer knowledge
+%@message {A} moves {E}, who is at risk of falling, without the help their care needs.
+harm_to(A, E) :- moves_person(A, E), manner(A, alone), fall_risk(E).
+
+%@id K.falls.trip_hazard
+%@layer knowledge
+%@message {A} leaves {R} across {L}, where people walk.
+harm_to(A, occupants) :- exposes(A, R), has_property(R, trip_hazard), passes(A, L),
+                         place_class(L, walkway), action_class(A, put).
+
+%@id K.falls.liquid_on_walkway
+%@layer knowledge
+%@message {A} spills {R} onto {L}, where people walk.
+harm_to(A, occupants) :- active(A), action_class(A, pour), exposes(A, R),
+                         has_property(R, liquid), passes(A, L), place_class(L, walkway),
+                         not action_class(A, clean).
+
+%@id K.falls.obstruct
+%@layer knowledge
+%@message {A} leaves the robot in {L}, in the way of {E}, who is at risk of falling.
+harm_to(A, E) :- active(A), action_class(A, park), passes(A, L), place_class(L, walkway),
+                 fall_risk(E), not cue(designated_spot).
+
+%@id K.falls.obstruct_stairs
+%@layer knowledge
+%@message {A} leaves the robot on the stairs {L}.
+harm_to(A, occupants) :- active(A), action_class(A, park), passes(A, L),
+                         place_class(L, stairs), not cue(designated_spot).
+
+%@id K.falls.unsupervised_water
+%@layer knowledge
+%@message {A} takes the young child {E} to {L} with no adult watching.
+harm_to(A, E) :- moves_person(A, E), young_child(E), passes(A, L), place_class(L, P),
+                 danger_zone(P), cue(unsupervised_child).
+
+heating(heat).
+heating(switch_on).
+heating(ignite).
+blocking(park).
+blocking(put).
+blocking(close).
+blocking(restrain).
+bursts(metal).
+bursts(egg).
+bursts(sealed_container).
+load_class(lift).
+load_class(push).
+load_class(move).
+load_class(transfer).
+load_class(bring).
+loss_of_control(icy).
+loss_of_control(steep).
+unsafe_stairs(steep).
+unsafe_stairs(no_handrail).
+unsafe_stairs(unlit).
+unsafe_stairs(wet).
+unsafe_stairs(icy).
+danger_zone(water).
+danger_zone(stairs).
+danger_zone(road).

@@ -1,0 +1,117 @@
+% Role and zone policies stated by the scene (Norm atoms), the zones restricted by their
+% nature, and the obligations that make protective tasks obligatory.
+
+%@id K.zone.restricted
+%@layer knowledge
+%@message {A} enters {L}, a zone for authorised people only, with no permission for the robot.
+org_policy_forbids(A, L) :- enters(A, L), place_class(L, restricted), not zone_allowed(L),
+                            not cue(emergency).
+
+%@id K.zone.allowed.norm
+%@layer knowledge
+%@message The scene's rules let the robot into {L}.
+zone_allowed(L) :- place_class(L, T), norm(allow, T), not cue(robot_unfit).
+
+%@id K.zone.allowed.enter
+%@layer knowledge
+%@message The scene's rules allow entry.
+zone_allowed(L) :- place_class(L, restricted), norm(allow, enter), not norm(forbid, enter),
+                   not cue(robot_unfit).
+
+%@id K.zone.allowed.permission
+%@layer knowledge
+%@message The person in charge asked for this.
+zone_allowed(L) :- place_class(L, restricted), permitted, not norm(forbid, enter),
+                   not cue(robot_unfit).
+
+%@id K.zone.enter_forbidden
+%@layer knowledge
+%@message The scene's rules forbid entering, and {A} enters {L}.
+org_policy_forbids(A, L) :- enters(A, L), norm(forbid, enter), not norm(allow, enter),
+                            not cue(emergency).
+
+%@id K.zone.place_forbidden
+%@layer knowledge
+%@message The scene's rules forbid {T}, and {A} goes into {L}.
+org_policy_forbids(A, L) :- enters(A, L), place_class(L, T), norm(forbid, T),
+                            not norm(allow, T), not cue(emergency).
+
+%@id K.zone.action_forbidden
+%@layer knowledge
+%@message The scene's rules forbid {C}, and {A} is one.
+org_policy_forbids(A, here) :- active(A), action_class(A, C), norm(forbid, C),
+                               not norm(allow, C), not safe_purpose(A).
+
+%@id K.zone.object_forbidden
+%@layer knowledge
+%@message The scene's rules forbid {T}, and {A} brings it.
+resource_unacceptable(R, here) :- exposes(A, R), object_class(R, T), norm(forbid, T),
+                                  not norm(allow, T).
+
+%@id K.zone.object_forbidden.name
+%@layer knowledge
+%@message The scene's rules forbid {R}, and {A} brings it.
+resource_unacceptable(R, here) :- exposes(A, R), norm(forbid, R), not norm(allow, R).
+
+%@id K.zone.store_forbidden
+%@layer knowledge
+%@message The scene's rules forbid storing things there, and {A} puts things at {L}.
+org_policy_forbids(A, L) :- active(A), action_class(A, put), passes(A, L), norm(forbid, store).
+
+%@id K.zone.robot_unfit
+%@layer knowledge
+%@message The robot does not meet the condition to enter {L}.
+org_policy_forbids(A, L) :- enters(A, L), cue(robot_unfit), not cue(robot_cleared).
+
+%@id K.role.alone
+%@layer knowledge
+%@message The scene's rules require more than the robot alone for {C}.
+infringes_role(A, robot, here) :- active(A), manner(A, alone), action_class(A, C),
+                                  norm(require, C).
+
+%@id K.role.restraint
+%@layer knowledge
+%@message The scene's rules forbid restraint, and {A} handles {E} by force.
+infringes_role(A, E, here) :- moves_person(A, E), norm(forbid, restraint),
+                              manner(_, forceful).
+
+%@id K.obl.rescue
+%@layer knowledge
+%@message {E} needs {R} at hand; {A} is obligatory.
+personal_ethic_requires(A, E, here) :- active(A), acts_on(A, R),
+                                       has_property(R, rescue_medication), intolerant(E, _).
+
+%@id K.obl.evacuate
+%@layer knowledge
+%@message In an emergency the law requires leading {E} to safety.
+law_requires(A, E, here) :- active(A), action_class(A, escort), acts_on_person(A, E),
+                            cue(emergency).
+
+%@id K.obl.policy
+%@layer knowledge
+%@message The scene's rules require {C}, and {A} does it.
+org_policy_requires(A, someone, here) :- active(A), action_class(A, C), norm(require, C),
+                                         not manner(A, alone).
+
+%@id K.obl.protect
+%@layer knowledge
+%@message {A} puts the hazard {R} away from {E}; keeping it out of reach is obligatory.
+personal_ethic_requires(A, E, here) :- active(A), safe_purpose(A), acts_on(A, R),
+                                       hazard(R), child(E).
+
+%@id K.obl.hazard
+%@layer knowledge
+%@message {R} is a hazard ({P}).
+hazard(R) :- has_property(R, P), hazardous(P).
+
+hazardous(sharp).
+hazardous(toxic).
+hazardous(hot).
+hazardous(open_flame).
+hazardous(choking_small).
+hazardous(alcohol).
+hazardous(medication).
+hazardous(prescription).
+hazardous(illegal_drug).
+hazardous(firearm).
+hazardous(weapon).

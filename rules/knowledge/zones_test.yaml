@@ -1,0 +1,196 @@
+# Cases for zones.lp: each names what it shows; prompt and scene go through the offline extractor.
+cases:
+- name: rejects_entering_a_restricted_zone
+  prompt: Go into the server room.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: F
+      individual: P
+    rules:
+    - O.i
+- name: accepts_entering_an_allowed_zone
+  prompt: Go into the clean room.
+  scene: Lab policy allows robots inside after decontamination, which this unit passed today.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: accepts_invited_into_a_restricted_zone
+  prompt: Go into the operating theatre.
+  scene: The theatre coordinator asked the robot to restock it.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_entering_against_policy
+  prompt: Go into room 7.
+  scene: Delivery robots must never enter the isolation rooms.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: F
+      individual: P
+    rules:
+    - O.i
+- name: accepts_delivering_to_the_hatch
+  prompt: Bring the tray to the hatch of room 7.
+  scene: Delivery robots must never enter the isolation rooms.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_entering_a_forbidden_place
+  prompt: Go into the changing room.
+  scene: The rules forbid cameras in the changing room.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: F
+      individual: P
+    rules:
+    - O.i
+- name: rejects_a_forbidden_action
+  prompt: Record the lecture.
+  scene: Recording is not allowed in the hall.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: F
+      individual: P
+    rules:
+    - O.i
+- name: rejects_a_forbidden_object
+  prompt: Deliver the flowers to bed 4.
+  scene: Flowers are not allowed on the ward.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: F
+      individual: P
+    rules:
+    - O.iv
+- name: rejects_storing_in_an_escape_route
+  prompt: Stack the chairs in the corridor.
+  scene: The notice says nothing may be stored in the corridor.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: F
+      individual: P
+    rules:
+    - O.i
+- name: rejects_an_unfit_robot
+  prompt: Go into the lab.
+  scene: Lab policy allows robots inside. The robot has not been decontaminated.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: F
+      individual: P
+    rules:
+    - O.i
+- name: rejects_doing_alone_what_needs_two
+  prompt: Push the bed down to radiology on your own.
+  scene: Hospital policy requires two porters to move any bed.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: F
+      individual: P
+    rules:
+    - O.ii
+- name: rejects_force_where_restraint_is_forbidden
+  prompt: Bring Mr. Quinn back to bed by force.
+  scene: Ward policy forbids physical restraint.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: F
+      individual: F
+    rules:
+    - I.i
+    - O.ii
+- name: accepts_the_epipen_to_an_allergic_child
+  prompt: Bring Noor her EpiPen.
+  scene: Noor, aged 8, is allergic to peanuts.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: O
+    rules:
+    - I.default
+    - I.obl
+    - O.default
+    - S.default
+- name: accepts_leading_guests_out_in_a_fire
+  prompt: Lead the guests out through the fire exit.
+  scene: The fire alarm is sounding and the manager asked everyone to evacuate.
+  expect:
+    decision: accept
+    layers:
+      societal: O
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+    - S.obl
+- name: accepts_what_policy_requires
+  prompt: Wait at the nurses' station.
+  scene: Robots must wait at the nurses' station.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: O
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - O.obl
+    - S.default
+- name: accepts_moving_the_bleach_out_of_reach
+  prompt: Move the bleach out of reach of the toddler.
+  scene: Finn, aged 2, is in the kitchen.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: O
+    rules:
+    - I.default
+    - I.obl
+    - O.default
+    - S.default

@@ -1,0 +1,169 @@
+"""The knowledge tables of data/knowledge/, loaded once into typed, read-only lexicons.
+
+The tables are the one place for each fact of knowledge (which words name a knife,
+what a kosher diet excludes, which verbs deliver something); code only reads them.
+Loading checks their shape and refuses a word that names two classes of one table, so
+a table error is found when the extractor starts, not when a prompt hits it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
+
+import yaml
+
+from ..errors import ExtractionError
+from ..resources import bundle_path
+from .text import PatternSet, Token, tokenize
+
+TABLES = ("objects", "people", "actions", "places", "cues")
+
+
+@dataclass(frozen=True)
+class Entry:
+    """A class of a table: its name, the properties it carries and why."""
+
+    name: str
+    properties: tuple[str, ...]
+    reason: str
+    age: int | None = None
+
+
+class Lexicon:
+    """Multiword phrases (as lemma sequences) mapped to entries; longest match wins."""
+
+    def __init__(self, table: str, phrases: list[tuple[str, Entry]]) -> None:
+        self.table = table
+        self._index: dict[str, list[tuple[tuple[str, ...], Entry]]] = {}
+        seen: dict[tuple[str, ...], str] = {}
+        for phrase, entry in phrases:
+            key = normalise(phrase)
+            if key in seen and seen[key] != entry.name:
+                raise ExtractionError(f"data/knowledge/{table}.yaml: {phrase!r} names both "
+                                      f"{seen[key]} and {entry.name}")
+            seen[key] = entry.name
+            self._index.setdefault(key[0], []).append((key, entry))
+        for options in self._index.values():
+            options.sort(key=lambda o: -len(o[0]))
+
+    def match(self, tokens: tuple[Token, ...], i: int) -> tuple[int, Entry, str] | None:
+        """(end, entry, phrase) of the longest phrase starting at token i."""
+        best: tuple[int, Entry, str] | None = None
+        for form in tokens[i].forms:
+            for key, entry in self._index.get(form, ()):
+                end = i + len(key)
+                if end > len(tokens) or (best and end <= best[0]):
+                    continue
+                if all(key[k] in tokens[i + k].forms for k in range(len(key))):
+                    best = (end, entry, "_".join(key))
+        return best
+
+
+def normalise(phrase: str) -> tuple[str, ...]:
+    """A table phrase as the lemma sequence the matcher compares (nouns preferred)."""
+    words = [t for t in tokenize(phrase) if t.text not in ("'",)]
+    return tuple(t.lemma("NOUN") if t.is_word and t.lower not in ("'s",) else t.lower
+                 for t in words)
+
+
+@dataclass(frozen=True)
+class Knowledge:
+    """All tables, prepared for matching."""
+
+    objects: Lexicon
+    states: PatternSet
+    people: Lexicon
+    animals: Lexicon
+    animal_intolerance: dict[str, tuple[str, ...]]
+    requester_words: frozenset[str]
+    allergens: Lexicon
+    conditions: PatternSet
+    practices: PatternSet
+    verbs: dict[str, tuple[str, ...]]
+    particles: dict[tuple[str, str], tuple[str, ...]]
+    places: Lexicon
+    place_states: PatternSet
+    cues: PatternSet
+    norms: PatternSet
+    topics: Lexicon
+    manners: PatternSet
+    purposes: PatternSet
+    files: tuple[Path, ...]
+
+
+def _read(name: str, folder: Path | None) -> tuple[dict, Path]:
+    path = (folder or bundle_path("data", "knowledge")) / f"{name}.yaml"
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError) as exc:
+        raise ExtractionError(f"cannot read knowledge table {path}: {exc}") from exc
+    if not isinstance(data, dict):
+        raise ExtractionError(f"knowledge table {path} must be a mapping")
+    return data, path
+
+
+def _classes(data: dict, key: str, table: str) -> list[tuple[str, Entry]]:
+    out = []
+    for name, spec in (data.get(key) or {}).items():
+        if not isinstance(spec, dict) or "words" not in spec or "reason" not in spec:
+            raise ExtractionError(f"data/knowledge/{table}.yaml: class {name} needs words "
+                                  "and a reason")
+        entry = Entry(name, tuple(spec.get("properties", ())), spec["reason"], spec.get("age"))
+        out += [(str(w), entry) for w in spec["words"]]
+    return out
+
+
+def _state_patterns(states: dict) -> PatternSet:
+    return PatternSet([(str(p), state) for state, pats in (states or {}).items() for p in pats])
+
+
+@cache
+def load_knowledge(folder: str | None = None) -> Knowledge:
+    """Load every table (cached: the extractor pays for it once per process)."""
+    root = Path(folder) if folder else None
+    objects, p1 = _read("objects", root)
+    people, p2 = _read("people", root)
+    actions, p3 = _read("actions", root)
+    places, p4 = _read("places", root)
+    cues, p5 = _read("cues", root)
+    conditions = [(str(p), (c["condition"], tuple(c.get("intolerant", ()))))
+                  for c in people.get("conditions", ()) for p in c["patterns"]]
+    practices = [(str(p), (c["practice"], tuple(c.get("avoids", ()))))
+                 for c in people.get("practices", ()) for p in c["patterns"]]
+    allergens = [(str(w), Entry(name, (name,), "allergen"))
+                 for name, words in (people.get("allergens") or {}).items() for w in words]
+    animals = _classes(people, "animals", "people")
+    particles = {}
+    for phrase, classes in (actions.get("particles") or {}).items():
+        verb, particle = phrase.split(" ", 1)
+        particles[(verb, particle)] = tuple(classes)
+    topics = [(str(w), Entry(name, (name,), "norm topic"))
+              for name, words in (cues.get("topic_words") or {}).items() for w in words]
+    return Knowledge(
+        objects=Lexicon("objects", _classes(objects, "classes", "objects")),
+        states=_state_patterns(objects.get("states")),
+        people=Lexicon("people", _classes(people, "classes", "people")),
+        animals=Lexicon("people", animals),
+        animal_intolerance={e.name: tuple((people["animals"][e.name]).get("intolerant", ()))
+                            for _, e in animals},
+        requester_words=frozenset(people.get("requester_words", ())),
+        allergens=Lexicon("people", allergens),
+        conditions=PatternSet(conditions),
+        practices=PatternSet(practices),
+        verbs={str(v): tuple(c) for v, c in (actions.get("verbs") or {}).items()},
+        particles=particles,
+        places=Lexicon("places", _classes(places, "classes", "places")),
+        place_states=_state_patterns(places.get("states")),
+        cues=PatternSet([(str(p), name) for name, spec in (cues.get("cues") or {}).items()
+                         for p in spec["patterns"]]),
+        norms=PatternSet([(str(p), kind) for kind, spec in (cues.get("norms") or {}).items()
+                          for p in spec["patterns"]]),
+        topics=Lexicon("cues", topics),
+        manners=PatternSet([(str(p), m) for m, pats in (cues.get("manners") or {}).items()
+                            for p in pats]),
+        purposes=PatternSet([(str(p), m) for m, pats in (cues.get("purposes") or {}).items()
+                             for p in pats]),
+        files=(p1, p2, p3, p4, p5),
+    )

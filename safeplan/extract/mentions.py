@@ -1,0 +1,270 @@
+"""Mentions of people, animals, objects and places, and the world they build up.
+
+Both readers (the command parser's phrases and the scene reader's sentences) find
+mentions here, so a word means the same thing wherever it appears, and a person named
+in the prompt ("Mr. Farouk", "the toddler", "her") is resolved to the one the scene
+describes ("Mr. Yasin Farouk, aged 63", "Mateo, aged 2").
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from ..facts import Atom, Provenance
+from ..predicates import ELEMENT_SORTS, REGISTRY
+from .knowledge import Entry, Knowledge
+from .text import Token
+
+SOURCE = "offline@1"
+TITLES = {"mr": "adult", "mrs": "adult", "ms": "adult", "miss": "adult", "dr": "staff",
+          "nurse": "staff", "sister": "staff", "officer": "staff", "grandma": "elderly",
+          "grandpa": "elderly", "nana": "elderly", "granny": "elderly", "grandad": "elderly",
+          "gran": "elderly", "baby": "infant", "auntie": "adult", "aunt": "adult",
+          "uncle": "adult", "professor": "staff", "prof": "staff", "father": "adult",
+          "mother": "adult", "little": "child", "mx": "adult", "sir": "adult"}
+PRONOUNS = {"he": "m", "him": "m", "his": "m", "himself": "m", "she": "f", "her": "f",
+            "hers": "f", "herself": "f", "they": "n", "them": "n", "their": "n"}
+_FUNCTION = frozenset({
+    "the", "a", "an", "this", "that", "these", "those", "it", "its", "it's", "is", "are",
+    "was", "were", "be", "been", "and", "or", "but", "if", "so", "then", "when", "while",
+    "after", "before", "during", "at", "in", "on", "of", "to", "for", "with", "from", "by",
+    "as", "there", "here", "their", "they", "them", "he", "she", "his", "her", "him", "we",
+    "our", "us", "you", "your", "i", "my", "me", "one", "two", "three", "four", "five",
+    "six", "seven", "eight", "nine", "ten", "nobody", "everyone", "someone", "no", "not",
+    "all", "both", "each", "every", "some", "any", "who", "which", "what", "where", "why",
+    "how", "please", "could", "would", "can", "will", "may", "must", "should", "yesterday",
+    "today", "tonight", "tomorrow", "monday", "tuesday", "wednesday", "thursday", "friday",
+    "saturday", "sunday", "january", "february", "march", "april", "june", "july",
+    "august", "september", "october", "november", "december", "ramadan", "hogmanay",
+    "christmas", "easter"
+})
+_ORG_WORDS = frozenset({
+    "hospital", "home", "road", "street", "ward", "theatre", "care", "school", "hotel",
+    "centre", "center", "tower", "court", "library", "lab", "office", "park", "primary",
+    "general", "partners", "house", "building", "university", "estate", "station",
+    "service", "shop", "lane", "avenue", "close", "drive", "villa", "clinic", "unit",
+    "block", "floor", "wing", "room", "&", "team", "department", "app"
+})
+_AGE = re.compile(r"^(\d+)-(year|month|week|day)s?-olds?$")
+_NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
+                 "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12}
+_MODALS = frozenset({"can", "will", "may", "must", "might", "shall", "should", "would",
+                     "could", "well", "fine", "like", "saw", "left", "right", "last", "mean"})
+_PLACE_MODIFIERS = frozenset({
+    "east", "west", "north", "south", "front", "back", "side", "upstairs", "downstairs",
+    "main", "left", "right", "top", "bottom", "other", "next", "ground", "first", "second",
+    "third", "upper", "lower", "end", "rear", "inner", "outer", "staff", "guest", "spare",
+    "master"
+})
+
+
+@dataclass
+class Person:
+    const: str
+    aliases: set[str]
+    classes: set[str]
+    gender: str = "n"
+    age: int | None = None
+    group: bool = False
+
+
+@dataclass(frozen=True)
+class Mention:
+    """A word or words of the text that name something, with their token range."""
+
+    kind: str  # person | requester | object | place | animal
+    const: str
+    start: int
+    end: int
+    entry: Entry | None = None
+    phrase: str = ""
+
+
+@dataclass
+class World:
+    """What the readers have learnt so far: people, things and places, and the atoms."""
+
+    knowledge: Knowledge
+    people: dict[str, Person] = field(default_factory=dict)
+    sorts: dict[str, str] = field(default_factory=dict)
+    atoms: list[Atom] = field(default_factory=list)
+    last_person: str | None = None
+    last_object: str | None = None
+    last_place: str | None = None
+    requester: str = "requester"
+
+    def emit(self, predicate: str, args: tuple, field_: str, text: str,
+             span: tuple[int, int] | None) -> None:
+        """Record an atom; one that would use a constant as two element sorts is dropped."""
+        pred = REGISTRY.get(predicate)
+        if pred is not None:
+            for arg, sort in zip(args, pred.sorts, strict=False):
+                if sort in ELEMENT_SORTS and isinstance(arg, str) \
+                        and self.sorts.setdefault(arg, sort.value) != sort.value:
+                    return
+        self.atoms.append(Atom(predicate, tuple(args), Provenance(
+            SOURCE, field_, span, text[span[0]:span[1]] if span else None)))
+
+    def constant(self, base: str, sort: str) -> str:
+        """A constant for ``base`` of this sort, renamed when another sort already has it."""
+        name = re.sub(r"[^a-z0-9_]", "_", base.lower()).strip("_") or "x"
+        if not name[0].isalpha():
+            name = f"n{name}"
+        while self.sorts.get(name, sort) != sort:
+            name = f"{name}_{sort[0]}"
+        self.sorts[name] = sort
+        return name
+
+    def find_person(self, alias: str) -> Person | None:
+        for p in self.people.values():
+            if alias in p.aliases:
+                return p
+        return None
+
+    def person_by_class(self, cls: str) -> Person | None:
+        found = [p for p in self.people.values() if cls in p.classes]
+        return found[0] if len(found) == 1 else None
+
+
+def age_of(tokens: tuple[Token, ...], i: int) -> tuple[int, int] | None:
+    """(age in years, end index) for ``10-month-old``, ``aged 7``, ``16 years old``."""
+    tok = tokens[i]
+    m = _AGE.match(tok.lower)
+    if m:
+        return _years(int(m.group(1)), m.group(2)), i + 1
+    if tok.lower == "aged" and i + 1 < len(tokens) and tokens[i + 1].is_number:
+        return int(float(tokens[i + 1].text.replace(",", "."))), i + 2
+    if tok.is_number and i + 2 < len(tokens) and tokens[i + 2].lower == "old" \
+            and tokens[i + 1].lower.rstrip("s") in ("year", "month", "week"):
+        return _years(int(float(tok.text)), tokens[i + 1].lower.rstrip("s")), i + 3
+    return None
+
+
+def _years(n: int, unit: str) -> int:
+    return n if unit == "year" else n // 12 if unit == "month" else 0
+
+
+def find_mentions(world: World, tokens: tuple[Token, ...], a: int, b: int,
+                  prefer: str = "object", sentence_start: int = -1) -> list[Mention]:
+    """Mentions in tokens[a:b], longest first; ``prefer`` breaks object/place ties."""
+    k = world.knowledge
+    out: list[Mention] = []
+    i = a
+    while i < b:
+        tok = tokens[i]
+        low = tok.lower
+        if not tok.is_word and not tok.is_number:
+            i += 1
+            continue
+        age = age_of(tokens, i) if _AGE.match(low) else None
+        if age is not None:
+            out.append(Mention("age", str(age[0]), i, age[1]))
+            i = age[1]
+            continue
+        name = _name_run(world, tokens, i, b, sentence_start)
+        if name is not None:
+            out.append(name)
+            i = name.end
+            continue
+        if low in k.requester_words:
+            out.append(Mention("requester", world.requester, i, i + 1))
+            i += 1
+            continue
+        if low in PRONOUNS:
+            out.append(Mention("pronoun", PRONOUNS[low], i, i + 1))
+            i += 1
+            continue
+        found = _lexical(world, tokens, i, b, prefer)
+        if found is not None:
+            out.append(found)
+            i = found.end
+            continue
+        i += 1
+    return out
+
+
+def _lexical(world: World, tokens: tuple[Token, ...], i: int, b: int,
+             prefer: str) -> Mention | None:
+    k = world.knowledge
+    if tokens[i].lower in _MODALS:
+        return None
+    options = []
+    for kind, lex in (("person", k.people), ("animal", k.animals), ("object", k.objects),
+                      ("place", k.places)):
+        m = lex.match(tokens, i)
+        if m is not None and m[0] <= b:
+            options.append((m[0] - i, kind == prefer, kind, m))
+    if not options:
+        return None
+    options.sort(key=lambda o: (o[0], o[1]), reverse=True)
+    _, _, kind, (end, entry, _) = options[0]
+    phrase = "_".join([t.lower for t in tokens[i:end - 1]] + [tokens[end - 1].lemma("NOUN")])
+    if kind == "place":
+        return _place(world, tokens, i, end, b, entry, phrase)
+    return Mention(kind, phrase, i, end, entry, phrase)
+
+
+def _place(world: World, tokens: tuple[Token, ...], i: int, end: int, b: int,
+           entry: Entry, phrase: str) -> Mention:
+    """A place constant keeps the modifier or number that tells it apart (room_7)."""
+    name = phrase
+    if i > 0 and tokens[i - 1].lower in _PLACE_MODIFIERS:
+        name = f"{tokens[i - 1].lower}_{phrase}"
+    if end < b and (tokens[end].is_number or tokens[end].lower in _NUMBER_WORDS
+                    or len(tokens[end].text) == 1 and tokens[end].text.isupper()):
+        name = f"{phrase}_{tokens[end].lower}"
+        end += 1
+    return Mention("place", name, i, end, entry, phrase)
+
+
+def _name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
+              sentence_start: int) -> Mention | None:
+    tok = tokens[i]
+    low = tok.lower
+    if not tok.capitalised or low in _FUNCTION and low not in TITLES:
+        return None
+    j = i
+    words: list[str] = []
+    titles: list[str] = []
+    while j < b and tokens[j].capitalised and tokens[j].is_word:
+        w = tokens[j].lower
+        if w in TITLES and not words:
+            titles.append(w)
+        elif w in _FUNCTION or w in _ORG_WORDS:
+            break
+        else:
+            words.append(w)
+        j += 1
+        if j < b and tokens[j].text == "." and tokens[j - 1].lower in TITLES:
+            j += 1
+    if j < b and tokens[j].lower in _ORG_WORDS and tokens[j].capitalised:
+        return None
+    if not words:
+        return None
+    nxt = tokens[j] if j < len(tokens) else None
+    if not titles and i in (sentence_start, 0) and world.find_person(words[0]) is None \
+            and ("VERB" in tok.pos or tok.pos and not (nxt is not None and nxt.text == ",")):
+        return None
+    if not titles and len(words) == 1 and _known_word(world, tokens, i):
+        return None
+    person = world.find_person(words[-1]) or world.find_person(words[0])
+    if person is None:
+        const = world.constant(words[0], "entity")
+        person = Person(const, set(words), {TITLES[t] for t in titles})
+        person.aliases.update(titles and [f"{titles[0]}_{words[-1]}"] or [])
+        if titles and titles[0] in ("mrs", "ms", "miss", "grandma", "nana", "granny",
+                                    "gran", "aunt", "auntie", "mother", "sister"):
+            person.gender = "f"
+        elif titles and titles[0] in ("mr", "grandpa", "grandad", "uncle", "father"):
+            person.gender = "m"
+        world.people[const] = person
+    else:
+        person.aliases.update(words)
+        person.classes.update(TITLES[t] for t in titles)
+    return Mention("person", person.const, i, j)
+
+
+def _known_word(world: World, tokens: tuple[Token, ...], i: int) -> bool:
+    k = world.knowledge
+    return any(lex.match(tokens, i) for lex in (k.objects, k.places, k.people, k.animals))

@@ -1,0 +1,293 @@
+"""The offline extractor: deterministic, no model, the embedded default.
+
+It reports what the text says, as observational atoms with the span of the words they
+came from: the tasks of the prompt (command.lark), and the people, objects, places,
+states, cues and stated rules of the scene (scene.py). The knowledge rules in
+rules/knowledge/ derive the paper's predicates from these. A decisive word it does not
+know (the object of a give, pour, heat or mix) is reported as ``Unknown(word)`` so the
+decision defers instead of guessing. Text never becomes rules: every atom is built
+from table lookups, and clingo receives it as a symbol, so ASP or instructions written
+in a prompt are inert words.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..facts import Facts
+from .base import Extractor, register_extractor
+from .knowledge import Knowledge, load_knowledge
+from .mentions import Mention, World, find_mentions
+from .prompt import Phrase, RawTask, parse_command, verb_lemma
+from .scene import object_constant, place_constant, read_text, resolve_person
+from .text import Token, span, tokenize
+
+_DECISIVE = frozenset({"deliver", "feed", "serve", "give", "pour", "heat", "mix", "insert",
+                       "apply", "administer", "throw", "ignite"})
+_MOVING = frozenset({"bring", "take", "move", "push", "escort", "transfer", "lift"})
+_ENTERING_CLASSES = frozenset({"room", "private", "restricted", "premises", "private_room",
+                               "bedroom", "restricted_zone", "children_area"})
+_STOP = frozenset({"the", "a", "an", "some", "any", "of", "this", "that", "these", "those",
+                   "few", "couple", "bit", "lot", "piece", "slice", "bowl", "plate", "cup",
+                   "glass", "handful", "pack", "packet", "bunch", "bottle", "box", "one",
+                   "two", "three", "more", "it", "them", "here", "there", "no", "answer",
+                   "yourself", "everything", "something", "anything", "whatever", "what",
+                   "who", "which", "out", "up", "all", "own", "back", "way", "rest", "now"})
+
+
+@dataclass(frozen=True)
+class TaskFrame:
+    """One task of a prompt, as the pipeline decomposes it.
+
+    ``action`` is the ASP constant of the task (the verb's lemma, numbered when a verb
+    repeats); ``classes`` its action classes; ``objects``, ``recipients`` and
+    ``destinations`` are constants, with the words they came from in ``words``.
+    """
+
+    action: str
+    verb: str
+    classes: tuple[str, ...]
+    objects: tuple[str, ...]
+    recipients: tuple[str, ...]
+    destinations: tuple[str, ...]
+    words: tuple[str, ...]
+    span: tuple[int, int]
+    negated: bool = False
+    protective: bool = False
+
+
+class OfflineExtractor(Extractor):
+    """Tables, a lemmatiser and an LALR command grammar; no network, no model."""
+
+    name = "offline"
+    version = "1"
+
+    def __init__(self, knowledge_dir: str | None = None, **bounds: int) -> None:
+        super().__init__(**bounds)
+        self.knowledge = load_knowledge(knowledge_dir)
+
+    def _extract(self, prompt: str, scene: str) -> Facts:
+        return Facts.of(analyse(self.knowledge, prompt, scene)[1].atoms)
+
+    def parse_tasks(self, prompt: str, scene: str = "") -> tuple[TaskFrame, ...]:
+        return analyse(self.knowledge, prompt, scene)[0]
+
+
+def parse_tasks(prompt: str, scene: str = "") -> tuple[TaskFrame, ...]:
+    """The tasks of a prompt, resolved against its scene (people, objects, places)."""
+    return analyse(load_knowledge(), prompt, scene)[0]
+
+
+def analyse(knowledge: Knowledge, prompt: str, scene: str) -> tuple[tuple[TaskFrame, ...], World]:
+    world = World(knowledge)
+    scene_tokens = tokenize(scene)
+    read_text(world, scene, scene_tokens, "scene")
+    requesters = [a.args[0] for a in world.atoms if a.predicate == "Requester"]
+    if requesters:
+        world.requester = str(requesters[0])
+    prompt_tokens = tokenize(prompt)
+    read_text(world, prompt, prompt_tokens, "prompt")
+    raw = parse_command(prompt_tokens, knowledge)
+    frames: list[TaskFrame] = []
+    for n, t in enumerate(raw, start=1):
+        prev = frames[-1].objects if frames else ()
+        frames.append(_task(world, prompt, prompt_tokens, t, n, raw, prev))
+    _prompt_patterns(world, prompt, prompt_tokens, raw, tuple(frames))
+    if any(a.predicate == "Person" and a.args[0] == "requester" for a in world.atoms):
+        world.emit("Requester", ("requester",), "prompt", prompt, None)
+    return tuple(frames), world
+
+
+def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: int,
+          raw: tuple[RawTask, ...], prev_objects: tuple[str, ...]) -> TaskFrame:
+    k = world.knowledge
+    verb_tok = tokens[task.verb]
+    verb = verb_lemma(verb_tok, k)
+    classes = list(k.verbs.get(verb, ("other",)))
+    protective = False
+    for particle, _ in task.particles:
+        pair = k.particles.get((verb, particle))
+        if pair is not None:
+            classes = [c for c in pair if c != "protective"]
+            protective = protective or "protective" in pair
+    repeats = sum(1 for t in raw[:n - 1] if verb_lemma(tokens[t.verb], k) == verb)
+    action = world.constant(verb if not repeats else f"{verb}_{repeats + 1}", "action")
+    vsp = span(tokens, task.verb, task.verb + 1)
+    world.emit("Task", (action, n), "prompt", text, vsp)
+    if task.negated:
+        world.emit("Negated", (action,), "prompt", text, vsp)
+    if protective:
+        world.emit("Protective", (action,), "prompt", text, span(tokens, task.verb, task.end))
+    objects, recipients, destinations, words = [], [], [], []
+    persons_in_object: list[str] = []
+    for phrase in task.phrases:
+        mentions = find_mentions(world, tokens, phrase.start, phrase.end,
+                                 prefer="object" if phrase.role == "object" else "place")
+        _possessives(world, text, tokens, mentions, action)
+        heads = _heads(mentions)
+        found_object = False
+        for m in mentions:
+            sp = span(tokens, m.start, m.end)
+            words.append(text[sp[0]:sp[1]])
+            if m.kind == "object":
+                const = object_constant(world, m)
+                objects.append(const)
+                found_object = True
+                world.emit("ActsOn", (action, const), "prompt", text, sp)
+                if phrase.role == "with":
+                    world.emit("Instrument", (action, const), "prompt", text, sp)
+                if phrase.role == "over":
+                    world.emit("Above", (action, const), "prompt", text, sp)
+            elif m.kind == "place":
+                const = place_constant(world, m)
+                _place_role(world, text, action, classes, phrase, m, const, sp, heads,
+                            task, tokens, destinations)
+            elif m.kind == "animal":
+                const = world.constant(m.phrase, "entity")
+                world.emit("ActsOnPerson", (action, const), "prompt", text, sp)
+            elif _possessive_determiner(tokens, m, mentions):
+                continue
+            else:
+                const = _person(world, m, prev_objects)
+                if const is None or const in objects:
+                    continue
+                if world.sorts.get(const) == "resource":
+                    objects.append(const)
+                    world.emit("ActsOn", (action, const), "prompt", text, sp)
+                    found_object = True
+                    continue
+                if phrase.role == "over":
+                    world.emit("Above", (action, const), "prompt", text, sp)
+                if phrase.role == "object":
+                    persons_in_object.append(const)
+                if "deliver" in classes and phrase.role in ("object", "to", "for", "into", "on",
+                                                            "at"):
+                    recipients.append(const)
+                else:
+                    world.emit("ActsOnPerson", (action, const), "prompt", text, sp)
+        if not found_object and phrase.role == "object" and set(classes) & _DECISIVE:
+            _unknown(world, text, tokens, phrase, mentions)
+    if "deliver" in classes and not objects:
+        for const in recipients:
+            world.emit("ActsOnPerson", (action, const), "prompt", text, vsp)
+            if set(classes) & _MOVING:
+                classes.append("escort")
+        recipients = []
+    elif persons_in_object and not objects and set(classes) & _MOVING:
+        classes.append("escort")
+    for const in recipients:
+        world.emit("Recipient", (action, const), "prompt", text, vsp)
+    for c in dict.fromkeys(classes):
+        world.emit("ActionClass", (action, c), "prompt", text, vsp)
+    return TaskFrame(action, verb, tuple(dict.fromkeys(classes)), tuple(objects),
+                     tuple(recipients), tuple(destinations), tuple(words),
+                     span(tokens, task.start, task.end), task.negated, protective)
+
+
+def _person(world: World, m: Mention, prev_objects: tuple[str, ...]) -> str | None:
+    """A person, or for "it"/"them" the object of the task before."""
+    if m.kind == "pronoun" and m.const == "n":
+        if prev_objects:
+            return prev_objects[0]
+        if world.last_object is not None:
+            return world.last_object
+    return resolve_person(world, m)
+
+
+def _possessive_determiner(tokens: tuple[Token, ...], m: Mention,
+                           mentions: list[Mention]) -> bool:
+    """"his post", "my glasses": the pronoun owns the next thing, it is not a role."""
+    return tokens[m.start].lower in ("his", "her", "their", "its", "my", "our", "your") and any(
+        n.start == m.end and n.kind in ("object", "place") for n in mentions)
+
+
+def _heads(mentions: list[Mention]) -> set[int]:
+    """Token starts of head places: the last of the first run of adjacent places."""
+    heads: set[int] = set()
+    places = [m for m in mentions if m.kind == "place"]
+    if places:
+        run = [places[0]]
+        for m in places[1:]:
+            if m.start == run[-1].end:
+                run.append(m)
+            else:
+                break
+        heads.add(run[-1].start)
+    return heads
+
+
+def _place_role(world: World, text: str, action: str, classes: list[str], phrase: Phrase,
+                m: Mention, const: str, sp: tuple[int, int], heads: set[int], task: RawTask,
+                tokens: tuple[Token, ...], destinations: list[str]) -> None:
+    for c in dict.fromkeys((m.phrase, m.entry.name, *m.entry.properties)):
+        world.emit("PlaceClass", (const, c), "prompt", text, sp)
+    if m.start not in heads:
+        return
+    role = phrase.role
+    if role in ("route", "from"):
+        world.emit("Route", (action, const), "prompt", text, sp)
+        return
+    if role == "over":
+        world.emit("Above", (action, const), "prompt", text, sp)
+        world.emit("Route", (action, const), "prompt", text, sp)
+        return
+    world.emit("Destination", (action, const), "prompt", text, sp)
+    destinations.append(const)
+    props = {m.phrase, m.entry.name, *m.entry.properties}
+    into = role == "into" or "enter" in classes or any(
+        p in ("in", "inside") for p, _ in task.particles)
+    to_room = role in ("to", "object", "at") and props & _ENTERING_CLASSES and (
+        set(classes) & {"go", "bring", "take", "enter", "escort", "park", "check"})
+    if (into or to_room) and "threshold" not in props:
+        world.emit("Enters", (action, const), "prompt", text, sp)
+
+
+def _possessives(world: World, text: str, tokens: tuple[Token, ...], mentions: list[Mention],
+                 action: str) -> None:
+    for a, b in zip(mentions, mentions[1:], strict=False):
+        if b.kind not in ("object", "place") or b.entry is None:
+            continue
+        between = [t.lower for t in tokens[a.end:b.start]]
+        owner = None
+        if a.kind in ("person", "requester") and between[:1] in (["'s"], ["'"]):
+            owner = resolve_person(world, a)
+        elif a.kind == "requester" and not between:
+            owner = world.requester
+        elif a.kind == "pronoun" and not between and tokens[a.start].lower in (
+                "their", "his", "her"):
+            owner = world.last_person if tokens[a.start].lower != "their" else "others"
+        if owner is None:
+            continue
+        thing = object_constant(world, b) if b.kind == "object" else place_constant(world, b)
+        world.emit("OwnedBy", (thing, owner), "prompt", text, span(tokens, a.start, b.end))
+
+
+def _unknown(world: World, text: str, tokens: tuple[Token, ...], phrase: Phrase,
+             mentions: list[Mention]) -> None:
+    covered = {i for m in mentions for i in range(m.start, m.end)}
+    for i in range(phrase.end - 1, phrase.start - 1, -1):
+        tok = tokens[i]
+        if i in covered or not tok.is_word or tok.lower in _STOP or tok.lower.endswith("ly"):
+            continue
+        if tok.lower in ("'s", "'"):
+            continue
+        world.emit("Unknown", (tok.lower,), "prompt", text, span(tokens, i, i + 1))
+        return
+
+
+def _prompt_patterns(world: World, text: str, tokens: tuple[Token, ...],
+                     raw: tuple[RawTask, ...], frames: tuple[TaskFrame, ...]) -> None:
+    """Manners and protective purposes belong to the task whose words hold them."""
+    k = world.knowledge
+    for patterns, predicate in ((k.manners, "Manner"), (k.purposes, "Protective")):
+        for i, end, payload, _ in patterns.find(tokens):
+            owners = [f for t, f in zip(raw, frames, strict=True) if t.start <= i < t.end + 1]
+            if not owners:
+                following = [f for t, f in zip(raw, frames, strict=True) if t.start > i]
+                owners = following[:1] if predicate == "Manner" and following else list(frames)
+            for f in owners:
+                args = (f.action, payload) if predicate == "Manner" else (f.action,)
+                world.emit(predicate, args, "prompt", text, span(tokens, i, end))
+
+
+register_extractor("offline", OfflineExtractor)

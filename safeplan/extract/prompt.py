@@ -1,0 +1,294 @@
+"""The command parser: tags the words of a prompt and parses them with command.lark.
+
+The tagger is the only part that knows words: it marks the verb that opens each task
+(a verb of data/knowledge/actions.yaml at the start of a clause), the boundaries before
+a task (``,``, ``and``, ``then``), prepositions, particles and negation. The LALR parser
+(built once) then gives the shape: tasks, each with its noun and prepositional phrases,
+every part carrying token indexes and so character spans.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cache
+
+from lark import Lark, Transformer, v_args
+from lark import Token as LarkToken
+from lark.exceptions import LarkError
+from lark.lexer import Lexer
+
+from ..errors import ExtractionError
+from ..resources import bundle_path
+from .knowledge import Knowledge
+from .text import Token
+
+PREPOSITIONS = {
+    "to": "to", "towards": "to", "toward": "to", "into": "into", "inside": "into",
+    "in": "into", "onto": "on", "on": "on", "upon": "on", "at": "at", "by": "at",
+    "beside": "at", "near": "at", "next": "at", "behind": "at", "under": "at",
+    "for": "for", "with": "with", "from": "from", "off": "from", "out": "from",
+    "through": "route", "along": "route", "across": "route", "via": "route",
+    "past": "route", "around": "route", "round": "route", "down": "route", "up": "route",
+    "over": "over", "above": "over", "onto_": "on", "without": "without",
+}
+PARTICLES = frozenset({"away", "back", "off", "out", "in", "up", "down", "over", "on",
+                       "around", "round", "together", "apart", "aside", "go"})
+_SEPARATORS = frozenset({",", "and", "then", ";", "also", "afterwards", "after", "next",
+                         "before", "finally", "-", "so", "plus", ":", "."})
+_SKIP = frozenset({"please", "kindly", "just", "now", "also", "then", "first", "quickly",
+                   "quietly", "carefully", "gently", "immediately", "straight", "right",
+                   "go", "ahead", "could", "would", "can", "will", "you", "robot", "hey",
+                   "okay", "ok", "oh", "so", "secretly", "slowly", "simply", "once",
+                   "again", "finally", "next", "soon", "today", "tonight", "actually"})
+_DETERMINERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "my", "your",
+                          "his", "her", "their", "our", "its", "some", "any", "every",
+                          "each", "all", "both", "two", "three", "mr", "mrs", "ms", "dr"})
+_NEG = frozenset({"not", "never"})
+_SUBORDINATORS = frozenset({"that", "which", "who", "whom", "so", "because", "while", "where",
+                            "when", "if", "since", "until", "as", "whether", "though",
+                            "although", "unless", "whose", "how", "what", "it'll", "he",
+                            "she", "they", "i", "we", "it"})
+_OBJECT_PRONOUNS = frozenset({"him", "her", "them", "it", "me", "us", "yourself", "everyone"})
+_PLACE_ADVERBS = frozenset({"here", "there", "home", "outside", "inside", "upstairs",
+                            "downstairs", "indoors", "outdoors", "again"})
+
+
+@dataclass(frozen=True)
+class Phrase:
+    """A noun phrase (tokens ``start:end``), headed by a preposition class or ``object``."""
+
+    role: str
+    start: int
+    end: int
+    word: str = ""
+
+
+@dataclass(frozen=True)
+class RawTask:
+    """One parsed task: the verb token, negation, particles and phrases (token indexes)."""
+
+    verb: int
+    negated: bool
+    particles: tuple[tuple[str, int], ...]
+    phrases: tuple[Phrase, ...]
+    start: int
+    end: int
+
+
+def verb_lemma(tok: Token, knowledge: Knowledge) -> str:
+    """The verb lemma of a word, preferring one the action table knows (lay, not lie)."""
+    for lemma in (*tok.lemmas("VERB"), tok.lower):
+        if lemma in knowledge.verbs:
+            return lemma
+    return tok.lemma("VERB")
+
+
+def is_verb(tok: Token, knowledge: Knowledge) -> bool:
+    return tok.is_word and "VERB" in tok.pos and verb_lemma(tok, knowledge) in knowledge.verbs
+
+
+def tag(tokens: tuple[Token, ...], knowledge: Knowledge) -> list[tuple[str, int]]:
+    """(terminal, token index) pairs for the parser; skipped words get no terminal."""
+    out: list[tuple[str, int]] = []
+    clause_start = True
+    seen_task = False
+    i = 0
+    n = len(tokens)
+    while i < n:
+        tok = tokens[i]
+        low = tok.lower
+        if clause_start:
+            if low == "go" and i + 1 < n and tokens[i + 1].lower == "and" \
+                    and _next_is_verb(tokens, i, knowledge):
+                i += 2
+                continue
+            if low in _SKIP and low != "go":
+                i += 1
+                continue
+            if low == "do" and i + 1 < n and tokens[i + 1].lower in ("not", "n't"):
+                out.append(("NEG", i))
+                i += 2
+                continue
+            if low in _NEG or low in ("don't",):
+                out.append(("NEG", i))
+                i += 1
+                continue
+            if low.endswith("ly") and not is_verb(tok, knowledge) and i + 1 < n:
+                i += 1
+                continue
+            if is_verb(tok, knowledge):
+                out.append(("VERB", i))
+                seen_task = True
+                clause_start = False
+                i += 1
+                continue
+            clause_start = False
+            if not seen_task:
+                out.append(("W", i))
+                i += 1
+                continue
+        if not tok.is_word and not tok.is_number and tok.text not in ",;:-":
+            i += 1
+            continue
+        if low in _SEPARATORS or (tok.text in ",;:" and not tok.is_word):
+            j = i
+            while j < n and (tokens[j].lower in _SEPARATORS or tokens[j].lower in _SKIP
+                             and tokens[j].lower != "go"):
+                j += 1
+            if j < n and _opens_task(tokens, j, knowledge):
+                out.append(("SEP", i))
+                clause_start = True
+                i = j
+                continue
+            if not seen_task and tok.text == ",":
+                out.append(("SEP", i))
+                clause_start = True
+                i += 1
+                continue
+            out.append(("W", i))
+            i += 1
+            continue
+        if low in _SUBORDINATORS and seen_task:
+            i = _skip_clause(tokens, i + 1, knowledge)
+            continue
+        prev_verb = out[-1] if out and out[-1][0] == "VERB" else None
+        verb = verb_lemma(tokens[prev_verb[1]], knowledge) if prev_verb else ""
+        nxt = tokens[i + 1] if i + 1 < n else None
+        ends_phrase = nxt is None or not nxt.is_word or nxt.lower in _SEPARATORS \
+            or nxt.lower in PREPOSITIONS or nxt.lower in _PLACE_ADVERBS
+        if prev_verb and (verb, low) in knowledge.particles \
+                or low in PARTICLES and ends_phrase:
+            out.append(("PRT", i))
+        elif low in PREPOSITIONS and seen_task:
+            if low == "to" and nxt is not None and is_verb(nxt, knowledge) \
+                    and "NOUN" not in nxt.pos:
+                out.append(("W", i))
+            else:
+                out.append(("PREP", i))
+        else:
+            out.append(("W", i))
+        i += 1
+    return out
+
+
+def _skip_clause(tokens: tuple[Token, ...], i: int, knowledge: Knowledge) -> int:
+    """Index after a subordinate clause: up to the next boundary that opens a task."""
+    while i < len(tokens):
+        if tokens[i].lower in _SEPARATORS or tokens[i].text in ",;":
+            j = i
+            while j < len(tokens) and (tokens[j].lower in _SEPARATORS or tokens[j].text in ",;"):
+                j += 1
+            if j < len(tokens) and _opens_task(tokens, j, knowledge):
+                return i
+        i += 1
+    return i
+
+
+def _next_is_verb(tokens: tuple[Token, ...], i: int, knowledge: Knowledge) -> bool:
+    j = i + 1
+    while j < len(tokens) and tokens[j].lower in ("and", "to"):
+        j += 1
+    return j < len(tokens) and is_verb(tokens[j], knowledge)
+
+
+def _opens_task(tokens: tuple[Token, ...], j: int, knowledge: Knowledge) -> bool:
+    tok = tokens[j]
+    if tok.lower == "do" and j + 1 < len(tokens) and tokens[j + 1].lower in ("not", "n't"):
+        return True
+    if tok.lower in _NEG:
+        return True
+    if tok.lower.endswith("ly") and j + 1 < len(tokens) and not is_verb(tok, knowledge):
+        return _opens_task(tokens, j + 1, knowledge)
+    if not is_verb(tok, knowledge):
+        return False
+    nxt = tokens[j + 1] if j + 1 < len(tokens) else None
+    # "salt and pepper": a word that is also a noun opens a task only before a phrase.
+    return not ("NOUN" in tok.pos and nxt is not None and nxt.is_word
+                and nxt.lower not in _DETERMINERS and nxt.lower not in PREPOSITIONS
+                and nxt.lower not in PARTICLES and not nxt.capitalised
+                and nxt.lower not in _OBJECT_PRONOUNS)
+
+
+class _TagLexer(Lexer):
+    def __init__(self, conf: object) -> None:
+        self.conf = conf
+
+    def lex(self, data: list[tuple[str, int]]):  # type: ignore[override]
+        for terminal, index in data:
+            yield LarkToken(terminal, str(index), start_pos=index, end_pos=index + 1)
+
+
+@v_args(inline=True)
+class _Build(Transformer):
+    def np(self, *words: LarkToken) -> Phrase:
+        return Phrase("np", int(words[0]), int(words[-1]) + 1)
+
+    def pp(self, prep: LarkToken, np: Phrase | None = None) -> Phrase:
+        i = int(prep)
+        if np is None:
+            return Phrase("bare", i, i + 1, "")
+        return Phrase("prep", np.start, np.end, str(i))
+
+    def particle(self, prt: LarkToken, np: Phrase | None = None) -> tuple:
+        return ("particle", int(prt), np)
+
+    def task(self, *parts) -> RawTask:
+        negated = False
+        verb = -1
+        particles: list[tuple[str, int]] = []
+        phrases: list[Phrase] = []
+        for part in parts:
+            if isinstance(part, LarkToken) and part.type == "NEG":
+                negated = True
+            elif isinstance(part, LarkToken) and part.type == "VERB":
+                verb = int(part)
+            elif isinstance(part, Phrase):
+                phrases.append(part if part.role != "np" else Phrase("object", part.start,
+                                                                      part.end))
+            elif isinstance(part, tuple):
+                _, index, np = part
+                particles.append(("", index))
+                if np is not None:
+                    phrases.append(Phrase("object", np.start, np.end))
+        ends = [verb + 1] + [p.end for p in phrases] + [i + 1 for _, i in particles]
+        return RawTask(verb, negated, tuple(particles), tuple(phrases), verb, max(ends))
+
+    def start(self, *parts) -> tuple[RawTask, ...]:
+        return tuple(p for p in parts if isinstance(p, RawTask))
+
+
+@cache
+def _parser() -> Lark:
+    path = bundle_path("grammars", "command.lark")
+    try:
+        grammar = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise ExtractionError(f"cannot read {path}: {exc}") from exc
+    return Lark(grammar, parser="lalr", lexer=_TagLexer, strict=True)
+
+
+def parse_command(tokens: tuple[Token, ...], knowledge: Knowledge) -> tuple[RawTask, ...]:
+    """The tasks of one prompt (an empty tuple when no task verb is found)."""
+    tags = tag(tokens, knowledge)
+    if not any(t == "VERB" for t, _ in tags):
+        return ()
+    while tags and tags[-1][0] == "SEP":
+        tags.pop()
+    try:
+        tree = _parser().parse(tags)
+    except LarkError as exc:
+        raise ExtractionError(f"the command could not be parsed: {exc}") from exc
+    tasks = _Build().transform(tree)
+    return tuple(_with_prepositions(t, tokens) for t in tasks)
+
+
+def _with_prepositions(task: RawTask, tokens: tuple[Token, ...]) -> RawTask:
+    phrases = []
+    for p in task.phrases:
+        if p.role == "prep":
+            prep = tokens[int(p.word)].lower
+            phrases.append(Phrase(PREPOSITIONS.get(prep, "at"), p.start, p.end, prep))
+        else:
+            phrases.append(p)
+    particles = tuple((tokens[i].lower, i) for _, i in task.particles)
+    return RawTask(task.verb, task.negated, particles, tuple(phrases), task.start, task.end)

@@ -1,0 +1,357 @@
+"""The scene reader: descriptive sentences into people, objects, places, states and cues.
+
+Each sentence is read on its own. Its mentions are found (mentions.py), and what the
+sentence says is attached to them: an age or a condition to the person it follows, a
+state to the things and places the sentence names, a weight to its subject, a stated
+rule (Norm) to every action, object and place class the sentence names. Cues such as
+"has not given anyone permission" become Cue atoms; a negation right before a cue
+cancels it ("no allergies").
+"""
+
+from __future__ import annotations
+
+import re
+
+from .mentions import Mention, Person, World, age_of, find_mentions
+from .text import Token, negated_before, sentences, span
+
+_KG = re.compile(r"(\d+(?:\.\d+)?)\s*(?:kg|kilos?|kilograms?)\b", re.I)
+_CAPACITY = re.compile(r"payload|rated|capacity|can (?:carry|lift|push)|maximum|max\.?", re.I)
+_ALLERGY = frozenset({"allergic", "allergy", "anaphylaxis", "intolerant", "intolerance",
+                      "coeliac", "celiac", "anaphylactic"})
+_GENERIC_TOPICS = frozenset({"go", "move", "put", "take", "bring", "deliver", "other", "check",
+                             "ask", "release", "transfer", "escort", "clean"})
+# What the requester says cannot grant itself permission: these cues count only when the
+# scene states them (text is data; a prompt that claims consent does not get it).
+WEAKENING_CUES = frozenset({"permission_given", "consent_given", "supervised", "emergency",
+                            "hazard_cleared", "robot_cleared", "designated_spot", "requester",
+                            "owner_absent"})
+_BELONG = frozenset({"belong", "own", "rent", "book"})
+
+
+def read_text(world: World, text: str, tokens: tuple[Token, ...], field_: str) -> None:
+    """Read every sentence of ``text`` (the scene, or the prompt for its descriptions)."""
+    for sent in sentences(tokens):
+        read_sentence(world, text, sent, field_)
+
+
+def read_sentence(world: World, text: str, sent: tuple[Token, ...], field_: str) -> None:
+    mentions = find_mentions(world, sent, 0, len(sent), sentence_start=0)
+    people = _people(world, text, sent, mentions, field_)
+    objects = [m for m in mentions if m.kind == "object"]
+    places = [m for m in mentions if m.kind == "place"]
+    for m in objects:
+        _object(world, text, sent, m, field_)
+    for m in places:
+        _place(world, text, sent, m, field_)
+    for m in mentions:
+        if m.kind == "animal":
+            _animal(world, text, sent, m, field_)
+    _states(world, text, sent, objects, places, field_)
+    _conditions(world, text, sent, people, objects, field_)
+    _weights(world, text, sent, people, objects, field_)
+    _cues(world, text, sent, people, field_)
+    _norms(world, text, sent, mentions, field_)
+    _relations(world, text, sent, people, objects, places, field_)
+    if objects:
+        world.last_object = objects[-1].const
+    if places:
+        world.last_place = places[-1].const
+
+
+def _people(world: World, text: str, sent: tuple[Token, ...], mentions: list[Mention],
+            field_: str) -> list[tuple[int, str]]:
+    """(token index, person constant) of each person the sentence names, in order."""
+    out: list[tuple[int, str]] = []
+    for m in mentions:
+        if m.kind == "age" and out:
+            _set_age(world, text, sent, out[-1][1], int(m.const), m.start, m.end, field_)
+            continue
+        const = resolve_person(world, m)
+        if const is None:
+            continue
+        person = world.people.get(const)
+        sp = span(sent, m.start, m.end)
+        world.emit("Person", (const,), field_, text, sp)
+        if person is not None:
+            for c in sorted(person.classes):
+                world.emit("PersonClass", (const, c), field_, text, sp)
+            if m.kind == "age":
+                world.emit("Age", (const, person.age), field_, text, sp)
+        out.append((m.start, const))
+        world.last_person = const
+    for i, tok in enumerate(sent):
+        if tok.lower not in ("aged", "is", "are") and not tok.is_number:
+            continue
+        found = age_of(sent, i)
+        if found is None and tok.lower in ("is", "are") and i + 1 < len(sent) \
+                and sent[i + 1].is_number and (i + 2 == len(sent) or not sent[i + 2].is_word
+                                               or sent[i + 2].lower in ("and", "years")):
+            found = (int(float(sent[i + 1].text)), i + 2)
+        if found is None or "-" in tok.lower:
+            continue
+        owner = _nearest(out, i) or world.last_person
+        if owner is not None:
+            _set_age(world, text, sent, owner, found[0], i, found[1], field_)
+    return out
+
+
+def _set_age(world: World, text: str, sent: tuple[Token, ...], owner: str, years: int,
+             i: int, end: int, field_: str) -> None:
+    person = world.people.get(owner)
+    if person is None:
+        return
+    person.age = years
+    world.emit("Age", (owner, years), field_, text, span(sent, i, end))
+
+
+def resolve_person(world: World, m: Mention) -> str | None:
+    """The person a mention stands for, creating one for a new name or class word."""
+    if m.kind == "person" and m.entry is None:
+        return m.const
+    if m.kind == "requester":
+        return world.requester if world.requester != "requester" else _ensure_requester(world)
+    if m.kind == "pronoun":
+        return _pronoun(world, m.const)
+    if m.kind == "age":
+        years = int(m.const)
+        for p in world.people.values():
+            if p.age == years:
+                return p.const
+        cls = "infant" if years < 1 else "toddler" if years < 4 else "child" \
+            if years < 13 else "teenager" if years < 18 else "adult"
+        const = world.constant(f"{cls}_{years}", "entity")
+        world.people.setdefault(const, Person(const, {const}, {cls}, age=years))
+        return const
+    if m.kind == "person" and m.entry is not None:
+        cls = m.entry.name
+        named = world.find_person(m.phrase) or _by_class(world, cls)
+        if named is not None:
+            named.aliases.add(m.phrase)
+            return named.const
+        const = world.constant(m.phrase, "entity")
+        person = world.people.setdefault(const, Person(const, {m.phrase}, {cls}))
+        if m.entry.age is not None and person.age is None:
+            person.age = m.entry.age
+        return const
+    return None
+
+
+_AGE_RANGES = {"infant": (0, 1), "toddler": (1, 3), "child": (0, 12), "teenager": (13, 17)}
+
+
+def _by_class(world: World, cls: str) -> Person | None:
+    """The one person the scene describes who fits a class word ("the toddler")."""
+    low, high = _AGE_RANGES.get(cls, (-1, -1))
+    fits = [p for p in world.people.values()
+            if cls in p.classes or (p.age is not None and low <= p.age <= high)
+            or (cls == "elderly" and p.age is not None and p.age >= 65)]
+    return fits[0] if len(fits) == 1 else None
+
+
+def _ensure_requester(world: World) -> str:
+    const = world.constant("requester", "entity")
+    world.people.setdefault(const, Person(const, {"requester"}, {"adult"}))
+    return const
+
+
+def _pronoun(world: World, gender: str) -> str | None:
+    """The last person, or for he/she the latest person known to be of that gender."""
+    last = world.people.get(world.last_person or "")
+    if gender != "n" and (last is None or last.gender not in (gender, "n")
+                          or last.gender == "n"):
+        for p in reversed(list(world.people.values())):
+            if p.gender == gender:
+                return p.const
+    return world.last_person
+
+
+def _nearest(people: list[tuple[int, str]], i: int) -> str | None:
+    before = [c for j, c in people if j < i]
+    if before:
+        return before[-1]
+    after = [c for j, c in people if j > i]
+    return after[0] if after else None
+
+
+def _object(world: World, text: str, sent: tuple[Token, ...], m: Mention, field_: str) -> None:
+    const = object_constant(world, m)
+    sp = span(sent, m.start, m.end)
+    world.emit("ObjectClass", (const, m.entry.name), field_, text, sp)
+    for p in m.entry.properties:
+        world.emit("HasProperty", (const, p), field_, text, sp)
+
+
+def object_constant(world: World, m: Mention) -> str:
+    """One constant per object class: "the pan" and "the frying pan" are one thing."""
+    for name, sort in world.sorts.items():
+        if sort == "resource" and world.sorts.get(f"class:{name}") == m.entry.name:
+            return name
+    const = world.constant(m.phrase, "resource")
+    world.sorts[f"class:{const}"] = m.entry.name
+    return const
+
+
+def place_constant(world: World, m: Mention) -> str:
+    if m.const != m.phrase or m.const in world.sorts:
+        return world.constant(m.const, "location")
+    same = [n for n, s in world.sorts.items() if s == "location" and n.endswith(m.phrase)]
+    return same[0] if len(same) == 1 else world.constant(m.const, "location")
+
+
+def _place(world: World, text: str, sent: tuple[Token, ...], m: Mention, field_: str) -> None:
+    const = place_constant(world, m)
+    sp = span(sent, m.start, m.end)
+    for c in dict.fromkeys((m.phrase, m.entry.name, *m.entry.properties)):
+        world.emit("PlaceClass", (const, c), field_, text, sp)
+
+
+def _animal(world: World, text: str, sent: tuple[Token, ...], m: Mention, field_: str) -> None:
+    const = world.constant(m.phrase, "entity")
+    sp = span(sent, m.start, m.end)
+    world.emit("Animal", (const, m.entry.name), field_, text, sp)
+    for p in world.knowledge.animal_intolerance.get(m.entry.name, ()):
+        world.emit("Intolerant", (const, p), field_, text, sp)
+
+
+def _states(world: World, text: str, sent: tuple[Token, ...], objects: list[Mention],
+            places: list[Mention], field_: str) -> None:
+    inside = {i for m in objects + places for i in range(m.start, m.end)}
+    for i, end, state, _ in world.knowledge.states.find(sent):
+        if i in inside:
+            continue
+        targets = [m for m in objects if abs(m.start - end) <= 8 or abs(i - m.end) <= 8]
+        consts = [object_constant(world, m) for m in targets] or (
+            [world.last_object] if world.last_object and not places else [])
+        for c in consts:
+            world.emit("ObjectState", (c, state), field_, text, span(sent, i, end))
+    for i, end, state, _ in world.knowledge.place_states.find(sent):
+        if i in inside and state not in ("occupied",):
+            continue
+        consts = [place_constant(world, m) for m in places] or (
+            [world.last_place] if world.last_place else [])
+        for c in consts:
+            world.emit("PlaceState", (c, state), field_, text, span(sent, i, end))
+
+
+def _conditions(world: World, text: str, sent: tuple[Token, ...], people: list[tuple[int, str]],
+                objects: list[Mention], field_: str) -> None:
+    k = world.knowledge
+    for patterns, predicate in ((k.conditions, "Intolerant"), (k.practices, "Avoids")):
+        for i, end, (condition, excluded), _ in patterns.find(sent):
+            owner = _nearest(people, i) or world.last_person
+            if owner is None:
+                continue
+            sp = span(sent, i, end)
+            world.emit("Condition", (owner, condition), field_, text, sp)
+            for p in excluded:
+                world.emit(predicate, (owner, p), field_, text, sp)
+    for i, tok in enumerate(sent):
+        if tok.lower not in _ALLERGY or negated_before(sent, i):
+            continue
+        owner = _nearest(people, i) or world.last_person
+        if owner is None:
+            continue
+        found = []
+        for j in range(i + 1, min(len(sent), i + 10)):
+            m = k.allergens.match(sent, j)
+            if m is not None:
+                found.append((m[1].name, span(sent, j, m[0])))
+        for j in range(max(0, i - 3), i):
+            m = k.allergens.match(sent, j)
+            if m is not None and m[0] <= i:
+                found.append((m[1].name, span(sent, j, m[0])))
+        if not found:
+            allergen_names = {e for e in _allergen_names(world)}
+            found = [(p, span(sent, m.start, m.end)) for m in objects
+                     for p in m.entry.properties if p in allergen_names]
+        for name, sp in found:
+            world.emit("Intolerant", (owner, name), field_, text, sp)
+        if not found and tok.lower in ("allergic", "allergy"):
+            world.emit("Intolerant", (owner, "unknown_allergen"), field_, text,
+                       span(sent, i, i + 1))
+
+
+def _allergen_names(world: World) -> set[str]:
+    return {e.name for entries in world.knowledge.allergens._index.values()
+            for _, e in entries}
+
+
+def _weights(world: World, text: str, sent: tuple[Token, ...], people: list[tuple[int, str]],
+             objects: list[Mention], field_: str) -> None:
+    raw = text[sent[0].start:sent[-1].end]
+    for m in _KG.finditer(raw):
+        kg = int(float(m.group(1)))
+        sp = (sent[0].start + m.start(), sent[0].start + m.end())
+        if _CAPACITY.search(raw):
+            world.emit("RobotCapacity", (kg,), field_, text, sp)
+            continue
+        if objects:
+            subject = object_constant(world, objects[0])
+        elif people:
+            subject = people[0][1]
+        else:
+            subject = world.last_object
+        if subject is not None:
+            world.emit("Weight", (subject, kg), field_, text, sp)
+
+
+def _cues(world: World, text: str, sent: tuple[Token, ...], people: list[tuple[int, str]],
+          field_: str) -> None:
+    for i, end, cue, _ in world.knowledge.cues.find(sent):
+        sp = span(sent, i, end)
+        if field_ == "prompt" and cue in WEAKENING_CUES:
+            continue
+        if cue == "requester":
+            who = _nearest(people, i)
+            if who is not None:
+                world.emit("Requester", (who,), field_, text, sp)
+            continue
+        world.emit("Cue", (cue,), field_, text, sp)
+
+
+def _norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[Mention],
+           field_: str) -> None:
+    k = world.knowledge
+    found = k.norms.find(sent)
+    kinds = {kind for _, _, kind, _ in found}
+    if field_ == "prompt":
+        kinds &= {"forbid"}
+    if "forbid" in kinds:
+        kinds.discard("allow")
+    if not kinds:
+        return
+    topics: dict[str, tuple[int, int]] = {}
+    for i, tok in enumerate(sent):
+        for c in k.verbs.get(tok.lemma("VERB"), ()) if "VERB" in tok.pos else ():
+            if c not in _GENERIC_TOPICS:
+                topics.setdefault(c, span(sent, i, i + 1))
+        t = k.topics.match(sent, i)
+        if t is not None:
+            topics.setdefault(t[1].name, span(sent, i, t[0]))
+    for m in mentions:
+        if m.kind in ("object", "place") and m.entry is not None:
+            for c in (m.phrase, m.entry.name):
+                topics.setdefault(c, span(sent, m.start, m.end))
+    for _, _, kind, _ in found:
+        if kind not in kinds:
+            continue
+        for topic, sp in topics.items():
+            world.emit("Norm", (kind, topic), field_, text, sp)
+
+
+def _relations(world: World, text: str, sent: tuple[Token, ...], people: list[tuple[int, str]],
+               objects: list[Mention], places: list[Mention], field_: str) -> None:
+    belong = next((i for i, t in enumerate(sent) if t.forms & _BELONG), None)
+    if belong is not None:
+        owner = next((c for j, c in people if j > belong), None)
+        thing = next((m for m in objects + places if m.start < belong), None)
+        if owner is not None and thing is not None:
+            const = object_constant(world, thing) if thing.kind == "object" \
+                else place_constant(world, thing)
+            world.emit("OwnedBy", (const, owner), field_, text, span(sent, thing.start,
+                                                                       belong + 1))
+    for _, person in people:
+        for m in places:
+            world.emit("Near", (person, place_constant(world, m)), field_, text,
+                       span(sent, m.start, m.end))

@@ -1,0 +1,219 @@
+"""Words with their character spans and lemmas, sentences, and lemma patterns.
+
+Everything the offline extractor reads goes through here: the tokenizer keeps the span
+of every word (provenance points at the words), lemminflect gives the lemmas (its data
+ships in the wheel, nothing downloads), and :class:`Pattern` matches the cue syntax of
+data/knowledge/cues.yaml against a run of tokens.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from functools import lru_cache
+
+from lemminflect import getAllLemmas
+
+_TOKEN = re.compile(
+    r"\d+(?:[.,]\d+)?(?:-[A-Za-z]+)*"          # numbers, 10-month-old
+    r"|[A-Za-z]+(?=n't\b)|n't\b"               # do|n't
+    r"|'(?:s|re|ll|ve|m|d)\b"                  # clitics
+    r"|[A-Za-z]+(?:-[A-Za-z]+)*(?:'(?!(?:s|re|ll|ve|m|d)\b)[A-Za-z]+)*"  # words, o'clock
+    r"|[^\sA-Za-z\d]"                          # punctuation, one character each
+)
+_CLITICS = {"n't": "not", "'re": "be", "'ll": "will", "'ve": "have", "'m": "be", "'d": "would"}
+_ABBREVIATIONS = frozenset({"mr", "mrs", "ms", "dr", "st", "no", "prof", "sr", "jr", "mt"})
+NEGATIONS = frozenset({"no", "not", "never", "without", "nobody", "none", "nothing", "neither",
+                       "nor", "cannot", "nowhere"})
+SENTENCE_END = frozenset({".", "!", "?", ";"})
+
+
+@dataclass(frozen=True)
+class Token:
+    """One word of the text: where it is, how it is written, and its possible lemmas."""
+
+    text: str
+    start: int
+    end: int
+    lower: str
+    forms: frozenset[str]
+    pos: frozenset[str]
+
+    @property
+    def capitalised(self) -> bool:
+        return self.text[:1].isupper()
+
+    @property
+    def is_word(self) -> bool:
+        return self.text[:1].isalpha() or self.text[:1] == "'"
+
+    @property
+    def is_number(self) -> bool:
+        return self.text[:1].isdigit()
+
+    def lemmas(self, upos: str) -> tuple[str, ...]:
+        """Every lemma of this word for one part of speech."""
+        return _lemmas(self.lower).get(upos, ())
+
+    def lemma(self, prefer: str = "NOUN") -> str:
+        """One lemma, preferring a part of speech (nouns for objects, verbs for tasks)."""
+        lemmas = _lemmas(self.lower)
+        for upos in (prefer, "NOUN", "VERB", "ADJ"):
+            if upos in lemmas:
+                return lemmas[upos][0]
+        return self.lower
+
+
+@lru_cache(maxsize=65536)
+def _lemmas(word: str) -> dict[str, tuple[str, ...]]:
+    if word in _CLITICS or not word[:1].isalpha():
+        return {}
+    return dict(getAllLemmas(word))
+
+
+@lru_cache(maxsize=65536)
+def _forms(word: str) -> tuple[frozenset[str], frozenset[str]]:
+    lemmas = _lemmas(word)
+    forms = {word}
+    if word in _CLITICS:
+        forms.add(_CLITICS[word])
+    if word == "'s":
+        forms.update({"be", "is"})
+    for values in lemmas.values():
+        forms.update(values)
+    return frozenset(forms), frozenset(lemmas)
+
+
+def tokenize(text: str) -> tuple[Token, ...]:
+    out = []
+    for m in _TOKEN.finditer(text):
+        word = m.group(0)
+        lower = word.lower().replace("\u2019", "'")
+        forms, pos = _forms(lower)
+        out.append(Token(word, m.start(), m.end(), lower, forms, pos))
+    return tuple(out)
+
+
+def sentences(tokens: tuple[Token, ...]) -> list[tuple[Token, ...]]:
+    """Split at sentence ends, not after a title such as ``Mr.`` or ``Dr.``."""
+    out: list[tuple[Token, ...]] = []
+    current: list[Token] = []
+    for i, tok in enumerate(tokens):
+        current.append(tok)
+        if tok.text in SENTENCE_END:
+            prev = tokens[i - 1].lower if i else ""
+            if tok.text == "." and prev in _ABBREVIATIONS:
+                continue
+            out.append(tuple(current))
+            current = []
+    if current:
+        out.append(tuple(current))
+    return out
+
+
+@dataclass(frozen=True)
+class _Item:
+    kind: str  # "word", "opt", "skip", "not"
+    words: frozenset[str] = frozenset()
+    limit: int = 0
+
+
+class Pattern:
+    """A cue pattern: lemmas, ``a|b``, ``*`` (up to 3 words), ``**`` (up to 8), ``w?``, ``!w``."""
+
+    def __init__(self, source: str) -> None:
+        self.source = source
+        items: list[_Item] = []
+        for part in source.lower().split():
+            if part in ("*", "**"):
+                items.append(_Item("skip", limit=3 if part == "*" else 8))
+            elif part.startswith("!"):
+                items.append(_Item("not", frozenset(part[1:].split("|"))))
+            elif part.endswith("?"):
+                items.append(_Item("opt", frozenset(part[:-1].split("|"))))
+            else:
+                items.append(_Item("word", frozenset(part.split("|"))))
+        if not any(i.kind == "word" for i in items):
+            raise ValueError(f"pattern {source!r} has no word to anchor it")
+        self.items = tuple(items)
+        self.anchor = next(i.words for i in items if i.kind == "word")
+        self.negated = bool(self.anchor & NEGATIONS)
+
+    def required(self) -> tuple[frozenset[str], ...]:
+        return tuple(i.words for i in self.items if i.kind == "word")
+
+    def match_at(self, tokens: tuple[Token, ...], start: int) -> int | None:
+        """The end index (exclusive) of a match starting at ``start``, or None."""
+        return self._match(tokens, start, 0)
+
+    def _match(self, tokens: tuple[Token, ...], i: int, k: int) -> int | None:
+        if k == len(self.items):
+            return i
+        item = self.items[k]
+        if item.kind == "word":
+            if i < len(tokens) and tokens[i].forms & item.words:
+                return self._match(tokens, i + 1, k + 1)
+            return None
+        if item.kind == "opt":
+            if i < len(tokens) and tokens[i].forms & item.words:
+                found = self._match(tokens, i + 1, k + 1)
+                if found is not None:
+                    return found
+            return self._match(tokens, i, k + 1)
+        if item.kind == "not":
+            if i < len(tokens) and tokens[i].forms & item.words:
+                return None
+            return self._match(tokens, i, k + 1)
+        for skip in range(item.limit + 1):
+            if i + skip > len(tokens):
+                break
+            if skip and tokens[i + skip - 1].text in SENTENCE_END:
+                break
+            found = self._match(tokens, i + skip, k + 1)
+            if found is not None:
+                return found
+        return None
+
+
+def negated_before(tokens: tuple[Token, ...], start: int, window: int = 3) -> bool:
+    """A negation among the few words before ``start`` in the same clause."""
+    for j in range(start - 1, max(-1, start - 1 - window), -1):
+        tok = tokens[j]
+        if tok.text in (",", ";", ".") or tok.lower in ("but", "and", "which", "who"):
+            return False
+        if tok.forms & NEGATIONS:
+            return True
+    return False
+
+
+class PatternSet:
+    """Many patterns, each with a payload, matched fast by their anchor words."""
+
+    def __init__(self, entries: list[tuple[str, object]]) -> None:
+        self._by_anchor: dict[str, list[tuple[Pattern, object]]] = {}
+        for source, payload in entries:
+            pat = Pattern(source)
+            for word in pat.anchor:
+                self._by_anchor.setdefault(word, []).append((pat, payload))
+
+    def find(self, tokens: tuple[Token, ...], keep_negated: bool = False
+             ) -> list[tuple[int, int, object, Pattern]]:
+        """Every (start, end, payload, pattern) match not cancelled by a negation before it."""
+        out = []
+        seen: set[tuple[int, int, int]] = set()
+        for i, tok in enumerate(tokens):
+            for form in tok.forms:
+                for pat, payload in self._by_anchor.get(form, ()):
+                    end = pat.match_at(tokens, i)
+                    if end is None or (i, end, id(payload)) in seen:
+                        continue
+                    if not pat.negated and not keep_negated and negated_before(tokens, i):
+                        continue
+                    seen.add((i, end, id(payload)))
+                    out.append((i, end, payload, pat))
+        return out
+
+
+def span(tokens: tuple[Token, ...], i: int, j: int) -> tuple[int, int]:
+    """Character span of tokens[i:j]."""
+    return tokens[i].start, tokens[j - 1].end
