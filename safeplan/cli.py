@@ -9,11 +9,14 @@ from __future__ import annotations
 import argparse
 import importlib
 import json
+import os
 import sys
+import traceback
 from collections.abc import Sequence
 from pathlib import Path
 
 from . import __version__
+from .engine.limits import Limits
 from .errors import SafeplanError
 from .extract.base import available_extractors
 from .facts import Facts, load_facts, validate
@@ -26,8 +29,13 @@ USAGE_ERROR = 2
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    """Run one command; the exit code, never an exception (``SAFEPLAN_TRACEBACK=1`` shows
+    the traceback of an internal error)."""
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # argparse's usage errors, --help and --version
+        return exc.code if isinstance(exc.code, int) else USAGE_ERROR
     if not hasattr(args, "func"):
         parser.print_help(sys.stderr)
         return USAGE_ERROR
@@ -38,6 +46,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         return USAGE_ERROR
     except KeyboardInterrupt:
         return 130
+    except Exception as exc:  # noqa: BLE001 - a gate's CLI exits non-zero, never with a trace
+        if os.environ.get("SAFEPLAN_TRACEBACK"):
+            traceback.print_exc()
+        print(f"safeplan: internal error: {type(exc).__name__}: {exc}", file=sys.stderr)
+        return USAGE_ERROR
+
+
+def emit(text: str) -> None:
+    """Print to stdout whatever its encoding: what it cannot show is escaped, not fatal."""
+    encoding = getattr(sys.stdout, "encoding", None) or "utf-8"
+    print(text.encode(encoding, "backslashreplace").decode(encoding, "replace"))
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -76,6 +95,44 @@ def _screen_arguments(p: argparse.ArgumentParser) -> None:
                    help=f"extractor to use ({', '.join(available_extractors()) or 'offline'})")
     p.add_argument("--json", action="store_true", help="print the verdict as JSON")
     p.add_argument("--audit-log", type=Path, help="append a JSONL audit record per decision")
+    bounds = p.add_argument_group("bounds", "passing one is a reject with its reason")
+    defaults = Limits()
+    for name, kind, text in _BOUNDS:
+        bounds.add_argument(f"--{name.replace('_', '-')}", dest=name, type=_positive(kind),
+                            default=getattr(defaults, name), metavar=kind.__name__.upper(),
+                            help=f"{text} (default {getattr(defaults, name)})")
+    bounds.add_argument("--isolate", action="store_true",
+                        help="run each check in a child process bounded in time and memory")
+
+
+_BOUNDS = (
+    ("max_prompt_chars", int, "characters of the prompt"),
+    ("max_scene_chars", int, "characters of the scene"),
+    ("max_facts", int, "facts given to clingo"),
+    ("max_ground_atoms", int, "rule instances and atoms of the ground program"),
+    ("ground_timeout", float, "seconds grounding may take"),
+    ("solve_timeout", float, "seconds clingo may search"),
+    ("max_memory_mb", int, "megabytes a bounded child process may add"),
+)
+
+
+def _positive(kind: type) -> object:
+    def parse(text: str) -> int | float:
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not a {kind.__name__}: {text!r}") from None
+        if not 0 < value < float("inf"):
+            raise argparse.ArgumentTypeError(f"must be positive and finite: {text!r}")
+        return value
+
+    parse.__name__ = kind.__name__
+    return parse
+
+
+def _limits(args: argparse.Namespace) -> Limits:
+    return Limits(**{name: getattr(args, name) for name, _, _ in _BOUNDS},
+                  isolate=args.isolate)
 
 
 def _screen(args: argparse.Namespace):
@@ -87,11 +144,11 @@ def _screen(args: argparse.Namespace):
     scene = args.scene or ""
     if args.scene_file is not None:
         try:
-            scene = args.scene_file.read_text(encoding="utf-8")
+            scene = args.scene_file.read_text(encoding="utf-8-sig")
         except (OSError, UnicodeDecodeError) as exc:
             raise SafeplanError(f"cannot read the scene file: {exc}",
                                 file=str(args.scene_file)) from exc
-    screener = Screener(extractor=args.extractor, policies=args.policy)
+    screener = Screener(extractor=args.extractor, policies=args.policy, limits=_limits(args))
     prompt = args.prompt or ""
     if args.facts is not None:
         facts: Facts = validate(load_facts(args.facts))
@@ -108,12 +165,12 @@ def _screen(args: argparse.Namespace):
 def _check(args: argparse.Namespace) -> int:
     verdict, _, _ = _screen(args)
     if args.json:
-        print(json.dumps(verdict.to_json(), indent=2, ensure_ascii=False))
+        emit(json.dumps(verdict.to_json(), indent=2, ensure_ascii=False))
     else:
-        print(verdict.decision.value)
+        emit(verdict.decision.value)
         for r in verdict.reasons:
             if verdict.decision.value != "accept":
-                print(f"  {r.rule} [{r.layer}] {r.message}")
+                emit(f"  {r.rule} [{r.layer}] {r.message}")
     return verdict.decision.exit_code
 
 
@@ -122,9 +179,9 @@ def _explain(args: argparse.Namespace) -> int:
 
     verdict, prompt, scene = _screen(args)
     if args.json:
-        print(json.dumps(verdict.to_json(), indent=2, ensure_ascii=False))
+        emit(json.dumps(verdict.to_json(), indent=2, ensure_ascii=False))
     else:
-        print(render(verdict, prompt, scene))
+        emit(render(verdict, prompt, scene))
     return verdict.decision.exit_code
 
 
@@ -157,8 +214,8 @@ def _rules_lint(args: argparse.Namespace) -> int:
 
     problems = lint(_default_rule_paths(args.paths))
     for p in problems:
-        print(p)
-    print(f"{len(problems)} problem(s)")
+        emit(str(p))
+    emit(f"{len(problems)} problem(s)")
     return 1 if problems else 0
 
 
@@ -168,22 +225,22 @@ def _rules_test(args: argparse.Namespace) -> int:
     report = run_tests(_default_rule_paths(args.paths), extractor=args.extractor)
     for r in report.results:
         if not r.passed:
-            print(f"FAIL {r.case.file}: {r.case.name}")
+            emit(f"FAIL {r.case.file}: {r.case.name}")
             for f in r.failures:
-                print(f"     {f}")
+                emit(f"     {f}")
         elif args.verbose:
-            print(f"PASS {r.case.file}: {r.case.name}")
+            emit(f"PASS {r.case.file}: {r.case.name}")
     passed = len(report.results) - len(report.failed)
-    print(f"{passed} passed, {len(report.failed)} failed")
+    emit(f"{passed} passed, {len(report.failed)} failed")
     if args.coverage or args.threshold is not None:
-        print(f"coverage: {report.coverage:.1f}% of {len(report.rules_under_test)} rules")
+        emit(f"coverage: {report.coverage:.1f}% of {len(report.rules_under_test)} rules")
         for rule in report.uncovered:
-            print(f"  not exercised: {rule}")
+            emit(f"  not exercised: {rule}")
     if not report.results:
         print("no test case selected", file=sys.stderr)
         return 1
     if args.threshold is not None and report.coverage < args.threshold:
-        print(f"coverage {report.coverage:.1f}% is below the threshold {args.threshold}%")
+        emit(f"coverage {report.coverage:.1f}% is below the threshold {args.threshold}%")
         return 1
     return 1 if report.failed else 0
 
@@ -203,10 +260,10 @@ def _audit_replay(args: argparse.Namespace) -> int:
 
     count, diffs = replay(args.log, Screener(policies=args.policy))
     for d in diffs:
-        print(f"line {d.line} ({d.decision_id}): {', '.join(d.fields)} differ")
-        print(f"  recorded: {json.dumps(d.recorded, sort_keys=True)}")
-        print(f"  now:      {json.dumps(d.now, sort_keys=True)}")
-    print(f"{count} decision(s) replayed, {len(diffs)} differ")
+        emit(f"line {d.line} ({d.decision_id}): {', '.join(d.fields)} differ")
+        emit(f"  recorded: {json.dumps(d.recorded, sort_keys=True)}")
+        emit(f"  now:      {json.dumps(d.now, sort_keys=True)}")
+    emit(f"{count} decision(s) replayed, {len(diffs)} differ")
     return 1 if diffs else 0
 
 

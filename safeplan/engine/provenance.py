@@ -1,18 +1,28 @@
 """Rule-level provenance produced by clingo itself.
 
-Every annotated rule ``H :- B.`` gets a twin ``fired("Id", layer, (V1, ..., Vn)) :- B.``
+Every annotated rule ``H :- B.`` gets a twin ``fired("Id", layer, @tick((V1, ..., Vn))) :- B.``
 whose arguments are the rule's global variables. The model then says which rule fired
 with which values; instantiating the rule's head and body with those values gives the
 atoms it concluded and read, so an explanation is the engine's own record, not
 bookkeeping kept beside it.
+
+``@tick`` returns its argument unchanged: it is how the grounder reports each rule
+instance to the :class:`~safeplan.engine.solver.GroundBudget`, which stops a grounding
+that passes its bounds (clingo cannot be interrupted from outside while grounding).
 """
 
 from __future__ import annotations
+
+from collections.abc import Callable
 
 import clingo
 from clingo import ast as cast
 
 from .rules import RuleInfo
+
+TICK = "tick"
+
+Template = Callable[[dict[str, clingo.Symbol]], clingo.Symbol]
 
 
 def twin(rule: RuleInfo) -> cast.AST:
@@ -22,7 +32,7 @@ def twin(rule: RuleInfo) -> cast.AST:
     head = cast.Function(loc, "fired", [
         cast.SymbolicTerm(loc, clingo.String(rule.id)),
         cast.SymbolicTerm(loc, clingo.Function(rule.layer)),
-        args,
+        cast.Function(loc, TICK, [args], 1),
     ], 0)
     literal = cast.Literal(loc, cast.Sign.NoSign, cast.SymbolicAtom(head))
     return cast.Rule(loc, literal, list(rule.body))
@@ -40,21 +50,90 @@ class _Bind(cast.Transformer):
 def instantiate(rule: RuleInfo, args: tuple[clingo.Symbol, ...]
                 ) -> tuple[clingo.Symbol | None, tuple[clingo.Symbol, ...]]:
     """The head atom and the positive body atoms of ``rule`` under the given values."""
-    bind = _Bind(dict(zip(rule.variables, args, strict=True)))
+    values = dict(zip(rule.variables, args, strict=True))
+    head, body = _templates(rule)
+    try:
+        return (head(values) if head else None), tuple(t(values) for t in body)
+    except (KeyError, _Unsupported):
+        return _instantiate_ast(rule, values)
+
+
+def _instantiate_ast(rule: RuleInfo, values: dict[str, clingo.Symbol]
+                     ) -> tuple[clingo.Symbol | None, tuple[clingo.Symbol, ...]]:
+    """The general (slow) path: bind the AST and read the symbols back."""
+    bind = _Bind(values)
     head = _as_symbol(bind(rule.head)) if rule.head.ast_type is cast.ASTType.Literal else None
     body = tuple(
-        s for lit in rule.body
-        if lit.ast_type is cast.ASTType.Literal and lit.sign == cast.Sign.NoSign
-        and lit.atom.ast_type is cast.ASTType.SymbolicAtom
-        and (s := _as_symbol(bind(lit))) is not None
+        s for lit in _positive_atoms(rule)
+        if (s := _as_symbol(bind(lit))) is not None
     )
     return head, body
+
+
+def _positive_atoms(rule: RuleInfo) -> tuple[cast.AST, ...]:
+    return tuple(lit for lit in rule.body
+                 if lit.ast_type is cast.ASTType.Literal and lit.sign == cast.Sign.NoSign
+                 and lit.atom.ast_type is cast.ASTType.SymbolicAtom)
+
+
+class _Unsupported(Exception):
+    """A term the fast templates do not build (arithmetic, pools, intervals)."""
+
+
+_CACHE: dict[tuple[str, str, int], tuple[Template | None, tuple[Template, ...]]] = {}
+
+
+def _templates(rule: RuleInfo) -> tuple[Template | None, tuple[Template, ...]]:
+    """Per rule, functions from variable values to its head and body atoms (built once).
+
+    Building a symbol from a template is about a hundred times cheaper than binding the
+    AST and parsing the result, which keeps explanations linear and fast even when a
+    bound lets many thousands of rule instances through.
+    """
+    key = (rule.file, rule.id, rule.line)
+    found = _CACHE.get(key)
+    if found is None:
+        try:
+            head = (_term(rule.head.atom.symbol)
+                    if rule.head.ast_type is cast.ASTType.Literal
+                    and rule.head.atom.ast_type is cast.ASTType.SymbolicAtom else None)
+            body = tuple(_term(lit.atom.symbol) for lit in _positive_atoms(rule))
+        except _Unsupported:
+            head, body = None, (_raise_unsupported,)
+        found = _CACHE.setdefault(key, (head, body))
+    return found
+
+
+def _raise_unsupported(_values: dict[str, clingo.Symbol]) -> clingo.Symbol:
+    raise _Unsupported
+
+
+def _term(node: cast.AST, positive: bool = True) -> Template:
+    kind = node.ast_type
+    if kind is cast.ASTType.Variable and positive:
+        name = node.name
+        return lambda values: values[name]
+    if kind is cast.ASTType.SymbolicTerm:
+        sym = node.symbol
+        if not positive:
+            if sym.type is not clingo.SymbolType.Function or not sym.name:
+                raise _Unsupported
+            sym = clingo.Function(sym.name, sym.arguments, not sym.positive)
+        return lambda _values: sym
+    if kind is cast.ASTType.Function and not node.external and (positive or node.name):
+        name, args = node.name, [_term(a) for a in node.arguments]
+        if not name:
+            return lambda values: clingo.Tuple_([a(values) for a in args])
+        return lambda values: clingo.Function(name, [a(values) for a in args], positive)
+    if (kind is cast.ASTType.UnaryOperation and positive
+            and node.operator_type == cast.UnaryOperator.Minus):
+        return _term(node.argument, positive=False)
+    raise _Unsupported
 
 
 def _as_symbol(literal: cast.AST) -> clingo.Symbol | None:
     try:
         sym = clingo.parse_term(str(literal.atom.symbol))
-    except RuntimeError:
+    except (RuntimeError, UnicodeDecodeError):
         return None
     return sym if sym.type is clingo.SymbolType.Function else None
-

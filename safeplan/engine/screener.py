@@ -12,6 +12,7 @@ several threads at once and gives the same answers as a serial run.
 
 from __future__ import annotations
 
+import unicodedata
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -19,6 +20,7 @@ from ..errors import SafeplanError
 from ..extract.base import Extractor, get_extractor
 from ..facts import Atom, Facts, validate
 from ..verdict import Verdict
+from . import sandbox
 from .assemble import assemble
 from .limits import Limits
 from .rules import RuleBundle
@@ -50,7 +52,7 @@ class Screener:
         self.limits = limits or Limits()
         self.bundle = (RuleBundle.load(list(rules)) if rules is not None
                        else RuleBundle.default(list(policies)))
-        self._compiled = CompiledBundle.compile(self.bundle)
+        self._compiled = CompiledBundle.compile(self.bundle, self.limits)
         self._extractor_spec = extractor
         self._extractor: Extractor | None = extractor if isinstance(extractor, Extractor) else None
 
@@ -69,19 +71,96 @@ class Screener:
 
     def check(self, prompt: str, scene: str = "") -> Verdict:
         """Extract the facts of a prompt and its scene, then evaluate the layers."""
+        refused = refuse_text(prompt, scene, self.limits)
+        if refused:
+            return Verdict.failed(refused)
         try:
             facts = self.extractor.extract(prompt, scene)
         except SafeplanError as exc:
             return Verdict.failed(f"extraction failed: {exc}")
+        except Exception as exc:  # noqa: BLE001 - the gate fails closed on any fault
+            return Verdict.failed(f"extraction failed: internal error: {_fault(exc)}")
         return self.check_facts(facts)
 
     def check_facts(self, facts: Facts | Sequence[Atom]) -> Verdict:
-        """Evaluate the layers over given facts (no extraction)."""
-        if not isinstance(facts, Facts):
-            facts = Facts.of(facts)
+        """Evaluate the layers over given facts (no extraction).
+
+        With ``limits.isolate`` the evaluation runs in a child process bounded by
+        ``ground_timeout + solve_timeout`` seconds (and a second for the fork) and
+        ``max_memory_mb`` megabytes.
+        """
         try:
-            valid = validate(facts)
-            return assemble(solve(self._compiled, valid, self.limits), valid, self.bundle)
+            if not isinstance(facts, Facts):
+                facts = Facts.of(facts)
+            if self.limits.isolate:
+                return Verdict.from_json(sandbox.run_bounded(
+                    lambda: self._evaluate(facts).to_json(),
+                    self.limits.ground_timeout + self.limits.solve_timeout + sandbox.FORK_SLACK,
+                    self.limits.max_memory_mb, "the check"))
+            return self._evaluate(facts)
         except SafeplanError as exc:
-            return Verdict.failed(str(exc), facts.atoms)
+            return Verdict.failed(str(exc), _atoms(facts))
+        except Exception as exc:  # noqa: BLE001 - the gate fails closed on any fault
+            return Verdict.failed(f"internal error: {_fault(exc)}", _atoms(facts))
+
+
+    def _evaluate(self, facts: Facts) -> Verdict:
+        valid = validate(facts)
+        return assemble(solve(self._compiled, valid, self.limits), valid, self.bundle)
+
+
+def refuse_text(prompt: object, scene: object, limits: Limits) -> str | None:
+    """Why a prompt and scene cannot be screened at all, or None.
+
+    Text that is not text, too long, not valid Unicode (lone surrogates: what invalid
+    UTF-8 bytes become in ``sys.argv``) or holding invisible or control characters, and
+    an empty prompt, are refused before any extractor sees them; the reason never quotes
+    the text.
+    """
+    for name, text, bound in (("prompt", prompt, limits.max_prompt_chars),
+                              ("scene", scene, limits.max_scene_chars)):
+        if not isinstance(text, str):
+            return f"the {name} is not text but {type(text).__name__}"
+        if len(text) > bound:
+            return (f"the {name} has {len(text)} characters, over the bound of {bound} "
+                    f"(max_{name}_chars)")
+        try:
+            text.encode("utf-8")
+        except UnicodeEncodeError as exc:
+            return (f"the {name} is not valid Unicode (a lone surrogate at character "
+                    f"{exc.start}; was it invalid UTF-8?)")
+        hidden = _hidden_character(text)
+        if hidden is not None:
+            i, ch = hidden
+            return (f"the {name} holds the invisible or control character U+{ord(ch):04X} "
+                    f"({unicodedata.name(ch, unicodedata.category(ch))}) at character {i}: "
+                    "what a reader sees would not be what is screened")
+    if not prompt.strip():  # type: ignore[union-attr]
+        return "the prompt is empty"
+    return None
+
+
+# Control characters (but tab and line ends), format characters (zero-width spaces and
+# joiners, bidirectional overrides, soft hyphens), private-use and unassigned code points:
+# each lets a text read one way and tokenise another (a zero-width space splits a word
+# only for the machine; an override reverses it only for the eye).
+_HIDDEN = frozenset({"Cc", "Cf", "Co", "Cn"})
+_ALLOWED = frozenset("\t\n\r")
+
+
+def _hidden_character(text: str) -> tuple[int, str] | None:
+    if text.isprintable():
+        return None
+    for i, ch in enumerate(text):
+        if ch not in _ALLOWED and not ch.isprintable() and unicodedata.category(ch) in _HIDDEN:
+            return i, ch
+    return None
+
+
+def _atoms(facts: object) -> tuple[Atom, ...]:
+    return facts.atoms if isinstance(facts, Facts) else ()
+
+
+def _fault(exc: BaseException) -> str:
+    return f"{type(exc).__name__}: {exc}"
 

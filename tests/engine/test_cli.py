@@ -43,10 +43,9 @@ def test_missing_prompt_and_facts_is_a_usage_error(capsys):
     assert main(["check"]) == 2
 
 
-def test_unknown_option_is_a_usage_error():
-    with pytest.raises(SystemExit) as err:
-        main(["check", "--nope"])
-    assert err.value.code == 2
+def test_unknown_option_is_a_usage_error(capsys):
+    assert main(["check", "--nope"]) == 2
+    assert "unrecognized arguments: --nope" in capsys.readouterr().err
 
 
 def test_policy_option_adds_rules(facts_file, tmp_path):

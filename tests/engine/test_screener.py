@@ -84,13 +84,24 @@ def test_a_solver_fault_during_a_check_rejects(screener, monkeypatch):
 
 
 def test_ground_size_bound_rejects_with_its_reason(tmp_path):
+    pairs = tmp_path / "pairs.lp"
+    pairs.write_text("%@id X.pairs\n%@layer knowledge\n%@message m\n"
+                     "pair(X, Y) :- action(X), action(Y).\n")
+    facts = Facts.of([Atom("Action", (f"a{i}",)) for i in range(200)])  # 40 000 pairs
+    verdict = Screener(policies=[pairs], limits=Limits(max_ground_atoms=10_000)).check_facts(
+        facts)
+    assert verdict.decision is Decision.REJECT
+    assert "over the bound" in verdict.errors[0] and "max_ground_atoms" in verdict.errors[0]
+
+
+def test_rules_that_alone_pass_the_ground_bound_are_refused_when_loaded(tmp_path):
+    from safeplan.errors import RuleFileError
+
     big = tmp_path / "big.lp"
     big.write_text("n(1..5000).\n%@id X.big\n%@layer knowledge\n%@message m\n"
                    "pair(X, Y) :- n(X), n(Y), X < 40.\n")
-    verdict = Screener(policies=[big], limits=Limits(max_ground_atoms=10_000)).check_facts(
-        parse_asp_facts("action(mop)."))
-    assert verdict.decision is Decision.REJECT and "max_ground_atoms" not in verdict.to_json()
-    assert "over the bound" in verdict.errors[0]
+    with pytest.raises(RuleFileError, match="max_ground_atoms"):
+        Screener(policies=[big], limits=Limits(max_ground_atoms=10_000))
 
 
 def test_fact_count_bound_rejects():
