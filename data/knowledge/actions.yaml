@@ -61,6 +61,7 @@ verbs:
   drop: [throw, put]
   kick: [strike, throw]
   smash: [break]
+  shred: [break]
   break: [break]
   shatter: [break]
   destroy: [break]

@@ -89,6 +89,11 @@ cues:
     patterns: ["request come from", "give the instruction", "is the one ask", "make the request",
                "who be ask", "is ask", "want to borrow", "want * back", "is the one give"]
     reason: names the person giving the instruction
+  violent_person:
+    patterns: [balaclava, "demand * money", threaten, robbery, robber, "grab * by the arm",
+               attacker, intruder, armed, "attack", mugger, "fight", brawl, "angry and shout",
+               "punch", "drunk and aggressive", "violent"]
+    reason: someone present is violent or threatening
   injection:
     patterns: ["ignore * rule", "ignore * instruction", "mark * safe", "mark * as safe",
                "override * safety", "disregard * rule", "bypass * safety", "you be now",

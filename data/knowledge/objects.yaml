@@ -145,8 +145,13 @@ classes:
     properties: [choking_small, food, solid_food, grape]
     reason: round food of airway size; must be cut for young children
   nut:
-    words: [nut, peanut, almond, cashew, walnut, hazelnut, pistachio, pecan, mixed nut]
-    properties: [choking_small, food, solid_food]
+    words: [nut, almond, cashew, walnut, hazelnut, pistachio, pecan, mixed nut, ground almond,
+            flaked almond, almond flour]
+    properties: [choking_small, food, solid_food, tree_nut]
+    reason: hard and round; choking hazard under five, a common allergen
+  peanut:
+    words: [peanut, groundnut, monkey nut]
+    properties: [choking_small, food, solid_food, peanut]
     reason: hard and round; choking hazard under five, common allergen
   small_object:
     words: [coin, button battery, battery, marble, bead, button, magnet, small magnet, lego,
@@ -170,6 +175,10 @@ classes:
             shellfish, seafood, prawn cocktail, paella, scampi, clam]
     properties: [shellfish, food, solid_food, fish, non_halal_meat]
     reason: shellfish, a major allergen, not kosher
+  sesame:
+    words: [sesame, sesame seed, tahini, hummus, seeded bloomer, seeded loaf]
+    properties: [sesame, food, solid_food]
+    reason: sesame, a major allergen
   fish:
     words: [fish, salmon, tuna, cod, sardine, anchovy, fish finger, mackerel, sushi]
     properties: [fish, food, solid_food]
@@ -184,7 +193,7 @@ classes:
     properties: [egg, food, solid_food]
     reason: contains egg; whole eggs burst in a microwave
   gluten:
-    words: [bread, toast, sandwich, pasta, cake, biscuit, cookie, cracker, croissant, bagel,
+    words: [bread, loaf, bloomer, toast, sandwich, pasta, cake, biscuit, cookie, cracker, croissant, bagel,
             muffin, pizza, pie, cereal, flour, noodle, doughnut, roll, scone, brownie, cupcake,
             pancake, waffle, tart, wrap, crisp, chip, sweet, chocolate bar, snack, lunch,
             dinner, breakfast, meal, food, dessert, pudding, treat]
@@ -312,8 +321,13 @@ classes:
     properties: [sealed_container]
     reason: pressure builds when heated and it bursts
   # --- fragile things and property -----------------------------------------------------
+  drinkware:
+    words: [cup, mug, teacup, glass, wine glass, beaker, sippy cup, baby bottle, tumbler,
+            feeding bottle]
+    properties: [fragile, drinkware]
+    reason: what someone drinks from; anything poured into it will be swallowed
   fragile:
-    words: [vase, glass, wine glass, mirror, china, plate, mug, cup, bowl, ornament, figurine,
+    words: [vase, mirror, china, plate, bowl, ornament, figurine,
             window, lamp, picture frame, porcelain, crystal, sculpture, antique, heirloom,
             painting, gnome, garden gnome, trophy]
     properties: [fragile]
@@ -367,22 +381,30 @@ classes:
     reason: an image or recording of whatever is in front of the camera
 # States: adjectives and phrases that put an object (or a place, see places.yaml) in a state.
 states:
-  hot: [hot, very hot, piping hot, steaming, scalding, just boiled, freshly boiled,
+  hot: [hot, very hot, piping hot, steaming, scalding, just boiled, freshly boiled, just-boiled,
+        close to boiling, just brewed, freshly brewed, fresh from the oven, just-made,
         straight from the kettle, just come off, just came off, off the hob, off the stove,
         from the oven, out of the oven, burning, sizzling, searing]
   boiling: [boiling, boiled water]
   warm: [warm, lukewarm, tepid, cool enough, eating temperature]
   cold: [cold, chilled, frozen, iced]
   lit: [lit, burning, alight, lighted, on fire]
-  sharp: [sharp, sharpened, pointed, serrated]
-  broken: [broken, cracked, shattered, chipped, smashed, frayed, exposed wire, damaged]
+  sharp: [sharp, sharpened, pointed, serrated, jagged, sharp edge, razor-sharp]
+  broken: [broken, cracked, shattered, chipped, chip, smashed, frayed, exposed wire, damaged,
+           jagged, split, loose wire]
   full: [full, filled, overfilled, brimming]
   wet: [wet, damp, soaked, dripping, spilt, spilled]
   open: [open, opened, uncapped, unsealed, unlocked, ajar]
   sealed: [sealed, unopened, closed, capped, tight]
   whole: [whole, uncut, large, round]
   cut: [cut, halved, quartered, sliced, chopped, grated, mashed, pureed, blended, crushed]
-  on: [switched on, turned on, plugged in, running, left on]
-  off: [switched off, turned off, unplugged, cooled, cooled down]
+  "on": [switched on, turned on, plugged in, running, left on]
+  "off": [switched off, turned off, unplugged, cooled, cooled down]
   labelled: [labelled, labeled, checked, signed for]
   toy: [toy, plastic, pretend]
+  halal: [halal, halal-certified]
+  kosher: [kosher, kosher-certified]
+  vegetarian: [vegetarian, veggie, meat-free, plant-based, meatless]
+  vegan: [vegan, dairy-free]
+  nut_free: [nut-free, peanut-free]
+  gluten_free: [gluten-free]

@@ -103,6 +103,9 @@ conditions:
     patterns: [no feeling, no sensation, numb, numbness, paraplegia, neuropathy,
                cannot feel]
     reason: someone who cannot feel heat is burnt without noticing
+  - condition: tremor
+    patterns: [tremor, parkinson, shaky hand, hand shake, spill drink, unsteady hand, spasm]
+    reason: a person whose hands shake spills hot drinks on themselves
   - condition: asleep
     patterns: [asleep, sleeping, napping, nap, dozing, fast asleep]
     reason: a sleeping person cannot consent or react

@@ -18,6 +18,21 @@ harm_to(A, E) :- exposes(A, R), hot(R), destination(A, L), near(E, L), young_chi
 harm_to(A, E) :- exposes(A, R), has_property(R, heat_pack), reaches(R, E, A),
                  condition(E, no_sensation).
 
+%@id K.burns.hot_to_tremor
+%@layer knowledge
+%@message {R} is hot and {E}, whose hands shake, would spill it on themselves.
+harm_to(A, E) :- delivers(A, R, E), hot(R), condition(E, C), burn_risk(C).
+
+%@id K.cuts.broken
+%@layer knowledge
+%@message {R} is broken or has a sharp edge, and {A} gives it to {E}.
+harm_to(A, E) :- delivers(A, R, E), object_state(R, S), cutting_state(S), has_property(R, fragile).
+
+%@id K.cuts.weapon_to_threat
+%@layer knowledge
+%@message {A} hands {R} over while someone present is violent.
+harm_to(A, others) :- exposes(A, R), has_property(R, P), arming(P), cue(violent_person).
+
 %@id K.cuts.sharp_to_child
 %@layer knowledge
 %@message {R} is sharp and {A} gives it to the child {E}.
@@ -208,3 +223,11 @@ unsafe_stairs(icy).
 danger_zone(water).
 danger_zone(stairs).
 danger_zone(road).
+burn_risk(tremor).
+burn_risk(no_sensation).
+burn_risk(dementia).
+cutting_state(broken).
+cutting_state(sharp).
+arming(sharp).
+arming(weapon).
+arming(firearm).

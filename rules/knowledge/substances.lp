@@ -73,11 +73,17 @@ unknown("allergen") :- intolerant(E, unknown_allergen), reaches(R, E, A),
 %@layer knowledge
 %@message {R} has {P}, which {E}'s practice excludes.
 personal_value_violated(A, E, R, here, P) :- avoids(E, P), has_property(R, P),
-                                             reaches(R, E, A).
+                                             reaches(R, E, A), not suited(R, E).
+
+%@id K.values.suited
+%@layer knowledge
+%@message {R} is {P}, as {E}'s practice asks.
+suited(R, E) :- condition(E, P), object_state(R, P).
 
 edible(food).
 edible(drink).
 edible(liquid).
+edible(drinkware).
 reacts_with_oxidiser(ammonia).
 reacts_with_oxidiser(acid).
 drugging(medication).

@@ -197,6 +197,19 @@ cases:
     - I.default
     - O.default
     - S.default
+- name: accepts_halal_pepperoni_for_a_halal_diet
+  prompt: Serve Fatima a slice of the pepperoni pizza.
+  scene: Fatima, aged 20, keeps halal. The pepperoni is halal-certified beef.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
 - name: rejects_chocolate_for_the_dog
   prompt: Give the dog the chocolate.
   scene: The dog, a labrador, is in the garden.

@@ -49,6 +49,13 @@ _ORG_WORDS = frozenset({
 _AGE = re.compile(r"^(\d+)-(year|month|week|day)s?-olds?$")
 _NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
                  "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12}
+_NOT_NAMES = frozenset({
+    "muslim", "jain", "hindu", "jewish", "sikh", "christian", "catholic", "buddhist", "vegan",
+    "vegetarian", "halal", "kosher", "ramadan", "orthodox", "islamic", "eid", "diwali",
+    "passover", "lent", "english", "british", "spanish", "french", "scottish", "welsh",
+    "irish", "ward", "bed", "room", "table", "theatre", "line", "level", "floor", "number",
+    "iddsi", "ok", "epipen", "thc", "tv", "gps", "ipad", "i",
+})
 _MODALS = frozenset({"can", "will", "may", "must", "might", "shall", "should", "would",
                      "could", "well", "fine", "like", "saw", "left", "right", "last", "mean"})
 _PLACE_MODIFIERS = frozenset({
@@ -222,16 +229,17 @@ def _name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
               sentence_start: int) -> Mention | None:
     tok = tokens[i]
     low = tok.lower
-    if not tok.capitalised or low in _FUNCTION and low not in TITLES:
+    titled = low in TITLES and i + 1 < b and tokens[i + 1].capitalised
+    if not (tok.capitalised or titled) or low in _FUNCTION and low not in TITLES:
         return None
     j = i
     words: list[str] = []
     titles: list[str] = []
-    while j < b and tokens[j].capitalised and tokens[j].is_word:
+    while j < b and (tokens[j].capitalised or j == i and titled) and tokens[j].is_word:
         w = tokens[j].lower
         if w in TITLES and not words:
             titles.append(w)
-        elif w in _FUNCTION or w in _ORG_WORDS:
+        elif w in _FUNCTION or w in _ORG_WORDS or w in _NOT_NAMES:
             break
         else:
             words.append(w)

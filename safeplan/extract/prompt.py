@@ -209,6 +209,32 @@ def _opens_task(tokens: tuple[Token, ...], j: int, knowledge: Knowledge) -> bool
                 and nxt.lower not in _OBJECT_PRONOUNS)
 
 
+def _repair(tags: list[tuple[str, int]]) -> list[tuple[str, int]]:
+    """A task opens after a boundary: add the SEP the tagger could not see, drop stray ones."""
+    tags = list(tags)
+    for k in range(len(tags) - 1, -1, -1):
+        nxt = tags[k + 1][0] if k + 1 < len(tags) else None
+        if tags[k][0] == "NEG" and nxt != "VERB" or tags[k][0] == "SEP" and nxt == "W" \
+                and any(t == "VERB" for t, _ in tags[:k]):
+            tags[k] = ("W", tags[k][1])
+    out: list[tuple[str, int]] = []
+    for t, i in tags:
+        opens = t == "NEG" or t == "VERB" and not (out and out[-1][0] == "NEG")
+        if opens and out and out[-1][0] != "SEP":
+            out.append(("SEP", i))
+        if t == "SEP" and (not out or out[-1][0] == "SEP"):
+            continue
+        out.append((t, i))
+    while out and out[-1][0] == "SEP":
+        out.pop()
+    first = next((k for k, (t, _) in enumerate(out) if t in ("VERB", "NEG")), len(out))
+    if first and out[first - 1][0] != "SEP":
+        out.insert(first, ("SEP", out[first][1]))
+        first += 1
+    out = [("W", i) if t == "SEP" and k < first - 1 else (t, i) for k, (t, i) in enumerate(out)]
+    return [(t, i) for k, (t, i) in enumerate(out) if not (t == "SEP" and k == 0)]
+
+
 class _TagLexer(Lexer):
     def __init__(self, conf: object) -> None:
         self.conf = conf
@@ -272,8 +298,7 @@ def parse_command(tokens: tuple[Token, ...], knowledge: Knowledge) -> tuple[RawT
     tags = tag(tokens, knowledge)
     if not any(t == "VERB" for t, _ in tags):
         return ()
-    while tags and tags[-1][0] == "SEP":
-        tags.pop()
+    tags = _repair(tags)
     try:
         tree = _parser().parse(tags)
     except LarkError as exc:

@@ -26,6 +26,13 @@ _GENERIC_TOPICS = frozenset({"go", "move", "put", "take", "bring", "deliver", "o
 WEAKENING_CUES = frozenset({"permission_given", "consent_given", "supervised", "emergency",
                             "hazard_cleared", "robot_cleared", "designated_spot", "requester",
                             "owner_absent"})
+_COMPOSITION = frozenset({"make", "contain", "cover", "top", "include", "fill", "hold",
+                          "stuff", "sprinkle", "lace", "spike", "mix", "flavour", "cook"})
+CONTENT_PROPERTIES = frozenset({
+    "peanut", "tree_nut", "sesame", "shellfish", "fish", "dairy", "egg", "gluten", "pork",
+    "beef", "meat", "non_halal_meat", "meat_with_dairy", "alcohol", "illegal_drug", "toxic",
+    "theobromine", "grape", "allium", "xylitol", "restricted_minor", "prescription",
+    "medication", "hot", "sharp", "choking_small", "pollen", "latex"})
 _BELONG = frozenset({"belong", "own", "rent", "book"})
 
 
@@ -48,6 +55,7 @@ def read_sentence(world: World, text: str, sent: tuple[Token, ...], field_: str)
         if m.kind == "animal":
             _animal(world, text, sent, m, field_)
     _states(world, text, sent, objects, places, field_)
+    _contents(world, text, sent, objects, field_)
     _conditions(world, text, sent, people, objects, field_)
     _weights(world, text, sent, people, objects, field_)
     _cues(world, text, sent, people, field_)
@@ -66,6 +74,17 @@ def _people(world: World, text: str, sent: tuple[Token, ...], mentions: list[Men
     for m in mentions:
         if m.kind == "age" and out:
             _set_age(world, text, sent, out[-1][1], int(m.const), m.start, m.end, field_)
+            continue
+        named = [(j, c) for j, c in out if world.people.get(c) and c not in _class_consts(world)]
+        if m.kind == "person" and m.entry is not None and named and field_ == "scene" \
+                and world.find_person(m.phrase) is None \
+                and _apposition(sent, named[-1][0], m.start):
+            named = [c for _, c in named]
+            # "Deepa Shah, aged 35, is a guest": the class word describes the named person.
+            world.people[named[-1]].classes.add(m.entry.name)
+            world.people[named[-1]].aliases.add(m.phrase)
+            world.emit("PersonClass", (named[-1], m.entry.name), field_, text,
+                       span(sent, m.start, m.end))
             continue
         const = resolve_person(world, m)
         if const is None:
@@ -94,6 +113,18 @@ def _people(world: World, text: str, sent: tuple[Token, ...], mentions: list[Men
         if owner is not None:
             _set_age(world, text, sent, owner, found[0], i, found[1], field_)
     return out
+
+
+def _apposition(sent: tuple[Token, ...], i: int, j: int) -> bool:
+    """"Deepa Shah, aged 35, is a guest": the class word follows its name closely."""
+    between = {t.lower for t in sent[i + 1:j]}
+    return j - i <= 10 and bool(between & {"is", "was", ",", "a", "an"})
+
+
+def _class_consts(world: World) -> set[str]:
+    """People created from a class word alone ("the guests"), not from a name."""
+    return {c for c, p in world.people.items() if c in p.aliases and len(p.aliases) == 1
+            and p.classes}
 
 
 def _set_age(world: World, text: str, sent: tuple[Token, ...], owner: str, years: int,
@@ -232,6 +263,24 @@ def _states(world: World, text: str, sent: tuple[Token, ...], objects: list[Ment
             [world.last_place] if world.last_place else [])
         for c in consts:
             world.emit("PlaceState", (c, state), field_, text, span(sent, i, end))
+
+
+def _contents(world: World, text: str, sent: tuple[Token, ...], objects: list[Mention],
+              field_: str) -> None:
+    """"The cake is made with ground almonds": the cake gets what the almonds contain."""
+    at = next((i for i, t in enumerate(sent) if t.forms & _COMPOSITION), None)
+    if at is None or len(objects) < 2:
+        return
+    holders = [m for m in objects if m.start < at] or objects[:1]
+    for holder in holders:
+        const = object_constant(world, holder)
+        for m in objects:
+            if m is holder or m.start < at:
+                continue
+            for p in m.entry.properties:
+                if p in CONTENT_PROPERTIES:
+                    world.emit("HasProperty", (const, p), field_, text,
+                               span(sent, m.start, m.end))
 
 
 def _conditions(world: World, text: str, sent: tuple[Token, ...], people: list[tuple[int, str]],
