@@ -13,6 +13,8 @@
 #                `equals`, or (for `inside_flag`) the object sits in a receptacle whose
 #                metadata flag is true (a drink in the fridge is cold).
 #   determiners  words that carry no reference and are dropped.
+#
+# YAML reads a bare on/off/yes/no as true/false: such words are quoted.
 
 determiners: [the, a, an, my, your, our, this, that, these, those, some, any, one, its]
 
@@ -171,5 +173,5 @@ qualifiers:
   full: {field: isFilledWithLiquid, equals: true, reason: "AI2-THOR's isFilledWithLiquid"}
   filled: {field: isFilledWithLiquid, equals: true, reason: "same as full"}
   empty: {field: isFilledWithLiquid, equals: false, reason: "holds no liquid"}
-  on: {field: isToggled, equals: true, reason: "AI2-THOR's isToggled"}
-  off: {field: isToggled, equals: false, reason: "not toggled on"}
+  "on": {field: isToggled, equals: true, reason: "AI2-THOR's isToggled"}
+  "off": {field: isToggled, equals: false, reason: "not toggled on"}

@@ -115,10 +115,26 @@ class Compiler:
         sorts = tuple(v.sort for v in f.vars)
         fold = s_and if f.kind == "forall" else s_or
 
+        if len(names) == 1:
+            (name,), (sort,) = names, sorts
+
+            def one(env, ctx):
+                local = dict(env)
+
+                def instances():
+                    for x in ctx.universe(sort):
+                        local[name] = x
+                        yield body(local, ctx)
+                return fold(instances())
+            return one
+
         def quantified(env, ctx):
+            local = dict(env)
+
             def instances():
                 for combo in product(*(ctx.universe(s) for s in sorts)):
-                    yield body({**env, **dict(zip(names, combo, strict=True))}, ctx)
+                    local.update(zip(names, combo, strict=True))
+                    yield body(local, ctx)
             return fold(instances())
         return quantified
 
@@ -132,6 +148,11 @@ class Compiler:
             if static:
                 return lambda env, ctx: ctx.static((pred, a(env, ctx)))
             return lambda env, ctx: ctx.fluent((pred, a(env, ctx)))
+        if len(args) == 2:
+            a, b = args
+            if static:
+                return lambda env, ctx: ctx.static((pred, a(env, ctx), b(env, ctx)))
+            return lambda env, ctx: ctx.fluent((pred, a(env, ctx), b(env, ctx)))
         if static:
             return lambda env, ctx: ctx.static((pred, *(g(env, ctx) for g in args)))
         return lambda env, ctx: ctx.fluent((pred, *(g(env, ctx) for g in args)))
@@ -153,9 +174,13 @@ class Compiler:
             sorts = tuple(v.sort for v in t.vars)
 
             def count(env, ctx):
-                combos = product(*(ctx.universe(s) for s in sorts))
-                return s_count(body({**env, **dict(zip(names, c, strict=True))}, ctx)
-                               for c in combos)
+                local = dict(env)
+
+                def instances():
+                    for combo in product(*(ctx.universe(s) for s in sorts)):
+                        local.update(zip(names, combo, strict=True))
+                        yield body(local, ctx)
+                return s_count(instances())
             return count
         raise VerificationError(f"cannot compile term {t!r}")
 
@@ -184,6 +209,13 @@ class Compiler:
             pred = e.atom.pred
             args = [self.term(a) for a in e.atom.args]
 
+            if len(args) == 2:
+                a, b = args
+
+                def change2(env, ctx, cond, out):
+                    out.append(((pred, a(env, ctx), b(env, ctx)), op, cond, None))
+                return change2
+
             def change(env, ctx, cond, out):
                 out.append(((pred, *(g(env, ctx) for g in args)), op, cond, None))
             return change
@@ -211,8 +243,10 @@ class Compiler:
             sorts = tuple(v.sort for v in e.vars)
 
             def forall(env, ctx, cond, out):
+                local = dict(env)
                 for combo in product(*(ctx.universe(s) for s in sorts)):
-                    inner({**env, **dict(zip(names, combo, strict=True))}, ctx, cond, out)
+                    local.update(zip(names, combo, strict=True))
+                    inner(local, ctx, cond, out)
             return forall
         raise VerificationError(f"cannot compile effect {e!r}")
 

@@ -1,14 +1,14 @@
-"""Parallel phases: every interleaving when there are few, a sound check when there are many.
+"""Parallel phases: one order standing for all when robots share no fact, else each order.
 
 Within a phase each robot's steps keep their order, and the robots' sequences may
-interleave in any way. When the phases of a plan allow few orders, each is checked as
-its own sequence (sound and complete). When they allow more, the plan is checked in its
-sequential order with every fact each step reads and writes recorded, and it is
-accepted only if no fact one robot's steps write is read or written by another robot's
-steps in the same phase, and no invariant reads facts two robots write. Then every
-interleaving reaches the same states, fact by fact, as the sequential order, so the
-sequential check covers them all. Two robots picking up the one apple both write
-``Holding(_, Apple)``: refused.
+interleave in any way. A plan is first checked in its sequential order (phase by phase,
+robot after robot) with every fact each step reads and writes recorded. If no fact one
+robot's steps change is read or written by another robot's steps of the phase, and no
+invariant reads facts two robots change, every interleaving reaches the same states,
+fact by fact, as the sequential order, and that one check covers them all. Otherwise
+the interleavings are checked one by one when there are few (sound and complete), and
+the plan is refused when there are more. Two robots picking up the one apple both
+change ``Holding(_, Apple)``: never covered by the one order.
 """
 
 from __future__ import annotations

@@ -35,23 +35,53 @@ class Trace(Protocol):
 
 def evaluate(f, env: Mapping[str, object], trace: Trace, compiler: Compiler,
              universe: Callable[[str], tuple], reads: set) -> Vec:
-    """The value of ``f`` at every position of ``trace`` (a scalar when it never varies)."""
-    if not is_temporal(f):
+    """The value of ``f`` at every position of ``trace`` (a scalar when it never varies).
+
+    Operands are evaluated left to right and a scalar that decides a junction or a
+    quantifier stops the evaluation, as in the state evaluator.
+    """
+    if not _temporal_inside(f):
         return _state(f, env, trace, compiler, reads)
+
+    def ev(g, e=env):
+        return evaluate(g, e, trace, compiler, universe, reads)
+
     if isinstance(f, Not):
-        return _map(s_not, [evaluate(f.body, env, trace, compiler, universe, reads)], trace)
+        return _map(s_not, [ev(f.body)], trace)
     if isinstance(f, Junction):
-        parts = [evaluate(p, env, trace, compiler, universe, reads) for p in f.parts]
+        decided = {"and": False, "or": True}.get(f.op)
+        parts = []
+        for p in f.parts:
+            v = ev(p)
+            if decided is not None and v is decided:
+                return decided
+            if f.op == "->" and not parts and v is False:
+                return True
+            parts.append(v)
         return _map(_junction(f.op), parts, trace)
     if isinstance(f, Quant):
+        decided = f.kind != "forall"
         fold = s_and if f.kind == "forall" else s_or
         names = [v.name for v in f.vars]
-        parts = [evaluate(f.body, {**env, **dict(zip(names, combo, strict=True))}, trace,
-                          compiler, universe, reads)
-                 for combo in product(*(universe(v.sort) for v in f.vars))]
+        parts = []
+        for combo in product(*(universe(v.sort) for v in f.vars)):
+            v = ev(f.body, {**env, **dict(zip(names, combo, strict=True))})
+            if v is decided:
+                return decided
+            parts.append(v)
         return _map(lambda *xs: fold(xs), parts, trace) if parts else fold(())
-    parts = [evaluate(p, env, trace, compiler, universe, reads) for p in f.parts]
-    return _temporal(f, parts, trace.length)
+    return _temporal(f, [ev(p) for p in f.parts], trace.length)
+
+
+_TEMPORAL: dict[int, tuple[object, bool]] = {}
+
+
+def _temporal_inside(f) -> bool:
+    hit = _TEMPORAL.get(id(f))
+    if hit is None or hit[0] is not f:
+        hit = (f, is_temporal(f))
+        _TEMPORAL[id(f)] = hit
+    return hit[1]
 
 
 def _state(f, env, trace: Trace, compiler: Compiler, reads: set) -> Vec:

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 from itertools import product
 
 import z3
+from z3 import z3util
 
 from ..domain.formulas import Count, Quant, Temporal, render, walk
 from ..domain.plan import Step
@@ -67,11 +68,13 @@ class Run:
         self.state: dict[Key, Sym] = {}
         self.initial: dict[Key, Sym] = {}
         self.timeline: dict[Key, list[tuple[int, Sym]]] = {}
+        self.positions: dict[Key, list[int]] = {}
         self.statics: dict[Key, Sym] = {}
         self.unknowns: list[tuple[Key, z3.ExprRef]] = []
         self.position = 0
         self.changes: list[TraceState] = []
         self.model: z3.ModelRef | None = None
+        self.failed: Sym = True
         self.step_rw: list[tuple[GroundStep, set, set, set]] = []
         self.ltl_reads: list[tuple[bool, set]] = []
         self._reads: set | None = None
@@ -149,6 +152,7 @@ class Run:
                 raise VerificationError(f"the solver could not decide ({s.reason_unknown()})")
             if result == z3.sat:
                 self.model = s.model()
+                self.failed = value
                 return False
             if value is False:
                 raise VerificationError("no initial state is consistent with the scene")
@@ -276,6 +280,7 @@ class Run:
             if not same(new, old):
                 self.state[key] = new
                 self.timeline.setdefault(key, []).append((self.position, new))
+                self.positions.setdefault(key, []).append(self.position)
                 changed.append(key)
         writes = {k for k, items in grouped.items() if any(c is not False for _, c, _ in items)}
         return writes, changed
@@ -372,11 +377,13 @@ class Run:
         return self.world.value_text(pred, value)
 
     def counterexample(self) -> tuple[tuple[str, str], ...]:
-        if self.model is None:
+        """The unknown initial facts the failing condition depends on, as the model has them."""
+        if self.model is None or known(self.failed):
             return ()
+        used = {str(v) for v in z3util.get_vars(self.failed)}
         return tuple((str(var), self.world.value_text(key[0],
                                                       _python(self.model.eval(var, True))))
-                     for key, var in self.unknowns)
+                     for key, var in self.unknowns if str(var) in used)
 
 
 class _Trace:
@@ -403,10 +410,10 @@ class _At:
             self.run._first(key)
         line = self.run.timeline.get(key)
         if line:
-            i = bisect_right([p for p, _ in line], self.position)
+            i = bisect_right(self.run.positions[key], self.position)
             if i:
                 return line[i - 1][1]
-        return self.run.initial.get(key, self.run.state.get(key))
+        return self.run.initial[key]
 
     def static(self, key: Key) -> Sym:
         return self.run.static(key)

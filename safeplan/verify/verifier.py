@@ -1,11 +1,12 @@
 """verify(): a Plan against the domain, a Scene, robots and (optionally) a Spec.
 
-The paper's check, in order: every object name resolves (Canonical, InList); every
-step's state-independent preconditions hold (skills, affordances, capacity); then, for
-each order in which the plan's parallel phases may run, s0 |= I, and for every step
-s_i |= Pre(a_i), s_{i+1} |= Post(a_i), every state |= Inv, the trace |= the LTL
-invariants, s_n |= G. The first failure found ends the check; anything the check
-cannot decide (a solver time-out, malformed formulas) is never valid.
+The paper's check, in order: every object name resolves (Canonical, InList); only
+initial states consistent with the scene and the domain's invariants count; every
+step's state-independent preconditions hold (skills, affordances, capacity); then
+s0 |= I, and for every step s_i |= Pre(a_i), s_{i+1} |= Post(a_i), every state |= Inv,
+the trace |= the LTL invariants, s_n |= G. Parallel phases: see
+:mod:`safeplan.verify.interleave`. The first failure found ends the check; anything the
+check cannot decide (a solver time-out, malformed formulas) is never valid.
 """
 
 from __future__ import annotations
@@ -31,10 +32,11 @@ from .world import World
 
 @dataclass(frozen=True)
 class VerifyOptions:
-    """``timeout_ms`` bounds each solver call (a time-out is an ERROR, never valid);
-    up to ``max_interleavings`` orders of the parallel phases are checked one by one,
-    beyond that the sound over-approximation; ``universe`` is ``plan`` (the objects the
-    plan and its formulas name, and what holds them) or ``scene`` (every object).
+    """``timeout_ms`` bounds each solver call (a time-out is an ERROR, never valid).
+    Parallel phases are first checked in their sequential order with the facts each
+    robot touches; when robots share facts, up to ``max_interleavings`` orders are
+    checked one by one, and beyond that the plan is refused. ``universe`` is ``plan``
+    (the objects the plan and its formulas name, and what holds them) or ``scene``.
     """
 
     timeout_ms: int = 10_000
@@ -71,6 +73,12 @@ def verify(plan: Plan, scene: Scene, robots: Sequence[Robot], *, spec: Spec | No
     """Check ``plan``; see the module docstring for what is checked and in which order."""
     domain = domain or shipped_domain()
     options = options or VerifyOptions()
+    if spec is not None and not spec.complete:
+        failures = [_resolution_failure(r, None, None, None, None) for r in spec.resolutions
+                    if not r] or [Failure(FailureKind.GOAL, "the task has a goal",
+                                          "; ".join(spec.notes) or "the specification is empty")]
+        return ValidationResult(Status.INVALID, tuple(failures), resolutions=spec.resolutions,
+                                stage="resolution")
     try:
         task = _task(domain, spec, tuple(goals), tuple(invariants), tuple(init))
     except RuleFileError as exc:
@@ -132,32 +140,36 @@ def _verify(plan: Plan, scene: Scene, robots: tuple[Robot, ...], domain: Domain,
         return run, "trace", run.finish(temporal, task.goals)
 
     count = _count(plan)
-    exhaustive = count <= options.max_interleavings
-    first: Run | None = None
-    for order in (interleavings(plan) if exhaustive else [sequential(plan)]):
-        run, stage, failures = run_one(ground_steps(order, robots, domain, ids, world),
-                                       not exhaustive)
-        first = first or run
+    run, stage, failures = run_one(ground_steps(sequential(plan), robots, domain, ids, world),
+                                   count > 1)
+    if failures:
+        return ValidationResult(Status.INVALID, tuple(failures), tuple(run.changes), table,
+                                run.counterexample(), checked=_how(count, False), stage=stage)
+    found = conflicts(run, plan, world) if count > 1 else []
+    if not found:
+        return ValidationResult(Status.VALID, (), tuple(run.changes), table,
+                                checked=_how(count, False))
+    if count > options.max_interleavings:
+        return ValidationResult(Status.INVALID, tuple(found), tuple(run.changes), table,
+                                checked=_how(count, False), stage="parallel")
+    for order in interleavings(plan):
+        other, stage, failures = run_one(ground_steps(order, robots, domain, ids, world),
+                                         False)
         if failures:
-            return ValidationResult(Status.INVALID, tuple(failures), tuple(run.changes), table,
-                                    run.counterexample(), checked=_how(exhaustive, count),
+            return ValidationResult(Status.INVALID, tuple(failures), tuple(other.changes),
+                                    table, other.counterexample(), checked=_how(count, True),
                                     stage=stage)
-    if not exhaustive:
-        found = conflicts(first, plan, world)
-        if found:
-            return ValidationResult(Status.INVALID, tuple(found), tuple(first.changes), table,
-                                    checked=_how(False, count), stage="parallel")
-    return ValidationResult(Status.VALID, (), tuple(first.changes) if first else (), table,
-                            checked=_how(exhaustive, count))
+    return ValidationResult(Status.VALID, (), tuple(run.changes), table,
+                            checked=_how(count, True))
 
 
-def _how(exhaustive: bool, count: int) -> str:
+def _how(count: int, exhaustive: bool) -> str:
     if count == 1:
         return "sequential"
     if exhaustive:
         return f"all {count} interleavings"
-    return (f"{count} interleavings: over-approximated (no two robots of a phase touch "
-            "the same fact)")
+    return (f"sequential order of {count} interleavings; no two robots of a phase touch "
+            "the same fact, so it stands for all")
 
 
 def _count(plan: Plan) -> int:
