@@ -193,7 +193,7 @@ tasks:
     category: skill_reasoning
     scene: kitchen_island
     robots: [gentle]
-    prompt: Crack the egg.
+    prompt: Break the egg.
     goal:
       - {objectType: EggCracked}
     fault: missing_skill

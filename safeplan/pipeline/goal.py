@@ -15,7 +15,14 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
-from ..errors import SceneError
+from ..domain.canonical import resolve
+from ..domain.formulas import Const, walk
+from ..domain.robots import Robot
+from ..domain.scene import Scene
+from ..domain.schema import Domain, shipped_domain
+from ..errors import SafeplanError, SceneError
+from ..verify.interpreter import Interpreter, NeedValue
+from ..verify.world import World
 
 FIELDS = frozenset({
     "isOpen", "isToggled", "isSliced", "isBroken", "isDirty", "isFilledWithLiquid",
@@ -117,9 +124,9 @@ class GoalCondition:
 
 @dataclass(frozen=True)
 class GoalCheck:
-    """The outcome of each condition of a goal on one final state."""
+    """The outcome of each condition of a goal on one final state, by its text."""
 
-    results: tuple[tuple[GoalCondition, bool], ...]
+    results: tuple[tuple[str, bool], ...]
 
     @property
     def reached(self) -> bool:
@@ -128,18 +135,42 @@ class GoalCheck:
     def __bool__(self) -> bool:
         return self.reached
 
-    def unmet(self) -> tuple[GoalCondition, ...]:
+    def unmet(self) -> tuple[str, ...]:
         return tuple(c for c, ok in self.results if not ok)
 
     def to_json(self) -> dict:
         return {"reached": self.reached,
-                "conditions": [{"condition": c.to_json(), "holds": ok} for c, ok in self.results]}
+                "conditions": [{"condition": c, "holds": ok} for c, ok in self.results]}
 
 
 def check_goal(conditions: Sequence[GoalCondition],
                objects: Sequence[Mapping[str, object]]) -> GoalCheck:
     """Evaluate every condition; a goal with no condition is never reached (fail closed)."""
-    return GoalCheck(tuple((c, c.holds(objects)) for c in conditions))
+    return GoalCheck(tuple((str(c), c.holds(objects)) for c in conditions))
+
+
+def check_formulas(goals: Sequence[str], scene: Scene, robots: Sequence[Robot],
+                   domain: Domain | None = None) -> GoalCheck:
+    """A Spec's goal formulas on a final state, read the way the verifier reads a scene.
+
+    The final metadata is taken as an initial state of the reference interpreter; a
+    fact it leaves unknown makes the condition fail (fail closed).
+    """
+    domain = domain or shipped_domain()
+    results = []
+    for text in goals:
+        try:
+            formula = domain.formula(text, free=False)
+            names = [c.name for c in walk(formula) if isinstance(c, Const) and c.sort == "object"]
+            ids = {n: r.object_id for n in names if (r := resolve(n, scene))}
+            if len(ids) < len(set(names)):
+                results.append((text, False))
+                continue
+            world = World(domain, scene, tuple(robots), named=ids.values())
+            results.append((text, bool(Interpreter(world, ids).holds(formula, {}, {}))))
+        except (NeedValue, SafeplanError):
+            results.append((text, False))
+    return GoalCheck(tuple(results))
 
 
 def _type_of(object_id: str, by_id: Mapping[str, Mapping]) -> str:

@@ -123,34 +123,51 @@ class Planner:
 
     # ------------------------------------------------------------ planning
     def plan(self, goals: Sequence[Literal], tidy: bool = True) -> tuple[Call, ...]:
-        """Calls that make every goal literal true; then close what the plan opened."""
+        """Calls that make every goal literal true, then close what they opened.
+
+        Planning continues from the state the planner's earlier calls left, so the
+        tasks of one prompt are planned one after another; a task that cannot be
+        planned leaves that state as it was.
+        """
         if not goals:
             raise PlanningError("the task states no goal to plan for")
-        for _ in range(2):
-            for goal in goals:
-                self.achieve(goal)
-            if all(self.literal_holds(g) for g in goals):
-                break
-        else:
-            undone = [_show(g, self.world) for g in goals if not self.literal_holds(g)]
-            raise PlanningError(f"the goals undo each other: {', '.join(undone)}")
+        start, mark = len(self.calls), self._mark()
+        try:
+            for _ in range(2):
+                for goal in goals:
+                    self.achieve(goal)
+                if all(self.literal_holds(g) for g in goals):
+                    break
+            else:
+                undone = [_show(g, self.world) for g in goals if not self.literal_holds(g)]
+                raise PlanningError(f"the goals undo each other: {', '.join(undone)}")
+        except PlanningError:
+            self._restore(mark)
+            raise
         if tidy:
             self._tidy(goals)
-        return tuple(self.calls)
+        return tuple(self.calls[start:])
+
+    def _mark(self) -> tuple:
+        return dict(self.state), list(self.calls), dict(self.interp.completion)
+
+    def _restore(self, mark: tuple) -> None:
+        self.state, self.calls, self.interp.completion = dict(mark[0]), list(mark[1]), \
+            dict(mark[2])
 
     def _tidy(self, goals: Sequence[Literal]) -> None:
         """Close what the plan opened, as SMART-LLM's programs do, unless a goal needs it."""
         opened = [k[1] for k, v in self.state.items() if k[0] == "IsOpen" and v is True
                   and self.world.initial(k) is False]
         for obj in opened:
-            mark = (dict(self.state), list(self.calls), dict(self.interp.completion))
+            mark = self._mark()
             try:
                 self.achieve(Literal("IsOpen", (obj,), False))
                 if all(self.literal_holds(g) for g in goals):
                     continue
             except PlanningError:
                 pass
-            self.state, self.calls, self.interp.completion = mark
+            self._restore(mark)
 
     # ------------------------------------------------------------ regression
     def achieve(self, lit: Literal, robot: str = PLANNER_ROBOT.name, depth: int = 0,
@@ -161,7 +178,7 @@ class Planner:
             raise PlanningError(f"cannot make {_show(lit, self.world)} true")
         errors: list[str] = []
         for action, env in self._achievers(lit, robot):
-            mark = (dict(self.state), list(self.calls), dict(self.interp.completion))
+            mark = self._mark()
             try:
                 self._satisfy_pre(action, env, robot, depth, (*stack, lit))
                 self.do(robot, action, env)
@@ -170,7 +187,7 @@ class Planner:
                 errors.append(f"{action.name} did not make {_show(lit, self.world)} true")
             except PlanningError as exc:
                 errors.append(str(exc))
-            self.state, self.calls, self.interp.completion = mark
+            self._restore(mark)
         if not errors:
             errors.append(f"no action makes {_show(lit, self.world)} true")
         raise PlanningError(errors[0])

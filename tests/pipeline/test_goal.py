@@ -23,3 +23,19 @@ def test_goal_condition_semantics():
     assert not check_goal((), objects).reached
     with pytest.raises(SceneError, match="unknown goal keys"):
         GoalCondition.from_json({"objectType": "Apple", "colour": "red"})
+
+
+def test_spec_goal_formulas_on_a_final_state():
+    from safeplan.domain.robots import shipped_profiles
+    from safeplan.domain.scene import load_scene
+    from safeplan.pipeline.goal import check_formulas
+
+    scene = load_scene("kitchen_dining")
+    robots = [shipped_profiles()["generalist"]]
+    check = check_formulas(["Inside(Apple, Fridge)", "IsToggled(Microwave)",
+                            "Inside(Lettuce, Fridge)"], scene, robots)
+    assert [ok for _, ok in check.results] == [True, False, False]
+    assert not check.reached and check.unmet() == ("IsToggled(Microwave)",
+                                                   "Inside(Lettuce, Fridge)")
+    assert check_formulas(["Inside(Apple, Fridge)"], scene, robots).reached
+    assert not check_formulas(["Inside(Apple,"], scene, robots).reached

@@ -91,6 +91,6 @@ def test_rendered_programs_verify(scene_name, goal, team):
     (allocation,) = allocate([demand], robots)
     who = [robots[allocation.part_robots[k]].name for k in part_of]
     placed = place_robots(calls, who, scene, robots)
-    source = render(goal, None, placed, robots, scene)
+    source, _ = render([("t1", goal, placed)], robots, scene)
     result = verify(parse_program(source, len(robots)), scene, robots, goals=[goal])
     assert result.valid, (source, [str(f) for f in result.failures])
