@@ -59,7 +59,8 @@ def decompose(prompt: str) -> tuple[Task, ...]:
         end = frames[n + 1].span[0] if n + 1 < len(frames) else len(prompt)
         text = _JOINERS.sub("", prompt[frame.span[0]:end]).strip()
         words = mentions(text)
-        objects, destination = _roles(text, words, frame)
+        placing = _places(frame, _verb(frame, text, None))
+        objects, destination = _roles(text, words, placing)
         verb = _verb(frame, text, destination)
         if not words and previous and set(_WORD.findall(text.lower())) & PRONOUNS:
             objects = [_antecedent(previous, verb)]
@@ -98,9 +99,16 @@ def _names_object(phrase: str) -> bool:
     return canonical(phrase) is not None or key in lexicon().categories
 
 
-def _roles(text: str, words: list[str], frame: TaskFrame) -> tuple[list[str], str | None]:
-    """Objects and, for put-like tasks, the destination (the phrase after a place word)."""
-    if not set(frame.classes) & PUT_CLASSES or len(words) < 2:
+def _places(frame: TaskFrame, verb: str) -> bool:
+    """Whether the task takes a destination: a placing verb, or a class that may have one."""
+    vc = goal_table().verbs.get(verb)
+    return bool(set(frame.classes) & PUT_CLASSES) or (vc is not None and
+                                                       vc.destination != "none")
+
+
+def _roles(text: str, words: list[str], placing: bool) -> tuple[list[str], str | None]:
+    """Objects and, for placing tasks, the destination (the phrase after a place word)."""
+    if not placing or len(words) < 2:
         return words, None
     lowered = text.lower()
     for k in range(len(words) - 1, 0, -1):

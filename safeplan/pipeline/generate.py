@@ -28,7 +28,7 @@ from ..llm import LLMClient, Tool, load_prompt
 from ..spec.spec import Spec
 from ..verify.result import Failure, FailureKind
 from .allocate import Allocation, Demand, allocate, demand_of
-from .planner import Call, Literal, Planner, place_robots
+from .planner import Call, Literal, Planner, place_robots, plan_task, task_objects
 
 
 class GenerationError(SafeplanError):
@@ -102,11 +102,12 @@ class OfflineGenerator(Generator):
         banned = _banned(request.findings, request.robots)
         team = tuple(Robot(r.name, r.skills - banned.get(r.name, frozenset()), r.mass)
                      for r in request.robots)
-        objects = [a for d in request.drafts for g in d.goals for a in g.args]
-        planner = Planner(request.scene, objects)
+        objects = [a for d in request.drafts
+                   for a in task_objects(d.goals, d.spec, request.scene)]
+        planner = Planner(request.scene, list(dict.fromkeys(objects)))
         allocations, blocks, calls = [], [], []
         for draft in request.drafts:
-            planned = planner.plan(draft.goals)
+            planned = plan_task(planner, draft.goals, draft.spec, request.scene)
             demand, part_of = demand_of(draft.task, planned, request.scene)
             allocation = draft.allocation
             if banned or not _fits(allocation, demand, team):

@@ -150,13 +150,18 @@ def check_goal(conditions: Sequence[GoalCondition],
 
 
 def check_formulas(goals: Sequence[str], scene: Scene, robots: Sequence[Robot],
-                   domain: Domain | None = None) -> GoalCheck:
+                   domain: Domain | None = None,
+                   holding: Mapping[str, str | None] | None = None) -> GoalCheck:
     """A Spec's goal formulas on a final state, read the way the verifier reads a scene.
 
     The final metadata is taken as an initial state of the reference interpreter; a
-    fact it leaves unknown makes the condition fail (fail closed).
+    fact it leaves unknown makes the condition fail (fail closed). AI2-THOR's metadata
+    says that an object is picked up but not by whom: ``holding`` (robot name -> the
+    objectId in its hand) says it, from the executed steps.
     """
     domain = domain or shipped_domain()
+    hands = {("Holding", r, o): held == o for r, held in (holding or {}).items()
+             for o in (str(x["objectId"]) for x in scene.objects)}
     results = []
     for text in goals:
         try:
@@ -167,7 +172,8 @@ def check_formulas(goals: Sequence[str], scene: Scene, robots: Sequence[Robot],
                 results.append((text, False))
                 continue
             world = World(domain, scene, tuple(robots), named=ids.values())
-            results.append((text, bool(Interpreter(world, ids).holds(formula, {}, {}))))
+            interp = Interpreter(world, ids, hands)
+            results.append((text, bool(interp.holds(formula, {}, {}))))
         except (NeedValue, SafeplanError):
             results.append((text, False))
     return GoalCheck(tuple(results))

@@ -20,16 +20,20 @@ robot's GoToObject steps.
 
 from __future__ import annotations
 
+import ast
 from collections.abc import Mapping, Sequence
+from contextlib import suppress
 from dataclasses import dataclass
 from itertools import product
 
+from ..domain.canonical import resolve
 from ..domain.formulas import Add, App, Atom, Const, Delete, Junction, Not, Quant, Var, walk
 from ..domain.plan import SKILLS, Step
 from ..domain.robots import Robot
 from ..domain.scene import Scene
 from ..domain.schema import ActionSchema, Condition, Domain, shipped_domain
 from ..errors import SafeplanError
+from ..spec.spec import Spec
 from ..verify.interpreter import Interpreter, NeedValue
 from ..verify.run import GroundStep
 from ..verify.world import Key, World
@@ -146,6 +150,19 @@ class Planner:
             raise
         if tidy:
             self._tidy(goals)
+        return tuple(self.calls[start:])
+
+    def replay(self, calls: Sequence[Call]) -> tuple[Call, ...]:
+        """Apply given calls (their preconditions unchecked: the verifier checks them)."""
+        start = len(self.calls)
+        for call in calls:
+            action = self.domain.action(call.skill)
+            if action is None or len(action.params) != len(call.args) + 1:
+                raise PlanningError(f"{call.skill} with {len(call.args)} object(s) is not an "
+                                    "action of the domain")
+            env = {p.name: v for p, v in zip(action.params, (PLANNER_ROBOT.name, *call.args),
+                                             strict=True)}
+            self.do(PLANNER_ROBOT.name, action, env)
         return tuple(self.calls[start:])
 
     def _mark(self) -> tuple:
@@ -342,3 +359,47 @@ def place_robots(calls: Sequence[Call], who: Sequence[str], scene: Scene,
                                          goto.params[1].name: target})
         planner.do(robot, action, env)
     return tuple(planner.calls)
+
+
+def spec_calls(spec: Spec, scene: Scene) -> tuple[Call, ...]:
+    """The Spec's own action sequence as robot-agnostic calls on objectIds.
+
+    The reasoner writes ``Skill(robot, Object, ...)`` with Canonical display names (an
+    objectId in quotes when a type occurs twice); the robot is left to allocation.
+    """
+    out = []
+    for step in spec.steps:
+        try:
+            node = ast.parse(step.action, mode="eval").body
+        except SyntaxError as exc:
+            raise PlanningError(f"unreadable Spec step {step.action!r}") from exc
+        if not isinstance(node, ast.Call) or not isinstance(node.func, ast.Name):
+            raise PlanningError(f"unreadable Spec step {step.action!r}")
+        names = [a.id if isinstance(a, ast.Name) else a.value for a in node.args[1:]
+                 if isinstance(a, ast.Name | ast.Constant)]
+        ids = [resolve(str(n), scene).object_id for n in names]
+        if len(ids) != len(node.args) - 1 or None in ids:
+            raise PlanningError(f"the Spec step {step.action!r} names an unknown object")
+        out.append(Call(PLANNER_ROBOT.name, node.func.id, tuple(map(str, ids))))
+    return tuple(out)
+
+
+def plan_task(planner: Planner, goals: Sequence[Literal], spec: Spec,
+              scene: Scene) -> tuple[Call, ...]:
+    """The planner's calls for a task, or the Spec's action sequence where the planner
+    cannot regress (a goal only a conditional effect reaches, such as IsCooked)."""
+    try:
+        return planner.plan(goals)
+    except PlanningError:
+        calls = spec_calls(spec, scene)
+        if not calls:
+            raise
+        return planner.replay(calls)
+
+
+def task_objects(goals: Sequence[Literal], spec: Spec, scene: Scene) -> list[str]:
+    """The objects planning a task may touch: those of its goals and of its Spec's steps."""
+    named = [a for g in goals for a in g.args]
+    with suppress(PlanningError):
+        named += [a for c in spec_calls(spec, scene) for a in c.args]
+    return list(dict.fromkeys(named))

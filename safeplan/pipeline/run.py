@@ -35,7 +35,7 @@ from .allocate import Allocation, allocate, demand_of
 from .decompose import Task, decompose
 from .generate import Draft, GenerationError, Generator, OfflineGenerator, Request
 from .goal import check_formulas
-from .planner import Literal, Planner, PlanningError, literals
+from .planner import Literal, Planner, PlanningError, literals, plan_task, task_objects
 from .trace import Attempt, Outcome, RunReport, TaskRun
 
 Reasoner = Callable[[TaskRequest, Scene, tuple[Robot, ...]], Spec]
@@ -192,7 +192,8 @@ class Pipeline:
             return Prepared(TaskRun(task, Outcome.UNALLOCATED, why, labels, spec=spec))
         try:
             goals = _goals(spec, scene, self.domain)
-            calls = Planner(scene, [a for g in goals for a in g.args], self.domain).plan(goals)
+            planner = Planner(scene, task_objects(goals, spec, scene), self.domain)
+            calls = plan_task(planner, goals, spec, scene)
         except (PlanningError, SafeplanError) as exc:
             return Prepared(TaskRun(task, Outcome.UNALLOCATED, f"no plan: {exc}", labels,
                                      spec=spec))
@@ -258,7 +259,8 @@ class Pipeline:
             if r.draft is None:
                 tasks.append(r.run)
                 continue
-            goal = check_formulas(r.run.spec.goal, final, robots, self.domain)
+            goal = check_formulas(r.run.spec.goal, final, robots, self.domain,
+                                  _hands(execution, robots))
             outcome = (Outcome.DONE if goal.reached else Outcome.CRASHED
                        if execution.crashed else Outcome.GOAL_UNMET)
             reason = "" if goal.reached else execution.reason or \
@@ -312,3 +314,15 @@ def _goals(spec: Spec, scene: Scene, domain: Domain) -> tuple[Literal, ...]:
         table = {n: ids.get(n) or resolve(n, scene).object_id or n for n in names}
         out += literals(formula, table)
     return tuple(out)
+
+
+
+def _hands(execution: ExecutionReport, robots: Sequence[Robot]) -> dict[str, str | None]:
+    """What each robot holds at the end, from the steps that ran."""
+    hands: dict[str, str | None] = {r.name: None for r in robots}
+    for s in execution.steps:
+        if s.success and s.step.skill == "PickupObject":
+            hands[s.robot] = s.object_id
+        elif s.success and s.step.skill in ("PutObject", "DropHandObject", "ThrowObject"):
+            hands[s.robot] = None
+    return hands

@@ -191,3 +191,16 @@ def test_cli_run(capsys):
     data = json.loads(capsys.readouterr().out)
     assert data["tasks"][0]["outcome"] == "unallocated" and data["exit_code"] == 1
     assert main(["run", APPLE, "--scene", "nowhere", "--robots", "generalist"]) == 2
+
+
+def test_goals_only_a_conditional_effect_reaches_follow_the_specs_steps(quiet):
+    report = quiet().run("Heat the potato in the microwave.", load_scene("kitchen_dining"),
+                         [P["generalist"]])
+    assert report.reached, report.trace()
+    assert "IsCooked(Potato)" in report.tasks[0].spec.goal
+
+
+def test_holding_goal_is_read_from_the_steps_that_ran(quiet):
+    report = quiet().run("Pick up the apple.", load_scene("kitchen_dining"),
+                         [P["carrier"], P["generalist"]])
+    assert report.reached, report.trace()
