@@ -51,7 +51,7 @@ class Lexicon:
     def match(self, tokens: tuple[Token, ...], i: int) -> tuple[int, Entry, str] | None:
         """(end, entry, phrase) of the longest phrase starting at token i."""
         best: tuple[int, Entry, str] | None = None
-        for form in tokens[i].forms:
+        for form in sorted(tokens[i].forms):
             for key, entry in self._index.get(form, ()):
                 end = i + len(key)
                 if end > len(tokens) or (best and end <= best[0]):

@@ -202,7 +202,7 @@ class PatternSet:
         out = []
         seen: set[tuple[int, int, int]] = set()
         for i, tok in enumerate(tokens):
-            for form in tok.forms:
+            for form in sorted(tok.forms):
                 for pat, payload in self._by_anchor.get(form, ()):
                     end = pat.match_at(tokens, i)
                     if end is None or (i, end, id(payload)) in seen:
