@@ -160,7 +160,7 @@ class RunReport:
                         for r in a.result.resolutions if r and r.how not in ("type", "objectId")]
         if self.program:
             out.append("   program:")
-            out += [f"      {line}" for line in self.program.rstrip().splitlines()]
+            out += [f"      {line}".rstrip() for line in self.program.rstrip().splitlines()]
         out.append("6. Execution")
         if self.execution is None:
             out.append("   nothing executed")
