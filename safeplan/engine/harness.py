@@ -84,12 +84,19 @@ class TestReport:
 
 
 def discover(paths: Iterable[str | Path]) -> tuple[list[Path], list[Path]]:
-    """Test files and rule files under test for the given paths."""
+    """Test files and rule files under test for the given paths.
+
+    A folder selects every ``X_test.yaml`` that has an ``X.lp`` beside it, and every
+    ``.lp`` in it; a file named explicitly is taken as it is.
+    """
     tests: list[Path] = []
     rules: list[Path] = []
     for p in (Path(x).resolve() for x in paths):
         if p.is_dir():
-            tests += sorted(p.rglob("*_test.yaml"))
+            # In a folder, a test file belongs to this harness when its rule file is ASP
+            # (rules/domain/ keeps other test files beside its .domain files).
+            tests += sorted(t for t in p.rglob("*_test.yaml")
+                            if t.with_name(t.name.removesuffix("_test.yaml") + ".lp").is_file())
             rules += sorted(p.rglob("*.lp"))
         elif p.suffix == ".lp":
             rules.append(p)

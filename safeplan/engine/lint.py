@@ -88,8 +88,10 @@ def _signatures(rule_file: RuleFile, heads: bool) -> list[tuple[tuple[str, int],
     class Collect(cast.Transformer):
         def visit_SymbolicAtom(self, node: cast.AST) -> cast.AST:  # noqa: N802 - clingo's API
             sym = node.symbol
-            if sym.ast_type is cast.ASTType.Function and sym.name:
-                found.append(((sym.name, len(sym.arguments)), sym.location.begin.line))
+            terms = sym.arguments if sym.ast_type is cast.ASTType.Pool else [sym]
+            for term in terms:
+                if term.ast_type is cast.ASTType.Function and term.name:
+                    found.append(((term.name, len(term.arguments)), term.location.begin.line))
             return node
 
     collect = Collect()

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import threading
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import clingo
 from clingo import ast as cast
@@ -26,13 +26,21 @@ from ..facts import Facts
 from . import sandbox
 from .limits import Limits
 from .provenance import twin
+from .relevance import Relevance
 from .rules import RuleBundle
+
+# Statements that carry nothing for the grounder (clingo 5.8 keeps comments in the AST).
+_INERT = (cast.ASTType.Program, cast.ASTType.Comment)
 
 
 @dataclass(frozen=True)
 class CompiledBundle:
     bundle: RuleBundle
     statements: tuple[cast.AST, ...]
+    relevance: Relevance = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "relevance", Relevance(self.statements))
 
     @classmethod
     def compile(cls, bundle: RuleBundle, limits: Limits | None = None) -> CompiledBundle:
@@ -45,7 +53,7 @@ class CompiledBundle:
         limits = limits or Limits()
         per_file: list[tuple[str, list[cast.AST]]] = []
         for f in bundle.files:
-            own = [s for s in f.statements if s.ast_type is not cast.ASTType.Program]
+            own = [s for s in f.statements if s.ast_type not in _INERT]
             own += [twin(r) for r in f.rules]
             per_file.append((f.path, own))
         compiled = cls(bundle, tuple(s for _, own in per_file for s in own))
@@ -157,7 +165,8 @@ def solve(compiled: CompiledBundle, facts: Facts, limits: Limits) -> tuple[cling
     budget = GroundBudget(limits)
     try:
         with cast.ProgramBuilder(ctl) as builder:
-            for stm in compiled.statements:
+            signatures = frozenset((a.to_symbol().name, len(a.args)) for a in facts)
+            for stm in compiled.relevance.select(signatures):
                 builder.add(stm)
         with ctl.backend() as backend:
             for atom in facts:

@@ -35,3 +35,10 @@ def test_predicates_defined_in_the_linted_files_are_not_undefined(tmp_path):
     f.write_text("zone(ward).\n%@id X.z\n%@layer organizational\n%@message m\n"
                  "layer_o(A, f) :- action(A), zone(ward).\n")
     assert lint([f]) == []
+
+
+def test_pooled_facts_define_their_predicate(tmp_path):
+    f = tmp_path / "pool.lp"
+    f.write_text("zone(ward; theatre).\n%@id X.p\n%@layer organizational\n%@message m\n"
+                 "layer_o(A, f) :- action(A), zone(ward).\n")
+    assert lint([f]) == []
