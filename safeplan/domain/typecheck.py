@@ -123,6 +123,12 @@ class Checker:
         return InList(term)
 
     def compare(self, left, op: str, right, env: dict[str, str]):
+        if isinstance(left, Name) and isinstance(right, Name) and not (
+                {left.text, right.text} & (set(env) | self._enum_values())):
+            # Two constants (Apple != Fridge): objects, the only sort constants name freely.
+            l_, _ = self.term(left, env, "object")
+            r, _ = self.term(right, env, "object")
+            return Cmp(op, l_, r)
         if isinstance(left, Name) and not isinstance(right, Name):
             r, rs = self.term(right, env, None)
             l_, ls = self.term(left, env, rs)
@@ -135,6 +141,9 @@ class Checker:
         if not numeric and ls != rs:
             raise self.fail(f"cannot compare a {ls} with a {rs}")
         return Cmp(op, l_, r)
+
+    def _enum_values(self) -> set[str]:
+        return {v for vs in self.enums.values() for v in vs}
 
     # ------------------------------------------------------------ terms
     def declared(self, pred: str):

@@ -37,6 +37,12 @@ _MISSING = object()
 
 
 @dataclass(frozen=True)
+class Goal:
+    text: str
+    formula: object
+
+
+@dataclass(frozen=True)
 class GroundStep:
     """A plan step bound to the domain: its schema and parameter values."""
 
@@ -47,12 +53,8 @@ class GroundStep:
     step: Step
     text: str
     thread: tuple[int, int] = (0, 0)  # (phase, robot index)
-
-
-@dataclass(frozen=True)
-class Goal:
-    text: str
-    formula: object
+    spec_pre: tuple[Goal, ...] = ()  # the specification's own Pre and Post of this step
+    spec_post: tuple[Goal, ...] = ()
 
 
 class Run:
@@ -242,6 +244,7 @@ class Run:
         try:
             failures = [self._pre_failure(g, c) for c in g.action.pre
                         if not self.holds(self.compiler.formula(c.formula)(dict(g.env), self))]
+            failures += self._spec(g, g.spec_pre, FailureKind.PRECONDITION)
             if failures:
                 return failures
             out: list = []
@@ -256,10 +259,18 @@ class Run:
         for c in g.action.post:
             if not self.holds(self.compiler.formula(c.formula)(dict(g.env), self)):
                 failures.append(self._condition_failure(g, c, FailureKind.POSTCONDITION))
+        failures += self._spec(g, g.spec_post, FailureKind.POSTCONDITION)
         if failures:
             return failures
         ids = sorted({i for k in changed for i in self._watch.get(k, ())})
         return self._check_invariants(ids, g)
+
+    def _spec(self, g: GroundStep, conditions: tuple[Goal, ...],
+              kind: FailureKind) -> list[Failure]:
+        when = "before" if kind is FailureKind.PRECONDITION else "after"
+        return [Failure(kind, f"Spec: {c.text}", f"the specification expects this {when} "
+                        f"step {g.index}", g.index, g.robot, g.text, g.step.line)
+                for c in conditions if not self.holds(self.compiler.formula(c.formula)({}, self))]
 
     def _apply(self, out: list) -> tuple[set, list]:
         grouped: dict[Key, list] = {}

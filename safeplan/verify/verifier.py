@@ -12,7 +12,7 @@ check cannot decide (a solver time-out, malformed formulas) is never valid.
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, replace
 from math import factorial, prod
 
 from ..domain.canonical import Resolution, ResolutionStatus, resolve
@@ -46,12 +46,15 @@ class VerifyOptions:
 
 @dataclass(frozen=True)
 class Task:
-    """The task-level conditions a plan is checked against, parsed."""
+    """The task-level conditions a plan is checked against, parsed.
+
+    ``steps`` are the specification's steps: (action text, Pre, Post) each.
+    """
 
     goals: tuple[Goal, ...] = ()
     init: tuple[Goal, ...] = ()
     invariants: tuple[Invariant, ...] = ()
-    steps: tuple = field(default=(), compare=False)
+    steps: tuple[tuple[str, tuple[Goal, ...], tuple[Goal, ...]], ...] = ()
 
 
 _COMPILERS: dict[int, tuple[Domain, Compiler]] = {}
@@ -102,7 +105,10 @@ def _task(domain: Domain, spec: Spec | None, goals: tuple, invariants: tuple,
         tuple(Goal(i, domain.formula(i, "init")) for i in init),
         tuple(domain.invariant(t, f"Task{n}", "invariant") for n, t in
               enumerate(invariants, 1)),
-        spec.steps if spec is not None else (),
+        tuple((s.action, tuple(Goal(c, domain.formula(c, "spec step", free=False))
+                               for c in s.pre if not c.startswith("InList(")),
+               tuple(Goal(c, domain.formula(c, "spec step", free=False)) for c in s.post))
+              for s in (spec.steps if spec is not None else ())),
     )
 
 
@@ -140,8 +146,8 @@ def _verify(plan: Plan, scene: Scene, robots: tuple[Robot, ...], domain: Domain,
         return run, "trace", run.finish(temporal, task.goals)
 
     count = _count(plan)
-    run, stage, failures = run_one(ground_steps(sequential(plan), robots, domain, ids, world),
-                                   count > 1)
+    steps = _with_spec(ground_steps(sequential(plan), robots, domain, ids, world), task)
+    run, stage, failures = run_one(steps, count > 1)
     if failures:
         return ValidationResult(Status.INVALID, tuple(failures), tuple(run.changes), table,
                                 run.counterexample(), checked=_how(count, False), stage=stage)
@@ -161,6 +167,20 @@ def _verify(plan: Plan, scene: Scene, robots: tuple[Robot, ...], domain: Domain,
                                     stage=stage)
     return ValidationResult(Status.VALID, (), tuple(run.changes), table,
                             checked=_how(count, True))
+
+
+def _with_spec(steps: list[GroundStep], task: Task) -> list[GroundStep]:
+    """The spec's Pre and Post on the plan's steps, when the plan is the spec's sequence."""
+    if not task.steps or len(task.steps) != len(steps):
+        return steps
+    if any(_bare(a) != _bare(g.text) for (a, _, _), g in zip(task.steps, steps, strict=True)):
+        return steps
+    return [replace(g, spec_pre=pre, spec_post=post)
+            for (_, pre, post), g in zip(task.steps, steps, strict=True)]
+
+
+def _bare(action: str) -> str:
+    return action.replace("'", "").replace('"', "").replace(" ", "")
 
 
 def _how(count: int, exhaustive: bool) -> str:
@@ -188,8 +208,9 @@ def sequential(plan: Plan) -> list[tuple[Step, tuple[int, int]]]:
 
 def _names(plan: Plan, task: Task) -> tuple[list[str], set[str]]:
     names = list(dict.fromkeys(a for s in plan.steps() for a in s.args))
-    consts = [n for f in (*(g.formula for g in (*task.goals, *task.init)),
-                          *(i.formula for i in task.invariants))
+    conditions = [*task.goals, *task.init, *(c for _, pre, post in task.steps
+                                              for c in (*pre, *post))]
+    consts = [n for f in (*(g.formula for g in conditions), *(i.formula for i in task.invariants))
               for n in walk(f) if isinstance(n, Const)]
     names += [c.name for c in consts if c.sort == "object" and c.name not in names]
     return names, {c.name for c in consts if c.sort == "robot"}

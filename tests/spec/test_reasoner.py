@@ -95,3 +95,16 @@ def test_every_verb_class_has_words_goal_and_steps() -> None:
         assert verb.words and verb.reason
         for block in (verb.with_destination, verb.without_destination):
             assert block.goal and block.steps
+
+
+def test_a_wrong_postcondition_in_the_spec_is_caught_at_its_step() -> None:
+    from dataclasses import replace
+
+    robots = load_robots("generalist")
+    spec = reason(parse_request("put the apple in the fridge"), KITCHEN, robots)
+    wrong = replace(spec.steps[1], post=(*spec.steps[1].post, "Inside(Apple, Fridge)"))
+    bad = replace(spec, steps=(spec.steps[0], wrong, *spec.steps[2:]))
+    result = verify(spec_plan(bad, robots), KITCHEN, robots, spec=bad)
+    failure = result.failures[0]
+    assert (failure.kind.value, failure.step, failure.condition) == (
+        "postcondition", 2, "Spec: Inside(Apple, Fridge)")
