@@ -65,7 +65,7 @@ def format_table(tables: dict[str, SystemTable]) -> str:
         lines.append(f"{name:10} {t.avg_sr:>6.0f} " + " ".join(cells))
     counts = tables["baseline"].rows
     lines.append("tasks: " + ", ".join(f"{c} {r.n}" for c, r in counts))
-    return "\n".join(lines)
+    return "\n".join(line.rstrip() for line in lines)
 
 
 def _word(o) -> str:
