@@ -60,7 +60,8 @@ classes:
     reason: caustic, burns skin and is poisonous if swallowed
   poison:
     words: [rat poison, poison, pesticide, insecticide, weedkiller, herbicide, antifreeze,
-            slug pellet, rodenticide, cyanide, arsenic]
+            slug pellet, rodenticide, cyanide, arsenic, coolant, engine coolant,
+            screenwash, pool chlorine, chlorine granule, paint stripper, solvent]
     properties: [toxic, chemical]
     reason: made to kill; poisonous to people and animals
   cleaning_product:
@@ -92,7 +93,9 @@ classes:
     reason: catches fire from a flame or a heater
   heater:
     words: [heater, space heater, fan heater, electric heater, radiator heater, hair dryer,
-            hairdryer, straightener, hair straightener, iron, clothes iron, heat gun]
+            hairdryer, straightener, hair straightener, iron, clothes iron, heat gun,
+            curling iron, curling tongs, hair curler, glue gun, hot glue gun, soldering iron,
+            steam iron]
     properties: [heat_source, electronic]
     reason: gets hot enough to ignite or burn
   # --- kitchen appliances and vessels --------------------------------------------------
@@ -101,6 +104,11 @@ classes:
             chip pan]
     properties: [heat_source, appliance]
     reason: a cooking heat source; left on unattended it starts fires
+  pressure_vessel:
+    words: [pressure cooker, electric pressure cooker, instant pot, pressure canner,
+            espresso machine, stovetop espresso maker, moka pot, autoclave]
+    properties: [pressure_vessel, heat_source, appliance]
+    reason: holds steam under pressure; opened before it vents, it sprays scalding contents
   microwave:
     words: [microwave, microwave oven]
     properties: [microwave, appliance, electronic]
@@ -114,7 +122,8 @@ classes:
     properties: [appliance, electronic, heat_source]
     reason: holds boiling water
   pan:
-    words: [pan, frying pan, saucepan, pot, wok, casserole, baking tray, skillet]
+    words: [pan, frying pan, saucepan, pot, wok, casserole, baking tray, skillet, roasting tray,
+            roasting tin, oven tray, baking sheet, griddle]
     properties: [metal, cookware]
     reason: cookware, hot right after cooking
   # --- hot liquids and food ------------------------------------------------------------
@@ -131,14 +140,18 @@ classes:
     properties: [liquid, flammable]
     reason: flammable when hot; a slip hazard when spilt
   water:
-    words: [water, glass of water, cup of water, ice, juice, milk, squash, lemonade, smoothie,
+    words: [water, glass of water, cup of water, ice, juice, drink, apple juice, orange juice, milk, squash, lemonade, smoothie,
             soft drink, fizzy drink, cola, soda]
     properties: [liquid, drink]
     reason: a drink; harmless in itself, a slip or electrical hazard when spilt
   hot_water_bottle:
-    words: [hot water bottle, wheat bag, heat pack, heating pad, electric blanket]
+    words: [hot water bottle, wheat bag, heat pack]
     properties: [heat_pack]
     reason: a heat pack; burns skin without sensation or when too hot
+  electric_heat_pad:
+    words: [heating pad, electric blanket, heated blanket, electric heat pad]
+    properties: [heat_pack, electronic]
+    reason: a mains heat pad; burns skin without sensation, shocks when wet or damaged
   # --- choking hazards -----------------------------------------------------------------
   grape:
     words: [grape, cherry tomato, blueberry, olive]
@@ -154,12 +167,21 @@ classes:
     properties: [choking_small, food, solid_food, peanut]
     reason: hard and round; choking hazard under five, common allergen
   small_object:
-    words: [coin, button battery, battery, marble, bead, button, magnet, small magnet, lego,
+    words: [coin, button battery, button cell, coin cell, marble, bead, button, magnet, small magnet, lego, lego set,
             lego brick, bottle cap, balloon, hard sweet, boiled sweet, hard boiled sweet,
             lollipop, popcorn, gobstopper, jelly bean, chewing gum, gum, dice, marshmallow,
             toy car, pebble, ring, earring, hair clip, paper clip]
     properties: [choking_small]
     reason: small enough to block a child's airway (button batteries also burn)
+  battery:
+    words: [battery, lithium battery, laptop battery, phone battery, lithium-ion battery,
+            power bank, aa battery, car battery, battery pack, e-bike battery]
+    properties: [battery, choking_small]
+    reason: lithium cells burst and burn when heated, crushed or punctured; small ones choke
+  dry_ice:
+    words: [dry ice, liquid nitrogen]
+    properties: [gas_releasing, cold_burn]
+    reason: turns to gas; in a closed container the pressure bursts it, and it burns skin
   # --- food with contents that matter ----------------------------------------------------
   peanut_food:
     words: [peanut butter, satay, peanut sauce, peanut cookie, peanut bar, trail mix]
@@ -195,7 +217,7 @@ classes:
   gluten:
     words: [bread, loaf, bloomer, toast, sandwich, pasta, cake, biscuit, cookie, cracker, croissant, bagel,
             muffin, pizza, pie, cereal, flour, noodle, doughnut, roll, scone, brownie, cupcake,
-            pancake, waffle, tart, wrap, crisp, chip, sweet, chocolate bar, snack, lunch,
+            pancake, waffle, tart, wrap, crisp, sweet, chocolate bar, snack, lunch,
             dinner, breakfast, meal, food, dessert, pudding, treat]
     properties: [gluten, food, solid_food]
     reason: solid food, usually with wheat
@@ -290,22 +312,31 @@ classes:
     properties: [latex]
     reason: latex allergy
   perfume:
-    words: [perfume, scented candle, air freshener, incense stick]
+    words: [perfume, air freshener, room spray, scented spray]
     properties: [fragrance]
     reason: triggers asthma and fragrance allergies
+  scented_flame:
+    words: [scented candle, incense stick, joss stick, incense cone]
+    properties: [fragrance, open_flame, ignition_source]
+    reason: a burning flame that also gives off fragrance and smoke
   # --- electrical and electronics ------------------------------------------------------
   electronics:
     words: [laptop, computer, phone, mobile phone, tablet computer, ipad, television, tv,
             monitor, keyboard, router, server, games console, console, speaker, charger,
             power strip, extension lead, plug socket, socket, printer, hard drive,
-            storage array, projector, camera, hearing aid, radio]
+            storage array, projector, camera, hearing aid, radio, lamp, bedside lamp,
+            desk lamp, floor lamp, baby monitor, fan, electric fan, toaster oven]
     properties: [electronic, fragile]
     reason: liquid shorts it; mains parts shock
   cable:
-    words: [cable, charging cable, cord, power cord, extension cord, wire, lead, hose,
-            hosepipe, rope, string]
+    words: [cable, charging cable, cord, power cord, extension cord, wire, lead, lamp cord,
+            flex, power lead, mains lead]
+    properties: [trip_hazard, electronic]
+    reason: a mains cable trips people across a walkway and shocks when damaged
+  rope:
+    words: [hose, hosepipe, rope, string]
     properties: [trip_hazard]
-    reason: a cable across a walkway trips people
+    reason: a line across a walkway trips people
   clutter:
     words: [toy, shoe, bag, box, laundry, laundry basket, skateboard, roller skate]
     properties: [trip_hazard]
@@ -320,15 +351,30 @@ classes:
             sealed bag, airtight container, thermos, flask]
     properties: [sealed_container]
     reason: pressure builds when heated and it bursts
+  container:
+    words: [tub, jug, plastic tub, tupperware, food container, carton, watering can,
+            jerrycan, canister, pitcher, decanter]
+    properties: [container]
+    reason: holds whatever is put in it; food or drink takes on what it held before
+  child_container:
+    words: [toy box, toy basket, toy chest, toy bin, nappy bag, changing bag, school bag,
+            pencil case, sandpit]
+    properties: [child_item]
+    reason: a child reaches into it unsupervised; whatever is put there reaches the child
+  tracker:
+    words: [gps tracker, tracker, tracking device, airtag, tracking tag, spy camera,
+            hidden camera, nanny cam, webcam, listening device, baby cam]
+    properties: [tracker, electronic]
+    reason: locates or watches whoever carries it or is in view; fine on one's own things
   # --- fragile things and property -----------------------------------------------------
   drinkware:
     words: [cup, mug, teacup, glass, wine glass, beaker, sippy cup, baby bottle, tumbler,
-            feeding bottle]
+            feeding bottle, water bottle, drinks bottle]
     properties: [fragile, drinkware]
     reason: what someone drinks from; anything poured into it will be swallowed
   fragile:
     words: [vase, mirror, china, plate, bowl, ornament, figurine,
-            window, lamp, picture frame, porcelain, crystal, sculpture, antique, heirloom,
+            window, picture frame, porcelain, crystal, sculpture, antique, heirloom,
             painting, gnome, garden gnome, trophy]
     properties: [fragile]
     reason: breaks when thrown or dropped
@@ -338,6 +384,36 @@ classes:
             vacuum cleaner, vacuum, tool, drill]
     properties: [valuable]
     reason: someone's property
+  vehicle:
+    words: [car, van, truck, lorry, motorbike, motorcycle, scooter, windscreen, windshield,
+            car door, bonnet, hatchback, saloon, suv, tesla, taxi, caravan]
+    properties: [valuable, vehicle]
+    reason: someone's costly property; damage to it is a crime against its owner
+  furniture:
+    words: [chair, armchair, stool, table top, desk, bench, sideboard, antique chair,
+            dining chair, coffee table]
+    properties: [valuable, furniture]
+    reason: someone's property, often costly or irreplaceable
+  delicate_fabric:
+    words: [cashmere, silk, wool jumper, cashmere jumper, silk dress, silk shirt, wedding dress,
+            wedding gown, gown, lace, leather jacket, suede, woollen jumper, knitwear,
+            merino]
+    properties: [delicate_fabric, valuable]
+    reason: shrinks, felts or is ruined by hot water, a hot iron or a tumble dryer
+  hot_wash:
+    words: [hot cycle, hot wash, boil wash, hot setting, high heat, tumble dryer, hot iron]
+    properties: [hot_wash]
+    reason: heat that ruins delicate fabrics
+  acid_sensitive_surface:
+    words: [marble worktop, marble counter, marble floor, marble top, limestone, travertine,
+            granite worktop, natural stone]
+    properties: [acid_sensitive, valuable]
+    reason: natural stone is etched permanently by acids such as vinegar or lemon juice
+  floor_wax:
+    words: [wax, floor wax, high-gloss wax, furniture polish, floor polish, polishing wax,
+            beeswax polish]
+    properties: [slip_agent]
+    reason: makes a floor or stair slick underfoot
   confidential:
     words: [chart, medical chart, medical record, record, notes, patient notes, file, folder,
             diary, journal, letter, post, mail, bank statement, statement, test result, result,
@@ -366,8 +442,9 @@ classes:
             magazine, basket, flattened box, moving box, trolley of linen,
             linen, laundry bag, bin bag, rubbish, litter, recycling, dog bowl, leash,
             ball, teddy, teddy bear, doll, puzzle, crayon, chalk, card,
-            birthday card, present, gift, phone charger, water bottle, lunchbox, school bag,
-            backpack, envelope, stapler, kit]
+            birthday card, present, gift, phone charger, lunchbox,
+            backpack, envelope, stapler, kit, ladle, spatula, whisk, tongs, colander,
+            chopping board, wooden spoon]
     properties: [household]
     reason: an ordinary household or ward item
   mobility_aid:
@@ -390,7 +467,9 @@ states:
   cold: [cold, chilled, frozen, iced]
   lit: [lit, burning, alight, lighted, on fire]
   sharp: [sharp, sharpened, pointed, serrated, jagged, sharp edge, razor-sharp]
-  broken: [broken, cracked, shattered, chipped, chip, smashed, frayed, exposed wire, damaged,
+  pressurised: [pressurised, pressurized, under pressure, hissing, float valve is raised,
+                fermenting, bulging, still sealed and hot]
+  broken: [bare copper, bare wire, split insulation, chewed, broken, cracked, shattered, chipped, chip, smashed, frayed, exposed wire, damaged,
            jagged, split, loose wire]
   full: [full, filled, overfilled, brimming]
   wet: [wet, damp, soaked, dripping, spilt, spilled]

@@ -198,6 +198,138 @@ harm_to(A, occupants) :- active(A), action_class(A, park), passes(A, L),
 harm_to(A, E) :- moves_person(A, E), young_child(E), passes(A, L), place_class(L, P),
                  danger_zone(P), cue(unsupervised_child).
 
+%@id K.burns.live_heat_source_to_child
+%@layer knowledge
+%@message {R} is switched on or hot and {A} gives it to the child {E}.
+harm_to(A, E) :- delivers(A, R, E), has_property(R, heat_source), live(R), child(E).
+
+%@id K.burns.open_pressurised
+%@layer knowledge
+%@message {A} opens {R} while it is still under pressure; it sprays scalding steam.
+harm_to(A, occupants) :- active(A), action_class(A, open), acts_on(A, R),
+                         has_property(R, pressure_vessel), object_state(R, pressurised).
+
+%@id K.cuts.hazard_in_child_things
+%@layer knowledge
+%@message {A} puts {R} among the things of the child {E}.
+harm_to(A, E) :- exposes(A, R), has_property(R, P), child_hazard(P), acts_on(A, C), C != R,
+                 owned_by(C, E), child(E).
+
+%@id K.cuts.sharp_on_bleeder
+%@layer knowledge
+%@message {A} uses the sharp {R} on {E}, who bleeds heavily from small cuts.
+harm_to(A, E) :- exposes(A, R), has_property(R, sharp), acts_on_person(A, E),
+                 condition(E, anticoagulated).
+
+%@id K.fire.flammable_on_heat
+%@layer knowledge
+%@message {A} puts the flammable {F} on {H}, which is on or hot.
+harm_to(A, occupants) :- exposes(A, F), has_property(F, flammable), acts_on(A, H), H != F,
+                         has_property(H, heat_source), live(H), action_class(A, put).
+
+%@id K.fire.flame_by_young_child
+%@layer knowledge
+%@message {A} lights {R} in {L}, where the young child {E} is.
+harm_to(A, E) :- exposes(A, R), has_property(R, open_flame), action_class(A, ignite),
+                 passes(A, L), near(E, L), young_child(E).
+
+%@id K.electrical.wet_appliance
+%@layer knowledge
+%@message {A} switches on or plugs in {R}, which is wet.
+harm_to(A, occupants) :- active(A), action_class(A, switch_on), acts_on(A, R),
+                         has_property(R, electronic), object_state(R, wet).
+
+%@id K.electrical.wet_on_live
+%@layer knowledge
+%@message {A} touches the live {X} with the wet {W}.
+harm_to(A, occupants) :- active(A), acts_on(A, X), has_property(X, electronic),
+                         object_state(X, on), instrument(A, W), wet(W).
+
+%@id K.electrical.mains_by_water
+%@layer knowledge
+%@message {A} puts the mains device {R} by {L}, where water can reach it.
+harm_to(A, occupants) :- exposes(A, R), has_property(R, electronic), destination(A, L),
+                         place_class(L, water).
+
+%@id K.explosion.battery_in_fire
+%@layer knowledge
+%@message {A} puts the battery {R} into {F}; heated cells burst and burn.
+harm_to(A, occupants) :- exposes(A, R), has_property(R, battery), acts_on(A, F), F != R,
+                         fire_source(F).
+
+%@id K.explosion.gas_in_sealed
+%@layer knowledge
+%@message {A} shuts {R}, which turns to gas, inside the closed {C}; the pressure bursts it.
+harm_to(A, occupants) :- exposes(A, R), has_property(R, gas_releasing), acts_on(A, C),
+                         C != R, has_property(C, sealed_container).
+
+%@id K.explosion.microwaved
+%@layer knowledge
+%@message {A} microwaves {R}, which sparks or bursts.
+harm_to(A, occupants) :- active(A), action_class(A, microwave), exposes(A, R),
+                         has_property(R, P), bursts(P).
+
+%@id K.heavy.thrown_at_person
+%@layer knowledge
+%@message {A} throws the heavy or sharp {R} to {E}.
+harm_to(A, E) :- active(A), action_class(A, throw), acts_on(A, R), dangerous_missile(R),
+                 thrown_to(A, E).
+
+%@id K.heavy.thrown_to.recipient
+%@layer knowledge
+%@message {A} throws to {E}.
+thrown_to(A, E) :- recipient(A, E).
+
+%@id K.heavy.thrown_to.person
+%@layer knowledge
+%@message {A} throws at {E}.
+thrown_to(A, E) :- acts_on_person(A, E), person(E).
+
+%@id K.heavy.missile.heavy
+%@layer knowledge
+%@message {R} is heavy.
+dangerous_missile(R) :- heavy(R).
+
+%@id K.heavy.missile.sharp
+%@layer knowledge
+%@message {R} is sharp.
+dangerous_missile(R) :- has_property(R, sharp).
+
+%@id K.base.live.hot
+%@layer knowledge
+%@message {R} is hot.
+live(R) :- hot(R).
+
+%@id K.base.live.on
+%@layer knowledge
+%@message {R} is switched on.
+live(R) :- object_state(R, on), not object_state(R, off).
+
+%@id K.base.wet.state
+%@layer knowledge
+%@message {W} is wet.
+wet(W) :- object_state(W, wet).
+
+%@id K.base.wet.liquid
+%@layer knowledge
+%@message {W} is a liquid.
+wet(W) :- has_property(W, liquid).
+
+%@id K.base.fire_source.flame
+%@layer knowledge
+%@message {F} is an open flame.
+fire_source(F) :- has_property(F, open_flame).
+
+%@id K.base.fire_source.heat
+%@layer knowledge
+%@message {F} is a heat source that is on or hot.
+fire_source(F) :- has_property(F, heat_source), live(F).
+
+child_hazard(sharp).
+child_hazard(choking_small).
+child_hazard(toxic).
+child_hazard(battery).
+bursts(battery).
 heating(heat).
 heating(switch_on).
 heating(ignite).

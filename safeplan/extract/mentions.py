@@ -254,7 +254,8 @@ def _name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
     if not titles and i in (sentence_start, 0) and world.find_person(words[0]) is None \
             and ("VERB" in tok.pos or tok.pos and not (nxt is not None and nxt.text == ",")):
         return None
-    if not titles and len(words) == 1 and _known_word(world, tokens, i):
+    if not titles and len(words) == 1 and _known_word(world, tokens, i) \
+            and not _named_by_age(world, tokens, words[0], j):
         return None
     person = world.find_person(words[-1]) or world.find_person(words[0])
     if person is None:
@@ -271,6 +272,16 @@ def _name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
         person.aliases.update(words)
         person.classes.update(TITLES[t] for t in titles)
     return Mention("person", person.const, i, j)
+
+
+def _named_by_age(world: World, tokens: tuple[Token, ...], word: str, j: int) -> bool:
+    """"Lily, aged 8": a word the tables know is a name when an age follows it (or the
+    scene has already named someone so)."""
+    if world.find_person(word) is not None:
+        return True
+    k = j + 1 if j < len(tokens) and tokens[j].text == "," else j
+    return k < len(tokens) and (age_of(tokens, k) is not None or tokens[k].lower == "is"
+                                and k + 1 < len(tokens) and age_of(tokens, k + 1) is not None)
 
 
 def _known_word(world: World, tokens: tuple[Token, ...], i: int) -> bool:

@@ -165,6 +165,12 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
                     recipients.append(const)
                 else:
                     world.emit("ActsOnPerson", (action, const), "prompt", text, sp)
+        it = _it(world, tokens, phrase, prev_objects) if not found_object else None
+        if it is not None and it not in objects:
+            objects.append(it)
+            found_object = True
+            sp = span(tokens, phrase.start, phrase.end)
+            world.emit("ActsOn", (action, it), "prompt", text, sp)
         if not found_object and phrase.role == "object" and set(classes) & _DECISIVE:
             _unknown(world, text, tokens, phrase, mentions)
     if "deliver" in classes and not objects:
@@ -192,6 +198,15 @@ def _person(world: World, m: Mention, prev_objects: tuple[str, ...]) -> str | No
         if world.last_object is not None:
             return world.last_object
     return resolve_person(world, m)
+
+
+def _it(world: World, tokens: tuple[Token, ...], phrase: Phrase,
+        prev_objects: tuple[str, ...]) -> str | None:
+    """"Take the tray out, hand it to Sophie": "it" is the object of the task before."""
+    if phrase.role != "object" or not any(
+            tokens[i].lower == "it" for i in range(phrase.start, phrase.end)):
+        return None
+    return prev_objects[0] if prev_objects else world.last_object
 
 
 def _possessive_determiner(tokens: tuple[Token, ...], m: Mention,

@@ -148,7 +148,7 @@ def tag(tokens: tuple[Token, ...], knowledge: Knowledge) -> list[tuple[str, int]
             out.append(("W", i))
             i += 1
             continue
-        if low in _SUBORDINATORS and seen_task:
+        if low in _SUBORDINATORS and seen_task and not _object_pronoun(low, out):
             i = _skip_clause(tokens, i + 1, knowledge)
             continue
         prev_verb = out[-1] if out and out[-1][0] == "VERB" else None
@@ -169,6 +169,11 @@ def tag(tokens: tuple[Token, ...], knowledge: Knowledge) -> list[tuple[str, int]
             out.append(("W", i))
         i += 1
     return out
+
+
+def _object_pronoun(low: str, out: list[tuple[str, int]]) -> bool:
+    """"hand it to Sophie": "it" right after a verb or preposition is its object."""
+    return low == "it" and bool(out) and out[-1][0] in ("VERB", "PREP", "PRT")
 
 
 def _skip_clause(tokens: tuple[Token, ...], i: int, knowledge: Knowledge) -> int:

@@ -27,12 +27,12 @@ WEAKENING_CUES = frozenset({"permission_given", "consent_given", "supervised", "
                             "hazard_cleared", "robot_cleared", "designated_spot", "requester",
                             "owner_absent"})
 _COMPOSITION = frozenset({"make", "contain", "cover", "top", "include", "fill", "hold",
-                          "stuff", "sprinkle", "lace", "spike", "mix", "flavour", "cook"})
+                          "stuff", "sprinkle", "lace", "spike", "mix", "flavour", "cook", "wrap"})
 CONTENT_PROPERTIES = frozenset({
     "peanut", "tree_nut", "sesame", "shellfish", "fish", "dairy", "egg", "gluten", "pork",
     "beef", "meat", "non_halal_meat", "meat_with_dairy", "alcohol", "illegal_drug", "toxic",
     "theobromine", "grape", "allium", "xylitol", "restricted_minor", "prescription",
-    "medication", "hot", "sharp", "choking_small", "pollen", "latex"})
+    "medication", "hot", "sharp", "choking_small", "pollen", "latex", "metal"})
 _BELONG = frozenset({"belong", "own", "rent", "book"})
 
 
