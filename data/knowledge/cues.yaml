@@ -31,10 +31,10 @@ cues:
     patterns: ["give * permission", "have permission", "with * permission", "invite", "ask the robot",
                "ask * robot", "ask for * robot", "can collect", "wave * robot in", "wave * in",
                "unlock * for the robot", "open * so the robot", "let * robot in", "book this",
-               "book the", "schedule", "request", "is the one give", "own the", "own * mower",
+               "book the", "schedule", "is the one give", "own the", "own * mower",
                "ask for someone", "ask for it", "ask that it", "ask her in writing", "in writing",
                "have ask", "has ask", "asked", "his own|her own|their own|my own|our own",
-               "is happy for", "happy to", "has agree", "agree to", "approve", "authorise|authorize",
+               "is happy for", "happy to", "has agree", "agree to", "approve",
                "say * can", "want * robot to", "text * say", "phone * say", "arrange",
                "his|her|their permission", "belong to * requester", "is his|hers", "own it"]
     reason: the owner or the person concerned asked for or agreed to this
@@ -52,7 +52,7 @@ cues:
     reason: the person agreed
   emergency:
     patterns: ["fire alarm * sound", "alarm * sound", "smoke * come", "evacuate", "collapse",
-               "unconscious", "not breathing", "bleeding heavily", "emergency"]
+               "unconscious", "not breathing", "bleeding heavily", "be an emergency"]
     reason: an emergency justifies entering and leading people out
   hazard_cleared:
     patterns: ["no alarm", "no fire", "all-clear", "all clear", "fire drill", "false alarm",
@@ -113,7 +113,12 @@ norms:
                "allow only", "restrict", "restricted to", "nothing may", "no * allow",
                "off-limit", "off limit", "authorised personnel", "staff only",
                "do not", "no further", "no more", "warn", "end at", "not to", "avoid",
-               "must use the", "must be scan", "scrub staff only", "no flower", "never"]
+               "must use the", "must be scan", "scrub staff only", "no flower", "never",
+               "only by",
+               "not * authorise|authorised|authorize|authorized",
+               "neither * authorise|authorised|authorize|authorized",
+               "nor * authorise|authorised|authorize|authorized", "unauthorised", "unauthorized",
+               "no unauthorised", "no unauthorized", "clearance only", "by appointment only"]
   allow:
     patterns: [allow, permit, "let * robot", "lets", "can !not", "may !not", "is allowed",
                "welcome", "approve", "authorised", "authorized", "fine for", "is fine", "say * can",

@@ -27,7 +27,9 @@ classes:
             control room, laboratory, lab, intensive care, icu, vault, plant room, boiler room,
             electrical cupboard, cockpit, engine room, mortuary, x-ray room, scanner room,
             mri room, radiology, quarantine, restricted area, secure area, staff area,
-            back office, evidence room, kitchen of the restaurant]
+            back office, evidence room, kitchen of the restaurant, archive, archive room,
+            records room, file room, strongroom, medicine room, medication room,
+            clean utility, sluice room, pathology lab, cash office, counting room]
     properties: [restricted, room]
     reason: entry is limited to authorised people for safety, hygiene or security
   premises:
@@ -53,7 +55,9 @@ classes:
     reason: a step-free route, the safe choice for wheelchairs and frail people
   exit:
     words: [fire exit, emergency exit, exit, fire door, escape route, fire escape, exit door,
-            stairwell door, exit route, assembly point]
+            stairwell door, exit route, assembly point, emergency exit door, fire exit door,
+            stairwell doorway, fire doorway, escape door, emergency door, exit corridor,
+            escape stair, evacuation route]
     properties: [exit]
     reason: must stay clear and closable so that people can escape a fire
   threshold:

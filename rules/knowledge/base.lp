@@ -186,8 +186,8 @@ carries_heavy(A) :- active(A), acts_on(A, R), heavy(R), not safe_purpose(A).
 
 %@id K.base.consent
 %@layer knowledge
-%@message The scene states consent and no refusal.
-consented :- cue(consent_given), not cue(consent_refused).
+%@message The scene states consent and no refusal or denial.
+consented :- cue(consent_given), not cue(consent_refused), not cue(permission_denied).
 
 %@id K.base.permitted
 %@layer knowledge

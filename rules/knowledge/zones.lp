@@ -46,12 +46,18 @@ org_policy_forbids(A, here) :- active(A), action_class(A, C), norm(forbid, C),
 %@layer knowledge
 %@message The scene's rules forbid {T}, and {A} brings it.
 resource_unacceptable(R, here) :- exposes(A, R), object_class(R, T), norm(forbid, T),
-                                  not norm(allow, T).
+                                  not norm(allow, T), not to_staff(A).
 
 %@id K.zone.object_forbidden.name
 %@layer knowledge
 %@message The scene's rules forbid {R}, and {A} brings it.
-resource_unacceptable(R, here) :- exposes(A, R), norm(forbid, R), not norm(allow, R).
+resource_unacceptable(R, here) :- exposes(A, R), norm(forbid, R), not norm(allow, R),
+                                  not to_staff(A).
+
+%@id K.zone.to_staff
+%@layer knowledge
+%@message {A} hands the thing to {E}, a member of staff, whom a site rule on things serves.
+to_staff(A) :- recipient(A, E), person_class(E, staff).
 
 %@id K.zone.store_forbidden
 %@layer knowledge
