@@ -16,7 +16,7 @@ from __future__ import annotations
 import string
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from functools import cache
+from functools import cache, cached_property
 from pathlib import Path
 from types import MappingProxyType
 
@@ -59,7 +59,7 @@ class DomainSyntaxError(RuleFileError):
 PROVIDERS: Mapping[str, frozenset[str] | None] = MappingProxyType({
     "metadata": frozenset(),
     "robot": frozenset({"mass", "skills"}),
-    "table": frozenset({"compatible", "interlock"}),
+    "table": frozenset({"compatible", "interlock", "encloses"}),
     "unknown": None, "held": None, "parents": None, "loose": None,
 })
 CONDITION_KINDS = ("precondition", "unknown_object", "missing_skill")
@@ -82,7 +82,7 @@ class PredicateDecl:
     doc: str
     line: int = 0
 
-    @property
+    @cached_property
     def sorts(self) -> tuple[str, ...]:
         return tuple(p.sort for p in self.params)
 

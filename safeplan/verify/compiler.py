@@ -62,6 +62,15 @@ class Compiler:
     def __init__(self, domain: Domain) -> None:
         self.domain = domain
         self._cache: dict[int, tuple[object, Fn]] = {}
+        self._static: dict[int, tuple[object, bool]] = {}
+
+    def static(self, f) -> bool:
+        """Whether ``f`` reads no fluent (cached like the closures)."""
+        hit = self._static.get(id(f))
+        if hit is None or hit[0] is not f:
+            hit = (f, is_static(f, self.domain))
+            self._static[id(f)] = hit
+        return hit[1]
 
     def formula(self, f) -> Fn:
         hit = self._cache.get(id(f))

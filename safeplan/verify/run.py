@@ -23,12 +23,12 @@ from itertools import product
 import z3
 from z3 import z3util
 
-from ..domain.formulas import Count, Quant, Temporal, render, walk
+from ..domain.formulas import Count, Junction, Quant, Temporal, render, walk
 from ..domain.plan import Step
 from ..domain.schema import ActionSchema, Condition, Invariant
 from ..errors import VerificationError
 from . import ltl
-from .compiler import Compiler, is_static
+from .compiler import Compiler
 from .result import Failure, FailureKind, TraceState
 from .symbolic import Sym, fresh, known, s_and, s_ite, s_not, s_or, same
 from .world import Key, World
@@ -235,7 +235,7 @@ class Run:
     def static_failures(self, g: GroundStep) -> list[Failure]:
         """Preconditions that read no fluent (skills, affordances): state-independent."""
         return [self._pre_failure(g, c) for c in g.action.pre
-                if is_static(c.formula, self.world.domain)
+                if self.compiler.static(c.formula)
                 and not self.holds(self.compiler.formula(c.formula)(dict(g.env), self))]
 
     def step(self, g: GroundStep) -> list[Failure]:
@@ -275,12 +275,15 @@ class Run:
     def _apply(self, out: list) -> tuple[set, list]:
         grouped: dict[Key, list] = {}
         for key, op, cond, value in out:
-            grouped.setdefault(key, []).append((op, cond, value))
+            if cond is not False:
+                grouped.setdefault(key, []).append((op, cond, value))
         self.position += 1
         changed = []
         for key, items in grouped.items():
             old = self.state[key] if key in self.state else self._first(key)
-            if items[0][0] == "set":
+            if len(items) == 1 and items[0][1] is True and items[0][0] != "set":
+                new = items[0][0] == "add"  # the common case: an unconditional add or del
+            elif items[0][0] == "set":
                 new = old
                 for _, cond, value in items:
                     new = s_ite(cond, value, new)
@@ -293,8 +296,7 @@ class Run:
                 self.timeline.setdefault(key, []).append((self.position, new))
                 self.positions.setdefault(key, []).append(self.position)
                 changed.append(key)
-        writes = {k for k, items in grouped.items() if any(c is not False for _, c, _ in items)}
-        return writes, changed
+        return set(grouped), changed
 
     def _check_invariants(self, ids: list[int], g: GroundStep) -> list[Failure]:
         for iid in ids:
@@ -353,21 +355,39 @@ class Run:
         return failure
 
     def _condition_failure(self, g: GroundStep, c: Condition, kind: FailureKind) -> Failure:
-        names = self._names(g, c, self._witness(c, g.env))
-        return Failure(kind, render(c.formula, names),
+        binding, instance = self._witness(c.formula, dict(g.env))
+        names = self._names(g, c, binding)
+        return Failure(kind, render(instance, names),
                        _fill(c.hint, {**names, "skill": g.action.name}), g.index, g.robot,
                        g.text, g.step.line)
 
-    def _witness(self, c: Condition, env: Mapping[str, object]) -> dict:
-        """The binding of a top-level forall under which the condition fails."""
-        if not isinstance(c.formula, Quant) or c.formula.kind != "forall":
-            return {}
-        for binding, body in self._ground(c.formula):
-            value = self.compiler.formula(body)({**env, **binding}, self)
-            if value is False or (not known(value) and self.model is not None
-                                  and z3.is_false(self.model.eval(value, True))):
-                return binding
-        return {}
+    def _fails(self, f, env: Mapping[str, object]) -> bool:
+        value = self.compiler.formula(f)(dict(env), self)
+        return value is False or (not known(value) and self.model is not None
+                                  and z3.is_false(self.model.eval(value, True)))
+
+    def _witness(self, f, env: dict) -> tuple[dict, object]:
+        """The quantifier bindings under which ``f`` fails, and the failing instance.
+
+        Follows failing instances of ``forall``, the consequent of a failing ``->`` and
+        the failing part of an ``and``, so a hint can name the closed fridge itself.
+        """
+        if isinstance(f, Quant) and f.kind == "forall":
+            for binding, body in self._ground(f):
+                if self._fails(body, {**env, **binding}):
+                    deeper, instance = self._witness(body, {**env, **binding})
+                    return {**binding, **deeper}, instance
+        elif isinstance(f, Junction) and f.op == "->" and self._fails(f.parts[1], env):
+            deeper, instance = self._witness(f.parts[1], env)
+            if deeper:
+                return deeper, instance
+        elif isinstance(f, Junction) and f.op == "and":
+            part = next((p for p in f.parts if self._fails(p, env)), None)
+            if part is not None:
+                deeper, instance = self._witness(part, env)
+                if deeper:
+                    return deeper, instance
+        return {}, f
 
     def _inv_failure(self, inv: Invariant, body, env: dict, at: GroundStep | int | None,
                      hint: str | None = None) -> Failure:

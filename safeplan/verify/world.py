@@ -141,7 +141,9 @@ class World:
             other = self._obj.get(args[1])
             return None if other is None else compatible(kind, str(other["objectType"]))
         known = object_types().get(kind)
-        return None if known is None else "interlock" in known.effects
+        if known is None:
+            return None
+        return known.open_to_place if table == "encloses" else "interlock" in known.effects
 
     # ------------------------------------------------------------ universe
     def _closure(self, named: Iterable[str]) -> tuple[str, ...]:

@@ -34,7 +34,7 @@ def test_missing_open_names_the_step_and_says_what_to_do() -> None:
     f = first(verify(Plan.sequential(PUT[:3] + PUT[4:5]), kitchen(), (R1,)))
     assert (f.kind, f.step, f.robot, f.action) == (FailureKind.PRECONDITION, 4, "robot1",
                                                    "PutObject(robot1, Apple, Fridge)")
-    assert f.condition == "Openable(Fridge) -> IsOpen(Fridge)"
+    assert f.condition == "Openable(Fridge) and Encloses(Fridge) -> IsOpen(Fridge)"
     assert f.hint == "open Fridge before PutObject"
 
 
@@ -189,3 +189,20 @@ def test_an_incomplete_spec_is_refused() -> None:
     r = verify(Plan.sequential(PUT), kitchen(), (R1,), spec=spec)
     assert (r.stage, first(r).kind, first(r).hint) == ("resolution", FailureKind.UNKNOWN_OBJECT,
                                                        "no Sofa in this scene")
+
+
+def test_what_sits_in_a_bowl_in_a_closed_fridge_needs_the_fridge_opened() -> None:
+    scene = kitchen(thing("Bowl", parent="Fridge|1"), thing("Tomato", parent="Bowl|1"))
+    plan = Plan.sequential([Step(0, "GoToObject", ("Tomato",)),
+                            Step(0, "PickupObject", ("Tomato",))])
+    f = first(verify(plan, scene, (R1,)))
+    assert f.hint == "open Fridge before PickupObject"
+    assert f.condition == ("Inside(Bowl, Fridge) and Openable(Fridge) and Encloses(Fridge) "
+                           "-> IsOpen(Fridge)")
+
+
+def test_a_toilet_lid_does_not_hide_what_stands_on_it() -> None:
+    scene = kitchen(thing("Toilet", parent="Floor|1"), thing("SoapBottle", parent="Toilet|1"))
+    plan = Plan.sequential([Step(0, "GoToObject", ("SoapBottle",)),
+                            Step(0, "PickupObject", ("SoapBottle",))])
+    assert verify(plan, scene, (R1,)).valid

@@ -51,7 +51,8 @@ def test_invalid_program_exits_one_with_json(program, capsys) -> None:
     assert code == 1 and data["valid"] is False
     assert data["failures"][0] == {
         "step": 4, "robot": "generalist", "action": "PutObject(generalist, Apple, Fridge)",
-        "kind": "precondition", "condition": "Openable(Fridge) -> IsOpen(Fridge)",
+        "kind": "precondition",
+        "condition": "Openable(Fridge) and Encloses(Fridge) -> IsOpen(Fridge)",
         "hint": "open Fridge before PutObject", "line": 6}
 
 
