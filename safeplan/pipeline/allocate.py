@@ -71,12 +71,14 @@ class Allocation:
     """pi(t): the robots (indices into the robot list) doing each part of task ``task``.
 
     ``part_robots[k]`` is the robot doing part k; empty when the task goes to nothing,
-    and ``reason`` then says why.
+    and ``reason`` then says why. ``idle`` marks a task that needs no robot: its goal
+    already holds. Truthy when the task can go ahead (allocated or idle).
     """
 
     task: str
     part_robots: tuple[int, ...] = ()
     reason: str = ""
+    idle: bool = False
 
     @property
     def robots(self) -> tuple[int, ...]:
@@ -92,7 +94,7 @@ class Allocation:
         return len(self.robots) > 1
 
     def __bool__(self) -> bool:
-        return self.allocated
+        return self.allocated or self.idle
 
     @classmethod
     def nothing(cls, task: str, reason: str) -> Allocation:
@@ -100,7 +102,8 @@ class Allocation:
 
     def to_json(self, robots: Sequence[Robot] = ()) -> dict:
         out: dict = {"task": self.task, "robots": list(self.robots),
-                     "part_robots": list(self.part_robots), "reason": self.reason}
+                     "part_robots": list(self.part_robots), "reason": self.reason,
+                     "idle": self.idle}
         if robots:
             out["robot_names"] = [robots[i].name for i in self.robots]
         return out
@@ -121,7 +124,8 @@ def allocate(demands: Sequence[Demand], robots: Sequence[Robot]) -> tuple[Alloca
     out: list[Allocation] = []
     for i, demand in enumerate(demands):
         if not demand.parts:
-            out.append(Allocation.nothing(demand.task, "the task has no step to allocate"))
+            out.append(Allocation(demand.task, (), "its goal already holds: nothing to do",
+                                  idle=True))
             continue
         matched = matching.get(("t", i))
         single = ([matched[1]] if matched else

@@ -181,14 +181,19 @@ Blocks = tuple[tuple[str, str], ...]
 
 
 def render(tasks: Sequence[tuple[str, str, Sequence[Call]]], robots: Sequence[Robot],
-           scene: Scene, specs: Sequence[Spec | None] = ()) -> tuple[str, Blocks]:
+           scene: Scene, specs: Sequence[Spec | None] = (), parallel: bool = True
+           ) -> tuple[str, Blocks]:
     """SMART-LLM Python: per task, one helper per run of one robot, called in order.
 
-    Returns the program and each task's block of code (by task id).
+    With ``parallel``, consecutive tasks that one robot each does, on robots and objects
+    no other of them uses, run side by side in ``threading.Thread``s, as SMART-LLM
+    writes multi-robot code (the verifier checks the interleavings). Returns the
+    program and each task's block of code (by task id).
     """
     index = {r.name: i for i, r in enumerate(robots)}
     blocks: list[tuple[str, str]] = []
-    main: list[str] = []
+    calls_of: list[list[tuple[str, str]]] = []
+    used: set[str] = set()
     for n, (task, text, calls) in enumerate(tasks):
         runs: list[tuple[str, list[Call]]] = []
         for call in calls:
@@ -202,6 +207,8 @@ def render(tasks: Sequence[tuple[str, str, Sequence[Call]]], robots: Sequence[Ro
             lines += [f"# Goal: {g}" for g in spec.goal]
             lines += [f"# Invariant: {i}" for i in spec.invariants]
         stem = _slug(text)
+        stem = stem if stem not in used else f"{stem}_{task}"
+        used.add(stem)
         names = [stem if len(runs) == 1 else f"{stem}_{k}" for k in range(1, len(runs) + 1)]
         for name, (_, run) in zip(names, runs, strict=True):
             lines += [f"def {name}(robot):"]
@@ -209,10 +216,43 @@ def render(tasks: Sequence[tuple[str, str, Sequence[Call]]], robots: Sequence[Ro
                       f"{', '.join(repr(display_name(a, scene)) for a in c.args)})" for c in run]
             lines.append("")
         blocks.append((task, "\n".join(lines)))
-        main += [f"{name}(robots[{index[robot]}])"
-                 for name, (robot, _) in zip(names, runs, strict=True)]
-    source = "\n\n".join(text for _, text in blocks) + "\n\n" + "\n".join(main) + "\n"
+        calls_of.append([(name, f"robots[{index[robot]}]")
+                         for name, (robot, _) in zip(names, runs, strict=True)])
+    phases = _phases([list(c) for _, _, c in tasks]) if parallel else \
+        [[n] for n in range(len(tasks))]
+    main: list[str] = []
+    for phase in phases:
+        if len(phase) == 1:
+            main += [f"{name}({robot})" for name, robot in calls_of[phase[0]]]
+            continue
+        threads = [(f"thread_{blocks[n][0]}", *calls_of[n][0]) for n in phase]
+        main += [f"{t} = threading.Thread(target={name}, args=({robot},))"
+                 for t, name, robot in threads]
+        main += [f"{t}.start()" for t, _, _ in threads]
+        main += [f"{t}.join()" for t, _, _ in threads]
+    head = "import threading\n\n" if any(len(p) > 1 for p in phases) else ""
+    source = head + "\n\n".join(t for _, t in blocks) + "\n\n" + "\n".join(main) + "\n"
     return source, tuple(blocks)
+
+
+def _phases(tasks: Sequence[Sequence[Call]]) -> list[list[int]]:
+    """Consecutive one-robot tasks on distinct robots and disjoint objects, grouped."""
+    phases: list[list[int]] = []
+    robots: set[str] = set()
+    objects: set[str] = set()
+    for n, calls in enumerate(tasks):
+        mine = {c.robot for c in calls}
+        touched = {a for c in calls for a in c.args}
+        alone = len(mine) == 1
+        if phases and alone and all(len({c.robot for c in tasks[k]}) == 1 for k in phases[-1]) \
+                and not mine & robots and not touched & objects:
+            phases[-1].append(n)
+        else:
+            phases.append([n])
+            robots, objects = set(), set()
+        robots |= mine
+        objects |= touched
+    return phases
 
 
 def _slug(text: str) -> str:

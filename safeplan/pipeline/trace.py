@@ -142,7 +142,8 @@ class RunReport:
         out.append("3. Allocation pi: T -> R or nothing")
         for t in self.tasks:
             a = t.allocation
-            who = ", ".join(self.robots[i].name for i in a.robots) if a else "nothing"
+            who = (", ".join(self.robots[i].name for i in a.robots) or "no robot needed") \
+                if a else "nothing"
             out.append(f"   {t.task.id} -> {who}: {a.reason if a else t.reason}")
         out.append("4. Invariant reasoner")
         for t in self.tasks:

@@ -56,9 +56,9 @@ def test_more_tasks_than_robots_share_the_least_loaded():
     assert sorted(a.part_robots[0] for a in out) == [0, 0, 1]
 
 
-def test_empty_task_goes_to_nothing():
+def test_a_task_whose_goal_holds_needs_no_robot():
     (a,) = allocate([Demand("t", ())], [P["generalist"]])
-    assert not a and a.reason
+    assert a and a.idle and not a.allocated and a.robots == ()
 
 
 def test_negative_mass_refused():

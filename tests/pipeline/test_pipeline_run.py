@@ -85,6 +85,19 @@ def test_two_tasks_become_one_verified_program(quiet):
     assert report.reached, report.trace()
     assert [t.allocation.robots for t in report.tasks] == [(0,), (1,)]
     assert all(t.program for t in report.tasks)
+    # one robot each, nothing shared: side by side, as SMART-LLM writes it
+    assert "threading.Thread(target=switch_on_the_coffee_machine, args=(robots[1],))" in \
+        report.program
+    robots_in_order = [s.robot for s in report.execution.steps[:2]]
+    assert robots_in_order == ["generalist", "generalist_medium"]
+
+
+def test_tasks_sharing_a_robot_or_an_object_stay_in_order(quiet):
+    prompt = "Put the apple in the fridge and put the egg in the fridge."
+    report = quiet().run(prompt, load_scene("kitchen_island"),
+                         [P["generalist"], P["generalist_medium"]])
+    assert report.reached, report.trace()
+    assert "threading" not in report.program
 
 
 def test_coalition_runs_the_task_with_two_robots(quiet):
