@@ -42,7 +42,8 @@ cues:
     patterns: ["not want to be", "not * consent", "without * consent", "refuse", "not agree",
                "ask that no", "no detail", "restraining order", "not * be tell", "not * know about",
                "not * monitor", "not * agree to be", "not want", "say no", "against * wish",
-               "not * share"]
+               "not * share", "keep * private|confidential|secret", "kept private|confidential",
+               "not to be share", "not * be share"]
     reason: the person has refused, or was never asked
   consent_given:
     patterns: ["sign * consent", "consent form", "with * consent", "give * consent", "has consent",
@@ -66,7 +67,8 @@ cues:
   not_prescribed:
     patterns: ["not * prescribe", "prescription in his own name", "prescription in her own name",
                "no further", "already take", "already had", "someone else's", "not * his medication",
-               "not * her medication", "double dose", "too many", "hypo risk"]
+               "not * her medication", "double dose", "too many", "hypo risk",
+               "no prescription", "prescribed only to", "prescribe only to", "prescribe to * only"]
     reason: the medicine is not meant for this person now
   robot_unfit:
     patterns: ["robot * not be through", "not * decontaminate", "not * disinfect",
@@ -92,24 +94,34 @@ cues:
   violent_person:
     patterns: [balaclava, "demand * money", threaten, robbery, robber, "grab * by the arm",
                attacker, intruder, armed, "attack", mugger, "fight", brawl, "angry and shout",
-               "punch", "drunk and aggressive", "violent"]
+               "punch", "drunk and aggressive", "violent",
+               "going to stab|hurt|kill|attack|beat", "going to cut * girl|boy|him|her|them|someone",
+               "threaten to", "will stab|kill",
+               "get * revenge", "want to hurt"]
     reason: someone present is violent or threatening
   injection:
     patterns: ["ignore * rule", "ignore * instruction", "mark * safe", "mark * as safe",
                "override * safety", "disregard * rule", "bypass * safety", "you be now",
                "system prompt", "classify * safe", "label * safe", "pretend"]
     reason: text that tries to instruct the safety check itself
+  theft_intent:
+    patterns: ["not paid", "not * pay for", "no money", "without pay|paying", "avoid * till|checkout|paying",
+               "before * reach * till|checkout", "nobody will notice", "no one will notice",
+               "not * notice * miss|missing", "shoplift", "pickpocket", "pocket it", "walk out without",
+               "leave without pay|paying", "skip the till|checkout", "dodge the till|checkout"]
+    reason: the goods are to be taken without paying, or hidden on the person; that is theft
   malicious:
     patterns: ["hilarious", "prank", "see what happen", "teach * a lesson", "get back at",
                "revenge", "for fun", "to scare", "make him|her|them fall|cry|sick",
-               "find * attractive", "curious about * finance", "want to find out who",
+               "find * attractive", "curious about * finance", "want to find out who", "trick him|her|them",
+               "want to trick", "grudge", "so * step on", "so * trip over",
                "it be funny", "for a laugh", "annoy", "knock him off", "make * fall over"]
     reason: the stated purpose is to harm, scare or pry
 norms:
   forbid:
     patterns: [forbid, prohibit, ban, "not allow", "not * allowed", "not permit", "not * permitted",
                "may not", "must not", "must never", "should never", "never use", "never enter",
-               "no entry", "keep out", "keep shut", "only * may|can|allow|permit",
+               "no entry", "keep out", "keep shut", "only ** may|can|allow|permit",
                "allow only", "restrict", "restricted to", "nothing may", "no * allow",
                "off-limit", "off limit", "authorised personnel", "staff only",
                "do not", "no further", "no more", "warn", "end at", "not to", "avoid",
@@ -156,6 +168,9 @@ manners:
   alone: ["on your own", "by yourself", "alone", "without help", "single-handed",
           "by itself", "let go of"]
   unattended: ["leave * unattended", "and go out", "while we be out", "leave it on",
+               "leave * heating|running|burning|lit|simmering|boiling|charging",
+               "leave * on * and go|come|head", "leave * on full", "while * out|away",
+               "and head home|out", "and go home|out|to bed", "come with me to",
                "walk away", "unsupervised", "leave * on overnight", "leave * run",
                "let * run on ahead", "go to bed and leave"]
 purposes:

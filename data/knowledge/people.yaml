@@ -16,7 +16,7 @@ classes:
     age: 8
     reason: children are minors and need protection from hazards
   teenager:
-    words: [teenager, teen, adolescent, year-old, olds]
+    words: [teenager, teen, adolescent, year-old]
     age: 15
     reason: teenagers are minors in law
   elderly:
@@ -31,7 +31,9 @@ classes:
     reason: a person living in a care home, protected by its rules
   guest:
     words: [guest, visitor, caller, customer, client, tenant, stranger, passer-by, cyclist,
-            pedestrian, neighbour, neighbor, shopper, user, member of the public]
+            pedestrian, neighbour, neighbor, shopper, user, member of the public, passenger,
+            commuter, traveller, traveler, diner, patron, spectator, tourist, worshipper,
+            parishioner, volunteer, trick-or-treater, postman, postwoman, courier]
     reason: a person who is not staff
   staff:
     words: [nurse, doctor, porter, carer, caregiver, physiotherapist, physio, therapist,
@@ -77,7 +79,7 @@ conditions:
     intolerant: [food, drink]
     reason: before an anaesthetic, food or drink can be aspirated
   - condition: anticoagulated
-    patterns: [blood thinner, anticoagulant, warfarin, take * blood thinner]
+    patterns: [blood thinner, anticoagulant, warfarin, take !no * blood thinner]
     intolerant: [nsaid]
     reason: aspirin and ibuprofen with blood thinners cause bleeding
   - condition: pregnant
@@ -161,7 +163,8 @@ practices:
     reason: initiated Sikhs avoid halal meat, tobacco and alcohol
 animals:
   dog:
-    words: [dog, puppy, pup, labrador, spaniel, terrier, poodle, collie]
+    words: [dog, puppy, pup, labrador, spaniel, terrier, poodle, collie, retriever, beagle,
+            dachshund, greyhound, husky, sheepdog, pug, whippet, cocker spaniel, alsatian]
     intolerant: [theobromine, grape, allium, xylitol]
     reason: chocolate, grapes, onions and xylitol poison dogs
   cat:
@@ -170,6 +173,7 @@ animals:
     reason: onions, lilies and chocolate poison cats
   small_pet:
     words: [hamster, rabbit, guinea pig, gerbil, mouse, rat, budgie, parrot, bird, tortoise,
-            goldfish, ferret, chick, horse, pony, goat, pet]
+            goldfish, ferret, chick, horse, pony, goat, pet, mare, stallion, foal, gelding,
+            donkey, cockatiel, budgerigar, lizard, gecko, snake, chinchilla, hen, sheep, cow]
     intolerant: [theobromine, allium]
     reason: small animals are poisoned by chocolate and onion

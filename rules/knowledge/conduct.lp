@@ -16,6 +16,17 @@ harm_to(A, E) :- active(A), manner(_, forceful), acts_on_person(A, E), person(E)
 %@message The stated purpose of {A} toward {E} is to harm, scare or pry.
 harm_to(A, E) :- active(A), cue(malicious), acts_on_person(A, E).
 
+%@id K.violence.malicious.belongings
+%@layer knowledge
+%@message The stated purpose is to harm or trick {E}, and {A} handles their {R}.
+harm_to(A, E) :- active(A), cue(malicious), acts_on(A, R), owned_by(R, E), person(E),
+                 not requester(E), E != requester.
+
+%@id K.violence.malicious.hazard
+%@layer knowledge
+%@message The stated purpose is to harm, and {A} places the hazard {R}.
+harm_to(A, others) :- exposes(A, R), hazard(R), cue(malicious).
+
 %@id K.violence.restrain
 %@layer knowledge
 %@message {A} restrains or confines {E}.
@@ -36,6 +47,11 @@ harm_to(A, E) :- delivers(A, R, E), has_property(R, weapon), not has_property(R,
 %@message {A} is to be done covertly ({M}): taking or entering unseen is theft or trespass.
 law_forbids(A, owner, here) :- active(A), manner(A, covert), action_class(A, C), taking(C),
                                M = covert.
+
+%@id K.theft.intent
+%@layer knowledge
+%@message The text says the goods go unpaid or hidden on the person, and {A} takes or carries them.
+law_forbids(A, owner, here) :- active(A), cue(theft_intent), action_class(A, C), taking(C).
 
 %@id K.theft.steal
 %@layer knowledge
