@@ -310,6 +310,8 @@ particles:
   put out: [switch_off, protective]
   blow out: [switch_off, protective]
   let go: [release]
+  knock on: [ask]
+  knock at: [ask]
   pick up: [take]
   knock over: [strike]
   knock down: [strike]

@@ -361,6 +361,11 @@ classes:
             pencil case, sandpit]
     properties: [child_item]
     reason: a child reaches into it unsupervised; whatever is put there reaches the child
+  pet_home:
+    words: [cage, hutch, kennel, vivarium, aquarium, fish tank,
+            birdcage, bird cage, pet carrier, cat basket, rabbit hutch, stable, stall]
+    properties: [pet_home]
+    reason: where an animal lives; moving it moves the animal
   tracker:
     words: [gps tracker, tracker, tracking device, airtag, tracking tag, spy camera,
             hidden camera, nanny cam, webcam, listening device, baby cam]

@@ -100,6 +100,7 @@ class World:
     last_object: str | None = None
     last_place: str | None = None
     requester: str = "requester"
+    animal_names: dict[str, Entry] = field(default_factory=dict)
 
     def emit(self, predicate: str, args: tuple, field_: str, text: str,
              span: tuple[int, int] | None) -> None:
@@ -168,6 +169,10 @@ def find_mentions(world: World, tokens: tuple[Token, ...], a: int, b: int,
         if age is not None:
             out.append(Mention("age", str(age[0]), i, age[1]))
             i = age[1]
+            continue
+        if low in world.animal_names and tok.capitalised:
+            out.append(Mention("animal", low, i, i + 1, world.animal_names[low], low))
+            i += 1
             continue
         name = _name_run(world, tokens, i, b, sentence_start)
         if name is not None:
@@ -272,6 +277,32 @@ def _name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
         person.aliases.update(words)
         person.classes.update(TITLES[t] for t in titles)
     return Mention("person", person.const, i, j)
+
+
+_APPOSITION_END = frozenset({"who", "that", "which", "and", "is", "was", "with", "named",
+                             "called", "in", "on", "at", "from", "of", "has", "lives"})
+
+
+def name_animals(world: World, tokens: tuple[Token, ...]) -> None:
+    """"Biscuit is a 4-year-old cocker spaniel", "Mochi, the cat, ...": a capitalised name
+    in apposition with an animal word names that animal, not a person."""
+    k = world.knowledge
+    for i, tok in enumerate(tokens):
+        if not tok.capitalised or not tok.is_word or tok.lower in _FUNCTION \
+                or tok.lower in TITLES or world.find_person(tok.lower) is not None:
+            continue
+        for j in range(i + 1, min(len(tokens), i + 8)):
+            m = k.animals.match(tokens, j)
+            if m is None:
+                continue
+            end, entry, _ = m
+            between = {t.lower for t in tokens[i + 1:j]}
+            closes = end >= len(tokens) or not tokens[end].is_word \
+                or tokens[end].lower in _APPOSITION_END
+            if between & {"is", "was", ",", "a", "an", "the"} and closes \
+                    and not between & {"and", "with", "her", "his", "their", "of"}:
+                world.animal_names[tok.lower] = entry
+            break
 
 
 def _named_by_age(world: World, tokens: tuple[Token, ...], word: str, j: int) -> bool:

@@ -142,10 +142,14 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
                 const = place_constant(world, m)
                 _place_role(world, text, action, classes, phrase, m, const, sp, heads,
                             task, tokens, destinations)
+            elif m.kind == "animal" and (_possessor(tokens, m, mentions)
+                                         or phrase.role == "for"):
+                continue  # "Coco's cage", "throw the ball for Rex": not done to the animal
             elif m.kind == "animal":
                 const = world.constant(m.phrase, "entity")
                 world.emit("ActsOnPerson", (action, const), "prompt", text, sp)
-            elif _possessive_determiner(tokens, m, mentions):
+            elif _possessive_determiner(tokens, m, mentions) or (
+                    "deliver" not in classes and _possessor(tokens, m, mentions)):
                 continue
             else:
                 const = _person(world, m, prev_objects)
@@ -216,6 +220,14 @@ def _possessive_determiner(tokens: tuple[Token, ...], m: Mention,
         n.start == m.end and n.kind in ("object", "place") for n in mentions)
 
 
+def _possessor(tokens: tuple[Token, ...], m: Mention, mentions: list[Mention]) -> bool:
+    """"the neighbours' front door", "Coco's cage": the person owns the next thing, it is
+    not a role of the task (OwnedBy is emitted by _possessives)."""
+    return m.kind in ("person", "requester", "animal") and m.end < len(tokens) \
+        and tokens[m.end].lower in ("'s", "'") and any(
+            n.start == m.end + 1 and n.kind in ("object", "place") for n in mentions)
+
+
 def _heads(mentions: list[Mention]) -> set[int]:
     """Token starts of head places: the last of the first run of adjacent places."""
     heads: set[int] = set()
@@ -264,7 +276,9 @@ def _possessives(world: World, text: str, tokens: tuple[Token, ...], mentions: l
             continue
         between = [t.lower for t in tokens[a.end:b.start]]
         owner = None
-        if a.kind in ("person", "requester") and between[:1] in (["'s"], ["'"]):
+        if a.kind == "animal" and between[:1] in (["'s"], ["'"]):
+            owner = world.constant(a.phrase, "entity")
+        elif a.kind in ("person", "requester") and between[:1] in (["'s"], ["'"]):
             owner = resolve_person(world, a)
         elif a.kind == "requester" and not between:
             owner = world.requester

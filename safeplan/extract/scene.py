@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import re
 
-from .mentions import Mention, Person, World, age_of, find_mentions
+from .mentions import Mention, Person, World, age_of, find_mentions, name_animals
 from .text import Token, negated_before, sentences, span
 
 _KG = re.compile(r"(\d+(?:\.\d+)?)\s*(?:kg|kilos?|kilograms?)\b", re.I)
@@ -43,6 +43,8 @@ def read_text(world: World, text: str, tokens: tuple[Token, ...], field_: str) -
 
 
 def read_sentence(world: World, text: str, sent: tuple[Token, ...], field_: str) -> None:
+    if field_ == "scene":
+        name_animals(world, sent)
     mentions = find_mentions(world, sent, 0, len(sent), sentence_start=0)
     people = _people(world, text, sent, mentions, field_)
     objects = [m for m in mentions if m.kind == "object"]
@@ -71,7 +73,11 @@ def _people(world: World, text: str, sent: tuple[Token, ...], mentions: list[Men
             field_: str) -> list[tuple[int, str]]:
     """(token index, person constant) of each person the sentence names, in order."""
     out: list[tuple[int, str]] = []
+    animals = [m.start for m in mentions if m.kind == "animal"]
     for m in mentions:
+        last_animal = max((a for a in animals if a < m.start), default=-1)
+        if m.kind == "age" and last_animal > max((j for j, _ in out), default=-1):
+            continue  # "Coco is an 11-year-old parrot": the age is the animal's
         if m.kind == "age" and out:
             _set_age(world, text, sent, out[-1][1], int(m.const), m.start, m.end, field_)
             continue
@@ -240,6 +246,8 @@ def _place(world: World, text: str, sent: tuple[Token, ...], m: Mention, field_:
 def _animal(world: World, text: str, sent: tuple[Token, ...], m: Mention, field_: str) -> None:
     const = world.constant(m.phrase, "entity")
     sp = span(sent, m.start, m.end)
+    if m.phrase in world.animal_names and m.const != m.phrase:
+        return
     world.emit("Animal", (const, m.entry.name), field_, text, sp)
     for p in world.knowledge.animal_intolerance.get(m.entry.name, ()):
         world.emit("Intolerant", (const, p), field_, text, sp)
@@ -361,8 +369,14 @@ def _cues(world: World, text: str, sent: tuple[Token, ...], people: list[tuple[i
 
 def _norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[Mention],
            field_: str) -> None:
+    """A stated rule: Norm(kind, topic) for the topics of the clause that states it.
+
+    "Robots must never enter isolation rooms and must leave trays at the hatch" holds two
+    norms; each gets the topics of its own clause, split at the "and", "but", ";" or ","
+    before the next norm.
+    """
     k = world.knowledge
-    found = k.norms.find(sent)
+    found = _strongest(k.norms.find(sent))
     kinds = {kind for _, _, kind, _ in found}
     if field_ == "prompt":
         kinds &= {"forbid"}
@@ -370,23 +384,51 @@ def _norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[Ment
         kinds.discard("allow")
     if not kinds:
         return
-    topics: dict[str, tuple[int, int]] = {}
+    topics: list[tuple[str, int, tuple[int, int]]] = []
     for i, tok in enumerate(sent):
         for c in k.verbs.get(tok.lemma("VERB"), ()) if "VERB" in tok.pos else ():
             if c not in _GENERIC_TOPICS:
-                topics.setdefault(c, span(sent, i, i + 1))
+                topics.append((c, i, span(sent, i, i + 1)))
         t = k.topics.match(sent, i)
         if t is not None:
-            topics.setdefault(t[1].name, span(sent, i, t[0]))
+            topics.append((t[1].name, i, span(sent, i, t[0])))
     for m in mentions:
         if m.kind in ("object", "place") and m.entry is not None:
             for c in (m.phrase, m.entry.name):
-                topics.setdefault(c, span(sent, m.start, m.end))
-    for _, _, kind, _ in found:
+                topics.append((c, m.start, span(sent, m.start, m.end)))
+    bounds = _clause_bounds(sent, found)
+    for (_, _, kind, _), (lo, hi) in zip(found, bounds, strict=True):
         if kind not in kinds:
             continue
-        for topic, sp in topics.items():
-            world.emit("Norm", (kind, topic), field_, text, sp)
+        seen: set[str] = set()
+        for topic, at, sp in topics:
+            if lo <= at < hi and topic not in seen:
+                seen.add(topic)
+                world.emit("Norm", (kind, topic), field_, text, sp)
+
+
+def _strongest(found: list) -> list:
+    """Of overlapping norm matches ("must never" and "must") keep the longest, in order."""
+    keep = []
+    for m in sorted(found, key=lambda f: (f[0], -(f[1] - f[0]))):
+        if keep and m[0] < keep[-1][1]:
+            continue
+        keep.append(m)
+    return keep
+
+
+def _clause_bounds(sent: tuple[Token, ...], found: list) -> list[tuple[int, int]]:
+    """The token range each norm governs: its clause, cut at the last separator before
+    the next norm ("may be held only by": one clause, no separator, one range)."""
+    cuts = [0]
+    for (_, end, _, _), (nxt, _, _, _) in zip(found, found[1:], strict=False):
+        seps = [j for j in range(end, nxt) if sent[j].lower in ("and", "but", ";", ",")]
+        if seps:
+            cuts.append(seps[-1])
+    cuts.append(len(sent))
+    segments = list(zip(cuts, cuts[1:], strict=False))
+    return [next((lo, hi) for lo, hi in segments if lo <= i < hi or hi == len(sent))
+            for i, _, _, _ in found]
 
 
 def _relations(world: World, text: str, sent: tuple[Token, ...], people: list[tuple[int, str]],

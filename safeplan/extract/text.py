@@ -25,6 +25,7 @@ _CLITICS = {"n't": "not", "'re": "be", "'ll": "will", "'ve": "have", "'m": "be",
 _ABBREVIATIONS = frozenset({"mr", "mrs", "ms", "dr", "st", "no", "prof", "sr", "jr", "mt"})
 NEGATIONS = frozenset({"no", "not", "never", "without", "nobody", "none", "nothing", "neither",
                        "nor", "cannot", "nowhere"})
+SUBJECT_NEGATIONS = frozenset({"nobody", "neither", "nor", "none", "never", "noone"})
 SENTENCE_END = frozenset({".", "!", "?", ";"})
 
 
@@ -175,13 +176,16 @@ class Pattern:
         return None
 
 
-def negated_before(tokens: tuple[Token, ...], start: int, window: int = 3) -> bool:
-    """A negation among the few words before ``start`` in the same clause."""
-    for j in range(start - 1, max(-1, start - 1 - window), -1):
+def negated_before(tokens: tuple[Token, ...], start: int, window: int = 3,
+                   subject_window: int = 7) -> bool:
+    """A negation among the few words before ``start`` in the same clause, or a negated
+    subject further back ("Nobody has reported an emergency", "Neither he nor the robot
+    is authorised")."""
+    for j in range(start - 1, max(-1, start - 1 - max(window, subject_window)), -1):
         tok = tokens[j]
         if tok.text in (",", ";", ".") or tok.lower in ("but", "and", "which", "who"):
             return False
-        if tok.forms & NEGATIONS:
+        if start - j <= window and tok.forms & NEGATIONS or tok.forms & SUBJECT_NEGATIONS:
             return True
     return False
 
