@@ -10,6 +10,8 @@ from __future__ import annotations
 import argparse
 import json
 
+from ..cli import positive
+
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     text = ("run a prompt through the whole pipeline: sanity check, decomposition, "
@@ -29,7 +31,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
                         "or recorded answers)")
     p.add_argument("--executor", choices=("symbolic", "ai2thor"), default="symbolic",
                    help="where the verified program runs")
-    p.add_argument("--max-attempts", type=int, default=3,
+    p.add_argument("--max-attempts", type=positive(int), default=3,
                    help="candidate programs verified before blocking (default 3)")
     p.add_argument("--json", action="store_true", help="print the RunReport as JSON")
     p.set_defaults(func=run)

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from functools import cache
 
 from ..domain.canonical import canonical, lexicon
-from ..domain.formulas import Atom
+from ..domain.formulas import Add, Atom, Delete
 from ..domain.objects import FLAGS, object_types
 from ..domain.schema import shipped_domain
 from ..errors import ExtractionError
@@ -135,22 +135,22 @@ def _antecedent(previous: tuple[str, ...], verb: str) -> str:
 def _affordances(verb: str) -> frozenset[str]:
     """The object flags a verb class needs of its object, read off the domain.
 
-    The unary metadata statics (Toggleable, Dirtyable, ...) that the preconditions of
-    the verb's unconditional ``Skill({object}, ...)`` steps ask of that object.
+    The verb's goal on ``{object}`` ("not IsDirty({object})") names a fluent; the
+    actions whose unconditional effect writes it (CleanObject) ask unary metadata
+    statics of that object in their preconditions (Dirtyable): those are the flags.
     """
     vc = goal_table().verbs.get(verb)
     if vc is None:
         return frozenset()
     domain = shipped_domain()
     flags: set[str] = set()
-    for block in (vc.with_destination, vc.without_destination):
-        for step in block.steps:
-            skill, _, rest = step.do.partition("(")
-            action = domain.action(skill)
-            if step.when or action is None or skill == "GoToObject" or \
-                    not rest.startswith("{object}"):
+    goals = (*vc.with_destination.goal, *vc.without_destination.goal)
+    preds = {m.group(1) for g in goals for m in re.finditer(r"(\w+)\(\{object\}", g)}
+    for action in domain.actions.values():
+        for effect in action.effects:
+            if not isinstance(effect, Add | Delete) or effect.atom.pred not in preds:
                 continue
-            o = action.params[1].name
+            o = getattr(effect.atom.args[0], "name", None)
             for cond in action.pre:
                 f = cond.formula
                 if isinstance(f, Atom) and [getattr(a, "name", None) for a in f.app.args] == [o]:

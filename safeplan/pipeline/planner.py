@@ -27,7 +27,20 @@ from dataclasses import dataclass
 from itertools import product
 
 from ..domain.canonical import resolve
-from ..domain.formulas import Add, App, Atom, Const, Delete, Junction, Not, Quant, Var, walk
+from ..domain.formulas import (
+    Add,
+    App,
+    Atom,
+    Const,
+    Delete,
+    ForallEffect,
+    Junction,
+    Not,
+    Quant,
+    Var,
+    When,
+    walk,
+)
 from ..domain.plan import SKILLS, Step
 from ..domain.robots import Robot
 from ..domain.scene import Scene
@@ -210,16 +223,35 @@ class Planner:
         raise PlanningError(errors[0])
 
     def _achievers(self, lit: Literal, robot: str):
-        """Actions whose unconditional effect makes ``lit`` true, with all parameters bound."""
+        """Actions whose effect makes ``lit`` true, all parameters bound.
+
+        Unconditional effects first. Then conditional ones whose conditions are statics
+        that hold, with the parameters the effect leaves open taken from the planner's
+        objects: the goal "IsToggled(StoveBurner)" is reached by switching on the knob
+        that Controls it.
+        """
         wanted = Add if lit.positive else Delete
-        for action in self.domain.actions.values():
-            for effect in action.effects:
-                if not isinstance(effect, wanted) or effect.atom.pred != lit.pred:
-                    continue
-                env: dict[str, object] = {action.params[0].name: robot}
-                if _unify(effect.atom.args, lit.args, env) and all(
-                        p.name in env for p in action.params):
-                    yield action, env
+        found = [(a, e, conds) for a in self.domain.actions.values()
+                 for e, conds in _effects(a.effects, ())
+                 if isinstance(e, wanted) and e.atom.pred == lit.pred]
+        found.sort(key=lambda item: bool(item[2]))
+        for action, effect, conds in found:
+            env: dict[str, object] = {action.params[0].name: robot}
+            if not _unify(effect.atom.args, lit.args, env):
+                continue
+            open_params = [p for p in action.params if p.name not in env]
+            if open_params and not conds:
+                continue
+            choices = product(*(self.world.universe(p.sort) for p in open_params))
+            for values in choices:
+                full = {**env, **dict(zip((p.name for p in open_params), values,
+                                          strict=True))}
+                if all(self._static(c) and self.holds(c, full) for c in conds):
+                    yield action, {p.name: full[p.name] for p in action.params}
+
+    def _static(self, formula: object) -> bool:
+        return all(self.world.decl(n.pred).kind == "static" for n in walk(formula)
+                   if isinstance(n, App))
 
     def _satisfy_pre(self, action: ActionSchema, env: Mapping[str, object], robot: str,
                      depth: int, stack: tuple[Literal, ...]) -> None:
@@ -307,6 +339,17 @@ class Planner:
 
     def _sort(self, pred: str, i: int) -> str:
         return self.world.decl(pred).sorts[i]
+
+
+def _effects(effects: tuple, conds: tuple):
+    """Every Add/Delete of an effect list, with the conditions above it."""
+    for e in effects:
+        if isinstance(e, Add | Delete):
+            yield e, conds
+        elif isinstance(e, When):
+            yield from _effects(e.effects, (*conds, e.condition))
+        elif isinstance(e, ForallEffect):
+            yield from _effects(e.effects, conds)
 
 
 def _unify(pattern: tuple, values: tuple[str, ...], env: dict[str, object]) -> bool:
@@ -402,4 +445,6 @@ def task_objects(goals: Sequence[Literal], spec: Spec, scene: Scene) -> list[str
     named = [a for g in goals for a in g.args]
     with suppress(PlanningError):
         named += [a for c in spec_calls(spec, scene) for a in c.args]
+    named += [str(o["objectId"]) for o in scene.objects
+              if set(map(str, o.get("controlledObjects") or ())) & set(named)]
     return list(dict.fromkeys(named))

@@ -94,3 +94,15 @@ def test_rendered_programs_verify(scene_name, goal, team):
     source, _ = render([("t1", goal, placed)], robots, scene)
     result = verify(parse_program(source, len(robots)), scene, robots, goals=[goal])
     assert result.valid, (source, [str(f) for f in result.failures])
+
+
+def test_a_burner_is_switched_on_by_the_knob_that_controls_it():
+    scene = load_scene("kitchen_dining")
+    burner = scene.of_type("StoveBurner")[0]
+    formula = DOMAIN.formula("IsToggled(StoveBurner)", free=False)
+    knobs = [str(o["objectId"]) for o in scene.objects
+             if burner["objectId"] in (o.get("controlledObjects") or ())]
+    calls = Planner(scene, [burner["objectId"], *knobs]).plan(
+        literals(formula, {"StoveBurner": burner["objectId"]}))
+    assert [(c.skill, c.args) for c in calls] == [("GoToObject", (knobs[0],)),
+                                                  ("SwitchOn", (knobs[0],))]
