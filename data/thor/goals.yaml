@@ -3,7 +3,8 @@
 # the action sequence that reaches it in AI2-THOR. Formulas are domain formulas
 # (grammars/domain.lark); {object}, {destination} and {robot} are replaced by the
 # resolved names. A step with `when` is taken only if its condition holds in the state
-# the steps before it leave (opening a fridge that is already open is left out).
+# the steps before it leave (opening a fridge that is already open is left out; so is a
+# step whose effect already holds, which AI2-THOR would refuse: switching on what is on).
 #
 #   words        how tasks say it (multi-word verbs allowed: "switch on")
 #   destination  required | optional | none; `default` names one when the task does not
@@ -18,9 +19,11 @@
 prepositions: [in, into, inside, "on", onto, to, at, under]
 
 snippets:
-  fetch:
+  reach:
     - GoToObject({object})
-    - {do: "OpenObject({container})", when: "Openable({container}) and not IsOpen({container})", for: container}
+    - {do: "OpenObject({container})", when: "Openable({container}) and Encloses({container}) and not IsOpen({container})", for: container}
+  fetch:
+    - {use: reach}
     - PickupObject({object})
   place:
     - GoToObject({destination})
@@ -64,8 +67,8 @@ verbs:
     destination: none
     goal: ["IsSliced({object})"]
     steps:
-      - GoToObject({object})
-      - SliceObject({object})
+      - {use: reach}
+      - {do: "SliceObject({object})", when: "not IsSliced({object})"}
     reason: "AI2-THOR's isSliced"
 
   switch_on:
@@ -73,9 +76,9 @@ verbs:
     destination: none
     goal: ["IsToggled({object})"]
     steps:
-      - GoToObject({object})
+      - {use: reach}
       - {do: "CloseObject({object})", when: "Interlock({object}) and IsOpen({object})"}
-      - SwitchOn({object})
+      - {do: "SwitchOn({object})", when: "not IsToggled({object})"}
     reason: "AI2-THOR's isToggled; a microwave is closed first"
 
   switch_off:
@@ -83,8 +86,8 @@ verbs:
     destination: none
     goal: ["not IsToggled({object})"]
     steps:
-      - GoToObject({object})
-      - SwitchOff({object})
+      - {use: reach}
+      - {do: "SwitchOff({object})", when: "IsToggled({object})"}
     reason: "not toggled"
 
   open:
@@ -92,7 +95,7 @@ verbs:
     destination: none
     goal: ["IsOpen({object})"]
     steps:
-      - GoToObject({object})
+      - {use: reach}
       - {do: "SwitchOff({object})", when: "Interlock({object}) and IsToggled({object})"}
       - OpenObject({object})
     reason: "AI2-THOR's isOpen; a running microwave is switched off first"
@@ -102,8 +105,8 @@ verbs:
     destination: none
     goal: ["not IsOpen({object})"]
     steps:
-      - GoToObject({object})
-      - CloseObject({object})
+      - {use: reach}
+      - {do: "CloseObject({object})", when: "IsOpen({object})"}
     reason: "not open"
 
   clean:
@@ -112,8 +115,8 @@ verbs:
     goal: ["not IsDirty({object})"]
     invariants: ["G not IsBroken({object})"]
     steps:
-      - GoToObject({object})
-      - CleanObject({object})
+      - {use: reach}
+      - {do: "CleanObject({object})", when: "IsDirty({object})"}
     reason: "AI2-THOR's isDirty is false"
 
   break:
@@ -121,8 +124,8 @@ verbs:
     destination: none
     goal: ["IsBroken({object})"]
     steps:
-      - GoToObject({object})
-      - BreakObject({object})
+      - {use: reach}
+      - {do: "BreakObject({object})", when: "not IsBroken({object})"}
     reason: "AI2-THOR's isBroken"
 
   cook:

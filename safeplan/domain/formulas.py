@@ -109,7 +109,20 @@ class Temporal:
     parts: tuple[Formula, ...]
 
 
-Formula = Atom | InList | Cmp | BoolConst | Not | Junction | Quant | Temporal
+@dataclass(frozen=True)
+class Defined:
+    """A defined predicate applied to terms: ``Free(o)``; ``body`` is its expansion.
+
+    Evaluation reads the body; printing keeps the name, so a specification reads as the
+    domain file does.
+    """
+
+    name: str
+    args: tuple[Term, ...]
+    body: Formula
+
+
+Formula = Atom | InList | Cmp | BoolConst | Not | Junction | Quant | Temporal | Defined
 
 
 def is_temporal(f: Formula) -> bool:
@@ -137,7 +150,48 @@ def _children(node: object) -> tuple:
         return node.parts
     if isinstance(node, Quant | Count):
         return (node.body,)
+    if isinstance(node, Defined):
+        return (*node.args, node.body)
     return ()
+
+
+def substitute(node, mapping: Mapping[str, object]):
+    """``node`` with free variables replaced by terms (a defined predicate's expansion).
+
+    A bound variable that an argument also names is renamed first (``r`` -> ``r_1``), so
+    no argument is captured.
+    """
+    if isinstance(node, Var):
+        return mapping.get(node.name, node)
+    if isinstance(node, Quant | Count):
+        inner = {k: t for k, t in mapping.items() if k not in {v.name for v in node.vars}}
+        taken = {t.name for t in inner.values() if isinstance(t, Var)}
+        body, vs = node.body, []
+        for v in node.vars:
+            if v.name in taken:
+                fresh = next(f"{v.name}_{i}" for i in range(1, 100)
+                             if f"{v.name}_{i}" not in taken)
+                body = substitute(body, {v.name: Var(fresh, v.sort)})
+                v = Var(fresh, v.sort)
+            vs.append(v)
+        return type(node)(*((node.kind,) if isinstance(node, Quant) else ()), tuple(vs),
+                          substitute(body, inner))
+    if isinstance(node, App):
+        return App(node.pred, tuple(substitute(a, mapping) for a in node.args))
+    if isinstance(node, Atom):
+        return Atom(substitute(node.app, mapping))
+    if isinstance(node, InList):
+        return InList(substitute(node.term, mapping))
+    if isinstance(node, Cmp):
+        return Cmp(node.op, substitute(node.left, mapping), substitute(node.right, mapping))
+    if isinstance(node, Not):
+        return Not(substitute(node.body, mapping))
+    if isinstance(node, Junction | Temporal):
+        return type(node)(node.op, tuple(substitute(p, mapping) for p in node.parts))
+    if isinstance(node, Defined):
+        return Defined(node.name, tuple(substitute(a, mapping) for a in node.args),
+                       substitute(node.body, mapping))
+    return node
 
 
 # ---------------------------------------------------------------- effects
@@ -198,6 +252,8 @@ def _render(n: object, names: Mapping[str, str], prec: int) -> str:
         return f"count({_binders(n.vars)}. {_render(n.body, _unbind(names, n.vars), 0)})"
     if isinstance(n, Atom):
         return _render(n.app, names, 0)
+    if isinstance(n, Defined):
+        return f"{n.name}({', '.join(_render(a, names, 0) for a in n.args)})"
     if isinstance(n, InList):
         return f"InList(Canonical({_render(n.term, names, 0)}), ObjectList)"
     if isinstance(n, Cmp):

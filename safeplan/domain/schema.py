@@ -132,6 +132,8 @@ class Domain:
     invariants: tuple[Invariant, ...]
     scope: tuple[str, ...]
     file: str = "<domain>"
+    defines: Mapping[str, tuple[tuple[Param, ...], Formula]] = field(
+        default_factory=lambda: MappingProxyType({}))
 
     def action(self, name: str) -> ActionSchema | None:
         return self.actions.get(name)
@@ -147,7 +149,8 @@ class Domain:
         tree = _parse(text, "formula_start", where)
         raw = _Build(text).transform(tree)
         free_vars: dict[str, str] = {}
-        checker = Checker(self.predicates, self.enums, where, free_vars if free else None)
+        checker = Checker(self.predicates, self.enums, where, free_vars if free else None,
+                          self.defines)
         checked = checker.formula(raw, dict(env or {}))
         if free_vars:
             return Quant("forall", tuple(Var(n, s) for n, s in free_vars.items()), checked)
@@ -346,6 +349,9 @@ class _Build(Transformer):
     def scope_decl(self, *names):
         return ("scope", tuple(map(str, names)))
 
+    def define_decl(self, name, params, doc, cond):
+        return ("define", str(name), params or (), _text(doc) or "", cond)
+
     def start(self, *items):
         return list(items)
 
@@ -363,6 +369,7 @@ def _assemble(items: list, where: str) -> Domain:
     name = None
     enums: dict[str, tuple[str, ...]] = {}
     preds: dict[str, PredicateDecl] = {}
+    defines: dict[str, tuple[tuple[Param, ...], Formula]] = {}
     scope: list[str] = []
     pending_actions, pending_invariants = [], []
     for item in items:
@@ -384,6 +391,16 @@ def _assemble(items: list, where: str) -> Domain:
             preds[decl.name] = decl
         elif tag == "scope":
             scope.extend(item[1])
+        elif tag == "define":
+            _, dname, params, _, cond = item
+            if dname in preds or dname in defines:
+                raise DomainTypeError(f"{dname} declared twice", file=where,
+                                      line=cond.span.line if cond.span else None)
+            checker = Checker(preds, enums, where, defines=defines)
+            if cond.span:
+                checker.line, checker.column = cond.span.line, cond.span.column
+            env = checker.bind({}, tuple(Var(p.name, p.sort) for p in params))
+            defines[dname] = (params, checker.formula(cond.formula, env))
         elif tag == "action":
             pending_actions.append(item)
         else:
@@ -397,14 +414,16 @@ def _assemble(items: list, where: str) -> Domain:
                                   file=where)
     actions: dict[str, ActionSchema] = {}
     for item in pending_actions:
-        action = _action(item, preds, enums, where)
+        action = _action(item, preds, enums, where, defines)
         if action.name in actions:
             raise DomainTypeError(f"action {action.name} declared twice", file=where,
                                   line=action.line)
         actions[action.name] = action
-    invariants = tuple(_invariant(item, preds, enums, where) for item in pending_invariants)
+    invariants = tuple(_invariant(item, preds, enums, where, defines)
+                       for item in pending_invariants)
     return Domain(name, MappingProxyType(enums), MappingProxyType(preds),
-                  MappingProxyType(actions), invariants, tuple(scope), where)
+                  MappingProxyType(actions), invariants, tuple(scope), where,
+                  MappingProxyType(defines))
 
 
 def _predicate(item: tuple, enums: Mapping, where: str) -> PredicateDecl:
@@ -429,9 +448,10 @@ def _predicate(item: tuple, enums: Mapping, where: str) -> PredicateDecl:
     return decl
 
 
-def _action(item: tuple, preds: Mapping, enums: Mapping, where: str) -> ActionSchema:
+def _action(item: tuple, preds: Mapping, enums: Mapping, where: str,
+            defines: Mapping) -> ActionSchema:
     _, name, params, doc, skill, clauses, line = item
-    checker = Checker(preds, enums, where)
+    checker = Checker(preds, enums, where, defines=defines)
     checker.line = line
     if skill not in SKILLS:
         raise checker.fail(f"action {name}: {skill} is not one of the SMART-LLM skills")
@@ -464,9 +484,10 @@ def _condition(checker: Checker, cond, env: dict[str, str], kind: str,
     return Condition(formula, cond.text, kind, hint, cond.span)
 
 
-def _invariant(item: tuple, preds: Mapping, enums: Mapping, where: str) -> Invariant:
+def _invariant(item: tuple, preds: Mapping, enums: Mapping, where: str,
+               defines: Mapping) -> Invariant:
     _, name, doc, cond = item
-    checker = Checker(preds, enums, where)
+    checker = Checker(preds, enums, where, defines=defines)
     if cond.span:
         checker.line, checker.column = cond.span.line, cond.span.column
     return Invariant(name, checker.formula(cond.formula, {}), cond.text, doc, cond.span)

@@ -23,6 +23,7 @@ from .formulas import (
     Cmp,
     Const,
     Count,
+    Defined,
     Delete,
     ForallEffect,
     InList,
@@ -33,6 +34,7 @@ from .formulas import (
     Temporal,
     Var,
     When,
+    substitute,
 )
 from .plan import SKILLS
 
@@ -62,9 +64,11 @@ class Checker:
     """
 
     def __init__(self, predicates: Mapping, enums: Mapping[str, tuple[str, ...]],
-                 where: str, free: dict[str, str] | None = None) -> None:
+                 where: str, free: dict[str, str] | None = None,
+                 defines: Mapping | None = None) -> None:
         self.predicates = predicates
         self.enums = enums
+        self.defines = defines or {}
         self.where = where
         self.free = free
         self.line: int | None = None
@@ -109,10 +113,22 @@ class Checker:
             raise self.fail(f"{_show(raw)} is not a condition")
         if raw.pred == "InList":
             return self.in_list(raw, env)
+        if raw.pred in self.defines:
+            return self.defined(raw, env)
         decl = self.declared(raw.pred)
         if decl.value != "bool":
             raise self.fail(f"{raw.pred} has {decl.value} values; compare it with something")
         return Atom(self.app(raw, decl, env))
+
+    def defined(self, raw: App, env: dict[str, str]) -> Defined:
+        """A defined predicate, expanded: its body with the arguments put in."""
+        params, body = self.defines[raw.pred]
+        if len(raw.args) != len(params):
+            raise self.fail(f"{raw.pred} takes {len(params)} arguments, not {len(raw.args)}")
+        args = tuple(self.term(a, env, p.sort)[0] for a, p in zip(raw.args, params,
+                                                                    strict=True))
+        expansion = substitute(body, {p.name: a for p, a in zip(params, args, strict=True)})
+        return Defined(raw.pred, args, expansion)
 
     def in_list(self, raw: App, env: dict[str, str]):
         args = raw.args
@@ -148,6 +164,8 @@ class Checker:
     # ------------------------------------------------------------ terms
     def declared(self, pred: str):
         decl = self.predicates.get(pred)
+        if decl is None and pred in self.defines:
+            raise self.fail(f"{pred} is a defined condition, not a value")
         if decl is None:
             raise self.fail(f"unknown predicate {pred}")
         return decl

@@ -90,13 +90,22 @@ def _verb(name: str, entry: dict, snippets: Mapping) -> VerbClass:
                      _block(with_, snippets), _block(without, snippets), str(entry["reason"]))
 
 
+def _expand(items, snippets: Mapping, depth: int = 0) -> list:
+    if depth > 8:
+        raise SceneError("goal table snippets nest too deep")
+    out = []
+    for item in items:
+        if isinstance(item, dict) and "use" in item:
+            out += _expand(snippets[item["use"]], snippets, depth + 1)
+        else:
+            out.append(item)
+    return out
+
+
 def _block(entry: dict, snippets: Mapping) -> Block:
-    steps: list[StepTemplate] = []
-    for item in entry.get("steps", ()):
-        for s in (snippets[item["use"]] if isinstance(item, dict) and "use" in item
-                  else [item]):
-            steps.append(StepTemplate(s) if isinstance(s, str) else
-                         StepTemplate(str(s["do"]), s.get("when"), s.get("for")))
+    steps = [StepTemplate(s) if isinstance(s, str) else
+             StepTemplate(str(s["do"]), s.get("when"), s.get("for"))
+             for s in _expand(entry.get("steps", ()), snippets)]
     for s in steps:
         if s.do.split("(")[0] not in SKILLS:
             raise SceneError(f"goal table step {s.do!r} is not a SMART-LLM skill")
@@ -142,6 +151,8 @@ def reason(request: TaskRequest, scene: Scene, robots: Sequence[Robot],
         return Spec(request.text, (), (), request.invariants,
                     notes=(f"unknown verb class {request.verb!r}; known: "
                            f"{', '.join(sorted(table.verbs))}",))
+    if not robots:
+        raise SceneError("no robots to do the task")
     destination = request.destination or (verb.default if verb.destination != "none" else None)
     names = list(request.objects) + ([destination] if destination else [])
     resolutions = tuple(resolve(n, scene) for n in names)
@@ -155,28 +166,40 @@ def reason(request: TaskRequest, scene: Scene, robots: Sequence[Robot],
     block = verb.with_destination if destination else verb.without_destination
     ids = {r.name: str(r.object_id) for r in resolutions}
     world = World(domain, scene, tuple(robots), ids.values())
-    robot, why = _choose(block, [ids[o] for o in request.objects], scene, robots)
+    robots = tuple(robots)
+    first = _play(block, request, destination, ids, domain, world, robots[0], 0)
+    robot, why = _choose({s.action.split("(")[0] for s in first.steps},
+                         [ids[o] for o in request.objects], scene, robots)
     notes.append(why)
-    builder = _Builder(domain, world, ids, robot, robots.index(robot))
-    goal, invariants = [], list(request.invariants)
-    for obj in request.objects:
-        fill = {"object": builder.name(ids[obj]), "robot": robot.name}
-        if destination:
-            fill["destination"] = builder.name(ids[destination])
-        goal += [_fill(g, fill) for g in block.goal]
-        invariants += [_fill(i, fill) for i in block.invariants if _fill(i, fill) not in invariants]
-        for template in block.steps:
-            builder.add(template, fill)
-    return Spec(request.text, tuple(dict.fromkeys(goal)), builder.initial(),
+    builder = first if robot is robots[0] else _play(block, request, destination, ids, domain,
+                                                     world, robot, robots.index(robot))
+    invariants = list(request.invariants)
+    for i in builder.invariants:
+        if i not in invariants:
+            invariants.append(i)
+    return Spec(request.text, tuple(dict.fromkeys(builder.goal)), builder.initial(),
                 tuple(invariants), tuple(f"{i.name}: {i.text}" for i in domain.invariants),
                 tuple(builder.steps), resolutions, tuple(notes), "offline")
 
 
-def _choose(block: Block, objects: list[str], scene: Scene,
+def _play(block: Block, request: TaskRequest, destination: str | None, ids: Mapping[str, str],
+          domain: Domain, world: World, robot: Robot, index: int) -> _Builder:
+    """The block's steps for each object in turn, played by ``robot``."""
+    builder = _Builder(domain, world, ids, robot, index)
+    for obj in request.objects:
+        fill = {"object": builder.name(ids[obj]), "robot": robot.name}
+        if destination:
+            fill["destination"] = builder.name(ids[destination])
+        builder.goal += [_fill(g, fill) for g in block.goal]
+        builder.invariants += [_fill(i, fill) for i in block.invariants]
+        for template in block.steps:
+            builder.add(template, fill)
+    return builder
+
+
+def _choose(skills: set[str], objects: list[str], scene: Scene,
             robots: Sequence[Robot]) -> tuple[Robot, str]:
-    if not robots:
-        raise SceneError("no robots to do the task")
-    skills = {t.do.split("(")[0] for t in block.steps}
+    """The first robot with every skill the steps use and the strength to lift the objects."""
     heaviest = max((float(scene.by_id(o).get("mass") or 0.0) for o in objects), default=0.0)
     lifts = "PickupObject" in skills
     for r in robots:
@@ -208,6 +231,8 @@ class _Builder:
         self.state: dict = {}
         self.steps: list[StepSpec] = []
         self.read: list[tuple] = []
+        self.goal: list[str] = []
+        self.invariants: list[str] = []
 
     def name(self, object_id: str) -> str:
         shown = self.world.display(object_id)

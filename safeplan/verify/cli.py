@@ -12,6 +12,7 @@ import json
 import sys
 from pathlib import Path
 
+from ..cli import positive
 from ..domain.robots import load_robots
 from ..domain.scene import load_scene
 from ..errors import ProgramError, SafeplanError
@@ -38,9 +39,11 @@ def add_parser(subparsers) -> None:
     p.add_argument("--invariant", action="append", default=[],
                    help="an invariant (state or LTL formula); repeatable")
     p.add_argument("--invariants", type=Path, help="a file of invariants, one per line")
-    p.add_argument("--timeout", type=int, default=VerifyOptions.timeout_ms, metavar="MS",
+    p.add_argument("--timeout", type=positive(int), default=VerifyOptions.timeout_ms,
+                   metavar="MS",
                    help="solver time-out per check; a time-out is an error, never valid")
-    p.add_argument("--max-interleavings", type=int, default=VerifyOptions.max_interleavings)
+    p.add_argument("--max-interleavings", type=positive(int),
+                   default=VerifyOptions.max_interleavings)
     p.add_argument("--universe", choices=("plan", "scene"), default="plan")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.set_defaults(func=run)
@@ -70,7 +73,12 @@ def check(args: argparse.Namespace) -> ValidationResult:
                        if line.strip() and not line.lstrip().startswith("#")]
     spec = None
     if args.spec:
-        spec = Spec.from_json(json.loads(args.spec.read_text(encoding="utf-8")))
+        data = json.loads(args.spec.read_text(encoding="utf-8"))
+        try:
+            spec = Spec.from_json(data)
+        except (KeyError, TypeError, AttributeError) as exc:
+            raise ValueError(f"{args.spec} is not a specification (Spec JSON): "
+                             f"{type(exc).__name__}: {exc}") from exc
     elif args.task:
         spec = reason(parse_request(args.task), scene, robots)
     try:

@@ -22,6 +22,7 @@ from ..domain.formulas import (
     Cmp,
     Const,
     Count,
+    Defined,
     Delete,
     ForallEffect,
     InList,
@@ -86,6 +87,8 @@ class Compiler:
             return lambda env, ctx: value
         if isinstance(f, Atom):
             return self._app(f.app)
+        if isinstance(f, Defined):
+            return self.formula(f.body)
         if isinstance(f, InList):
             # Names are resolved against the scene before a plan is grounded; a grounded
             # object is in the object list by construction.

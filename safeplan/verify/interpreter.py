@@ -26,6 +26,7 @@ from ..domain.formulas import (
     Cmp,
     Const,
     Count,
+    Defined,
     Delete,
     ForallEffect,
     InList,
@@ -104,6 +105,8 @@ class Interpreter:
     def holds(self, f, env: Mapping, state: Mapping[Key, object]):
         if isinstance(f, BoolConst):
             return f.value
+        if isinstance(f, Defined):
+            return self.holds(f.body, env, state)
         if isinstance(f, Atom):
             return self.value(self._key(f.app, env), state)
         if isinstance(f, InList):
@@ -153,6 +156,8 @@ class Interpreter:
     def ltl(self, f, env: Mapping, states: Sequence[Mapping], i: int) -> bool:
         """The textbook finite-trace semantics, position ``i`` of ``states``."""
         n = len(states)
+        if isinstance(f, Defined):
+            return self.ltl(f.body, env, states, i)
         if isinstance(f, Temporal):
             if f.op == "X":
                 return i + 1 < n and self.ltl(f.parts[0], env, states, i + 1)

@@ -16,7 +16,7 @@ from collections.abc import Callable, Mapping
 from itertools import product
 from typing import Protocol
 
-from ..domain.formulas import Junction, Not, Quant, Temporal, is_temporal
+from ..domain.formulas import Defined, Junction, Not, Quant, Temporal, is_temporal
 from .compiler import Compiler, Context
 from .symbolic import Sym, s_and, s_iff, s_implies, s_not, s_or, s_xor
 
@@ -46,6 +46,8 @@ def evaluate(f, env: Mapping[str, object], trace: Trace, compiler: Compiler,
     def ev(g, e=env):
         return evaluate(g, e, trace, compiler, universe, reads)
 
+    if isinstance(f, Defined):
+        return ev(f.body)
     if isinstance(f, Not):
         return _map(s_not, [ev(f.body)], trace)
     if isinstance(f, Junction):

@@ -23,7 +23,7 @@ from itertools import product
 import z3
 from z3 import z3util
 
-from ..domain.formulas import Count, Junction, Quant, Temporal, render, walk
+from ..domain.formulas import Count, Defined, Junction, Quant, Temporal, render, walk
 from ..domain.plan import Step
 from ..domain.schema import ActionSchema, Condition, Invariant
 from ..errors import VerificationError
@@ -372,6 +372,8 @@ class Run:
         Follows failing instances of ``forall``, the consequent of a failing ``->`` and
         the failing part of an ``and``, so a hint can name the closed fridge itself.
         """
+        if isinstance(f, Defined):
+            return self._witness(f.body, env)
         if isinstance(f, Quant) and f.kind == "forall":
             for binding, body in self._ground(f):
                 if self._fails(body, {**env, **binding}):

@@ -148,6 +148,7 @@ def test_a_domain_that_moves_what_is_fixed_breaks_an_invariant() -> None:
     text = bundle_path("rules", "domain", "ai2thor.domain").read_text()
     text = text.replace('''  pre Pickupable(o) or Moveable(o) hint "{o} does not move"
   pre At(R, o) hint "send {R} to {o} (GoToObject) before {skill}"
+  pre Reachable(o) hint "open {p} before {skill}"
   pre forall Q: robot. not Holding(Q, o) hint "{Q} holds {o}"
 end
 
@@ -156,6 +157,7 @@ action PullObject''', '''  effect forall p: object. del Inside(o, p)
 end
 
 action PullObject''')
+    assert "effect add Loose(o)\nend\n\naction PullObject" in text
     domain = parse_domain(text, "pushy.domain")
     plan = Plan.sequential([Step(0, "GoToObject", ("Fridge",)), Step(0, "PushObject", ("Fridge",))])
     r = verify(plan, kitchen(), (R1,), domain=domain)
