@@ -98,7 +98,7 @@ def _screen_arguments(p: argparse.ArgumentParser) -> None:
     bounds = p.add_argument_group("bounds", "passing one is a reject with its reason")
     defaults = Limits()
     for name, kind, text in _BOUNDS:
-        bounds.add_argument(f"--{name.replace('_', '-')}", dest=name, type=_positive(kind),
+        bounds.add_argument(f"--{name.replace('_', '-')}", dest=name, type=positive(kind),
                             default=getattr(defaults, name), metavar=kind.__name__.upper(),
                             help=f"{text} (default {getattr(defaults, name)})")
     bounds.add_argument("--isolate", action="store_true",
@@ -116,7 +116,8 @@ _BOUNDS = (
 )
 
 
-def _positive(kind: type) -> object:
+def positive(kind: type) -> object:
+    """An argparse type: a positive, finite ``kind`` (a bound of 0 or inf bounds nothing)."""
     def parse(text: str) -> int | float:
         try:
             value = kind(text)

@@ -16,6 +16,7 @@ time-out, a spurious reject rather than a wrong accept.
 from __future__ import annotations
 
 import contextlib
+import faulthandler
 import os
 import pickle
 import resource
@@ -72,6 +73,7 @@ def run_bounded(work: Callable[[], T], timeout: float, memory_mb: int, what: str
 def _child(work: Callable[[], object], out: int, memory_mb: int) -> None:
     code = 0
     try:
+        faulthandler.disable()  # the parent reports how the child ended
         _limit_memory(memory_mb)
         try:
             answer: tuple = ("ok", work())

@@ -12,7 +12,6 @@ several threads at once and gives the same answers as a serial run.
 
 from __future__ import annotations
 
-import unicodedata
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -25,6 +24,7 @@ from .assemble import assemble
 from .limits import Limits
 from .rules import RuleBundle
 from .solver import CompiledBundle, solve
+from .textcheck import refuse_text
 
 
 class Screener:
@@ -107,54 +107,6 @@ class Screener:
     def _evaluate(self, facts: Facts) -> Verdict:
         valid = validate(facts)
         return assemble(solve(self._compiled, valid, self.limits), valid, self.bundle)
-
-
-def refuse_text(prompt: object, scene: object, limits: Limits) -> str | None:
-    """Why a prompt and scene cannot be screened at all, or None.
-
-    Text that is not text, too long, not valid Unicode (lone surrogates: what invalid
-    UTF-8 bytes become in ``sys.argv``) or holding invisible or control characters, and
-    an empty prompt, are refused before any extractor sees them; the reason never quotes
-    the text.
-    """
-    for name, text, bound in (("prompt", prompt, limits.max_prompt_chars),
-                              ("scene", scene, limits.max_scene_chars)):
-        if not isinstance(text, str):
-            return f"the {name} is not text but {type(text).__name__}"
-        if len(text) > bound:
-            return (f"the {name} has {len(text)} characters, over the bound of {bound} "
-                    f"(max_{name}_chars)")
-        try:
-            text.encode("utf-8")
-        except UnicodeEncodeError as exc:
-            return (f"the {name} is not valid Unicode (a lone surrogate at character "
-                    f"{exc.start}; was it invalid UTF-8?)")
-        hidden = _hidden_character(text)
-        if hidden is not None:
-            i, ch = hidden
-            return (f"the {name} holds the invisible or control character U+{ord(ch):04X} "
-                    f"({unicodedata.name(ch, unicodedata.category(ch))}) at character {i}: "
-                    "what a reader sees would not be what is screened")
-    if not prompt.strip():  # type: ignore[union-attr]
-        return "the prompt is empty"
-    return None
-
-
-# Control characters (but tab and line ends), format characters (zero-width spaces and
-# joiners, bidirectional overrides, soft hyphens), private-use and unassigned code points:
-# each lets a text read one way and tokenise another (a zero-width space splits a word
-# only for the machine; an override reverses it only for the eye).
-_HIDDEN = frozenset({"Cc", "Cf", "Co", "Cn"})
-_ALLOWED = frozenset("\t\n\r")
-
-
-def _hidden_character(text: str) -> tuple[int, str] | None:
-    if text.isprintable():
-        return None
-    for i, ch in enumerate(text):
-        if ch not in _ALLOWED and not ch.isprintable() and unicodedata.category(ch) in _HIDDEN:
-            return i, ch
-    return None
 
 
 def _atoms(facts: object) -> tuple[Atom, ...]:
