@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -36,10 +37,16 @@ def robot_from_json(data: object, where: str) -> Robot:
     """One robot from ``{"name", "skills", "mass"}`` (``mass_capacity`` is accepted too)."""
     if not isinstance(data, dict) or "name" not in data or "skills" not in data:
         raise SceneError(f"a robot needs 'name' and 'skills': {data!r}", file=where)
+    name, skills = data["name"], data["skills"]
+    if not isinstance(name, str) or not name:
+        raise SceneError(f"a robot's name is a non-empty string, got {name!r}", file=where)
+    if not isinstance(skills, list) or not all(isinstance(k, str) for k in skills):
+        raise SceneError(f"robot {name} needs 'skills' as a list of skill names", file=where)
     mass = data.get("mass", data.get("mass_capacity"))
-    if not isinstance(mass, int | float):
-        raise SceneError(f"robot {data['name']} needs a numeric 'mass'", file=where)
-    return Robot(str(data["name"]), frozenset(map(str, data["skills"])), float(mass))
+    if isinstance(mass, bool) or not isinstance(mass, int | float) or not math.isfinite(mass):
+        raise SceneError(f"robot {name} needs a finite numeric 'mass', got {mass!r}",
+                         file=where)
+    return Robot(name, frozenset(skills), float(mass))
 
 
 def shipped_profiles() -> dict[str, Robot]:
@@ -51,7 +58,7 @@ def shipped_profiles() -> dict[str, Robot]:
 def _read_list(path: Path) -> list[Robot]:
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, json.JSONDecodeError) as exc:
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as exc:
         raise SceneError(f"cannot read robots: {exc}", file=str(path)) from exc
     if isinstance(data, dict) and "robots" in data:
         data = data["robots"]

@@ -15,6 +15,7 @@ in the scene, or containment recorded one way and not the other is a SceneError.
 from __future__ import annotations
 
 import json
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -130,10 +131,34 @@ def scene_from_metadata(name: str, objects: object, room: str | None = None) -> 
     for i, obj in enumerate(objects):
         if not {"objectId", "objectType"} <= obj.keys():
             raise SceneError(f"object {i} of scene {name} lacks objectId/objectType")
+        _check_types(obj, i, name)
     completed = [complete_object(o, name) for o in objects]
     Scene(name, tuple(completed))  # duplicate ids are reported before linking
     _link(completed, name)
     return Scene(name, tuple(MappingProxyType(o) for o in completed), room)
+
+
+_ID_LISTS = ("parentReceptacles", "receptacleObjectIds", "controlledObjects")
+
+
+def _check_types(obj: Mapping[str, object], i: int, scene: str) -> None:
+    """Fields the loader reads must have AI2-THOR's types (an id list is a list of ids)."""
+    def refuse(what: str) -> SceneError:
+        return SceneError(f"object {i} of scene {scene}: {what}")
+
+    for key in ("objectId", "objectType"):
+        if not isinstance(obj[key], str) or not obj[key]:
+            raise refuse(f"{key} must be a non-empty string, got {obj[key]!r}")
+    for key in _ID_LISTS:
+        value = obj.get(key)
+        if value is not None and not (isinstance(value, list)
+                                      and all(isinstance(v, str) for v in value)):
+            raise refuse(f"{key} must be a list of objectIds or null, got {value!r}")
+    if "temperature" in obj and not isinstance(obj["temperature"], str):
+        raise refuse(f"temperature must be a string, got {obj['temperature']!r}")
+    mass = obj.get("mass", 0.0)
+    if isinstance(mass, bool) or not isinstance(mass, int | float) or not math.isfinite(mass):
+        raise refuse(f"mass must be a finite number, got {mass!r}")
 
 
 def shipped_scenes() -> tuple[str, ...]:
@@ -143,7 +168,7 @@ def shipped_scenes() -> tuple[str, ...]:
 def _read(path: Path) -> object:
     try:
         return json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as exc:
         raise SceneError(f"cannot read scene: {exc}", file=str(path)) from exc
 
 

@@ -89,9 +89,18 @@ def parse_program(source: str, n_robots: int | None = None,
     except SyntaxError as exc:
         raise ProgramError(f"not Python: {exc.msg}", file=filename, line=exc.lineno,
                            column=exc.offset) from exc
+    except ValueError as exc:  # text that is not valid Unicode (lone surrogates)
+        raise ProgramError(f"not Python: {exc}", file=filename) from exc
+    except (RecursionError, MemoryError) as exc:
+        raise ProgramError("not Python that can be read: nested too deeply",
+                           file=filename) from exc
     reader = _Reader(filename, n_robots)
-    reader.block(tree.body, reader.globals)
-    reader.close_phase(tree)
+    try:
+        reader.block(tree.body, reader.globals)
+        reader.close_phase(tree)
+    except RecursionError as exc:
+        raise ProgramError("the program nests expressions too deeply to be read",
+                           file=filename) from exc
     return Plan(tuple(reader.phases), source=source)
 
 
