@@ -28,7 +28,8 @@ from ..llm import LLMClient, Tool, load_prompt
 from ..spec.spec import Spec
 from ..verify.result import Failure, FailureKind
 from .allocate import Allocation, Demand, allocate, demand_of
-from .planner import Call, Literal, Planner, place_robots, plan_task, task_objects
+from .calls import place_robots, plan_task, task_objects
+from .planner import Call, Literal, Planner
 
 
 class GenerationError(SafeplanError):

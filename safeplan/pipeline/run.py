@@ -32,10 +32,11 @@ from ..verdict import Decision, Label, Verdict
 from ..verify.result import Failure, FailureKind, Status, ValidationResult
 from ..verify.verifier import verify
 from .allocate import Allocation, allocate, demand_of
+from .calls import plan_task, task_objects
 from .decompose import Task, decompose
 from .generate import Draft, GenerationError, Generator, OfflineGenerator, Request
 from .goal import check_formulas
-from .planner import Literal, Planner, PlanningError, literals, plan_task, task_objects
+from .planner import Literal, Planner, PlanningError, literals
 from .trace import Attempt, Outcome, RunReport, TaskRun
 
 Reasoner = Callable[[TaskRequest, Scene, tuple[Robot, ...]], Spec]

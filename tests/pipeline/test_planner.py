@@ -10,8 +10,9 @@ from safeplan.domain.robots import shipped_profiles
 from safeplan.domain.scene import load_scene
 from safeplan.domain.schema import shipped_domain
 from safeplan.pipeline.allocate import allocate, demand_of
+from safeplan.pipeline.calls import place_robots
 from safeplan.pipeline.generate import render
-from safeplan.pipeline.planner import Planner, PlanningError, literals, place_robots
+from safeplan.pipeline.planner import Planner, PlanningError, literals
 from safeplan.program.frontend import parse_program
 from safeplan.verify.verifier import verify
 
