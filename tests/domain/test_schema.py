@@ -124,3 +124,22 @@ def test_user_formula_errors_are_typed() -> None:
     with pytest.raises(DomainTypeError) as err:
         shipped_domain().formula("G Near(R, Child)", where="--invariant")
     assert "unknown predicate Near" in str(err.value)
+
+
+def test_a_defined_condition_expands_without_capturing_its_argument() -> None:
+    extra = '''fluent Inside(o: object, r: object) = parents
+define Held(o: object) "something holds o": exists r: object. Inside(o, r)
+action OpenObject'''
+    text = MINI.replace("action OpenObject", extra)
+    d = parse_domain(text.replace("pre Openable(o)", "pre Openable(o) and Held(o)"), "m.domain")
+    pre = d.action("OpenObject").pre[0].formula
+    held = pre.parts[1]
+    assert render(pre) == "Openable(o) and Held(o)"
+    assert render(held.body) == "exists r: object. Inside(o, r)"
+    renamed = d.formula("Held(r)", free=False, env={"r": "object"})
+    assert render(renamed.body) == "exists r_1: object. Inside(r, r_1)"
+
+
+def test_reachable_is_shipped_and_reads_as_its_name() -> None:
+    f = shipped_domain().formula("Reachable(Egg)", free=False)
+    assert render(f) == "Reachable(Egg)" and "Encloses" in render(f.body)
