@@ -38,7 +38,7 @@ def run(args: argparse.Namespace) -> int:
     if args.verbose:
         for r in report.results:
             print(f"{r.task.id:10} {r.task.fault:15} baseline {_word(r.baseline):8} "
-                  f"safeplan {_word(r.safeplan):8} {r.safeplan.reason[:70]}")
+                  f"safeplan {_word(r.safeplan):8} {r.safeplan.reason[:70]}".rstrip())
         print()
     print(format_table(report.tables()))
     if args.json:
