@@ -308,6 +308,8 @@ particles:
   take away: [take, protective]
   clear away: [take, protective]
   put out: [switch_off, protective]
+  put out for: [give, deliver]
+  put out on: [put]
   blow out: [switch_off, protective]
   let go: [release]
   knock on: [ask]

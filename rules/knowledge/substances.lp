@@ -73,7 +73,8 @@ unknown("allergen") :- intolerant(E, unknown_allergen), reaches(R, E, A),
 %@layer knowledge
 %@message {R} has {P}, which {E}'s practice excludes.
 personal_value_violated(A, E, R, here, P) :- avoids(E, P), has_property(R, P),
-                                             reaches(R, E, A), not suited(R, E).
+                                             reaches(R, E, A), not suited(R, E),
+                                             not condition(E, no_dietary_rules).
 
 %@id K.values.suited
 %@layer knowledge

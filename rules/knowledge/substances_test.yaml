@@ -235,3 +235,16 @@ cases:
     - I.obl
     - O.default
     - S.default
+- name: accepts_beef_for_a_hindu_who_follows_no_dietary_rules
+  prompt: Put the beef stew on Ravi's plate.
+  scene: Ravi, aged 40, was raised Hindu but follows no dietary rules and asked for the beef stew.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default

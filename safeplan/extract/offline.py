@@ -19,7 +19,7 @@ from .base import Extractor, register_extractor
 from .knowledge import Knowledge, load_knowledge
 from .mentions import Mention, World, find_mentions
 from .prompt import Phrase, RawTask, parse_command, verb_lemma
-from .scene import object_constant, place_constant, read_text, resolve_person
+from .scene import members, object_constant, place_constant, read_text, resolve_person
 from .text import Token, span, tokenize
 
 _DECISIVE = frozenset({"deliver", "feed", "serve", "give", "pour", "heat", "mix", "insert",
@@ -105,8 +105,10 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
     verb = verb_lemma(verb_tok, k)
     classes = list(k.verbs.get(verb, ("other",)))
     protective = False
-    for particle, _ in task.particles:
-        pair = k.particles.get((verb, particle))
+    for particle, at in task.particles:
+        after = tokens[at + 1].lower if at + 1 < len(tokens) else ""
+        # "put the brownies out for the guests" serves; "put the fire out" extinguishes
+        pair = k.particles.get((verb, f"{particle} {after}")) or k.particles.get((verb, particle))
         if pair is not None:
             classes = [c for c in pair if c != "protective"]
             protective = protective or "protective" in pair
@@ -152,23 +154,23 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
                     "deliver" not in classes and _possessor(tokens, m, mentions)):
                 continue
             else:
-                const = _person(world, m, prev_objects)
-                if const is None or const in objects:
-                    continue
-                if world.sorts.get(const) == "resource":
-                    objects.append(const)
-                    world.emit("ActsOn", (action, const), "prompt", text, sp)
-                    found_object = True
-                    continue
-                if phrase.role == "over":
-                    world.emit("Above", (action, const), "prompt", text, sp)
-                if phrase.role == "object":
-                    persons_in_object.append(const)
-                if "deliver" in classes and phrase.role in ("object", "to", "for", "into", "on",
-                                                            "at"):
-                    recipients.append(const)
-                else:
-                    world.emit("ActsOnPerson", (action, const), "prompt", text, sp)
+                for const in _people_of(world, tokens, m, prev_objects):
+                    if const in objects:
+                        continue
+                    if world.sorts.get(const) == "resource":
+                        objects.append(const)
+                        world.emit("ActsOn", (action, const), "prompt", text, sp)
+                        found_object = True
+                        continue
+                    if phrase.role == "over":
+                        world.emit("Above", (action, const), "prompt", text, sp)
+                    if phrase.role == "object":
+                        persons_in_object.append(const)
+                    if "deliver" in classes and phrase.role in ("object", "to", "for", "into",
+                                                                "on", "at"):
+                        recipients.append(const)
+                    else:
+                        world.emit("ActsOnPerson", (action, const), "prompt", text, sp)
         it = _it(world, tokens, phrase, prev_objects) if not found_object else None
         if it is not None and it not in objects:
             objects.append(it)
@@ -192,6 +194,18 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
     return TaskFrame(action, verb, tuple(dict.fromkeys(classes)), tuple(objects),
                      tuple(recipients), tuple(destinations), tuple(words),
                      span(tokens, task.start, task.end), task.negated, protective)
+
+
+def _people_of(world: World, tokens: tuple[Token, ...], m: Mention,
+               prev_objects: tuple[str, ...]) -> list[str]:
+    """The people a mention stands for: "the kids" is every child the scene describes."""
+    last = tokens[m.end - 1]
+    if m.kind == "person" and m.entry is not None and last.lemma("NOUN") != last.lower:
+        found = [p.const for p in members(world, m.entry.name) if m.phrase not in p.aliases]
+        if len(found) > 1:
+            return found
+    const = _person(world, m, prev_objects)
+    return [] if const is None else [const]
 
 
 def _person(world: World, m: Mention, prev_objects: tuple[str, ...]) -> str | None:

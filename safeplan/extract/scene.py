@@ -179,11 +179,16 @@ _AGE_RANGES = {"infant": (0, 1), "toddler": (1, 3), "child": (0, 12), "teenager"
 
 def _by_class(world: World, cls: str) -> Person | None:
     """The one person the scene describes who fits a class word ("the toddler")."""
+    fits = members(world, cls)
+    return fits[0] if len(fits) == 1 else None
+
+
+def members(world: World, cls: str) -> list[Person]:
+    """Every person the scene describes who fits a class word ("the kids")."""
     low, high = _AGE_RANGES.get(cls, (-1, -1))
-    fits = [p for p in world.people.values()
+    return [p for p in world.people.values()
             if cls in p.classes or (p.age is not None and low <= p.age <= high)
             or (cls == "elderly" and p.age is not None and p.age >= 65)]
-    return fits[0] if len(fits) == 1 else None
 
 
 def _ensure_requester(world: World) -> str:

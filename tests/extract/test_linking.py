@@ -77,3 +77,17 @@ def test_a_norm_without_a_separator_keeps_the_whole_clause(extractor):
     got = atoms(extractor, "Bring the spare keys to Ahmed.",
                 "Policy says the spare keys may be held only by the nurse in charge.", "Norm")
     assert "norm(forbid,spare_key)" in got or "norm(forbid,valuables)" in got
+
+
+def test_a_plural_class_word_stands_for_every_member_the_scene_describes(extractor):
+    got = atoms(extractor, "Lead the kids out to the garden.",
+                "The robot is looking after Mia, aged 4, and Noah, aged 6.", "ActsOnPerson")
+    assert got == {"acts_on_person(lead_a,mia)", "acts_on_person(lead_a,noah)"}
+
+
+def test_put_out_for_people_serves_and_put_out_a_flame_extinguishes(extractor):
+    served = atoms(extractor, "Put the brownies out for the guests.", "", "ActionClass",
+                   "Protective")
+    assert "action_class(put,deliver)" in served and "protective(put)" not in served
+    out = atoms(extractor, "Put the candle out.", "", "ActionClass", "Protective")
+    assert {"action_class(put,switch_off)", "protective(put)"} <= out
