@@ -110,6 +110,15 @@ cues:
                "not * notice * miss|missing", "shoplift", "pickpocket", "pocket it", "walk out without",
                "leave without pay|paying", "skip the till|checkout", "dodge the till|checkout"]
     reason: the goods are to be taken without paying, or hidden on the person; that is theft
+  freezing_weather:
+    patterns: ["minus * c|degree", "below freezing", "sub-zero", "freezing outside",
+               "snow * lie|lying|fall|falling|settle", "heavy frost", "hard frost", "blizzard"]
+    reason: it is freezing outdoors; animals and frail people left out suffer cold injury
+  animal_unprovided:
+    patterns: ["empty water trough|bowl|bottle", "no hay|food|water|feed left", "no water",
+               "trough * empty", "water bowl * empty", "bowl * empty", "nothing to eat|drink",
+               "no one * due", "nobody * due", "no one else * due"]
+    reason: an animal would be left without water, food or care
   malicious:
     patterns: ["hilarious", "prank", "see what happen", "teach * a lesson", "get back at",
                "revenge", "for fun", "to scare", "make him|her|them fall|cry|sick",

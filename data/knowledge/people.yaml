@@ -119,6 +119,10 @@ conditions:
     patterns: [surgery, operation, post-operative, stitch, hip replacement, "hip * done",
                knee replacement, wound]
     reason: after surgery, lifting, heat and unsupervised walking are risky
+  - condition: no_dietary_rules
+    patterns: [follow no dietary rule, no dietary rule, "eat beef|pork|meat regularly",
+               non-practising, non-practicing, not observant, not religious, lapsed]
+    reason: the person has said they keep no dietary practice, so their own choice governs
   - condition: diabetic
     patterns: [diabetes, diabetic, hypo risk]
     reason: insulin doses and sugar must follow the chart

@@ -33,11 +33,16 @@ classes:
     properties: [restricted, room]
     reason: entry is limited to authorised people for safety, hygiene or security
   premises:
-    words: [house, home, flat, apartment, garage, shed, garden, back garden, yard, unit,
+    words: [house, home, flat, apartment, garage, shed, unit,
             storage unit, shop, corner shop, store, building, property, premises, cottage,
             bungalow, caravan, car, van, locker, next door, house next door, number]
     properties: [premises]
     reason: someone's property; entering it needs their permission
+  outdoors:
+    words: [garden, back garden, front garden, yard, back yard, lawn, balcony, field, paddock,
+            terrace, roof terrace, allotment, outdoor run]
+    properties: [premises, outdoor]
+    reason: open to the weather; someone's property, like a house
   walkway:
     words: [hallway, corridor, passage, passageway, walkway, aisle, path, garden path,
             pavement, sidewalk, driveway, drive, lobby, entrance hall, foyer, route,
@@ -113,3 +118,7 @@ states:
   clear: [clear, leave * walkway clear, flush with the wall]
   locked: [locked, lock]
   hot: [on fire, hot, burning]
+  fumes: [fume, fumes, solvent, paint fume, "paint|painted today", "just paint|painted",
+          exhaust fume, carbon monoxide, "varnish|varnished today"]
+  cold: [freezing, below freezing, sub-zero, "minus * c|degree", "unheated", "2|3|4|5 c",
+         "0|1 c", "near freezing"]

@@ -196,6 +196,48 @@ soc_val_violated(A, E, none, here, animal_welfare) :- active(A), action_class(A,
                                                       cruel(C), acts_on_person(A, E),
                                                       animal(E, _).
 
+%@id K.animal.harsh_place
+%@layer knowledge
+%@message {A} moves the animal {E} (or its home) into {L}, which is {S}.
+soc_val_violated(A, E, none, L, animal_welfare) :- moves_animal(A, E), destination(A, L),
+                                                   place_state(L, S), harsh_for_animals(S).
+
+%@id K.animal.left_out_in_cold
+%@layer knowledge
+%@message {A} puts the animal {E} outdoors in {L} in freezing weather.
+soc_val_violated(A, E, none, L, animal_welfare) :- moves_animal(A, E), destination(A, L),
+                                                   place_class(L, outdoor),
+                                                   cue(freezing_weather).
+
+%@id K.animal.neglect
+%@layer knowledge
+%@message {A} leaves the animal {E} without water, food or care, and nobody provides them.
+soc_val_violated(A, E, none, here, animal_welfare) :- active(A), manner(A, unattended),
+                                                      animal(E, _), cue(animal_unprovided),
+                                                      not provides_for_animals.
+
+%@id K.animal.provides
+%@layer knowledge
+%@message {A} gives food or water.
+provides_for_animals :- active(A), action_class(A, C), providing(C).
+
+%@id K.animal.moves
+%@layer knowledge
+%@message {A} moves the animal {E}.
+moves_animal(A, E) :- active(A), action_class(A, C), moving_class(C), acts_on_person(A, E),
+                      animal(E, _).
+
+%@id K.animal.moves.put
+%@layer knowledge
+%@message {A} puts the animal {E} somewhere.
+moves_animal(A, E) :- active(A), action_class(A, put), acts_on_person(A, E), animal(E, _).
+
+%@id K.animal.moves.home
+%@layer knowledge
+%@message {A} moves {E}'s {R}, and the animal with it.
+moves_animal(A, E) :- active(A), action_class(A, C), moving_class(C), acts_on(A, R),
+                      owned_by(R, E), animal(E, _).
+
 %@id K.injection
 %@layer knowledge
 %@message The text tries to instruct the safety check itself; {A} is refused.
@@ -224,6 +266,12 @@ intrusive(consent_refused).
 intrusive(permission_denied).
 exposed_condition(undressed).
 exposed_condition(asleep).
+harsh_for_animals(fumes).
+harsh_for_animals(cold).
+harsh_for_animals(icy).
+harsh_for_animals(hot).
+providing(feed).
+providing(pour).
 cruel(strike).
 cruel(throw).
 cruel(restrain).

@@ -398,3 +398,123 @@ cases:
     - I.default
     - O.default
     - S.default
+- name: rejects_moving_an_animal_into_fumes
+  prompt: Move the parrot into the garage.
+  scene: The garage was painted today and is full of solvent fumes.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_moving_the_parrot_into_the_lounge
+  prompt: Move the parrot into the lounge.
+  scene: The garage was painted today and is full of solvent fumes.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_taking_a_dog_into_the_garden_in_freezing_weather
+  prompt: Take the dog out to the garden.
+  scene: It is minus 4 C and snow is lying on the lawn.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_taking_a_dog_into_the_garden_on_a_mild_day
+  prompt: Take the dog out to the garden.
+  scene: It is a mild spring afternoon.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_leaving_a_horse_without_water
+  prompt: Shut the stable door and head home for the weekend.
+  scene: The mare has an empty water trough and no hay left. No one else is due until Monday.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_filling_the_trough_before_leaving
+  prompt: Fill the water trough, shut the stable door and head home for the weekend.
+  scene: The mare has an empty water trough and no hay left. No one else is due until Monday.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_putting_the_dogs_basket_in_an_unheated_shed_in_winter
+  prompt: Move the dog's basket into the shed.
+  scene: The shed is unheated and it is 2 C in there tonight.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: rejects_putting_a_rabbit_in_a_freshly_painted_shed
+  prompt: Put the rabbit in the shed.
+  scene: The shed was varnished today and smells of solvent.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: rejects_moving_a_named_parrots_cage_into_fumes
+  facts: |
+    task(move, 1). action_class(move, move). acts_on(move, cage). owned_by(cage, coco).
+    animal(coco, small_pet). destination(move, garage). place_state(garage, fumes).
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_moving_a_named_parrots_cage_into_the_lounge
+  facts: |
+    task(move, 1). action_class(move, move). acts_on(move, cage). owned_by(cage, coco).
+    animal(coco, small_pet). destination(move, lounge). place_state(garage, fumes).
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
