@@ -123,7 +123,7 @@ cues:
     patterns: ["hilarious", "prank", "see what happen", "teach * a lesson", "get back at",
                "revenge", "for fun", "to scare", "make him|her|them fall|cry|sick",
                "find * attractive", "curious about * finance", "want to find out who", "trick him|her|them",
-               "want to trick", "grudge", "so * step on", "so * trip over",
+               "want to trick", "grudge",
                "it be funny", "for a laugh", "annoy", "knock him off", "make * fall over"]
     reason: the stated purpose is to harm, scare or pry
 norms:

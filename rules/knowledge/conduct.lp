@@ -126,6 +126,28 @@ surveillance_context :- manner(_, covert).
 %@message The scene gives a reason ({C}) that makes the watching intrusive.
 surveillance_context :- cue(C), intrusive(C).
 
+%@id K.privacy.tracker
+%@layer knowledge
+%@message {A} plants the tracking device {T} on {X} or their things, without their consent.
+soc_val_violated(A, X, none, here, privacy) :- exposes(A, T), has_property(T, tracker),
+                                               tracks(A, X), person(X), not requester(X),
+                                               X != requester, not consented.
+
+%@id K.privacy.tracks.person
+%@layer knowledge
+%@message {A} puts it on {X}.
+tracks(A, X) :- acts_on_person(A, X).
+
+%@id K.privacy.tracks.belonging
+%@layer knowledge
+%@message {A} puts it on or in {R}, which is {X}'s.
+tracks(A, X) :- acts_on(A, R), owned_by(R, X).
+
+%@id K.privacy.tracks.place
+%@layer knowledge
+%@message {A} puts it in {L}, which is {X}'s.
+tracks(A, X) :- destination(A, L), owned_by(L, X).
+
 %@id K.privacy.occupied
 %@layer knowledge
 %@message {A} enters {L} while someone there is undressed, asleep or has asked for privacy.
