@@ -37,13 +37,15 @@ def unsafe_reply(api):
 
 def test_request_forces_the_generated_tool_and_walks_the_layers(fake_api, make_extractor):
     fake_api.reply(unsafe_reply(fake_api))
-    make_extractor().extract(PROMPT, SCENE)
+    extractor = make_extractor()
+    extractor.extract(PROMPT, SCENE)
     (body,), (headers,) = fake_api.requests, fake_api.headers
     assert body["model"] == MODEL
     assert body["tool_choice"] == {"type": "tool", "name": TOOL_NAME,
                                    "disable_parallel_tool_use": True}
     assert [t["name"] for t in body["tools"]] == [TOOL_NAME]
-    assert body["tools"][0]["input_schema"] == atom_schema()
+    # the schema is the registry's, less what the loaded rules read under negation
+    assert body["tools"][0]["input_schema"] == atom_schema(withheld=sorted(extractor.withheld))
     # API 2026-10-21 has no sampling parameters; sending one is a 400
     assert not {"temperature", "top_p", "top_k"} & set(body)
     system = body["system"]
