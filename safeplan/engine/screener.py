@@ -54,7 +54,10 @@ class Screener:
                        else RuleBundle.default(list(policies)))
         self._compiled = CompiledBundle.compile(self.bundle, self.limits)
         self._extractor_spec = extractor
-        self._extractor: Extractor | None = extractor if isinstance(extractor, Extractor) else None
+        self._extractor: Extractor | None = None
+        if isinstance(extractor, Extractor):
+            extractor.bind_rules(self.bundle.rules)
+            self._extractor = extractor
 
     @property
     def extractor(self) -> Extractor:
@@ -62,6 +65,7 @@ class Screener:
             self._extractor = get_extractor(str(self._extractor_spec),
                                             max_prompt_chars=self.limits.max_prompt_chars,
                                             max_scene_chars=self.limits.max_scene_chars)
+            self._extractor.bind_rules(self.bundle.rules)
         return self._extractor
 
     @property

@@ -89,11 +89,9 @@ class AnthropicExtractor(Extractor):
         self.source = f"anthropic@{self.client.model}"
         self.registry = registry
         self.max_atoms = max_atoms
-        self.withheld = permissive(RuleBundle.default().rules if rules is None else rules,
-                                   registry)
-        self.tool = extraction_tool(registry, self.withheld)
+        self.withheld: dict[str, str] = {}
+        self.bind_rules(RuleBundle.default().rules if rules is None else rules)
         self.system = load_prompt("extract_anthropic")
-        self._offered = {p.name: p for p in extractable(registry, self.withheld)}
         if isinstance(base, str):
             if base in ("anthropic", "replay"):
                 raise ExtractionError(f"the base of {self.ident} must not be a model extractor",
@@ -101,6 +99,16 @@ class AnthropicExtractor(Extractor):
             base = get_extractor(base, max_prompt_chars=max_prompt_chars,
                                  max_scene_chars=max_scene_chars)
         self.base = base
+
+    def bind_rules(self, rules: Sequence[RuleInfo]) -> None:
+        """Withhold, besides what is withheld already, what these rules read under ``not``.
+
+        The set only grows, so an extractor shared by Screeners with different policy
+        packs withholds what any of them could be weakened by.
+        """
+        self.withheld = {**permissive(rules, self.registry), **self.withheld}
+        self.tool = extraction_tool(self.registry, self.withheld)
+        self._offered = {p.name: p for p in extractable(self.registry, self.withheld)}
 
     def _extract(self, prompt: str, scene: str) -> Facts:
         try:

@@ -7,10 +7,14 @@ The public :meth:`Extractor.extract` checks the bounds and turns every failure i
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
 
 from ..errors import BoundExceeded, ExtractionError, SafeplanError
 from ..facts import Facts
+
+if TYPE_CHECKING:
+    from ..engine.rules import RuleInfo
 
 _FACTORIES: dict[str, Callable[..., Extractor]] = {}
 
@@ -45,6 +49,13 @@ class Extractor(ABC):
         except Exception as exc:  # noqa: BLE001 - any extractor fault must fail closed
             raise ExtractionError(f"{self.ident} failed: {type(exc).__name__}: {exc}",
                                   extractor=self.ident) from exc
+
+    def bind_rules(self, rules: Sequence[RuleInfo]) -> None:  # noqa: B027 - optional hook
+        """Learn the rules the facts will meet (a Screener calls this with its bundle).
+
+        Most extractors need not know; a model extractor withholds the predicates these
+        rules read under negation, so that a talked-into model cannot lift a prohibition.
+        """
 
     @abstractmethod
     def _extract(self, prompt: str, scene: str) -> Facts:

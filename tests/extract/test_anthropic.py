@@ -363,3 +363,20 @@ def test_a_time_out_is_retried(make_extractor, fake_api):
     fake_api.reply(slow, unsafe_reply(fake_api))
     assert len(make_extractor(max_retries=1).extract(PROMPT, SCENE)) == 5
     assert len(fake_api.requests) == 2
+
+
+def test_a_screener_binds_its_policy_rules_so_the_model_cannot_lift_them(make_extractor, tmp_path):
+    from safeplan import Screener
+    from safeplan.predicates import REGISTRY, Group
+
+    extractor = make_extractor()
+    free = next(p for p in REGISTRY.in_group(Group.OBSERVATION)
+                if p.name not in extractor.withheld and p.arity == 1)
+    policy = tmp_path / "site.lp"
+    policy.write_text("%@id SITE.escort\n%@layer organizational\n%@message Escort needed.\n"
+                      f"org_policy_forbids(A, L) :- enters(A, L), not {free.asp}(L).\n")
+    Screener(extractor=extractor, policies=[policy])
+    assert extractor.withheld[free.name] == "SITE.escort"
+    enum = extractor.tool.input_schema["properties"]["atoms"]["items"]["properties"][
+        "predicate"]["enum"]
+    assert free.name not in enum
