@@ -55,7 +55,7 @@ class DomainSyntaxError(RuleFileError):
 
 
 # Where a predicate's values come from: a closed vocabulary implemented by
-# safeplan.verify.world. None: no argument; empty: any argument (a metadata field).
+# safeplan.domain.world. None: no argument; empty: any argument (a metadata field).
 PROVIDERS: Mapping[str, frozenset[str] | None] = MappingProxyType({
     "metadata": frozenset(),
     "robot": frozenset({"mass", "skills"}),

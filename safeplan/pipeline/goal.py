@@ -17,12 +17,12 @@ from dataclasses import dataclass
 
 from ..domain.canonical import resolve
 from ..domain.formulas import Const, walk
+from ..domain.interpreter import Interpreter, NeedValue
 from ..domain.robots import Robot
 from ..domain.scene import Scene
 from ..domain.schema import Domain, shipped_domain
+from ..domain.world import World
 from ..errors import SafeplanError, SceneError
-from ..verify.interpreter import Interpreter, NeedValue
-from ..verify.world import World
 
 FIELDS = frozenset({
     "isOpen", "isToggled", "isSliced", "isBroken", "isDirty", "isFilledWithLiquid",

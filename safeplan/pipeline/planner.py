@@ -9,7 +9,7 @@ microwave's interlock by CloseObject. Containers are opened before anything is p
 up, so that an object is held for as short a run as possible (which is what lets a
 robot that cannot open team up with one that can). Conditions no action can change
 (a skill, a mass, a receptacle the type table forbids) stop the plan with the domain's
-own repair hint. States are the reference interpreter's (safeplan.verify.interpreter),
+own repair hint. States are the reference interpreter's (safeplan.domain.interpreter),
 so the planner reads the same semantics as the verifier; an initially unknown fact is
 taken to be false, which only ever adds steps (the verifier checks every completion).
 
@@ -38,14 +38,14 @@ from ..domain.formulas import (
     When,
     walk,
 )
+from ..domain.grounding import GroundStep
+from ..domain.interpreter import Interpreter, NeedValue
 from ..domain.plan import SKILLS, Step
 from ..domain.robots import Robot
 from ..domain.scene import Scene
 from ..domain.schema import ActionSchema, Condition, Domain, shipped_domain
+from ..domain.world import Key, World
 from ..errors import SafeplanError
-from ..verify.interpreter import Interpreter, NeedValue
-from ..verify.run import GroundStep
-from ..verify.world import Key, World
 
 PLANNER_ROBOT = Robot("planner", frozenset(SKILLS), 1e9)
 """The robot plans are made for: every skill, no payload limit."""

@@ -23,15 +23,15 @@ import yaml
 
 from ..domain.canonical import resolve
 from ..domain.formulas import Atom, Var, render, walk
+from ..domain.grounding import GroundStep
+from ..domain.interpreter import Interpreter, NeedValue
 from ..domain.plan import SKILLS, Plan, Step
 from ..domain.robots import Robot
 from ..domain.scene import Scene
 from ..domain.schema import Domain, shipped_domain
+from ..domain.world import World
 from ..errors import ExtractionError, SceneError
 from ..resources import bundle_path
-from ..verify.interpreter import Interpreter, NeedValue
-from ..verify.run import GroundStep
-from ..verify.world import World
 from .spec import Spec, StepSpec, TaskRequest
 
 

@@ -4,7 +4,7 @@
 reference semantics the verifier is tested against.
 """
 
-from .interpreter import Interpreter
+from ..domain.interpreter import Interpreter
 from .result import Failure, FailureKind, Status, TraceState, ValidationResult
 from .verifier import VerifyOptions, verify
 

@@ -17,8 +17,8 @@ from collections.abc import Iterator
 from itertools import product
 
 from ..domain.plan import Phase, Plan, Step
+from ..domain.world import World
 from .result import Failure, FailureKind
-from .world import World
 
 Thread = tuple[int, int]  # (phase index, robot index)
 

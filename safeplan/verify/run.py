@@ -17,44 +17,22 @@ from __future__ import annotations
 import string
 from bisect import bisect_right
 from collections.abc import Mapping
-from dataclasses import dataclass
 from itertools import product
 
 import z3
 from z3 import z3util
 
 from ..domain.formulas import Count, Defined, Junction, Quant, Temporal, render, walk
-from ..domain.plan import Step
-from ..domain.schema import ActionSchema, Condition, Invariant
+from ..domain.grounding import Goal, GroundStep
+from ..domain.schema import Condition, Invariant
+from ..domain.world import Key, World
 from ..errors import VerificationError
 from . import ltl
 from .compiler import Compiler
 from .result import Failure, FailureKind, TraceState
 from .symbolic import Sym, fresh, known, s_and, s_ite, s_not, s_or, same
-from .world import Key, World
 
 _MISSING = object()
-
-
-@dataclass(frozen=True)
-class Goal:
-    text: str
-    formula: object
-
-
-@dataclass(frozen=True)
-class GroundStep:
-    """A plan step bound to the domain: its schema and parameter values."""
-
-    index: int
-    robot: str
-    action: ActionSchema
-    env: Mapping[str, object]
-    step: Step
-    text: str
-    thread: tuple[int, int] = (0, 0)  # (phase, robot index)
-    spec_pre: tuple[Goal, ...] = ()  # the specification's own Pre and Post of this step
-    spec_post: tuple[Goal, ...] = ()
 
 
 class Run:

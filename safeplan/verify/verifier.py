@@ -17,17 +17,18 @@ from math import factorial, prod
 
 from ..domain.canonical import Resolution, ResolutionStatus, resolve
 from ..domain.formulas import Const, walk
+from ..domain.grounding import Goal, GroundStep
 from ..domain.plan import Plan, Step
 from ..domain.robots import Robot
 from ..domain.scene import Scene
 from ..domain.schema import Domain, Invariant, shipped_domain
+from ..domain.world import World
 from ..errors import RuleFileError, SceneError, VerificationError
 from ..spec.spec import Spec
 from .compiler import Compiler
 from .interleave import conflicts, interleavings
 from .result import Failure, FailureKind, Status, ValidationResult
-from .run import Goal, GroundStep, Run
-from .world import World
+from .run import Run
 
 
 @dataclass(frozen=True)

@@ -5,15 +5,15 @@ from __future__ import annotations
 from types import MappingProxyType
 
 from safeplan.domain.canonical import resolve
+from safeplan.domain.grounding import Goal
+from safeplan.domain.interpreter import explore
 from safeplan.domain.plan import SKILLS, Plan
 from safeplan.domain.robots import Robot
 from safeplan.domain.scene import Scene, complete_object, scene_from_metadata
 from safeplan.domain.schema import shipped_domain
+from safeplan.domain.world import World
 from safeplan.verify.interleave import interleavings
-from safeplan.verify.interpreter import explore
-from safeplan.verify.run import Goal
 from safeplan.verify.verifier import ground_steps
-from safeplan.verify.world import World
 
 ALL = frozenset(SKILLS)
 

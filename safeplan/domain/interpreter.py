@@ -17,7 +17,8 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from itertools import product
 
-from ..domain.formulas import (
+from ..errors import VerificationError
+from .formulas import (
     Add,
     App,
     Assign,
@@ -39,9 +40,8 @@ from ..domain.formulas import (
     When,
     walk,
 )
-from ..domain.schema import Invariant
-from ..errors import VerificationError
-from .run import Goal, GroundStep
+from .grounding import Goal, GroundStep
+from .schema import Invariant
 from .world import Key, World
 
 

@@ -13,13 +13,13 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
 
-from ..domain.canonical import display_name
-from ..domain.objects import compatible, object_types
-from ..domain.plan import SKILLS
-from ..domain.robots import Robot
-from ..domain.scene import Scene
-from ..domain.schema import Domain, PredicateDecl
 from ..errors import SceneError
+from .canonical import display_name
+from .objects import compatible, object_types
+from .plan import SKILLS
+from .robots import Robot
+from .scene import Scene
+from .schema import Domain, PredicateDecl
 
 Key = tuple  # (predicate, *arguments): one ground atom or term
 Value = bool | int | float | None
