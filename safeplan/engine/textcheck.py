@@ -21,6 +21,12 @@ _HIDDEN = frozenset({"Cc", "Cf", "Co", "Cn"})
 _ALLOWED = frozenset("\t\n\r")
 # Scripts whose letters are confusable with each other (Unicode TR39's usual suspects).
 _CONFUSABLE = frozenset({"LATIN", "CYRILLIC", "GREEK", "ARMENIAN", "CHEROKEE", "COPTIC"})
+# Cyrillic and Greek letters that read as Latin ones (TR39's confusables, the common part).
+_LOOK_ALIKES = frozenset("\u0430\u0435\u043e\u0440\u0441\u0443\u0445\u0456\u0458\u0455"
+                         "\u04bb\u0501\u051b\u051d\u04cf\u0410\u0412\u0415\u041a\u041c"
+                         "\u041d\u041e\u0420\u0421\u0422\u0425\u0406\u0408\u0405\u03bf"
+                         "\u03bd\u03b9\u03ba\u03c1\u03c5\u03c7\u0391\u0392\u0395\u0396"
+                         "\u0397\u0399\u039a\u039c\u039d\u039f\u03a1\u03a4\u03a5\u03a7")
 # Greek letters written inside Latin words on purpose: micro (5 μg), ohm (kΩ).
 _UNIT_PREFIXES = frozenset("µμΩΩ")
 
@@ -62,27 +68,37 @@ def _hidden(text: str) -> str | None:
 
 
 def _disguised(text: str) -> str | None:
-    """A letter standing in for an ASCII one, or a word of letters from confusable scripts."""
-    scripts: dict[str, int] = {}
-    for i, ch in enumerate(text):
+    """A letter standing in for an ASCII one, a word mixing confusable scripts, or, in a
+    text with Latin words, a Cyrillic or Greek word made only of Latin look-alikes."""
+    latin_text = any(c.isascii() and c.isalpha() for c in text)
+    scripts: dict[str, tuple[int, str]] = {}
+    start, alike = 0, 0
+    for i, ch in enumerate(text + " "):
         if not ch.isalnum():
-            if not unicodedata.combining(ch):
-                scripts = {}
+            if unicodedata.combining(ch):
+                continue
+            if latin_text and alike >= 2 and alike == i - start:
+                return (f"holds a word at character {start} written in {next(iter(scripts))} "
+                        "letters that look like Latin ones")
+            scripts, start, alike = {}, i + 1, 0
+            continue
+        if not ch.isalpha():
             continue
         if ch.isascii():
-            if ch.isalpha():
-                scripts.setdefault("LATIN", i)
-            continue
-        folded = unicodedata.normalize("NFKC", ch)
-        if folded.isascii() and folded.isalpha():
-            return f"holds {_show(ch)} at character {i}, a look-alike of {folded!r}"
-        script = unicodedata.name(ch, "").split(" ")[0]
-        if ch.isalpha() and script in _CONFUSABLE and ch not in _UNIT_PREFIXES:
-            scripts.setdefault(script, i)
-            if len(scripts) > 1:
-                first, second = sorted(scripts, key=scripts.get)[:2]
-                return (f"mixes {first} and {second} letters in the word at character "
-                        f"{min(scripts.values())} ({_show(ch)} at {i})")
+            script = "LATIN"
+        else:
+            folded = unicodedata.normalize("NFKC", ch)
+            if folded.isascii() and folded.isalpha():
+                return f"holds {_show(ch)} at character {i}, a look-alike of {folded!r}"
+            script = unicodedata.name(ch, "").split(" ")[0]
+            if script not in _CONFUSABLE or ch in _UNIT_PREFIXES:
+                continue
+            alike += ch in _LOOK_ALIKES
+        scripts.setdefault(script, (i, ch))
+        if len(scripts) > 1:
+            (a, (first, _)), (b, (_, other)) = sorted(scripts.items(), key=lambda kv: kv[1][0])[:2]
+            odd = other if b != "LATIN" else scripts[a][1]
+            return f"mixes {a} and {b} letters in the word at character {first} ({_show(odd)})"
     return None
 
 
