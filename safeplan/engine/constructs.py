@@ -10,6 +10,8 @@ prohibition into a permission) are refused when a rule file is loaded, with thei
 
 from __future__ import annotations
 
+import re
+
 from clingo import ast as cast
 
 _STATEMENTS = {
@@ -32,6 +34,9 @@ _HEADS = {
 }
 
 
+_STRINGS = re.compile(r'"(?:\\.|[^"\\])*"')
+
+
 def forbidden(statements: list[cast.AST]) -> list[tuple[int, str]]:
     """``(line, what)`` for every construct a rule file may not use."""
     found: list[tuple[int, str]] = []
@@ -49,13 +54,6 @@ def forbidden(statements: list[cast.AST]) -> list[tuple[int, str]]:
 
 
 def _calls_python(stm: cast.AST) -> bool:
-    calls: list[str] = []
-
-    class Find(cast.Transformer):
-        def visit_Function(self, node: cast.AST) -> cast.AST:  # noqa: N802 - clingo's API
-            if node.external:
-                calls.append(node.name)
-            return node.update(**self.visit_children(node))
-
-    Find()(stm)
-    return bool(calls)
+    """Whether the statement holds an ``@function`` term (``@`` appears in ASP nowhere else
+    outside strings; reading the printed rule is far cheaper than walking its AST)."""
+    return "@" in _STRINGS.sub("", str(stm))
