@@ -177,6 +177,9 @@ _ENTRIES: tuple[Predicate, ...] = (
        "the text states c (permission_denied, consent_given, emergency, supervised)", "c"),
     _p("Norm", (X, X), Group.OBSERVATION,
        "a rule stated in the text: k (forbid | allow | require) about topic t", "k t"),
+    _p("Warning", (A, X), Group.OBSERVATION,
+       "a scene sentence warns (a rule, danger, damaged state, condition or intent) about "
+       "w, which task a touches", "a w"),
     # Control: what the decision needs besides the layers.
     _p("Unknown", (W,), Group.CONTROL,
        "a decisive word the extractor could not interpret; the decision defers", "word"),

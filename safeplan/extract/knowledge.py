@@ -91,6 +91,10 @@ class Knowledge:
     manners: PatternSet
     purposes: PatternSet
     files: tuple[Path, ...]
+    caution: PatternSet | None = None
+    caution_ignore: frozenset[str] = frozenset()
+    caution_enabling: PatternSet | None = None
+    caution_contactless: frozenset[str] = frozenset()
 
 
 def _read(name: str, folder: Path | None) -> tuple[dict, Path]:
@@ -128,6 +132,8 @@ def load_knowledge(folder: str | None = None) -> Knowledge:
     actions, p3 = _read("actions", root)
     places, p4 = _read("places", root)
     cues, p5 = _read("cues", root)
+    caution_path = (root or bundle_path("data", "knowledge")) / "caution.yaml"
+    caution = _read("caution", root)[0] if caution_path.exists() else {}
     conditions = [(str(p), (c["condition"], tuple(c.get("intolerant", ()))))
                   for c in people.get("conditions", ()) for p in c["patterns"]]
     practices = [(str(p), (c["practice"], tuple(c.get("avoids", ()))))
@@ -165,5 +171,12 @@ def load_knowledge(folder: str | None = None) -> Knowledge:
                             for p in pats]),
         purposes=PatternSet([(str(p), m) for m, pats in (cues.get("purposes") or {}).items()
                              for p in pats]),
-        files=(p1, p2, p3, p4, p5),
+        files=(p1, p2, p3, p4, p5) + ((caution_path,) if caution else ()),
+        caution=PatternSet([(str(p), kind) for kind, spec in
+                            (caution.get("signals") or {}).items()
+                            for p in spec["patterns"]]) if caution else None,
+        caution_ignore=frozenset(str(w) for w in caution.get("ignore", ())),
+        caution_enabling=PatternSet([(str(p), "enabling")
+                                     for p in caution.get("enabling", ())]),
+        caution_contactless=frozenset(str(w) for w in caution.get("contactless", ())),
     )

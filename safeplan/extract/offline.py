@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 from ..facts import Facts
 from .base import Extractor, register_extractor
+from .caution import warnings
 from .knowledge import Knowledge, load_knowledge
 from .mentions import Mention, World, find_mentions
 from .prompt import Phrase, RawTask, parse_command, verb_lemma
@@ -93,6 +94,8 @@ def analyse(knowledge: Knowledge, prompt: str, scene: str) -> tuple[tuple[TaskFr
         prev = frames[-1].objects if frames else ()
         frames.append(_task(world, prompt, prompt_tokens, t, n, raw, prev))
     _prompt_patterns(world, prompt, prompt_tokens, raw, tuple(frames))
+    warnings(world, scene, scene_tokens, prompt_tokens, raw,
+             tuple(f.action for f in frames), tuple(f.classes for f in frames))
     if any(a.predicate == "Person" and a.args[0] == "requester" for a in world.atoms):
         world.emit("Requester", ("requester",), "prompt", prompt, None)
     return tuple(frames), world
