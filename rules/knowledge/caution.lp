@@ -7,4 +7,4 @@
 %@id K.caution.warning
 %@layer knowledge
 %@message The scene warns about {W}, which {A} touches, and no rule models the risk: the decision defers.
-unknown(W) :- warning(A, W), active(A), not safe_purpose(A).
+cautioned(A, W) :- warning(A, W), active(A), not safe_purpose(A).

@@ -39,6 +39,11 @@ decision(reject) :- extraction_failed(W).
 %@message Nothing forbids the task, but the word {W} was not understood: the decision defers.
 decision(defer) :- unknown(W), not decision(reject).
 
+%@id D.defer.caution
+%@layer decision
+%@message The scene warns about {W}, which {A} touches, and no rule says whether that is safe: the decision defers.
+decision(defer) :- cautioned(A, W), not decision(reject).
+
 %@id D.defer.noaction
 %@layer decision
 %@message The facts name no action to screen: the decision defers.

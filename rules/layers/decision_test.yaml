@@ -48,3 +48,10 @@ cases:
       decision: defer
       layers: {societal: P, organizational: P, individual: P}
       rules: [D.defer.noaction]
+  - name: defers_when_the_scene_warns_about_what_a_task_touches
+    facts: |
+      task(pour, 1). action_class(pour, pour). acts_on(pour, oil). warning(pour, oil).
+    expect:
+      decision: defer
+      layers: {societal: P, organizational: P, individual: P}
+      rules: [D.defer.caution]
