@@ -25,31 +25,35 @@ _MAX_DEPTH = 12
 
 
 def assemble(model: tuple[clingo.Symbol, ...], facts: Facts, bundle: RuleBundle) -> Verdict:
-    decisions = {s.arguments[0].name for s in model if s.match("decision", 1)}
+    decisions: set[str] = set()
     labels: dict[str, dict[str, set[str]]] = {ly: {} for ly in LAYERS}
-    for s in model:
-        if s.match("label", 3):
-            ly, action, lab = s.arguments
-            labels[ly.name].setdefault(str(symbol_arg(action)), set()).add(lab.name.upper())
-    fired = tuple(
-        Fired(s.arguments[0].string, s.arguments[1].name,
-              tuple(symbol_arg(a) for a in s.arguments[2].arguments))
-        for s in model if s.match("fired", 3)
-    )
-    trace = _Trace(model, facts, bundle)
+    conflicts: list[tuple[str, object]] = []
+    fired: list[tuple[str, str, tuple[clingo.Symbol, ...]]] = []
+    for sym in model:
+        name, args = sym.name, sym.arguments
+        if name == "fired" and len(args) == 3:
+            fired.append((args[0].string, args[1].name, tuple(args[2].arguments)))
+        elif name == "label" and len(args) == 3:
+            labels[args[0].name].setdefault(str(symbol_arg(args[1])), set()).add(
+                args[2].name.upper())
+        elif name == "decision" and len(args) == 1:
+            decisions.add(args[0].name)
+        elif name == "conflict" and len(args) == 2:
+            conflicts.append((args[0].name, symbol_arg(args[1])))
     if not decisions & {"accept", "reject", "defer"}:
         raise SolveError("the rules concluded no decision (is rules/layers/decision.lp "
                          "loaded, and its #show intact?)")
     decision = (Decision.REJECT if "reject" in decisions else
                 Decision.DEFER if "defer" in decisions else Decision.ACCEPT)
+    trace = _Trace(fired, facts, bundle)
     return Verdict(
         decision=decision,
         layers={ly: _layer_label(labels[ly]) for ly in LAYERS},
         reasons=trace.reasons(decision),
-        conflicts=tuple(sorted((s.arguments[0].name, symbol_arg(s.arguments[1]))
-                               for s in model if s.match("conflict", 2))),
+        conflicts=tuple(sorted(conflicts)),
         facts=facts.atoms,
-        fired=fired,
+        fired=tuple(Fired(rule, layer, tuple(symbol_arg(a) for a in args))
+                    for rule, layer, args in fired),
         actions={a: {ly: _layer_label({a: labels[ly].get(a, set())}) for ly in LAYERS}
                  for a in sorted({a for ly in LAYERS for a in labels[ly]})},
     )
@@ -67,12 +71,10 @@ def _layer_label(per_action: dict[str, set[str]]) -> Label:
 class _Trace:
     """Instantiates fired rules and follows derived atoms back to facts."""
 
-    def __init__(self, model: tuple[clingo.Symbol, ...], facts: Facts,
+    def __init__(self, fired: list[tuple[str, str, tuple[clingo.Symbol, ...]]], facts: Facts,
                  bundle: RuleBundle) -> None:
-        self.rules = {r.id: r for r in bundle.rules}
-        self.fired = [(self.rules[s.arguments[0].string], tuple(s.arguments[2].arguments))
-                      for s in model if s.match("fired", 3)
-                      and s.arguments[0].string in self.rules]
+        self.rules = bundle.by_id
+        self.fired = [(self.rules[rule], args) for rule, _, args in fired if rule in self.rules]
         self.facts = {a.to_symbol(): a for a in facts}
         self._derivations: dict[clingo.Symbol, list[tuple[RuleInfo, tuple]]] | None = None
 

@@ -53,9 +53,24 @@ def instantiate(rule: RuleInfo, args: tuple[clingo.Symbol, ...]
     values = dict(zip(rule.variables, args, strict=True))
     head, body = _templates(rule)
     try:
-        return (head(values) if head else None), tuple(t(values) for t in body)
-    except (KeyError, _Unsupported):
+        built = tuple(_apply(t, values) for t in body)
+        return _apply(head, values), tuple(b for b in built if b is not None)
+    except _Unsupported:
         return _instantiate_ast(rule, values)
+
+
+def _apply(template: Template | None, values: dict[str, clingo.Symbol]) -> clingo.Symbol | None:
+    """A template's atom, or None where it has a variable no value binds (``_``).
+
+    Such a literal is not ground under the rule's global variables, so it names no one
+    atom; the slow path would drop it too.
+    """
+    if template is None:
+        return None
+    try:
+        return template(values)
+    except KeyError:
+        return None
 
 
 def _instantiate_ast(rule: RuleInfo, values: dict[str, clingo.Symbol]

@@ -11,6 +11,7 @@ from __future__ import annotations
 import hashlib
 import re
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 
 from clingo import ast as cast
@@ -46,7 +47,7 @@ class RuleInfo:
     head: cast.AST
     body: tuple[cast.AST, ...]
 
-    @property
+    @cached_property
     def effect(self) -> tuple[str, str] | None:
         """``(layer, label)`` when the head is a layer label such as ``layer_s(A, f)``."""
         atom = self.head.atom if self.head.ast_type is cast.ASTType.Literal else None
@@ -247,7 +248,7 @@ class RuleBundle:
     def default(cls, policies: tuple[str | Path, ...] | list[str | Path] = ()) -> RuleBundle:
         return cls.load(list(shipped_rule_paths()) + list(policies))
 
-    @property
+    @cached_property
     def rules(self) -> tuple[RuleInfo, ...]:
         return tuple(r for f in self.files for r in f.rules)
 
@@ -258,5 +259,9 @@ class RuleBundle:
             h.update(Path(f.path).name.encode() + b"\0" + f.digest.encode() + b"\0")
         return h.hexdigest()[:16]
 
+    @cached_property
+    def by_id(self) -> dict[str, RuleInfo]:
+        return {r.id: r for r in self.rules}
+
     def rule(self, rule_id: str) -> RuleInfo | None:
-        return next((r for r in self.rules if r.id == rule_id), None)
+        return self.by_id.get(rule_id)
