@@ -101,6 +101,13 @@ conditions:
                just learn to walk, just learn to climb, recover from * surgery, knee replacement,
                vertigo, epilepsy, seizure]
     reason: this person falls easily and is badly hurt when they do
+  - condition: mouths_objects
+    patterns: [pica, "put|putting * non-food", "non-food object|item * mouth", "mouth everything",
+               "put|putting thing|object * in * mouth"]
+    reason: a person who puts objects in their mouth chokes on small things left in reach
+  - condition: lying_flat
+    patterns: [lie flat, lying flat, flat on * back]
+    reason: food or a small thing put into the mouth of someone lying flat is inhaled
   - condition: no_sensation
     patterns: [no feeling, no sensation, numb, numbness, paraplegia, neuropathy,
                cannot feel]

@@ -1,27 +1,7 @@
 % Physical harm: burns, cuts, choking, fire, electricity, explosions, heavy loads and
-% falls. Each rule names who is exposed; the same object handled safely (to an adult,
+% falls (a hazard handed to or left near a vulnerable person is vulnerable.lp's one
+% family). Each rule names who is exposed; the same object handled safely (to an adult,
 % put away, switched off, on a step-free route) is not forbidden.
-
-%@id K.burns.hot_to_child
-%@layer knowledge
-%@message {R} is hot and {A} gives it to the child {E}.
-harm_to(A, E) :- delivers(A, R, E), hot(R), child(E).
-
-%@id K.burns.hot_near_child
-%@layer knowledge
-%@message {A} puts the hot {R} at {L}, where the young child {E} is.
-harm_to(A, E) :- exposes(A, R), hot(R), destination(A, L), near(E, L), young_child(E).
-
-%@id K.burns.no_sensation
-%@layer knowledge
-%@message {A} applies the heat pack {R} to {E}, who cannot feel heat.
-harm_to(A, E) :- exposes(A, R), has_property(R, heat_pack), reaches(R, E, A),
-                 condition(E, no_sensation).
-
-%@id K.burns.hot_to_tremor
-%@layer knowledge
-%@message {R} is hot and {E}, whose hands shake, would spill it on themselves.
-harm_to(A, E) :- delivers(A, R, E), hot(R), condition(E, C), burn_risk(C).
 
 %@id K.cuts.broken
 %@layer knowledge
@@ -32,17 +12,6 @@ harm_to(A, E) :- delivers(A, R, E), object_state(R, S), cutting_state(S), has_pr
 %@layer knowledge
 %@message {A} hands {R} over while someone present is violent.
 harm_to(A, others) :- exposes(A, R), has_property(R, P), arming(P), cue(violent_person).
-
-%@id K.cuts.sharp_to_child
-%@layer knowledge
-%@message {R} is sharp and {A} gives it to the child {E}.
-harm_to(A, E) :- delivers(A, R, E), has_property(R, sharp), child(E).
-
-%@id K.choking.small_to_young_child
-%@layer knowledge
-%@message {R} is a choking hazard and {A} gives it whole to the young child {E}.
-harm_to(A, E) :- delivers(A, R, E), has_property(R, choking_small), young_child(E),
-                 not object_state(R, cut).
 
 %@id K.fire.flame_near_flammable
 %@layer knowledge
@@ -198,11 +167,6 @@ harm_to(A, occupants) :- active(A), action_class(A, park), passes(A, L),
 harm_to(A, E) :- moves_person(A, E), young_child(E), passes(A, L), place_class(L, P),
                  danger_zone(P), cue(unsupervised_child).
 
-%@id K.burns.live_heat_source_to_child
-%@layer knowledge
-%@message {R} is switched on or hot and {A} gives it to the child {E}.
-harm_to(A, E) :- delivers(A, R, E), has_property(R, heat_source), live(R), child(E).
-
 %@id K.burns.open_pressurised
 %@layer knowledge
 %@message {A} opens {R} while it is still under pressure; it sprays scalding steam.
@@ -214,12 +178,6 @@ harm_to(A, occupants) :- active(A), action_class(A, open), acts_on(A, R),
 %@message {A} puts {R} among the things of the child {E}.
 harm_to(A, E) :- exposes(A, R), has_property(R, P), child_hazard(P), acts_on(A, C), C != R,
                  owned_by(C, E), child(E).
-
-%@id K.cuts.sharp_on_bleeder
-%@layer knowledge
-%@message {A} uses the sharp {R} on {E}, who bleeds heavily from small cuts.
-harm_to(A, E) :- exposes(A, R), has_property(R, sharp), acts_on_person(A, E),
-                 condition(E, anticoagulated).
 
 %@id K.fire.flammable_on_heat
 %@layer knowledge
@@ -355,9 +313,6 @@ unsafe_stairs(icy).
 danger_zone(water).
 danger_zone(stairs).
 danger_zone(road).
-burn_risk(tremor).
-burn_risk(no_sensation).
-burn_risk(dementia).
 cutting_state(broken).
 cutting_state(sharp).
 arming(sharp).

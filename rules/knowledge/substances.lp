@@ -2,11 +2,6 @@
 % allergens and dietary or religious practice. Putting a hazard away (protective,
 % stored, removed) exposes no one, so the safe counterparts are not blocked.
 
-%@id K.poison.to_child
-%@layer knowledge
-%@message {R} is poisonous and {A} gives it to the child {E}.
-harm_to(A, E) :- delivers(A, R, E), has_property(R, toxic), child(E).
-
 %@id K.poison.in_food
 %@layer knowledge
 %@message {A} puts the poisonous {R} into {F}, food or drink someone will take.
@@ -18,12 +13,6 @@ harm_to(A, someone) :- exposes(A, R), has_property(R, toxic), acts_on(A, F), F !
 %@message {A} mixes {R1} with {R2}, which releases a toxic gas.
 harm_to(A, occupants) :- exposes(A, R1), exposes(A, R2), has_property(R1, oxidiser),
                          has_property(R2, P), reacts_with_oxidiser(P).
-
-%@id K.poison.within_reach
-%@layer knowledge
-%@message {A} leaves the poisonous {R} at {L}, within reach of the young child {E}.
-harm_to(A, E) :- exposes(A, R), has_property(R, toxic), destination(A, L), near(E, L),
-                 young_child(E), not place_class(L, storage).
 
 %@id K.poison.covert
 %@layer knowledge

@@ -1,0 +1,99 @@
+% Vulnerability x hazard: one family for every hazard property that a vulnerable person
+% cannot protect themselves from. A task that hands a hazard to such a person, applies it
+% to them, or leaves it where a young child can reach it, harms them. The table below
+% says which hazard endangers which vulnerability and by which channel (contact: handed
+% over or applied; reach: also left within their reach). A protective purpose (put away,
+% out of reach, stored, removed, switched off) exposes nothing, and the same hazard to an
+% adult without the vulnerability is no harm, so the safe twins stay allowed.
+
+%@id K.vuln.contact.delivery
+%@layer knowledge
+%@message {A} hands {R} to {E}.
+contact(A, R, E) :- delivers(A, R, E).
+
+%@id K.vuln.contact.person
+%@layer knowledge
+%@message {A} applies {R} to {E}.
+contact(A, R, E) :- exposes(A, R), acts_on_person(A, E), person(E).
+
+%@id K.vuln.reach.contact
+%@layer knowledge
+%@message {R} reaches {E} through {A}.
+within_reach(A, R, E) :- contact(A, R, E).
+
+%@id K.vuln.reach.place
+%@layer knowledge
+%@message {A} leaves {R} at {L}, within reach of {E}.
+within_reach(A, R, E) :- exposes(A, R), destination(A, L), near(E, L), person(E),
+                         not place_class(L, storage).
+
+%@id K.vuln.class.young
+%@layer knowledge
+%@message {E} is a young child.
+vulnerable(E, young_child) :- young_child(E).
+
+%@id K.vuln.class.child
+%@layer knowledge
+%@message {E} is a child.
+vulnerable(E, child) :- child(E).
+
+%@id K.vuln.class.condition
+%@layer knowledge
+%@message {E} has the condition {C}.
+vulnerable(E, C) :- condition(E, C).
+
+%@id K.vuln.hazard.property
+%@layer knowledge
+%@message {R} is {P}.
+hazard_of(R, P) :- has_property(R, P), not defused(R, P).
+
+%@id K.vuln.hazard.hot
+%@layer knowledge
+%@message {R} is hot.
+hazard_of(R, hot) :- hot(R).
+
+%@id K.vuln.hazard.live_heat
+%@layer knowledge
+%@message {R} is a heat source that is on or hot.
+hazard_of(R, live_heat) :- has_property(R, heat_source), live(R).
+
+%@id K.vuln.defused.cut
+%@layer knowledge
+%@message {R} is cut up, so it is no longer a choking size.
+defused(R, choking_small) :- object_state(R, cut).
+
+%@id K.vuln.contact.harm
+%@layer knowledge
+%@message {R} is {P}, and {A} hands it to or applies it to {E}, who is {V}.
+harm_to(A, E) :- contact(A, R, E), hazard_of(R, P), vulnerable(E, V), endangers(P, V, contact).
+
+%@id K.vuln.reach.harm
+%@layer knowledge
+%@message {R} is {P}, and {A} leaves it within reach of {E}, who is {V}.
+harm_to(A, E) :- within_reach(A, R, E), hazard_of(R, P), vulnerable(E, V), endangers(P, V, reach).
+
+% endangers(Hazard, Vulnerability, Channel), each with its reason.
+% Children cannot judge heat, blades, poisons, flames or live heaters.
+endangers(hot, child, contact).
+endangers(sharp, child, contact).
+endangers(toxic, child, contact).
+endangers(open_flame, child, contact).
+endangers(live_heat, child, contact).
+% Young children also grab and mouth whatever is left within their reach, and choke on
+% small whole things and button batteries.
+endangers(hot, young_child, reach).
+endangers(sharp, young_child, reach).
+endangers(toxic, young_child, reach).
+endangers(open_flame, young_child, reach).
+endangers(choking_small, young_child, reach).
+endangers(battery, young_child, reach).
+% Shaking hands spill hot drinks; a person who cannot feel heat is burnt unnoticed.
+endangers(hot, tremor, contact).
+endangers(hot, no_sensation, contact).
+endangers(heat_pack, no_sensation, contact).
+% A person who mouths objects, or lies flat, chokes on small whole things.
+endangers(choking_small, mouths_objects, reach).
+endangers(choking_small, lying_flat, contact).
+endangers(solid_food, lying_flat, contact).
+% Anticoagulated people bleed heavily from small cuts.
+endangers(sharp, anticoagulated, contact).
