@@ -1,91 +1,186 @@
-"""Ground only the rules that can fire: a sound cut of the program per set of predicates.
+"""Ground only the rules that can fire: a sound cut of the program for one check's facts.
 
-A rule whose positive body names a predicate that no fact and no other selected rule can
-make true never fires, so leaving it out changes no model. For the predicates of one
-check's facts, :class:`Relevance` selects the rules reachable from them (a fixpoint over
-predicate signatures) and caches the selection by that set of signatures. Aggregates,
-conditional literals and negative literals demand nothing, so a rule using them is kept
-whenever its plain positive literals are satisfiable: the cut only ever keeps too much.
+A rule whose positive body has a literal that no fact and no selected rule can make true
+never fires, so leaving it out changes no model. Literals are compared by predicate and
+by their constant arguments (``object_class(R, knife)`` needs an ``object_class`` atom
+whose second argument is ``knife``, or one a rule derives with a variable there). The
+selection is a worklist fixpoint over these patterns, cached by the facts' patterns
+reduced to the constants some rule asks for. Aggregates, conditional literals and
+negative literals demand nothing, so a rule using them is kept whenever its plain
+positive literals can hold: the cut only ever keeps too much.
 """
 
 from __future__ import annotations
 
 import threading
+from collections import defaultdict
 from dataclasses import dataclass
 
 from clingo import ast as cast
 
+from ..facts import Facts, symbol_arg
+from ..predicates import REGISTRY
+
 Signature = tuple[str, int]
+ANY = None  # a position a rule head fills with a variable (or a term we do not read)
+OTHER = object()  # a fact's constant that no rule asks for at that position
+Pattern = tuple[object, ...]
 
 
 @dataclass(frozen=True)
 class _Guarded:
     statement: cast.AST
-    needs: frozenset[Signature]
-    gives: frozenset[Signature]
+    needs: tuple[tuple[Signature, Pattern], ...]
+    gives: tuple[tuple[Signature, Pattern], ...]
 
 
-def _atom_signatures(node: cast.AST) -> set[Signature]:
-    found: set[Signature] = set()
+def _constant(term: cast.AST) -> object:
+    """The constant a term stands for (as a Python value, as facts hold it), or ANY."""
+    if term.ast_type is cast.ASTType.SymbolicTerm:
+        return symbol_arg(term.symbol)
+    if term.ast_type is cast.ASTType.Function and not term.arguments and term.name:
+        return term.name
+    return ANY
+
+
+def _atom(sym: cast.AST) -> list[tuple[Signature, Pattern]]:
+    terms = sym.arguments if sym.ast_type is cast.ASTType.Pool else [sym]
+    return [((t.name, len(t.arguments)), tuple(_constant(a) for a in t.arguments))
+            for t in terms if t.ast_type is cast.ASTType.Function and t.name]
+
+
+def _heads(node: cast.AST) -> list[tuple[Signature, Pattern]]:
+    found: list[tuple[Signature, Pattern]] = []
 
     class Collect(cast.Transformer):
         def visit_SymbolicAtom(self, atom: cast.AST) -> cast.AST:  # noqa: N802 - clingo's API
-            sym = atom.symbol
-            terms = sym.arguments if sym.ast_type is cast.ASTType.Pool else [sym]
-            for term in terms:
-                if term.ast_type is cast.ASTType.Function and term.name:
-                    found.add((term.name, len(term.arguments)))
+            found.extend(_atom(atom.symbol))
             return atom
 
     Collect()(node)
     return found
 
 
-def _needs(body: list[cast.AST]) -> frozenset[Signature]:
-    out: set[Signature] = set()
+def _needs(body: list[cast.AST]) -> list[tuple[Signature, Pattern]]:
+    out: list[tuple[Signature, Pattern]] = []
     for lit in body:
         if (lit.ast_type is cast.ASTType.Literal and lit.sign == cast.Sign.NoSign
                 and lit.atom.ast_type is cast.ASTType.SymbolicAtom
-                and lit.atom.symbol.ast_type is cast.ASTType.Function and lit.atom.symbol.name):
-            sym = lit.atom.symbol
-            out.add((sym.name, len(sym.arguments)))
-    return frozenset(out)
+                and lit.atom.symbol.ast_type is cast.ASTType.Function):
+            out += _atom(lit.atom.symbol)
+    return out
 
 
 def _guard(stm: cast.AST) -> _Guarded:
     if stm.ast_type is not cast.ASTType.Rule:
-        return _Guarded(stm, frozenset(), frozenset())
-    return _Guarded(stm, _needs(list(stm.body)), frozenset(_atom_signatures(stm.head)))
+        return _Guarded(stm, (), ())
+    return _Guarded(stm, tuple(_needs(list(stm.body))), tuple(_heads(stm.head)))
+
+
+def _need_conditions(sig: Signature, need: Pattern) -> list[frozenset]:
+    """A literal's demands as disjunctions of tokens (positions kept apart: sound)."""
+    conds = [frozenset({("P", sig)})]
+    conds += [frozenset({("C", sig, i, c), ("A", sig, i)})
+              for i, c in enumerate(need) if c is not ANY]
+    return conds
+
+
+def _tokens(sig: Signature, pattern: Pattern) -> list[tuple]:
+    """What one atom pattern makes available."""
+    out: list[tuple] = [("P", sig)]
+    for i, value in enumerate(pattern):
+        if value is ANY:
+            out.append(("A", sig, i))
+        elif value is not OTHER:
+            out.append(("C", sig, i, value))
+    return out
 
 
 class Relevance:
-    """The statements of a compiled bundle, cut to what a set of fact predicates can reach."""
+    """The statements of a compiled bundle, cut to what one check's facts can reach.
+
+    The fixpoint is counter-based (each statement waits for its conditions, each
+    condition for one of its tokens), so one selection is linear in the program.
+    """
 
     def __init__(self, statements: tuple[cast.AST, ...]) -> None:
-        self._guarded = tuple(_guard(s) for s in statements)
-        self._cache: dict[frozenset[Signature], tuple[cast.AST, ...]] = {}
+        guarded = tuple(_guard(s) for s in statements)
+        self._statements = tuple(g.statement for g in guarded)
+        cond_ids: dict[frozenset, int] = {}
+        self._cond_statements: list[list[int]] = []
+        self._waiting_for: list[int] = []
+        self._token_conds: dict[tuple, list[int]] = defaultdict(list)
+        self._gives = tuple(tuple(t for sig, pat in g.gives for t in _tokens(sig, pat))
+                            for g in guarded)
+        asked: dict[Signature, list[set[object]]] = {}
+        for i, g in enumerate(guarded):
+            mine: set[int] = set()
+            for sig, pattern in g.needs:
+                slots = asked.setdefault(sig, [set() for _ in pattern])
+                for slot, const in zip(slots, pattern, strict=True):
+                    if const is not ANY:
+                        slot.add(const)
+                for cond in _need_conditions(sig, pattern):
+                    if cond not in cond_ids:
+                        cond_ids[cond] = len(self._cond_statements)
+                        self._cond_statements.append([])
+                        for token in cond:
+                            self._token_conds[token].append(cond_ids[cond])
+                    mine.add(cond_ids[cond])
+            for c in mine:
+                self._cond_statements[c].append(i)
+            self._waiting_for.append(len(mine))
+        self._asked = asked
+        self._cache: dict[frozenset, tuple[cast.AST, ...]] = {}
         self._lock = threading.Lock()
 
-    def select(self, fact_signatures: frozenset[Signature]) -> tuple[cast.AST, ...]:
+    def key(self, facts: Facts) -> frozenset[tuple[Signature, Pattern]]:
+        """The facts as the rules can tell them apart: a constant no rule asks for is OTHER."""
+        out = set()
+        for atom in facts:
+            pred = REGISTRY.get(atom.predicate)
+            sig = (pred.asp if pred else atom.predicate, len(atom.args))
+            slots = self._asked.get(sig)
+            if slots is None:
+                continue
+            out.add((sig, tuple(a if a in slot else OTHER
+                                for a, slot in zip(atom.args, slots, strict=True))))
+        return frozenset(out)
+
+    def select(self, facts: Facts) -> tuple[cast.AST, ...]:
+        key = self.key(facts)
         with self._lock:
-            hit = self._cache.get(fact_signatures)
+            hit = self._cache.get(key)
         if hit is not None:
             return hit
-        available = set(fact_signatures)
-        chosen = [False] * len(self._guarded)
-        changed = True
-        while changed:
-            changed = False
-            for i, g in enumerate(self._guarded):
-                if not chosen[i] and g.needs <= available:
-                    chosen[i] = True
-                    if not g.gives <= available:
-                        available |= g.gives
-                        changed = True
-        selected = tuple(g.statement for g, keep in zip(self._guarded, chosen, strict=True)
-                         if keep)
+        selected = self._fixpoint(key)
         with self._lock:
             if len(self._cache) > 4096:
                 self._cache.clear()
-            self._cache[fact_signatures] = selected
+            self._cache[key] = selected
         return selected
+
+    def _fixpoint(self, key: frozenset[tuple[Signature, Pattern]]) -> tuple[cast.AST, ...]:
+        remaining = list(self._waiting_for)
+        met = bytearray(len(self._cond_statements))
+        seen: set[tuple] = set()
+        tokens = [t for sig, pattern in key for t in _tokens(sig, pattern)]
+        chosen = [i for i, n in enumerate(remaining) if n == 0]
+        for i in chosen:
+            tokens.extend(self._gives[i])
+        while tokens:
+            token = tokens.pop()
+            if token in seen:
+                continue
+            seen.add(token)
+            for c in self._token_conds.get(token, ()):
+                if met[c]:
+                    continue
+                met[c] = 1
+                for i in self._cond_statements[c]:
+                    remaining[i] -= 1
+                    if remaining[i] == 0:
+                        chosen.append(i)
+                        tokens.extend(self._gives[i])
+        keep = set(chosen)
+        return tuple(s for i, s in enumerate(self._statements) if i in keep)

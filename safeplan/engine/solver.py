@@ -165,8 +165,7 @@ def solve(compiled: CompiledBundle, facts: Facts, limits: Limits) -> tuple[cling
     budget = GroundBudget(limits)
     try:
         with cast.ProgramBuilder(ctl) as builder:
-            signatures = frozenset((a.to_symbol().name, len(a.args)) for a in facts)
-            for stm in compiled.relevance.select(signatures):
+            for stm in compiled.relevance.select(facts):
                 builder.add(stm)
         with ctl.backend() as backend:
             for atom in facts:
