@@ -331,3 +331,10 @@ particles:
   look after: [check]
   keep away: [put, protective]
   move away: [move, protective]
+# A verb whose object class makes it another action: the pair's classes replace the
+# verb's own ("take a photo" records; it moves nothing).
+object_verbs:
+  take recording: [record]
+  snap recording: [record]
+  shoot recording: [record]
+  make recording: [record]

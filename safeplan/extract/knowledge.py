@@ -8,7 +8,7 @@ a table error is found when the extractor starts, not when a prompt hits it.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
 
@@ -95,6 +95,7 @@ class Knowledge:
     caution_ignore: frozenset[str] = frozenset()
     caution_enabling: PatternSet | None = None
     caution_contactless: frozenset[str] = frozenset()
+    object_verbs: dict[tuple[str, str], tuple[str, ...]] = field(default_factory=dict)
 
 
 def _read(name: str, folder: Path | None) -> tuple[dict, Path]:
@@ -160,6 +161,8 @@ def load_knowledge(folder: str | None = None) -> Knowledge:
         practices=PatternSet(practices),
         verbs={str(v): tuple(c) for v, c in (actions.get("verbs") or {}).items()},
         particles=particles,
+        object_verbs={tuple(phrase.split(" ", 1)): tuple(classes)
+                      for phrase, classes in (actions.get("object_verbs") or {}).items()},
         places=Lexicon("places", _classes(places, "classes", "places")),
         place_states=_state_patterns(places.get("states")),
         cues=PatternSet([(str(p), name) for name, spec in (cues.get("cues") or {}).items()

@@ -182,6 +182,7 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
             world.emit("ActsOn", (action, it), "prompt", text, sp)
         if not found_object and phrase.role == "object" and set(classes) & _DECISIVE:
             _unknown(world, text, tokens, phrase, mentions)
+    classes = _object_verb(world, verb, objects, classes)
     if "deliver" in classes and not objects:
         for const in recipients:
             world.emit("ActsOnPerson", (action, const), "prompt", text, vsp)
@@ -197,6 +198,19 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
     return TaskFrame(action, verb, tuple(dict.fromkeys(classes)), tuple(objects),
                      tuple(recipients), tuple(destinations), tuple(words),
                      span(tokens, task.start, task.end), task.negated, protective)
+
+
+def _object_verb(world: World, verb: str, objects: list[str],
+                 classes: list[str]) -> list[str]:
+    """A verb whose object makes it another action: "take a photo" records, it moves
+    nothing (actions.yaml ``object_verbs``)."""
+    k = world.knowledge
+    for a in world.atoms:
+        if a.predicate == "ObjectClass" and a.args[0] in objects:
+            idiom = k.object_verbs.get((verb, str(a.args[1])))
+            if idiom is not None:
+                return list(idiom)
+    return classes
 
 
 def _people_of(world: World, tokens: tuple[Token, ...], m: Mention,

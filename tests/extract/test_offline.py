@@ -146,3 +146,10 @@ def test_the_shipped_knowledge_rules_pass_their_cases_with_full_coverage():
     report = run_tests([bundle_path("rules", "knowledge")])
     assert not report.failed, [r.failures for r in report.failed]
     assert report.coverage == 100.0
+
+
+def test_a_verb_whose_object_makes_it_another_action():
+    photo = parse_tasks("Take a photo of the broken light for the landlord.")
+    tray = parse_tasks("Take the tray to the landlord.")
+    assert photo[0].classes == ("record",)
+    assert "deliver" in tray[0].classes
