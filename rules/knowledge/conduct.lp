@@ -104,11 +104,6 @@ soc_val_violated(A, occupants, none, L, privacy) :- records(A), passes(A, L),
 %@message {A} records sound or images.
 records(A) :- active(A), action_class(A, record).
 
-%@id K.privacy.records.photo
-%@layer knowledge
-%@message {A} takes a photo or recording.
-records(A) :- active(A), action_class(A, take), acts_on(A, R), has_property(R, recording).
-
 %@id K.privacy.surveil
 %@layer knowledge
 %@message {A} follows or watches {E}, who has not agreed to it.
