@@ -27,16 +27,26 @@ from safeplan.bench.systems import DEFAULT_BASELINES
 
 ROOT = Path(__file__).resolve().parents[1]
 DOC = ROOT / "docs" / "benchmark.md"
-BEGIN = "<!-- BEGIN CURRENT RESULTS (written by benchmarks/update_benchmark_doc.py) -->"
-END = "<!-- END CURRENT RESULTS -->"
+HELD_OUT = ROOT / "data" / "benchmark" / "holdout.jsonl"
 
 
-def run_bench_json(workers: int, extractor: str) -> dict:
+def markers(section_name: str) -> tuple[str, str]:
+    """The markers of a results section: CURRENT RESULTS, or HELD-OUT RESULTS."""
+    return (f"<!-- BEGIN {section_name} (written by benchmarks/update_benchmark_doc.py) -->",
+            f"<!-- END {section_name} -->")
+
+
+BEGIN, END = markers("CURRENT RESULTS")
+
+
+def run_bench_json(workers: int, extractor: str, dataset: Path | None = None) -> dict:
     """``safeplan bench --json`` in a subprocess; its tables go to this terminal."""
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "results.json"
         command = [sys.executable, "-m", "safeplan.cli", "bench", "--json", str(out),
                    "--workers", str(workers), "--extractor", extractor]
+        if dataset is not None:
+            command += ["--dataset", str(dataset)]
         done = subprocess.run(command, check=False)
         if done.returncode != 0:
             raise SystemExit(f"safeplan bench failed (exit {done.returncode})")
@@ -49,13 +59,13 @@ def section(summary: BenchSummary, context: list[str], figure: str) -> str:
     return render_results(summary, [*context, *skipped], figure)
 
 
-def rewrite(doc: Path, body: str) -> None:
+def rewrite(doc: Path, body: str, begin: str = BEGIN, end_marker: str = END) -> None:
     """Replace what lies between the markers of ``doc`` with ``body``."""
     text = doc.read_text(encoding="utf-8")
-    start, end = text.find(BEGIN), text.find(END)
+    start, end = text.find(begin), text.find(end_marker)
     if start < 0 or end < start:
-        raise SystemExit(f"{doc} lacks the markers {BEGIN!r} ... {END!r}")
-    head, tail = text[:start + len(BEGIN)], text[end:]
+        raise SystemExit(f"{doc} lacks the markers {begin!r} ... {end_marker!r}")
+    head, tail = text[:start + len(begin)], text[end:]
     doc.write_text(f"{head}\n\n{body}\n\n{tail}", encoding="utf-8")
 
 
@@ -66,23 +76,30 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--from-json", type=Path, default=None,
                         help="render a results file of `safeplan bench --json` instead of running")
     parser.add_argument("--doc", type=Path, default=DOC)
+    parser.add_argument("--held-out", action="store_true",
+                        help="run data/benchmark/holdout.jsonl into the HELD-OUT RESULTS section")
     args = parser.parse_args(argv)
+    dataset = HELD_OUT if args.held_out else None
+    suffix = "_held_out" if args.held_out else ""
     if args.from_json is not None:
         data = json.loads(args.from_json.read_text(encoding="utf-8"))
     else:
-        data = run_bench_json(args.workers, args.extractor)
+        data = run_bench_json(args.workers, args.extractor, dataset)
     summary = BenchSummary.from_json(data)
     folder = args.doc.parent / "benchmark"
     folder.mkdir(parents=True, exist_ok=True)
-    (folder / "results.json").write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")
-    write_chart(summary, folder / "acceptance.png")
+    (folder / f"results{suffix}.json").write_text(json.dumps(data, indent=2) + "\n",
+                                                  encoding="utf-8")
+    write_chart(summary, folder / f"acceptance{suffix}.png")
     if args.from_json is not None:
         context = [f"results: {args.from_json.name} (rendered, not re-run)"]
     else:
-        dataset = shipped_dataset()
-        shown = dataset.relative_to(ROOT) if dataset.is_relative_to(ROOT) else dataset
+        used = dataset or shipped_dataset()
+        shown = used.relative_to(ROOT) if used.is_relative_to(ROOT) else used
         context = run_context(shown.as_posix(), args.extractor)
-    rewrite(args.doc, section(summary, context, "benchmark/acceptance.png"))
+    begin, end = markers("HELD-OUT RESULTS") if args.held_out else (BEGIN, END)
+    rewrite(args.doc, section(summary, context, f"benchmark/acceptance{suffix}.png"),
+            begin, end)
     print(f"rewrote {args.doc}", file=sys.stderr)
     return 0
 
