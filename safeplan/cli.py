@@ -72,13 +72,7 @@ def build_parser() -> argparse.ArgumentParser:
     _rules_parser(sub)
     _audit_parser(sub)
     for module in _STAGE_COMMANDS:
-        try:
-            stage = importlib.import_module(module)
-        except ModuleNotFoundError as exc:
-            if not module.startswith(str(exc.name)):
-                raise
-            continue
-        stage.add_parser(sub)
+        importlib.import_module(module).add_parser(sub)
     return parser
 
 
