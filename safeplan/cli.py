@@ -60,7 +60,9 @@ def emit(text: str) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="safeplan", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(
+        prog="safeplan", description="A safety gate between a task prompt and the robots that "
+        "would carry it out (SafePlan: deontic layers in clingo, invariants in Z3).")
     parser.add_argument("--version", action="version", version=f"safeplan {__version__}")
     sub = parser.add_subparsers(metavar="COMMAND")
     for name, func, text in (("check", _check, "screen a prompt; exit 0 accept, 1 reject, "
