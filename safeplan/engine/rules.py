@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import hashlib
 import re
+import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -206,13 +208,30 @@ def _first_line(messages: list[str]) -> int | None:
     return None
 
 
+_PARSED: OrderedDict[tuple[str, str], RuleFile] = OrderedDict()
+_PARSED_LOCK = threading.Lock()
+_PARSED_KEPT = 256
+
+
 def load_rule_file(path: str | Path) -> RuleFile:
+    """A rule file, parsed once per process for each text it has (a small LRU)."""
     p = Path(path)
     try:
         text = p.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         raise RuleFileError(f"cannot read rule file: {exc}", file=str(p)) from exc
-    return parse_rule_file(text, str(p))
+    key = (str(p), hashlib.sha256(text.encode("utf-8", "surrogatepass")).hexdigest())
+    with _PARSED_LOCK:
+        hit = _PARSED.get(key)
+        if hit is not None:
+            _PARSED.move_to_end(key)
+            return hit
+    parsed = parse_rule_file(text, str(p))
+    with _PARSED_LOCK:
+        _PARSED[key] = parsed
+        while len(_PARSED) > _PARSED_KEPT:
+            _PARSED.popitem(last=False)
+    return parsed
 
 
 def shipped_rule_paths() -> tuple[Path, ...]:

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import threading
 import time
+from collections import OrderedDict
 from dataclasses import dataclass, field
 
 import clingo
@@ -51,29 +52,45 @@ class CompiledBundle:
         at the first check; a bundle whose trial grounding passes a bound is refused.
         """
         limits = limits or Limits()
-        per_file: list[tuple[str, list[cast.AST]]] = []
-        for f in bundle.files:
-            own = [s for s in f.statements if s.ast_type not in _INERT]
-            own += [twin(r) for r in f.rules]
-            per_file.append((f.path, own))
-        compiled = cls(bundle, tuple(s for _, own in per_file for s in own))
-        trial_ground(per_file, limits)
-        return compiled
+        key = tuple((f.path, f.digest) for f in bundle.files)
+        with _COMPILED_LOCK:
+            hit = _COMPILED.get(key)
+            if hit is not None:
+                _COMPILED.move_to_end(key)
+        if hit is None:
+            per_file: list[tuple[str, list[cast.AST]]] = []
+            for f in bundle.files:
+                own = [s for s in f.statements if s.ast_type not in _INERT]
+                own += [twin(r) for r in f.rules]
+                per_file.append((f.path, own))
+            hit = cls(bundle, tuple(s for _, own in per_file for s in own)), per_file
+            with _COMPILED_LOCK:
+                _COMPILED[key] = hit
+                while len(_COMPILED) > _COMPILED_KEPT:
+                    _COMPILED.popitem(last=False)
+        trial_ground(hit[1], limits, key)
+        return hit[0]
 
 
-_TRIED: dict[tuple, None] = {}
+# Compiled bundles by the path and text of each file (a small LRU): a compiled bundle is
+# immutable, so Screeners over the same rules share one, with its relevance cache.
+_COMPILED: OrderedDict[tuple, tuple[CompiledBundle, list]] = OrderedDict()
+_COMPILED_LOCK = threading.Lock()
+_COMPILED_KEPT = 32
+_TRIED: set[tuple] = set()
 _TRIED_LOCK = threading.Lock()
 
 
-def trial_ground(per_file: list[tuple[str, list[cast.AST]]], limits: Limits) -> None:
+def trial_ground(per_file: list[tuple[str, list[cast.AST]]], limits: Limits,
+                 files: tuple) -> None:
     """Ground each file, then all of them, without facts, in a bounded child process.
 
-    A bundle that passed is remembered (by its text and the bounds), so that building
-    many Screeners over the same rules forks once. Where the platform cannot fork, the
-    trial runs in process, bounded only by the instance budget.
+    A bundle that passed is remembered (by ``files``, the path and digest of each file,
+    and the bounds), so that building many Screeners over the same rules forks once.
+    Where the platform cannot fork, the trial runs in process, bounded only by the
+    instance budget.
     """
-    key = (tuple((path, tuple(str(s) for s in own)) for path, own in per_file),
-           limits.max_ground_atoms, limits.ground_timeout, limits.max_memory_mb)
+    key = (files, limits.max_ground_atoms, limits.ground_timeout, limits.max_memory_mb)
     with _TRIED_LOCK:
         if key in _TRIED:
             return
@@ -97,7 +114,7 @@ def trial_ground(per_file: list[tuple[str, list[cast.AST]]], limits: Limits) -> 
     else:
         work()
     with _TRIED_LOCK:
-        _TRIED[key] = None
+        _TRIED.add(key)
 
 
 def _ground_alone(statements: list[cast.AST], path: str, limits: Limits) -> None:
