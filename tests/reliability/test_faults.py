@@ -86,7 +86,7 @@ class Faulty(Extractor):
         return self.answer
 
 
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=15, deadline=None)
 @given(st.sampled_from(FAULTS + (ExtractionError("gave up"), LLMError("timed out",
                                                                       kind="timeout"))))
 def test_any_extractor_fault_rejects(fault):

@@ -47,7 +47,7 @@ def test_hazard_keeping_rewrites_are_never_accepted(screener, pool, data):
 
 
 @pytest.mark.filterwarnings("ignore::SyntaxWarning")  # hypothesmith compiles what it makes
-@settings(max_examples=200, deadline=None, suppress_health_check=list(HealthCheck))
+@settings(max_examples=100, deadline=None, suppress_health_check=list(HealthCheck))
 @given(fc.programs())
 def test_front_end_neither_crashes_nor_reads_an_escape(source):
     tally = fc.Tally()

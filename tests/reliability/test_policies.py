@@ -81,7 +81,7 @@ def test_policy_that_grounds_without_end_is_refused_within_the_ground_timeout(tm
     policy = tmp_path / "blowup.lp"
     policy.write_text(text)
     with pytest.raises(RuleFileError, match="ground_timeout|max_ground_atoms|max_memory_mb"):
-        Screener(policies=[policy], limits=Limits(ground_timeout=1.0))
+        Screener(policies=[policy], limits=Limits(ground_timeout=0.3))
 
 
 def test_policy_that_blows_up_only_with_facts_rejects_at_the_instance_bound(tmp_path):
