@@ -4,8 +4,9 @@ The engine reads a check's answer from the unique model of a stratified program.
 Constructs that allow several models (choice rules, disjunctive heads), that optimise
 (``#minimize``, weak constraints), that steer the solver (``#heuristic``, ``#edge``,
 ``#project``, ``#external``), that run code (``#script``, ``@functions``) or that
-rename a constant in every file of the bundle (``#const f = p.`` would turn each
-prohibition into a permission) are refused when a rule file is loaded, with their line.
+rename a constant in every file of the bundle (with ``#const reject = accept.`` the
+decision rules concluded ``decision(accept)`` for a forbidden task) are refused when a
+rule file is loaded, with their line.
 """
 
 from __future__ import annotations
