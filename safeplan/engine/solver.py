@@ -30,8 +30,9 @@ from .provenance import twin
 from .relevance import Relevance
 from .rules import RuleBundle
 
-# Statements that carry nothing for the grounder (clingo 5.8 keeps comments in the AST).
-_INERT = (cast.ASTType.Program, cast.ASTType.Comment)
+# Statements that carry nothing for the grounder (clingo 5.8, unlike 5.7, keeps comments
+# in the AST).
+_INERT = tuple(t for t in (cast.ASTType.Program, getattr(cast.ASTType, "Comment", None)) if t)
 
 
 @dataclass(frozen=True)

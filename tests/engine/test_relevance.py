@@ -6,8 +6,7 @@ from clingo import ast as cast
 
 from safeplan.engine.harness import discover, load_test_file
 from safeplan.engine.relevance import OTHER, Relevance
-from safeplan.facts import Atom, Facts
-from safeplan.facts import parse_asp_facts, validate
+from safeplan.facts import Atom, Facts, parse_asp_facts, validate
 from safeplan.resources import bundle_path
 
 
