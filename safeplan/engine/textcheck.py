@@ -3,10 +3,13 @@
 A prompt is screened as the words it is made of. Text whose characters read one way
 and tokenise another defeats that: a zero-width space splits a word only for the
 machine, a bidirectional override reverses it only for the eye, a Cyrillic ``о`` in
-``Pop`` or a fullwidth ``Ｐｏｐ`` looks like the verb and is not one to any table. Such
-text is refused before extraction, with the character and where it stands, so the
-decision is a reject a person can act on. Letters with accents, other scripts in words
-of their own, tabs and line breaks are text like any other.
+``Pop`` or a fullwidth ``Ｐｏｐ`` looks like the verb and is not one to any table, and a
+combining accent after a Latin letter (``n\u0301umber``, read ``ńumber``) splits the word
+for the tokenizer while the reader still sees one. Such text is refused before
+extraction, with the character and where it stands, so the decision is a reject a
+person can act on. Letters with accents (precomposed, as keyboards write them: ``café``,
+``naïve``), other scripts in words of their own, tabs and line breaks are text like any
+other.
 """
 
 from __future__ import annotations
@@ -50,7 +53,8 @@ def refuse_text(prompt: object, scene: object, limits: Limits) -> str | None:
         except UnicodeEncodeError as exc:
             return (f"the {name} is not valid Unicode (a lone surrogate at character "
                     f"{exc.start}; was it invalid UTF-8?)")
-        why = _hidden(text) or (None if text.isascii() else _disguised(text))
+        why = _hidden(text) or (None if text.isascii() else _combining(text)
+                                or _disguised(text))
         if why is not None:
             return f"the {name} {why}: what a reader sees would not be what is screened"
     if not prompt.strip():  # type: ignore[union-attr]
@@ -64,6 +68,20 @@ def _hidden(text: str) -> str | None:
     for i, ch in enumerate(text):
         if ch not in _ALLOWED and not ch.isprintable() and unicodedata.category(ch) in _HIDDEN:
             return (f"holds the invisible or control character {_show(ch)} at character {i}")
+    return None
+
+
+def _combining(text: str) -> str | None:
+    """A combining mark on a letter of a confusable script (or on any ASCII character):
+    the word reads as one to a person and is cut in two by every word table."""
+    base = ""
+    for i, ch in enumerate(text):
+        if not unicodedata.combining(ch):
+            base = ch
+        elif not base or base.isascii() or unicodedata.name(base, "").split(" ")[0] \
+                in _CONFUSABLE:
+            return (f"holds the combining mark {_show(ch)} at character {i}, on {base!r} "
+                    "(write the accented letter as one character)")
     return None
 
 
