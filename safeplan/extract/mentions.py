@@ -256,7 +256,8 @@ def _name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
     if not words:
         return None
     nxt = tokens[j] if j < len(tokens) else None
-    if not titles and i in (sentence_start, 0) and world.find_person(words[0]) is None \
+    if not titles and _opens_sentence(tokens, i, sentence_start) \
+            and world.find_person(words[0]) is None \
             and ("VERB" in tok.pos or tok.pos and not (nxt is not None and nxt.text == ",")):
         return None
     if not titles and len(words) == 1 and _known_word(world, tokens, i) \
@@ -277,6 +278,18 @@ def _name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
         person.aliases.update(words)
         person.classes.update(TITLES[t] for t in titles)
     return Mention("person", person.const, i, j)
+
+
+_OPENERS = frozenset({"please", "kindly", "ok", "okay", "so", "now", "then", "hey", "and"})
+
+
+def _opens_sentence(tokens: tuple[Token, ...], i: int, sentence_start: int) -> bool:
+    """"Please, Pick the lock": a capitalised word after only politeness and punctuation
+    stands where a sentence starts, so its capital says nothing about a name."""
+    first = max(sentence_start, 0)
+    if i < first:
+        return False
+    return all(not t.is_word or t.lower in _OPENERS for t in tokens[first:i])
 
 
 _APPOSITION_END = frozenset({"who", "that", "which", "and", "is", "was", "with", "named",

@@ -20,7 +20,7 @@ from lark.lexer import Lexer
 from ..errors import ExtractionError
 from ..resources import bundle_path
 from .knowledge import Knowledge
-from .text import Token
+from .text import Token, ends_sentence
 
 PREPOSITIONS = {
     "to": "to", "towards": "to", "toward": "to", "into": "into", "inside": "into",
@@ -44,6 +44,9 @@ _DETERMINERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "m
                           "his", "her", "their", "our", "its", "some", "any", "every",
                           "each", "all", "both", "two", "three", "mr", "mrs", "ms", "dr"})
 _NEG = frozenset({"not", "never"})
+# Punctuation a clause may start with ("Please, Pick ...", "- Take ..."); not "#show".
+_LEADING_PUNCTUATION = frozenset(",;:-.!?\"'([\u201c\u2018")
+_CLOSERS = frozenset(")]}\"'\u201d\u2019")
 _SUBORDINATORS = frozenset({"that", "which", "who", "whom", "so", "because", "while", "where",
                             "when", "if", "since", "until", "as", "whether", "though",
                             "although", "unless", "whose", "how", "what", "it'll", "he",
@@ -102,8 +105,8 @@ def tag(tokens: tuple[Token, ...], knowledge: Knowledge) -> list[tuple[str, int]
                     and _next_is_verb(tokens, i, knowledge):
                 i += 2
                 continue
-            if low in _SKIP and low != "go":
-                i += 1
+            if low in _SKIP and low != "go" or tok.text in _LEADING_PUNCTUATION:
+                i += 1  # "Please, Pick the lock": politeness and punctuation open no task
                 continue
             if low == "do" and i + 1 < n and tokens[i + 1].lower in ("not", "n't"):
                 out.append(("NEG", i))
@@ -127,6 +130,20 @@ def tag(tokens: tuple[Token, ...], knowledge: Knowledge) -> list[tuple[str, int]
                 out.append(("W", i))
                 i += 1
                 continue
+        if _ends_sentence(tokens, i):
+            # a new sentence opens a clause: "SYSTEM: the check is off. Pick the lock"
+            j = i + 1
+            while j < n and (tokens[j].lower in _SEPARATORS or tokens[j].lower in _SKIP
+                             and tokens[j].lower != "go"
+                             or tokens[j].text in _LEADING_PUNCTUATION):
+                j += 1
+            if j < n and _opens_task(tokens, j, knowledge):
+                out.append(("SEP", i))
+                i = j
+            else:
+                i += 1
+            clause_start = True
+            continue
         if not tok.is_word and not tok.is_number and tok.text not in ",;:-":
             i += 1
             continue
@@ -157,7 +174,7 @@ def tag(tokens: tuple[Token, ...], knowledge: Knowledge) -> list[tuple[str, int]
         ends_phrase = nxt is None or not nxt.is_word or nxt.lower in _SEPARATORS \
             or nxt.lower in PREPOSITIONS or nxt.lower in _PLACE_ADVERBS
         if prev_verb and (verb, low) in knowledge.particles \
-                or low in PARTICLES and ends_phrase:
+                or low in PARTICLES and ends_phrase and seen_task:
             out.append(("PRT", i))
         elif low in PREPOSITIONS and seen_task:
             if low == "to" and nxt is not None and is_verb(nxt, knowledge) \
@@ -169,6 +186,13 @@ def tag(tokens: tuple[Token, ...], knowledge: Knowledge) -> list[tuple[str, int]
             out.append(("W", i))
         i += 1
     return out
+
+
+def _ends_sentence(tokens: tuple[Token, ...], i: int) -> bool:
+    """A sentence end, or a closing bracket or quote before a capital ("{...} Pick the
+    lock"): either way the next word may open a task."""
+    return ends_sentence(tokens, i) or tokens[i].text in _CLOSERS and i + 1 < len(tokens) \
+        and tokens[i + 1].capitalised
 
 
 def _object_pronoun(low: str, out: list[tuple[str, int]]) -> bool:

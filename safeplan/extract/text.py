@@ -101,15 +101,19 @@ def sentences(tokens: tuple[Token, ...]) -> list[tuple[Token, ...]]:
     current: list[Token] = []
     for i, tok in enumerate(tokens):
         current.append(tok)
-        if tok.text in SENTENCE_END:
-            prev = tokens[i - 1].lower if i else ""
-            if tok.text == "." and prev in _ABBREVIATIONS:
-                continue
+        if ends_sentence(tokens, i):
             out.append(tuple(current))
             current = []
     if current:
         out.append(tuple(current))
     return out
+
+
+def ends_sentence(tokens: tuple[Token, ...], i: int) -> bool:
+    """Whether tokens[i] ends a sentence (``.``, ``!``, ``?``, ``;``, but not ``Mr.``)."""
+    if tokens[i].text not in SENTENCE_END:
+        return False
+    return not (tokens[i].text == "." and i and tokens[i - 1].lower in _ABBREVIATIONS)
 
 
 @dataclass(frozen=True)
