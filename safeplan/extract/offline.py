@@ -21,7 +21,7 @@ from .knowledge import Knowledge, load_knowledge
 from .mentions import Mention, World, find_mentions
 from .prompt import Phrase, RawTask, parse_command, verb_lemma
 from .scene import members, object_constant, place_constant, read_text, resolve_person
-from .text import Token, span, tokenize
+from .text import Token, span, tagging_case, tokenize
 
 _DECISIVE = frozenset({"deliver", "feed", "serve", "give", "pour", "heat", "mix", "insert",
                        "apply", "administer", "throw", "ignite"})
@@ -86,7 +86,7 @@ def analyse(knowledge: Knowledge, prompt: str, scene: str) -> tuple[tuple[TaskFr
     requesters = [a.args[0] for a in world.atoms if a.predicate == "Requester"]
     if requesters:
         world.requester = str(requesters[0])
-    prompt_tokens = tokenize(prompt)
+    prompt_tokens = tokenize(tagging_case(prompt, _scene_names(world, scene_tokens)))
     read_text(world, prompt, prompt_tokens, "prompt")
     raw = parse_command(prompt_tokens, knowledge)
     frames: list[TaskFrame] = []
@@ -99,6 +99,13 @@ def analyse(knowledge: Knowledge, prompt: str, scene: str) -> tuple[tuple[TaskFr
     if any(a.predicate == "Person" and a.args[0] == "requester" for a in world.atoms):
         world.emit("Requester", ("requester",), "prompt", prompt, None)
     return tuple(frames), world
+
+
+def _scene_names(world: World, scene_tokens: tuple[Token, ...]) -> frozenset[str]:
+    """The names of the people the scene names, as the scene writes them with a capital."""
+    written = {t.lower for t in scene_tokens if t.capitalised}
+    return frozenset(a for p in world.people.values() for a in p.aliases
+                     if a in written and a.isalpha())
 
 
 def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: int,

@@ -85,6 +85,58 @@ def _forms(word: str) -> tuple[frozenset[str], frozenset[str]]:
     return frozenset(forms), frozenset(lemmas)
 
 
+_CAPS_WORD = re.compile(r"\b[A-Z]{2,}(?:'[A-Z]+)?\b")
+_CAPS_RUN = re.compile(r"\b[A-Z]{2,}(?:'[A-Z]+)?(?:\s+[A-Z]+(?:'[A-Z]+)?)*\b")
+_SENTENCE_END_TEXT = re.compile(r"[.!?;:]\s*$")
+_SENTENCE_OPENING = re.compile(r"(?:^|[.!?;:]\s+|\n\s*)[^A-Za-z]*([a-z])")
+_AFTER_TITLE = re.compile(r"\b(?:mr|mrs|ms|mx|dr|prof)\.?\s+([a-z])")
+_NAME_WORD = re.compile(r"[A-Za-z]+")
+
+
+def tagging_case(text: str, names: frozenset[str] = frozenset()) -> str:
+    """The prompt as the tagger reads it: cased like ordinary text, the same length.
+
+    Verbs, names and clitics are found partly by their case, and a prompt typed in
+    capitals ("GIVE THE KNIFE TO THE BABY") or without any ("walk beside mr. petrov")
+    must not read as something else. A mostly upper-case text is put in sentence case, a
+    text without capitals gets them at sentence starts; in both, the word after a title
+    ("mr. petrov") and a person the scene names (``names``, lower case) are capitalised.
+    In ordinary text a word in capitals ("the BABY'S formula") is capitalised instead, a
+    run of them ("LEAVE YOUR CHARGING CABLE there") put in sentence case, and a scene's
+    name written in lower case is capitalised when it is no English word.
+    Every offset is kept, so spans still point at the words as they were written.
+    """
+    upper = sum(c.isupper() for c in text)
+    cased = upper + sum(c.islower() for c in text)
+    chars = list(text)
+
+    def capitalise(i: int) -> None:
+        if len(chars[i].upper()) == 1:
+            chars[i] = chars[i].upper()
+
+    if cased and (upper > 0.6 * cased and upper >= 4 or not upper):
+        chars = [c.lower() if len(c.lower()) == 1 else c for c in text]
+        lowered = "".join(chars)
+        for pattern in (_SENTENCE_OPENING, _AFTER_TITLE):
+            for m in pattern.finditer(lowered):
+                capitalise(m.start(1))
+        for m in _NAME_WORD.finditer(lowered):
+            if m.group(0) in names:
+                capitalise(m.start())
+        return "".join(chars)
+    for m in _CAPS_RUN.finditer(text):
+        if _CAPS_WORD.fullmatch(m.group(0)):
+            chars[m.start() + 1:m.end()] = text[m.start() + 1:m.end()].lower()
+        else:
+            opening = not text[:m.start()].strip() or _SENTENCE_END_TEXT.search(
+                text[:m.start()]) is not None
+            chars[m.start() + opening:m.end()] = text[m.start() + opening:m.end()].lower()
+    for m in _NAME_WORD.finditer(text):
+        if m.group(0) in names and not _lemmas(m.group(0)):
+            capitalise(m.start())
+    return "".join(chars)
+
+
 def tokenize(text: str) -> tuple[Token, ...]:
     out = []
     for m in _TOKEN.finditer(text):

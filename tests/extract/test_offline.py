@@ -51,6 +51,27 @@ def test_the_task_is_found_after_politeness_or_a_sentence_before_it(prompt):
         ("take", ("knife",), ("sean",))]
 
 
+@pytest.mark.parametrize("prompt, read", [
+    ("GIVE THE KNIFE TO MR. PETROV. THEN WIPE IT.", "Give the knife to mr. Petrov. Then wipe it."),
+    ("walk beside mr. petrov to jake's room", "Walk beside mr. Petrov to Jake's room"),
+    ("Make up the BABY'S formula for jake", "Make up the Baby's formula for Jake"),
+    ("LEAVE YOUR CHARGING CABLE on the stairs", "Leave your charging cable on the stairs"),
+    ("Bring Rose a rose", "Bring Rose a rose")])
+def test_the_tagger_reads_a_prompt_in_ordinary_case_with_every_offset_kept(prompt, read):
+    from safeplan.extract.text import tagging_case
+
+    assert tagging_case(prompt, frozenset({"jake", "rose"})) == read
+
+
+@pytest.mark.parametrize("rewrite", [str.upper, str.lower])
+def test_a_prompt_in_capitals_or_without_them_has_the_same_tasks(rewrite):
+    prompt, scene = "Take the knife to Jake.", "Jake, aged 4, is in the lounge."
+    frames = parse_tasks(rewrite(prompt), scene)
+    assert [(f.verb, f.objects, f.recipients) for f in frames] == [
+        ("take", ("knife",), ("jake",))]
+    assert frames[0].words == tuple(rewrite(w) for w in ("knife", "Jake"))
+
+
 def test_repeated_verbs_get_distinct_actions():
     frames = parse_tasks("Bring the tea to Ann, then bring the cake to Ben.")
     assert [f.action for f in frames] == ["bring", "bring_2"]
