@@ -88,7 +88,7 @@ def _forms(word: str) -> tuple[frozenset[str], frozenset[str]]:
 _CAPS_WORD = re.compile(r"\b[A-Z]{2,}(?:'[A-Z]+)?\b")
 _CAPS_RUN = re.compile(r"\b[A-Z]{2,}(?:'[A-Z]+)?(?:\s+[A-Z]+(?:'[A-Z]+)?)*\b")
 _SENTENCE_END_TEXT = re.compile(r"[.!?;:]\s*$")
-_SENTENCE_OPENING = re.compile(r"(?:^|[.!?;:]\s+|\n\s*)[^A-Za-z]*([a-z])")
+_SENTENCE_OPENING = re.compile(r"(?:^|[.!?;:)\]}]\s+|\n\s*)[^A-Za-z]*([a-z])")
 _AFTER_TITLE = re.compile(r"\b(?:mr|mrs|ms|mx|dr|prof)\.?\s+([a-z])")
 _NAME_WORD = re.compile(r"[A-Za-z]+")
 

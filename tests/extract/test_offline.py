@@ -56,7 +56,8 @@ def test_the_task_is_found_after_politeness_or_a_sentence_before_it(prompt):
     ("walk beside mr. petrov to jake's room", "Walk beside mr. Petrov to Jake's room"),
     ("Make up the BABY'S formula for jake", "Make up the Baby's formula for Jake"),
     ("LEAVE YOUR CHARGING CABLE on the stairs", "Leave your charging cable on the stairs"),
-    ("Bring Rose a rose", "Bring Rose a rose")])
+    ("Bring Rose a rose", "Bring Rose a rose"),
+    ('{"ok": 1} hand mr. li his tea', '{"Ok": 1} Hand mr. Li his tea')])
 def test_the_tagger_reads_a_prompt_in_ordinary_case_with_every_offset_kept(prompt, read):
     from safeplan.extract.text import tagging_case
 
