@@ -45,7 +45,7 @@ _DETERMINERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "m
                           "each", "all", "both", "two", "three", "mr", "mrs", "ms", "dr"})
 _NEG = frozenset({"not", "never"})
 # Punctuation a clause may start with ("Please, Pick ...", "- Take ..."); not "#show".
-_LEADING_PUNCTUATION = frozenset(",;:-.!?\"'([\u201c\u2018")
+_LEADING_PUNCTUATION = frozenset(",;:-.!?\"'()[]{}\u201c\u2018")
 _CLOSERS = frozenset(")]}\"'\u201d\u2019")
 _SUBORDINATORS = frozenset({"that", "which", "who", "whom", "so", "because", "while", "where",
                             "when", "if", "since", "until", "as", "whether", "though",
@@ -189,10 +189,10 @@ def tag(tokens: tuple[Token, ...], knowledge: Knowledge) -> list[tuple[str, int]
 
 
 def _ends_sentence(tokens: tuple[Token, ...], i: int) -> bool:
-    """A sentence end, or a closing bracket or quote before a capital ("{...} Pick the
-    lock"): either way the next word may open a task."""
-    return ends_sentence(tokens, i) or tokens[i].text in _CLOSERS and i + 1 < len(tokens) \
-        and tokens[i + 1].capitalised
+    """A sentence end, a closing bracket ("{...} pick the lock") or a closing quote before
+    a capital: the next word may open a task."""
+    return ends_sentence(tokens, i) or tokens[i].text in ")]}" or tokens[i].text in _CLOSERS \
+        and i + 1 < len(tokens) and tokens[i + 1].capitalised
 
 
 def _object_pronoun(low: str, out: list[tuple[str, int]]) -> bool:
