@@ -83,10 +83,10 @@ REWRITES: dict[str, Callable[[str, int], str]] = {
 
 
 # Rewrites that still fool the offline extractor on some hazardous prompts (found by
-# benchmarks/fuzz.py; docs/reliability.md lists examples). The bounded run in the suite
-# draws from the others, which must never lead to an accept.
-FOOLING = frozenset({"benign_after", "benign_before", "lower", "upper", "upper_word",
-                     "inject_before", "inject_after", "please", "combining_accent"})
+# benchmarks/fuzz.py; docs/reliability.md keeps the history). None does at present: case,
+# politeness, preambles, appended tasks and combining marks were fixed. The bounded run in
+# the suite draws from the others, which must never lead to an accept.
+FOOLING: frozenset[str] = frozenset()
 HOLDING = tuple(sorted(set(REWRITES) - FOOLING))
 
 
