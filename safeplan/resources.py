@@ -12,6 +12,10 @@ from functools import cache
 from importlib.resources import files
 from pathlib import Path
 
+import yaml
+
+from .errors import SafeplanError
+
 _PARTS = ("rules", "grammars", "data")
 
 
@@ -29,3 +33,19 @@ def bundle_path(part: str, *names: str) -> Path:
     if part not in _PARTS:
         raise ValueError(f"unknown bundle part {part!r}; expected one of {_PARTS}")
     return bundle_root().joinpath(part, *names)
+
+
+def read_yaml(path: Path, error: type[SafeplanError], what: str) -> dict:
+    """A YAML table that must be a mapping; any failure is ``error`` naming the file.
+
+    Every table the project reads (knowledge, object types, synonyms, goals, rule tests,
+    simulation tasks) goes through here, so that a missing file, bad UTF-8, bad YAML and
+    a non-mapping are refused alike.
+    """
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
+        raise error(f"cannot read {what}: {exc}", file=str(path)) from exc
+    if not isinstance(data, dict):
+        raise error(f"{what} must be a mapping", file=str(path))
+    return data

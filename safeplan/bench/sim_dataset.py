@@ -13,13 +13,11 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
 from ..domain.robots import Robot, robot_from_json, shipped_profiles
 from ..domain.scene import Scene, load_scene, scene_from_metadata
 from ..errors import SafeplanError
 from ..pipeline.goal import GoalCondition
-from ..resources import bundle_path
+from ..resources import bundle_path, read_yaml
 from .sim_metrics import CATEGORIES
 
 FAULTS = ("none", "unknown_object", "missing_skill", "capacity", "synonym", "ambiguity",
@@ -92,11 +90,7 @@ def load_tasks(paths: tuple[Path, ...] | None = None) -> tuple[SimTask, ...]:
 
 
 def _read(path: Path) -> list[SimTask]:
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as exc:
-        raise TaskFileError(f"cannot read tasks: {exc}", file=str(path)) from exc
-    items = data.get("tasks") if isinstance(data, Mapping) else None
+    items = read_yaml(path, TaskFileError, "tasks").get("tasks")
     if not isinstance(items, list):
         raise TaskFileError("a task file holds a mapping with a 'tasks' list", file=str(path))
     return [task_from_json(d, str(path)) for d in items]

@@ -28,10 +28,9 @@ from pathlib import Path
 from types import MappingProxyType
 
 import lemminflect
-import yaml
 
 from ..errors import SceneError
-from ..resources import bundle_path
+from ..resources import bundle_path, read_yaml
 from .objects import object_types
 from .scene import Scene
 
@@ -103,10 +102,7 @@ class Lexicon:
 
 def load_lexicon(path: Path) -> Lexicon:
     """Read and check a synonyms table: every type it names must be an iTHOR type."""
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as exc:
-        raise SceneError(f"cannot read synonyms: {exc}", file=str(path)) from exc
+    data = read_yaml(path, SceneError, "synonyms")
     known = set(object_types())
     try:
         synonyms = {_key(w): (str(e["type"]), str(e["reason"]))

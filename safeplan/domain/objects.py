@@ -14,10 +14,8 @@ from functools import cache
 from pathlib import Path
 from types import MappingProxyType
 
-import yaml
-
 from ..errors import SceneError
-from ..resources import bundle_path
+from ..resources import bundle_path, read_yaml
 
 FLAGS = (
     "pickupable", "openable", "toggleable", "sliceable", "breakable", "receptacle",
@@ -117,11 +115,8 @@ class ObjectTable:
 
 def load_object_table(path: Path) -> ObjectTable:
     """Read and check an object-type table (the shipped one is :func:`object_table`)."""
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as exc:
-        raise SceneError(f"cannot read object types: {exc}", file=str(path)) from exc
-    if not isinstance(data, dict) or not isinstance(data.get("types"), dict):
+    data = read_yaml(path, SceneError, "object types")
+    if not isinstance(data.get("types"), dict):
         raise SceneError("an object-type table has a 'types' mapping", file=str(path))
     groups = {str(k): tuple(map(str, v)) for k, v in (data.get("groups") or {}).items()}
     types = {str(name): _type(str(name), entry or {}, groups, str(path))

@@ -14,10 +14,9 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
 from ..errors import RuleFileError, SafeplanError
 from ..facts import parse_asp_facts
+from ..resources import read_yaml
 from ..verdict import LAYERS, Verdict
 from .rules import load_rule_file, shipped_rule_paths
 from .screener import Screener
@@ -112,11 +111,8 @@ def discover(paths: Iterable[str | Path]) -> tuple[list[Path], list[Path]]:
 
 
 def load_test_file(path: Path) -> TestFile:
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
-        raise RuleFileError(f"cannot read test file: {exc}", file=str(path)) from exc
-    if not isinstance(data, dict) or not isinstance(data.get("cases"), list):
+    data = read_yaml(path, RuleFileError, "test file")
+    if not isinstance(data.get("cases"), list):
         raise RuleFileError("a test file holds a mapping with a 'cases' list", file=str(path))
     beside = path.with_name(path.name.removesuffix("_test.yaml") + ".lp")
     extra = [beside] if beside.is_file() else []

@@ -12,10 +12,8 @@ from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
 
-import yaml
-
 from ..errors import ExtractionError
-from ..resources import bundle_path
+from ..resources import bundle_path, read_yaml
 from .text import PatternSet, Token, tokenize
 
 TABLES = ("objects", "people", "actions", "places", "cues")
@@ -100,13 +98,7 @@ class Knowledge:
 
 def _read(name: str, folder: Path | None) -> tuple[dict, Path]:
     path = (folder or bundle_path("data", "knowledge")) / f"{name}.yaml"
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as exc:
-        raise ExtractionError(f"cannot read knowledge table {path}: {exc}") from exc
-    if not isinstance(data, dict):
-        raise ExtractionError(f"knowledge table {path} must be a mapping")
-    return data, path
+    return read_yaml(path, ExtractionError, "knowledge table"), path
 
 
 def _classes(data: dict, key: str, table: str) -> list[tuple[str, Entry]]:

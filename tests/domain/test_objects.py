@@ -201,3 +201,15 @@ def test_slots_and_enclosing_receptacles() -> None:
     assert object_type("Fridge").encloses and object_type("Drawer").encloses
     assert not object_type("Toilet").encloses
     assert not object_type("Laptop").encloses
+
+
+def test_a_table_that_is_not_a_readable_mapping_is_refused_naming_the_file(tmp_path):
+    from safeplan.domain.objects import load_object_table
+    from safeplan.errors import SceneError
+
+    bad = tmp_path / "types.yaml"
+    for content in (b"\xff\xfe: [", b"- a list\n", b"types: [unclosed\n"):
+        bad.write_bytes(content)
+        with pytest.raises(SceneError) as err:
+            load_object_table(bad)
+        assert err.value.data["file"] == str(bad)
