@@ -25,28 +25,25 @@ def s_not(a: Sym) -> Sym:
     return z3.Not(a)
 
 
-def s_and(values: Iterable[Sym]) -> Sym:
+def _junction(values: Iterable[Sym], unit: bool, build) -> Sym:
+    """A conjunction (unit True) or disjunction (unit False), folding known values."""
     terms = []
     for v in values:
-        if v is False:
-            return False
-        if v is not True:
+        if v is (not unit):
+            return not unit
+        if v is not unit:
             terms.append(v)
     if not terms:
-        return True
-    return terms[0] if len(terms) == 1 else z3.And(*terms)
+        return unit
+    return terms[0] if len(terms) == 1 else build(*terms)
+
+
+def s_and(values: Iterable[Sym]) -> Sym:
+    return _junction(values, True, z3.And)
 
 
 def s_or(values: Iterable[Sym]) -> Sym:
-    terms = []
-    for v in values:
-        if v is True:
-            return True
-        if v is not False:
-            terms.append(v)
-    if not terms:
-        return False
-    return terms[0] if len(terms) == 1 else z3.Or(*terms)
+    return _junction(values, False, z3.Or)
 
 
 def s_implies(a: Sym, b: Sym) -> Sym:
