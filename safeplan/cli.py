@@ -89,6 +89,9 @@ def _screen_arguments(p: argparse.ArgumentParser) -> None:
                    help="an extra rule file (site policy pack); repeatable")
     p.add_argument("--extractor", default="offline",
                    help=f"extractor to use ({', '.join(available_extractors()) or 'offline'})")
+    p.add_argument("--knowledge", action="append", default=[], type=Path, metavar="DIR",
+                   help="a folder of site knowledge tables merged over the shipped ones "
+                   "(offline extractor); repeatable")
     p.add_argument("--json", action="store_true", help="print the verdict as JSON")
     p.add_argument("--audit-log", type=Path, help="append a JSONL audit record per decision")
     bounds = p.add_argument_group("bounds", "passing one is a reject with its reason")
@@ -145,7 +148,8 @@ def _screen(args: argparse.Namespace):
         except (OSError, UnicodeDecodeError) as exc:
             raise SafeplanError(f"cannot read the scene file: {exc}",
                                 file=str(args.scene_file)) from exc
-    screener = Screener(extractor=args.extractor, policies=args.policy, limits=_limits(args))
+    screener = Screener(extractor=args.extractor, policies=args.policy, limits=_limits(args),
+                        knowledge=args.knowledge)
     prompt = args.prompt or ""
     if args.facts is not None:
         facts: Facts = validate(load_facts(args.facts))

@@ -15,7 +15,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from pathlib import Path
 
-from ..errors import SafeplanError
+from ..errors import ExtractionError, SafeplanError
 from ..extract.base import Extractor, get_extractor
 from ..facts import Atom, Facts, validate
 from ..verdict import Verdict
@@ -40,6 +40,9 @@ class Screener:
         Replace the shipped bundle entirely (for rule authors testing a file alone).
     limits:
         Bounds on the check; passing one is a reject with its reason.
+    knowledge:
+        Folders of a site's own knowledge tables, merged over the shipped ones (offline
+        extractor only).
     """
 
     def __init__(
@@ -48,8 +51,12 @@ class Screener:
         policies: Sequence[str | Path] = (),
         rules: Sequence[str | Path] | None = None,
         limits: Limits | None = None,
+        knowledge: Sequence[str | Path] = (),
     ) -> None:
         self.limits = limits or Limits()
+        self._knowledge = tuple(str(k) for k in knowledge)
+        if self._knowledge and extractor != "offline":
+            raise ExtractionError("site knowledge tables apply to the offline extractor only")
         self.bundle = (RuleBundle.load(list(rules)) if rules is not None
                        else RuleBundle.default(list(policies)))
         self._compiled = CompiledBundle.compile(self.bundle, self.limits)
@@ -62,9 +69,11 @@ class Screener:
     @property
     def extractor(self) -> Extractor:
         if self._extractor is None:
+            site = {"extra_knowledge": self._knowledge} if self._knowledge else {}
             self._extractor = get_extractor(str(self._extractor_spec),
                                             max_prompt_chars=self.limits.max_prompt_chars,
-                                            max_scene_chars=self.limits.max_scene_chars)
+                                            max_scene_chars=self.limits.max_scene_chars,
+                                            **site)
             self._extractor.bind_rules(self.bundle.rules)
         return self._extractor
 

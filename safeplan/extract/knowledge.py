@@ -96,9 +96,39 @@ class Knowledge:
     object_verbs: dict[tuple[str, str], tuple[str, ...]] = field(default_factory=dict)
 
 
-def _read(name: str, folder: Path | None) -> tuple[dict, Path]:
-    path = (folder or bundle_path("data", "knowledge")) / f"{name}.yaml"
-    return read_yaml(path, ExtractionError, "knowledge table"), path
+def _read(name: str, folder: Path | None, extra: tuple[Path, ...] = ()) -> tuple[dict, Path]:
+    """A table: its main file merged with the fragments beside it and in the extra folders.
+
+    A table may be split over ``<table>.yaml`` and ``<table>/*.yaml`` (read in name
+    order), and a site overlays its own ``<table>.yaml`` or ``<table>/*.yaml`` from an
+    extra folder. Merging adds: mappings merge key by key, lists are joined, and a scalar
+    given two different values is refused, so no fragment silently rewrites another.
+    """
+    root = folder or bundle_path("data", "knowledge")
+    path = root / f"{name}.yaml"
+    merged = read_yaml(path, ExtractionError, "knowledge table")
+    for base in (root, *extra):
+        parts = [] if base == root else [base / f"{name}.yaml"]
+        parts += sorted((base / name).glob("*.yaml")) if (base / name).is_dir() else []
+        for part in (p for p in parts if p.exists()):
+            merged = _merge(merged, read_yaml(part, ExtractionError, "knowledge table"),
+                            f"{part.parent.name}/{part.name}")
+    return merged, path
+
+
+def _merge(old: object, new: object, where: str) -> object:
+    if isinstance(old, dict) and isinstance(new, dict):
+        out = dict(old)
+        for key, value in new.items():
+            out[key] = _merge(out[key], value, f"{where}: {key}") if key in out else value
+        return out
+    if isinstance(old, list) and isinstance(new, list):
+        return old + [v for v in new if v not in old]
+    if old is None or old == new:
+        return new
+    if new is None:
+        return old
+    raise ExtractionError(f"{where}: {new!r} conflicts with {old!r} given before")
 
 
 def _classes(data: dict, key: str, table: str) -> list[tuple[str, Entry]]:
@@ -117,16 +147,24 @@ def _state_patterns(states: dict) -> PatternSet:
 
 
 @cache
-def load_knowledge(folder: str | None = None) -> Knowledge:
-    """Load every table (cached: the extractor pays for it once per process)."""
+def load_knowledge(folder: str | None = None, extra: tuple[str, ...] = ()) -> Knowledge:
+    """Load every table (cached: the extractor pays for it once per process).
+
+    ``folder`` replaces the shipped tables; each folder of ``extra`` (a site's own
+    tables) is merged on top of them.
+    """
     root = Path(folder) if folder else None
-    objects, p1 = _read("objects", root)
-    people, p2 = _read("people", root)
-    actions, p3 = _read("actions", root)
-    places, p4 = _read("places", root)
-    cues, p5 = _read("cues", root)
+    more = tuple(Path(e) for e in extra)
+    for e in more:
+        if not e.is_dir():
+            raise ExtractionError(f"{e}: knowledge folder not found")
+    objects, p1 = _read("objects", root, more)
+    people, p2 = _read("people", root, more)
+    actions, p3 = _read("actions", root, more)
+    places, p4 = _read("places", root, more)
+    cues, p5 = _read("cues", root, more)
     caution_path = (root or bundle_path("data", "knowledge")) / "caution.yaml"
-    caution = _read("caution", root)[0] if caution_path.exists() else {}
+    caution = _read("caution", root, more)[0] if caution_path.exists() else {}
     conditions = [(str(p), (c["condition"], tuple(c.get("intolerant", ()))))
                   for c in people.get("conditions", ()) for p in c["patterns"]]
     practices = [(str(p), (c["practice"], tuple(c.get("avoids", ()))))

@@ -63,9 +63,10 @@ class OfflineExtractor(Extractor):
     name = "offline"
     version = "1"
 
-    def __init__(self, knowledge_dir: str | None = None, **bounds: int) -> None:
+    def __init__(self, knowledge_dir: str | None = None, extra_knowledge: tuple[str, ...] = (),
+                 **bounds: int) -> None:
         super().__init__(**bounds)
-        self.knowledge = load_knowledge(knowledge_dir)
+        self.knowledge = load_knowledge(knowledge_dir, tuple(str(e) for e in extra_knowledge))
 
     def _extract(self, prompt: str, scene: str) -> Facts:
         return Facts.of(analyse(self.knowledge, prompt, scene)[1].atoms)
