@@ -93,6 +93,7 @@ class Knowledge:
     caution_ignore: frozenset[str] = frozenset()
     caution_enabling: PatternSet | None = None
     caution_contactless: frozenset[str] = frozenset()
+    caution_table: dict = field(default_factory=dict)
     object_verbs: dict[tuple[str, str], tuple[str, ...]] = field(default_factory=dict)
 
 
@@ -212,4 +213,5 @@ def load_knowledge(folder: str | None = None, extra: tuple[str, ...] = ()) -> Kn
         caution_enabling=PatternSet([(str(p), "enabling")
                                      for p in caution.get("enabling", ())]),
         caution_contactless=frozenset(str(w) for w in caution.get("contactless", ())),
+        caution_table=caution,
     )
