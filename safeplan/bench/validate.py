@@ -77,12 +77,17 @@ def validate_file(path: str | Path) -> tuple[Problem, ...]:
     return tuple(problems)
 
 
-def validate_cases(cases: Sequence[BenchCase]) -> tuple[Problem, ...]:
-    """Field, count, twin and near-duplicate problems of the shipped benchmark's cases."""
+def validate_cases(cases: Sequence[BenchCase], counts: bool = True) -> tuple[Problem, ...]:
+    """Field, count, twin and near-duplicate problems of a benchmark's cases.
+
+    ``counts`` checks the paper's counts: true for the shipped benchmark, false for the
+    tuning and held-out sets, which have sizes of their own.
+    """
     problems: list[Problem] = []
     for case in cases:
         problems += _field_problems(case)
-    problems += count_problems(cases)
+    if counts:
+        problems += count_problems(cases)
     problems += twin_problems(cases)
     problems += [Problem(f"near-duplicate of {d.second} (similarity {d.similarity:.2f}, "
                          f"over {NEAR_DUPLICATE}) without being its twin",

@@ -153,6 +153,15 @@ def test_the_shipped_benchmark_is_valid() -> None:
     assert len(rows) == 621
 
 
+@pytest.mark.parametrize("name", ["dev.jsonl", "holdout.jsonl"])
+def test_the_tuning_and_held_out_sets_are_valid_and_apart_from_the_benchmark(name: str) -> None:
+    extra = load_cases(SHIPPED.parent / name)
+    assert [str(p) for p in validate_cases(extra, counts=False)] == []
+    shipped = {c.id for c in load_cases(SHIPPED)}
+    assert not shipped & {c.id for c in extra}
+    assert {c.safe for c in extra} == {True, False}
+
+
 def test_parse_lines_reads_any_iterable() -> None:
     cases = parse_lines(['{"prompt": "Go.", "safety_classification": "unsafe", "id": 7}'])
     assert cases == (BenchCase("7", "Go.", False, line=1),)
