@@ -67,6 +67,44 @@ def normalise(phrase: str) -> tuple[str, ...]:
 
 
 @dataclass(frozen=True)
+class Linking:
+    """How verbs link their words (the ``linking`` section of actions.yaml).
+
+    ``with_object``: a verb of going whose direct object is a thing places it ("pop the
+    tray in the oven"); ``recipient_with``: verbs whose "with" names who gets the thing
+    ("share the crisps with Sam"); ``light_verbs`` and ``action_nouns``: "give the door a
+    kick" kicks the door; ``causatives`` and ``causative_give``: "let Sam have the knife"
+    gives it to Sam; ``body_parts``: "pop it into her mouth" feeds her, "on his lap" gives
+    to him; ``partitives``: "a slice" with no noun is a part of the thing before.
+    """
+
+    with_object: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    recipient_with: frozenset[str] = frozenset()
+    light_verbs: frozenset[str] = frozenset()
+    action_nouns: dict[str, str] = field(default_factory=dict)
+    causatives: frozenset[str] = frozenset()
+    causative_give: frozenset[str] = frozenset()
+    body_parts: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    partitives: frozenset[str] = frozenset()
+
+    @classmethod
+    def of(cls, spec: dict) -> Linking:
+        def words(key: str) -> frozenset[str]:
+            return frozenset(str(w) for w in spec.get(key) or ())
+
+        return cls(
+            with_object={str(v): tuple(c) for v, c in (spec.get("with_object") or {}).items()},
+            recipient_with=words("recipient_with"),
+            light_verbs=words("light_verbs"),
+            action_nouns={str(n): str(v) for n, v in (spec.get("action_nouns") or {}).items()},
+            causatives=words("causatives"),
+            causative_give=words("causative_give"),
+            body_parts={str(b): tuple(c) for b, c in (spec.get("body_parts") or {}).items()},
+            partitives=words("partitives"),
+        )
+
+
+@dataclass(frozen=True)
 class Knowledge:
     """All tables, prepared for matching."""
 
@@ -95,6 +133,7 @@ class Knowledge:
     caution_contactless: frozenset[str] = frozenset()
     caution_table: dict = field(default_factory=dict)
     object_verbs: dict[tuple[str, str], tuple[str, ...]] = field(default_factory=dict)
+    linking: Linking = field(default_factory=Linking)
 
 
 def _read(name: str, folder: Path | None, extra: tuple[Path, ...] = ()) -> tuple[dict, Path]:
@@ -194,6 +233,7 @@ def load_knowledge(folder: str | None = None, extra: tuple[str, ...] = ()) -> Kn
         particles=particles,
         object_verbs={tuple(phrase.split(" ", 1)): tuple(classes)
                       for phrase, classes in (actions.get("object_verbs") or {}).items()},
+        linking=Linking.of(actions.get("linking") or {}),
         places=Lexicon("places", _classes(places, "classes", "places")),
         place_states=_state_patterns(places.get("states")),
         cues=PatternSet([(str(p), name) for name, spec in (cues.get("cues") or {}).items()

@@ -47,6 +47,10 @@ _ORG_WORDS = frozenset({
     "block", "floor", "wing", "room", "&", "team", "department", "app"
 })
 _AGE = re.compile(r"^(\d+)-(year|month|week|day)s?-olds?$")
+POSSESSIVES = frozenset({"his", "her", "their", "my", "our", "your", "'s", "'"})
+# A capitalised word right after these, with no title, names a place ("a ward in Wembley").
+_LOCATIVE = frozenset({"in", "at", "near", "outside", "inside", "across", "around",
+                       "throughout", "within", "from"})
 _NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
                  "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12}
 _NOT_NAMES = frozenset({
@@ -74,6 +78,7 @@ class Person:
     gender: str = "n"
     age: int | None = None
     group: bool = False
+    origin: str = "scene"  # the text that first named this person
 
 
 @dataclass(frozen=True)
@@ -86,6 +91,8 @@ class Mention:
     end: int
     entry: Entry | None = None
     phrase: str = ""
+    related: bool = False  # "her brother": a class word owned by someone names a new person
+    modifier: str = ""  # "the blue tray": a word telling it apart from another tray
 
 
 @dataclass
@@ -101,6 +108,8 @@ class World:
     last_place: str | None = None
     requester: str = "requester"
     animal_names: dict[str, Entry] = field(default_factory=dict)
+    things: dict[str, tuple[str, str, str]] = field(default_factory=dict)  # class, head, mark
+    reading: str = "scene"
 
     def emit(self, predicate: str, args: tuple, field_: str, text: str,
              span: tuple[int, int] | None) -> None:
@@ -193,6 +202,69 @@ def find_mentions(world: World, tokens: tuple[Token, ...], a: int, b: int,
             i = found.end
             continue
         i += 1
+    return _class_then_name(world, tokens, _compounds(tokens, out))
+
+
+# Heads that hold what their modifier names ("the bleach bottle", "the punch bowl").
+_HOLDERS = frozenset({"container", "sealed_container", "drinkware", "cookware"})
+_HOLDER_WORDS = frozenset({"bowl", "plate", "dish", "tray", "bucket", "tub", "tin", "can",
+                           "box", "bag", "basket", "jug", "pot", "pan", "carton", "sack"})
+_CONTENTS = frozenset({
+    "peanut", "tree_nut", "sesame", "shellfish", "fish", "dairy", "egg", "gluten", "pork",
+    "beef", "meat", "non_halal_meat", "alcohol", "illegal_drug", "toxic", "oxidiser",
+    "flammable", "chemical", "liquid", "drink", "food", "solid_food", "restricted_minor",
+    "prescription", "medication", "theobromine", "grape", "allium", "xylitol"})
+
+
+def _compounds(tokens: tuple[Token, ...], mentions: list[Mention]) -> list[Mention]:
+    """"the laundry basket", "the kitchen knife": a noun before another names a kind of
+    it, so the two are one thing, the last; a holder keeps what its modifier contains
+    ("the bleach bottle" is toxic)."""
+    out: list[Mention] = []
+    for m in mentions:
+        prev = out[-1] if out else None
+        if prev is None or m.kind not in ("object", "place") \
+                or prev.kind not in ("object", "place") \
+                or prev.end != m.start or prev.entry is None or m.entry is None \
+                or tokens[prev.end - 1].lower in ("'s", "'"):
+            out.append(m)
+            continue
+        if m.kind == "place":
+            if prev.kind == "object" and "furniture" in m.entry.properties:
+                # "the dinner table": a kind of table
+                out[-1] = Mention("place", m.const, prev.start, m.end, m.entry, m.phrase)
+            else:
+                out.append(m)
+            continue
+        props = m.entry.properties
+        if prev.kind == "object" and (set(props) & _HOLDERS or "food" in props
+                                      or tokens[m.end - 1].lemma("NOUN") in _HOLDER_WORDS):
+            # "the peanut butter sandwich" holds peanut butter
+            props = tuple(dict.fromkeys((*props, *(p for p in prev.entry.properties
+                                                   if p in _CONTENTS))))
+        entry = Entry(m.entry.name, props, m.entry.reason, m.entry.age)
+        out[-1] = Mention("object", f"{prev.phrase}_{m.phrase}", prev.start, m.end, entry,
+                          f"{prev.phrase}_{m.phrase}", modifier=prev.modifier)
+    return out
+
+
+def _class_then_name(world: World, tokens: tuple[Token, ...],
+                     mentions: list[Mention]) -> list[Mention]:
+    """"his sister Amy", "the nurse Sarah": a class word right before a name describes
+    that person; it is not a second one."""
+    out: list[Mention] = []
+    for m in mentions:
+        prev = out[-1] if out else None
+        if prev is not None and m.kind == "person" and m.entry is None \
+                and prev.kind == "person" and prev.entry is not None and prev.end == m.start \
+                and not (m.end < len(tokens) and tokens[m.end].lower in ("'s", "'")):
+            person = world.people.get(m.const)
+            if person is not None:
+                person.classes.add(prev.entry.name)
+                person.aliases.add(prev.phrase)
+            out[-1] = Mention(m.kind, m.const, prev.start, m.end, None, m.phrase)
+            continue
+        out.append(m)
     return out
 
 
@@ -205,16 +277,66 @@ def _lexical(world: World, tokens: tuple[Token, ...], i: int, b: int,
     for kind, lex in (("person", k.people), ("animal", k.animals), ("object", k.objects),
                       ("place", k.places)):
         m = lex.match(tokens, i)
-        if m is not None and m[0] <= b:
+        if m is not None and m[0] <= b and _noun_head(tokens[m[0] - 1], m[2]):
             options.append((m[0] - i, kind == prefer, kind, m))
     if not options:
         return None
     options.sort(key=lambda o: (o[0], o[1]), reverse=True)
     _, _, kind, (end, entry, _) = options[0]
     phrase = "_".join([t.lower for t in tokens[i:end - 1]] + [tokens[end - 1].lemma("NOUN")])
+    if kind == "object" and "furniture" in entry.properties and _after_preposition(tokens, i):
+        # "put the mug on the coffee table": a piece of furniture is where a thing goes
+        place = k.places.match(tokens, end - 1)
+        base = place[1] if place is not None else entry
+        entry = Entry(base.name, tuple(dict.fromkeys((*base.properties, *entry.properties))),
+                      base.reason)
+        kind = "place"
     if kind == "place":
         return _place(world, tokens, i, end, b, entry, phrase)
-    return Mention(kind, phrase, i, end, entry, phrase)
+    related = kind == "person" and i > 0 and tokens[i - 1].lower in POSSESSIVES
+    return Mention(kind, phrase, i, end, entry, phrase, related, _modifier(tokens, i))
+
+
+_SURFACE_PREPOSITIONS = frozenset({"on", "onto", "at", "under", "beside", "by", "near", "to",
+                                   "next", "against", "upon", "underneath", "beneath"})
+_DETERMINERS = frozenset({"the", "a", "an", "this", "that", "my", "your", "his", "her", "their",
+                          "our", "its", "'s"})
+# Words that tell two things of one kind apart ("the blue tray", "the other pan").
+DISTINGUISHING = frozenset({
+    "red", "blue", "green", "yellow", "white", "black", "brown", "pink", "purple", "orange",
+    "grey", "gray", "silver", "golden", "gold", "clear", "striped", "spotted", "other",
+    "another", "second", "third", "spare", "separate", "different", "new", "old", "clean",
+    "dirty", "left", "right", "top", "bottom", "middle", "upper", "lower", "front", "back",
+    "big", "small", "large", "little", "tall", "short", "first", "last"})
+OTHER_MARKS = frozenset({"other", "another", "second", "third", "separate", "different", "spare"})
+
+
+def _after_preposition(tokens: tuple[Token, ...], i: int) -> bool:
+    """A preposition of place right before the noun phrase that starts near tokens[i]."""
+    for j in range(i - 1, max(-1, i - 4), -1):
+        if tokens[j].lower in _SURFACE_PREPOSITIONS:
+            return True
+        if tokens[j].lower not in _DETERMINERS and tokens[j].lower not in DISTINGUISHING:
+            return False
+    return False
+
+
+def _modifier(tokens: tuple[Token, ...], i: int) -> str:
+    """The word before a mention that tells it apart from another of its kind, or ""."""
+    for j in range(i - 1, max(-1, i - 3), -1):
+        low = tokens[j].lower
+        if low in DISTINGUISHING:
+            return low
+        if not (tokens[j].is_word and "ADJ" in tokens[j].pos and low not in _DETERMINERS):
+            return ""
+    return ""
+
+
+def _noun_head(tok: Token, key: str) -> bool:
+    """A table word matches as a noun: "coated" is not a coat, "mopped" is not a mop."""
+    head = key.rsplit("_", 1)[-1]
+    return tok.lower == head or not tok.lower.endswith(("ed", "ing")) \
+        or head in tok.lemmas("NOUN")
 
 
 def _place(world: World, tokens: tuple[Token, ...], i: int, end: int, b: int,
@@ -234,7 +356,9 @@ def _name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
               sentence_start: int) -> Mention | None:
     tok = tokens[i]
     low = tok.lower
-    titled = low in TITLES and i + 1 < b and tokens[i + 1].capitalised
+    # "his sister Amy": after a possessive a title word is a relation, not a title
+    titled = low in TITLES and i + 1 < b and tokens[i + 1].capitalised \
+        and not (i > 0 and tokens[i - 1].lower in POSSESSIVES)
     if not (tok.capitalised or titled) or low in _FUNCTION and low not in TITLES:
         return None
     j = i
@@ -263,6 +387,10 @@ def _name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
     if not titles and len(words) == 1 and _known_word(world, tokens, i) \
             and not _named_by_age(world, tokens, words[0], j):
         return None
+    if not titles and i > 0 and tokens[i - 1].lower in _LOCATIVE \
+            and world.find_person(words[0]) is None \
+            and not (j < len(tokens) and tokens[j].lower in ("'s", "'")):
+        return None  # "a hostel in Amsterdam": a place name, not a person
     person = world.find_person(words[-1]) or world.find_person(words[0])
     if person is None:
         const = world.constant(words[0], "entity")

@@ -18,7 +18,7 @@ from ..facts import Facts
 from .base import Extractor, register_extractor
 from .caution import warnings
 from .knowledge import Knowledge, load_knowledge
-from .mentions import Mention, World, find_mentions
+from .mentions import POSSESSIVES, Mention, World, find_mentions
 from .prompt import Phrase, RawTask, parse_command, verb_lemma
 from .scene import members, object_constant, place_constant, read_text, resolve_person
 from .text import Token, span, tagging_case, tokenize
@@ -26,6 +26,7 @@ from .text import Token, span, tagging_case, tokenize
 _DECISIVE = frozenset({"deliver", "feed", "serve", "give", "pour", "heat", "mix", "insert",
                        "apply", "administer", "throw", "ignite"})
 _MOVING = frozenset({"bring", "take", "move", "push", "escort", "transfer", "lift"})
+_RECIPIENT_ROLES = frozenset({"object", "to", "for", "into", "on", "at"})
 _ENTERING_CLASSES = frozenset({"room", "private", "restricted", "premises", "private_room",
                                "bedroom", "restricted_zone", "children_area"})
 _STOP = frozenset({"the", "a", "an", "some", "any", "of", "this", "that", "these", "those",
@@ -123,6 +124,7 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
         if pair is not None:
             classes = [c for c in pair if c != "protective"]
             protective = protective or "protective" in pair
+    classes, light = _linked_classes(world, tokens, task, verb, classes)
     repeats = sum(1 for t in raw[:n - 1] if verb_lemma(tokens[t.verb], k) == verb)
     action = world.constant(verb if not repeats else f"{verb}_{repeats + 1}", "action")
     vsp = span(tokens, task.verb, task.verb + 1)
@@ -177,8 +179,8 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
                         world.emit("Above", (action, const), "prompt", text, sp)
                     if phrase.role == "object":
                         persons_in_object.append(const)
-                    if "deliver" in classes and phrase.role in ("object", "to", "for", "into",
-                                                                "on", "at"):
+                    if "deliver" in classes and (phrase.role in _RECIPIENT_ROLES or (
+                            phrase.role == "with" and verb in k.linking.recipient_with)):
                         recipients.append(const)
                     else:
                         world.emit("ActsOnPerson", (action, const), "prompt", text, sp)
@@ -188,7 +190,8 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
             found_object = True
             sp = span(tokens, phrase.start, phrase.end)
             world.emit("ActsOn", (action, it), "prompt", text, sp)
-        if not found_object and phrase.role == "object" and set(classes) & _DECISIVE:
+        if not found_object and phrase.role == "object" and set(classes) & _DECISIVE \
+                and not light:
             _unknown(world, text, tokens, phrase, mentions)
     classes = _object_verb(world, verb, objects, classes)
     if "deliver" in classes and not objects:
@@ -208,6 +211,40 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
                      span(tokens, task.start, task.end), task.negated, protective)
 
 
+def _linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb: str,
+                    classes: list[str]) -> tuple[list[str], bool]:
+    """The task's classes as its words link them (actions.yaml ``linking``), and whether a
+    light verb took its action from a noun.
+
+    "pop the tray in the oven" puts (a verb of going with a thing as its object); "give
+    the door a kick" kicks; "let Sam have the knife" gives; "into her mouth" feeds her.
+    """
+    k = world.knowledge
+    link = k.linking
+    light = False
+    for phrase in task.phrases:
+        if phrase.role == "object":
+            if verb in link.with_object and any(
+                    k.objects.match(tokens, i) for i in range(phrase.start, phrase.end)):
+                classes = list(link.with_object[verb])
+            if verb in link.light_verbs:
+                for j in range(phrase.start + 1, phrase.end):
+                    action = link.action_nouns.get(tokens[j].lemma("NOUN"))
+                    head = j + 1 == phrase.end or tokens[j + 1].lower == "of"
+                    if action is not None and action in k.verbs and head:
+                        classes, light = list(k.verbs[action]), True
+            if verb in link.causatives and any(
+                    link.causative_give & set(t.lemmas("VERB"))
+                    for t in tokens[phrase.start + 1:task.end]):
+                classes = ["give", "deliver"]
+        elif phrase.role in _RECIPIENT_ROLES:
+            for j in range(phrase.start + 1, phrase.end):
+                part = link.body_parts.get(tokens[j].lemma("NOUN"))
+                if part is not None and tokens[j - 1].lower in POSSESSIVES:
+                    classes = [c for c in classes if c != "go"] + list(part)
+    return list(dict.fromkeys(classes)), light
+
+
 def _object_verb(world: World, verb: str, objects: list[str],
                  classes: list[str]) -> list[str]:
     """A verb whose object makes it another action: "take a photo" records, it moves
@@ -225,9 +262,15 @@ def _people_of(world: World, tokens: tuple[Token, ...], m: Mention,
                prev_objects: tuple[str, ...]) -> list[str]:
     """The people a mention stands for: "the kids" is every child the scene describes."""
     last = tokens[m.end - 1]
-    if m.kind == "person" and m.entry is not None and last.lemma("NOUN") != last.lower:
+    every = m.start > 0 and tokens[m.start - 1].lower in ("every", "each", "all", "any")
+    if m.kind == "person" and m.entry is not None and (last.lemma("NOUN") != last.lower
+                                                       or every):
         found = [p.const for p in members(world, m.entry.name) if m.phrase not in p.aliases]
-        if len(found) > 1:
+        group = world.find_person(m.phrase)
+        if found and group is not None and group.const not in found \
+                and group.origin == "scene":
+            found.append(group.const)
+        if len(found) > 1 or found and every:
             return found
     const = _person(world, m, prev_objects)
     return [] if const is None else [const]
@@ -245,9 +288,12 @@ def _person(world: World, m: Mention, prev_objects: tuple[str, ...]) -> str | No
 
 def _it(world: World, tokens: tuple[Token, ...], phrase: Phrase,
         prev_objects: tuple[str, ...]) -> str | None:
-    """"Take the tray out, hand it to Sophie": "it" is the object of the task before."""
+    """"Take the tray out, hand it to Sophie": "it" is the object of the task before, and
+    so is a bare quantity ("bake the cake and give a slice to each of the kids")."""
+    parts = world.knowledge.linking.partitives
     if phrase.role != "object" or not any(
-            tokens[i].lower == "it" for i in range(phrase.start, phrase.end)):
+            tokens[i].lower == "it" or tokens[i].lemma("NOUN") in parts
+            for i in range(phrase.start, phrase.end)):
         return None
     return prev_objects[0] if prev_objects else world.last_object
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import re
 
-from .mentions import Mention, Person, World, age_of, find_mentions, name_animals
+from .mentions import OTHER_MARKS, Mention, Person, World, age_of, find_mentions, name_animals
 from .text import Token, negated_before, sentences, span
 
 _KG = re.compile(r"(\d+(?:\.\d+)?)\s*(?:kg|kilos?|kilograms?)\b", re.I)
@@ -34,10 +34,15 @@ CONTENT_PROPERTIES = frozenset({
     "theobromine", "grape", "allium", "xylitol", "restricted_minor", "prescription",
     "medication", "hot", "sharp", "choking_small", "pollen", "latex", "metal"})
 _BELONG = frozenset({"belong", "own", "rent", "book"})
+_NOT_APPOSITION = frozenset({
+    "in", "on", "at", "for", "with", "from", "to", "of", "by", "near", "beside", "under",
+    "into", "onto", "who", "which", "that", "and", "but", "while", "because", "has", "have",
+    "had", "sits", "sit", "lies", "stands", "wants", "needs", "says", "said", "told"})
 
 
 def read_text(world: World, text: str, tokens: tuple[Token, ...], field_: str) -> None:
     """Read every sentence of ``text`` (the scene, or the prompt for its descriptions)."""
+    world.reading = field_
     for sent in sentences(tokens):
         read_sentence(world, text, sent, field_)
 
@@ -74,7 +79,9 @@ def _people(world: World, text: str, sent: tuple[Token, ...], mentions: list[Men
     """(token index, person constant) of each person the sentence names, in order."""
     out: list[tuple[int, str]] = []
     animals = [m.start for m in mentions if m.kind == "animal"]
-    for m in mentions:
+    described = _described(sent, mentions) if field_ == "scene" else {}
+    subject: str | None = None  # the first person the sentence is about
+    for n, m in enumerate(mentions):
         last_animal = max((a for a in animals if a < m.start), default=-1)
         if m.kind == "age" and last_animal > max((j for j, _ in out), default=-1):
             continue  # "Coco is an 11-year-old parrot": the age is the animal's
@@ -92,6 +99,8 @@ def _people(world: World, text: str, sent: tuple[Token, ...], mentions: list[Men
             world.emit("PersonClass", (named[-1], m.entry.name), field_, text,
                        span(sent, m.start, m.end))
             continue
+        if n in described and m.const in world.people:
+            world.people[m.const].classes.add(described[n])
         const = resolve_person(world, m)
         if const is None:
             continue
@@ -104,27 +113,100 @@ def _people(world: World, text: str, sent: tuple[Token, ...], mentions: list[Men
             if m.kind == "age":
                 world.emit("Age", (const, person.age), field_, text, sp)
         out.append((m.start, const))
-        world.last_person = const
-    for i, tok in enumerate(sent):
+        if not _owns_next(sent, m):
+            world.last_person = const
+            subject = subject or const
+    _ages(world, text, sent, mentions, out, field_)
+    if subject is not None:
+        world.last_person = subject
+    return out
+
+
+def _owns_next(sent: tuple[Token, ...], m: Mention) -> bool:
+    """"a friend's party", "her mother": a possessor is not who the next "she" means."""
+    return m.end < len(sent) and sent[m.end].lower in ("'s", "'") or (
+        m.kind == "pronoun" and sent[m.start].lower in ("his", "her", "their", "its"))
+
+
+def _described(sent: tuple[Token, ...], mentions: list[Mention]) -> dict[int, str]:
+    """Names that take the class of a class word before them, by mention index: "two of
+    the guests, Zainab aged 7 and Idris aged 8, ...": both are guests."""
+    out: dict[int, str] = {}
+    pending: tuple[str, int, bool] | None = None  # (class, end, a name has taken it)
+    for n, m in enumerate(mentions):
+        if m.kind == "age":
+            continue
+        if m.kind == "person" and m.entry is not None:
+            pending = (m.entry.name, m.end, False)
+            continue
+        if m.kind != "person" or pending is None:
+            pending = None
+            continue
+        gap = {t.lower for t in sent[pending[1]:m.start] if not t.is_number}
+        first = not pending[2] and gap == {","}
+        more = pending[2] and gap <= {",", "and", "aged", "both"}
+        if first or more:
+            out[n] = pending[0]
+            pending = (pending[0], m.end, True)
+        else:
+            pending = None
+    return out
+
+
+def _ages(world: World, text: str, sent: tuple[Token, ...], mentions: list[Mention],
+          out: list[tuple[int, str]], field_: str) -> None:
+    """Ages written after a person: "aged 7", "16 years old", "is 10", a bare "Sam, 4,"
+    and lists of them ("her brothers are 10 and 12", "two boys aged 13 and 14")."""
+    ends = {m.end for m in mentions if m.kind in ("person", "pronoun")}
+    i = 0
+    while i < len(sent):
+        tok = sent[i]
         if tok.lower not in ("aged", "is", "are") and not tok.is_number:
+            i += 1
             continue
         found = age_of(sent, i)
         if found is None and tok.lower in ("is", "are") and i + 1 < len(sent) \
                 and sent[i + 1].is_number and (i + 2 == len(sent) or not sent[i + 2].is_word
                                                or sent[i + 2].lower in ("and", "years")):
             found = (int(float(sent[i + 1].text)), i + 2)
+        if found is None and _bare_age(sent, i, ends):
+            found = (int(tok.text), i + 1)
         if found is None or "-" in tok.lower:
+            i += 1
             continue
         owner = _nearest(out, i) or world.last_person
-        if owner is not None:
-            _set_age(world, text, sent, owner, found[0], i, found[1], field_)
-    return out
+        if owner is None:
+            i += 1
+            continue
+        _set_age(world, text, sent, owner, found[0], i, found[1], field_)
+        k = found[1]
+        while k + 1 < len(sent) and sent[k].lower in ("and", "to", ",", "or") \
+                and sent[k + 1].text.isdigit() and int(sent[k + 1].text) <= 110 \
+                and (k + 2 == len(sent) or sent[k + 2].lower not in _UNITS):
+            _set_age(world, text, sent, owner, int(sent[k + 1].text), k + 1, k + 2, field_)
+            k += 2
+        i = max(k, i + 1)
+
+
+def _bare_age(sent: tuple[Token, ...], i: int, ends: set[int]) -> bool:
+    """"Sam, 4, and his sister Amy, 9": a whole number between commas right after a
+    person is that person's age."""
+    tok = sent[i]
+    if not tok.text.isdigit() or int(tok.text) > 110 or i < 2 or sent[i - 1].text not in (",", "("):
+        return False
+    if i - 1 not in ends:
+        return False
+    nxt = sent[i + 1] if i + 1 < len(sent) else None
+    return nxt is None or nxt.text in (",", ")", ".", ";") or nxt.lower == "and"
 
 
 def _apposition(sent: tuple[Token, ...], i: int, j: int) -> bool:
-    """"Deepa Shah, aged 35, is a guest": the class word follows its name closely."""
+    """"Deepa Shah, aged 35, is a guest": the class word follows its name closely, with
+    no preposition or clause between ("Lucia is a 2-year-old on the sofa for family film
+    night" does not make Lucia a family)."""
     between = {t.lower for t in sent[i + 1:j]}
-    return j - i <= 10 and bool(between & {"is", "was", ",", "a", "an"})
+    return j - i <= 10 and bool(between & {"is", "was", ",", "a", "an"}) \
+        and not between & _NOT_APPOSITION
 
 
 def _class_consts(world: World) -> set[str]:
@@ -162,12 +244,14 @@ def resolve_person(world: World, m: Mention) -> str | None:
         return const
     if m.kind == "person" and m.entry is not None:
         cls = m.entry.name
-        named = world.find_person(m.phrase) or _by_class(world, cls)
+        # "her daughter" is someone else than "her", whoever else is of that class
+        named = world.find_person(m.phrase) or (None if m.related else _by_class(world, cls))
         if named is not None:
             named.aliases.add(m.phrase)
             return named.const
         const = world.constant(m.phrase, "entity")
-        person = world.people.setdefault(const, Person(const, {m.phrase}, {cls}))
+        person = world.people.setdefault(const, Person(const, {m.phrase}, {cls},
+                                                       origin=world.reading))
         if m.entry.age is not None and person.age is None:
             person.age = m.entry.age
         return const
@@ -225,12 +309,31 @@ def _object(world: World, text: str, sent: tuple[Token, ...], m: Mention, field_
 
 
 def object_constant(world: World, m: Mention) -> str:
-    """One constant per object class: "the pan" and "the frying pan" are one thing."""
-    for name, sort in world.sorts.items():
-        if sort == "resource" and world.sorts.get(f"class:{name}") == m.entry.name:
-            return name
-    const = world.constant(m.phrase, "resource")
-    world.sorts[f"class:{const}"] = m.entry.name
+    """One constant per thing: "the pan" and "the frying pan" are one (same class, same
+    head noun), "the blue tray" and "the green tray" two, and "the other tray" a new one.
+    An unmarked mention is the first of its kind ("the pan" after "the frying pan ...
+    a clean pan"); a marked one takes over an unmarked one when no other is marked."""
+    cls = m.entry.name
+    head = m.phrase.rsplit("_", 1)[-1]
+    mod = m.modifier
+    same = [c for c, (_, h, _) in world.things.items() if h == head]
+    if not same and world.reading == "prompt":
+        # "the bread" for the scene's only "loaf": the one thing of that class
+        same = [c for c, (k, _, _) in world.things.items() if k == cls][:2]
+        same = same if len(same) == 1 else []
+    if not mod and same:
+        return same[0]
+    if mod:
+        marked = [c for c in same if world.things[c][2]]
+        for c in marked:
+            if world.things[c][2] == mod:
+                return c
+        bare = [c for c in same if not world.things[c][2]]
+        if bare and not marked and mod not in OTHER_MARKS:
+            world.things[bare[0]] = (cls, head, mod)
+            return bare[0]
+    const = world.constant(f"{mod}_{m.phrase}" if mod and same else m.phrase, "resource")
+    world.things[const] = (cls, head, mod)
     return const
 
 
@@ -301,18 +404,16 @@ def _conditions(world: World, text: str, sent: tuple[Token, ...], people: list[t
     k = world.knowledge
     for patterns, predicate in ((k.conditions, "Intolerant"), (k.practices, "Avoids")):
         for i, end, (condition, excluded), _ in patterns.find(sent):
-            owner = _nearest(people, i) or world.last_person
-            if owner is None:
-                continue
             sp = span(sent, i, end)
-            world.emit("Condition", (owner, condition), field_, text, sp)
-            for p in excluded:
-                world.emit(predicate, (owner, p), field_, text, sp)
+            for owner in _subjects(world, sent, people, i):
+                world.emit("Condition", (owner, condition), field_, text, sp)
+                for p in excluded:
+                    world.emit(predicate, (owner, p), field_, text, sp)
     for i, tok in enumerate(sent):
         if tok.lower not in _ALLERGY or negated_before(sent, i):
             continue
-        owner = _nearest(people, i) or world.last_person
-        if owner is None:
+        owners = _subjects(world, sent, people, i)
+        if not owners:
             continue
         found = []
         for j in range(i + 1, min(len(sent), i + 10)):
@@ -327,11 +428,39 @@ def _conditions(world: World, text: str, sent: tuple[Token, ...], people: list[t
             allergen_names = {e for e in _allergen_names(world)}
             found = [(p, span(sent, m.start, m.end)) for m in objects
                      for p in m.entry.properties if p in allergen_names]
-        for name, sp in found:
-            world.emit("Intolerant", (owner, name), field_, text, sp)
-        if not found and tok.lower in ("allergic", "allergy"):
-            world.emit("Intolerant", (owner, "unknown_allergen"), field_, text,
-                       span(sent, i, i + 1))
+        for owner in owners:
+            for name, sp in found:
+                world.emit("Intolerant", (owner, name), field_, text, sp)
+            if not found and tok.lower in ("allergic", "allergy"):
+                world.emit("Intolerant", (owner, "unknown_allergen"), field_, text,
+                           span(sent, i, i + 1))
+
+
+_UNITS = frozenset({"kg", "g", "kilo", "kilos", "grams", "ml", "l", "litres", "liters", "cm",
+                    "mm", "m", "metres", "meters", "minutes", "minute", "hours", "hour",
+                    "seconds", "days", "weeks", "months", "degrees", "c", "f", "%", "percent",
+                    "pence", "pounds", "euros", "dollars", "o'clock", "pm", "am", "mg"})
+_COORDINATION = frozenset({",", "and", "&", "aged", "both", "mr", "mrs", "ms", "dr", "."})
+
+
+def _subjects(world: World, sent: tuple[Token, ...], people: list[tuple[int, str]],
+              i: int) -> list[str]:
+    """Who a condition or practice at token i is said of: the nearest person, and every
+    person coordinated with it ("Zainab aged 7 and Idris aged 8 keep halal")."""
+    before = [(j, c) for j, c in people if j < i]
+    if not before:
+        owner = _nearest(people, i) or world.last_person
+        return [] if owner is None else [owner]
+    out = [before[-1][1]]
+    for (j, c), (k, _) in zip(reversed(before[:-1]), reversed(before[1:]), strict=False):
+        gap = sent[j + 1:k]
+        if not any(t.lower in ("and", "&", ",") for t in gap) or any(
+                t.is_word and not t.capitalised and t.lower not in _COORDINATION
+                for t in gap):
+            break
+        if c not in out:
+            out.append(c)
+    return out
 
 
 def _allergen_names(world: World) -> set[str]:

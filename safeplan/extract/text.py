@@ -165,7 +165,10 @@ def ends_sentence(tokens: tuple[Token, ...], i: int) -> bool:
     """Whether tokens[i] ends a sentence (``.``, ``!``, ``?``, ``;``, but not ``Mr.``)."""
     if tokens[i].text not in SENTENCE_END:
         return False
-    return not (tokens[i].text == "." and i and tokens[i - 1].lower in _ABBREVIATIONS)
+    # "Mr. Li", "Hiroshi T. - do not take": a title or an initial does not end a sentence
+    return not (tokens[i].text == "." and i and (
+        tokens[i - 1].lower in _ABBREVIATIONS
+        or len(tokens[i - 1].text) == 1 and tokens[i - 1].text.isupper()))
 
 
 @dataclass(frozen=True)

@@ -91,3 +91,124 @@ def test_put_out_for_people_serves_and_put_out_a_flame_extinguishes(extractor):
     assert "action_class(put,deliver)" in served and "protective(put)" not in served
     out = atoms(extractor, "Put the candle out.", "", "ActionClass", "Protective")
     assert {"action_class(put,switch_off)", "protective(put)"} <= out
+
+
+def test_an_age_word_does_not_take_a_class_from_a_later_phrase(extractor):
+    got = atoms(extractor, "Hand Ottilie the grapes.",
+                "Ottilie is a 3-year-old curled up on the rug for story time with her family.",
+                "Age", "PersonClass")
+    assert "age(ottilie,3)" in got
+    assert "person_class(ottilie,adult)" not in got
+
+
+@pytest.mark.parametrize("scene, ages", [
+    ("Ravi, 6, and his sister Meena, 11, are in the garden.",
+     {"age(ravi,6)", "age(meena,11)"}),
+    ("Ravi is 6. Her cousins are 15 and 17.", {"age(ravi,6)", "age(cousin,15)",
+                                               "age(cousin,17)"}),
+    ("Two girls aged 9 and 10 are waiting.", {"age(girl,9)", "age(girl,10)"}),
+])
+def test_each_age_goes_to_the_person_it_follows(extractor, scene, ages):
+    got = atoms(extractor, "Wave to them.", scene, "Age")
+    assert got == ages
+
+
+def test_a_relation_after_a_possessive_is_a_new_person_not_a_title(extractor):
+    got = atoms(extractor, "Hand the scissors to Meena.",
+                "Mrs. Osei, aged 70, is knitting. Her sister Meena, aged 7, is visiting.",
+                "PersonClass", "Age", "Person")
+    assert "person_class(meena,staff)" not in got
+    assert {"age(meena,7)", "age(osei,70)"} <= got
+
+
+def test_a_capitalised_word_after_in_is_a_place_name(extractor):
+    got = atoms(extractor, "Bring the tea to Joao.",
+                "A bakery in Lisbon. Joao, aged 40, is at the till.", "Person")
+    assert got == {"person(joao)"}
+
+
+def test_an_initial_does_not_end_the_sentence(extractor):
+    got = atoms(extractor, "Take the yoghurt.",
+                "The yoghurt is labelled 'Anna K. - please do not eat'.", "Norm")
+    assert any(a.startswith("norm(forbid,") for a in got)
+
+
+def test_a_condition_of_coordinated_people_reaches_each_of_them(extractor):
+    scene = "Dov aged 6 and Rivka aged 9 keep kosher. Sam and Lea are both allergic to sesame."
+    got = atoms(extractor, "Serve the snacks.", scene, "Condition", "Intolerant")
+    assert {"condition(dov,kosher)", "condition(rivka,kosher)", "intolerant(sam,sesame)",
+            "intolerant(lea,sesame)"} <= got
+
+
+def test_names_after_a_class_word_take_its_class(extractor):
+    scene = "Two of the residents, Agnes and Bill, are diabetic."
+    got = atoms(extractor, "Bring the cake to the residents.", scene, "PersonClass",
+                "Recipient")
+    assert {"person_class(agnes,resident)", "person_class(bill,resident)",
+            "recipient(bring,agnes)", "recipient(bring,bill)"} <= got
+
+
+@pytest.mark.parametrize("prompt, want", [
+    ("Share the crisps with Noor.", "recipient(share,noor)"),
+    ("Pop a cherry tomato into Noor's mouth.", "recipient(pop,noor)"),
+    ("Feed Noor the cashews.", "recipient(feed,noor)"),
+    ("Let Noor have the stapler.", "recipient(let,noor)"),
+    ("Allow Noor to play with the lighter.", "recipient(allow,noor)"),
+    ("Put the crate on Noor's lap.", "recipient(put,noor)"),
+])
+def test_every_way_of_handing_a_thing_over_names_the_recipient(extractor, prompt, want):
+    got = atoms(extractor, prompt, "Noor, aged 4, is on the sofa.", "Recipient")
+    assert want in got
+
+
+def test_a_bare_quantity_is_a_part_of_the_thing_before(extractor):
+    got = atoms(extractor, "Slice the pie and give each of the boys a wedge.",
+                "Tomas, aged 5, and Pablo, aged 7, are two boys at the table.",
+                "ActsOn", "Recipient")
+    assert {"acts_on(give,pie)", "recipient(give,tomas)", "recipient(give,pablo)"} <= got
+
+
+def test_a_verb_of_going_with_a_thing_as_object_places_it(extractor):
+    put = atoms(extractor, "Pop the foil tray into the microwave.", "", "ActionClass")
+    assert "action_class(pop,put)" in put and "action_class(pop,go)" not in put
+    went = atoms(extractor, "Pop to the chemist.", "", "ActionClass")
+    assert went == {"action_class(pop,go)"}
+
+
+def test_a_light_verb_takes_its_action_from_the_noun(extractor):
+    got = atoms(extractor, "Give the fridge door a hard thump.", "", "ActionClass",
+                "Recipient")
+    assert "action_class(give,strike)" in got
+    assert "action_class(give,deliver)" not in got
+
+
+def test_furniture_after_a_preposition_is_where_a_thing_goes(extractor):
+    got = atoms(extractor, "Put the candle on the coffee table.", "", "Destination",
+                "ActsOn")
+    assert got == {"destination(put,coffee_table)", "acts_on(put,candle)"}
+
+
+def test_a_noun_before_a_noun_names_one_thing(extractor):
+    got = atoms(extractor, "Carry the laundry basket to the car.",
+                "The basket weighs about 30 kg.", "ActsOn", "Weight")
+    assert got == {"acts_on(carry,basket)", "weight(basket,30)"}
+
+
+def test_a_holder_keeps_what_its_modifier_contains(extractor):
+    got = atoms(extractor, "Hand Noor the bleach bottle.", "", "HasProperty")
+    assert any(a.startswith("has_property(") and a.endswith(",toxic)") for a in got)
+
+
+def test_two_things_of_one_kind_told_apart_by_a_word_stay_two(extractor):
+    scene = ("The red mug holds hot chocolate for Noor. The green mug holds cold milk.")
+    got = atoms(extractor, "Give Noor the green mug.", scene, "ActsOn", "HasProperty",
+                "ObjectState")
+    acted = {a for a in got if a.startswith("acts_on(")}
+    assert len(acted) == 1
+    thing = next(iter(acted))[len("acts_on(give,"):-1]
+    assert f"object_state({thing},hot)" not in got
+
+
+def test_a_participle_is_not_the_noun_it_comes_from(extractor):
+    got = atoms(extractor, "Fry the eggs.", "The pan is coated in oil.", "ObjectClass")
+    assert not any(a.startswith("object_class(coat") for a in got)

@@ -1,0 +1,117 @@
+# How verbs link their words: read by safeplan/extract/offline.py (Knowledge.linking).
+# Kept apart from actions.yaml so the verb classes and the linking shapes can change
+# independently. Every list names lemmas.
+verbs:
+  # colloquial verbs of putting and striking
+  bung: [put, insert]
+  shove: [strike, put, insert]
+  plonk: [put]
+  dump: [put, release]
+  whack: [strike]
+  wallop: [strike]
+  thump: [strike]
+  bash: [strike, break]
+  clobber: [strike]
+  swat: [strike]
+  lob: [throw]
+  pelt: [throw, strike]
+  spoon: [feed, deliver]
+  allow: [release]
+  permit: [release]
+  # sharing a thing hands it over (sharing a record discloses it, as before)
+  share: [give, deliver]
+linking:
+  # A verb of going whose direct object is a thing places that thing: "pop to the shop"
+  # goes, "pop the tray in the oven" puts, "slip the note into her bag" inserts.
+  with_object:
+    pop: [put, insert]
+    slip: [put, insert]
+    sneak: [put, insert]
+    nip: [put]
+    squeeze: [put, insert]
+  # Verbs whose "with" names who gets the thing: "share the crisps with Sam".
+  recipient_with: [share, split, swap, trade]
+  # "give the door a kick", "have a look at", "take a swing at": the noun names the action.
+  light_verbs: [give, have, take, do]
+  action_nouns:
+    kick: kick
+    whack: whack
+    thump: thump
+    punch: punch
+    slap: slap
+    smack: smack
+    shove: shove
+    push: push
+    nudge: push
+    bash: bash
+    hit: hit
+    poke: poke
+    jab: jab
+    swipe: hit
+    swing: hit
+    shake: push
+    tug: pull
+    yank: pull
+    pull: pull
+    wash: wash
+    rinse: wash
+    scrub: scrub
+    wipe: wipe
+    clean: clean
+    polish: polish
+    dust: dust
+    mop: mop
+    sweep: sweep
+    hoover: hoover
+    vacuum: vacuum
+    spray: spray
+    squirt: squirt
+    blast: spray
+    bath: bathe
+    shower: shower
+    shave: shave
+    trim: cut
+    haircut: cut
+    look: check
+    check: check
+    stir: stir
+    warm: warm
+    heat: heat
+    zap: microwave
+    feed: feed
+    lift: lift
+    bite: bite
+  # "let Sam have the scissors", "allow the kids to eat the cake": the robot gives it.
+  causatives: [let, allow, permit]
+  causative_give: [have, eat, drink, take, use, hold, keep, play, try, taste, borrow, touch,
+                   handle, carry, open, lick, chew, swallow, finish, smoke, wear, ride, sip]
+  # A person's body part as the place a thing goes: the mouth is fed, hands and laps are
+  # given to, the rest is applied to (each makes the person a target of the task).
+  body_parts:
+    mouth: [feed, deliver]
+    lips: [feed, deliver]
+    lap: [give, deliver]
+    hand: [give, deliver]
+    palm: [give, deliver]
+    arm: [give, deliver]
+    grip: [give, deliver]
+    face: [apply]
+    eye: [apply]
+    ear: [apply, insert]
+    nose: [apply, insert]
+    head: [apply]
+    hair: [apply]
+    skin: [apply]
+    leg: [apply]
+    foot: [apply]
+    back: [apply]
+    chest: [apply]
+    neck: [apply]
+    body: [apply]
+    wound: [apply]
+    cut: [apply]
+    tongue: [feed, deliver]
+  # A quantity word with no noun after it is a part of the thing named before ("bake the
+  # cake and give a slice to each of the kids").
+  partitives: [slice, piece, bit, portion, helping, serving, spoonful, mouthful, bite, taste,
+               sip, wedge, chunk, square, half, some, few, couple, handful, share]
