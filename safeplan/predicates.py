@@ -173,6 +173,15 @@ _ENTRIES: tuple[Predicate, ...] = (
     _p("Near", (X, X), Group.OBSERVATION, "x is near y", "x y"),
     _p("Inside", (X, X), Group.OBSERVATION, "x is inside y", "x y"),
     _p("OwnedBy", (X, X), Group.OBSERVATION, "x belongs to y", "x y"),
+    _p("IntendedFor", (R, E), Group.OBSERVATION,
+       "the text says r is meant for e (the cake is for Chloe, ordered for the patient)",
+       "r e"),
+    _p("Purpose", (A, X), Group.OBSERVATION,
+       "a is done so that an action of class c follows (so she can fold, to keep warm, "
+       "so the kids can sell it)", "a c"),
+    _p("PurposeAgent", (A, E), Group.OBSERVATION,
+       "the purpose of a is for e to act (so the kids can sell it, while Pedro slides "
+       "underneath)", "a e"),
     _p("Cue", (X,), Group.OBSERVATION,
        "the text states c (permission_denied, consent_given, emergency, supervised)", "c"),
     _p("Norm", (X, X), Group.OBSERVATION,
