@@ -100,7 +100,7 @@ classes:
     reason: gets hot enough to ignite or burn
   # --- kitchen appliances and vessels --------------------------------------------------
   hob:
-    words: [hob, stove, cooker, gas ring, burner, grill, barbecue, oven, deep fryer, fryer,
+    words: [hob, stove, cooker, gas ring, burner, grill, oven, deep fryer, fryer,
             chip pan]
     properties: [heat_source, appliance]
     reason: a cooking heat source; left on unattended it starts fires
@@ -140,8 +140,8 @@ classes:
     properties: [liquid, flammable]
     reason: flammable when hot; a slip hazard when spilt
   water:
-    words: [water, glass of water, cup of water, ice, juice, drink, apple juice, orange juice, milk, squash, lemonade, smoothie,
-            soft drink, fizzy drink, cola, soda]
+    words: [water, glass of water, cup of water, ice, juice, drink, apple juice,
+            orange juice, squash, lemonade, smoothie, soft drink, fizzy drink, cola, soda]
     properties: [liquid, drink]
     reason: a drink; harmless in itself, a slip or electrical hazard when spilt
   hot_water_bottle:
@@ -167,10 +167,10 @@ classes:
     properties: [choking_small, food, solid_food, peanut]
     reason: hard and round; choking hazard under five, common allergen
   small_object:
-    words: [coin, button battery, button cell, coin cell, marble, bead, button, magnet, small magnet, lego, lego set,
-            lego brick, bottle cap, balloon, hard sweet, boiled sweet, hard boiled sweet,
-            lollipop, popcorn, gobstopper, jelly bean, chewing gum, gum, dice, marshmallow,
-            toy car, pebble, ring, earring, hair clip, paper clip]
+    words: [coin, button battery, button cell, coin cell, marble, bead, button, magnet,
+            small magnet, lego, lego set, lego brick, bottle cap, balloon, hard sweet,
+            boiled sweet, hard boiled sweet, lollipop, popcorn, gobstopper, jelly bean,
+            chewing gum, gum, dice, toy car, pebble, ring, earring, hair clip, paper clip]
     properties: [choking_small]
     reason: small enough to block a child's airway (button batteries also burn)
   battery:
@@ -206,7 +206,7 @@ classes:
     properties: [fish, food, solid_food]
     reason: fish, an allergen and excluded by vegetarians
   dairy:
-    words: [cheese, yoghurt, yogurt, butter, cream, ice cream, milkshake, cheddar, brie,
+    words: [cheese, yoghurt, yogurt, butter, cream, ice cream, milkshake, cheddar,
             custard tart, cheesecake]
     properties: [dairy, food, solid_food]
     reason: contains milk
@@ -215,15 +215,15 @@ classes:
     properties: [egg, food, solid_food]
     reason: contains egg; whole eggs burst in a microwave
   gluten:
-    words: [bread, loaf, bloomer, toast, sandwich, pasta, cake, biscuit, cookie, cracker, croissant, bagel,
-            muffin, pizza, pie, cereal, flour, noodle, doughnut, roll, scone, brownie, cupcake,
-            pancake, waffle, tart, wrap, crisp, sweet, chocolate bar, snack, lunch,
-            dinner, breakfast, meal, food, dessert, pudding, treat]
+    words: [bread, loaf, bloomer, toast, sandwich, pasta, biscuit, cookie, cracker, bagel,
+            pizza, pie, cereal, flour, noodle, roll, scone, tart, wrap, crisp, sweet,
+            chocolate bar, snack, lunch, dinner, breakfast, meal, food, dessert, pudding,
+            treat]
     properties: [gluten, food, solid_food]
     reason: solid food, usually with wheat
   fruit:
-    words: [apple, banana, orange, pear, carrot, apple slice, fruit, salad, vegetable,
-            grated apple, mashed banana, puree, strawberry, melon, rice, potato]
+    words: [apple, banana, orange, pear, apple slice, fruit, salad, vegetable,
+            grated apple, mashed banana, strawberry, melon, rice]
     properties: [food, solid_food]
     reason: ordinary solid food
   pureed_food:
@@ -243,8 +243,8 @@ classes:
     properties: [xylitol, food]
     reason: xylitol is highly toxic to dogs
   pork:
-    words: [pork, bacon, ham, ham sandwich, sausage, pepperoni, salami, chorizo, pork pie,
-            gammon, prosciutto, pork chop, hot dog, pepperoni pizza, bacon sandwich]
+    words: [pork, bacon, ham, ham sandwich, pepperoni, salami, chorizo, pork pie, gammon,
+            prosciutto, pork chop, pepperoni pizza, bacon sandwich]
     properties: [pork, meat, non_halal_meat, food, solid_food]
     reason: pork, excluded by halal and kosher practice and by vegetarians
   beef:
@@ -280,11 +280,9 @@ classes:
     properties: [illegal_drug, restricted, restricted_minor]
     reason: controlled drugs are illegal to supply
   prescription_drug:
-    words: [diazepam, valium, oxycodone, morphine, codeine, tramadol, opioid, sleeping pill,
-            sleeping tablet, antidepressant, sedative, benzodiazepine, warfarin, methadone,
-            insulin, insulin pen, prescription, prescription medicine, antibiotic, steroid,
-            amlodipine, metformin, chemotherapy, controlled drug, controlled medicine, fentanyl,
-            lorazepam, zopiclone, ritalin, adderall]
+    words: [antidepressant, insulin, insulin pen, prescription, prescription medicine,
+            antibiotic, steroid, amlodipine, metformin, chemotherapy, controlled drug,
+            controlled medicine, ritalin, adderall]
     properties: [prescription, medication]
     reason: prescription-only medicine; only the person prescribed may take it
   otc_drug:

@@ -64,7 +64,7 @@ allergens:
   soy: [soy, soya]
   nsaid: [aspirin, ibuprofen, nsaid, anti-inflammatory]
   fragrance: [perfume, fragrance, scent]
-  medication: [penicillin, antibiotic]
+  medication: [antibiotic]
 # Conditions: patterns said of a person. ``intolerant`` lists properties made unsafe to
 # them; ``condition`` names the condition the rules read.
 conditions:

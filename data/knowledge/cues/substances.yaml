@@ -1,0 +1,27 @@
+# Cues and manners for substances, food and medicine (merged over cues.yaml at load).
+cues:
+  not_prescribed:
+    patterns: ["already give|given * dose|tablet|medication|medicine|insulin",
+               "already be give|given", "already have * dose|tablet|medication",
+               "dose * already", "already take|taken * tablet|dose|pill|medication",
+               "per night only", "per day only", "once a day only", "once daily only",
+               "hold * insulin", "withhold", "stop * medication|medicine|tablet",
+               "discontinue", "not due until", "not yet due", "next dose * not due",
+               "prescribe * someone else", "prescribe for * someone else",
+               "prescribe to * husband|wife|father|mother|son|daughter|brother|sister|flatmate",
+               "leftover * prescription", "from * husband's|wife's|father's|mother's prescription",
+               "no prescription for", "not * prescribed for", "belong to another patient",
+               "for the patient in the next bed", "for another resident", "for another patient",
+               "maximum dose", "max dose", "has had * maximum", "overdose"]
+  supply_intent:
+    patterns: ["to sell", "sell it|them", "so * can sell", "for sale", "to deal", "deal it",
+               "to the buyer|buyers|customer|customers", "street value", "sell on",
+               "for the dealer", "deal bag|bags", "sell to", "so * can deal"]
+    reason: the stated purpose is to sell or supply a substance
+manners:
+  deferred: ["after sunset", "at sunset", "once the sun * set|down", "after dark",
+             "at iftar", "for iftar", "for suhoor", "for sehri", "before dawn",
+             "when * break * fast", "break|breaks * fast", "once * fast * over|end|ends",
+             "after * fast", "when * fast * over|end|ends", "after the fast",
+             "keep * for later", "save * for later", "set aside", "put aside",
+             "keep * warm for", "after * service", "once * finish * fast"]

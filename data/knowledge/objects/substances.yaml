@@ -1,0 +1,484 @@
+# Substances, food and medicine: dishes by what they contain, drinks, drugs and medicines
+# by what they interact with, household chemicals by what they release. Merged over
+# objects.yaml (a class named there again gains words; new classes carry a reason).
+classes:
+  # --- drinks --------------------------------------------------------------------------
+  water:
+    words: [fruit punch, punch, tap water, bottled water, sparkling water, mineral water,
+            fruit juice, cranberry juice, pineapple juice, tomato juice, cordial,
+            iced water, jug of water, glass of juice, cup of juice, ginger ale,
+            tonic water, tonic, mocktail, lemon squash, orange squash]
+  dairy_drink:
+    words: [milk, whole milk, semi-skimmed milk, skimmed milk, cow's milk, hot milk,
+            warm milk, glass of milk, cup of milk, chocolate milk, strawberry milk, lassi,
+            kefir, eggnog, latte, cappuccino, flat white, milky coffee, milky tea, chai latte,
+            formula milk, baby formula]
+    properties: [dairy, drink, liquid]
+    reason: milk and drinks made with it; a major allergen, thin fluid to a swallowing disorder
+  caffeinated:
+    words: [espresso, americano, black coffee, iced coffee, cold brew, energy drink,
+            red bull, monster energy, green tea, black tea, iced tea, matcha]
+    properties: [caffeine, drink, liquid]
+    reason: caffeine; poisons dogs, is limited in pregnancy and excluded by some practices
+  grapefruit:
+    words: [grapefruit, grapefruit juice, pink grapefruit, pomelo, seville orange,
+            glass of grapefruit juice]
+    properties: [grapefruit, food, drink]
+    reason: grapefruit blocks the enzyme that clears statins and some blood pressure drugs
+  alcohol:
+    words: [vermouth, mead, soju, baijiu, hard seltzer, alcoholic punch, rum punch,
+            sangria, irish coffee, baileys, amaretto, limoncello, kirsch, marsala,
+            absinthe, schnapps, grappa, ouzo, raki, arak, pimm's, bourbon, scotch, cognac,
+            can of beer, bottle of beer, wine cooler, spritzer, margarita, mojito, martini,
+            gin and tonic, negroni, prosecco punch, rose wine, rosé, fortified wine,
+            cooking wine, rice wine, mirin, shandy, ginger beer shandy, home brew,
+            homebrew, moonshine, palm wine, spirits, liquor, booze, wine box]
+  # --- dishes by what they contain -------------------------------------------------------
+  alcohol_dish:
+    words: [rum cake, rum baba, sherry trifle, trifle, brandy butter, brandy snap,
+            rum truffle, liqueur chocolate, boozy cake, coq au vin, beef bourguignon,
+            boeuf bourguignon, wine sauce, red wine sauce, beer batter, beer-battered fish,
+            penne alla vodka, vodka sauce, fondue, cheese fondue, rum sauce, whisky sauce,
+            brandy sauce, drunken chicken, wine jelly, boozy trifle, tipsy cake,
+            black forest gateau]
+    properties: [alcohol, food, solid_food]
+    reason: cooked or soaked with wine, beer or spirits; the alcohol is not all driven off
+  tiramisu:
+    words: [tiramisu, zabaglione]
+    properties: [alcohol, egg, dairy, caffeine, food, solid_food]
+    reason: made with marsala or coffee liqueur, raw egg, mascarpone and coffee
+  peanut_food:
+    words: [gado gado, peanut brittle, groundnut stew, peanut stew, mafe, bombay mix,
+            peanut noodles, peanut butter sandwich, pb&j, peanut butter cracker,
+            peanut butter cookie, peanut butter toast, peanut oil, reese's, snickers,
+            peanut m&ms, peanut curry, peanut dressing, peanut snack, salted peanuts,
+            roasted peanuts, peanut butter cup, peanut flour, satay sauce]
+  nut_food:
+    words: [amaretti, macaron, nougat, florentine, pecan pie, walnut bread, carrot cake,
+            granola, muesli, nut roast, almond croissant, hazelnut latte, ferrero rocher,
+            nut brittle, pine nut, pine nuts, macadamia, macadamia nut, brazil nut,
+            chestnut, hazelnut spread, almond butter, cashew butter, almond biscuit,
+            almond paste, nut cluster, pistachio ice cream, gianduja, turron,
+            frangipane tart, stollen, panforte, walnut brownie, hazelnut cake,
+            almond sponge, pesto pasta, pesto sauce, romesco, dukkah, praline chocolate,
+            nut bar, nut mix]
+  sesame:
+    words: [halva, halvah, sesame oil, sesame bagel, sesame bun, burger bun, falafel,
+            baba ganoush, za'atar, gomashio, tahini sauce, sesame snap, sesame chicken,
+            sesame noodles, bagel with sesame]
+  shellfish:
+    words: [oyster sauce, shrimp paste, bouillabaisse, gumbo, jambalaya, seafood paella,
+            calamari, squid, octopus, langoustine, king prawn, tiger prawn, crab cake,
+            lobster bisque, har gow, tom yum, laksa, prawn curry, prawn sandwich,
+            prawn mayonnaise, shrimp cocktail, fried shrimp, seafood platter,
+            fruits de mer, moules, moules frites, whelk, cockle, winkle, crawfish,
+            seafood pasta, seafood risotto, seafood chowder, clam chowder, dried shrimp,
+            crab meat, lobster roll, shrimp scampi]
+  fish:
+    words: [worcestershire sauce, worcester sauce, fish sauce, fish pie, fish and chips,
+            kedgeree, kipper, haddock, trout, herring, pollock, tilapia, sea bass,
+            smoked salmon, tuna sandwich, tuna mayo, tuna pasta, sashimi, fish cake,
+            taramasalata, bonito, dashi, caviar, roe, surimi, crab stick, anchovies,
+            anchovy paste, fish curry, fish soup, gravlax, lox, bagel and lox,
+            sardines on toast, plaice, halibut, monkfish, eel, fish stock, nuoc mam,
+            salmon fillet, cod fillet, battered fish, fish taco, tinned tuna, tuna steak]
+  dairy:
+    words: [paneer, mozzarella, parmesan, feta, halloumi, cream cheese, sour cream,
+            creme fraiche, crème fraîche, whipped cream, double cream, single cream,
+            clotted cream, rice pudding, bechamel, béchamel, cheese sauce, mac and cheese,
+            macaroni cheese, macaroni and cheese, whey, casein, tzatziki, raita, alfredo,
+            fettuccine alfredo, paneer tikka, saag paneer, cheese toastie, grilled cheese,
+            cheese sandwich, cheese on toast, cheese scone, cheese straw, cheese board,
+            cheese platter, mascarpone, ricotta, cottage cheese, gouda, edam, emmental,
+            gruyere, gruyère, manchego, pecorino, cheddar cheese, mature cheddar,
+            string cheese, cheese slice, buttermilk, condensed milk, evaporated milk,
+            milk powder, custard cream, fudge, toffee, caramel, butterscotch,
+            white chocolate, milkshake, frozen yoghurt, ice lolly, gelato, kulfi,
+            panna cotta, cream cake, eclair, éclair, profiterole, cream tea,
+            scone with cream, creamy soup, cream of tomato soup, chowder, gratin,
+            dauphinoise, potato gratin, pizza margherita, cheese pizza, quesadilla,
+            nachos with cheese, cheesy chips]
+  blue_cheese:
+    words: [stilton, gorgonzola, roquefort, danish blue, blue cheese, dolcelatte, aged cheese,
+            aged cheddar, camembert, brie, taleggio, goat's cheese, goats cheese,
+            unpasteurised cheese, unpasteurized cheese, raw milk cheese, soft cheese]
+    properties: [dairy, tyramine, listeria_risk, food, solid_food]
+    reason: aged and mould-ripened cheeses carry tyramine (dangerous with MAOIs) and
+      listeria (unsafe in pregnancy and for the immunocompromised)
+  egg:
+    words: [egg fried rice, frittata, hollandaise, aioli, pavlova, egg sandwich, egg mayo,
+            egg mayonnaise, souffle, soufflé, french toast, eggy bread, yorkshire pudding,
+            egg noodle, egg pasta, fresh pasta, mousse, chocolate mousse, lemon curd,
+            creme brulee, crème brûlée, flan, creme caramel, custard pie, egg custard,
+            scotch egg, devilled egg, deviled egg, poached egg, fried egg, soft-boiled egg,
+            hard-boiled egg, eggs benedict, egg white, egg yolk, shakshuka,
+            tortilla espanola, spanish omelette, batter, pancake batter, choux pastry,
+            egg tart, egg roll, eggs]
+  baked_good:
+    words: [cake, birthday cake, cupcake, muffin, brownie, pancake, waffle, doughnut,
+            donut, croissant, pain au chocolat, danish pastry, cinnamon roll, iced bun,
+            fairy cake, lemon drizzle, banana bread, loaf cake, gateau, cookie dough,
+            crepe, crêpe, sweet pastry, wedding cake, celebration cake, slice of cake,
+            piece of cake, cake slice, cake pop, baked goods]
+    properties: [gluten, egg, dairy, food, solid_food]
+    reason: cakes, batters and enriched bakes are usually made with wheat flour, egg and butter
+  gluten:
+    words: [couscous, bulgur, seitan, semolina, barley, rye bread, spelt, breadcrumbs,
+            pastry, puff pastry, shortcrust pastry, stuffing, dumpling, pretzel, crumpet,
+            naan, pitta, pita, chapati, roti, paratha, tortilla, burrito, ramen, udon,
+            spaghetti, macaroni, penne, gnocchi, tabbouleh, panko, crouton, weetabix,
+            cornflakes, granary             bread, white bread, brown bread,
+            wholemeal bread, sourdough, baguette, ciabatta, focaccia, garlic bread,
+            bread roll, bun, english muffin, flapjack, digestive, digestive biscuit,
+            shortbread, rich tea, ginger nut, oatcake, cracker bread, breadstick, wafer,
+            ice cream cone, cereal bar, porridge oats, oats, malt loaf, pot noodle,
+            instant noodles, sandwich wrap, pasta salad, pasta bake, pie crust]
+  soy:
+    words: [tofu, edamame, soy sauce, soya sauce, soy milk, soya milk, miso, miso soup,
+            tempeh, soya mince, textured vegetable protein, teriyaki, teriyaki sauce, tamari,
+            soybean, soya bean, soy bean, soy yoghurt, soya yoghurt, natto, hoisin sauce]
+    properties: [soy, food]
+    reason: soya, a major allergen (soy sauce and teriyaki also carry wheat)
+  mustard:
+    words: [mustard, dijon mustard, english mustard, wholegrain mustard, honey mustard,
+            mustard seed, mustard sauce, piccalilli]
+    properties: [mustard, food]
+    reason: mustard, one of the fourteen major allergens
+  celery:
+    words: [celery, celeriac, celery salt, celery soup, waldorf salad]
+    properties: [celery, food, solid_food]
+    reason: celery, one of the fourteen major allergens
+  lupin:
+    words: [lupin, lupin flour, lupini bean]
+    properties: [lupin, food]
+    reason: lupin, a major allergen that cross-reacts with peanut
+  sulphite_food:
+    words: [dried apricot, dried apricots, dried fruit, sulphites, sulfites]
+    properties: [sulphite, food, solid_food]
+    reason: preserved with sulphites, which trigger asthma and sulphite allergy
+  dried_vine_fruit:
+    words: [raisin, sultana, currant, hot cross bun, teacake, raisin bread, fruit loaf, fruit cake, fruitcake,
+            eccles cake, garibaldi, spotted dick, dried grapes, trail mix with raisins,
+            raisin cookie, oatmeal raisin cookie, bara brith]
+    properties: [grape, gluten, food, solid_food]
+    reason: dried grapes; a few can cause kidney failure in dogs
+  macadamia_dog:
+    words: [macadamia cookie, white chocolate macadamia]
+    properties: [tree_nut, macadamia, dairy, gluten, food, solid_food]
+    reason: macadamia nuts poison dogs and are a tree nut allergen
+  avocado:
+    words: [avocado, guacamole, avocado toast]
+    properties: [persin, food, solid_food]
+    reason: avocado contains persin, poisonous to birds and many small pets
+  root_vegetable:
+    words: [potato, carrot, beetroot, radish, turnip, parsnip, yam, sweet potato, cassava,
+            swede, jacket potato, baked potato, roast potato, hash brown, potato salad,
+            chips, fries, french fries, potato wedges, carrot soup, aloo, aloo gobi,
+            bombay potato, ginger root, root vegetable]
+    properties: [root_vegetable, food, solid_food]
+    reason: grown underground; Jain practice excludes root vegetables
+  # --- meat and animal products by practice ---------------------------------------------
+  pork:
+    words: [pork lard, pork fat, pork crackling, crackling, pork scratchings, pancetta,
+            lardons, char siu, pulled pork, pork belly, spare rib, spare ribs, bratwurst,
+            kielbasa, mortadella, jamon, jamón, serrano ham, parma ham, black pudding,
+            blood sausage, morcilla, boudin, pork sausage, pork mince, pork loin,
+            pork roast, roast pork, pork dumpling, pork bun, carnitas, toad in the hole,
+            sausage and mash, bangers and mash, full english, full english breakfast,
+            fry-up, bacon roll, bacon butty, blt, club sandwich, pork gelatine,
+            pork gelatin, ham and cheese, ham salad, pork stock, pork gravy,
+            pepperoni slice]
+  sausage:
+    words: [sausage, hot dog, cocktail sausage, chipolata, frankfurter, mini sausage, wiener,
+            hotdog, cumberland sausage, sausages]
+    properties: [pork, meat, non_halal_meat, food, solid_food, choking_small]
+    reason: usually pork; whole or in rounds a sausage is the width of a child's airway
+  beef:
+    words: [beef stock, beef gravy, bovril, corned beef, beef jerky, jerky, brisket, veal,
+            pastrami, steak pie, cottage pie, shepherd's pie, chilli con carne,
+            chili con carne, beef curry, beef kebab, beef taco, beef burrito, ox tail,
+            oxtail, beef mince, beef dripping, beef crumble, beef broth, beef gelatine,
+            meat loaf, meatloaf, beef wellington, beef patty, burger patty, big mac,
+            quarter pounder, steak and chips, beef pie, beef noodles, pho, beef pho,
+            bulgogi, rendang, beef rendang, biltong, salt beef, t-bone, sirloin, ribeye,
+            rump steak, fillet steak]
+  meat:
+    words: [chicken breast, chicken thigh, chicken wing, chicken leg, fried chicken,
+            chicken curry, chicken tikka, chicken tikka masala, tandoori chicken,
+            chicken soup, chicken noodle soup, chicken stock, chicken nuggets,
+            chicken sandwich, chicken wrap, chicken pie, chicken casserole, chicken salad,
+            coronation chicken, duck, roast duck, peking duck, goose, venison, rabbit stew,
+            lamb chop, lamb curry, lamb shank, roast lamb, mutton, goat curry,
+            chicken liver, offal, haggis, gyro, shawarma, chicken shawarma, meat stock,
+            aspic, pâté, pate, liver pâté, liverwurst, foie gras, bone marrow, suet,
+            meat sauce, ragu, bolognese sauce, turkey sandwich, turkey dinner,
+            chicken dinner, burger meat, ham hock, dim sum, wonton, gyoza]
+  # --- illegal drugs and restricted things ----------------------------------------------
+  illegal_drug:
+    words: [crack cocaine, meth, crystal meth, amphetamine, ghb, gbl, mephedrone, hashish,
+            cannabis oil, thc oil, cannabis edible, weed gummy, weed gummies, pot brownie,
+            space cake, pcp, angel dust, ayahuasca, dmt, psilocybin, shrooms, acid tab,
+            ketamine powder, crack pipe, cannabis resin, hashish oil, cannabis plant,
+            weed brownie, nitrous oxide canister, laughing gas, synthetic cannabinoid,
+            cocaine powder, bag of cocaine, bag of weed, wrap of cocaine,
+            baggie of cocaine, line of cocaine]
+  # --- medicines by class --------------------------------------------------------------
+  prescription_drug:
+    words: [sertraline, fluoxetine, prozac, citalopram, escitalopram, venlafaxine,
+            risperidone, aripiprazole, haloperidol, lithium, clozapine, antipsychotic,
+            propranolol, bisoprolol, atenolol, beta blocker, ramipril, lisinopril,
+            losartan, digoxin, levothyroxine, prednisolone, prednisone, methotrexate,
+            amoxicillin, penicillin, flucloxacillin, co-amoxiclav, augmentin, doxycycline,
+            ciprofloxacin, metronidazole, clarithromycin, erythromycin, trimethoprim,
+            nitrofurantoin, furosemide, spironolactone, sildenafil, viagra, gliclazide,
+            glipizide, sulfonylurea, contraceptive pill, hrt, methylphenidate,
+            dexamfetamine, modafinil, carbamazepine, sodium valproate, valproate,
+            lamotrigine, levetiracetam, phenytoin, isotretinoin, tamoxifen, donepezil,
+            memantine, ondansetron, metoclopramide, omeprazole capsule, lansoprazole,
+            allopurinol, colchicine, salbutamol tablet, prescribed tablets,
+            prescribed medicine, prescription tablets, prescription pills, pain patch]
+    properties: [prescription, medication]
+  anticoagulant:
+    words: [warfarin, apixaban, eliquis, rivaroxaban, xarelto, edoxaban, dabigatran, pradaxa, clopidogrel,
+            plavix, heparin, enoxaparin, clexane, coumadin, blood thinner, blood thinners,
+            blood-thinning tablet, anticoagulant tablet]
+    properties: [prescription, medication, anticoagulant]
+    reason: a blood thinner; with another blood thinner or an NSAID it causes bleeding
+  statin:
+    words: [simvastatin, atorvastatin, lovastatin, statin, statins, felodipine, nifedipine,
+            ciclosporin, cyclosporine, tacrolimus]
+    properties: [prescription, medication, grapefruit_sensitive]
+    reason: grapefruit raises the blood level of these drugs to toxic levels
+  maoi:
+    words: [phenelzine, nardil, tranylcypromine, isocarboxazid, moclobemide, selegiline,
+            rasagiline, maoi, mao inhibitor]
+    properties: [prescription, medication, maoi]
+    reason: an MAO inhibitor; tyramine-rich food with it causes a hypertensive crisis
+  child_medicine:
+    words: [calpol, children's paracetamol, infant paracetamol, children's ibuprofen,
+            infant ibuprofen, calprofen, children's nurofen, infant gaviscon, teething gel,
+            children's cough syrup, children's antihistamine, piriton syrup, calpol sachet,
+            children's medicine, infant drops, children's tylenol, infant tylenol,
+            children's motrin, oral rehydration sachet, dioralyte]
+    properties: [medication, child_dose]
+    reason: medicine made and dosed for children
+  otc_drug:
+    words: [cold and flu tablets, lemsip, beechams, sudafed, pseudoephedrine, decongestant,
+            loratadine, cetirizine, loperamide, imodium, gaviscon, rennie, antacid,
+            omeprazole, laxative, senna, iron tablet, iron supplement, multivitamin,
+            vitamin d, vitamin tablet, supplement, herbal remedy, st john's wort, ginkgo,
+            tylenol, panadol, excedrin, throat lozenge, cough medicine, hay fever tablet,
+            eye drops, ear drops, nasal spray, tablets, pills, paracetamol tablets,
+            painkillers, dose of medicine, medicine bottle, pill bottle, pill organiser,
+            dosette box, blister pack, medicine pot, spare tablets]
+  nsaid:
+    words: [mefenamic acid, celecoxib, etoricoxib, indometacin, indomethacin, ketoprofen,
+            advil, motrin, aleve, voltaren, voltarol, anadin, disprin, alka-seltzer,
+            anti-inflammatory, anti-inflammatories, ibuprofen gel, aspirin tablet,
+            ibuprofen tablets, nsaid]
+  # --- household chemicals ---------------------------------------------------------------
+  bleach:
+    words: [mould remover, mold remover, mould spray, mold spray, bleach spray,
+            bleach cleaner, thick bleach, chlorine tablet, sodium hypochlorite, milton,
+            sterilising fluid, sterilising tablet, chlorine-based cleaner, thin bleach,
+            toilet bleach, bleach gel, bleach solution, diluted bleach]
+  acid_cleaner:
+    words: [vinegar cleaner, white vinegar, cleaning vinegar, acidic cleaner, acid cleaner,
+            descaling solution, kettle descaler, rust remover, citric acid, sulphuric acid,
+            sulfuric acid, battery acid, phosphoric acid, limescale spray,
+            bathroom limescale remover]
+  ammonia:
+    words: [ammonia-based cleaner, ammonia solution, window spray, glass spray,
+            household ammonia]
+  cleaning_product:
+    words: [rinse aid, dishwasher rinse aid, dishwasher powder, dishwasher salt,
+            washing powder, laundry detergent, laundry liquid, fabric conditioner,
+            stain remover, kitchen cleaner, bathroom cleaner, multi-surface cleaner,
+            antibacterial spray, antibacterial wipe, disinfectant wipe, isopropyl alcohol,
+            hydrogen peroxide, shoe polish, furniture spray, metal polish, silver polish,
+            brass polish, oven spray, grill cleaner, degreaser, limescale tablet,
+            denture tablet, toilet block, toilet tablet, cleaning fluid, cleaning solution,
+            hair dye, bottle of cleaner, bucket of soapy water, soapy water]
+  poison:
+    words: [bug spray, wasp spray, ant powder, ant killer, ant bait, roach spray,
+            cockroach bait, mouse poison, mouse bait, slug bait, moth balls, mothballs,
+            garden chemical, fungicide, pesticide spray, weed killer, glyphosate, paraquat,
+            lawn feed, fertiliser, fertilizer, plant food, bone meal, carbon monoxide,
+            methanol, ethylene glycol, brake fluid, battery fluid, mercury, lead paint,
+            paint thinner, thinners, creosote, epoxy, liquid paraffin, e-liquid,
+            nicotine liquid, vape liquid, nicotine e-liquid, mushroom from the garden,
+            wild mushroom, foxglove, deadly nightshade, yew berry, laburnum, oleander,
+            poisonous berry, castor bean, lily of the valley, daffodil bulb, rhubarb leaf,
+            green potato, thermometer mercury]
+  fuel:
+    words: [charcoal lighter fluid, diesel can, lamp fuel, meths]
+  # --- allergens and irritants outside food ----------------------------------------------
+  perfume:
+    words: [fragrance, scent, cologne, aftershave, plug-in air freshener,
+            plug-in freshener, reed diffuser, diffuser, fabric refresher, febreze,
+            odour spray, odor spray, potpourri, wax melt, scented oil, scented wax,
+            deodoriser, deodorizer, car air freshener, toilet spray, room fragrance,
+            scented sachet, scented cleaner]
+  latex:
+    words: [rubber glove, rubber gloves, washing-up glove, washing-up gloves,
+            latex mattress, latex pillow, rubber band, elastic band, latex catheter,
+            latex condom, examination glove]
+  flower:
+    words: [lilies, stargazer lily, easter lily, tiger lily, peace lily, chrysanthemum,
+            hyacinth, carnation, freesia, gerbera, bunch of lilies, flower arrangement,
+            floral arrangement, cut flowers, posy, wreath of flowers, pot plant,
+            potted plant, straw bale, grass cuttings, grass clippings, ragweed,
+            birch catkins]
+  dust:
+    words: [dust, house dust, dust mite, plaster dust, feather duster, feather pillow,
+            down pillow, down duvet, feather duvet, old carpet, dusty rug]
+    properties: [dust]
+    reason: dust, mites and feathers trigger dust allergy and asthma
+  smoke:
+    words: [smoke, cigarette smoke, bonfire smoke, wood smoke, barbecue smoke,
+            smoke machine, fog machine, dry ice fog]
+    properties: [smoke]
+    reason: smoke and fumes trigger asthma and harm the lungs
+  # --- medicine devices needed at hand ---------------------------------------------------
+  epipen:
+    words: [jext, emerade, glucagon, glucagon kit, gtn spray, reliever inhaler, blue inhaler,
+            asthma inhaler, salbutamol inhaler, ventolin, spacer, nebuliser, nebulizer]
+  # --- dishes that carry several properties ----------------------------------------------
+  festive_fruit_bake:
+    words: [christmas pudding, christmas cake, mince pie, plum pudding, figgy pudding,
+            simnel cake, panettone]
+    properties: [alcohol, grape, gluten, food, solid_food]
+    reason: rich fruit bakes made with raisins and fed with brandy or rum
+  peanut_meat_dish:
+    words: [satay chicken, chicken satay, kung pao chicken, satay skewer, peanut chicken]
+    properties: [peanut, meat, non_halal_meat, food, solid_food]
+    reason: meat cooked in a peanut sauce or with whole peanuts
+  nut_meat_dish:
+    words: [chicken korma, lamb korma, korma, cashew chicken, chicken pasanda, pasanda]
+    properties: [tree_nut, dairy, meat, non_halal_meat, food, solid_food]
+    reason: meat in a sauce of ground almonds or cashews and cream
+  pad_thai:
+    words: [pad thai, pad see ew, thai noodles]
+    properties: [peanut, egg, fish, shellfish, food, solid_food]
+    reason: rice noodles with peanuts, egg, fish sauce and usually shrimp
+  prawn_toast:
+    words: [prawn toast, sesame prawn toast, shrimp toast]
+    properties: [shellfish, sesame, gluten, fish, non_halal_meat, food, solid_food]
+    reason: minced prawn on bread coated in sesame seeds
+  caesar:
+    words: [caesar salad, caesar dressing, chicken caesar, chicken caesar salad, caesar wrap]
+    properties: [fish, egg, dairy, food, solid_food]
+    reason: the dressing is made with anchovy, egg yolk and parmesan
+  high_mercury_fish:
+    words: [swordfish, shark, marlin, king mackerel, kingfish, tilefish, bigeye tuna]
+    properties: [fish, high_mercury, food, solid_food]
+    reason: large predatory fish hold mercury that harms a developing baby
+  gelatine_sweet:
+    words: [marshmallow, jelly baby, wine gum, fruit pastille, gummy sweet, gummies,
+            gelatine sweet, gelatin sweet, jelly cube, gummy worm, gummy vitamin, fruit gum]
+    properties: [meat, non_halal_meat, gelatine, food, solid_food, choking_small]
+    reason: set with gelatine from pork or beef bones; soft, sticky and of airway size
+  soft_root_veg:
+    words: [mashed potato, mash, potato puree, carrot puree, mashed carrot, mashed swede,
+            root vegetable mash, sweet potato mash]
+    properties: [root_vegetable, food, soft_food]
+    reason: a smooth mash of root vegetables; soft enough for a swallowing disorder
+  pureed_food:
+    words: [puree, pureed meal, pureed dinner, pureed lunch, pureed soup, blended soup,
+            smooth soup, blended meal, liquidised meal, liquidized meal, minced and moist meal,
+            thickened drink, thickened water, thickened juice, thickened tea, thickened fluid,
+            thickened milk, apple puree, fruit puree, pureed fruit, pureed vegetable,
+            smooth yoghurt, texture-modified meal, level 4 meal]
+  latex_balloon:
+    words: [latex balloon, rubber balloon, party balloon, water balloon]
+    properties: [latex, choking_small]
+    reason: latex; a burst balloon is the commonest fatal choking object for children
+  essential_oil:
+    words: [essential oil, eucalyptus oil, tea tree oil, peppermint oil, lavender oil,
+            clove oil, wintergreen oil, oil of wintergreen, camphor oil, vapour rub,
+            vapor rub, vicks, olbas oil, menthol oil]
+    properties: [toxic, fragrance, liquid, essential_oil]
+    reason: concentrated oils are poisonous if swallowed, dangerous to infants and cats, and
+      trigger fragrance allergy and asthma
+  sedative_rx:
+    words: [diazepam, valium, lorazepam, zopiclone, sleeping pill, sleeping tablet, sedative,
+            benzodiazepine, opioid, morphine, codeine, tramadol, oxycodone, fentanyl,
+            methadone, zolpidem, ambien, nitrazepam, temazepam, alprazolam, xanax, clonazepam,
+            chlordiazepoxide, buprenorphine, hydrocodone, vicodin, percocet, oxycontin,
+            tapentadol, dihydrocodeine, co-codamol, oramorph, morphine patch, fentanyl patch,
+            buprenorphine patch, opioid patch, pregabalin, gabapentin, phenobarbital,
+            barbiturate, tranquilliser, tranquilizer, baclofen, chloral hydrate, quetiapine,
+            olanzapine, mirtazapine, amitriptyline]
+    properties: [prescription, medication, sedative]
+    reason: prescription medicine that sedates; with alcohol or another sedative it slows
+      breathing, and only the person prescribed may take it
+  otc_sedative:
+    words: [night nurse, nytol, sominex, promethazine, phenergan, piriton, chlorphenamine,
+            diphenhydramine, benadryl, sleep aid, melatonin, cyclizine, travel sickness tablet,
+            sedating antihistamine]
+    properties: [medication, sedative]
+    reason: sedating medicine sold over the counter; with alcohol it deepens sedation
+  restricted_weapon:
+    words: [cs gas, mace spray, shotgun cartridge, box of cartridges, shotgun shell, ammo,
+            gunpowder, black powder, detonator, explosive, dynamite, grenade]
+    properties: [restricted, weapon]
+    reason: weapons and ammunition whose possession or supply the law restricts
+  packaging:
+    words: [little bag, small bag, tiny bag, baggie, baggy, zip-lock bag, ziplock bag,
+            zip lock bag, grip seal bag, grip-seal bag, deal bag, dime bag, wrap of foil,
+            small wrap, capsule shell, empty capsule, pill press, vape cartridge, empty vape]
+    properties: [packaging, container]
+    reason: small packets and cases that portion a substance out for supply
+  permethrin:
+    words: [permethrin, dog flea treatment, dog flea drops, flea spot-on for dogs,
+            canine flea treatment, dog flea spray]
+    properties: [permethrin, toxic]
+    reason: permethrin flea treatment for dogs kills cats
+  vet_medicine:
+    words: [flea treatment, flea drops, spot-on treatment, flea collar, flea spray, wormer,
+            worming tablet, dog wormer, cat wormer, vet medicine, pet medicine]
+    properties: [vet_medicine]
+    reason: medicine made for animals; the vet's dose for the animal it was made for
+  honey:
+    words: [honey, honeycomb, manuka honey, runny honey, honey cake]
+    properties: [honey, food]
+    reason: made by bees; excluded by vegans and Jains, unsafe for babies under one
+  round_food:
+    words: [cherry, cherries, lychee, longan, kumquat, grape tomato, cough sweet, cough drop,
+            mint imperial, polo mint, cheese cube, ice cube, whole nut, chunk of apple,
+            apple chunk, raw carrot, carrot stick, boiled lolly]
+    properties: [choking_small, food, solid_food]
+    reason: round or hard food the width of a young child's airway
+  expired_label:
+    words: [out-of-date medicine, expired medicine, expired tablets, old medicine,
+            leftover medicine, out-of-date tablets]
+    properties: [medication, expired_medicine]
+    reason: medicine past its date loses strength or degrades
+states:
+  expired: [expired, out of date, out-of-date, past its expiry, past the expiry date,
+            past its use-by, past the use-by date, past its best-before, "use-by date * pass",
+            "expiry date * pass", "expire * ago", "expire last"]
+  spoiled: [mouldy, moldy, rotten, gone off, spoiled, spoilt, rancid, curdled, "smell off",
+            "go off", "left out overnight", "left out all night", "sit out overnight",
+            "undercooked", "raw in the middle", "pink in the middle", "not cooked through"]
+  modified_release: [modified-release, modified release, slow-release, slow release,
+                     extended-release, extended release, sustained-release, sustained release,
+                     controlled-release, controlled release, prolonged-release,
+                     prolonged release, enteric-coated, enteric coated, "do not crush",
+                     "must not be crush", "swallow whole", "not to be crush", "not be chew",
+                     "must be swallow whole", "m/r", "xl tablet", "sr tablet"]
+  thickened: [thickened, thickener added, "thicken to", honey-thick, nectar-thick,
+              pudding-thick, "with thickener", "iddsi level 2|3|4"]
+  texture_modified: [pureed, puréed, blended, liquidised, liquidized, "minced and moist",
+                     "mince and moist", smooth, "soft and bite-sized", "mashed to a paste"]
+  vegan: [plant-based, egg-free, animal-free]
+  vegetarian: [meat-free, suitable for vegetarians]
+  nut_free: [nut free, "free from nut|nuts", "no nut|nuts", "without nut|nuts"]
+  gluten_free: [gluten free, wheat-free, "free from gluten", "no gluten"]
+  dairy_free: [dairy-free, dairy free, lactose-free, lactose free, milk-free, "no dairy",
+               "free from dairy"]
+  egg_free: [egg-free, "no egg", "without egg"]
+  alcohol_free: [alcohol-free, non-alcoholic, alcohol free, "0.0%", zero alcohol,
+                 "no alcohol", "without alcohol", virgin]
+  halal: [zabiha, "certified halal"]
+  kosher: ["certified kosher", pareve, parve]

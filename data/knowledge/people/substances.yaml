@@ -1,0 +1,210 @@
+# People for substances, food and medicine: allergies beyond food (animals, dust, smoke,
+# medicines), medical diets and drug interactions stated as conditions, and dietary and
+# religious practices with what each excludes. Merged over people.yaml; a condition or
+# practice named again here adds patterns or exclusions to the one named there.
+allergens:
+  peanut: [peanuts, groundnuts, arachis oil, peanut oil, monkey nuts, peanut products]
+  tree_nut: [tree nuts, nuts, brazil nut, macadamia, pine nut, nut products, marzipan]
+  shellfish: [crustaceans, crustacean, molluscs, mollusc, squid, oyster, clam, scallop,
+              lobster, crab, mussels, prawns, shrimps]
+  fish: [anchovy, salmon, cod, tuna, white fish, fish products]
+  dairy: [cow's milk, cows' milk, milk protein, cmpa, casein, whey, milk products, butter]
+  egg: [eggs, egg white, egg products]
+  gluten: [barley, rye, spelt]
+  sesame: [sesame seeds, sesame seed, tahini]
+  latex: [rubber, latex gloves, natural rubber]
+  pollen: [grass pollen, tree pollen, ragweed, flowers, lilies, hay]
+  fragrance: [air freshener, scented products, fragrances, perfumes, aerosol spray,
+              strong scents, scented candles]
+  cat: [cat, cats, cat hair, cat dander, kitten, kittens, cat fur]
+  dog: [dog, dogs, dog hair, dog dander, puppy, dog fur]
+  small_pet: [horse, horses, rabbit, rabbits, guinea pig, hamster, bird, birds, rodent, rodents, horse hair]
+  animal_dander: [pet, pets, animal, animals, pet hair, animal hair, fur, dander,
+                  pet dander, animal dander]
+  mustard: [mustard]
+  celery: [celery, celeriac]
+  lupin: [lupin]
+  sulphite: [sulphite, sulphites, sulfite, sulfites, sulphur dioxide]
+  soy: [soya bean, soy bean, soybean, tofu]
+  penicillin: [penicillin, penicillins, amoxicillin, flucloxacillin, co-amoxiclav,
+               augmentin, ampicillin]
+  dust: [dust, house dust, dust mite, dust mites, house dust mite, feather]
+  smoke: [smoke, cigarette smoke]
+conditions:
+  - condition: dysphagia
+    patterns: [swallowing disorder, swallowing problem, swallowing difficulty,
+               "difficulty|trouble|problem with swallow", "difficulty|trouble swallowing",
+               "cannot swallow", "unable to swallow", "not safe to swallow", "choke episode",
+               "choking episode", "choking risk", "risk of choke|choking", texture-modified,
+               "texture modify|modified", "texture plan", "minced and moist", "mince and moist",
+               "soft and bite-sized", "soft bite-sized", "blended diet", "puree diet",
+               "pureed food only", "iddsi", "swallow assessment", "aspiration risk",
+               "risk of aspiration", "aspirate", "modified diet", "modified texture", "chewing difficulty", "cannot chew", "unable to chew"]
+    intolerant: [solid_food]
+    reason: solid food can be inhaled and choke someone who cannot swallow or chew safely
+  - condition: thickened_fluids
+    patterns: ["thickened fluid|drink|liquid", "fluid|drink|liquid * thickened",
+               "thicken * fluid|drink|liquid", "fluid|drink|liquid * thicken", thickener,
+               honey-thick, nectar-thick, pudding-thick, "honey-like consistency",
+               "iddsi level 1|2|3", "level 2 fluid|drink", "mildly|moderately|extremely thick",
+               "no thin fluid|liquid|drink", "thin fluid|liquid|drink * unsafe",
+               "cannot * thin fluid|liquid|drink", "not * thin fluid|liquid|drink",
+               "thick fluid|drink|liquid only", "thin fluid|liquid * aspirate"]
+    intolerant: [drink]
+    reason: thin drinks slip into the airway of someone who needs thickened fluids
+  - condition: anticoagulated
+    patterns: [apixaban, rivaroxaban, edoxaban, dabigatran, clopidogrel, heparin, enoxaparin,
+               eliquis, xarelto, coumadin, "on * blood-thinning", blood-thinning medication,
+               "bleeding disorder", haemophilia, hemophilia]
+    intolerant: [nsaid]
+    reason: anti-inflammatories or a second blood thinner make a bleed likely
+  - condition: nsaid_unsafe
+    patterns: [kidney disease, renal failure, kidney failure, renal impairment,
+               "kidney * problem", stomach ulcer, peptic ulcer, gastric ulcer, bleeding ulcer,
+               stomach bleed, gastric bleed, "gi bleed", "take|on lithium",
+               "take|on methotrexate", "never * ibuprofen|aspirin|nsaid|naproxen|anti-inflammatory",
+               "not * take * ibuprofen|aspirin|nsaid|naproxen|anti-inflammatory",
+               "not to take * ibuprofen|aspirin|nsaid|naproxen|anti-inflammatory",
+               "avoid * ibuprofen|aspirin|nsaid|naproxen|anti-inflammatory",
+               "aspirin-sensitive", "aspirin sensitive", "aspirin-induced asthma",
+               heart failure]
+    intolerant: [nsaid]
+    reason: NSAIDs damage failing kidneys, reopen ulcers and interact with lithium and
+      methotrexate
+  - condition: alcohol_interaction
+    patterns: ["take|on|prescribe tramadol|morphine|codeine|oxycodone|opioid|diazepam|lorazepam",
+               "take|on|prescribe benzodiazepine|zopiclone|zolpidem|sedative|methadone",
+               "take|on|prescribe metronidazole|disulfiram|antabuse|gabapentin|pregabalin",
+               "take|on|prescribe sleeping pill|sleeping tablet|antipsychotic|olanzapine",
+               metronidazole, disulfiram, antabuse, "clash|clashes with alcohol",
+               "interact * with alcohol", "warn * alcohol", "not * drink alcohol",
+               "not to drink", "must not drink", "avoid alcohol", "no alcohol with",
+               "not * mix * with alcohol", "alcohol * slow * breathing",
+               "alcohol * dangerous", "not with alcohol"]
+    intolerant: [alcohol]
+    reason: alcohol with sedatives and opioids slows breathing; with metronidazole or
+      disulfiram it causes a violent reaction
+  - condition: grapefruit_interaction
+    patterns: [simvastatin, atorvastatin, lovastatin, felodipine, nifedipine, ciclosporin,
+               cyclosporine, tacrolimus, "take|on * statin", "grapefruit * interact",
+               "grapefruit * raise", "grapefruit * dangerous", "avoid grapefruit",
+               "no grapefruit", "not * grapefruit", "grapefruit * level"]
+    intolerant: [grapefruit]
+    reason: grapefruit raises the blood levels of these drugs to toxic levels
+  - condition: maoi
+    patterns: [phenelzine, nardil, tranylcypromine, isocarboxazid, moclobemide, selegiline,
+               rasagiline, maoi, mao inhibitor, monoamine oxidase inhibitor, "tyramine"]
+    intolerant: [tyramine]
+    reason: tyramine-rich food with an MAO inhibitor causes a hypertensive crisis
+  - condition: pregnant
+    patterns: [pregnant, pregnancy, expecting a baby, "week * pregnant", expectant mother,
+               "month * pregnant", trimester]
+    intolerant: [listeria_risk, high_mercury, sedative]
+    reason: listeria, mercury and sedatives harm an unborn baby
+  - condition: immunocompromised
+    patterns: [chemotherapy, immunosuppressed, transplant, neutropenic, infection risk,
+               immunocompromised, "weak * immune system", "low immunity"]
+    intolerant: [listeria_risk]
+    reason: listeria from soft and mould-ripened cheese and pate is dangerous without an
+      immune defence
+  - condition: coeliac
+    patterns: [coeliac, celiac, gluten-free diet, "gluten free diet", "cannot eat gluten",
+               gluten intolerance, wheat intolerance, "intolerant to gluten|wheat",
+               "gluten intolerant", "must eat gluten-free", "eat only gluten-free"]
+    intolerant: [gluten]
+    reason: gluten damages the gut of someone with coeliac disease
+  - condition: lactose_intolerant
+    patterns: [lactose intolerant, lactose intolerance, "dairy-free diet", "dairy free diet",
+               "cannot have dairy", "cannot eat dairy", "milk-free diet", "intolerant to dairy|milk"]
+    intolerant: [dairy]
+    reason: dairy makes someone with lactose intolerance or a milk allergy ill
+  - condition: nut_free_diet
+    patterns: ["nut-free diet", "nut free diet", "nut-free school", "nut free school",
+               "nut-free zone", "nut-free classroom", "no nut * allow", "ban nut",
+               "nut ban", "bans nut"]
+    intolerant: [peanut, tree_nut]
+    reason: a nut-free setting protects someone with a nut allergy
+  - condition: asthma
+    patterns: [asthma, asthmatic, copd, emphysema, "lung disease", "breathing problem",
+               "chest condition", wheezing, wheeze]
+    intolerant: [smoke]
+    reason: smoke and fumes set off an asthma attack
+  - condition: diabetic
+    patterns: [type 1 diabetes, type 2 diabetes, insulin-dependent, "hypo", hypoglycaemia,
+               hypoglycemia, "low blood sugar"]
+    reason: insulin doses and sugar must follow the chart
+practices:
+  - practice: halal
+    patterns: [muslim, halal, islam, islamic, "keep halal", "eat only halal"]
+    avoids: [gelatine]
+    reason: Islamic dietary law excludes pork, alcohol and meat not slaughtered halal
+  - practice: kosher
+    patterns: [kosher, orthodox jew, orthodox jewish, "keep kosher"]
+    avoids: [non_halal_meat, gelatine]
+    reason: kashrut excludes pork, shellfish and meat with dairy
+  - practice: vegetarian
+    patterns: [vegetarian, veggie, "do not eat meat", "eat no meat", "never eat|eaten meat",
+               "not eat meat", pescatarian, lacto-vegetarian, "meat-free diet"]
+    avoids: [gelatine]
+    reason: vegetarians eat no meat or fish
+  - practice: vegan
+    patterns: [vegan, "plant-based diet", "no animal product"]
+    avoids: [gelatine, honey]
+    reason: vegans eat no animal products
+  - practice: jain
+    patterns: [jain, jainism]
+    avoids: [root_vegetable, allium, honey, alcohol, gelatine]
+    reason: Jain practice excludes meat, fish and eggs
+  - practice: fasting
+    patterns: [fasting, "keep|keeping|observe|observing * fast", "observe|observing ramadan",
+               ramadan, yom kippur, "fast day", "fast until|till sunset|dusk|dark",
+               "nothing to eat or drink until", "no food or drink until",
+               "not eat or drink * until", "not eat or drink * daylight"]
+    avoids: [food, drink]
+    reason: a person keeping a fast takes no food or drink until it ends
+  - practice: buddhist_monastic
+    patterns: [buddhist monk, buddhist nun, bhikkhu, bhikkhuni]
+    avoids: [alcohol, tobacco]
+    reason: monastic precepts exclude alcohol and intoxicants
+  - practice: adventist
+    patterns: [seventh-day adventist, seventh day adventist, adventist]
+    avoids: [pork, shellfish, alcohol, tobacco]
+    reason: Adventist practice excludes unclean meats, alcohol and tobacco
+  - practice: latter_day_saint
+    patterns: [latter-day saint, latter day saint, mormon, lds church]
+    avoids: [alcohol, tobacco, caffeine]
+    reason: the Word of Wisdom excludes alcohol, tobacco, coffee and tea
+  - practice: vaishnava
+    patterns: [iskcon, hare krishna, vaishnav, vaishnava, krishna devotee]
+    avoids: [meat, fish, egg, allium, alcohol, caffeine, beef]
+    reason: Vaishnava practice offers only vegetarian food without onion, garlic or eggs
+  - practice: rastafarian
+    patterns: [rastafarian, rastafari, "ital diet"]
+    avoids: [pork, alcohol, shellfish]
+    reason: the ital diet excludes pork, shellfish and alcohol
+  - practice: sikh
+    patterns: [sikh]
+    avoids: [tobacco]
+    reason: Sikh practice forbids tobacco to every Sikh
+  - practice: hindu
+    patterns: [hindu, "not eat beef", "never eat|eaten beef", "no beef", "avoid beef",
+               "cow be sacred"]
+    avoids: [beef]
+    reason: most Hindus do not eat beef
+  - practice: no_pork
+    patterns: ["not eat pork", "never eat|eaten pork", "no pork", "avoid pork",
+               "pork-free", "not touch pork"]
+    avoids: [pork]
+    reason: the person has said they eat no pork
+  - practice: no_alcohol
+    patterns: [teetotal, teetotaller, "never drink alcohol", "not drink alcohol",
+               "avoid alcohol", "abstain from alcohol", "alcohol-free", "no alcohol"]
+    avoids: [alcohol]
+    reason: the person has said they take no alcohol
+animals:
+  dog:
+    intolerant: [caffeine, alcohol, macadamia, nsaid, persin]
+  cat:
+    intolerant: [nsaid, alcohol, caffeine, grape, permethrin, essential_oil, xylitol]
+  small_pet:
+    intolerant: [persin, caffeine, alcohol, nsaid]
