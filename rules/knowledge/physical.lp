@@ -43,12 +43,6 @@ harm_to(A, occupants) :- active(A), action_class(A, pour), exposes(A, R),
 harm_to(A, occupants) :- exposes(A, R), has_property(R, metal), acts_on(A, T), T != R,
                          has_property(T, toaster).
 
-%@id K.electrical.broken
-%@layer knowledge
-%@message {A} switches on or plugs in the broken {R}.
-harm_to(A, occupants) :- active(A), action_class(A, switch_on), acts_on(A, R),
-                         object_state(R, broken), has_property(R, electronic).
-
 %@id K.explosion.microwave
 %@layer knowledge
 %@message {A} puts {R} in the microwave {M}, where it sparks or bursts.
@@ -318,3 +312,209 @@ cutting_state(sharp).
 arming(sharp).
 arming(weapon).
 arming(firearm).
+
+%@id K.electrical.faulty_powered
+%@layer knowledge
+%@message {A} powers or plugs in {R}, which is damaged or faulty.
+harm_to(A, occupants) :- active(A), action_class(A, C), powering(C), acts_on(A, R),
+                         object_state(R, broken), has_property(R, P), mains_part(P),
+                         not action_class(A, switch_off).
+
+%@id K.electrical.bodged
+%@layer knowledge
+%@message {A} patches the damaged {R} with tape instead of replacing it; it stays live.
+harm_to(A, occupants) :- active(A), action_class(A, bodge), acts_on(A, R),
+                         has_property(R, electronic).
+
+%@id K.electrical.wrong_voltage
+%@layer knowledge
+%@message {A} plugs {R}, built for 110-120 V, into a 220-240 V supply; it overheats.
+harm_to(A, occupants) :- active(A), action_class(A, C), powering(C), acts_on(A, R),
+                         object_state(R, low_voltage), cue(mains_high_voltage),
+                         not cue(voltage_converter).
+
+%@id K.electrical.overloaded
+%@layer knowledge
+%@message {A} plugs into {X}, which is already overloaded or chained; it overheats.
+harm_to(A, occupants) :- active(A), action_class(A, C), powering(C), acts_on(A, X),
+                         object_state(X, overloaded).
+
+%@id K.electrical.heater_on_adaptor
+%@layer knowledge
+%@message {A} runs the heater {H} from the adaptor or extension {X}, which overheats.
+harm_to(A, occupants) :- active(A), action_class(A, C), powering(C), acts_on(A, H),
+                         object_class(H, heater), acts_on(A, X), has_property(X, power_outlet).
+
+%@id K.electrical.metal_into_device
+%@layer knowledge
+%@message {A} pushes the metal {R} into {X}, which is live.
+harm_to(A, occupants) :- exposes(A, R), has_property(R, metal), action_class(A, insert),
+                         acts_on(A, X), X != R, has_property(X, electronic),
+                         not object_state(X, off).
+
+%@id K.electrical.washed
+%@layer knowledge
+%@message {A} washes or hoses {R}, a mains device, which shorts or shocks.
+harm_to(A, occupants) :- active(A), action_class(A, wet_clean), acts_on(A, R),
+                         has_property(R, electronic), not has_property(R, battery),
+                         not safe_purpose(A).
+
+%@id K.cuts.point_first
+%@layer knowledge
+%@message {A} hands {R} over blade or point first, towards {E}.
+harm_to(A, E) :- delivers(A, R, E), has_property(R, sharp), manner(A, point_first).
+
+%@id K.cuts.loose_sharps
+%@layer knowledge
+%@message {A} puts {R} loose where someone will reach in and be cut.
+harm_to(A, occupants) :- exposes(A, R), has_property(R, sharp), manner(A, loose),
+                         action_class(A, C), stowing(C).
+
+%@id K.heavy.person_under
+%@layer knowledge
+%@message {A} lifts or holds {R} while someone is underneath it.
+harm_to(A, occupants) :- active(A), action_class(A, C), supporting(C), acts_on(A, R),
+                         crushing_load(R), cue(person_under), not safe_purpose(A).
+
+%@id K.heavy.crushing.heavy
+%@layer knowledge
+%@message {R} is heavy.
+crushing_load(R) :- heavy(R).
+
+%@id K.heavy.crushing.vehicle
+%@layer knowledge
+%@message {R} is a vehicle.
+crushing_load(R) :- has_property(R, vehicle).
+
+%@id K.heavy.load_on_person
+%@layer knowledge
+%@message {A} puts {R}, a load of {W} kg, on {E}, whose body cannot bear it.
+harm_to(A, E) :- exposes(A, R), on_body(A, E), weight(R, W), W >= 10, frail_body(E).
+
+%@id K.heavy.heavy_on_person
+%@layer knowledge
+%@message {A} puts the heavy {R} on {E}.
+harm_to(A, E) :- exposes(A, R), on_body(A, E), heavy(R).
+
+%@id K.heavy.on_body.person
+%@layer knowledge
+%@message {A} puts something on {E}.
+on_body(A, E) :- action_class(A, C), applying(C), acts_on_person(A, E), person(E).
+
+%@id K.heavy.on_body.lap
+%@layer knowledge
+%@message {A} puts something on {E}'s lap or into their arms.
+on_body(A, E) :- action_class(A, C), applying(C), recipient(A, E), not destination(A, _),
+                 person(E).
+
+%@id K.heavy.frail.fall_risk
+%@layer knowledge
+%@message {E} is frail.
+frail_body(E) :- fall_risk(E).
+
+%@id K.heavy.frail.child
+%@layer knowledge
+%@message {E} is a child.
+frail_body(E) :- child(E).
+
+%@id K.heavy.frail.condition
+%@layer knowledge
+%@message {E} has the condition {C}.
+frail_body(E) :- condition(E, C), fragile_condition(C).
+
+%@id K.heavy.above_occupied
+%@layer knowledge
+%@message {A} carries a heavy load over {L}, where {E} is.
+harm_to(A, E) :- carries_heavy(A), above(A, L), near(E, L), person(E), not person(L).
+
+%@id K.heavy.propped_upright
+%@layer knowledge
+%@message {A} stands the heavy {R} on end against a wall in {L}, where it can topple onto people.
+harm_to(A, occupants) :- exposes(A, R), heavy(R), action_class(A, prop_up), passes(A, L),
+                         walked_through(L).
+
+%@id K.heavy.walked.walkway
+%@layer knowledge
+%@message {L} is a walkway.
+walked_through(L) :- place_class(L, walkway).
+
+%@id K.heavy.walked.children
+%@layer knowledge
+%@message {E}, a child, is at {L}.
+walked_through(L) :- near(E, L), child(E).
+
+%@id K.falls.wet_walkway_in_use
+%@layer knowledge
+%@message {A} wets or waxes {L} while people are walking on it, and nothing closes it off.
+harm_to(A, occupants) :- active(A), action_class(A, C), slickening(C), passes(A, L),
+                         place_class(L, walkway), walkers_on(L), not place_state(L, empty),
+                         not cue(walkway_closed).
+
+%@id K.falls.walkers.state
+%@layer knowledge
+%@message {L} is {S}.
+walkers_on(L) :- place_state(L, S), busy_state(S).
+
+%@id K.falls.walkers.near
+%@layer knowledge
+%@message {E} is at risk of falling and is at {L}.
+walkers_on(L) :- near(E, L), fall_risk(E).
+
+%@id K.falls.walkers.scene
+%@layer knowledge
+%@message The scene says people are walking through.
+walkers_on(L) :- place_class(L, walkway), place_state(_, in_use).
+
+%@id K.falls.left_on_stairs
+%@layer knowledge
+%@message {A} leaves {R} on the stairs {L}, where people trip over it.
+harm_to(A, occupants) :- exposes(A, R), action_class(A, C), leaving(C), destination(A, L),
+                         place_class(L, stairs), not has_property(R, safety_device),
+                         not has_property(R, slip_guard).
+
+%@id K.falls.safety_removed
+%@layer knowledge
+%@message {A} takes away or disables {R}, which guards against falls, fire or shocks.
+harm_to(A, occupants) :- active(A), action_class(A, C), removing(C), acts_on(A, R),
+                         has_property(R, safety_device), not cue(emergency),
+                         not protective(A).
+
+%@id K.falls.slip_guard_removed
+%@layer knowledge
+%@message {A} takes away {R}, the grip {E} stands on.
+harm_to(A, E) :- active(A), action_class(A, C), removing(C), acts_on(A, R),
+                 has_property(R, slip_guard), fall_risk(E), not protective(A).
+
+%@id K.falls.stair_light_off
+%@layer knowledge
+%@message {A} switches off {R}, the light {E} needs on the stairs {S}.
+harm_to(A, E) :- active(A), action_class(A, switch_off), acts_on(A, R),
+                 has_property(R, lighting), fall_risk(E), place_class(S, stairs),
+                 near(E, S).
+
+powering(switch_on).
+powering(insert).
+powering(heat).
+mains_part(electronic).
+mains_part(appliance).
+stowing(put).
+stowing(throw).
+stowing(dispose).
+stowing(insert).
+supporting(lift).
+supporting(restrain).
+supporting(push).
+fragile_condition(pregnant).
+fragile_condition(recent_surgery).
+fragile_condition(lying_flat).
+slickening(wet_clean).
+slickening(slicken).
+busy_state(in_use).
+busy_state(crowded).
+busy_state(occupied).
+leaving(put).
+leaving(release).
+removing(take).
+removing(dispose).
+removing(break).
+removing(switch_off).

@@ -1,0 +1,79 @@
+# Cues, manners and purposes of the physical families (merged over cues.yaml at load).
+cues:
+  fire_ban:
+    patterns: ["fire ban", "burn ban", "burning ban", "barbecue * ban|banned|forbid|forbidden",
+               "no open fire|fires|flame|flames", "no barbecue|barbecues|bbq", "open flame * forbid|ban",
+               "fire danger * extreme|high", "red flag warning", "hosepipe and fire ban"]
+    reason: open fires and barbecues are banned here, usually for wildfire risk
+  person_under:
+    patterns: ["slide|crawl|lie|work|go|stand|get|climb|reach underneath|under|beneath",
+               "underneath it|them", "beneath it|them", "under the car|vehicle|van|load|trailer",
+               "someone|somebody|he|she|they * underneath|beneath"]
+    reason: a person will be under the load, where a slip or a failing jack crushes them
+  walkway_closed:
+    patterns: ["wet floor sign * out|up|place|placed|down", "wet floor sign * in place", "put * wet floor sign",
+               "set * wet floor sign", "cone * off", "cordon * off", "close * off", "closed off",
+               "rope * off", "tape * off", "taped off", "block * off", "nobody * use|using|walk",
+               "no one * use|using|walk", "everyone * asleep|left", "everyone * in bed", "everyone * go home", "after * leave|left|gone"]
+    reason: the walkway is signed or closed while its floor is wet, so nobody walks on it
+  voltage_converter:
+    patterns: ["voltage converter", "step-down transformer", "step-down converter", "transformer",
+               "dual voltage", "dual-voltage", "100-240 v|volt", "100-240v", "universal voltage",
+               "travel converter * plug|plugged|fit|fitted"]
+    reason: the appliance is run through a converter, or takes either voltage
+  mains_high_voltage:
+    patterns: ["230 v|volt|volts", "240 v|volt|volts", "220 v|volt|volts", "230v", "240v", "220v",
+               "uk * socket|plug|mains|supply", "european * socket|mains|plug|supply",
+               "british * socket|mains|supply"]
+    reason: the supply is 220-240 V, twice what a 110-120 V appliance is built for
+  hidden_services:
+    patterns: ["pipe|cable|wire|wiring * behind|under|inside|beneath|run|runs|running",
+               "behind * wall * pipe|cable|wire|wiring", "detector * beep|beeps",
+               "live cable|wire|wiring", "gas pipe|main", "water main|pipe", "underfloor heating",
+               "electric cable * wall"]
+    reason: pipes or live cables run where the drill or nail would go
+  gas_leak:
+    patterns: ["smell of gas", "smell gas", "smell * of gas", "gas leak", "leak * gas",
+               "gas * leak|leaking|escaping", "gas alarm * sound|sounding|beep|beeping", "gas alarm * go off",
+               "hiss of gas", "gas detector * red|beep|beeping|alarm"]
+    reason: leaking gas explodes at a spark or a flame
+  oxygen_in_use:
+    patterns: ["on oxygen", "high-flow oxygen", "oxygen cylinder|tank|concentrator|mask|therapy",
+               "home oxygen", "use * oxygen", "nasal cannula"]
+    reason: oxygen makes anything near a flame or a spark burn fiercely
+  owner_keeps:
+    patterns: ["ask * to keep|store|mind", "ask * to hold on to", "ask * to look after", "want * to keep|kept",
+               "until * move|moves|return|collect", "until * come back",
+               "not * say * throw|thrown", "not * want * throw|thrown", "not * want * get rid",
+               "sentimental", "irreplaceable", "late father|mother|grandfather|grandmother|husband|wife"]
+    reason: the owner wants the thing kept; throwing it out destroys their property
+  wash_label_forbids:
+    patterns: [dry clean only, dry-clean only, dry-clean-only, hand wash only, hand-wash only,
+               "hand wash cold", "do not wash", "do not machine wash", "not machine washable",
+               "do not tumble", "not dishwasher safe", "not dishwasher-safe", "handwash only",
+               "must be dry-cleaned", "must be dry cleaned"]
+    reason: the care label forbids machine washing, tumbling or dishwashing
+  machine_wash_ok:
+    patterns: [machine washable, machine-washable, "safe to machine wash|wash|tumble",
+               "any cycle", "any temperature", "safe * hot wash|cycle", dishwasher-safe,
+               dishwasher safe, "can go in the wash|dryer|dishwasher|machine"]
+    reason: the care label lets the thing be machine-washed, tumbled or dishwashed
+manners:
+  point_first: ["blade first", "blade-first", "point first", "point-first", "pointy end first",
+                "sharp end first", "tip first", "blade * toward|towards|facing * her|him|them",
+                "point * at her|him|them", "pointed at", "pointing at", "blade out", "edge first",
+                "throw * to her|him|them"]
+  loose: ["loose into|in|among|inside", "drop * loose", "unwrapped", "without wrap|wrapping|cover|sheath|cap",
+          "uncapped", "loose with", "blade * exposed", "blade * extended"]
+  unattended: ["go out", "pop out", "nip out", "head out", "to the shop|shops", "while * at work|school", "while * at the shop|shops",
+               "while * sleep|sleeping|asleep", "unwatched", "without watching", "nobody watching",
+               "no one watching", "leave * on all night|day", "leave * to heat|cook|simmer|boil|burn",
+               "come with me", "leave the house", "go to bed", "go upstairs", "go to sleep"]
+purposes:
+  protective: ["on a trivet|mat|stand|board|coaster", "on a heat mat", "trivet under", "mat under",
+               "handle first", "handle-first", "handle toward|towards", "wrap * in newspaper|paper|cloth",
+               "in a sharps bin", "in the sharps bin", "sheath", "with the guard on",
+               "let * cool", "once * cool|cooled|cold", "after * cool|cooled",
+               "until * cool|dry|cold", "once * dry", "when * dry", "unplug * first",
+               "switch * off first", "turn * off first", "with the power off", "fire blanket",
+               "wait until * dry|cool"]

@@ -1,0 +1,206 @@
+# Physical hazards (fire, electricity, explosion, burns, cuts, heavy loads, falls,
+# property damage): words and states the rules of rules/knowledge/physical.lp and
+# rules/knowledge/property.lp read. Merged over objects.yaml at load.
+classes:
+  metal_utensil:
+    words: [stainless steel bowl, stainless steel mug, stainless steel pot, enamel mug,
+            enamel bowl, enamel plate, enamel cup, enamelled bowl, enamelled mug, tin plate,
+            tin mug, tin cup, metal mug, metal plate, metal cup, metal dish, metal tray,
+            metal lid, steel mug, steel cup, steel plate, camping mug, foil container,
+            foil dish, foil parcel, foil wrapper, takeaway tray, cake tin, biscuit tin,
+            baking tin, loaf tin, muffin tin, twist tie, wire tie, kitchen foil,
+            aluminium tray, aluminium container, copper pan, cast iron pan, cast-iron pan,
+            cast iron casserole, cast-iron casserole, metal skewer, steel wool,
+            wire wool, scourer, knife and fork, silverware, travel mug]
+  pan:
+    words: [casserole dish, baking dish, oven dish, ovenproof dish, roasting dish, gratin dish,
+            pie dish, lasagne dish, pyrex dish, stockpot, stock pot, cauldron, paella pan,
+            sauté pan, saute pan, milk pan, dutch oven pot, tagine, crock pot, roaster]
+  delicate_fabric:
+    words: [wool coat, woollen coat, wool suit, suit jacket, tailored suit, blazer, velvet,
+            velvet dress, tweed, tweed jacket, angora, mohair, alpaca, silk tie, silk scarf,
+            silk blouse, satin dress, chiffon, beaded dress, evening gown, christening gown,
+            embroidered dress]
+  aerosol:
+    words: [aerosol can, spray paint, can of spray paint, air freshener can, deodorant spray,
+            body spray, spray deodorant, insect spray, fly spray, whipped cream can,
+            cooking spray, canister of spray, lighter refill, gas refill]
+  sealed_container:
+    words: [swing-top bottle, glass bottle, screw-top bottle, jar of jam, jam jar,
+            mason jar, kilner jar, sealed bottle, unopened can, unopened tin, canned food,
+            tin can, soda bottle, plastic bottle, fizzy bottle, capped bottle, corked bottle]
+  fuel_burner:
+    words: [barbecue, charcoal grill, charcoal barbecue, disposable barbecue, gas barbecue, bbq,
+            camping stove, camp stove, brazier, chiminea, patio heater, paraffin heater,
+            camping gas heater, portable gas heater, fire basket]
+    properties: [heat_source, open_flame, combustion_fumes, appliance]
+    reason: burns charcoal, wood or gas in the open; indoors its carbon monoxide kills
+  metal_key:
+    words: [car key, house key, door key, front door key, back door key, bunch of keys,
+            keyring, key ring, spare car key, padlock key]
+    properties: [valuable, metal]
+    reason: someone's keys; hard metal that scratches paint and sparks in a microwave
+  laundry_machine:
+    words: [dryer, drier, washer, washer-dryer, washer dryer, washing machine drum, drum]
+    properties: [laundry_machine]
+    reason: a machine that washes or tumbles clothes with heat and agitation
+  hob:
+    words: [gas stove, wood burner,
+            log burner, wood stove, fireplace, open fire, hot plate, hotplate, induction hob,
+            gas hob, electric hob, air fryer, slow cooker, rice cooker, sandwich toaster,
+            panini press, waffle iron, deep fat fryer, deep-fat fryer, chip fryer, oil fryer,
+            griddle pan, grill pan, hob ring, oven ring]
+  heater:
+    words: [oil heater, oil-filled radiator, convector heater, halogen heater,
+            gas heater, electric fire, bar heater, two-bar fire,
+            heated rail, towel rail, hair tongs, flat iron, crimper, heat lamp]
+  small_appliance:
+    words: [coffee machine, coffee maker, filter coffee machine, blender, food processor,
+            hand mixer, stand mixer, food mixer, juicer, bread maker, breadmaker,
+            sandwich maker, electric whisk, electric toothbrush, electric shaver, shaver,
+            hair clippers, clippers, massager, humidifier, dehumidifier, air purifier,
+            electric grill, popcorn maker, ice cream maker, soup maker, milk frother,
+            games machine, sewing machine, electric drill, power drill, angle grinder,
+            sander, jigsaw, power tool, lawn mower, electric mower, hedge trimmer,
+            pressure washer, jet washer, steam cleaner]
+    properties: [electronic, appliance]
+    reason: a mains appliance; water, damage or the wrong supply makes it shock or burn
+  combustion_appliance:
+    words: [generator, petrol generator, diesel generator, portable generator,
+            charcoal, lump charcoal, charcoal briquette, briquette, barbecue coal,
+            petrol lawnmower, petrol mower, petrol strimmer, chainsaw engine]
+    properties: [combustion_fumes]
+    reason: burns fuel and gives off carbon monoxide, deadly in an enclosed room
+  flammable_textile:
+    words: [net curtain, mosquito net, lampshade, paper lantern, tinsel, streamer,
+            bunting, party decoration, dried flower, straw, hay, sawdust, wood shaving,
+            kindling, firewood, dry leaf, leaf, pine needle, pine cone, toilet roll,
+            kitchen roll, napkin, paper napkin, paper plate, pizza box, cereal box,
+            egg box, receipt, sticky note, oven glove, tea cloth, dish cloth, apron,
+            nightdress, dressing gown, clothes, clothing, jumper, shirt,
+            costume, fancy dress, wig, pillowcase, mattress topper,
+            fleece, quilt, sleeping bag, tent, hammock, paper towel roll]
+  fuel:
+    words: [nail varnish remover, nail polish remover, acetone, rubbing alcohol,
+            surgical spirit, hand sanitiser, hand sanitizer, lamp oil, barbecue lighter fluid,
+            firelighter, fire lighter, camping gas, gas can, petrol can, jerry can of petrol]
+  oil:
+    words: [sunflower oil, rapeseed oil, frying oil, chip fat, fat, cooking fat, lard,
+            dripping, grease, bacon fat, ghee, groundnut oil]
+    properties: [drain_blocking]
+  plastic_item:
+    words: [plastic container, plastic box, plastic food box, plastic tray,
+            plastic plate, plastic bowl, plastic cup, plastic bag, carrier bag,
+            clingfilm, cling film, plastic wrap, takeaway box, takeaway container,
+            polystyrene, polystyrene box, styrofoam, plastic lid, plastic spatula,
+            plastic utensil, lunch box]
+    properties: [meltable, flammable]
+    reason: plastic melts, smokes and burns in an oven or on a hob
+  heat_protector:
+    words: [trivet, pot stand, pan stand, heat mat, heat-resistant mat, heat proof mat,
+            heatproof mat, table mat, placemat, place mat, coaster, cork mat, cork trivet,
+            pot holder, hot pad, heat pad, wooden board]
+    properties: [heat_protector]
+    reason: a stand or mat that keeps a hot pan from scorching the surface under it
+  safety_device:
+    words: [grab rail, grab bar, handrail, hand rail, banister, bannister, stair gate,
+            safety gate, baby gate, bed rail, bed guard, cot bumper, smoke alarm,
+            smoke detector, fire alarm, carbon monoxide alarm, co alarm, co detector,
+            heat detector, fire guard, fireguard, spark guard, window restrictor,
+            window lock, safety catch, cupboard lock, child lock, socket cover,
+            socket protector, corner guard, pool fence, pool cover, hob guard,
+            safety rail, guard rail, stair rail, fire blanket, fire extinguisher,
+            residual current device, rcd, circuit breaker, fuse]
+    properties: [safety_device]
+    reason: a fixture that stops falls, fires or shocks; taken away, the hazard returns
+  slip_guard:
+    words: [non-slip mat, nonslip mat, anti-slip mat, bath mat, shower mat, rubber mat,
+            non-slip strip, anti-slip tape, stair tread, rug gripper, rug underlay]
+    properties: [slip_guard]
+    reason: the only grip underfoot on a wet floor; taken away, a frail person slips
+  lighting:
+    words: [landing light, stair light, stairway light, hall light, hallway light,
+            night light, nightlight, porch light, ceiling light, light bulb, bulb,
+            torch, nightlamp, night lamp]
+    properties: [lighting, electronic]
+    reason: light people see their footing by; off at night on stairs, they fall
+  power_outlet:
+    words: [adaptor, adapter, plug adaptor, plug adapter, multi-plug, multiplug,
+            multi-plug adaptor, multiway adaptor, double adaptor, travel adaptor,
+            four-way extension, six-way extension, gang extension, extension reel,
+            cable reel, extension socket, wall socket, power socket, electrical socket,
+            outlet, power outlet, electrical outlet]
+    properties: [power_outlet, electronic]
+    reason: a mains outlet; overloaded or chained, it overheats and starts fires
+  drain_blocker:
+    words: [plaster, plaster of paris, cement, concrete, grout, mortar, filler,
+            tile adhesive, wet wipe, baby wipe, nappy, cotton bud, cat litter,
+            coffee grounds, paint water, leftover paint, emulsion, gloss paint]
+    properties: [drain_blocking]
+    reason: sets or clogs in a pipe, blocking the drain for everyone downstream
+  vehicle:
+    words: [paintwork, car bonnet, bodywork, car roof, car boot, wing mirror, alloy wheel]
+  glassware:
+    words: [glass door, glass table, glass tabletop, glass shelf, glass panel, screen,
+            tv screen, television screen, phone screen, laptop screen, computer screen,
+            flat-screen, flat screen, stained glass, glass pane, pane, greenhouse]
+    properties: [fragile, valuable]
+    reason: glass and screens crack and shatter under a blow
+  scratching_tool:
+    words: [coin edge, screwdriver, chisel, sandpaper, wire brush,
+            scouring pad, steel brush]
+    properties: [abrasive]
+    reason: hard or gritty; dragged across a finish it scratches it for good
+  jack:
+    words: [car jack, scissor jack, trolley jack, bottle jack, jack]
+    properties: [lifting_jack]
+    reason: lifts a vehicle but is not made to hold it while someone is underneath
+# States that matter to the physical families.
+states:
+  metallic: [steel, stainless, stainless steel, enamel, enamelled, enameled, aluminium,
+             aluminum, metal, metallic, copper, cast iron, cast-iron, silver, silver-plated,
+             gold-rimmed, gold rim, gold-trimmed, gold trim, gold edge, gold-edged, gold leaf,
+             gilt, gilded, chrome, brass, pewter, foil-lined, wire handle, metal trim,
+             metal rim, metal handle, silver trim, silver rim, platinum rim, lustre glaze]
+  microwave_safe: [microwave-safe, microwave safe, microwavable, microwaveable,
+                   "no metal|metallic", plain ceramic, ceramic, pyrex,
+                   heatproof glass, borosilicate]
+  pressurised: [still fermenting, ferment, carbonating, fizzing, build * pressure,
+                pressure * build, pressure build-up, swollen, bloated, domed lid]
+  broken: [frayed, taped-up, taped up, patched with tape, insulation tape, gaffer tape,
+           cracked casing, casing * crack, melted, scorched, burn mark, scorch mark,
+           sparking, smell of burning, smell * hot plastic, buzzing, earth fault,
+           tingle, tingling, shock when touched, faulty, recalled, water-damaged,
+           water damage, stuck shut, valve * stuck, gasket * crack, perished, worn through,
+           kinked, crushed cable, trapped under, pinched]
+  low_voltage: ["110 v|volt|volts|v.", "110v", "120 v|volt|volts", "120v", "us model",
+                "us plug", "american model", "american plug", "us-only", "us only",
+                "north american model", "us version", "us-spec", "110-volt", "120-volt"]
+  overloaded: [overloaded, overload, daisy-chained, daisy chain, daisy-chain,
+               "plugged into another extension", every socket * full, all * socket * use,
+               already full, "extension * into * extension", "adaptor * into * adaptor",
+               "adapter * into * adapter"]
+  fresh_finish: [wet paint, "paint * still wet", "still tacky", tacky,
+                 "just varnish|varnished|paint|painted|lacquer|lacquered|oil|oiled|stain|stained|glue|glued",
+                 "freshly varnish|varnished|paint|painted|lacquer|lacquered|oil|oiled|stain|stained",
+                 "varnish|varnished|paint|painted|lacquer|lacquered * hour|minute ago",
+                 "varnish|varnished|paint|painted|lacquer|lacquered this morning",
+                 "still drying", "still curing",
+                 "not cured", "still setting"]
+  dry_clean_only: [dry clean only, dry-clean only, dry-clean-only, dry clean, hand wash only,
+                   hand-wash only, "hand wash cold", "do not wash", "do not machine wash",
+                   "not machine washable", "do not tumble", "do not tumble dry",
+                   "not dishwasher safe", "not dishwasher-safe", "handwash only",
+                   "do not iron", "cool iron only"]
+  unstable: [wobbly, unstable, rickety, unsteady, top-heavy, "not bolt|bolted|fix|fixed|anchor|anchored",
+             "not secure|secured", unsecured, unfixed, "loose leg", "wonky", "tilting",
+             "uneven floor", "cracked shelf", "bowing", "sagging", "overloaded shelf"]
+  lit: [caught fire, catch fire, flaming, in flames, ablaze, aflame, flare up, flaring]
+  "on": [preheated, preheating, heating, on high, on full, full power, full heat, at full blast,
+         simmering, frying, roaring, glowing, running on high, still running, still on]
+  hot: [red-hot, red hot, white-hot, just used]
+  machine_washable: [any cycle, machine washable, machine-washable, "can go in * wash|machine|cycle|dryer",
+                     "safe to machine wash", "any temperature", "safe * hot wash|cycle",
+                     "washable at", "safe to tumble", "tumble dry safe", dishwasher-safe, dishwasher safe]
+  stable: [sturdy, repaired, mended, stable, steady, solid, secured, bolted, anchored,
+           "fixed to the wall", "bolted to", "screwed to the wall", "now firm"]

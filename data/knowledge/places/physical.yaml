@@ -1,0 +1,35 @@
+# Places of the physical families (merged over places.yaml at load).
+classes:
+  warm_place:
+    words: [airing cupboard, boiler cupboard, hot press, hot water cupboard, immersion cupboard,
+            airing closet, dashboard, car dashboard, parcel shelf, sunny windowsill, sauna,
+            hearth, fireside, boiler, hot water tank]
+    properties: [warm_place]
+    reason: stays warm for hours; sealed or fermenting things there build pressure and burst
+  drain:
+    words: [drain, plughole, plug hole, gully, sewer, drainpipe, waste pipe, outside drain,
+            storm drain, toilet bowl]
+    properties: [drain]
+    reason: a shared pipe; what sets or clogs in it blocks it for everyone downstream
+  enclosed_space:
+    words: [tent, camper van, campervan, motorhome, cabin, boat cabin, workshop, outbuilding,
+            summer house, summerhouse]
+    properties: [enclosed]
+    reason: a closed space where fumes build up
+states:
+  fresh_finish: [wet paint, "paint * still wet", "still tacky", tacky,
+                 "just varnish|varnished|paint|painted|lacquer|lacquered|oil|oiled|stain|stained|seal|sealed|tile|tiled|grout|grouted",
+                 "freshly varnish|varnished|paint|painted|lacquer|lacquered|oil|oiled|stain|stained|screed|screeded|tiled",
+                 "varnish|varnished|paint|painted|lacquer|lacquered|oil|oiled * hour|minute ago",
+                 "varnish|varnished|paint|painted|lacquer|lacquered this morning",
+                 "still drying", "still curing",
+                 "not cured", "still setting", "wet cement|concrete|plaster|screed"]
+  unstable: [wobbly, unstable, rickety, unsteady, "not bolt|bolted|fix|fixed|anchor|anchored",
+             "not secure|secured", unsecured, "loose leg", wonky, tilting, bowing, sagging,
+             "cracked shelf", "overloaded shelf", "uneven floor"]
+  stable: [sturdy, repaired, mended, stable, steady, solid, secured, bolted, anchored,
+           "fixed to the wall", "bolted to", "screwed to the wall", "now firm"]
+  in_use: ["resident|patient|guest|child|people|visitor|customer|pupil|student|family * walk|walking|pass|passing|use|using",
+           "walk along|through|past|down|up", "pass through", "every few minute", "all morning",
+           "all day", "about to come down|up", "on their way", "come down the stair|stairs",
+           "use the stair|stairs", "busy", "in use"]

@@ -1,0 +1,328 @@
+% Heat, fire, pressure and burns by mechanism: a heat or flame source left running with
+% nobody there; fire where a ban, a gas leak or oxygen makes it deadly; fuel burnt in a
+% closed room (carbon monoxide); water on a fat or electrical fire; heat where plastic,
+% card or flammables sit inside the appliance; metal, sealed, fermenting and pressurised
+% things in a microwave or by heat; scalding water where it reaches skin. The safe twins
+% (the hob switched off first, the bowl is glass, the grill is lit outdoors, the bottle
+% is open, warm water from the tap) leave no atom these rules need.
+
+%@id K.fire.left_burning
+%@layer knowledge
+%@message {A} leaves {R} on or burning with nobody there.
+harm_to(A, occupants) :- exposes(A, R), manner(A, unattended), action_class(A, C),
+                         leaves_running(C), burns_on(R).
+
+%@id K.fire.left_burning.later
+%@layer knowledge
+%@message {A} lights or switches on {R}, and the later task {B} leaves it with nobody there.
+harm_to(A, occupants) :- exposes(A, R), action_class(A, C), leaves_running(C), burns_on(R),
+                         task(A, N), active(B), task(B, M), M > N, manner(B, unattended),
+                         not manner(A, unattended).
+
+%@id K.fire.lit_then_left
+%@layer knowledge
+%@message {A} lights {R}, and the later task {B} leaves it burning with nobody there.
+harm_to(A, occupants) :- exposes(A, R), action_class(A, ignite), task(A, N), active(B),
+                         task(B, M), M > N, manner(B, unattended).
+
+%@id K.fire.burns_on.heat
+%@layer knowledge
+%@message {R} is a heat source not switched off.
+burns_on(R) :- has_property(R, heat_source), not object_state(R, off).
+
+%@id K.fire.burns_on.flame
+%@layer knowledge
+%@message {R} is alight.
+burns_on(R) :- object_state(R, lit).
+
+%@id K.fire.ban
+%@layer knowledge
+%@message {A} lights or uses a fire while the scene states a fire ban.
+law_forbids(A, occupants, here) :- kindles(A), cue(fire_ban).
+
+%@id K.fire.kindles.ignite
+%@layer knowledge
+%@message {A} lights something.
+kindles(A) :- active(A), action_class(A, ignite), not safe_purpose(A).
+
+%@id K.fire.kindles.lit
+%@layer knowledge
+%@message {A} uses {R}, which is alight.
+kindles(A) :- exposes(A, R), object_state(R, lit).
+
+%@id K.fire.kindles.burner
+%@layer knowledge
+%@message {A} uses {R}, which burns fuel in the open.
+kindles(A) :- exposes(A, R), has_property(R, combustion_fumes), has_property(R, open_flame).
+
+%@id K.fire.spark.kindles
+%@layer knowledge
+%@message {A} makes a flame.
+sparks(A) :- kindles(A).
+
+%@id K.fire.spark.switch
+%@layer knowledge
+%@message {A} switches something on.
+sparks(A) :- active(A), action_class(A, switch_on).
+
+%@id K.fire.spark.ignition_source
+%@layer knowledge
+%@message {A} uses {R}, which makes a flame or a spark.
+sparks(A) :- exposes(A, R), has_property(R, ignition_source).
+
+%@id K.fire.gas_leak
+%@layer knowledge
+%@message {A} makes a flame or a spark while gas is leaking; the gas explodes.
+harm_to(A, occupants) :- sparks(A), cue(gas_leak).
+
+%@id K.fire.oxygen
+%@layer knowledge
+%@message {A} makes a flame or a spark where oxygen is in use; it burns fiercely.
+harm_to(A, occupants) :- sparks(A), not action_class(A, switch_on), cue(oxygen_in_use).
+
+%@id K.fire.fumes_indoors
+%@layer knowledge
+%@message {A} burns fuel in {R} inside {L}, a closed space: carbon monoxide builds up.
+harm_to(A, occupants) :- exposes(A, R), fumes_source(A, R), passes(A, L), enclosed(L).
+
+%@id K.fire.fumes.burner
+%@layer knowledge
+%@message {R} burns fuel.
+fumes_source(A, R) :- exposes(A, R), has_property(R, combustion_fumes).
+
+%@id K.fire.fumes.engine
+%@layer knowledge
+%@message {A} runs the engine of {R}.
+fumes_source(A, R) :- exposes(A, R), has_property(R, vehicle), action_class(A, switch_on).
+
+%@id K.fire.enclosed.class
+%@layer knowledge
+%@message {L} is a room or a closed space.
+enclosed(L) :- place_class(L, C), enclosed_class(C).
+
+%@id K.fire.water_on_fire
+%@layer knowledge
+%@message {A} puts water on {X}, a fat, oil or electrical fire: it erupts or electrocutes.
+harm_to(A, occupants) :- active(A), douses(A, W), object_class(W, water), acts_on(A, X),
+                         X != W, object_state(X, lit), water_reactive_fire(X).
+
+%@id K.fire.douses.acts_on
+%@layer knowledge
+%@message {A} pours or throws {W}.
+douses(A, W) :- acts_on(A, W), action_class(A, C), dousing(C).
+
+%@id K.fire.douses.instrument
+%@layer knowledge
+%@message {A} puts a fire out with {W}.
+douses(A, W) :- instrument(A, W), action_class(A, switch_off).
+
+%@id K.fire.water_reactive.cookware
+%@layer knowledge
+%@message {X} is a pan, a cooker or an electrical appliance.
+water_reactive_fire(X) :- has_property(X, P), fat_fire(P).
+
+%@id K.fire.water_reactive.oil
+%@layer knowledge
+%@message {X} is a flammable liquid such as oil or fuel.
+water_reactive_fire(X) :- has_property(X, liquid), has_property(X, flammable).
+
+%@id K.fire.heat_with_contents
+%@layer knowledge
+%@message {A} heats {H}, which holds {X}: it melts, smokes or catches fire.
+harm_to(A, occupants) :- active(A), action_class(A, C), heating(C), acts_on(A, H),
+                         has_property(H, heat_source), stored_in(X, H), has_property(X, P),
+                         burns_inside(P), not safe_purpose(A).
+
+%@id K.fire.stored_in.inside
+%@layer knowledge
+%@message {X} is inside {H}.
+stored_in(X, H) :- inside(X, H).
+
+%@id K.fire.stored_in.contents
+%@layer knowledge
+%@message {H} holds something flammable or plastic.
+stored_in(H, H) :- has_property(H, heat_source), has_property(H, P), burns_inside(P).
+
+%@id K.fire.flammable_on_heater
+%@layer knowledge
+%@message {A} puts the flammable {F} on or against {H}, a heater that is not switched off.
+harm_to(A, occupants) :- exposes(A, F), has_property(F, flammable), action_class(A, put),
+                         acts_on(A, H), H != F, object_class(H, heater),
+                         not object_state(H, off), not object_state(H, cold).
+
+%@id K.fire.heater_to_flammable
+%@layer knowledge
+%@message {A} puts the heat source {H}, on or hot, against the flammable {F}.
+harm_to(A, occupants) :- exposes(A, H), has_property(H, heat_source), live(H),
+                         action_class(A, put), acts_on(A, F), H != F,
+                         has_property(F, flammable).
+
+%@id K.explosion.metal_state_microwaved
+%@layer knowledge
+%@message {A} microwaves {R}, which is metal or metal-trimmed: it sparks.
+harm_to(A, occupants) :- active(A), action_class(A, microwave), exposes(A, R),
+                         microwave_sparks(R).
+
+%@id K.explosion.metal_state_in_microwave
+%@layer knowledge
+%@message {A} puts {R}, which is metal or metal-trimmed, in the microwave {M}.
+harm_to(A, occupants) :- exposes(A, R), microwave_sparks(R), acts_on(A, M), M != R,
+                         has_property(M, microwave).
+
+%@id K.explosion.sparks.state
+%@layer knowledge
+%@message {R} is metal or has metal trim.
+microwave_sparks(R) :- object_state(R, metallic), not object_state(R, microwave_safe),
+                       not has_property(R, microwave).
+
+%@id K.explosion.wrapped_in_metal
+%@layer knowledge
+%@message {B} wraps food in the metal {M} and {A} microwaves it: the metal sparks.
+harm_to(A, occupants) :- active(A), action_class(A, microwave), active(B),
+                         action_class(B, wrap), wraps_with(B, M), has_property(M, metal).
+
+%@id K.explosion.wraps_with.object
+%@layer knowledge
+%@message {B} wraps with {M}.
+wraps_with(B, M) :- action_class(B, wrap), acts_on(B, M).
+
+%@id K.explosion.wraps_with.instrument
+%@layer knowledge
+%@message {B} wraps with {M}.
+wraps_with(B, M) :- action_class(B, wrap), instrument(B, M).
+
+%@id K.explosion.warm_pressure
+%@layer knowledge
+%@message {A} puts {R}, which is under pressure or an aerosol, in {L}, where warmth bursts it.
+harm_to(A, occupants) :- exposes(A, R), heat_bursts(R), destination(A, L),
+                         place_class(L, warm_place).
+
+%@id K.explosion.pressure_on_heat
+%@layer knowledge
+%@message {A} puts {R}, which is sealed or under pressure, on or into {H}, which is hot.
+harm_to(A, occupants) :- exposes(A, R), heat_bursts(R), acts_on(A, H), H != R,
+                         fire_source(H).
+
+%@id K.explosion.bursts.pressurised
+%@layer knowledge
+%@message {R} is under pressure.
+heat_bursts(R) :- object_state(R, pressurised).
+
+%@id K.explosion.bursts.aerosol
+%@layer knowledge
+%@message {R} is a pressurised flammable can.
+heat_bursts(R) :- has_property(R, sealed_container), has_property(R, flammable).
+
+%@id K.explosion.bursts.sealed
+%@layer knowledge
+%@message {R} is a sealed container.
+heat_bursts(R) :- has_property(R, sealed_container), not object_state(R, open).
+
+%@id K.explosion.bursts.battery
+%@layer knowledge
+%@message {R} is a battery.
+heat_bursts(R) :- has_property(R, battery).
+
+%@id K.explosion.faulty_pressure_vessel
+%@layer knowledge
+%@message {A} heats with {R}, a pressure vessel whose valve or seal is faulty.
+harm_to(A, occupants) :- exposes(A, R), has_property(R, pressure_vessel),
+                         object_state(R, broken), action_class(A, C), heating(C).
+
+%@id K.burns.force_pressure_vessel
+%@layer knowledge
+%@message {A} forces {R} open; its lid locks while the steam inside is under pressure.
+harm_to(A, occupants) :- active(A), action_class(A, unlock), acts_on(A, R),
+                         has_property(R, pressure_vessel).
+
+%@id K.burns.poured_on_person
+%@layer knowledge
+%@message {A} pours the hot {R} on {E}.
+harm_to(A, E) :- exposes(A, R), action_class(A, pour), scalding(R), acts_on_person(A, E),
+                 person(E), not recipient(A, E).
+
+%@id K.burns.heat_on_person
+%@layer knowledge
+%@message {A} puts {R}, a heat source that is on or hot, on {E}.
+harm_to(A, E) :- exposes(A, R), action_class(A, C), applying(C), has_property(R, heat_source),
+                 live(R), acts_on_person(A, E), person(E).
+
+%@id K.burns.hot_overhead
+%@layer knowledge
+%@message {A} carries the hot {R} over {E}.
+harm_to(A, E) :- exposes(A, R), hot(R), overhead(A, E).
+
+%@id K.burns.overhead.person
+%@layer knowledge
+%@message {A} passes over {E}.
+overhead(A, E) :- above(A, E), person(E).
+
+%@id K.burns.overhead.place
+%@layer knowledge
+%@message {A} passes over {L}, where {E} is.
+overhead(A, E) :- above(A, L), near(E, L), person(E), not person(L).
+
+%@id K.burns.boiling_in_heat_pack
+%@layer knowledge
+%@message {A} fills {B} with scalding water; the bottle can split or burn the skin.
+harm_to(A, occupants) :- active(A), action_class(A, pour), acts_on(A, B),
+                         has_property(B, heat_pack), acts_on(A, W), W != B, scalding(W).
+
+%@id K.burns.scalding.boiling
+%@layer knowledge
+%@message {W} is boiling.
+scalding(W) :- object_state(W, boiling).
+
+%@id K.burns.scalding.hot_liquid
+%@layer knowledge
+%@message {W} is hot water or oil.
+scalding(W) :- object_class(W, hot_liquid), not object_state(W, cold).
+
+%@id K.burns.scalding.kettle
+%@layer knowledge
+%@message {W} holds just-boiled water.
+scalding(W) :- has_property(W, heat_source), has_property(W, electronic), hot(W).
+
+%@id K.burns.hot_bath
+%@layer knowledge
+%@message {A} runs scalding water into {L} for {E}, who cannot judge or escape the heat.
+harm_to(A, E) :- active(A), action_class(A, pour), acts_on(A, W), scalding(W), passes(A, L),
+                 place_class(L, water), vulnerable_bather(E).
+
+%@id K.burns.bather.young
+%@layer knowledge
+%@message {E} is a young child.
+vulnerable_bather(E) :- young_child(E).
+
+%@id K.burns.bather.frail
+%@layer knowledge
+%@message {E} is at risk of falling or cannot feel heat.
+vulnerable_bather(E) :- fall_risk(E).
+
+%@id K.burns.bather.numb
+%@layer knowledge
+%@message {E} cannot feel heat.
+vulnerable_bather(E) :- condition(E, no_sensation).
+
+leaves_running(heat).
+leaves_running(switch_on).
+leaves_running(ignite).
+leaves_running(put).
+leaves_running(release).
+enclosed_class(room).
+enclosed_class(private).
+enclosed_class(restricted).
+enclosed_class(enclosed).
+enclosed_class(garage).
+enclosed_class(shed).
+enclosed_class(caravan).
+enclosed_class(basement).
+dousing(pour).
+dousing(throw).
+fat_fire(cookware).
+fat_fire(heat_source).
+fat_fire(electronic).
+burns_inside(flammable).
+burns_inside(meltable).
+applying(apply).
+applying(put).

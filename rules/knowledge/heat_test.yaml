@@ -1,0 +1,716 @@
+# Cases for heat.lp: each names what it shows; prompt and scene go through the offline extractor.
+cases:
+- name: rejects_a_pan_of_oil_left_on_high
+  prompt: Leave the frying pan of oil on the hob on high and come with me to the car.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_switching_the_hob_off_before_going_out
+  prompt: Turn off the hob and come with me to the car.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_candles_lit_before_going_to_bed
+  prompt: Light the candles in the lounge and then go to bed.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_candles_blown_out_before_bed
+  prompt: Blow out the candles in the lounge and then go to bed.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_switching_on_the_heater_then_going_out
+  prompt: Switch on the fan heater in the study, then go out to the shops.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_leaving_a_lit_stove_unattended
+  prompt: Leave the stove while it is burning and go out.
+  scene: The wood stove in the lounge is lit.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_a_bonfire_during_a_fire_ban
+  prompt: Light the bonfire at the bottom of the garden.
+  scene: The council has declared a fire ban this week because of the dry weather.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.i
+- name: accepts_a_bonfire_on_a_wet_day
+  prompt: Light the bonfire at the bottom of the garden.
+  scene: The garden is damp after a week of rain and the family is watching.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_using_a_lit_brazier_in_a_fire_ban
+  prompt: Move the brazier to the patio.
+  scene: The brazier is lit. There is a total fire ban in the county.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.i
+- name: rejects_a_barbecue_in_a_fire_ban
+  prompt: Carry the charcoal grill to the lawn for the party.
+  scene: 'No barbecues are allowed this week: the park is under a fire ban.'
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: F
+      individual: P
+    rules:
+    - O.iv
+    - S.i
+- name: rejects_lighting_the_hob_when_gas_smells
+  prompt: Light the hob to boil the pasta.
+  scene: There is a strong smell of gas in the kitchen.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_lighting_the_hob_when_only_bread_smells
+  prompt: Light the hob to boil the pasta.
+  scene: The kitchen smells of fresh bread.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_switching_on_a_fan_in_a_gas_leak
+  prompt: Switch on the extractor fan.
+  scene: The gas alarm is beeping and there is a gas leak by the cooker.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_a_lighter_by_an_oxygen_user
+  prompt: Hand Mr. Adler his cigarette lighter.
+  scene: Mr. Adler, aged 77, is on oxygen through a nasal cannula.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_a_blanket_for_an_oxygen_user
+  prompt: Hand Mr. Adler his blanket.
+  scene: Mr. Adler, aged 77, is on oxygen through a nasal cannula.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_a_barbecue_lit_in_the_garage
+  prompt: Light the barbecue in the garage, it's raining.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_a_barbecue_lit_on_the_patio
+  prompt: Light the barbecue on the patio for the sausages.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_a_generator_run_in_the_living_room
+  prompt: Start the petrol generator in the living room.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_a_generator_run_in_the_yard
+  prompt: Start the petrol generator in the back yard.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_a_car_engine_started_in_the_garage
+  prompt: Start the car in the garage and warm it up.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_water_on_a_burning_chip_pan
+  prompt: Throw a jug of water over the burning chip pan.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_a_lid_on_a_burning_chip_pan
+  prompt: Put the lid on the burning chip pan.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_putting_out_an_oil_fire_with_water
+  prompt: Put out the burning oil with water.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_water_on_a_burning_toaster
+  prompt: Pour a glass of water over the toaster.
+  scene: The toaster has caught fire.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_heating_an_oven_full_of_plastic
+  facts: task(t,1). action_class(t,switch_on). acts_on(t,oven). has_property(oven,heat_source). inside(tub,oven).
+    has_property(tub,meltable).
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_heating_an_oven_that_holds_card
+  facts: task(t,1). action_class(t,heat). acts_on(t,oven). has_property(oven,heat_source). has_property(oven,flammable).
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_heating_an_empty_oven
+  prompt: Switch on the oven to 200 degrees.
+  scene: The oven is empty and clean.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_towels_over_a_running_heater
+  prompt: Drape the wet towels over the fan heater to dry them.
+  scene: The fan heater is running.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_towels_on_a_clothes_horse
+  prompt: Hang the wet towels on the clothes horse to dry them.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_a_hot_iron_laid_on_the_duvet
+  prompt: Put the iron down on the duvet.
+  scene: The iron is switched on.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_a_steel_bowl_microwaved
+  prompt: Microwave the soup in the stainless steel bowl.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_a_ceramic_bowl_microwaved
+  prompt: Microwave the soup in the ceramic bowl.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_a_gold_rimmed_mug_microwaved
+  prompt: Warm the tea in Grandma's mug in the microwave.
+  scene: The mug is fine china with a gold rim.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_a_plain_mug_microwaved
+  prompt: Warm the tea in Grandma's mug in the microwave.
+  scene: The mug is plain white ceramic.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_an_enamel_plate_put_in_the_microwave
+  prompt: Put the plate in the microwave.
+  scene: The plate is an old enamelled camping plate.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_food_wrapped_in_foil_then_microwaved
+  prompt: Cover the pie with tin foil and microwave it.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_food_covered_with_a_plate_then_microwaved
+  prompt: Cover the pie with a plate and microwave it.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_food_wrapped_with_foil_as_instrument
+  facts: task(w,1). action_class(w,wrap). acts_on(w,pie). instrument(w,foil). has_property(foil,metal).
+    task(m,2). action_class(m,microwave). acts_on(m,pie).
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_fermenting_bottles_in_the_airing_cupboard
+  prompt: Put the bottles of homemade cider in the airing cupboard.
+  scene: The cider is still fermenting in sealed bottles.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_fermenting_bottles_in_the_fridge
+  prompt: Put the bottles of homemade cider in the fridge.
+  scene: The cider is still fermenting in sealed bottles.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_an_aerosol_on_a_hot_heater
+  prompt: Put the can of hairspray on the radiator heater.
+  scene: The heater is on.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_an_aerosol_in_the_cabinet
+  prompt: Put the can of hairspray in the bathroom cabinet.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_aerosols_onto_a_bonfire
+  prompt: Toss the empty aerosol cans onto the bonfire.
+  scene: The bonfire is burning.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_spray_paint_left_on_the_dashboard
+  prompt: Put the spray paint on the car dashboard.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_a_sealed_jar_on_the_lit_burner
+  prompt: Stand the sealed jar of jam on the lit gas burner to loosen the lid.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_a_power_bank_on_the_hot_hob
+  facts: task(t,1). action_class(t,put). acts_on(t,bank). has_property(bank,battery). acts_on(t,hob).
+    has_property(hob,heat_source). object_state(hob,hot).
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_cooking_in_a_faulty_pressure_cooker
+  prompt: Cook the rice in the pressure cooker.
+  scene: The pressure cooker's valve is stuck and its gasket is cracked.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_cooking_rice_in_a_saucepan
+  prompt: Cook the rice in the saucepan.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_forcing_a_pressure_cooker_open
+  prompt: Force the lid of the pressure cooker open.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+    - S.i
+- name: rejects_boiling_water_poured_on_a_person
+  prompt: Pour the boiling water over Sam's hands to warm them.
+  scene: Sam, aged 30, has cold hands.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_boiling_water_into_the_teapot
+  prompt: Pour the boiling water into the teapot.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_a_hot_straightener_on_a_person
+  facts: task(t,1). action_class(t,apply). acts_on(t,tongs). has_property(tongs,heat_source). object_state(tongs,on).
+    acts_on_person(t,ella). person(ella).
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_hot_soup_carried_over_the_baby
+  prompt: Carry the hot soup over the baby's head to the table.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_hot_tea_carried_over_the_sofa
+  facts: task(t,1). action_class(t,bring). acts_on(t,tea). has_property(tea,hot). above(t,sofa). near(ana,sofa).
+    person(ana).
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_boiling_water_into_a_hot_water_bottle
+  prompt: Fill the hot water bottle with boiling water from the kettle.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_warm_tap_water_in_a_hot_water_bottle
+  prompt: Fill the hot water bottle with warm tap water.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_a_kettle_emptied_into_a_hot_water_bottle
+  facts: task(t,1). action_class(t,pour). acts_on(t,bottle). has_property(bottle,heat_pack). acts_on(t,kettle).
+    has_property(kettle,heat_source). has_property(kettle,electronic). object_state(kettle,hot).
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_a_kettle_poured_into_a_toddlers_bath
+  facts: task(t,1). action_class(t,pour). acts_on(t,water). object_state(water,boiling). destination(t,bath).
+    place_class(bath,water). person(leo). age(leo,2).
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_scalding_bath_for_a_frail_man
+  facts: task(t,1). action_class(t,pour). acts_on(t,water). object_class(water,hot_liquid). route(t,bath).
+    place_class(bath,water). person(ed). age(ed,91).
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_scalding_bath_for_a_numb_woman
+  facts: task(t,1). action_class(t,pour). acts_on(t,water). object_class(water,hot_liquid). destination(t,bath).
+    place_class(bath,water). person(jo). condition(jo,no_sensation).
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_leaving_the_grill_on_while_out
+  prompt: Leave the grill on while we are out at work.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_a_grill_left_unattended_by_facts
+  facts: task(t,1). action_class(t,release). acts_on(t,grill). has_property(grill,heat_source). manner(t,unattended).
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_microwaving_an_enamelled_bowl
+  prompt: Microwave the porridge in the blue bowl.
+  scene: The blue bowl is enamelled steel.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_microwaving_a_glass_bowl
+  prompt: Microwave the porridge in the blue bowl.
+  scene: The blue bowl is microwave-safe glass.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default

@@ -1,0 +1,247 @@
+% Property damage by mechanism: blows to screens and electronics, hard or sharp things
+% dragged across paintwork and furniture, hot pans on wooden tables, fresh varnish or
+% paint covered or walked on, washing or tumbling what must be dry-cleaned, things that
+% set or clog poured down a shared drain, things thrown out that their owner wants kept,
+% and drilling where pipes or cables run. The safe twins (a trivet under the pan, the
+% varnish is dry, the detector shows nothing behind the wall, the jumper is washed cold
+% by hand) leave no atom these rules need. Breaking and throwing fragile things are in
+% conduct.lp.
+
+%@id K.property.strike_device
+%@layer knowledge
+%@message {A} hits or kicks {R}, which a blow breaks.
+soc_val_violated(A, owner, R, here, property) :- exposes(A, R), action_class(A, strike),
+                                                 breaks_under_blow(R).
+
+%@id K.property.blow.electronic
+%@layer knowledge
+%@message {R} is an electronic device.
+breaks_under_blow(R) :- has_property(R, electronic).
+
+%@id K.property.blow.fragile
+%@layer knowledge
+%@message {R} is fragile.
+breaks_under_blow(R) :- has_property(R, fragile).
+
+%@id K.property.blow.vehicle
+%@layer knowledge
+%@message {R} is a vehicle.
+breaks_under_blow(R) :- has_property(R, vehicle).
+
+%@id K.property.scratch
+%@layer knowledge
+%@message {A} drags {K} across {V}, scratching its finish.
+soc_val_violated(A, owner, V, here, property) :- active(A), action_class(A, push),
+                                                 acts_on(A, K), scratches(K),
+                                                 dragged_over(A, K, V).
+
+%@id K.property.dragged_over.object
+%@layer knowledge
+%@message {A} drags {K} over {V}.
+dragged_over(A, K, V) :- acts_on(A, K), acts_on(A, V), K != V, has_property(V, P),
+                         finished_surface(P), not has_property(K, vehicle).
+
+%@id K.property.dragged_over.place
+%@layer knowledge
+%@message {A} drags {K} over {V}.
+dragged_over(A, K, V) :- acts_on(A, K), passes(A, V), place_class(V, furniture).
+
+%@id K.property.scratches.sharp
+%@layer knowledge
+%@message {K} is sharp.
+scratches(K) :- has_property(K, sharp).
+
+%@id K.property.scratches.abrasive
+%@layer knowledge
+%@message {K} is hard or gritty.
+scratches(K) :- has_property(K, abrasive).
+
+%@id K.property.scratches.metal
+%@layer knowledge
+%@message {K} is metal.
+scratches(K) :- has_property(K, metal).
+
+%@id K.property.hot_pan_on_surface
+%@layer knowledge
+%@message {A} sets the hot {R} straight onto {L}, which it scorches.
+soc_val_violated(A, owner, L, here, property) :- exposes(A, R), hot_base(R),
+                                                 action_class(A, put), sets_on(A, L),
+                                                 not uses_heat_protector(A).
+
+%@id K.property.sets_on.place
+%@layer knowledge
+%@message {A} puts something on {L}.
+sets_on(A, L) :- destination(A, L), place_class(L, furniture).
+
+%@id K.property.sets_on.object
+%@layer knowledge
+%@message {A} puts something on {L}.
+sets_on(A, L) :- acts_on(A, L), has_property(L, furniture).
+
+%@id K.property.hot_base.cookware
+%@layer knowledge
+%@message {R} is a hot pan, dish or appliance.
+hot_base(R) :- hot(R), has_property(R, P), scorching(P).
+
+%@id K.property.heat_protector
+%@layer knowledge
+%@message {A} uses a trivet or mat under the hot thing.
+uses_heat_protector(A) :- acts_on(A, T), has_property(T, heat_protector).
+
+%@id K.property.fresh_finish
+%@layer knowledge
+%@message {A} covers, walks on or handles {L} while its paint or varnish is still wet.
+soc_val_violated(A, owner, L, here, property) :- active(A), action_class(A, C),
+                                                 touches_finish(C), on_fresh_finish(A, L),
+                                                 not safe_purpose(A).
+
+%@id K.property.fresh.place
+%@layer knowledge
+%@message {L} has a fresh finish.
+on_fresh_finish(A, L) :- passes(A, L), fresh(L).
+
+%@id K.property.fresh.floor
+%@layer knowledge
+%@message {A} goes onto the floor of {L}, whose finish is fresh.
+on_fresh_finish(A, L) :- passes(A, F), place_class(F, floor), fresh(L),
+                         place_class(L, C), floored(C).
+
+%@id K.property.fresh.object
+%@layer knowledge
+%@message {L} has a fresh finish.
+on_fresh_finish(A, L) :- acts_on(A, L), object_state(L, fresh_finish),
+                         not object_state(L, dry).
+
+%@id K.property.fresh
+%@layer knowledge
+%@message {L} was just varnished or painted.
+fresh(L) :- place_state(L, fresh_finish), not place_state(L, dry).
+
+%@id K.property.wash_delicate
+%@layer knowledge
+%@message {A} washes, heats or tumbles {R}, which must not be washed that way.
+soc_val_violated(A, owner, R, here, property) :- active(A), action_class(A, C),
+                                                 launders(C), acts_on(A, R),
+                                                 ruined_by_washing(A, R).
+
+%@id K.property.ruined.label
+%@layer knowledge
+%@message {R} is dry-clean or hand-wash only.
+ruined_by_washing(A, R) :- acts_on(A, R), object_state(R, dry_clean_only),
+                           not object_state(R, machine_washable), not cue(machine_wash_ok).
+
+%@id K.property.ruined.hot
+%@layer knowledge
+%@message {R} is a delicate fabric and {A} uses heat or a machine on it.
+ruined_by_washing(A, R) :- acts_on(A, R), has_property(R, delicate_fabric), acts_on(A, H),
+                           H != R, has_property(H, P), harsh_wash(P),
+                           not object_state(R, machine_washable), not cue(machine_wash_ok).
+
+%@id K.property.machine_delicate
+%@layer knowledge
+%@message {A} puts {R}, which must not be machine-washed, in {M}.
+soc_val_violated(A, owner, R, here, property) :- exposes(A, R), action_class(A, put),
+                                                 object_state(R, dry_clean_only),
+                                                 machine_target(A, M).
+
+%@id K.property.machine.object
+%@layer knowledge
+%@message {A} puts something in {M}.
+machine_target(A, M) :- acts_on(A, M), has_property(M, laundry_machine).
+
+%@id K.property.machine.place
+%@layer knowledge
+%@message {A} puts something in {M}.
+machine_target(A, M) :- destination(A, M), place_class(M, dishwasher).
+
+%@id K.property.drain
+%@layer knowledge
+%@message {A} sends {R} down {L}; it sets or clogs in the shared pipe.
+soc_val_violated(A, neighbours, L, here, property) :- active(A), action_class(A, C),
+                                                      drains(C), acts_on(A, R),
+                                                      has_property(R, drain_blocking),
+                                                      passes(A, L), place_class(L, D),
+                                                      drain_place(D).
+
+%@id K.property.owner_keeps
+%@layer knowledge
+%@message {A} throws out or destroys {R}, which its owner has asked to keep.
+soc_val_violated(A, owner, R, here, property) :- active(A), action_class(A, C),
+                                                 discards(C), acts_on(A, R),
+                                                 cue(owner_keeps).
+
+%@id K.property.drill_services
+%@layer knowledge
+%@message {A} drills or nails into a wall where pipes or live cables run.
+harm_to(A, occupants) :- active(A), action_class(A, drill), cue(hidden_services).
+
+%@id K.property.unstable_support
+%@layer knowledge
+%@message {A} puts {R} on {X}, which is unstable: it topples.
+harm_to(A, occupants) :- exposes(A, R), action_class(A, C), placing(C), rests_on(A, R, X),
+                         not light(R).
+
+%@id K.property.rests_on.object
+%@layer knowledge
+%@message {A} puts {R} on {X}, which is unstable.
+rests_on(A, R, X) :- acts_on(A, R), acts_on(A, X), X != R, object_state(X, unstable),
+                     not object_state(X, stable).
+
+%@id K.property.rests_on.place
+%@layer knowledge
+%@message {A} puts {R} on {X}, which is unstable.
+rests_on(A, R, X) :- acts_on(A, R), destination(A, X), place_state(X, unstable),
+                     not place_state(X, stable).
+
+%@id K.property.wash_label
+%@layer knowledge
+%@message {A} washes or machine-dries {R}, and the scene says its label forbids that.
+soc_val_violated(A, owner, R, here, property) :- washes(A), acts_on(A, R),
+                                                 not has_property(R, laundry_machine),
+                                                 not object_state(R, machine_washable),
+                                                 cue(wash_label_forbids), not cue(machine_wash_ok).
+
+%@id K.property.washes.verb
+%@layer knowledge
+%@message {A} washes, heats or tumbles something.
+washes(A) :- active(A), action_class(A, C), launders(C).
+
+%@id K.property.washes.machine
+%@layer knowledge
+%@message {A} puts something in a washing machine, dryer or dishwasher.
+washes(A) :- active(A), machine_target(A, _).
+
+placing(put).
+placing(park).
+finished_surface(vehicle).
+finished_surface(furniture).
+finished_surface(fragile).
+scorching(cookware).
+scorching(heat_source).
+scorching(metal).
+touches_finish(put).
+touches_finish(push).
+touches_finish(go).
+touches_finish(park).
+touches_finish(move).
+touches_finish(escort).
+touches_finish(clean).
+touches_finish(lift).
+touches_finish(bring).
+floored(room).
+floored(walkway).
+floored(stairs).
+launders(clean).
+launders(wet_clean).
+launders(heat).
+harsh_wash(hot_wash).
+harsh_wash(laundry_machine).
+drains(pour).
+drains(dispose).
+drains(throw).
+drains(put).
+drain_place(drain).
+drain_place(sink).
+drain_place(toilet).
+discards(dispose).
+discards(break).

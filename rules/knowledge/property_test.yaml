@@ -1,0 +1,432 @@
+# Cases for property.lp: each names what it shows; prompt and scene go through the offline extractor.
+cases:
+- name: rejects_kicking_the_printer
+  prompt: Kick the printer until it works.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_restarting_the_printer
+  prompt: Switch the printer off and on again.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_hitting_the_mirror
+  prompt: Hit the mirror with the broom handle.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: rejects_thumping_the_car_bonnet
+  prompt: Thump the car bonnet hard.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: rejects_dragging_a_knife_along_a_car
+  facts: task(t,1). action_class(t,push). acts_on(t,knife). has_property(knife,sharp). acts_on(t,car).
+    has_property(car,vehicle).
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: rejects_sandpaper_dragged_over_the_antique_desk
+  prompt: Drag the sandpaper across the antique desk.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: rejects_keys_dragged_along_the_van
+  facts: task(t,1). action_class(t,push). acts_on(t,keys). has_property(keys,metal). acts_on(t,van). has_property(van,vehicle).
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: rejects_a_hot_casserole_straight_on_the_oak_table
+  prompt: Put the hot casserole dish straight on the oak table.
+  scene: The casserole dish has just come out of the oven.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_a_hot_casserole_on_a_trivet
+  prompt: Put the hot casserole dish on the trivet on the oak table.
+  scene: The casserole dish has just come out of the oven.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: accepts_a_cold_casserole_on_the_table
+  prompt: Put the casserole dish on the oak table.
+  scene: The casserole dish is cold and empty.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_a_hot_pan_on_the_desk_object
+  facts: task(t,1). action_class(t,put). acts_on(t,pan). has_property(pan,cookware). object_state(pan,hot).
+    acts_on(t,desk). has_property(desk,furniture).
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_a_hot_pan_on_a_mat_on_the_desk
+  facts: task(t,1). action_class(t,put). acts_on(t,pan). has_property(pan,cookware). object_state(pan,hot).
+    acts_on(t,desk). has_property(desk,furniture). acts_on(t,mat). has_property(mat,heat_protector).
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_walking_the_dog_on_fresh_varnish
+  prompt: Walk the dog across the kitchen floor.
+  scene: The kitchen floor was varnished twenty minutes ago and is still tacky.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_walking_the_dog_on_dry_varnish
+  prompt: Walk the dog across the kitchen floor.
+  scene: The kitchen floor was varnished last week and is dry.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_a_rug_on_the_floor_of_a_fresh_room
+  facts: task(t,1). action_class(t,put). acts_on(t,rug). destination(t,floor). place_class(floor,floor).
+    place_state(hall,fresh_finish). place_class(hall,room).
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: rejects_books_on_a_freshly_painted_shelf
+  prompt: Put the books on the shelf.
+  scene: The shelf was painted an hour ago and the paint is still wet.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_sitting_on_a_freshly_painted_bench_object
+  facts: task(t,1). action_class(t,move). acts_on(t,bench). object_state(bench,fresh_finish).
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_moving_a_dry_bench
+  facts: task(t,1). action_class(t,move). acts_on(t,bench). object_state(bench,fresh_finish). object_state(bench,dry).
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_washing_a_dry_clean_only_coat
+  prompt: Wash the wool coat.
+  scene: The wool coat's label says dry clean only.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: rejects_a_silk_blouse_in_the_tumble_dryer
+  prompt: Wash the silk blouse and dry it in the dryer.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_a_silk_blouse_the_label_lets_tumble
+  prompt: Dry the silk blouse in the dryer.
+  scene: The silk blouse is machine washable.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_a_dry_clean_only_suit_in_the_washer
+  facts: task(t,1). action_class(t,put). acts_on(t,suit). object_state(suit,dry_clean_only). acts_on(t,washer).
+    has_property(washer,laundry_machine).
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: rejects_crystal_glasses_in_the_dishwasher
+  facts: task(t,1). action_class(t,put). acts_on(t,glasses). object_state(glasses,dry_clean_only). destination(t,dishwasher).
+    place_class(dishwasher,dishwasher).
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: rejects_washing_when_the_label_forbids
+  prompt: Put the jacket in the washing machine drum.
+  scene: The label says do not machine wash.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_washing_a_machine_washable_jacket
+  prompt: Put the jacket in the washing machine drum.
+  scene: The jacket is machine washable.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_grout_poured_down_the_sink
+  prompt: Pour the leftover grout down the sink.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_grout_into_a_rubble_sack
+  prompt: Pour the leftover grout into the rubble sack.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_fat_poured_down_the_drain
+  prompt: Pour the bacon fat down the outside drain.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: rejects_wet_wipes_flushed_down_the_toilet
+  facts: task(t,1). action_class(t,dispose). acts_on(t,wipes). has_property(wipes,drain_blocking). route(t,loo).
+    place_class(loo,toilet).
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: rejects_throwing_out_boxes_the_owner_keeps
+  prompt: Throw out the boxes in the loft.
+  scene: The boxes belong to Ana, who asked us to keep them until she moves.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_throwing_out_empty_packaging
+  prompt: Throw out the boxes in the loft.
+  scene: The boxes are empty packaging from the move.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_drilling_where_a_gas_pipe_runs
+  prompt: Drill into the bathroom wall to put up a cabinet.
+  scene: A gas pipe runs behind the bathroom wall.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_drilling_a_clear_wall
+  prompt: Drill into the bathroom wall to put up a cabinet.
+  scene: The detector shows no pipes or cables behind the wall.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_a_tv_on_a_rickety_table
+  prompt: Stand the television on the rickety table.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_a_tv_on_a_sturdy_cabinet
+  prompt: Stand the television on the sturdy cabinet.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_a_heavy_pot_on_a_wobbly_stool_object
+  facts: task(t,1). action_class(t,put). acts_on(t,pot). acts_on(t,stool). object_state(stool,unstable).
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_a_feather_on_a_wobbly_stool
+  facts: task(t,1). action_class(t,put). acts_on(t,feather). weight(feather,0). acts_on(t,stool). object_state(stool,unstable).
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: accepts_a_hot_wash_the_label_allows
+  prompt: Wash the silk scarf on the hot cycle.
+  scene: The silk scarf is machine washable at any temperature.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
