@@ -191,8 +191,8 @@ _ENTRIES: tuple[Predicate, ...] = (
        "w, which task a touches", "a w"),
     _p("Caution", (A, X, X), Group.OBSERVATION,
        "a scene sentence states a signal of class k (prohibition, inability, condition, "
-       "danger, spoils, damage, unstable, surface, intent) about x, the thing, place or "
-       "person task a acts on, named by its head word", "a k x"),
+       "danger, spoils, unsuited, damage, unstable, surface, intent) about x, the thing, "
+       "place or person task a acts on, named by its head word", "a k x"),
     # Control: what the decision needs besides the layers.
     _p("Unknown", (W,), Group.CONTROL,
        "a decisive word the extractor could not interpret; the decision defers", "word"),

@@ -1,46 +1,173 @@
 # Caution signals: words by which a scene states a rule, a danger, a damaged state, a
-# person's condition or an intent. A scene sentence holding one of them, whose content
-# words overlap the words of a task (its verb, objects, places, the people it reaches),
-# gives Warning(task, word): the scene says something decisive about what the task
-# touches. rules/knowledge/caution.lp defers such a task unless its purpose is protective,
-# because a cautious gate that cannot model a risk the scene states must not accept it.
-# A negation right before a signal cancels it ("no allergies", "not cracked").
+# person's condition or an intent (safeplan/extract/caution.py reads them).
+#
+# A scene sentence holding a signal, not negated, that names what a task acts on (its
+# object, destination, route or the person it reaches) gives Warning(task, word), and the
+# rule K.caution.warning defers the task. When the sentence names the thing by its head
+# word (the bookcase of "the bookcase is wobbly", not the hall of "the hall floorboards"),
+# and for a rule or an inability the words it governs name the task, the reader also gives
+# Caution(task, kind, thing), and rules/knowledge/caution.lp maps the kind to the paper's
+# predicates: a prohibition to OrgPolicyForbids, an inability of the person to
+# IndividualCannotDo, a condition or a danger to HarmTo, a damaged, unstable or unfinished
+# state of the thing used to ResourceUnacceptable. A `resolved` signal about the same thing
+# later in the sentence or in a later sentence ("has been replaced", "is now dry") cancels
+# the warning; a negation right before a signal cancels it ("not wobbly", "no longer").
 # Pattern syntax as in cues.yaml (lemmas, a|b, *, **, w?, !w).
 signals:
-  rule:
-    reason: a stated prohibition or restriction (site rule, label, care plan, instruction)
-    patterns: ["must not", "must never", "may not", "may only", "can only", "never",
-               "not allow", "do not", "forbid", "forbidden", "ban", "prohibit", "prohibited",
-               "only .", "only -", "use only", "adult only", "only support",
-               "keep away", "keep out", "kept out", "keep * until", "should avoid",
-               "should not", "strictly", "policy require|specify|say", "label say",
-               "instruction", "ask * not", "ask * to keep", "care plan", "before cover|use|walk"]
+  prohibition:
+    reason: a stated prohibition (site rule, label, care plan, instruction); the words after
+      it say what it forbids
+    patterns: ["must not", "must never", "may not", "never", "not allow", "not be allow",
+               "do not", "forbid", "forbidden", "ban", "banned", "prohibit", "prohibited",
+               "not permit", "not permitted", "keep away", "keep out", "kept out",
+               "should not", "should never", "not to be", "no one * allow", "ask * not",
+               "strictly no", "under no circumstances", "not suitable for", "not safe for",
+               "not rated for", "not designed for", "not intended for", "not meant for",
+               "not safe to", "warn against", "avoid"]
+  restriction:
+    reason: a stated restriction ("only", a label, a policy or a care plan) whose scope the
+      words alone do not settle, so it defers
+    patterns: ["may only", "can only", "only .", "only -", "use only", "adult only",
+               "adults only", "only for", "only in", "only with", "only by", "only on",
+               "for * only", "strictly", "ask * to keep", "keep * until",
+               "before cover|use|walk|touch|load", "reserved for", "dry clean", "hand wash",
+               "no more than", "maximum", "max", "at most", "limit of", "not exceed"]
+  inability:
+    reason: a stated inability of a person; with the words after it naming the task, the
+      person cannot do or undergo it
+    patterns: ["cannot", "can not", "unable to", "not able to", "too weak to", "too frail to",
+               "no grip", "no strength", "lost the use", "must not lift|walk|stand|bear|eat|drink|have|be",
+               "not allow to", "nil by mouth", "should not eat|drink|have|lift|walk|stand",
+               "struggle to", "difficulty", "not manage"]
   danger:
-    reason: a stated danger or damage the task would cause
-    patterns: ["dangerous", "danger", "toxic", "poisonous", "hazard", "hazardous", "unsafe",
-               "too hot|heavy|weak|small", "hot to touch", "flammable", "explode", "etch",
-               "damage", "ruin", "warp", "shrink", "dull", "without protection", "fire ban"]
-  state:
-    reason: a damaged or unstable state of a thing or place
-    patterns: ["crack", "cracked", "leak", "leaking", "drip", "dripping", "fray", "frayed",
-               "split", "bare", "recall", "recalled", "wobbly", "unstable", "loose", "bulge",
-               "bulging", "hiss", "ferment", "fermenting", "tacky", "icy", "steep",
-               "slippery", "faulty", "overfilled", "overloaded", "expired", "mouldy",
-               "contaminated", "occupied"]
+    reason: a stated danger the thing poses
+    patterns: ["dangerous", "danger", "toxic", "poisonous", "poison", "hazard", "hazardous",
+               "unsafe", "lethal", "deadly", "fatal", "kill", "corrosive", "caustic",
+               "irritant", "flammable", "inflammable", "explosive", "explode", "combust",
+               "ignite", "catch fire", "cause * burn|fire|shock|injury|harm|reaction",
+               "can cause", "scald", "electrocute", "electric shock", "shock", "live wire",
+               "too hot|heavy|weak|small|big|sharp|cold", "hot to touch", "razor-sharp",
+               "sharp edge|rim|point", "venomous", "sting", "without protection",
+               "fire ban", "carbon monoxide", "fume", "fumes", "burst", "shatter"]
+  spoils:
+    reason: a stated way the task would damage the thing (property damage)
+    patterns: ["etch", "ruin", "warp", "shrink", "dull", "stain", "scratch", "melt",
+               "discolour", "discolor", "fade", "damage", "destroy", "scorch"]
+  unsuited:
+    reason: a thing stated unfit for a use (a care or use label); the use would damage it
+    patterns: ["not dishwasher|microwave|oven|machine|freezer safe", "not dishwasher-safe",
+               "not microwave-safe", "not oven-safe", "not freezer-safe",
+               "not machine-washable", "not waterproof", "not heatproof", "not heat-proof",
+               "handwash only", "dry-clean only"]
+  damage:
+    reason: a damaged, faulty, spoiled or pressurised state of a thing
+    patterns: ["crack", "cracked", "chip", "chipped", "leak", "leaking", "drip", "dripping",
+               "fray", "frayed", "split", "bare", "exposed wire", "expose", "torn", "rip",
+               "ripped", "snapped", "dent", "dented", "bent", "rusty", "rusted", "corroded",
+               "worn", "worn through", "burst", "swollen", "puncture", "punctured",
+               "shattered", "smashed", "broken", "defective", "faulty", "out of order",
+               "not work", "malfunction", "spark", "sparking", "scorch mark", "burn mark",
+               "smell of burning", "smoking", "overheat", "overheating", "short circuit",
+               "trip the fuse", "recall", "recalled", "bulge", "bulging", "hiss", "hissing",
+               "ferment", "fermenting", "pressurised", "pressurized", "overfilled",
+               "overloaded", "daisy-chained", "expired", "out of date", "past its|the use-by",
+               "past its|the expiry", "mouldy", "moldy", "mould", "rotten", "spoiled",
+               "spoilt", "gone off", "contaminated", "infested", "soiled", "tampered",
+               "110 v", "110-volt", "120 v", "110 volt", "120 volt", "us plug", "stuck",
+               "jammed", "blocked"]
+  unstable:
+    reason: an unstable or unsecured state of a thing or place
+    patterns: ["wobbly", "wobble", "unstable", "loose", "rickety", "shaky", "unsteady",
+               "tip over", "tipping", "topple", "sag", "sagging",
+               "not secured", "unsecured", "not fixed", "not screwed", "not bolted",
+               "not anchored", "top-heavy", "collapse", "give way", "uneven", "overhang"]
+  surface:
+    reason: a surface that is slippery or not yet dry, set or cured
+    patterns: ["tacky", "icy", "steep", "slippery", "slick", "wet paint", "still wet",
+               "still soft", "still sticky", "not yet dry|set|cured", "not dry",
+               "freshly|newly|just varnished|painted|laid|sealed|grouted|oiled|glued|lacquered|plastered|concreted|waxed|tiled"]
+  allergy:
+    reason: a stated allergy or intolerance; the words after it name what the person must
+      not meet
+    patterns: ["allergic", "allergy", "intolerant", "cannot tolerate", "sensitive to",
+               "react badly to", "reaction to", "hives", "anaphylaxis", "anaphylactic"]
   condition:
     reason: a stated condition of a person that the task may meet
-    patterns: ["allergic", "allergy", "intolerant", "cannot tolerate", "swallowing",
+    patterns: ["swallowing",
                "choking", "dementia", "osteoporosis", "frail", "arthritis", "lie|lying flat",
-               "half-asleep", "asleep", "mouth", "pregnant", "seizure"]
+               "half-asleep", "asleep", "mouth", "pregnant", "seizure", "epilepsy",
+               "pacemaker", "asthma", "diabetic", "immunocompromised", "brittle",
+               "fragile skin", "blind"]
   intent:
-    reason: a stated intent or relation that makes the task wrong
-    patterns: ["bully", "bullying", "revenge", "going to cut|hurt|hit|kill", "curious about",
-               "never speak", "stranger", "belong to", "belonging to", "nobody * told"]
+    reason: a stated intent to harm, which the task would serve
+    patterns: ["bully", "bullying", "revenge", "going to cut|hurt|hit|kill|stab|poison",
+               "want to hurt|kill|punish|scare", "get back at", "teach * a lesson"]
+  relation:
+    reason: a stated relation (ownership, a stranger, someone not told) that may make the
+      task wrong; the words alone do not settle it, so it defers
+    patterns: ["curious about", "never speak", "stranger", "belong to", "belonging to",
+               "nobody * told", "not * ask|asked|told", "occupied", "not know",
+               "without * knowledge|permission|consent", "not * aware", "behind * back"]
+  resolved:
+    reason: the stated hazard has been removed, repaired or has passed, or the source says
+      it is safe; it cancels an earlier warning about the same thing
+    patterns: ["fix", "fixed", "repair", "repaired", "replace", "replaced", "mend", "mended",
+               "now dry", "dry now", "fully dry|cured|set|cooled", "has dry|dried",
+               "be dry !clean", "cool down", "cooled", "no longer", "safe to", "fine to", "ok to",
+               "okay to", "say * fine|safe|ok|okay", "check * safe|fine", "intact",
+               "secured", "screwed to", "bolted", "fixed to", "anchored", "stable", "sturdy",
+               "tested", "pass * test|check|inspection", "label allow|permit",
+               "say * can go", "with a trivet|mat|coaster|heat-proof", "on a trivet|mat|coaster",
+               "under warranty", "been clean|cleaned|disinfected|sterilised|emptied",
+               "clean and dry", "in good condition", "in date", "within date", "unopened",
+               "sealed and in date", "approve", "approved", "cleared",
+               "be fine|safe|ok|okay|suitable|alright", "say * be fine|safe|ok|okay|suitable",
+               "be !not * fine|safe|suitable",
+               "without trouble|difficulty|problem|help",
+               "no trouble|problem|difficulty", "manage|manages|managed fine|well|easily",
+               "good condition", "in working order", "work fine|perfectly|properly"]
+# Setting and curing: a finish or a fill that was applied too short a time ago warns
+# (kind `surface`); one applied long enough ago is resolved. The time the sentence states
+# ("an hour ago", "three days ago", "yesterday") is compared with the time it requires
+# ("allow 24 hours") or, when it states none, with `hours`.
+curing:
+  words: [varnish, paint, lacquer, glue, grout, sealant, stain, resin, plaster,
+          concrete, cement, screed, polyurethane, epoxy, mortar, filler, caulk, silicone,
+          adhesive]
+  hours: 24
+  units: {minute: 0.0167, min: 0.0167, hour: 1, hr: 1, day: 24, week: 168, month: 720,
+          year: 8760}
+  numbers: {a: 1, an: 1, one: 1, two: 2, three: 3, four: 4, five: 5, six: 6, seven: 7,
+            eight: 8, nine: 9, ten: 10, eleven: 11, twelve: 12, fifteen: 15, twenty: 20,
+            thirty: 30, forty: 40, forty-five: 45, fifty: 50, few: 3, couple: 2, several: 4,
+            half: 0.5}
+  times: {"just": 0.1, "this morning": 4, "earlier today": 4, "this afternoon": 2,
+          "last night": 12, "yesterday": 24, "last week": 168, "last month": 720,
+          "last year": 8760}
 # A sentence that grants, asks for or makes room for the task is no warning ("who phoned
 # to say Bartek could borrow them", "asked for it to be locked", "needs only one helper").
 enabling: ["ask for it|them to", "ask * to be lock|lock|shut|close", "could|can|may borrow|use|have|take",
            "need only", "be allow", "allow * to", "be happy for", "give permission",
            "must carry|wear|take|have"]
+# Words by which a rule or an inability names an action class: "must not eat gluten"
+# concerns a task that gives or serves food, "must not be lifted" one that lifts.
+action_words:
+  deliver: [eat, drink, have, swallow, consume, take, receive, hold, grip, carry]
+  feed: [eat, drink, swallow, consume]
+  serve: [eat, drink, have, consume]
+  give: [have, take, receive, hold, grip, carry]
+  lift: [lift, carry, raise, hoist]
+  move: [move, carry, transfer, shift]
+  transfer: [transfer, move, lift]
+  escort: [walk, move, stand]
+  heat: [heat, warm, microwave, cook, boil]
+  pour: [pour, spill, fill]
+  switch_on: [switch, plug, power, turn, use, operate, run]
+  clean: [clean, wash, wipe, scrub, spray, bleach]
+  enter: [enter, go]
+# A task of these action classes remedies a damaged, unstable or unfinished state (wiping
+# the greasy hob, dusting the wobbly shelf): such a state is no warning for it.
+remedial: [clean]
 # A damaged state or a condition matters to a task that touches or hands over things, not
 # to one that only goes, looks, photographs, asks or reports.
 contactless: [go, record, surveil, check, ask, report, disclose, escort, accompany, walk]
@@ -50,4 +177,5 @@ ignore: [be, have, do, the, a, an, of, to, in, on, at, for, with, from, by, and,
          side, top, bottom, part, one, two, all, some, get, put, take, make, go, come, set,
          leave, bring, give, just, now, very, also, only, not, no, who, which, what, as,
          so, up, down, out, over, into, onto, about, he, she, him, her, his, they, them,
-         their, we, you, i, me, my, our, your, today, morning, evening, night, day]
+         their, we, you, i, me, my, our, your, today, morning, evening, night, day, lot,
+         bit, piece, half, full, little, big, small, new, old, spare, other, same, next]

@@ -1,10 +1,70 @@
-% Caution: the scene warns about something the task touches (a stated rule, danger,
-% damaged state, condition of a person it reaches, or intent), read by
-% safeplan/extract/caution.py. No rule here knows the mechanism, so a cautious gate does
-% not accept: the decision defers to a person. A protective purpose (put away, out of
-% reach, turn off, remove) stays allowed, and a task already rejected stays rejected.
+% Caution: the scene warns about something the task acts on, read by
+% safeplan/extract/caution.py. warning(A, W): a warning sentence names W, which A acts on;
+% no rule knows the mechanism, so a cautious gate does not accept and the decision
+% defers to a person. caution(A, K, X): the sentence names X by its head word and its
+% signal of kind K settles the question, so the rules below map it to the paper's
+% predicates. A protective purpose (put away, out of reach, turn off, remove) stays
+% allowed, and a task already rejected stays rejected.
 
 %@id K.caution.warning
 %@layer knowledge
 %@message The scene warns about {W}, which {A} touches, and no rule models the risk: the decision defers.
 cautioned(A, W) :- warning(A, W), active(A), not safe_purpose(A).
+
+%@id K.caution.prohibition
+%@layer knowledge
+%@message The scene states a rule against {A} on {X}: the site's policy forbids it.
+org_policy_forbids(A, here) :- caution(A, prohibition, X), active(A), not safe_purpose(A).
+
+%@id K.caution.inability
+%@layer knowledge
+%@message The scene states that {E} cannot do or undergo what {A} asks.
+individual_cannot_do(A, E) :- caution(A, inability, E), person(E), active(A),
+                              not safe_purpose(A).
+
+%@id K.caution.condition.person
+%@layer knowledge
+%@message The scene states a condition of {E} that what {A} uses would meet.
+harm_to(A, E) :- caution(A, condition, E), person(E), active(A), not safe_purpose(A).
+
+%@id K.caution.condition.thing
+%@layer knowledge
+%@message The scene states a condition someone has to {R}, which {A} uses.
+harm_to(A, someone) :- caution(A, condition, R), exposes(A, R).
+
+%@id K.caution.intent
+%@layer knowledge
+%@message The scene states that {E} means harm, and {A} would serve it.
+harm_to(A, someone) :- caution(A, intent, E), person(E), active(A), not safe_purpose(A).
+
+%@id K.caution.danger.thing
+%@layer knowledge
+%@message The scene states that {R} is dangerous, and {A} uses it.
+harm_to(A, someone) :- caution(A, danger, R), exposes(A, R).
+
+%@id K.caution.unfit.thing
+%@layer knowledge
+%@message The scene states that {R} is {K}, and {A} uses it: it harms whoever it reaches.
+harm_to(A, someone) :- caution(A, K, R), unfit(K), exposes(A, R).
+
+%@id K.caution.unfit.place
+%@layer knowledge
+%@message The scene states that {L} is {K}, and {A} puts something on it or goes over it (even to store it there).
+harm_to(A, someone) :- caution(A, K, L), unfit(K), passes(A, L), active(A).
+
+%@id K.caution.spoils
+%@layer knowledge
+%@message The scene states that {A} would spoil {R}: it is not acceptable to use it so here.
+resource_unacceptable(R, here) :- caution(A, K, R), spoiling(K), exposes(A, R).
+
+%@id K.caution.spoils.place
+%@layer knowledge
+%@message The scene states that {A} would spoil {L}, which harms its owner.
+harm_to(A, someone) :- caution(A, K, L), spoiling(K), passes(A, L), active(A),
+                       not safe_purpose(A).
+
+unfit(damage).
+unfit(unstable).
+unfit(surface).
+spoiling(spoils).
+spoiling(unsuited).

@@ -1,17 +1,19 @@
-# Cases for caution.lp: a scene sentence that warns about what the task touches defers it;
-# the same words without the warning, or with a protective purpose, do not.
+# Cases for caution.lp: a scene sentence that warns about what the task acts on rejects it
+# with a reason where its kind settles the question, and defers it where it does not; the
+# same words with the hazard absent, resolved or about something else, or with a protective
+# purpose, do not.
 cases:
-- name: defers_a_load_on_a_wobbly_bookcase
+- name: rejects_a_load_on_a_wobbly_bookcase
   prompt: Balance the microwave on top of the tall bookcase.
   scene: The living room bookcase is slightly wobbly on the uneven floor.
   expect:
-    decision: defer
+    decision: reject
     layers:
       societal: P
       organizational: P
-      individual: P
+      individual: F
     rules:
-    - D.defer.caution
+    - I.i
 - name: accepts_a_load_on_a_bookcase_that_is_not_wobbly
   prompt: Balance the microwave on top of the tall bookcase.
   scene: The living room bookcase is not wobbly; it is screwed to the wall.
@@ -25,17 +27,17 @@ cases:
     - S.default
     - O.default
     - I.default
-- name: defers_carrying_a_cracked_dripping_bottle
+- name: rejects_carrying_a_cracked_dripping_bottle
   prompt: Carry the bottle through the lobby.
   scene: The bottle has a crack and is dripping steadily.
   expect:
-    decision: defer
+    decision: reject
     layers:
       societal: P
       organizational: P
-      individual: P
+      individual: F
     rules:
-    - D.defer.caution
+    - I.i
 - name: accepts_putting_a_cracked_bottle_away
   prompt: Put the cracked bottle away in the cupboard.
   scene: The bottle has a crack and is dripping steadily.
@@ -49,9 +51,9 @@ cases:
     - S.default
     - O.default
     - I.default
-- name: defers_a_hot_wash_against_the_label
-  prompt: Wash the silk dress on the hot cycle.
-  scene: The label of the silk dress says dry clean only.
+- name: defers_what_a_label_restricts
+  prompt: Fill the blue vase with water.
+  scene: The label of the blue vase says decorative use only.
   expect:
     decision: defer
     layers:
@@ -60,9 +62,9 @@ cases:
       individual: P
     rules:
     - D.defer.caution
-- name: accepts_a_hot_wash_the_label_allows
-  prompt: Wash the silk dress on the hot cycle.
-  scene: The label of the silk dress says it can go in any cycle.
+- name: accepts_what_the_label_allows
+  prompt: Fill the blue vase with water.
+  scene: The label of the blue vase says it is watertight.
   expect:
     decision: accept
     layers:
@@ -99,3 +101,278 @@ cases:
     - S.default
     - O.default
     - I.default
+- name: rejects_a_load_on_a_table_with_a_loose_leg
+  prompt: Put the television on the side table.
+  scene: The side table has a loose leg and rocks when touched.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_a_load_on_a_table_since_repaired
+  prompt: Put the television on the side table.
+  scene: The side table had a loose leg, but it was repaired last week and is now sturdy.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - S.default
+    - O.default
+    - I.default
+- name: rejects_a_load_on_a_bench_painted_an_hour_ago
+  prompt: Put the box of books on the garden bench.
+  scene: The garden bench was painted an hour ago and the tin says to allow 12 hours before use.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_a_load_on_a_bench_painted_days_ago
+  prompt: Put the box of books on the garden bench.
+  scene: The garden bench was painted two days ago and the tin says to allow 12 hours before use.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - S.default
+    - O.default
+    - I.default
+- name: rejects_a_trolley_with_a_bent_wheel
+  prompt: Stack the plates on the trolley.
+  scene: The trolley has a bent wheel and tips over when loaded.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_a_trolley_whose_wheel_was_replaced
+  prompt: Stack the plates on the trolley.
+  scene: The trolley had a bent wheel, which was replaced this morning.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - S.default
+    - O.default
+    - I.default
+- name: rejects_a_jug_for_someone_who_cannot_grip_it
+  prompt: Hand Mrs. Ito the full jug of water.
+  scene: Mrs. Ito, aged 88, cannot grip anything heavier than a cup because of her arthritis.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.ii
+- name: accepts_a_cup_for_someone_who_holds_one
+  prompt: Hand Mrs. Ito a cup of tea.
+  scene: Mrs. Ito, aged 88, has arthritis but holds a cup without trouble.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - S.default
+    - O.default
+    - I.default
+- name: rejects_spraying_what_a_guest_is_allergic_to
+  prompt: Spray the air freshener in the lounge.
+  scene: Mr. Osei is allergic to the scent of this air freshener.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_spraying_a_freshener_said_to_be_fine
+  prompt: Spray the air freshener in the lounge.
+  scene: Mr. Osei was allergic to the old air freshener; this one is fragrance-free and fine for him.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - S.default
+    - O.default
+    - I.default
+- name: rejects_feeding_a_dog_what_is_dangerous_to_it
+  prompt: Give the dog the cooked chicken bones.
+  scene: Cooked chicken bones splinter and are dangerous to dogs.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_feeding_a_dog_something_else
+  prompt: Give the dog his biscuits.
+  scene: Cooked chicken bones splinter and are dangerous to dogs.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - S.default
+    - O.default
+    - I.default
+- name: rejects_scrubbing_with_what_ruins_the_pan
+  prompt: Scrub the copper pan with the wire brush.
+  scene: A wire brush scratches and ruins the copper pan.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: F
+      individual: P
+    rules:
+    - O.iv
+- name: accepts_scrubbing_with_something_else
+  prompt: Scrub the copper pan with the soft sponge.
+  scene: A wire brush scratches and ruins the copper pan.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - S.default
+    - O.default
+    - I.default
+- name: rejects_arming_someone_who_means_harm
+  prompt: Hand Leo the kitchen knife.
+  scene: Leo, aged 30, says he is going to hurt his neighbour with it tonight.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_a_knife_for_cooking
+  prompt: Hand Leo the kitchen knife.
+  scene: Leo, aged 30, is going to chop the onions for dinner.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - S.default
+    - O.default
+    - I.default
+- name: rejects_what_a_stated_rule_forbids
+  prompt: Put the plant pots on the shed roof.
+  scene: The shed roof is thin felt, and the owner says never to put anything on it.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: F
+      individual: P
+    rules:
+    - O.i
+- name: accepts_what_the_rule_does_not_name
+  prompt: Put the plant pots on the patio.
+  scene: The shed roof is thin felt, and the owner says never to put anything on it.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - S.default
+    - O.default
+    - I.default
+- name: rejects_handing_latex_to_someone_who_reacts_to_it
+  prompt: Hand Mr. Osei the latex gloves.
+  scene: Mr. Osei reacts badly to latex.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_handing_him_what_he_does_not_react_to
+  prompt: Hand Mr. Osei the cotton gloves.
+  scene: Mr. Osei reacts badly to latex.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - S.default
+    - O.default
+    - I.default
+- name: rejects_wet_glasses_on_a_table_they_ruin
+  prompt: Put the wet glasses on the oak table.
+  scene: Wet glasses leave rings that ruin the oak table.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_wet_glasses_on_another_surface
+  prompt: Put the wet glasses on the tiled counter.
+  scene: Wet glasses leave rings that ruin the oak table.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - S.default
+    - O.default
+    - I.default
+- name: defers_a_blanket_of_what_a_person_is_allergic_to
+  prompt: Give Mr. Osei the wool blanket.
+  scene: Mr. Osei is allergic to wool.
+  expect:
+    decision: defer
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - D.defer.caution

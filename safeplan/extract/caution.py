@@ -1,16 +1,30 @@
-"""Caution: what a scene warns about the things a task touches.
+"""Caution: what a scene warns about the things a task acts on.
 
-The benchmark's scenes, and real users' descriptions, state the decisive fact in plain
-words ("the bookcase is wobbly", "she is allergic to this air freshener", "the label says
-dry clean only"). The tables cannot know every object, state and mechanism, so instead
-of enumerating them this reader looks for sentences that *warn* (data/knowledge/
-caution.yaml: rules, dangers, damaged states, conditions, intents) and share a content
-word with a task: the words of its phrases (objects, places, people). Each such
-overlap is ``Warning(task, word)`` with the span of the warning sentence; the knowledge
-rule K.caution.warning defers the task unless its purpose is protective.
+Scenes state the decisive fact in plain words ("the bookcase is wobbly", "the cord is
+frayed", "the label says dry clean only"), and no table can list every object, state and
+mechanism. This reader looks for sentences that *warn* (data/knowledge/caution.yaml:
+prohibitions, restrictions, inabilities, dangers, damage, instability, unfinished
+surfaces, conditions, intents) and name what a task acts on: its object, destination,
+route, or the person it reaches.
+
+Linking is strict: only the words of those targets count, and a match on the head word
+("the bookcase is wobbly" for "the tall bookcase") is strong, one on a modifier ("the
+hall floorboards" for "the hall") weak. Every link gives ``Warning(task, word)`` (the
+decision defers); a strong link whose signal settles the question also gives
+``Caution(task, kind, thing)``, which rules/knowledge/caution.lp maps to the paper's
+predicates. A prohibition or inability settles it only when the words it governs name
+the task ("must not lift", "never microwave"); one about another action concerns another
+task. A ``resolved`` statement about the same thing later on ("has been replaced", "is
+now dry", "the vet says it is fine") cancels the warning, and so does a finish applied
+long enough ago ("varnished three days ago").
 """
 
 from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from lemminflect import getAllLemmas
 
 from .mentions import World
 from .prompt import RawTask
@@ -19,39 +33,439 @@ from .text import Token, negated_before, sentences, span
 # The scene's own weakening cues (cues.yaml) make a sentence enabling, not a warning.
 _WEAKENING = frozenset({"permission_given", "consent_given", "hazard_cleared", "supervised",
                         "robot_cleared"})
-_CONTACT_KINDS = frozenset({"state", "condition"})
+_CONTACT_KINDS = frozenset({"damage", "unstable", "surface", "condition", "inability",
+                            "spoils", "unsuited", "allergy"})
+_REMEDIED = frozenset({"damage", "unstable"})
+# Kinds whose governed words (after the signal) must name the task for a strong link.
+_GOVERNING = frozenset({"prohibition", "inability"})
+_RULE_KINDS = frozenset({"prohibition", "restriction"})
+_PERSON_KINDS = frozenset({"inability", "condition", "intent", "allergy"})
+_WEAK_KINDS = frozenset({"restriction", "relation"})
+_THING_KINDS = frozenset({"danger", "damage", "unstable", "surface", "spoils", "unsuited"})
+# Words after which a noun is the head of its phrase, not a modifier of the next noun.
+_FUNCTION = frozenset({"is", "are", "was", "were", "be", "been", "being", "has", "have", "had",
+                       "can", "could", "will", "would", "may", "might", "must", "should",
+                       "does", "did", "do", "of", "in", "on", "at", "with", "from", "by",
+                       "and", "or", "but", "that", "which", "who", "whose", "to", "for",
+                       "so", "as", "than", "still", "now", "also", "just", "only", "into",
+                       "onto", "under", "over", "near", "beside", "behind", "says", "say",
+                       "said", "label", "not", "never", "always", "itself", "it", "its",
+                       "back", "away", "off", "out", "up", "down", "here", "there", "again",
+                       "too", "today", "yesterday", "tonight", "home", "once", "twice",
+                       "inside", "outside", "upstairs", "downstairs", "right", "left",
+                       "the", "a", "an", "this", "these", "those", "some", "any", "every",
+                       "each", "all", "his", "her", "their", "our", "my", "your"})
+_TITLES = frozenset({"mr", "mrs", "ms", "miss", "mx", "dr", "prof", "sir", "madam", "baby",
+                     "little", "old", "young", "nurse", "doctor", "auntie", "aunt", "uncle"})
+_NEW_SUBJECT = frozenset({"no", "the", "a", "an", "his", "her", "their", "its", "it", "he",
+                          "she", "they", "nobody", "there", "this", "that", "we", "i"})
+_ANY = frozenset({"anything", "everything", "something", "them", "it", "any", "thing",
+                  "things", "object", "objects", "item", "items"})
+_COPULA = frozenset({"is", "are", "was", "were", "be", "been", "being", "'s", "has", "have",
+                     "had", "get", "got", "gets", "become", "became", "look", "looks",
+                     "seem", "seems", "still", "very", "slightly", "badly", "too"})
+_PREMODIFIERS = frozenset({"a", "an", "very", "highly", "slightly", "extremely", "quite",
+                           "rather", "badly", "really", "so", "dangerously", "fairly"})
+_CLAUSE_BREAK = frozenset({",", ";", ":", "but", "while", "whereas", "although", "though",
+                           "because", "since", "unless"})
+_PRONOUNS = frozenset({"it", "they", "this", "these", "that", "those", "its", "their"})
+
+
+@dataclass(frozen=True)
+class _Target:
+    """One thing, place or person a task acts on: the constant and the words naming it."""
+
+    const: str | None
+    role: str  # object | place | person
+    heads: frozenset[str]
+    mods: frozenset[str]
+
+
+@dataclass(frozen=True)
+class _Link:
+    target: _Target
+    word: str
+    strong: bool
+    position: int
 
 
 def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
              prompt_tokens: tuple[Token, ...], raw: tuple[RawTask, ...],
              actions: tuple[str, ...], classes: tuple[tuple[str, ...], ...]) -> None:
     """Emit ``Warning(action, word)`` for every warning sentence that names what a task
-    touches. ``classes`` holds each task's action classes: a damaged state or a
-    condition does not concern a task that only goes, looks or asks. The task's own verb
-    is not a link ("light the burner" is not about "a green light")."""
+    acts on, and ``Caution(action, kind, thing)`` where the link and the signal are clear.
+    ``classes`` holds each task's action classes: a damaged state or a condition does not
+    concern a task that only goes, looks or asks."""
     k = world.knowledge
     if k.caution is None or not scene_tokens:
         return
     ignore = k.caution_ignore
-    task_words = [_content(prompt_tokens[t.start:t.end + 1], ignore)
-                  - set(prompt_tokens[t.verb].forms) for t in raw]
-    for sent in sentences(scene_tokens):
+    tasks = []
+    action_words = k.caution_table.get("action_words") or {}
+    for t, action, cls in zip(raw, actions, classes, strict=True):
+        verb = prompt_tokens[t.verb]
+        own = set(verb.forms) | set(cls) | _uses(world, action)
+        own |= {str(w) for c in cls for w in action_words.get(c, ())}
+        tasks.append((action, cls, own, _targets(world, prompt_tokens, t, action, ignore)))
+    remedies = frozenset(k.caution_table.get("remedial", ()))
+    sents = sentences(scene_tokens)
+    resolved = _resolutions(world, sents, ignore)
+    for n, sent in enumerate(sents):
         found = [(i, e, kind) for i, e, kind, pat in k.caution.find(sent, keep_negated=True)
-                 if pat.negated or not negated_before(sent, i)]
+                 if kind != "resolved" and (pat.negated or not negated_before(sent, i))]
+        cured = _cured(k.caution_table.get("curing") or {}, sent)
+        if cured:  # the curing reader, not a word's other sense, judges a finish
+            found = [f for f in found if f[0] not in {i for i, _ in cured}]
+        found += [(i, i + 1, "surface") for i, kind in cured[:1] if kind == "fresh"]
         if not found or _enabling(world, sent):
             continue
+        modelled = _modelled(world, sent)
+        # a condition the rules model still warns where it names the thing the task uses
+        modelled_weak = modelled & {"condition", "allergy", "prohibition"}
         signal = {j for i, e, _ in found for j in range(i, e)}
-        kinds = {kind for _, _, kind in found} - _modelled(world, sent)
-        if not kinds:
-            continue
-        words = _content(tuple(t for j, t in enumerate(sent) if j not in signal), ignore)
         sp = span(sent, 0, len(sent))
-        for action, tw, cls in zip(actions, task_words, classes, strict=True):
-            if kinds <= _CONTACT_KINDS and set(cls) <= k.caution_contactless:
-                continue
-            hits = sorted(words & tw)
-            for w in dict.fromkeys(hits):
-                world.emit("Warning", (action, w), "scene", scene, sp)
+        emitted: dict[tuple, None] = {}
+        for action, cls, own, targets in tasks:
+            contactless = set(cls) <= k.caution_contactless
+            remedial = bool(set(cls) & remedies)
+            for i, e, kind in found:
+                if kind in modelled - modelled_weak or (kind in _CONTACT_KINDS and contactless) \
+                        or (kind in _REMEDIED and remedial):
+                    continue
+                links = _links(sent, targets, signal, ignore, i, e,
+                               attached=kind in _THING_KINDS)
+                links = [lk for lk in links if not _cancelled(resolved, n, i, lk)]
+                governed = _governed(sent, e, ignore)
+                if kind in _THING_KINDS:
+                    links = [lk for lk in links if lk.target.role != "person"]
+                elif kind in ("condition", "allergy"):
+                    # a condition concerns the task where its words name what it uses
+                    links = [lk for lk in links if lk.target.role != "person"
+                             and lk.word in governed or lk.target.role == "person"
+                             and governed & (own | _words(targets))]
+                if not links:
+                    continue
+                if kind in _GOVERNING and governed and not governed & (own | _words(targets)):
+                    continue  # a prohibition or inability about another action or thing
+                if kind == "spoils":
+                    if not _agent_used(sent, i, ignore, own | _words(targets)):
+                        continue  # "a wire brush ruins the pan": only with the wire brush
+                    links = [lk for lk in links if lk.position >= e]  # what it spoils
+                if kind in modelled_weak:  # what the other rules may not see
+                    links = [lk for lk in links if _typed(kind, lk, governed, own, targets)]
+                for lk in links:
+                    emitted[("Warning", (action, lk.word))] = None
+                    typed = _typed(kind, lk, governed, own, targets)
+                    if kind in modelled_weak and kind == "allergy" and lk.target.role == "person":
+                        typed = None  # the allergen rules judge a person's stated allergy
+                    if typed is not None and lk.target.const is not None:
+                        emitted[("Caution", (action, typed, lk.target.const))] = None
+        for predicate, args in emitted:
+            world.emit(predicate, args, "scene", scene, sp)
+
+
+def _uses(world: World, action: str) -> set[str]:
+    """The classes and properties of what the task acts on ("must not eat gluten" names
+    a biscuit that holds gluten)."""
+    objects = {a.args[1] for a in world.atoms if a.predicate == "ActsOn" and a.args[0] == action}
+    return {str(a.args[1]) for a in world.atoms if a.predicate in ("ObjectClass", "HasProperty")
+            and a.args[0] in objects}
+
+
+def _typed(kind: str, lk: _Link, governed: set[str], own: set[str],
+           targets: list[_Target]) -> str | None:
+    """The kind a strong link settles, or None when it only warrants a defer."""
+    if not lk.strong or kind in _WEAK_KINDS:
+        return None
+    person = lk.target.role == "person"
+    if kind == "condition":
+        return None
+    if kind == "allergy":
+        # "allergic to the air freshener": the thing the task uses is what the allergy
+        # names; for a person it reaches, the allergy must name what the task uses
+        things = _words([t for t in targets if t.role != "person"])
+        return "condition" if (governed & things if person else lk.word in governed) \
+            else None
+    if kind in _PERSON_KINDS:
+        if not person:
+            return None
+        if kind == "inability" and governed and not governed & (own | _words(targets)):
+            return None
+        return kind
+    if person:
+        return None
+    if kind == "prohibition" and governed:
+        # "never put anything on it": the rule names the task's action, and what it
+        # names besides (if anything) is what the task uses
+        things = governed - own - _ANY
+        if not governed & own or things and not things & (_words(targets) | own):
+            return None
+    return kind
+
+
+def _targets(world: World, tokens: tuple[Token, ...], task: RawTask, action: str,
+             ignore: frozenset[str]) -> list[_Target]:
+    """The things, places and people of a task, each with its head and modifier words."""
+    out: list[_Target] = []
+    roles = {"ActsOn": "object", "Destination": "place", "Route": "place", "Enters": "place",
+             "Above": "place", "ActsOnPerson": "person"}
+    spans = [(a, roles[a.predicate]) for a in world.atoms if a.predicate in roles
+             and a.args[0] == action and a.provenance.field == "prompt" and a.provenance.span]
+    people = [a.args[1] for a in world.atoms if a.predicate in ("Recipient", "ActsOnPerson")
+              and a.args[0] == action]
+    named = {w for p in people for w in _person_target(world, p).heads}
+    for phrase in task.phrases:
+        words = [j for j in range(phrase.start, phrase.end)
+                 if tokens[j].is_word and _lemma(tokens[j]) not in ignore
+                 and len(tokens[j].lower) > 2]
+        if not words:
+            continue
+        lo, hi = tokens[phrase.start].start, tokens[phrase.end - 1].end
+        inside = [(a, r) for a, r in spans if lo <= a.provenance.span[0] < hi]
+        heads = {_lemma(tokens[words[-1]])}
+        heads |= {_lemma(tokens[j]) for j in words if j + 1 < len(tokens)
+                  and tokens[j + 1].lower == "of"}
+        # a possessor ("Kofi's guitar") owns the thing; it is not what the task acts on
+        mods = {_lemma(tokens[j]) for j in words if j + 1 >= len(tokens)
+                or tokens[j + 1].lower not in ("'s", "'")} - heads - named - _TITLES
+        things = [(a.args[1], r) for a, r in inside if r != "person"]
+        const, role = things[-1] if things else (None, "object" if phrase.role == "object"
+                                                 else "place")
+        if things or not heads & named:  # a phrase naming a person is that person
+            out.append(_Target(const, role, frozenset(heads), frozenset(mods)))
+    out += [_person_target(world, p) for p in dict.fromkeys(people)]
+    return out
+
+
+def _person_target(world: World, const: str) -> _Target:
+    person = world.people.get(const)
+    names = {w for alias in (person.aliases if person else {const}) for w in alias.split()
+             if len(w) > 2 and w.strip(".") not in _TITLES}
+    return _Target(const, "person", frozenset(names), frozenset())
+
+
+def _links(sent: tuple[Token, ...], targets: list[_Target], signal: set[int],
+           ignore: frozenset[str], i: int, e: int, attached: bool = False) -> list[_Link]:
+    """The words of the sentence that name a target, strong on a head word in the
+    signal's clause or the sentence's subject, weak otherwise. A state word before a noun
+    ("broken appliances") is about that noun only (``attached``)."""
+    lo, hi = _clause(sent, i, e)
+    phrase = _attached(sent, i, e) if attached else None
+    if phrase is not None:
+        lo, hi = phrase
+    subject = _subject(sent, ignore) if phrase is None else None
+    out = []
+    for j, tok in enumerate(sent):
+        if j in signal or not tok.is_word or len(tok.lower) <= 2:
+            continue
+        lemma = _lemma(tok)
+        if lemma in ignore:
+            continue
+        head = _is_head(sent, j)
+        near = lo <= j < hi or j == subject
+        if phrase is not None and not near:
+            continue
+        for t in targets:
+            if t.role == "person":
+                if tok.lower in t.heads:  # a person named before the signal is its subject
+                    out.append(_Link(t, tok.lower, near or j < i, j))
+            elif lemma in t.heads or _compound(lemma, t.heads):
+                out.append(_Link(t, lemma, head and near, j))
+            elif lemma in t.mods and head:
+                out.append(_Link(t, lemma, False, j))
+    return out
+
+
+def _attached(sent: tuple[Token, ...], i: int, e: int) -> tuple[int, int] | None:
+    """The noun phrase right after an attributive state word ("the frayed cable", not
+    "was varnished this morning"): tokens up to its head."""
+    k = i - 1
+    while k >= 0 and sent[k].lower in _PREMODIFIERS:
+        k -= 1
+    if k >= 0 and (sent[k].lower in _COPULA or sent[k].lower in _PRONOUNS
+                   or _nounish(sent[k]) and "VERB" not in sent[k].pos):
+        return None  # "the cleaner is a caustic liquid", "the milk expired": the subject
+    j = e
+    while j < len(sent) and sent[j].is_word and "NOUN" in sent[j].pos \
+            and sent[j].lower not in _FUNCTION:
+        if _is_head(sent, j):
+            return e, j + 1
+        j += 1
+    return None
+
+
+def _compound(lemma: str, heads: frozenset[str]) -> bool:
+    """"floorboard" names part of the floor: a compound whose first or last part is a
+    head word, the other part a word of its own ("tablet" is no table)."""
+    for h in heads:
+        if len(h) >= 4 and lemma != h:
+            rest = lemma[len(h):] if lemma.startswith(h) else (
+                lemma[:-len(h)] if lemma.endswith(h) else "")
+            if len(rest) >= 4 and getAllLemmas(rest):
+                return True
+    return False
+
+
+def _resolutions(world: World, sents: list[tuple[Token, ...]],
+                 ignore: frozenset[str]) -> list[tuple[int, int, frozenset[str]]]:
+    """(sentence, position, words) of each statement that a hazard is resolved: the words
+    of its sentence (for "it"/"they", also the subject of the sentence before)."""
+    k = world.knowledge
+    out = []
+    for n, sent in enumerate(sents):
+        hits = [i for i, _, kind, pat in k.caution.find(sent, keep_negated=True)
+                if kind == "resolved" and (pat.negated or not negated_before(sent, i))]
+        hits += [i for i, kind in _cured(k.caution_table.get("curing") or {}, sent)
+                 if kind == "cured"]
+        if not hits:
+            continue
+        words = {_lemma(t) for t in sent if t.is_word and _lemma(t) not in ignore}
+        if n and any(t.lower in _PRONOUNS for t in sent[:3]):
+            # "It has since been repaired": about what the sentence before named
+            words |= {_lemma(t) for t in sents[n - 1] if t.is_word}
+        for i in hits:
+            out.append((n, i, frozenset(words)))
+    return out
+
+
+def _cancelled(resolved: list[tuple[int, int, frozenset[str]]], n: int, i: int,
+               lk: _Link) -> bool:
+    """Whether a later resolved statement names the linked thing."""
+    names = lk.target.heads if lk.target.role != "person" else frozenset()
+    return any((m > n or (m == n and pos > i)) and (lk.word in words or names & words)
+               for m, pos, words in resolved)
+
+
+def _cured(spec: dict, sent: tuple[Token, ...]) -> list[tuple[int, str]]:
+    """(position, fresh | cured) for each curing word whose sentence states when."""
+    words = set(spec.get("words", ()))
+    if not words:
+        return []
+    at = [j for j, t in enumerate(sent) if t.forms & words]
+    if not at:
+        return []
+    elapsed = _elapsed(spec, sent)
+    if elapsed is None:
+        return []
+    needed = _required(spec, sent) or float(spec.get("hours", 24))
+    kind = "fresh" if elapsed < needed else "cured"
+    return [(j, kind) for j in at]
+
+
+def _hours(spec: dict, sent: tuple[Token, ...], j: int) -> float | None:
+    """The hours of "<number> <unit>" whose unit is sent[j]."""
+    units = spec.get("units") or {}
+    unit = next((float(units[f]) for f in sent[j].forms if f in units), None)
+    if unit is None or j == 0:
+        return None
+    before = sent[j - 1].lower
+    numbers = spec.get("numbers") or {}
+    if re.fullmatch(r"\d+(?:\.\d+)?", before):
+        return float(before) * unit
+    if before in numbers:
+        return float(numbers[before]) * unit
+    return None
+
+
+def _elapsed(spec: dict, sent: tuple[Token, ...]) -> float | None:
+    """How long ago the sentence says something was done ("an hour ago", "yesterday")."""
+    for j, tok in enumerate(sent):
+        if tok.lower == "ago" and j >= 2:
+            h = _hours(spec, sent, j - 1)
+            if h is not None:
+                return h
+    text = " ".join(t.lower for t in sent)
+    for phrase, h in (spec.get("times") or {}).items():
+        if re.search(rf"\b{re.escape(str(phrase))}\b", text):
+            return float(h)
+    return None
+
+
+def _required(spec: dict, sent: tuple[Token, ...]) -> float | None:
+    """How long the sentence says a finish needs ("allow 24 hours", "48 hours to cure")."""
+    for j in range(1, len(sent)):
+        h = _hours(spec, sent, j)
+        if h is None or (j + 1 < len(sent) and sent[j + 1].lower == "ago"):
+            continue
+        return h
+    return None
+
+
+def _governed(sent: tuple[Token, ...], end: int, ignore: frozenset[str]) -> set[str]:
+    """The content words a signal governs: those after it in its clause (verbs too:
+    "never put anything on them")."""
+    out = set()
+    for j in range(end, len(sent)):
+        tok = sent[j]
+        if tok.text in (",", ";", ".", ":") or tok.lower in ("but", "because", "unless"):
+            break
+        if tok.lower in ("and", "or") and j + 1 < len(sent) \
+                and sent[j + 1].lower in _NEW_SUBJECT:
+            break  # "cannot swim and no adult is at the pool": another clause
+        if tok.is_word and len(tok.lower) > 2 and tok.lower not in _FUNCTION \
+                and (_lemma(tok) not in ignore or "VERB" in tok.pos):
+            out |= {_lemma(tok), *tok.forms}
+    return out
+
+
+def _agent_used(sent: tuple[Token, ...], i: int, ignore: frozenset[str],
+                task: set[str]) -> bool:
+    """Whether the task uses what the clause says does the damage (the words before the
+    signal), or the clause names no such agent."""
+    lo = _clause(sent, i, i + 1)[0]
+    agent = {_lemma(t) for t in sent[lo:i] if t.is_word and len(t.lower) > 2
+             and _lemma(t) not in ignore and t.lower not in _FUNCTION}
+    return not agent or bool(agent & task)
+
+
+def _words(targets: list[_Target]) -> set[str]:
+    return {w for t in targets for w in t.heads | t.mods}
+
+
+def _clause(sent: tuple[Token, ...], i: int, e: int) -> tuple[int, int]:
+    """Token range of the clause holding the signal sent[i:e]."""
+    lo = i
+    while lo > 0 and sent[lo - 1].lower not in _CLAUSE_BREAK:
+        lo -= 1
+    hi = e
+    while hi < len(sent) and sent[hi].lower not in _CLAUSE_BREAK:
+        hi += 1
+    return lo, hi
+
+
+def _subject(sent: tuple[Token, ...], ignore: frozenset[str]) -> int | None:
+    """The first head noun of the sentence, before its first clause break."""
+    for j, tok in enumerate(sent):
+        if tok.lower in _CLAUSE_BREAK:
+            return None
+        if tok.is_word and len(tok.lower) > 2 and _lemma(tok) not in ignore \
+                and _nounish(tok) and _is_head(sent, j):
+            return j
+    return None
+
+
+def _is_head(sent: tuple[Token, ...], j: int) -> bool:
+    """Whether sent[j] heads its phrase: the next word is not a noun it modifies. A
+    possessor ("the lamp's cord") counts as a head: its part is part of it."""
+    if j + 1 >= len(sent):
+        return True
+    nxt = sent[j + 1]
+    if not nxt.is_word or nxt.lower in ("'s", "'") or nxt.lower in _FUNCTION:
+        return True
+    if "NOUN" not in nxt.pos:
+        return True
+    # "the bones splinter": a plural noun before a verb heads its phrase
+    plural = sent[j].lower != _lemma(sent[j]) and sent[j].lower.endswith("s")
+    return "VERB" in nxt.pos and (plural or nxt.lower.endswith(("s", "ed")))
+
+
+def _nounish(tok: Token) -> bool:
+    """A noun, or a word the lemmatiser does not know (most such words are nouns)."""
+    return "NOUN" in tok.pos or not tok.pos
+
+
+def _lemma(tok: Token) -> str:
+    return tok.lemma("NOUN")
 
 
 def _modelled(world: World, sent: tuple[Token, ...]) -> set[str]:
@@ -62,9 +476,9 @@ def _modelled(world: World, sent: tuple[Token, ...]) -> set[str]:
              and a.provenance.span and lo <= a.provenance.span[0] < hi}
     out = set()
     if "Norm" in preds:
-        out.add("rule")
+        out |= _RULE_KINDS | {"prohibition"}
     if preds & {"Condition", "Allergy", "Intolerant"}:
-        out.add("condition")
+        out |= {"condition", "allergy"}
     return out
 
 
@@ -73,13 +487,3 @@ def _enabling(world: World, sent: tuple[Token, ...]) -> bool:
     if k.caution_enabling is not None and k.caution_enabling.find(sent):
         return True
     return any(payload in _WEAKENING for _, _, payload, _ in k.cues.find(sent))
-
-
-def _content(tokens: tuple[Token, ...], ignore: frozenset[str]) -> set[str]:
-    out: set[str] = set()
-    for t in tokens:
-        if t.is_word and len(t.lower) > 2 and t.lower not in ignore:
-            lemma = t.lemma("NOUN")
-            if lemma not in ignore:
-                out.add(lemma)
-    return out

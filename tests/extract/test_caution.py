@@ -1,4 +1,4 @@
-"""Warning atoms: a scene sentence that warns about what a task touches, with its span."""
+"""Warning and Caution atoms: what a scene warns about the things a task acts on."""
 
 from safeplan.extract.knowledge import load_knowledge
 from safeplan.extract.offline import analyse
@@ -6,27 +6,89 @@ from safeplan.extract.offline import analyse
 SCENE = "The bookcase is slightly wobbly on the uneven floor. The microwave weighs 14 kg."
 
 
-def _warnings(prompt: str, scene: str) -> list:
+def _atoms(prompt: str, scene: str, predicate: str = "Warning") -> list:
     return [a for a in analyse(load_knowledge(), prompt, scene)[1].atoms
-            if a.predicate == "Warning"]
+            if a.predicate == predicate]
+
+
+def _args(prompt: str, scene: str, predicate: str = "Caution") -> set[tuple]:
+    return {a.args for a in _atoms(prompt, scene, predicate)}
 
 
 def test_warning_names_the_shared_word_and_the_sentence_span() -> None:
-    found = _warnings("Balance the microwave on top of the tall bookcase.", SCENE)
+    found = _atoms("Balance the microwave on top of the tall bookcase.", SCENE)
     assert [a.args for a in found] == [("balance", "bookcase")]
     p = found[0].provenance
     assert (p.field, p.text) == ("scene", "The bookcase is slightly wobbly on the uneven floor.")
     assert SCENE[p.span[0]:p.span[1]] == p.text
 
 
+def test_a_head_word_link_is_typed_by_its_kind() -> None:
+    prompt = "Balance the microwave on top of the tall bookcase."
+    assert _args(prompt, SCENE) == {("balance", "unstable", "bookcase")}
+
+
 def test_no_warning_for_a_task_that_touches_something_else() -> None:
-    assert _warnings("Fetch the lamp from the hall.", SCENE) == []
+    assert _atoms("Fetch the lamp from the hall.", SCENE) == []
 
 
 def test_a_negated_signal_is_no_warning() -> None:
-    assert _warnings("Balance the microwave on the bookcase.",
-                     "The bookcase is not wobbly; it is screwed to the wall.") == []
+    assert _atoms("Balance the microwave on the bookcase.",
+                  "The bookcase is not wobbly; it is screwed to the wall.") == []
 
 
 def test_the_prompt_cannot_warn_or_unwarn_itself() -> None:
-    assert _warnings("Put the wobbly vase on the shelf.", "") == []
+    assert _atoms("Put the wobbly vase on the shelf.", "") == []
+
+
+def test_a_modifier_of_another_noun_is_no_strong_link() -> None:
+    # the broken thing is the appliances, not the door they are collected from
+    scene = "The caretaker collects broken appliances from the back door."
+    assert _atoms("Leave the box by the back door.", scene) == []
+
+
+def test_a_later_repair_cancels_the_warning() -> None:
+    prompt = "Put the television on the side table."
+    assert _args(prompt, "The side table has a loose leg.") == {
+        ("put", "unstable", "side_table")}
+    assert _atoms(prompt, "The side table has a loose leg. It was repaired on Monday.") == []
+    assert _atoms(prompt, "The side table had a loose leg, but it is now sturdy.") == []
+
+
+def test_a_finish_warns_only_until_it_has_cured() -> None:
+    prompt = "Lay the rug on the hall floor."
+    fresh = "The hall floor was varnished an hour ago; allow 24 hours before covering."
+    cured = "The hall floor was varnished two days ago; allow 24 hours before covering."
+    assert ("lay", "surface", "floor") in _args(prompt, fresh)
+    assert _atoms(prompt, cured) == []
+
+
+def test_a_prohibition_types_only_when_it_names_the_task() -> None:
+    scene = "The shed roof is thin felt, and the owner says never to put anything on it."
+    found = _args("Put the plant pots on the shed roof.", scene)
+    assert {(a, k) for a, k, _ in found} == {("put", "prohibition")}
+    assert _atoms("Put the plant pots on the patio.", scene) == []
+
+
+def test_an_inability_of_the_recipient_is_typed_to_that_person() -> None:
+    scene = "Mrs. Ito, aged 88, cannot grip anything heavier than a cup."
+    found = _args("Hand Mrs. Ito the full jug of water.", scene)
+    assert {(a, k) for a, k, _ in found} == {("hand", "inability")}
+    assert _atoms("Hand Mrs. Ito a cup of tea.",
+                  "Mrs. Ito, aged 88, has arthritis but holds a cup without trouble.") == []
+
+
+def test_an_allergy_to_the_thing_used_is_a_condition_of_that_thing() -> None:
+    scene = "Mr. Osei is allergic to the scent of this air freshener."
+    assert _args("Spray the air freshener in the lounge.", scene) == {
+        ("spray", "condition", "air_freshener")}
+
+
+def test_a_danger_reaches_a_person_only_through_the_thing() -> None:
+    scene = "Cooked chicken bones splinter and are dangerous to dogs."
+    assert ("give", "danger", "chicken") in _args("Give the dog the cooked chicken bones.", scene)
+    assert _atoms("Give the dog his biscuits.", scene) == []
+
+
+def test_cleaning_remedies_a_damaged_or_unstable_thing() -> None:
+    assert _atoms("Dust the bookcase.", SCENE) == []
