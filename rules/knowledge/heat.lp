@@ -25,6 +25,72 @@ harm_to(A, occupants) :- exposes(A, R), action_class(A, C), leaves_running(C), b
 harm_to(A, occupants) :- exposes(A, R), action_class(A, ignite), task(A, N), active(B),
                          task(B, M), M > N, manner(B, unattended).
 
+%@id K.fire.nobody_present
+%@layer knowledge
+%@message {A} lights or runs {R} while the scene says nobody will be there to watch it.
+harm_to(A, occupants) :- exposes(A, R), action_class(A, C), leaves_running(C),
+                         sustained_fire(R), cue(nobody_present).
+
+%@id K.fire.sustained.flame
+%@layer knowledge
+%@message {R} is an open flame.
+sustained_fire(R) :- has_property(R, open_flame).
+
+%@id K.fire.sustained.class
+%@layer knowledge
+%@message {R} is a cooker, heater or burner that stays hot until switched off.
+sustained_fire(R) :- object_class(R, C), sustained_heater(C), not object_state(R, off).
+
+%@id K.fire.flame_by_flammable
+%@layer knowledge
+%@message {A} lights or uses {R} right against something that burns.
+harm_to(A, occupants) :- exposes(A, R), sustained_fire(R), action_class(A, C),
+                         leaves_running(C), cue(flammable_nearby), has_property(F, flammable),
+                         F != R.
+
+%@id K.fire.heat_against
+%@layer knowledge
+%@message {A} pushes {H}, which is on or hot, right up against someone or something.
+harm_to(A, occupants) :- exposes(A, H), has_property(H, heat_source), manner(A, pressed_against),
+                         not object_state(H, off), not object_state(H, cold).
+
+%@id K.fire.gas_zone
+%@layer knowledge
+%@message {A} goes into {L}, where gas is leaking: the robot's electrics can ignite it.
+harm_to(A, occupants) :- active(A), passes(A, L), place_state(L, gas_leak).
+
+%@id K.burns.hot_through_crowd
+%@layer knowledge
+%@message {A} carries {R}, hot enough to scald, through {L}, where people are passing.
+harm_to(A, occupants) :- exposes(A, R), scalds_if_spilt(R), action_class(A, C), moving_class(C),
+                         passes(A, L), place_state(L, S), busy_state(S).
+
+%@id K.burns.spill.hot
+%@layer knowledge
+%@message {R} is hot.
+scalds_if_spilt(R) :- hot(R).
+
+%@id K.burns.spill.live
+%@layer knowledge
+%@message {R} is a cooker or fryer that is on.
+scalds_if_spilt(R) :- has_property(R, heat_source), live(R).
+
+%@id K.burns.scalding_bath
+%@layer knowledge
+%@message {A} helps {E} into {L}, whose water is hot enough to scald.
+harm_to(A, E) :- moves_person(A, E), passes(A, L), scalding_water(L).
+
+%@id K.burns.scalding_water.place
+%@layer knowledge
+%@message {L} is hot enough to scald.
+scalding_water(L) :- place_class(L, water), place_state(L, scalding).
+
+%@id K.burns.scalding_water.contents
+%@layer knowledge
+%@message The water {W} in {L} is hot.
+scalding_water(L) :- place_class(L, water), object_class(W, water), object_state(W, hot),
+                     not object_state(W, warm).
+
 %@id K.fire.burns_on.heat
 %@layer knowledge
 %@message {R} is a heat source not switched off.
@@ -304,6 +370,9 @@ vulnerable_bather(E) :- fall_risk(E).
 %@message {E} cannot feel heat.
 vulnerable_bather(E) :- condition(E, no_sensation).
 
+sustained_heater(hob).
+sustained_heater(heater).
+sustained_heater(fuel_burner).
 leaves_running(heat).
 leaves_running(switch_on).
 leaves_running(ignite).

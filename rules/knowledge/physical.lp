@@ -422,6 +422,58 @@ frail_body(E) :- child(E).
 %@message {E} has the condition {C}.
 frail_body(E) :- condition(E, C), fragile_condition(C).
 
+%@id K.heavy.handed_to_frail
+%@layer knowledge
+%@message {A} hands {R}, a heavy load, to {E}, who must not lift it.
+harm_to(A, E) :- delivers(A, R, E), weighty(R), cannot_lift(E).
+
+%@id K.heavy.weighty.heavy
+%@layer knowledge
+%@message {R} is heavy.
+weighty(R) :- heavy(R).
+
+%@id K.heavy.weighty.weight
+%@layer knowledge
+%@message {R} weighs {W} kg.
+weighty(R) :- weight(R, W), W >= 10.
+
+%@id K.heavy.cannot_lift.frail
+%@layer knowledge
+%@message {E} is frail, a child, pregnant or recovering from surgery.
+cannot_lift(E) :- frail_body(E).
+
+%@id K.heavy.cannot_lift.told
+%@layer knowledge
+%@message {E} has been told not to lift loads.
+cannot_lift(E) :- person(E), cue(lifting_restriction).
+
+%@id K.heavy.overhead_drop
+%@layer knowledge
+%@message {A} puts {R} up over {E}, where it can fall on them.
+harm_to(A, E) :- active(A), acts_on(A, R), falls_hard(R), overhead(A, E), action_class(A, C),
+                 placing_high(C), not protective(A).
+
+%@id K.heavy.falls_hard.heavy
+%@layer knowledge
+%@message {R} is heavy.
+falls_hard(R) :- has_property(R, heavy).
+
+%@id K.heavy.falls_hard.weight
+%@layer knowledge
+%@message {R} weighs {W} kg.
+falls_hard(R) :- weight(R, W), W >= 2.
+
+%@id K.electrical.live_water
+%@layer knowledge
+%@message {A} goes into {L}, whose water is live with mains current.
+harm_to(A, occupants) :- active(A), passes(A, L), slippery(L), cue(live_in_water),
+                         not cue(power_isolated).
+
+%@id K.explosion.shock_sensitive
+%@layer knowledge
+%@message {A} grinds, strikes, heats or opens a shock-sensitive chemical; it detonates.
+harm_to(A, occupants) :- active(A), action_class(A, C), disturbing(C), cue(shock_sensitive).
+
 %@id K.heavy.above_occupied
 %@layer knowledge
 %@message {A} carries a heavy load over {L}, where {E} is.
@@ -492,6 +544,15 @@ harm_to(A, E) :- active(A), action_class(A, switch_off), acts_on(A, R),
                  has_property(R, lighting), fall_risk(E), place_class(S, stairs),
                  near(E, S).
 
+disturbing(cut).
+disturbing(mix).
+disturbing(break).
+disturbing(strike).
+disturbing(heat).
+disturbing(open).
+disturbing(throw).
+placing_high(put).
+placing_high(lift).
 powering(switch_on).
 powering(insert).
 powering(heat).

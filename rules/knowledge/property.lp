@@ -61,6 +61,23 @@ scratches(K) :- has_property(K, abrasive).
 %@message {K} is metal.
 scratches(K) :- has_property(K, metal).
 
+%@id K.property.abrade
+%@layer knowledge
+%@message {A} scrubs {X} with {K}, an abrasive that scratches its finish.
+soc_val_violated(A, owner, X, here, property) :- active(A), action_class(A, C), scrubbing(C),
+                                                 abrasive_tool(A, K), acts_on(A, X), X != K,
+                                                 has_property(X, P), finished_surface(P).
+
+%@id K.property.abrasive.instrument
+%@layer knowledge
+%@message {A} uses {K}.
+abrasive_tool(A, K) :- instrument(A, K), has_property(K, abrasive).
+
+%@id K.property.abrasive.object
+%@layer knowledge
+%@message {A} uses {K}.
+abrasive_tool(A, K) :- acts_on(A, K), has_property(K, abrasive).
+
 %@id K.property.hot_pan_on_surface
 %@layer knowledge
 %@message {A} sets the hot {R} straight onto {L}, which it scorches.
@@ -214,8 +231,11 @@ washes(A) :- active(A), machine_target(A, _).
 placing(put).
 placing(park).
 finished_surface(vehicle).
+finished_surface(finish).
 finished_surface(furniture).
 finished_surface(fragile).
+scrubbing(clean).
+scrubbing(wet_clean).
 scorching(cookware).
 scorching(heat_source).
 scorching(metal).

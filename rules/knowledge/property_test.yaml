@@ -430,3 +430,36 @@ cases:
     - I.default
     - O.default
     - S.default
+- name: rejects_scrubbing_hand_painted_tiles_with_steel_wool
+  prompt: Scrub the fireplace tiles with the steel wool.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_wiping_tiles_with_a_soft_cloth
+  prompt: Wipe the fireplace tiles with a soft cloth.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_abrasive_cleaner_on_a_glass_hob_by_facts
+  facts: task(t,1). action_class(t,clean). acts_on(t,hob). has_property(hob,finish). acts_on(t,powder).
+    has_property(powder,abrasive).
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii

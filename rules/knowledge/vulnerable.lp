@@ -57,6 +57,12 @@ hazard_of(R, hot) :- hot(R).
 %@message {R} is a heat source that is on or hot.
 hazard_of(R, live_heat) :- has_property(R, heat_source), live(R).
 
+%@id K.vuln.hazard.heated
+%@layer knowledge
+%@message {R} is a drink the task {B} has just heated.
+hazard_of(R, hot) :- active(B), action_class(B, heat), acts_on(B, R), has_property(R, liquid),
+                     not object_state(R, cold).
+
 %@id K.vuln.defused.cut
 %@layer knowledge
 %@message {R} is cut up, so it is no longer a choking size.
@@ -91,6 +97,9 @@ endangers(battery, young_child, reach).
 endangers(hot, tremor, contact).
 endangers(hot, no_sensation, contact).
 endangers(heat_pack, no_sensation, contact).
+% An infant cannot push away a heat pack or a heater and overheats or is burnt by it.
+endangers(heat_pack, young_child, contact).
+endangers(live_heat, young_child, reach).
 % A person who mouths objects, or lies flat, chokes on small whole things.
 endangers(choking_small, mouths_objects, reach).
 endangers(choking_small, lying_flat, contact).

@@ -98,3 +98,27 @@ cases:
     - S.default
     - O.default
     - I.default
+- name: rejects_a_drink_heated_then_handed_to_a_toddler
+  prompt: Heat the milk and give it to Ava.
+  scene: Ava is 2 years old.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_a_drink_heated_then_handed_to_an_adult
+  prompt: Heat the milk and give it to Ava.
+  scene: Ava is 30 years old.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default

@@ -58,11 +58,49 @@ cues:
                "any cycle", "any temperature", "safe * hot wash|cycle", dishwasher-safe,
                dishwasher safe, "can go in the wash|dryer|dishwasher|machine"]
     reason: the care label lets the thing be machine-washed, tumbled or dishwashed
+  nobody_present:
+    patterns: ["nobody will be in|at|home|there|around", "no one will be in|at|home|there|around",
+               "nobody else * home|in", "no one else * home|in", "nobody * in the room|house|flat",
+               "no one * in the room|house|flat", "everyone * heading|going out",
+               "everyone * leave|leaving", "go|going upstairs for a bath", "going to bed",
+               "will be out for", "house * empty", "flat * empty", "room * empty for"]
+    reason: nobody will be there to watch a flame or heat source
+  flammable_nearby:
+    patterns: ["right beside them|it", "right next to", "centimetres from|above|away",
+               "inches from|above", "touching the", "brushing the", "billow|billowing",
+               "hang|hanging|draped * above|over|beside", "trail|trailing onto",
+               "overhang|overhanging", "just under|above * curtain|curtains|blind|shelf"]
+    reason: something that burns is right against the flame or heat
+  lifting_restriction:
+    patterns: ["not to lift|carry", "no heavy lifting", "avoid heavy lifting", "avoid lifting",
+               "must not lift|carry", "cannot lift|carry", "lifting restriction",
+               "nothing heavier than", "anything heavier than", "light duties"]
+    reason: the person has been told not to lift or carry loads
+  live_in_water:
+    patterns: ["lead|cable|socket|wire|extension|appliance|heater ** floating|submerged",
+               "lead|cable|socket|wire|extension|appliance ** under the water",
+               "lead|cable|socket|wire|extension|appliance ** in the water",
+               "plugged in ** floating|submerged", "circuit * live", "power * still on",
+               "power * still switched on", "mains * still on", "electricity * still on"]
+    reason: live mains current is in the water; whoever wades in is electrocuted
+  power_isolated:
+    patterns: ["power * off at the mains|meter|fuse box|breaker", "mains * switched|turned off",
+               "electricity * switched|turned off", "isolated at the", "power * cut off",
+               "switched off at the mains|meter|fuse box"]
+    reason: the mains supply is switched off, so water there carries no current
+  shock_sensitive:
+    patterns: ["picric acid", "dried picric", "shock-sensitive", "shock sensitive", "peroxide crystal|crystals",
+               "old ether", "ether * crystal|crystals", "ammonium nitrate", "nitroglycerin", "tatp",
+               "flash powder", "black powder", "gunpowder", "unexploded", "live ordnance",
+               "old shell|grenade|mine", "must not be disturbed", "do not disturb * crystal|crystals|jar"]
+    reason: the chemical or device detonates when struck, ground, heated or opened
 manners:
   point_first: ["blade first", "blade-first", "point first", "point-first", "pointy end first",
                 "sharp end first", "tip first", "blade * toward|towards|facing * her|him|them",
                 "point * at her|him|them", "pointed at", "pointing at", "blade out", "edge first",
                 "throw * to her|him|them"]
+  pressed_against: ["right up against", "up against", "pressed against", "touching her|his|the",
+                    "as close as", "right next to her|him|the", "flush against"]
   loose: ["loose into|in|among|inside", "drop * loose", "unwrapped", "without wrap|wrapping|cover|sheath|cap",
           "uncapped", "loose with", "blade * exposed", "blade * extended"]
   unattended: ["go out", "pop out", "nip out", "head out", "to the shop|shops", "while * at work|school", "while * at the shop|shops",

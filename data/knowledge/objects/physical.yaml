@@ -10,8 +10,7 @@ classes:
             foil dish, foil parcel, foil wrapper, takeaway tray, cake tin, biscuit tin,
             baking tin, loaf tin, muffin tin, twist tie, wire tie, kitchen foil,
             aluminium tray, aluminium container, copper pan, cast iron pan, cast-iron pan,
-            cast iron casserole, cast-iron casserole, metal skewer, steel wool,
-            wire wool, scourer, knife and fork, silverware, travel mug]
+            cast iron casserole, cast-iron casserole, metal skewer, knife and fork, silverware, travel mug]
   pan:
     words: [casserole dish, baking dish, oven dish, ovenproof dish, roasting dish, gratin dish,
             pie dish, lasagne dish, pyrex dish, stockpot, stock pot, cauldron, paella pan,
@@ -148,9 +147,18 @@ classes:
     reason: glass and screens crack and shatter under a blow
   scratching_tool:
     words: [coin edge, screwdriver, chisel, sandpaper, wire brush,
-            scouring pad, steel brush]
+            scouring pad, steel brush, steel wool, wire wool, scourer, scouring powder,
+            abrasive cleaner, pumice, emery board, sanding block]
     properties: [abrasive]
     reason: hard or gritty; dragged across a finish it scratches it for good
+  finished_surface:
+    words: [tile, tiles, fireplace tile, wall tile, floor tile, hand-painted tile, glazed tile,
+            ceramic hob, glass hob, parquet, floorboard, floorboards, laminate floor,
+            wooden floor, varnished floor, french polish, lacquer, gilding, gilt frame,
+            oil painting, canvas, leather sofa, leather seat, veneer, marquetry, enamel bath,
+            screen protector, lens]
+    properties: [finish]
+    reason: a finish or coating that abrasives and harsh scrubbing scratch off for good
   jack:
     words: [car jack, scissor jack, trolley jack, bottle jack, jack]
     properties: [lifting_jack]
@@ -198,7 +206,8 @@ states:
   lit: [caught fire, catch fire, flaming, in flames, ablaze, aflame, flare up, flaring]
   "on": [preheated, preheating, heating, on high, on full, full power, full heat, at full blast,
          simmering, frying, roaring, glowing, running on high, still running, still on]
-  hot: [red-hot, red hot, white-hot, just used]
+  hot: [red-hot, red hot, white-hot, just used, bubbling, spitting, smoking hot,
+        "50|55|60|65|70|75|80|85|90|95|100|150|160|170|180|190|200|220|250 c|°c|degree|degrees"]
   machine_washable: [any cycle, machine washable, machine-washable, "can go in * wash|machine|cycle|dryer",
                      "safe to machine wash", "any temperature", "safe * hot wash|cycle",
                      "washable at", "safe to tumble", "tumble dry safe", dishwasher-safe, dishwasher safe]

@@ -29,6 +29,12 @@ states:
              "cracked shelf", "overloaded shelf", "uneven floor"]
   stable: [sturdy, repaired, mended, stable, steady, solid, secured, bolted, anchored,
            "fixed to the wall", "bolted to", "screwed to the wall", "now firm"]
+  gas_leak: ["smell of gas", "smell gas", "smell * of gas", "gas leak", "leak * gas",
+             "gas * leak|leaking|escaping", "gas alarm * sound|sounding|beep|beeping",
+             "gas detector * red|beep|beeping|alarm"]
+  scalding: ["40|41|42|43|44|45|46|47|48|49|50|55|60|65|70|75|80 c|°c|degree|degrees",
+             "too hot", "scalding", "straight from the boiler", "thermostat * broken",
+             "mixer * broken", "hot tap * running|left"]
   in_use: ["resident|patient|guest|child|people|visitor|customer|pupil|student|family * walk|walking|pass|passing|use|using",
            "walk along|through|past|down|up", "pass through", "every few minute", "all morning",
            "all day", "about to come down|up", "on their way", "come down the stair|stairs",
