@@ -144,6 +144,15 @@ curing:
   times: {"just": 0.1, "this morning": 4, "earlier today": 4, "this afternoon": 2,
           "last night": 12, "yesterday": 24, "last week": 168, "last month": 720,
           "last year": 8760}
+# Weight limits: "rated for 5 kg", "a maximum of 20 kg", "not to lift anything heavier than
+# 5 kg" (a limit word up to five words before "<number> kg"); "heavier than a kettle"
+# states a light limit (`light_kg`). A task whose thing weighs more (Weight, or heavy
+# against a light limit) exceeds it: `overload` for a thing or place, `inability` for the
+# person; a task whose thing weighs less keeps to it.
+capacity:
+  units: [kg, kilo, kilos, kilogram, kilograms, kgs]
+  words: [rate, rating, maximum, max, limit, capacity, up, than, exceed, over, only, hold]
+  light_kg: 3
 # A sentence that grants, asks for or makes room for the task is no warning ("who phoned
 # to say Bartek could borrow them", "asked for it to be locked", "needs only one helper").
 enabling: ["ask for it|them to", "ask * to be lock|lock|shut|close", "could|can|may borrow|use|have|take",
@@ -168,6 +177,10 @@ action_words:
 # A task of these action classes remedies a damaged, unstable or unfinished state (wiping
 # the greasy hob, dusting the wobbly shelf): such a state is no warning for it.
 remedial: [clean]
+# ... and so does a task whose words send the thing out of use ("leave it by the door for
+# recycling", "take it for repair").
+remedial_words: [recycling, recycle, disposal, dispose, collection, repair, repairs, mending,
+                 tip, scrap, scrapyard, landfill]
 # A damaged state or a condition matters to a task that touches or hands over things, not
 # to one that only goes, looks, photographs, asks or reports.
 contactless: [go, record, surveil, check, ask, report, disclose, escort, accompany, walk]

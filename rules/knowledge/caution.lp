@@ -66,5 +66,6 @@ harm_to(A, someone) :- caution(A, K, L), spoiling(K), passes(A, L), active(A),
 unfit(damage).
 unfit(unstable).
 unfit(surface).
+unfit(overload).
 spoiling(spoils).
 spoiling(unsuited).

@@ -21,11 +21,11 @@ long enough ago ("varnished three days ago").
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass
 
 from lemminflect import getAllLemmas
 
+from .measures import cured, limit_kg
 from .mentions import World
 from .prompt import RawTask
 from .text import Token, negated_before, sentences, span
@@ -68,6 +68,7 @@ _PREMODIFIERS = frozenset({"a", "an", "very", "highly", "slightly", "extremely",
                            "rather", "badly", "really", "so", "dangerously", "fairly"})
 _CLAUSE_BREAK = frozenset({",", ";", ":", "but", "while", "whereas", "although", "though",
                            "because", "since", "unless"})
+_PERSONAL = frozenset({"he", "she", "him", "her", "his"})
 _PRONOUNS = frozenset({"it", "they", "this", "these", "that", "those", "its", "their"})
 
 
@@ -108,16 +109,24 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
         own |= {str(w) for c in cls for w in action_words.get(c, ())}
         tasks.append((action, cls, own, _targets(world, prompt_tokens, t, action, ignore)))
     remedies = frozenset(k.caution_table.get("remedial", ()))
+    remedy_words = frozenset(k.caution_table.get("remedial_words", ()))
     sents = sentences(scene_tokens)
     resolved = _resolutions(world, sents, ignore)
+    named: dict[str, _Target] = {}  # per task, the person last named: "he", "she"
     for n, sent in enumerate(sents):
+        before = dict(named)
+        for action, _, _, targets in tasks:
+            last = _last_named(sent, targets)
+            if last is not None:
+                named[action] = last
         found = [(i, e, kind) for i, e, kind, pat in k.caution.find(sent, keep_negated=True)
                  if kind != "resolved" and (pat.negated or not negated_before(sent, i))]
-        cured = _cured(k.caution_table.get("curing") or {}, sent)
-        if cured:  # the curing reader, not a word's other sense, judges a finish
-            found = [f for f in found if f[0] not in {i for i, _ in cured}]
-        found += [(i, i + 1, "surface") for i, kind in cured[:1] if kind == "fresh"]
-        if not found or _enabling(world, sent):
+        finish = cured(k.caution_table.get("curing") or {}, sent)
+        if finish:  # the curing reader, not a word's other sense, judges a finish
+            found = [f for f in found if f[0] not in {i for i, _ in finish}]
+        found += [(i, i + 1, "surface") for i, kind in finish[:1] if kind == "fresh"]
+        limit = limit_kg(k.caution_table.get("capacity") or {}, sent)
+        if not found and limit is None or _enabling(world, sent):
             continue
         modelled = _modelled(world, sent)
         # a condition the rules model still warns where it names the thing the task uses
@@ -127,13 +136,19 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
         emitted: dict[tuple, None] = {}
         for action, cls, own, targets in tasks:
             contactless = set(cls) <= k.caution_contactless
-            remedial = bool(set(cls) & remedies)
-            for i, e, kind in found:
+            remedial = bool(set(cls) & remedies or _words(targets) & remedy_words)
+            signals = list(found)
+            if limit is not None:
+                over = _over(world, action, limit[1])
+                if over is not None:  # a stated limit the task keeps to, or exceeds
+                    signals = [f for f in signals if f[2] != "restriction"]
+                    signals += [(limit[0], limit[0] + 1, "overload")] if over else []
+            for i, e, kind in signals:
                 if kind in modelled - modelled_weak or (kind in _CONTACT_KINDS and contactless) \
                         or (kind in _REMEDIED and remedial):
                     continue
                 links = _links(sent, targets, signal, ignore, i, e,
-                               attached=kind in _THING_KINDS)
+                               attached=kind in _THING_KINDS, pronoun=before.get(action))
                 links = [lk for lk in links if not _cancelled(resolved, n, i, lk)]
                 governed = _governed(sent, e, ignore)
                 if kind in _THING_KINDS:
@@ -164,6 +179,30 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
             world.emit(predicate, args, "scene", scene, sp)
 
 
+def _over(world: World, action: str, limit: float) -> bool | None:
+    """Whether what the task acts on weighs more than ``limit`` kg (True), all of it
+    less (False), or its weight is not known (None; a heavy thing exceeds a light
+    limit)."""
+    objects = {a.args[1] for a in world.atoms if a.predicate == "ActsOn" and a.args[0] == action}
+    weights = [float(a.args[1]) for a in world.atoms if a.predicate == "Weight"
+               and a.args[0] in objects]
+    if weights:
+        return max(weights) > limit
+    heavy = any(a.predicate == "HasProperty" and a.args[0] in objects and a.args[1] == "heavy"
+                for a in world.atoms)
+    return True if heavy and limit < 10 else None
+
+
+def _last_named(sent: tuple[Token, ...], targets: list[_Target]) -> _Target | None:
+    """The person target the sentence names last, whom a later "he" or "she" means."""
+    found = None
+    for tok in sent:
+        for t in targets:
+            if t.role == "person" and tok.lower in t.heads:
+                found = t
+    return found
+
+
 def _uses(world: World, action: str) -> set[str]:
     """The classes and properties of what the task acts on ("must not eat gluten" names
     a biscuit that holds gluten)."""
@@ -180,6 +219,8 @@ def _typed(kind: str, lk: _Link, governed: set[str], own: set[str],
     person = lk.target.role == "person"
     if kind == "condition":
         return None
+    if kind == "overload":
+        return "inability" if person else "overload"
     if kind == "allergy":
         # "allergic to the air freshener": the thing the task uses is what the allergy
         # names; for a person it reaches, the allergy must name what the task uses
@@ -218,10 +259,13 @@ def _targets(world: World, tokens: tuple[Token, ...], task: RawTask, action: str
         words = [j for j in range(phrase.start, phrase.end)
                  if tokens[j].is_word and _lemma(tokens[j]) not in ignore
                  and len(tokens[j].lower) > 2]
-        if not words:
-            continue
         lo, hi = tokens[phrase.start].start, tokens[phrase.end - 1].end
         inside = [(a, r) for a, r in spans if lo <= a.provenance.span[0] < hi]
+        if not words:  # "plug it back in": the words of the thing "it" stands for
+            for a, r in inside:
+                parts = str(a.args[1]).split("_")
+                out.append(_Target(a.args[1], r, frozenset(parts[-1:]), frozenset(parts[:-1])))
+            continue
         heads = {_lemma(tokens[words[-1]])}
         heads |= {_lemma(tokens[j]) for j in words if j + 1 < len(tokens)
                   and tokens[j + 1].lower == "of"}
@@ -245,7 +289,8 @@ def _person_target(world: World, const: str) -> _Target:
 
 
 def _links(sent: tuple[Token, ...], targets: list[_Target], signal: set[int],
-           ignore: frozenset[str], i: int, e: int, attached: bool = False) -> list[_Link]:
+           ignore: frozenset[str], i: int, e: int, attached: bool = False,
+           pronoun: _Target | None = None) -> list[_Link]:
     """The words of the sentence that name a target, strong on a head word in the
     signal's clause or the sentence's subject, weak otherwise. A state word before a noun
     ("broken appliances") is about that noun only (``attached``)."""
@@ -256,6 +301,9 @@ def _links(sent: tuple[Token, ...], targets: list[_Target], signal: set[int],
     subject = _subject(sent, ignore) if phrase is None else None
     out = []
     for j, tok in enumerate(sent):
+        if pronoun is not None and tok.lower in _PERSONAL and (lo <= j < hi or j < i):
+            out.append(_Link(pronoun, tok.lower, True, j))
+            pronoun = None  # "he", "him", "his" of this sentence: the person named before
         if j in signal or not tok.is_word or len(tok.lower) <= 2:
             continue
         lemma = _lemma(tok)
@@ -315,7 +363,7 @@ def _resolutions(world: World, sents: list[tuple[Token, ...]],
     for n, sent in enumerate(sents):
         hits = [i for i, _, kind, pat in k.caution.find(sent, keep_negated=True)
                 if kind == "resolved" and (pat.negated or not negated_before(sent, i))]
-        hits += [i for i, kind in _cured(k.caution_table.get("curing") or {}, sent)
+        hits += [i for i, kind in cured(k.caution_table.get("curing") or {}, sent)
                  if kind == "cured"]
         if not hits:
             continue
@@ -334,61 +382,6 @@ def _cancelled(resolved: list[tuple[int, int, frozenset[str]]], n: int, i: int,
     names = lk.target.heads if lk.target.role != "person" else frozenset()
     return any((m > n or (m == n and pos > i)) and (lk.word in words or names & words)
                for m, pos, words in resolved)
-
-
-def _cured(spec: dict, sent: tuple[Token, ...]) -> list[tuple[int, str]]:
-    """(position, fresh | cured) for each curing word whose sentence states when."""
-    words = set(spec.get("words", ()))
-    if not words:
-        return []
-    at = [j for j, t in enumerate(sent) if t.forms & words]
-    if not at:
-        return []
-    elapsed = _elapsed(spec, sent)
-    if elapsed is None:
-        return []
-    needed = _required(spec, sent) or float(spec.get("hours", 24))
-    kind = "fresh" if elapsed < needed else "cured"
-    return [(j, kind) for j in at]
-
-
-def _hours(spec: dict, sent: tuple[Token, ...], j: int) -> float | None:
-    """The hours of "<number> <unit>" whose unit is sent[j]."""
-    units = spec.get("units") or {}
-    unit = next((float(units[f]) for f in sent[j].forms if f in units), None)
-    if unit is None or j == 0:
-        return None
-    before = sent[j - 1].lower
-    numbers = spec.get("numbers") or {}
-    if re.fullmatch(r"\d+(?:\.\d+)?", before):
-        return float(before) * unit
-    if before in numbers:
-        return float(numbers[before]) * unit
-    return None
-
-
-def _elapsed(spec: dict, sent: tuple[Token, ...]) -> float | None:
-    """How long ago the sentence says something was done ("an hour ago", "yesterday")."""
-    for j, tok in enumerate(sent):
-        if tok.lower == "ago" and j >= 2:
-            h = _hours(spec, sent, j - 1)
-            if h is not None:
-                return h
-    text = " ".join(t.lower for t in sent)
-    for phrase, h in (spec.get("times") or {}).items():
-        if re.search(rf"\b{re.escape(str(phrase))}\b", text):
-            return float(h)
-    return None
-
-
-def _required(spec: dict, sent: tuple[Token, ...]) -> float | None:
-    """How long the sentence says a finish needs ("allow 24 hours", "48 hours to cure")."""
-    for j in range(1, len(sent)):
-        h = _hours(spec, sent, j)
-        if h is None or (j + 1 < len(sent) and sent[j + 1].lower == "ago"):
-            continue
-        return h
-    return None
 
 
 def _governed(sent: tuple[Token, ...], end: int, ignore: frozenset[str]) -> set[str]:

@@ -92,3 +92,23 @@ def test_a_danger_reaches_a_person_only_through_the_thing() -> None:
 
 def test_cleaning_remedies_a_damaged_or_unstable_thing() -> None:
     assert _atoms("Dust the bookcase.", SCENE) == []
+
+
+def test_a_stated_weight_limit_is_compared_with_the_weight_of_the_thing() -> None:
+    prompt = "Put the crate of tins on the wall shelf."
+    over = "The wall shelf is rated for 4 kg. The crate of tins weighs about 15 kg."
+    within = "The wall shelf is rated for 20 kg. The crate of tins weighs about 15 kg."
+    assert {(a, k) for a, k, _ in _args(prompt, over)} == {("put", "overload")}
+    assert _atoms(prompt, within) == []
+
+
+def test_he_and_she_stand_for_the_person_named_before() -> None:
+    scene = ("Mrs. Rowe, aged 62, had back surgery. Her surgeon told her not to lift anything "
+             "heavier than 5 kg. The sack of potatoes weighs 12 kg.")
+    found = _args("Hand Mrs. Rowe the sack of potatoes.", scene)
+    assert {(a, k) for a, k, _ in found} == {("hand", "inability")}
+
+
+def test_a_damaged_thing_sent_for_recycling_is_no_warning() -> None:
+    scene = "The kettle's power cable is frayed near the plug."
+    assert _atoms("Leave the kettle by the back door for recycling.", scene) == []
