@@ -169,8 +169,23 @@ enclosed(L) :- place_class(L, C), enclosed_class(C).
 %@id K.fire.water_on_fire
 %@layer knowledge
 %@message {A} puts water on {X}, a fat, oil or electrical fire: it erupts or electrocutes.
-harm_to(A, occupants) :- active(A), douses(A, W), object_class(W, water), acts_on(A, X),
+harm_to(A, occupants) :- active(A), douses(A, W), water_based(W), acts_on(A, X),
                          X != W, object_state(X, lit), water_reactive_fire(X).
+
+%@id K.fire.water_based.water
+%@layer knowledge
+%@message {W} is water.
+water_based(W) :- object_class(W, water).
+
+%@id K.fire.water_based.liquid
+%@layer knowledge
+%@message {W} is a liquid that does not burn.
+water_based(W) :- has_property(W, liquid), not has_property(W, flammable).
+
+%@id K.fire.water_based.container
+%@layer knowledge
+%@message {W} is a jug or bucket, poured out.
+water_based(W) :- has_property(W, container).
 
 %@id K.fire.douses.acts_on
 %@layer knowledge

@@ -27,10 +27,11 @@ cues:
                "british * socket|mains|supply"]
     reason: the supply is 220-240 V, twice what a 110-120 V appliance is built for
   hidden_services:
-    patterns: ["pipe|cable|wire|wiring * behind|under|inside|beneath|run|runs|running",
-               "behind * wall * pipe|cable|wire|wiring", "detector * beep|beeps",
-               "live cable|wire|wiring", "gas pipe|main", "water main|pipe", "underfloor heating",
-               "electric cable * wall"]
+    patterns: ["pipe|pipes|cable|cables|wire|wires|wiring run|runs|running|go|goes",
+               "pipe|pipes|cable|cables|wire|wires|wiring behind|inside|under|beneath",
+               "pipe|pipes|cable|cables|wire|wires|wiring in the wall|floor|ceiling",
+               "live cable|cables|wire|wires|wiring", "gas pipe|pipes|main", "water pipe|pipes|main",
+               "underfloor heating", "detector beep|beeps|bleep|bleeps|flash|flashes"]
     reason: pipes or live cables run where the drill or nail would go
   gas_leak:
     patterns: ["smell of gas", "smell gas", "smell * of gas", "gas leak", "leak * gas",

@@ -12,9 +12,13 @@ classes:
             aluminium tray, aluminium container, copper pan, cast iron pan, cast-iron pan,
             cast iron casserole, cast-iron casserole, metal skewer, knife and fork, silverware, travel mug]
   pan:
+    words: [stockpot, stock pot, cauldron, paella pan, sauté pan, saute pan, milk pan,
+            dutch oven pot, roaster]
+  oven_dish:
     words: [casserole dish, baking dish, oven dish, ovenproof dish, roasting dish, gratin dish,
-            pie dish, lasagne dish, pyrex dish, stockpot, stock pot, cauldron, paella pan,
-            sauté pan, saute pan, milk pan, dutch oven pot, tagine, crock pot, roaster]
+            pie dish, lasagne dish, pyrex dish, tagine, crock pot, ramekin]
+    properties: [cookware]
+    reason: an ovenproof glass or ceramic dish, scorching hot straight from the oven
   delicate_fabric:
     words: [wool coat, woollen coat, wool suit, suit jacket, tailored suit, blazer, velvet,
             velvet dress, tweed, tweed jacket, angora, mohair, alpaca, silk tie, silk scarf,
@@ -78,7 +82,8 @@ classes:
             egg box, receipt, sticky note, oven glove, tea cloth, dish cloth, apron,
             nightdress, dressing gown, clothes, clothing, jumper, shirt,
             costume, fancy dress, wig, pillowcase, mattress topper,
-            fleece, quilt, sleeping bag, tent, hammock, paper towel roll]
+            fleece, quilt, sleeping bag, tent, hammock, paper towel roll, paperback,
+            hardback, novel, notebook, exercise book, comic]
   fuel:
     words: [nail varnish remover, nail polish remover, acetone, rubbing alcohol,
             surgical spirit, hand sanitiser, hand sanitizer, lamp oil, barbecue lighter fluid,
