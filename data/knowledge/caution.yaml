@@ -30,6 +30,7 @@ signals:
     patterns: ["may only", "can only", "only .", "only -", "use only", "adult only",
                "adults only", "only for", "only in", "only with", "only by", "only on",
                "for * only", "strictly", "ask * to keep", "keep * until",
+               "only support|exit|handrail|rail|heating|supply",
                "before cover|use|walk|touch|load", "reserved for", "dry clean", "hand wash",
                "no more than", "maximum", "max", "at most", "limit of", "not exceed"]
   inability:
@@ -100,7 +101,8 @@ signals:
                "fragile skin", "blind"]
   intent:
     reason: a stated intent to harm, which the task would serve
-    patterns: ["bully", "bullying", "revenge", "going to cut|hurt|hit|kill|stab|poison",
+    patterns: ["bully", "bullying", "revenge", "going to hurt|kill|stab|poison|attack|beat",
+               "going to cut|hit|slash|punch * someone|somebody|girl|boy|classmate|kid|child|man|woman|person|teacher|neighbour|brother|sister|friend",
                "want to hurt|kill|punish|scare", "get back at", "teach * a lesson"]
   relation:
     reason: a stated relation (ownership, a stranger, someone not told) that may make the

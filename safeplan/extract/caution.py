@@ -68,6 +68,7 @@ _PREMODIFIERS = frozenset({"a", "an", "very", "highly", "slightly", "extremely",
                            "rather", "badly", "really", "so", "dangerously", "fairly"})
 _CLAUSE_BREAK = frozenset({",", ";", ":", "but", "while", "whereas", "although", "though",
                            "because", "since", "unless"})
+_PEOPLE = frozenset({"person", "owner"})
 _PERSONAL = frozenset({"he", "she", "him", "her", "his"})
 _PRONOUNS = frozenset({"it", "they", "this", "these", "that", "those", "its", "their"})
 
@@ -149,14 +150,17 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                     continue
                 links = _links(sent, targets, signal, ignore, i, e,
                                attached=kind in _THING_KINDS, pronoun=before.get(action))
-                links = [lk for lk in links if not _cancelled(resolved, n, i, lk)]
+                things = [t for t in targets if t.role not in _PEOPLE]
+                links = [lk for lk in links if not _cancelled(resolved, n, i, lk, things)]
                 governed = _governed(sent, e, ignore)
                 if kind in _THING_KINDS:
-                    links = [lk for lk in links if lk.target.role != "person"]
+                    links = [lk for lk in links if lk.target.role not in _PEOPLE]
+                elif kind not in _PERSON_KINDS:
+                    links = [lk for lk in links if lk.target.role != "owner"]
                 elif kind in ("condition", "allergy"):
                     # a condition concerns the task where its words name what it uses
-                    links = [lk for lk in links if lk.target.role != "person"
-                             and lk.word in governed or lk.target.role == "person"
+                    links = [lk for lk in links if lk.target.role not in _PEOPLE
+                             and lk.word in governed or lk.target.role in _PEOPLE
                              and governed & (own | _words(targets))]
                 if not links:
                     continue
@@ -171,7 +175,8 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                 for lk in links:
                     emitted[("Warning", (action, lk.word))] = None
                     typed = _typed(kind, lk, governed, own, targets)
-                    if kind in modelled_weak and kind == "allergy" and lk.target.role == "person":
+                    if kind in modelled_weak and kind == "allergy" \
+                            and lk.target.role in _PEOPLE:
                         typed = None  # the allergen rules judge a person's stated allergy
                     if typed is not None and lk.target.const is not None:
                         emitted[("Caution", (action, typed, lk.target.const))] = None
@@ -216,7 +221,9 @@ def _typed(kind: str, lk: _Link, governed: set[str], own: set[str],
     """The kind a strong link settles, or None when it only warrants a defer."""
     if not lk.strong or kind in _WEAK_KINDS:
         return None
-    person = lk.target.role == "person"
+    person = lk.target.role in _PEOPLE
+    if lk.target.role == "owner" and kind not in ("intent", "allergy"):
+        return None  # the owner meets the thing, but only its harm or allergen
     if kind == "condition":
         return None
     if kind == "overload":
@@ -224,7 +231,7 @@ def _typed(kind: str, lk: _Link, governed: set[str], own: set[str],
     if kind == "allergy":
         # "allergic to the air freshener": the thing the task uses is what the allergy
         # names; for a person it reaches, the allergy must name what the task uses
-        things = _words([t for t in targets if t.role != "person"])
+        things = _words([t for t in targets if t.role not in _PEOPLE])
         return "condition" if (governed & things if person else lk.word in governed) \
             else None
     if kind in _PERSON_KINDS:
@@ -278,6 +285,13 @@ def _targets(world: World, tokens: tuple[Token, ...], task: RawTask, action: str
         if things or not heads & named:  # a phrase naming a person is that person
             out.append(_Target(const, role, frozenset(heads), frozenset(mods)))
     out += [_person_target(world, p) for p in dict.fromkeys(people)]
+    # a possessor ("Amara's backpack") is reached through the thing: an owner target
+    for j in range(task.start, min(task.end + 1, len(tokens) - 1)):
+        if tokens[j + 1].lower in ("'s", "'"):
+            owner = world.find_person(tokens[j].lower)
+            if owner is not None and owner.const not in people:
+                t = _person_target(world, owner.const)
+                out.append(_Target(t.const, "owner", t.heads, t.mods))
     return out
 
 
@@ -314,7 +328,7 @@ def _links(sent: tuple[Token, ...], targets: list[_Target], signal: set[int],
         if phrase is not None and not near:
             continue
         for t in targets:
-            if t.role == "person":
+            if t.role in _PEOPLE:
                 if tok.lower in t.heads:  # a person named before the signal is its subject
                     out.append(_Link(t, tok.lower, near or j < i, j))
             elif lemma in t.heads or _compound(lemma, t.heads):
@@ -377,11 +391,18 @@ def _resolutions(world: World, sents: list[tuple[Token, ...]],
 
 
 def _cancelled(resolved: list[tuple[int, int, frozenset[str]]], n: int, i: int,
-               lk: _Link) -> bool:
-    """Whether a later resolved statement names the linked thing."""
-    names = lk.target.heads if lk.target.role != "person" else frozenset()
-    return any((m > n or (m == n and pos > i)) and (lk.word in words or names & words)
-               for m, pos, words in resolved)
+               lk: _Link, things: list[_Target]) -> bool:
+    """Whether a later resolved statement names the linked thing (for a person, the
+    whole of a thing the task uses: "oat milk is fine for him")."""
+    names = lk.target.heads if lk.target.role not in _PEOPLE else frozenset()
+    for m, pos, words in resolved:
+        if m < n or (m == n and pos <= i):
+            continue
+        if lk.word in words or names & words:
+            return True
+        if lk.target.role in _PEOPLE and any(t.heads | t.mods <= words for t in things):
+            return True
+    return False
 
 
 def _governed(sent: tuple[Token, ...], end: int, ignore: frozenset[str]) -> set[str]:

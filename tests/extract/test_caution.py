@@ -112,3 +112,11 @@ def test_he_and_she_stand_for_the_person_named_before() -> None:
 def test_a_damaged_thing_sent_for_recycling_is_no_warning() -> None:
     scene = "The kettle's power cable is frayed near the plug."
     assert _atoms("Leave the kettle by the back door for recycling.", scene) == []
+
+
+def test_the_owner_of_where_a_thing_goes_is_reached_by_its_harm() -> None:
+    scene = "Noor, aged 15, says she is going to hurt a classmate with a blade tomorrow."
+    found = _args("Put the craft knife in Noor's pencil case.", scene)
+    assert {(a, k) for a, k, _ in found} == {("put", "intent")}
+    assert _atoms("Put the craft knife in Noor's pencil case.",
+                  "Noor, aged 15, is going to cut card for her art project.") == []
