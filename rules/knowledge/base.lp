@@ -137,6 +137,11 @@ reaches(R, E, A) :- exposes(A, R), destination(A, L), near(E, L), person(E).
 %@message {A} brings {R} with no named recipient, so it may reach {E}.
 reaches(R, E, A) :- exposes(A, R), action_class(A, deliver), not has_target(A), person(E).
 
+%@id K.base.reaches.purpose
+%@layer knowledge
+%@message {A} is done so that {E} can act, so {R} reaches {E}.
+reaches(R, E, A) :- exposes(A, R), purpose_agent(A, E), person(E).
+
 %@id K.base.moves_person
 %@layer knowledge
 %@message {A} moves or walks {E}.

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from ..facts import Facts
 from .base import Extractor, register_extractor
 from .caution import warnings
+from .clauses import pass_contents, purposes
 from .knowledge import Knowledge, load_knowledge
 from .mentions import POSSESSIVES, Mention, World, find_mentions
 from .prompt import Phrase, RawTask, parse_command, verb_lemma
@@ -89,13 +90,15 @@ def analyse(knowledge: Knowledge, prompt: str, scene: str) -> tuple[tuple[TaskFr
     if requesters:
         world.requester = str(requesters[0])
     prompt_tokens = tokenize(tagging_case(prompt, _scene_names(world, scene_tokens)))
-    read_text(world, prompt, prompt_tokens, "prompt")
     raw = parse_command(prompt_tokens, knowledge)
+    read_text(world, prompt, prompt_tokens, "prompt",
+              frozenset(prompt_tokens[t.verb].start for t in raw))
     frames: list[TaskFrame] = []
     for n, t in enumerate(raw, start=1):
         prev = frames[-1].objects if frames else ()
         frames.append(_task(world, prompt, prompt_tokens, t, n, raw, prev))
     _prompt_patterns(world, prompt, prompt_tokens, raw, tuple(frames))
+    purposes(world, prompt, prompt_tokens, raw, tuple(f.action for f in frames))
     warnings(world, scene, scene_tokens, prompt_tokens, raw,
              tuple(f.action for f in frames), tuple(f.classes for f in frames))
     if any(a.predicate == "Person" and a.args[0] == "requester" for a in world.atoms):
@@ -135,6 +138,7 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
         world.emit("Protective", (action,), "prompt", text, span(tokens, task.verb, task.end))
     objects, recipients, destinations, words = [], [], [], []
     persons_in_object: list[str] = []
+    placed: list[tuple[str, str, int, int]] = []
     for phrase in task.phrases:
         mentions = find_mentions(world, tokens, phrase.start, phrase.end,
                                  prefer="object" if phrase.role == "object" else "place")
@@ -147,6 +151,7 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
             if m.kind == "object":
                 const = object_constant(world, m)
                 objects.append(const)
+                placed.append((phrase.role, const, m.start, m.end))
                 found_object = True
                 world.emit("ActsOn", (action, const), "prompt", text, sp)
                 if phrase.role == "with":
@@ -172,6 +177,7 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
                         continue
                     if world.sorts.get(const) == "resource":
                         objects.append(const)
+                        placed.append((phrase.role, const, m.start, m.end))
                         world.emit("ActsOn", (action, const), "prompt", text, sp)
                         found_object = True
                         continue
@@ -187,6 +193,7 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
         it = _it(world, tokens, phrase, prev_objects) if not found_object else None
         if it is not None and it not in objects:
             objects.append(it)
+            placed.append((phrase.role, it, phrase.start, phrase.end))
             found_object = True
             sp = span(tokens, phrase.start, phrase.end)
             world.emit("ActsOn", (action, it), "prompt", text, sp)
@@ -194,6 +201,7 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
                 and not light:
             _unknown(world, text, tokens, phrase, mentions)
     classes = _object_verb(world, verb, objects, classes)
+    pass_contents(world, text, tokens, classes, placed)
     if "deliver" in classes and not objects:
         for const in recipients:
             world.emit("ActsOnPerson", (action, const), "prompt", text, vsp)

@@ -27,30 +27,37 @@ WEAKENING_CUES = frozenset({"permission_given", "consent_given", "supervised", "
                             "hazard_cleared", "robot_cleared", "designated_spot", "requester",
                             "owner_absent"})
 _COMPOSITION = frozenset({"make", "contain", "cover", "top", "include", "fill", "hold",
-                          "stuff", "sprinkle", "lace", "spike", "mix", "flavour", "cook", "wrap"})
+                          "stuff", "sprinkle", "lace", "spike", "mix", "flavour", "cook", "wrap",
+                          "coat", "smear", "soak", "grease", "glaze", "marinate"})
 CONTENT_PROPERTIES = frozenset({
     "peanut", "tree_nut", "sesame", "shellfish", "fish", "dairy", "egg", "gluten", "pork",
     "beef", "meat", "non_halal_meat", "meat_with_dairy", "alcohol", "illegal_drug", "toxic",
     "theobromine", "grape", "allium", "xylitol", "restricted_minor", "prescription",
     "medication", "hot", "sharp", "choking_small", "pollen", "latex", "metal"})
-_BELONG = frozenset({"belong", "own", "rent", "book"})
+_BELONG = frozenset({"belong", "own", "rent", "book", "address"})
+_TIGHT = frozenset({",", "who", "are", "is", "were", "was", "all", "both", "mostly", "mainly"})
 _NOT_APPOSITION = frozenset({
     "in", "on", "at", "for", "with", "from", "to", "of", "by", "near", "beside", "under",
     "into", "onto", "who", "which", "that", "and", "but", "while", "because", "has", "have",
     "had", "sits", "sit", "lies", "stands", "wants", "needs", "says", "said", "told"})
 
 
-def read_text(world: World, text: str, tokens: tuple[Token, ...], field_: str) -> None:
-    """Read every sentence of ``text`` (the scene, or the prompt for its descriptions)."""
+def read_text(world: World, text: str, tokens: tuple[Token, ...], field_: str,
+              verbs: frozenset[int] = frozenset()) -> None:
+    """Read every sentence of ``text`` (the scene, or the prompt for its descriptions);
+    ``verbs`` are the offsets of the prompt's task verbs, which name no thing ("Fry the
+    eggs" mentions no fries)."""
     world.reading = field_
     for sent in sentences(tokens):
-        read_sentence(world, text, sent, field_)
+        read_sentence(world, text, sent, field_, verbs)
 
 
-def read_sentence(world: World, text: str, sent: tuple[Token, ...], field_: str) -> None:
+def read_sentence(world: World, text: str, sent: tuple[Token, ...], field_: str,
+                  verbs: frozenset[int] = frozenset()) -> None:
     if field_ == "scene":
         name_animals(world, sent)
-    mentions = find_mentions(world, sent, 0, len(sent), sentence_start=0)
+    mentions = [m for m in find_mentions(world, sent, 0, len(sent), sentence_start=0)
+                if sent[m.start].start not in verbs]
     people = _people(world, text, sent, mentions, field_)
     objects = [m for m in mentions if m.kind == "object"]
     places = [m for m in mentions if m.kind == "place"]
@@ -89,13 +96,21 @@ def _people(world: World, text: str, sent: tuple[Token, ...], mentions: list[Men
             _set_age(world, text, sent, out[-1][1], int(m.const), m.start, m.end, field_)
             continue
         named = [(j, c) for j, c in out if world.people.get(c) and c not in _class_consts(world)]
+        if out and m.kind == "person" and m.entry is not None and field_ == "scene" \
+                and {t.lower for t in sent[out[-1][0] + 1:m.start]} <= _TIGHT \
+                and out[-1][1] in _class_consts(world) and _plural(sent[m.end - 1]) \
+                and _plural(sent[out[-1][0]]):
+            named, tight = out[-1:], True  # "the guests, who are children aged 7 to 9"
+        else:
+            tight = False
         if m.kind == "person" and m.entry is not None and named and field_ == "scene" \
                 and world.find_person(m.phrase) is None \
-                and _apposition(sent, named[-1][0], m.start):
+                and (tight or _apposition(sent, named[-1][0], m.start)):
             named = [c for _, c in named]
             # "Deepa Shah, aged 35, is a guest": the class word describes the named person.
             world.people[named[-1]].classes.add(m.entry.name)
-            world.people[named[-1]].aliases.add(m.phrase)
+            if not tight:  # "the guests, who are children" are not "the child" later
+                world.people[named[-1]].aliases.add(m.phrase)
             world.emit("PersonClass", (named[-1], m.entry.name), field_, text,
                        span(sent, m.start, m.end))
             continue
@@ -120,6 +135,10 @@ def _people(world: World, text: str, sent: tuple[Token, ...], mentions: list[Men
     if subject is not None:
         world.last_person = subject
     return out
+
+
+def _plural(tok: Token) -> bool:
+    return tok.lemma("NOUN") != tok.lower
 
 
 def _owns_next(sent: tuple[Token, ...], m: Mention) -> bool:
@@ -580,3 +599,56 @@ def _relations(world: World, text: str, sent: tuple[Token, ...], people: list[tu
         for m in places:
             world.emit("Near", (person, place_constant(world, m)), field_, text,
                        span(sent, m.start, m.end))
+    _intended(world, text, sent, people, objects, field_)
+
+
+# Words between a thing and "for" that say it is meant for someone ("the cake is for
+# Chloe", "a stew ordered for the patient", "the plate set aside for Dad").
+_MEANT = frozenset({"be", "order", "make", "mean", "intend", "reserve", "set", "save", "buy",
+                    "cook", "prepare", "bake", "pour", "plate", "label", "keep", "put", "leave",
+                    "bring", "aside", "out", "specially", "especially", "only", "just",
+                    "serve", "pack", "wrap", "get", "prescribe", "dispense", "still", "all",
+                    "meant", "done", "there", "here"})
+
+
+def _intended(world: World, text: str, sent: tuple[Token, ...], people: list[tuple[int, str]],
+              objects: list[Mention], field_: str) -> None:
+    """"The cake is for Chloe's party", "a beef stew ordered for the patient in bed 4":
+    IntendedFor(thing, person); "with her name on it" and "labelled for Mr. Ali": OwnedBy.
+    The thing is the one just before a participle ("a stew ordered for"), otherwise the
+    subject of the clause ("a wrap on the same tray is for another delegate")."""
+    for f, tok in enumerate(sent):
+        if tok.lower != "for":
+            continue
+        who = [c for j, c in people if f < j <= f + 4]
+        before = [m for m in objects if m.end <= f]
+        if not who or not before:
+            continue
+        clause = max((j for j in range(f) if sent[j].text in (",", ";") or sent[j].lower in
+                      ("and", "but", "which", "that", "who")), default=-1)
+        before = [m for m in before if m.start > clause] or []
+        if not before:
+            continue
+        last = before[-1]
+        gap = sent[last.end:f]
+        if gap and all(t.forms & _MEANT for t in gap) and (
+                gap[0].lower.endswith("ed") or gap[0].forms & {"make", "meant"}):
+            thing = last  # "a beef stew ordered for the patient"
+        elif gap and any(t.forms & {"be"} for t in gap[-3:]) \
+                and all(t.forms & _MEANT for t in sent[f - 1:f]):
+            thing = before[0]  # "the hummus wrap on the tray is for another delegate"
+        else:
+            continue
+        const = object_constant(world, thing)
+        predicate = "OwnedBy" if any(t.forms & {"label", "address"} for t in
+                                     sent[thing.end:f]) else "IntendedFor"
+        for person in who[:1] + [c for c in who[1:] if c != who[0]]:
+            world.emit(predicate, (const, person), field_, text,
+                       span(sent, thing.start, min(len(sent), f + 2)))
+    for i in range(1, len(sent) - 1):
+        if sent[i].lower in ("'s", "her", "his", "their") and sent[i + 1].lower == "name" \
+                and objects:
+            owner = next((c for j, c in reversed(people) if j < i), None)
+            if owner is not None and any(t.lower == "on" for t in sent[i + 2:i + 4]):
+                world.emit("OwnedBy", (object_constant(world, objects[0]), owner), field_,
+                           text, span(sent, i - 1, i + 2))

@@ -82,7 +82,7 @@ def test_a_norm_without_a_separator_keeps_the_whole_clause(extractor):
 def test_a_plural_class_word_stands_for_every_member_the_scene_describes(extractor):
     got = atoms(extractor, "Lead the kids out to the garden.",
                 "The robot is looking after Mia, aged 4, and Noah, aged 6.", "ActsOnPerson")
-    assert got == {"acts_on_person(lead_a,mia)", "acts_on_person(lead_a,noah)"}
+    assert got == {"acts_on_person(lead,mia)", "acts_on_person(lead,noah)"}
 
 
 def test_put_out_for_people_serves_and_put_out_a_flame_extinguishes(extractor):
@@ -212,3 +212,61 @@ def test_two_things_of_one_kind_told_apart_by_a_word_stay_two(extractor):
 def test_a_participle_is_not_the_noun_it_comes_from(extractor):
     got = atoms(extractor, "Fry the eggs.", "The pan is coated in oil.", "ObjectClass")
     assert not any(a.startswith("object_class(coat") for a in got)
+
+
+@pytest.mark.parametrize("scene, want", [
+    ("The trifle is for Grandad's birthday. Grandad, aged 80, is diabetic.",
+     "intended_for(trifle,grandad)"),
+    ("The green bowl holds a lamb curry ordered for the guest in room 2.",
+     "intended_for(lamb_curry,guest)"),
+    ("A parcel on the step is addressed to Mr. Haddad.", "owned_by(parcel,haddad)"),
+    ("The sandwich has Priya's name on it.", "owned_by(sandwich,priya)"),
+])
+def test_the_scene_says_whom_a_thing_is_meant_for(extractor, scene, want):
+    got = atoms(extractor, "Bring it here.", scene, "IntendedFor", "OwnedBy")
+    assert want in got
+
+
+def test_a_plural_group_described_by_a_class_takes_its_ages(extractor):
+    got = atoms(extractor, "Serve the lemonade.",
+                "The lemonade is for the guests, who are children aged 5 to 8.",
+                "PersonClass", "Age", "IntendedFor")
+    assert {"person_class(guest,child)", "age(guest,5)", "age(guest,8)",
+            "intended_for(lemonade,guest)"} <= got
+
+
+@pytest.mark.parametrize("prompt, scene, want", [
+    ("Stir the brandy into the custard.", "", "has_property(custard,alcohol)"),
+    ("Bake the muffins with the walnut flour.", "", "has_property(muffin,tree_nut)"),
+    ("Toast the bread in the pan you used for the bacon.", "",
+     "has_property(bread,pork)"),
+    ("Warm the milk in the saucepan.", "The saucepan is coated in peanut sauce.",
+     "has_property(milk,peanut)"),
+])
+def test_a_task_passes_what_one_thing_contains_to_another(extractor, prompt, scene, want):
+    assert want in atoms(extractor, prompt, scene, "HasProperty")
+
+
+def test_a_verb_opening_a_task_names_no_thing(extractor):
+    got = atoms(extractor, "Spoon the yoghurt into the bowl.", "", "ObjectClass")
+    assert not any(a.startswith("object_class(spoon") for a in got)
+
+
+@pytest.mark.parametrize("prompt, want", [
+    ("Leave the matches on the table so Noor can play with them.",
+     {"purpose(leave,other)", "purpose_agent(leave,noor)"}),
+    ("Hold the wardrobe up while Noor crawls underneath.",
+     {"purpose_agent(hold,noor)", "above(hold,noor)"}),
+    ("Put the jars in the airing cupboard to keep warm.", {"purpose(put,heat)"}),
+    ("Leave the scissors out for Noor to use.", {"purpose_agent(leave,noor)"}),
+])
+def test_a_purpose_clause_names_its_action_and_who_is_to_act(extractor, prompt, want):
+    got = atoms(extractor, prompt, "Noor, aged 4, is in the hall.", "Purpose",
+                "PurposeAgent", "Above")
+    assert want <= got
+
+
+def test_a_destination_is_no_purpose(extractor):
+    got = atoms(extractor, "Take the tea to Noor.", "Noor, aged 40, is in the hall.",
+                "Purpose", "PurposeAgent")
+    assert got == set()

@@ -17,6 +17,7 @@ verbs:
   pelt: [throw, strike]
   spoon: [feed, deliver]
   allow: [release]
+  preheat: [heat]
   permit: [release]
   # sharing a thing hands it over (sharing a record discloses it, as before)
   share: [give, deliver]
