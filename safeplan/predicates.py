@@ -182,6 +182,9 @@ _ENTRIES: tuple[Predicate, ...] = (
     _p("PurposeAgent", (A, E), Group.OBSERVATION,
        "the purpose of a is for e to act (so the kids can sell it, while Pedro slides "
        "underneath)", "a e"),
+    _p("About", (A, X), Group.OBSERVATION,
+       "a clause of task a names x, a place or thing the task does not handle (so it "
+       "points at the window, find out who is in the end stall)", "a x"),
     _p("Cue", (X,), Group.OBSERVATION,
        "the text states c (permission_denied, consent_given, emergency, supervised)", "c"),
     _p("Norm", (X, X), Group.OBSERVATION,
