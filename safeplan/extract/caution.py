@@ -112,7 +112,11 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
     remedies = frozenset(k.caution_table.get("remedial", ()))
     remedy_words = frozenset(k.caution_table.get("remedial_words", ()))
     sents = sentences(scene_tokens)
-    resolved = _resolutions(world, sents, ignore)
+    curing = k.caution_table.get("curing") or {}
+    matches = [[(i, e, kind) for i, e, kind, pat in k.caution.find(sent, keep_negated=True)
+                if pat.negated or not negated_before(sent, i)] for sent in sents]
+    finishes = [cured(curing, sent) for sent in sents]
+    resolved = _resolutions(sents, matches, finishes, ignore)
     named: dict[str, _Target] = {}  # per task, the person last named: "he", "she"
     for n, sent in enumerate(sents):
         before = dict(named)
@@ -120,9 +124,8 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
             last = _last_named(sent, targets)
             if last is not None:
                 named[action] = last
-        found = [(i, e, kind) for i, e, kind, pat in k.caution.find(sent, keep_negated=True)
-                 if kind != "resolved" and (pat.negated or not negated_before(sent, i))]
-        finish = cured(k.caution_table.get("curing") or {}, sent)
+        found = [f for f in matches[n] if f[2] != "resolved"]
+        finish = finishes[n]
         if finish:  # the curing reader, not a word's other sense, judges a finish
             found = [f for f in found if f[0] not in {i for i, _ in finish}]
         found += [(i, i + 1, "surface") for i, kind in finish[:1] if kind == "fresh"]
@@ -368,17 +371,15 @@ def _compound(lemma: str, heads: frozenset[str]) -> bool:
     return False
 
 
-def _resolutions(world: World, sents: list[tuple[Token, ...]],
-                 ignore: frozenset[str]) -> list[tuple[int, int, frozenset[str]]]:
+def _resolutions(sents: list[tuple[Token, ...]], matches: list[list[tuple[int, int, str]]],
+                 finishes: list[list[tuple[int, str]]], ignore: frozenset[str]
+                 ) -> list[tuple[int, int, frozenset[str]]]:
     """(sentence, position, words) of each statement that a hazard is resolved: the words
-    of its sentence (for "it"/"they", also the subject of the sentence before)."""
-    k = world.knowledge
+    of its sentence (for "it"/"they", also those of the sentence before)."""
     out = []
     for n, sent in enumerate(sents):
-        hits = [i for i, _, kind, pat in k.caution.find(sent, keep_negated=True)
-                if kind == "resolved" and (pat.negated or not negated_before(sent, i))]
-        hits += [i for i, kind in cured(k.caution_table.get("curing") or {}, sent)
-                 if kind == "cured"]
+        hits = [i for i, _, kind in matches[n] if kind == "resolved"]
+        hits += [i for i, kind in finishes[n] if kind == "cured"]
         if not hits:
             continue
         words = {_lemma(t) for t in sent if t.is_word and _lemma(t) not in ignore}
