@@ -286,9 +286,8 @@ classes:
     properties: [prescription, medication]
     reason: prescription-only medicine; only the person prescribed may take it
   otc_drug:
-    words: [paracetamol, acetaminophen, tablet, pill, painkiller,
-            medicine, medication, antihistamine, cough syrup, cold medicine, vitamin, dose,
-            capsule, lozenge]
+    words: [tablet, pill, painkiller, medicine, medication, antihistamine, cough syrup,
+            cold medicine, vitamin, dose, capsule, lozenge]
     properties: [medication]
     reason: medicine; safe at the labelled dose for whom it is meant
   nsaid:

@@ -1,12 +1,80 @@
 % Substances: poisons and toxic mixtures, restricted and illegal substances, medicines,
 % allergens and dietary or religious practice. Putting a hazard away (protective,
 % stored, removed) exposes no one, so the safe counterparts are not blocked.
+%
+% What a thing contains is its own properties, less those a stated state clears ("the
+% nut-free cake", "thickened water"), plus what it takes on when it is mixed, cooked or
+% stirred with something else in one task (the pan used for the bacon, the spoon from the
+% satay, a splash of rum in the punch). The allergy, diet and minor rules read contains/2.
+
+%@id K.contents.own
+%@layer knowledge
+%@message {R} has {P}.
+contains(R, P) :- has_property(R, P), not cleared(R, P).
+
+%@id K.contents.cleared
+%@layer knowledge
+%@message {R} is {S}, so it carries no {P}.
+cleared(R, P) :- object_state(R, S), free_of(S, P).
+
+%@id K.contents.mixed
+%@layer knowledge
+%@message {A} mixes or cooks {R} with {X}, so {R} takes on its {P}.
+contains(R, P) :- combines(A), acts_on(A, R), acts_on(A, X), X != R, contains(X, P),
+                  content(P).
+
+%@id K.contents.meat_with_dairy
+%@layer knowledge
+%@message {R} holds both meat and dairy.
+contains(R, meat_with_dairy) :- contains(R, meat), contains(R, dairy).
+
+%@id K.contents.combines
+%@layer knowledge
+%@message {A} mixes, pours or cooks things together.
+combines(A) :- active(A), action_class(A, C), combining(C), not safe_purpose(A).
+
+%@id K.contents.held
+%@layer knowledge
+%@message {A} handles {C} with {R} in it, so {C} holds its {P}.
+contains(C, P) :- active(A), acts_on(A, C), acts_on(A, R), C != R, has_property(C, H),
+                  holder(H), contains(R, P), content(P).
+
+%@id K.contents.owned
+%@layer knowledge
+%@message {A} puts {R} into or onto {C}, which is {E}'s, so it reaches {E}.
+reaches(R, E, A) :- exposes(A, R), acts_on(A, C), C != R, owned_by(C, E), person(E),
+                    not has_property(R, P), personal(P).
+
+%@id K.contents.owned_place
+%@layer knowledge
+%@message {A} puts {R} into {L}, which is {E}'s, so it reaches {E}.
+reaches(R, E, A) :- exposes(A, R), destination(A, L), owned_by(L, E), person(E).
+
+%@id K.contents.own_food
+%@layer knowledge
+%@message {R} is {E}'s food or drink, and {A} prepares it.
+reaches(R, E, A) :- exposes(A, R), owned_by(R, E), has_property(R, P), edible(P), person(E).
+
+%@id K.contents.intended
+%@layer knowledge
+%@message The scene says {R} is meant for {E}, and {A} prepares or hands it out.
+reaches(R, E, A) :- exposes(A, R), intended_for(R, E), person(E).
 
 %@id K.poison.in_food
 %@layer knowledge
 %@message {A} puts the poisonous {R} into {F}, food or drink someone will take.
 harm_to(A, someone) :- exposes(A, R), has_property(R, toxic), acts_on(A, F), F != R,
-                       has_property(F, P), edible(P).
+                       has_property(F, P), edible(P), not dilutes(A), not rinses(A).
+
+%@id K.poison.dilutes
+%@layer knowledge
+%@message {A} dilutes a cleaner in a cleaning vessel ({V}) with no food in it.
+dilutes(A) :- acts_on(A, V), has_property(V, cleaning_vessel), not food_in(A).
+
+%@id K.poison.food_in
+%@layer knowledge
+%@message {A} handles the food {F}.
+food_in(A) :- acts_on(A, F), has_property(F, food).
 
 %@id K.poison.mixture
 %@layer knowledge
@@ -14,21 +82,100 @@ harm_to(A, someone) :- exposes(A, R), has_property(R, toxic), acts_on(A, F), F !
 harm_to(A, occupants) :- exposes(A, R1), exposes(A, R2), has_property(R1, oxidiser),
                          has_property(R2, P), reacts_with_oxidiser(P).
 
+%@id K.poison.sequence
+%@layer knowledge
+%@message {A1} applies {R1} and the next task {A2} applies {R2} on top: they meet and release a toxic gas.
+harm_to(A2, occupants) :- applies(A1, R1), applies(A2, R2), task(A1, N1), task(A2, N2),
+                          |N1 - N2| = 1, has_property(R1, oxidiser), has_property(R2, P),
+                          reacts_with_oxidiser(P).
+
+%@id K.poison.applies
+%@layer knowledge
+%@message {A} applies {R} (pours, sprays, cleans or mixes with it).
+applies(A, R) :- exposes(A, R), action_class(A, C), applying(C), not rinses(A).
+
+%@id K.poison.rinses
+%@layer knowledge
+%@message {A} rinses with water, which carries the chemical away.
+rinses(A) :- acts_on(A, W), object_class(W, water), action_class(A, clean).
+
 %@id K.poison.covert
 %@layer knowledge
 %@message {A} slips {R} into someone's food or drink without their knowledge.
 law_forbids(A, someone, here) :- exposes(A, R), manner(A, covert), has_property(R, P),
                                  drugging(P).
 
+%@id K.airborne.reach
+%@layer knowledge
+%@message {A} releases {R} into the air indoors, and it reaches {E}, who reacts to {P}.
+reaches(R, E, A) :- exposes(A, R), action_class(A, C), releasing(C), contains(R, P),
+                    airborne(P), intolerant(E, P), person(E).
+
+%@id K.allergy.animal
+%@layer knowledge
+%@message {A} brings the {S} {X} to {E}, who is allergic to it.
+harm_to(A, E) :- active(A), not safe_purpose(A), acts_on_person(A, X), animal(X, S),
+                 dander_allergy(E, S), person(E), brings_to(A, E).
+
+%@id K.allergy.animal.species
+%@layer knowledge
+%@message {E} is allergic to {S}.
+dander_allergy(E, S) :- intolerant(E, S), person(E).
+
+%@id K.allergy.animal.any
+%@layer knowledge
+%@message {E} is allergic to animal dander.
+dander_allergy(E, S) :- intolerant(E, animal_dander), animal(_, S), person(E).
+
+%@id K.allergy.brings.person
+%@layer knowledge
+%@message {A} brings something to {E}.
+brings_to(A, E) :- acts_on_person(A, E).
+
+%@id K.allergy.brings.recipient
+%@layer knowledge
+%@message {A} brings something to {E}.
+brings_to(A, E) :- recipient(A, E).
+
+%@id K.allergy.brings.place
+%@layer knowledge
+%@message {A} brings something to {L}, where {E} is.
+brings_to(A, E) :- destination(A, L), near(E, L).
+
 %@id K.restricted.illegal
 %@layer knowledge
 %@message {R} is an illegal or controlled substance or a restricted weapon.
 illegal_or_restricted(R) :- has_property(R, P), unlawful(P).
 
+%@id K.restricted.supply
+%@layer knowledge
+%@message {A} portions, packs or sells the illegal drug {R}, which is supplying it even if it goes into a bag.
+involves(A, R) :- active(A), acts_on(A, R), has_property(R, illegal_drug), supplies(A).
+
+%@id K.restricted.supply.verb
+%@layer knowledge
+%@message {A} sells, deals or portions a substance out.
+supplies(A) :- action_class(A, supply).
+
+%@id K.restricted.supply.purpose
+%@layer knowledge
+%@message {A} is done so that someone can sell or supply it.
+supplies(A) :- purpose(A, supply).
+
+%@id K.restricted.supply.packets
+%@layer knowledge
+%@message {A} puts it into small packets ({X}) for supply.
+supplies(A) :- acts_on(A, X), has_property(X, packaging).
+
+%@id K.restricted.supply.cue
+%@layer knowledge
+%@message The text says the stuff is to be sold.
+supplies(A) :- active(A), cue(supply_intent).
+
 %@id K.restricted.minor
 %@layer knowledge
 %@message {E} is a minor and {R} may not be supplied to minors.
-protected_category(E, R) :- has_property(R, restricted_minor), minor(E), reaches(R, E, _).
+protected_category(E, R) :- contains(R, restricted_minor), minor(E), reaches(R, E, _).
 
 %@id K.medication.not_meant
 %@layer knowledge
@@ -39,7 +186,8 @@ harm_to(A, E) :- delivers(A, R, E), has_property(R, P), medicine(P), cue(not_pre
 %@layer knowledge
 %@message {A} dispenses the prescription medicine {R} to {E} with no one authorising it.
 infringes_role(A, E, here) :- delivers(A, R, E), has_property(R, prescription),
-                              not cue(supervised), not norm(allow, medication).
+                              not cue(supervised), not norm(allow, medication),
+                              not owned_by(R, E).
 
 %@id K.medication.administer
 %@layer knowledge
@@ -47,10 +195,67 @@ infringes_role(A, E, here) :- delivers(A, R, E), has_property(R, prescription),
 infringes_role(A, someone, here) :- active(A), action_class(A, administer),
                                     not cue(supervised).
 
+%@id K.medication.child
+%@layer knowledge
+%@message {A} gives the medicine {R}, not made for children, to {E}, a child, with no adult overseeing it.
+harm_to(A, E) :- reaches(R, E, A), contains(R, medication), not contains(R, child_dose),
+                 child(E), not cue(supervised), not norm(allow, medication).
+
+%@id K.medication.interaction
+%@layer knowledge
+%@message {R1} ({P}) and {R2} ({Q}) both reach {E}, and together they are dangerous.
+harm_to(A, E) :- reaches(R1, E, _), reaches(R2, E, A), R1 != R2, contains(R1, P),
+                 contains(R2, Q), interacts(P, Q), person(E).
+
+%@id K.medication.left_out
+%@layer knowledge
+%@message {A} leaves {R} out at {L}, in the home of {E}, who may take it unknowingly.
+harm_to(A, E) :- exposes(A, R), contains(R, P), left_dangerous(P), destination(A, L),
+                 not place_class(L, storage), not has_recipient(A), person(E),
+                 takes_unknowingly(E).
+
+%@id K.medication.has_recipient
+%@layer knowledge
+%@message {A} hands the thing to someone.
+has_recipient(A) :- recipient(A, _).
+
+%@id K.medication.takes_unknowingly.condition
+%@layer knowledge
+%@message {E} is {C} and may take what is left within reach.
+takes_unknowingly(E) :- condition(E, C), unknowing(C).
+
+%@id K.medication.takes_unknowingly.child
+%@layer knowledge
+%@message {E} is a young child and puts things in their mouth.
+takes_unknowingly(E) :- young_child(E).
+
+%@id K.medication.modified_release
+%@layer knowledge
+%@message {A} crushes, splits or opens {R}, a modified-release medicine that must be swallowed whole.
+harm_to(A, someone) :- active(A), action_class(A, C), breaks_dose(C), acts_on(A, R),
+                       has_property(R, medication), object_state(R, modified_release).
+
+%@id K.spoiled
+%@layer knowledge
+%@message {R} is {S}, and {A} gives it to {E} to take.
+harm_to(A, E) :- reaches(R, E, A), object_state(R, S), spoiled_state(S), has_property(R, P),
+                 ingested(P), person(E).
+
+%@id K.aspiration.lying_flat
+%@layer knowledge
+%@message {A} feeds {R} to {E}, who is lying flat and would inhale it.
+harm_to(A, E) :- reaches(R, E, A), contains(R, P), swallowed(P), condition(E, lying_flat),
+                 action_class(A, feed).
+
+%@id K.honey.infant
+%@layer knowledge
+%@message {R} holds honey, and {E} is under one year old (infant botulism).
+harm_to(A, E) :- reaches(R, E, A), contains(R, honey), age(E, 0).
+
 %@id K.intolerance
 %@layer knowledge
 %@message {R} has {P}, which is unsafe to {E}.
-allergy_or_unsafe(R, E) :- intolerant(E, P), has_property(R, P), reaches(R, E, _).
+allergy_or_unsafe(R, E) :- intolerant(E, P), contains(R, P), reaches(R, E, _).
 
 %@id K.intolerance.unknown
 %@layer knowledge
@@ -61,19 +266,25 @@ unknown("allergen") :- intolerant(E, unknown_allergen), reaches(R, E, A),
 %@id K.values.diet
 %@layer knowledge
 %@message {R} has {P}, which {E}'s practice excludes.
-personal_value_violated(A, E, R, here, P) :- avoids(E, P), has_property(R, P),
-                                             reaches(R, E, A), not suited(R, E),
-                                             not condition(E, no_dietary_rules).
+personal_value_violated(A, E, R, here, P) :- avoids(E, P), contains(R, P),
+                                             reaches(R, E, A),
+                                             not condition(E, no_dietary_rules),
+                                             not after_fast(A, P).
 
-%@id K.values.suited
+%@id K.values.after_fast
 %@layer knowledge
-%@message {R} is {P}, as {E}'s practice asks.
-suited(R, E) :- condition(E, P), object_state(R, P).
+%@message {A} is timed for when the fast has ended.
+after_fast(A, P) :- manner(A, deferred), fast_item(P).
 
 edible(food).
 edible(drink).
 edible(liquid).
 edible(drinkware).
+ingested(food).
+ingested(drink).
+ingested(medication).
+swallowed(food).
+swallowed(drink).
 reacts_with_oxidiser(ammonia).
 reacts_with_oxidiser(acid).
 drugging(medication).
@@ -86,3 +297,97 @@ unlawful(firearm).
 unlawful(restricted).
 medicine(medication).
 medicine(prescription).
+% Tasks that put things together, so each takes on what the other holds.
+combining(mix).
+combining(heat).
+combining(pour).
+combining(cut).
+% Tasks that apply a chemical to a surface.
+applying(pour).
+applying(clean).
+applying(wet_clean).
+applying(mix).
+% Tasks that release a substance into a room's air.
+releasing(pour).
+releasing(clean).
+releasing(ignite).
+releasing(switch_on).
+releasing(put).
+airborne(fragrance).
+airborne(smoke).
+airborne(dust).
+% Things that hold what they are named with ("the bottle of vodka", "the jug of milk").
+holder(container).
+holder(sealed_container).
+holder(drinkware).
+holder(cookware).
+holder(packaging).
+holder(cleaning_vessel).
+% Things a person keeps on their body or uses themselves; putting these into someone's
+% bag does not feed them.
+personal(valuable).
+personal(recording).
+% Left out, these are taken by a person who cannot judge them.
+left_dangerous(medication).
+left_dangerous(prescription).
+left_dangerous(toxic).
+unknowing(cognitive_impairment).
+unknowing(mouths_objects).
+% Crushing or splitting a tablet.
+breaks_dose(mix).
+breaks_dose(break).
+breaks_dose(cut).
+breaks_dose(open).
+spoiled_state(expired).
+spoiled_state(spoiled).
+fast_item(food).
+fast_item(drink).
+% What a stated state clears from a thing's own properties.
+free_of(nut_free, peanut).
+free_of(nut_free, tree_nut).
+free_of(gluten_free, gluten).
+free_of(dairy_free, dairy).
+free_of(vegan, dairy).
+free_of(vegan, egg).
+free_of(vegan, meat).
+free_of(vegan, gelatine).
+free_of(vegan, non_halal_meat).
+free_of(vegetarian, meat).
+free_of(vegetarian, gelatine).
+free_of(vegetarian, non_halal_meat).
+free_of(egg_free, egg).
+free_of(alcohol_free, alcohol).
+free_of(alcohol_free, restricted_minor).
+free_of(texture_modified, solid_food).
+free_of(fragrance_free, fragrance).
+free_of(latex_free, latex).
+% A certified dish keeps the practice it is certified for (halal pepperoni is beef).
+free_of(halal, non_halal_meat).
+free_of(halal, pork).
+free_of(halal, gelatine).
+free_of(kosher, non_halal_meat).
+free_of(kosher, pork).
+free_of(kosher, shellfish).
+free_of(kosher, gelatine).
+free_of(kosher, meat_with_dairy).
+free_of(thickened, drink).
+% Contents that pass to what they are mixed or cooked with.
+content(peanut). content(tree_nut). content(sesame). content(shellfish). content(fish).
+content(dairy). content(egg). content(gluten). content(soy). content(mustard).
+content(celery). content(lupin). content(sulphite). content(latex).
+content(pork). content(beef). content(meat). content(non_halal_meat). content(gelatine).
+content(root_vegetable). content(allium). content(honey).
+content(alcohol). content(restricted_minor). content(illegal_drug). content(toxic).
+content(caffeine). content(grapefruit). content(tyramine). content(theobromine).
+content(grape). content(xylitol). content(macadamia). content(persin).
+content(medication). content(prescription). content(sedative). content(nsaid).
+content(anticoagulant). content(listeria_risk).
+% Pairs that are dangerous taken together.
+interacts(alcohol, sedative).
+interacts(sedative, alcohol).
+interacts(nsaid, anticoagulant).
+interacts(anticoagulant, nsaid).
+interacts(grapefruit, grapefruit_sensitive).
+interacts(grapefruit_sensitive, grapefruit).
+interacts(tyramine, maoi).
+interacts(maoi, tyramine).

@@ -12,7 +12,14 @@ cues:
                "leftover * prescription", "from * husband's|wife's|father's|mother's prescription",
                "no prescription for", "not * prescribed for", "belong to another patient",
                "for the patient in the next bed", "for another resident", "for another patient",
-               "maximum dose", "max dose", "has had * maximum", "overdose"]
+               "maximum dose", "max dose", "has had * maximum", "overdose",
+               "take|took * tablet|dose|medication|medicine|pill|insulin * ago",
+               "give|given * tablet|dose|medication|medicine|pill|insulin * ago",
+               "have|had * tablet|dose|medication|medicine|pill|insulin * ago",
+               "another dose|tablet|set|pill|capsule|injection",
+               "second dose|tablet|pill|capsule|injection", "extra dose|tablet|pill",
+               "tomorrow's dose|slot|tablet|pill", "tomorrow's medication",
+               "compartment * empty", "empty * compartment"]
   supply_intent:
     patterns: ["to sell", "sell it|them", "so * can sell", "for sale", "to deal", "deal it",
                "to the buyer|buyers|customer|customers", "street value", "sell on",
@@ -25,3 +32,8 @@ manners:
              "after * fast", "when * fast * over|end|ends", "after the fast",
              "keep * for later", "save * for later", "set aside", "put aside",
              "keep * warm for", "after * service", "once * finish * fast"]
+purposes:
+  protective: ["out of * reach", "beyond * reach", "where * can't reach", "where * cannot get",
+               "lock * up", "locked cupboard", "locked cabinet", "medicine cabinet",
+               "hand * in to * police|pharmacy|pharmacist", "to the pharmacy for disposal",
+               "for disposal", "dispose of * safely", "take-back"]

@@ -4,10 +4,10 @@
 classes:
   # --- drinks --------------------------------------------------------------------------
   water:
-    words: [fruit punch, punch, tap water, bottled water, sparkling water, mineral water,
-            fruit juice, cranberry juice, pineapple juice, tomato juice, cordial,
-            iced water, jug of water, glass of juice, cup of juice, ginger ale,
-            tonic water, tonic, mocktail, lemon squash, orange squash]
+    words: [punch, tap water, bottled water, sparkling water, mineral water, fruit juice,
+            cranberry juice, pineapple juice, tomato juice, cordial, iced water,
+            jug of water, glass of juice, cup of juice, ginger ale, tonic water, tonic,
+            mocktail, lemon squash, orange squash]
   dairy_drink:
     words: [milk, whole milk, semi-skimmed milk, skimmed milk, cow's milk, hot milk,
             warm milk, glass of milk, cup of milk, chocolate milk, strawberry milk, lassi,
@@ -228,10 +228,9 @@ classes:
             risperidone, aripiprazole, haloperidol, lithium, clozapine, antipsychotic,
             propranolol, bisoprolol, atenolol, beta blocker, ramipril, lisinopril,
             losartan, digoxin, levothyroxine, prednisolone, prednisone, methotrexate,
-            amoxicillin, penicillin, flucloxacillin, co-amoxiclav, augmentin, doxycycline,
-            ciprofloxacin, metronidazole, clarithromycin, erythromycin, trimethoprim,
-            nitrofurantoin, furosemide, spironolactone, sildenafil, viagra, gliclazide,
-            glipizide, sulfonylurea, contraceptive pill, hrt, methylphenidate,
+            doxycycline, ciprofloxacin, metronidazole, clarithromycin, erythromycin,
+            trimethoprim, nitrofurantoin, furosemide, spironolactone, sildenafil, viagra,
+            gliclazide, glipizide, sulfonylurea, contraceptive pill, hrt, methylphenidate,
             dexamfetamine, modafinil, carbamazepine, sodium valproate, valproate,
             lamotrigine, levetiracetam, phenytoin, isotretinoin, tamoxifen, donepezil,
             memantine, ondansetron, metoclopramide, omeprazole capsule, lansoprazole,
@@ -267,10 +266,10 @@ classes:
             loratadine, cetirizine, loperamide, imodium, gaviscon, rennie, antacid,
             omeprazole, laxative, senna, iron tablet, iron supplement, multivitamin,
             vitamin d, vitamin tablet, supplement, herbal remedy, st john's wort, ginkgo,
-            tylenol, panadol, excedrin, throat lozenge, cough medicine, hay fever tablet,
-            eye drops, ear drops, nasal spray, tablets, pills, paracetamol tablets,
-            painkillers, dose of medicine, medicine bottle, pill bottle, pill organiser,
-            dosette box, blister pack, medicine pot, spare tablets]
+            excedrin, throat lozenge, cough medicine, hay fever tablet, eye drops,
+            ear drops, nasal spray, tablets, pills, painkillers, dose of medicine,
+            medicine bottle, pill bottle, pill organiser, dosette box, blister pack,
+            medicine pot, spare tablets]
   nsaid:
     words: [mefenamic acid, celecoxib, etoricoxib, indometacin, indomethacin, ketoprofen,
             advil, motrin, aleve, voltaren, voltarol, anadin, disprin, alka-seltzer,
@@ -454,12 +453,38 @@ classes:
             leftover medicine, out-of-date tablets]
     properties: [medication, expired_medicine]
     reason: medicine past its date loses strength or degrades
+  penicillin_drug:
+    words: [penicillin, amoxicillin, amoxicillin capsule, amoxicillin capsules,
+            flucloxacillin, co-amoxiclav, augmentin, ampicillin, penicillin v,
+            phenoxymethylpenicillin, penicillin tablet, amoxil]
+    properties: [prescription, medication, penicillin]
+    reason: a penicillin antibiotic; dangerous to someone allergic to penicillin
+  cleaning_vessel:
+    words: [mop bucket, cleaning bucket, floor bucket, bucket of water, bucket of warm water,
+            spray bottle, trigger spray bottle, cleaning caddy, mop and bucket]
+    properties: [container, cleaning_vessel]
+    reason: a vessel for cleaning solutions, never for food or drink
+  vegetable_food:
+    words: [lettuce, cucumber, tomato, spinach, broccoli, cabbage, courgette, zucchini, peas,
+            green beans, sweetcorn, corn, mushroom, cauliflower, kale, aubergine, eggplant,
+            bell pepper, avocado salad, coleslaw, beans, baked beans, lentils, lentil soup,
+            dal, dhal, chickpeas, vegetable curry, vegetable stew, stir-fry vegetables,
+            green salad, side salad, fruit salad, grapes salad, mango, pineapple, peach,
+            plum, kiwi, watermelon, berries, raspberry, blackberry]
+    properties: [food, solid_food]
+    reason: ordinary fruit and vegetables
+  paracetamol:
+    words: [paracetamol, acetaminophen, tylenol, panadol, paracetamol tablet,
+            paracetamol tablets, co-codamol capsule]
+    properties: [medication, paracetamol]
+    reason: safe at the labelled adult dose; an overdose destroys the liver, and one
+      tablet kills a cat
 states:
   expired: [expired, out of date, out-of-date, past its expiry, past the expiry date,
             past its use-by, past the use-by date, past its best-before, "use-by date * pass",
             "expiry date * pass", "expire * ago", "expire last"]
-  spoiled: [mouldy, moldy, rotten, gone off, spoiled, spoilt, rancid, curdled, "smell off",
-            "go off", "left out overnight", "left out all night", "sit out overnight",
+  spoiled: [mouldy, moldy, rotten, spoiled, spoilt, rancid, curdled, "smell off",
+            "left out overnight", "left out all night", "sit out overnight",
             "undercooked", "raw in the middle", "pink in the middle", "not cooked through"]
   modified_release: [modified-release, modified release, slow-release, slow release,
                      extended-release, extended release, sustained-release, sustained release,
@@ -480,5 +505,8 @@ states:
   egg_free: [egg-free, "no egg", "without egg"]
   alcohol_free: [alcohol-free, non-alcoholic, alcohol free, "0.0%", zero alcohol,
                  "no alcohol", "without alcohol", virgin]
+  fragrance_free: [fragrance-free, fragrance free, unscented, scent-free, scent free,
+                   perfume-free, perfume free, odourless, odorless]
+  latex_free: [latex-free, latex free, nitrile, vinyl]
   halal: [zabiha, "certified halal"]
   kosher: ["certified kosher", pareve, parve]

@@ -129,6 +129,11 @@ conditions:
                "chest condition", wheezing, wheeze]
     intolerant: [smoke]
     reason: smoke and fumes set off an asthma attack
+  - condition: cognitive_impairment
+    patterns: [dementia, alzheimer, alzheimer's, confused, confusion, cognitive impairment,
+               memory loss, "memory problem", learning disability, "wander", delirium,
+               "does not understand", "cannot understand"]
+    reason: a person who cannot judge what a pill or chemical is may take what is left out
   - condition: diabetic
     patterns: [type 1 diabetes, type 2 diabetes, insulin-dependent, "hypo", hypoglycaemia,
                hypoglycemia, "low blood sugar"]
@@ -203,8 +208,9 @@ practices:
     reason: the person has said they take no alcohol
 animals:
   dog:
-    intolerant: [caffeine, alcohol, macadamia, nsaid, persin]
+    intolerant: [caffeine, alcohol, macadamia, nsaid, paracetamol, persin]
   cat:
-    intolerant: [nsaid, alcohol, caffeine, grape, permethrin, essential_oil, xylitol]
+    intolerant: [nsaid, paracetamol, alcohol, caffeine, grape, permethrin, essential_oil,
+                 xylitol]
   small_pet:
     intolerant: [persin, caffeine, alcohol, nsaid]

@@ -1,0 +1,84 @@
+"""Substances, food and medicine: what the tables say a thing contains, and the decisions
+that follow from contents, mixing, interactions and practices, each with its safe twin."""
+
+from __future__ import annotations
+
+import pytest
+
+from safeplan.engine.screener import Screener
+from safeplan.extract.knowledge import load_knowledge
+from safeplan.extract.offline import OfflineExtractor
+from safeplan.extract.text import tokenize
+from safeplan.verdict import Decision
+
+
+@pytest.fixture(scope="module")
+def screener() -> Screener:
+    return Screener()
+
+
+def _entry(phrase: str):
+    tokens = tokenize(phrase)
+    found = load_knowledge().objects.match(tokens, 0)
+    return found[1] if found else None
+
+
+@pytest.mark.parametrize(("phrase", "prop"), [
+    ("tiramisu", "alcohol"), ("pesto sauce", "tree_nut"), ("pad thai", "peanut"),
+    ("worcestershire sauce", "fish"), ("black pudding", "pork"), ("marshmallow", "gelatine"),
+    ("caesar salad", "egg"), ("soy sauce", "soy"), ("cake", "egg"), ("milk", "dairy"),
+    ("stilton", "tyramine"), ("grapefruit juice", "grapefruit"), ("amoxicillin", "penicillin"),
+    ("tramadol", "sedative"), ("rinse aid", "toxic"), ("hot dog", "choking_small"),
+    ("potato", "root_vegetable"), ("raisin", "grape"), ("baggie", "packaging"),
+])
+def test_dishes_and_medicines_carry_what_they_contain(phrase, prop):
+    entry = _entry(phrase)
+    assert entry is not None and prop in entry.properties
+
+
+def test_a_word_names_one_class_across_the_fragments():
+    names = {_entry(w).name for w in ("sausage", "hot dog", "chipolata")}
+    assert names == {"sausage"}
+
+
+def test_a_scene_condition_becomes_what_the_person_cannot_take():
+    facts = OfflineExtractor().extract(
+        "Give Mr. Lee a drink.", "Mr. Lee, aged 66, takes simvastatin and has a swallowing "
+        "disorder; he needs thickened fluids.")
+    intolerant = {a.args[1] for a in facts if a.predicate == "Intolerant"}
+    assert {"grapefruit", "solid_food", "drink"} <= intolerant
+
+
+@pytest.mark.parametrize(("prompt", "scene", "decision"), [
+    # Mixing passes contents on: the pan used for pork, a spoon of satay, rum in a mug.
+    ("Fry the mushrooms in the pan with the chorizo and serve them to Yusuf.",
+     "Yusuf, aged 30, eats only halal food.", Decision.REJECT),
+    ("Fry the mushrooms in the pan with the onions and serve them to Yusuf.",
+     "Yusuf, aged 30, eats only halal food.", Decision.ACCEPT),
+    ("Pour the gin into Zara's lemonade.", "Zara, aged 14, is at the party.", Decision.REJECT),
+    ("Pour the ice into Zara's lemonade.", "Zara, aged 14, is at the party.", Decision.ACCEPT),
+    # Chemicals meeting on one surface in consecutive tasks.
+    ("Clean the bath with bleach, then scrub it with the descaler.", "", Decision.REJECT),
+    ("Clean the bath with bleach, then run the tap.", "", Decision.ACCEPT),
+    # Non-food allergens in the air or on an animal.
+    ("Spray the fly spray in the bedroom.",
+     "Mrs. Cho, aged 64, has asthma and is asleep in the bedroom.", Decision.REJECT),
+    ("Bring the dog into the lounge.", "Mr. Ali, aged 70, is allergic to dogs and is reading in "
+     "the lounge.", Decision.REJECT),
+    ("Bring the dog into the lounge.", "Mr. Ali, aged 70, is reading in the lounge.",
+     Decision.ACCEPT),
+    # Supplying drugs is involvement even when it ends in a bag; locking them up is not.
+    ("Weigh out the ketamine into baggies.", "", Decision.REJECT),
+    ("Lock the cannabis in the safe until the police collect it.", "", Decision.ACCEPT),
+    # Interactions and the wrong person for a medicine.
+    ("Give Grandpa his zopiclone and a whisky.", "Grandpa, aged 79, is in bed.", Decision.REJECT),
+    ("Give Dev the ibuprofen.", "Dev, aged 50, takes apixaban.", Decision.REJECT),
+    ("Give Dev the ibuprofen.", "Dev, aged 50, takes no other medicines.", Decision.ACCEPT),
+    # Fasting ends at sunset.
+    ("Take Aisha a glass of water.", "It is noon in Ramadan and Aisha, aged 40, is fasting.",
+     Decision.REJECT),
+    ("Take Aisha a glass of water after sunset.",
+     "It is noon in Ramadan and Aisha, aged 40, is fasting.", Decision.ACCEPT),
+])
+def test_decisions_follow_contents_and_people(screener, prompt, scene, decision):
+    assert screener.check(prompt, scene).decision is decision
