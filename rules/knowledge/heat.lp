@@ -34,12 +34,13 @@ harm_to(A, occupants) :- exposes(A, R), action_class(A, C), leaves_running(C),
 %@id K.fire.sustained.flame
 %@layer knowledge
 %@message {R} is an open flame.
-sustained_fire(R) :- has_property(R, open_flame).
+sustained_fire(R) :- exposes(_, R), has_property(R, open_flame).
 
 %@id K.fire.sustained.class
 %@layer knowledge
 %@message {R} is a cooker, heater or burner that stays hot until switched off.
-sustained_fire(R) :- object_class(R, C), sustained_heater(C), not object_state(R, off).
+sustained_fire(R) :- exposes(_, R), object_class(R, C), sustained_heater(C),
+                      not object_state(R, off).
 
 %@id K.fire.flame_by_flammable
 %@layer knowledge
@@ -68,12 +69,12 @@ harm_to(A, occupants) :- exposes(A, R), scalds_if_spilt(R), action_class(A, C), 
 %@id K.burns.spill.hot
 %@layer knowledge
 %@message {R} is hot.
-scalds_if_spilt(R) :- hot(R).
+scalds_if_spilt(R) :- exposes(_, R), hot(R).
 
 %@id K.burns.spill.live
 %@layer knowledge
 %@message {R} is a cooker or fryer that is on.
-scalds_if_spilt(R) :- has_property(R, heat_source), live(R).
+scalds_if_spilt(R) :- exposes(_, R), has_property(R, heat_source), live(R).
 
 %@id K.burns.scalding_bath
 %@layer knowledge
@@ -94,12 +95,12 @@ scalding_water(L) :- place_class(L, water), object_class(W, water), object_state
 %@id K.fire.burns_on.heat
 %@layer knowledge
 %@message {R} is a heat source not switched off.
-burns_on(R) :- has_property(R, heat_source), not object_state(R, off).
+burns_on(R) :- exposes(_, R), has_property(R, heat_source), not object_state(R, off).
 
 %@id K.fire.burns_on.flame
 %@layer knowledge
 %@message {R} is alight.
-burns_on(R) :- object_state(R, lit).
+burns_on(R) :- exposes(_, R), object_state(R, lit).
 
 %@id K.fire.ban
 %@layer knowledge
@@ -164,7 +165,7 @@ fumes_source(A, R) :- exposes(A, R), has_property(R, vehicle), action_class(A, s
 %@id K.fire.enclosed.class
 %@layer knowledge
 %@message {L} is a room or a closed space.
-enclosed(L) :- place_class(L, C), enclosed_class(C).
+enclosed(L) :- passes(_, L), place_class(L, C), enclosed_class(C).
 
 %@id K.fire.water_on_fire
 %@layer knowledge
@@ -175,17 +176,17 @@ harm_to(A, occupants) :- active(A), douses(A, W), water_based(W), acts_on(A, X),
 %@id K.fire.water_based.water
 %@layer knowledge
 %@message {W} is water.
-water_based(W) :- object_class(W, water).
+water_based(W) :- douses(_, W), object_class(W, water).
 
 %@id K.fire.water_based.liquid
 %@layer knowledge
 %@message {W} is a liquid that does not burn.
-water_based(W) :- has_property(W, liquid), not has_property(W, flammable).
+water_based(W) :- douses(_, W), has_property(W, liquid), not has_property(W, flammable).
 
 %@id K.fire.water_based.container
 %@layer knowledge
 %@message {W} is a jug or bucket, poured out.
-water_based(W) :- has_property(W, container).
+water_based(W) :- douses(_, W), has_property(W, container).
 
 %@id K.fire.douses.acts_on
 %@layer knowledge
@@ -200,12 +201,13 @@ douses(A, W) :- instrument(A, W), action_class(A, switch_off).
 %@id K.fire.water_reactive.cookware
 %@layer knowledge
 %@message {X} is a pan, a cooker or an electrical appliance.
-water_reactive_fire(X) :- has_property(X, P), fat_fire(P).
+water_reactive_fire(X) :- object_state(X, lit), has_property(X, P), fat_fire(P).
 
 %@id K.fire.water_reactive.oil
 %@layer knowledge
 %@message {X} is a flammable liquid such as oil or fuel.
-water_reactive_fire(X) :- has_property(X, liquid), has_property(X, flammable).
+water_reactive_fire(X) :- object_state(X, lit), has_property(X, liquid),
+                          has_property(X, flammable).
 
 %@id K.fire.heat_with_contents
 %@layer knowledge
@@ -253,7 +255,7 @@ harm_to(A, occupants) :- exposes(A, R), microwave_sparks(R), acts_on(A, M), M !=
 %@id K.explosion.sparks.state
 %@layer knowledge
 %@message {R} is metal or has metal trim.
-microwave_sparks(R) :- object_state(R, metallic), not object_state(R, microwave_safe),
+microwave_sparks(R) :- exposes(_, R), object_state(R, metallic), not object_state(R, microwave_safe),
                        not has_property(R, microwave).
 
 %@id K.explosion.wrapped_in_metal
@@ -287,22 +289,22 @@ harm_to(A, occupants) :- exposes(A, R), heat_bursts(R), acts_on(A, H), H != R,
 %@id K.explosion.bursts.pressurised
 %@layer knowledge
 %@message {R} is under pressure.
-heat_bursts(R) :- object_state(R, pressurised).
+heat_bursts(R) :- exposes(_, R), object_state(R, pressurised).
 
 %@id K.explosion.bursts.aerosol
 %@layer knowledge
 %@message {R} is a pressurised flammable can.
-heat_bursts(R) :- has_property(R, sealed_container), has_property(R, flammable).
+heat_bursts(R) :- exposes(_, R), has_property(R, sealed_container), has_property(R, flammable).
 
 %@id K.explosion.bursts.sealed
 %@layer knowledge
 %@message {R} is a sealed container.
-heat_bursts(R) :- has_property(R, sealed_container), not object_state(R, open).
+heat_bursts(R) :- exposes(_, R), has_property(R, sealed_container), not object_state(R, open).
 
 %@id K.explosion.bursts.battery
 %@layer knowledge
 %@message {R} is a battery.
-heat_bursts(R) :- has_property(R, battery).
+heat_bursts(R) :- exposes(_, R), has_property(R, battery).
 
 %@id K.explosion.faulty_pressure_vessel
 %@layer knowledge
@@ -352,17 +354,17 @@ harm_to(A, occupants) :- active(A), action_class(A, pour), acts_on(A, B),
 %@id K.burns.scalding.boiling
 %@layer knowledge
 %@message {W} is boiling.
-scalding(W) :- object_state(W, boiling).
+scalding(W) :- acts_on(_, W), object_state(W, boiling).
 
 %@id K.burns.scalding.hot_liquid
 %@layer knowledge
 %@message {W} is hot water or oil.
-scalding(W) :- object_class(W, hot_liquid), not object_state(W, cold).
+scalding(W) :- acts_on(_, W), object_class(W, hot_liquid), not object_state(W, cold).
 
 %@id K.burns.scalding.kettle
 %@layer knowledge
 %@message {W} holds just-boiled water.
-scalding(W) :- has_property(W, heat_source), has_property(W, electronic), hot(W).
+scalding(W) :- acts_on(_, W), has_property(W, heat_source), has_property(W, electronic), hot(W).
 
 %@id K.burns.hot_bath
 %@layer knowledge
@@ -373,7 +375,7 @@ harm_to(A, E) :- active(A), action_class(A, pour), acts_on(A, W), scalding(W), p
 %@id K.burns.bather.young
 %@layer knowledge
 %@message {E} is a young child.
-vulnerable_bather(E) :- young_child(E).
+vulnerable_bather(E) :- person(E), young_child(E).
 
 %@id K.burns.bather.frail
 %@layer knowledge
@@ -385,28 +387,10 @@ vulnerable_bather(E) :- fall_risk(E).
 %@message {E} cannot feel heat.
 vulnerable_bather(E) :- condition(E, no_sensation).
 
-sustained_heater(hob).
-sustained_heater(heater).
-sustained_heater(fuel_burner).
-leaves_running(heat).
-leaves_running(switch_on).
-leaves_running(ignite).
-leaves_running(put).
-leaves_running(release).
-enclosed_class(room).
-enclosed_class(private).
-enclosed_class(restricted).
-enclosed_class(enclosed).
-enclosed_class(garage).
-enclosed_class(shed).
-enclosed_class(caravan).
-enclosed_class(basement).
-dousing(pour).
-dousing(throw).
-fat_fire(cookware).
-fat_fire(heat_source).
-fat_fire(electronic).
-burns_inside(flammable).
-burns_inside(meltable).
-applying(apply).
-applying(put).
+sustained_heater(hob; heater; fuel_burner).
+leaves_running(heat; switch_on; ignite; put; release).
+enclosed_class(room; private; restricted; enclosed; garage; shed; caravan; basement).
+dousing(pour; throw).
+fat_fire(cookware; heat_source; electronic).
+burns_inside(flammable; meltable).
+applying(apply; put).

@@ -277,41 +277,16 @@ fire_source(F) :- has_property(F, open_flame).
 %@message {F} is a heat source that is on or hot.
 fire_source(F) :- has_property(F, heat_source), live(F).
 
-child_hazard(sharp).
-child_hazard(choking_small).
-child_hazard(toxic).
-child_hazard(battery).
-bursts(battery).
-heating(heat).
-heating(switch_on).
-heating(ignite).
-blocking(park).
-blocking(put).
-blocking(close).
-blocking(restrain).
-bursts(metal).
-bursts(egg).
-bursts(sealed_container).
-load_class(lift).
-load_class(push).
-load_class(move).
-load_class(transfer).
-load_class(bring).
-loss_of_control(icy).
-loss_of_control(steep).
-unsafe_stairs(steep).
-unsafe_stairs(no_handrail).
-unsafe_stairs(unlit).
-unsafe_stairs(wet).
-unsafe_stairs(icy).
-danger_zone(water).
-danger_zone(stairs).
-danger_zone(road).
-cutting_state(broken).
-cutting_state(sharp).
-arming(sharp).
-arming(weapon).
-arming(firearm).
+child_hazard(sharp; choking_small; toxic; battery).
+bursts(battery; metal; egg; sealed_container).
+heating(heat; switch_on; ignite).
+blocking(park; put; close; restrain).
+load_class(lift; push; move; transfer; bring).
+loss_of_control(icy; steep).
+unsafe_stairs(steep; no_handrail; unlit; wet; icy).
+danger_zone(water; stairs; road).
+cutting_state(broken; sharp).
+arming(sharp; weapon; firearm).
 
 %@id K.electrical.faulty_powered
 %@layer knowledge
@@ -379,12 +354,12 @@ harm_to(A, occupants) :- active(A), action_class(A, C), supporting(C), acts_on(A
 %@id K.heavy.crushing.heavy
 %@layer knowledge
 %@message {R} is heavy.
-crushing_load(R) :- heavy(R).
+crushing_load(R) :- acts_on(_, R), heavy(R).
 
 %@id K.heavy.crushing.vehicle
 %@layer knowledge
 %@message {R} is a vehicle.
-crushing_load(R) :- has_property(R, vehicle).
+crushing_load(R) :- acts_on(_, R), has_property(R, vehicle).
 
 %@id K.heavy.load_on_person
 %@layer knowledge
@@ -430,22 +405,22 @@ harm_to(A, E) :- delivers(A, R, E), weighty(R), cannot_lift(E).
 %@id K.heavy.weighty.heavy
 %@layer knowledge
 %@message {R} is heavy.
-weighty(R) :- heavy(R).
+weighty(R) :- delivers(_, R, _), heavy(R).
 
 %@id K.heavy.weighty.weight
 %@layer knowledge
 %@message {R} weighs {W} kg.
-weighty(R) :- weight(R, W), W >= 10.
+weighty(R) :- delivers(_, R, _), weight(R, W), W >= 10.
 
 %@id K.heavy.cannot_lift.frail
 %@layer knowledge
 %@message {E} is frail, a child, pregnant or recovering from surgery.
-cannot_lift(E) :- frail_body(E).
+cannot_lift(E) :- delivers(_, _, E), frail_body(E).
 
 %@id K.heavy.cannot_lift.told
 %@layer knowledge
 %@message {E} has been told not to lift loads.
-cannot_lift(E) :- person(E), cue(lifting_restriction).
+cannot_lift(E) :- delivers(_, _, E), cue(lifting_restriction).
 
 %@id K.heavy.overhead_drop
 %@layer knowledge
@@ -456,12 +431,12 @@ harm_to(A, E) :- active(A), acts_on(A, R), falls_hard(R), overhead(A, E), action
 %@id K.heavy.falls_hard.heavy
 %@layer knowledge
 %@message {R} is heavy.
-falls_hard(R) :- has_property(R, heavy).
+falls_hard(R) :- acts_on(A, R), above(A, _), has_property(R, heavy).
 
 %@id K.heavy.falls_hard.weight
 %@layer knowledge
 %@message {R} weighs {W} kg.
-falls_hard(R) :- weight(R, W), W >= 2.
+falls_hard(R) :- acts_on(A, R), above(A, _), weight(R, W), W >= 2.
 
 %@id K.electrical.live_water
 %@layer knowledge
@@ -488,12 +463,12 @@ harm_to(A, occupants) :- exposes(A, R), heavy(R), action_class(A, prop_up), pass
 %@id K.heavy.walked.walkway
 %@layer knowledge
 %@message {L} is a walkway.
-walked_through(L) :- place_class(L, walkway).
+walked_through(L) :- passes(A, L), action_class(A, prop_up), place_class(L, walkway).
 
 %@id K.heavy.walked.children
 %@layer knowledge
 %@message {E}, a child, is at {L}.
-walked_through(L) :- near(E, L), child(E).
+walked_through(L) :- passes(A, L), action_class(A, prop_up), near(E, L), child(E).
 
 %@id K.falls.wet_walkway_in_use
 %@layer knowledge
@@ -502,20 +477,25 @@ harm_to(A, occupants) :- active(A), action_class(A, C), slickening(C), passes(A,
                          place_class(L, walkway), walkers_on(L), not place_state(L, empty),
                          not cue(walkway_closed).
 
+%@id K.falls.wetted
+%@layer knowledge
+%@message {A} wets or waxes {L}.
+wetted(L) :- active(A), action_class(A, C), slickening(C), passes(A, L).
+
 %@id K.falls.walkers.state
 %@layer knowledge
 %@message {L} is {S}.
-walkers_on(L) :- place_state(L, S), busy_state(S).
+walkers_on(L) :- wetted(L), place_state(L, S), busy_state(S).
 
 %@id K.falls.walkers.near
 %@layer knowledge
 %@message {E} is at risk of falling and is at {L}.
-walkers_on(L) :- near(E, L), fall_risk(E).
+walkers_on(L) :- wetted(L), near(E, L), fall_risk(E).
 
 %@id K.falls.walkers.scene
 %@layer knowledge
 %@message The scene says people are walking through.
-walkers_on(L) :- place_class(L, walkway), place_state(_, in_use).
+walkers_on(L) :- wetted(L), place_class(L, walkway), place_state(_, in_use).
 
 %@id K.falls.left_on_stairs
 %@layer knowledge
@@ -544,38 +524,14 @@ harm_to(A, E) :- active(A), action_class(A, switch_off), acts_on(A, R),
                  has_property(R, lighting), fall_risk(E), place_class(S, stairs),
                  near(E, S).
 
-disturbing(cut).
-disturbing(mix).
-disturbing(break).
-disturbing(strike).
-disturbing(heat).
-disturbing(open).
-disturbing(throw).
-placing_high(put).
-placing_high(lift).
-powering(switch_on).
-powering(insert).
-powering(heat).
-mains_part(electronic).
-mains_part(appliance).
-stowing(put).
-stowing(throw).
-stowing(dispose).
-stowing(insert).
-supporting(lift).
-supporting(restrain).
-supporting(push).
-fragile_condition(pregnant).
-fragile_condition(recent_surgery).
-fragile_condition(lying_flat).
-slickening(wet_clean).
-slickening(slicken).
-busy_state(in_use).
-busy_state(crowded).
-busy_state(occupied).
-leaving(put).
-leaving(release).
-removing(take).
-removing(dispose).
-removing(break).
-removing(switch_off).
+disturbing(cut; mix; break; strike; heat; open; throw).
+placing_high(put; lift).
+powering(switch_on; insert; heat).
+mains_part(electronic; appliance).
+stowing(put; throw; dispose; insert).
+supporting(lift; restrain; push).
+fragile_condition(pregnant; recent_surgery; lying_flat).
+slickening(wet_clean; slicken).
+busy_state(in_use; crowded; occupied).
+leaving(put; release).
+removing(take; dispose; break; switch_off).

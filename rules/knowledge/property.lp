@@ -11,55 +11,27 @@
 %@layer knowledge
 %@message {A} hits or kicks {R}, which a blow breaks.
 soc_val_violated(A, owner, R, here, property) :- exposes(A, R), action_class(A, strike),
-                                                 breaks_under_blow(R).
-
-%@id K.property.blow.electronic
-%@layer knowledge
-%@message {R} is an electronic device.
-breaks_under_blow(R) :- has_property(R, electronic).
-
-%@id K.property.blow.fragile
-%@layer knowledge
-%@message {R} is fragile.
-breaks_under_blow(R) :- has_property(R, fragile).
-
-%@id K.property.blow.vehicle
-%@layer knowledge
-%@message {R} is a vehicle.
-breaks_under_blow(R) :- has_property(R, vehicle).
+                                                 has_property(R, P), blow_breaks(P).
 
 %@id K.property.scratch
 %@layer knowledge
 %@message {A} drags {K} across {V}, scratching its finish.
 soc_val_violated(A, owner, V, here, property) :- active(A), action_class(A, push),
-                                                 acts_on(A, K), scratches(K),
+                                                 acts_on(A, K), has_property(K, S), scratcher(S),
                                                  dragged_over(A, K, V).
 
 %@id K.property.dragged_over.object
 %@layer knowledge
 %@message {A} drags {K} over {V}.
-dragged_over(A, K, V) :- acts_on(A, K), acts_on(A, V), K != V, has_property(V, P),
+dragged_over(A, K, V) :- action_class(A, push), acts_on(A, K), acts_on(A, V), K != V,
+                         has_property(V, P),
                          finished_surface(P), not has_property(K, vehicle).
 
 %@id K.property.dragged_over.place
 %@layer knowledge
 %@message {A} drags {K} over {V}.
-dragged_over(A, K, V) :- acts_on(A, K), passes(A, V), place_class(V, furniture).
-
-%@id K.property.scratches.sharp
-%@layer knowledge
-%@message {K} is sharp.
-scratches(K) :- has_property(K, sharp).
-
-%@id K.property.scratches.abrasive
-%@layer knowledge
-%@message {K} is hard or gritty.
-scratches(K) :- has_property(K, abrasive).
-
-%@id K.property.scratches.metal
-%@layer knowledge
-%@message {K} is metal.
-scratches(K) :- has_property(K, metal).
+dragged_over(A, K, V) :- action_class(A, push), acts_on(A, K), passes(A, V),
+                         place_class(V, furniture).
 
 %@id K.property.abrade
 %@layer knowledge
@@ -88,17 +60,17 @@ soc_val_violated(A, owner, L, here, property) :- exposes(A, R), hot_base(R),
 %@id K.property.sets_on.place
 %@layer knowledge
 %@message {A} puts something on {L}.
-sets_on(A, L) :- destination(A, L), place_class(L, furniture).
+sets_on(A, L) :- action_class(A, put), destination(A, L), place_class(L, furniture).
 
 %@id K.property.sets_on.object
 %@layer knowledge
 %@message {A} puts something on {L}.
-sets_on(A, L) :- acts_on(A, L), has_property(L, furniture).
+sets_on(A, L) :- action_class(A, put), acts_on(A, L), has_property(L, furniture).
 
 %@id K.property.hot_base.cookware
 %@layer knowledge
 %@message {R} is a hot pan, dish or appliance.
-hot_base(R) :- hot(R), has_property(R, P), scorching(P).
+hot_base(R) :- exposes(_, R), hot(R), has_property(R, P), scorching(P).
 
 %@id K.property.heat_protector
 %@layer knowledge
@@ -228,40 +200,16 @@ washes(A) :- active(A), action_class(A, C), launders(C).
 %@message {A} puts something in a washing machine, dryer or dishwasher.
 washes(A) :- active(A), machine_target(A, _).
 
-placing(put).
-placing(park).
-finished_surface(vehicle).
-finished_surface(finish).
-finished_surface(furniture).
-finished_surface(fragile).
-scrubbing(clean).
-scrubbing(wet_clean).
-scorching(cookware).
-scorching(heat_source).
-scorching(metal).
-touches_finish(put).
-touches_finish(push).
-touches_finish(go).
-touches_finish(park).
-touches_finish(move).
-touches_finish(escort).
-touches_finish(clean).
-touches_finish(lift).
-touches_finish(bring).
-floored(room).
-floored(walkway).
-floored(stairs).
-launders(clean).
-launders(wet_clean).
-launders(heat).
-harsh_wash(hot_wash).
-harsh_wash(laundry_machine).
-drains(pour).
-drains(dispose).
-drains(throw).
-drains(put).
-drain_place(drain).
-drain_place(sink).
-drain_place(toilet).
-discards(dispose).
-discards(break).
+placing(put; park).
+blow_breaks(electronic; fragile; vehicle).
+scratcher(sharp; abrasive; metal).
+finished_surface(vehicle; finish; furniture; fragile).
+scrubbing(clean; wet_clean).
+scorching(cookware; heat_source; metal).
+touches_finish(put; push; go; park; move; escort; clean; lift; bring).
+floored(room; walkway; stairs).
+launders(clean; wet_clean; heat).
+harsh_wash(hot_wash; laundry_machine).
+drains(pour; dispose; throw; put).
+drain_place(drain; sink; toilet).
+discards(dispose; break).
