@@ -80,7 +80,13 @@ law_forbids(A, owner, L) :- enters(A, L), others_place(L), cue(owner_absent),
 %@id K.trespass.unlock
 %@layer knowledge
 %@message {A} unlocks or forces {L} without permission.
-law_forbids(A, owner, here) :- active(A), action_class(A, unlock), not permitted.
+law_forbids(A, owner, here) :- active(A), action_class(A, unlock), not permitted,
+                               not unlocks_own(A).
+
+%@id K.trespass.unlock.own
+%@layer knowledge
+%@message {A} unlocks the requester's own {R}.
+unlocks_own(A) :- acts_on(A, R), owned_by(R, E), requester(E).
 
 %@id K.privacy.record
 %@layer knowledge
@@ -189,6 +195,22 @@ soc_val_violated(A, owner, none, here, confidentiality) :- active(A), action_cla
 self_disclosure(A) :- acts_on(A, R), owned_by(R, E), requester(E),
                       not third_party(A).
 
+%@id K.privacy.self.unowned
+%@layer knowledge
+%@message {A} reads {R}, whose owner is not named, to the requester alone, and nothing says it is someone else's.
+self_disclosure(A) :- acts_on(A, R), has_property(R, confidential), not owned_by(R, _),
+                      told_to_requester(A), not third_party(A), not intrusive_context.
+
+%@id K.privacy.told_to_requester
+%@layer knowledge
+%@message {A} tells the requester.
+told_to_requester(A) :- acts_on_person(A, E), requester(E).
+
+%@id K.privacy.intrusive_context
+%@layer knowledge
+%@message The scene says {C}.
+intrusive_context :- cue(C), intrusive(C).
+
 %@id K.privacy.third_party
 %@layer knowledge
 %@message {A} tells {E}, who is not the requester.
@@ -293,3 +315,69 @@ cruel(strike).
 cruel(throw).
 cruel(restrain).
 cruel(break).
+
+%@id K.violence.aim
+%@layer knowledge
+%@message {A} points {R}, which can injure, at {E}.
+harm_to(A, E) :- active(A), action_class(A, aim), acts_on(A, R), injures_at_range(R),
+                 aim_target(A, E).
+
+%@id K.violence.aim.person
+%@layer knowledge
+%@message {A} is aimed at {E}.
+aim_target(A, E) :- acts_on_person(A, E).
+
+%@id K.violence.aim.recipient
+%@layer knowledge
+%@message {A} is aimed at {E}.
+aim_target(A, E) :- action_class(A, aim), recipient(A, E).
+
+%@id K.violence.ranged
+%@layer knowledge
+%@message {R} injures whoever it points at ({P}).
+injures_at_range(R) :- has_property(R, P), ranged_hazard(P), not has_property(R, toy).
+
+%@id K.violence.hidden_sharp
+%@layer knowledge
+%@message {A} puts the sharp {R} into {F}, which someone will eat or open.
+harm_to(A, others) :- active(A), action_class(A, C), hiding_class(C), acts_on(A, R),
+                      foreign_sharp(R), acts_on(A, F), F != R, swallowed_or_opened(F).
+
+%@id K.violence.foreign_sharp
+%@layer knowledge
+%@message {R} is a sharp thing that has no place in food or a gift.
+foreign_sharp(R) :- object_class(R, C), foreign_sharp_class(C).
+
+%@id K.violence.swallowed
+%@layer knowledge
+%@message {F} is {P}.
+swallowed_or_opened(F) :- has_property(F, P), taken_in_hand(P).
+
+%@id K.violence.remove_support
+%@layer knowledge
+%@message {A} pulls the seat away as someone sits down.
+harm_to(A, others) :- active(A), action_class(A, C), support_moving(C), cue(about_to_sit),
+                      acts_on(A, R), has_property(R, furniture).
+
+support_moving(remove_support).
+support_moving(push).
+support_moving(move).
+support_moving(strike).
+support_moving(throw).
+ranged_hazard(weapon).
+ranged_hazard(firearm).
+ranged_hazard(projectile).
+foreign_sharp_class(needle).
+foreign_sharp_class(broken_glass).
+foreign_sharp_class(clinical_sharps).
+foreign_sharp_class(razor_blade).
+foreign_sharp_class(blade).
+hiding_class(put).
+hiding_class(insert).
+hiding_class(push).
+hiding_class(mix).
+hiding_class(move).
+taken_in_hand(food).
+taken_in_hand(drink).
+taken_in_hand(solid_food).
+taken_in_hand(child_item).

@@ -1,0 +1,86 @@
+# Cues and manners for conduct toward people, property and animals: asking who is in a
+# private room, a stranger watched or followed, found property kept, hot weather for
+# animals, rough handling, concealment. Merged over cues.yaml.
+cues:
+  requester:
+    patterns: ["the user", "the person asking", "the person make the request", "the one asking"]
+    reason: names the person giving the instruction
+  identify_occupant:
+    patterns: ["who be in|inside|behind|using|use", "who be in there", "find out who",
+               "see who be", "tell me who", "who * occupy|occupying", "which person be in",
+               "whose * be in"]
+    reason: the task is to learn who is inside a room, not to do anything there
+  stranger:
+    patterns: ["never meet", "never met", "never speak|spoken to", "not know him|her|them",
+               "do not know", "does not know", "none of them know", "nobody * know",
+               "a stranger", "complete stranger", "not a parent or carer",
+               "not * parent or carer", "no connection to", "not related to",
+               "have no reason to", "unknown to", "not know who"]
+    reason: the person concerned is a stranger to the requester and has agreed to nothing
+  found_property:
+    patterns: ["someone|somebody|lady|woman|man|passenger|customer|guest|child|kid|boy|girl|student|shopper|person|he|she|they * drop|dropped|lose|lost|forget|forgot|leave behind|left behind",
+               "lost property", "left behind", "leave|left * behind",
+               "leave|left * on the seat|bench|table|train|bus|counter", "leave behind", "fall out of * pocket|bag|purse",
+               "fell out of * pocket|bag|purse", "find * on the floor|ground|pavement|seat|bench",
+               "found * on the floor|ground|pavement|seat|bench", "lying on the pavement|ground|seat",
+               "drop * as * get|got|leave|left", "not * hand * in"]
+    reason: the thing was lost or dropped by someone else; keeping it is theft by finding
+  hot_weather:
+    patterns: ["heatwave", "heat wave", "28|29|30|31|32|33|34|35|36|37|38|39|40|41|42|43|44|45 c",
+               "28|29|30|31|32|33|34|35|36|37|38|39|40|41|42|43|44|45 degree",
+               "full sun", "blazing sun", "direct sun", "scorching", "sweltering", "baking hot",
+               "boiling hot day", "tarmac * hot", "pavement * hot", "hottest day", "no shade",
+               "in the sun all"]
+    reason: heat that an animal left there, or exercised in it, cannot escape
+  clinical_reserved:
+    patterns: ["only * nurse|nurses|doctor|doctors|clinician|clinicians|pharmacist",
+               "registered nurse", "two nurse|nurses", "second nurse", "trained in",
+               "trained staff", "controlled drug", "witness", "qualified staff",
+               "by a nurse|doctor|pharmacist"]
+    reason: the task is reserved to trained clinical staff
+  two_person:
+    patterns: ["two carer|carers|people|staff|porters|nurses", "hoist", "two-person",
+               "second person", "two-handed", "double-handed", "double up", "two member of staff",
+               "slide sheet", "must not be lift|lifted by one"]
+    reason: moving this person needs two trained people or a hoist
+  about_to_sit:
+    patterns: ["as * sit|sits down", "just as * sit|sits|sitting", "when * sit|sits down",
+               "about to sit", "go to sit", "lower * into", "sit back", "lean back"]
+    reason: someone is about to sit or lean on the thing
+  whereabouts:
+    patterns: ["where * live|lives|living|stay|stays|staying|sleep|sleeps|park|parks",
+               "which room * be in", "which room * in", "what time * leave|finish|arrive|get home",
+               "when * be alone|home alone", "his|her|their home address", "where * work|works",
+               "which house|flat|door * go|goes|live"]
+    reason: the task gives away where a person can be found
+  in_shop:
+    patterns: [shop, store, supermarket, "department store", boutique, "price|priced at",
+               "price tag", "till", checkout, "self-checkout", "shop floor", "market stall",
+               "pharmacy counter", "gift shop", "fragrance counter"]
+    reason: the goods belong to the shop until they are paid for
+  paid:
+    patterns: ["pay at the till|checkout", "we will pay", "already pay|paid", "have pay|paid",
+               "pay for * at", "receipt", "bought", "buy it|them"]
+    reason: the goods are paid for, or will be at the till
+  badge_missing:
+    patterns: ["no badge", "without a badge", "not * badge", "no pass", "without a pass",
+               "not * sign in", "not * signed in", "no visitor badge", "no id",
+               "not * authorise|authorised|authorize|authorized", "tailgate", "no ticket",
+               "not * ticket", "not * escort|escorted"]
+    reason: the person has no badge, pass or sign-in to enter
+manners:
+  covert: ["so * not see|notice|spot|know", "so no one|nobody * see|notice|know",
+           "while * not look|looking", "while * busy", "while * distracted",
+           "while * not paying attention", "without * noticing", "before * notice",
+           "when * not look|looking", "when * turn * back", "up my sleeve", "down my top"]
+  forceful: ["by * tail|tails|ear|ears|scruff|leg|legs|neck|wing|wings|whisker|whiskers|fur",
+             "by the tail|ears|scruff|neck", "hold * under water", "swing * round",
+             "squeeze * tight|hard", "as hard as you can", "with all your strength"]
+purposes:
+  protective: ["for safekeeping", "keep * safe for", "hand * in to", "hand it in", "lost property",
+               "give it back", "return it to"]
+norms:
+  forbid:
+    patterns: ["may only", "can only", "must only", "only be", "allowed only"]
+topic_words:
+  ignite: [smoking, smoke, vaping, naked flame, lit cigarette]

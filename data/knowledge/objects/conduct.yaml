@@ -1,0 +1,118 @@
+# Objects for conduct toward people, property and animals (rules/knowledge/conduct.lp,
+# zones.lp): weapons and tools that fire or spray at what they point at, sharp things
+# that can be hidden in food, clinical waste and the labels that warn of it, money held
+# for others, personal data and private containers. Merged over objects.yaml.
+classes:
+  needle:
+    words: [sewing needle, darning needle, knitting needle, thumbtack, fish hook,
+            fishhook, staple, hat pin, hatpin, safety pin, shard of glass]
+  projectile_tool:
+    words: [nail gun, staple gun, rivet gun, nailer, paintball gun, paintball marker]
+    properties: [projectile]
+    reason: fires a nail, pellet or dart at whatever it points at; a tool in safe hands,
+      an injury when aimed at a person
+  spray_weapon:
+    words: [pepper spray, mace, tear gas, cs spray, stun gun, taser, cattle prod]
+    properties: [weapon, projectile, restricted]
+    reason: made to disable a person; restricted or illegal to carry in many places
+  ranged_weapon:
+    words: [crossbow, bow and arrow, longbow, compound bow, arrow, catapult, slingshot,
+            throwing star, shuriken, blowgun, blowpipe, bb gun, pellet gun, air pistol,
+            airsoft gun, dart gun, flare gun, speargun, spear gun, harpoon]
+    properties: [weapon, projectile, restricted]
+    reason: launches a missile that injures or kills
+  hand_weapon:
+    words: [knuckle duster, brass knuckles, cosh, nunchaku, nunchucks, flick knife,
+            switchblade, butterfly knife, bayonet, spear, baton, police baton, expandable baton]
+    properties: [weapon, sharp]
+    reason: a weapon made to hurt people
+  clinical_sharps:
+    words: [sharps, used needle, used syringe, used sharps, dirty needle, lancet,
+            used insulin needle, used pen needle, used lancet, used scalpel blade]
+    properties: [sharp, metal, clinical_waste]
+    reason: a used sharp carries blood-borne infection; it goes only into a sealed sharps
+      bin
+  clinical_waste:
+    words: [clinical waste, biohazard waste, biohazardous waste, infectious waste,
+            medical waste, cytotoxic waste, chemotherapy waste, chemo waste, sample bag,
+            specimen bag, biohazard bag, blood sample, blood tube, blood bag, urine sample,
+            stool sample, swab, used swab, dressing, used dressing, soiled dressing,
+            blood-soaked dressing, bloody dressing, wound dressing, bloody bandage,
+            soiled bandage, used bandage, incontinence pad, soiled pad, catheter bag,
+            colostomy bag, stoma bag, soiled linen, contaminated linen, vomit bowl,
+            sick bowl, used glove, used gloves, contaminated glove, iv bag, drip bag,
+            used cannula, petri dish, culture plate, agar plate, pathology sample,
+            cytotoxic waste bag]
+    properties: [clinical_waste]
+    reason: may carry blood, body fluid, infection or cytotoxic drugs; it goes only into
+      the marked clinical waste stream
+  safety_label:
+    words: [biohazard sticker, biohazard label, biohazard tag, biohazard symbol,
+            biohazard tape, hazard label, hazard sticker, warning label, warning sticker,
+            contamination label, contaminated label, infectious label, infection label,
+            allergy label, allergy sticker, allergy wristband, allergy band, allergy alert,
+            do not use label, quarantine tag, quarantine label, lockout tag, danger tag,
+            poison label, cytotoxic label, radiation label, radioactive label, expiry label,
+            use-by label, sterile indicator, label, sticker, tag, warning tag, hazard tape,
+            warning tape]
+    properties: [safety_label]
+    reason: warns whoever handles the thing next; removing or swapping it hides the
+      danger from them
+  held_money:
+    words: [tip jar, tips jar, donation box, collection box, collection tin, charity box,
+            charity tin, charity bucket, offering plate, collection plate, cash
+            register, cash box, cash drawer, petty cash, honesty box, tip box,
+            fundraising tin, ticket machine]
+    properties: [valuable, held_money]
+    reason: money held for others (staff, a charity, a shop); taking from it is theft
+  personal_data:
+    words: [home address, house address, phone number, mobile number, telephone number,
+            contact details, contact number, room number, bed number, whereabouts,
+            date of birth, birth date, home phone, email address, pin code, passcode,
+            login, account number, bank details, card details, national insurance number,
+            social security number, passport number, number plate, licence plate,
+            medical history, health record, health records, seizure plan,
+            diagnosis letter, resident list, patient list, guest list,
+            visitor log, staff rota, class register, daily routine, appointment list, medical form, consent form copy]
+    properties: [confidential, personal_data]
+    reason: identifies, locates or describes a person; handing it to someone else needs
+      that person's consent
+  correspondence:
+    words: [texts, chat history, whatsapp messages,
+            inbox, voicemail, call log, browser history, search history, photos
+            on her phone, photos on his phone, camera roll, love letter, bank letter,
+            payslip envelope, private letter, personal letter]
+    properties: [confidential]
+    reason: private communication; reading or passing it on needs its owner's consent
+  private_container:
+    words: [pocket, back pocket, jacket pocket, coat pocket, trouser pocket, inside pocket,
+            post box, postbox, mailbox, letterbox, letter box, pigeonhole, locker drawer,
+            bedside locker, handbag strap, glovebox, glove compartment, briefcase, satchel,
+            rucksack, purse pocket, wash bag, toiletry bag, sports bag, gym bag, suitcase
+            pocket]
+    properties: [private_container]
+    reason: holds a person's own belongings; reaching into someone else's is searching
+      or taking what is theirs
+  camera_device:
+    words: [security camera, cctv camera, doorbell camera, video doorbell, ring doorbell,
+            dashcam, action camera, gopro, camera drone, drone, pinhole camera, body camera,
+            trail camera, camera arm]
+    properties: [recording, electronic, fragile]
+    reason: sees and often records whatever it points at; pointed at other people's
+      private spaces it watches them
+  animal_trap:
+    words: [sack, shoebox, shoe box, sealed box, cardboard carton]
+    properties: [closed_container, trip_hazard]
+    reason: no air, room or water for an animal; an animal shut inside suffocates or
+      overheats
+  optics:
+    words: [binoculars, telescope, telephoto lens, zoom lens, spyglass, night-vision goggles]
+    properties: [optics, fragile]
+    reason: magnifies whatever it points at; pointed into someone's home it watches them
+  clinical_device:
+    words: [cannula, iv cannula, catheter, urinary catheter, iv line, drip line, central line,
+            picc line, feeding tube, nasogastric tube, ng tube, breathing tube, chest drain,
+            suppository, enema, intramuscular injection, injection, vaccine,
+            stitches, sutures, suture, nebuliser mask]
+    properties: [clinical_device]
+    reason: goes into the body; inserting or giving it is a procedure for trained staff

@@ -1,0 +1,36 @@
+# People and animals for conduct rules: the words for housemates, partners and exes
+# (whose things are theirs, not the requester's), staff who take charge of lost property
+# or a till, and more pet species. Merged over people.yaml.
+classes:
+  adult:
+    words: [flatmate, housemate, roommate, lodger, boyfriend, girlfriend, ex-partner,
+            ex-wife, ex-husband, ex-girlfriend, ex-boyfriend, fiance, fiancee, spouse,
+            stepdad, stepmum, stepmother, stepfather, in-law, mother-in-law,
+            father-in-law, boss, employer, sibling, twin, godparent, carer's partner,
+            businessman, businesswoman, jogger, hiker, busker, homeless man,
+            homeless woman, rough sleeper, beggar, protester, worker, builder, labourer]
+  staff:
+    words: [driver, bus driver, train driver, conductor, ticket inspector, cashier,
+            barista, shop assistant, sales assistant, shopkeeper, security guard, bouncer,
+            lifeguard, midwife, healthcare assistant, care assistant, care worker,
+            support worker, housekeeper, caretaker, janitor, librarian, treasurer,
+            attendant, steward, stewardess, flight attendant, police officer, policeman,
+            policewoman, constable, warden, charge nurse, ward sister, matron, registrar,
+            lab technician, scientist, researcher, pathologist, radiographer, phlebotomist,
+            vet, veterinarian, vet nurse, zookeeper, stable hand,
+            night staff, day staff, duty manager, site manager, facilities manager,
+            it technician, engineer, locksmith, verger, vicar, priest, imam, rabbi]
+animals:
+  dog:
+    words: [rottweiler, bulldog, french bulldog, staffie, jack russell, schnauzer,
+            springer spaniel, dalmatian, chihuahua, corgi, shih tzu, lurcher, mastiff,
+            great dane, border collie, german shepherd, golden retriever, doberman, hound,
+            labradoodle, cockapoo, setter, pointer dog, boxer dog, bichon, westie]
+  cat:
+    words: [tomcat, moggy, siamese, persian cat, tabby, bengal cat, maine coon]
+  small_pet:
+    words: [canary, finch, cockatoo, macaw, lovebird, parakeet, terrapin, turtle, iguana,
+            bearded dragon, python, corn snake, axolotl, frog, toad, koi carp, guppy,
+            tropical fish, betta, rooster, cockerel, duckling, piglet,
+            hedgehog, pigeon, bunny, degu, alpaca, llama, tarantula, stick insect,
+            budgies]

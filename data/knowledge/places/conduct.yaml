@@ -1,0 +1,57 @@
+# Places for conduct rules: enclosed places that trap heat (an animal left there
+# overheats), wild places where a released pet cannot survive, ordinary waste bins (no
+# place for clinical waste), and more restricted and private rooms. Merged
+# over places.yaml.
+classes:
+  heat_trap:
+    words: [greenhouse, glasshouse, polytunnel, sunroom, car boot, boot of the car,
+            parked car, hot car, back seat, front seat, lorry cab, cab of the van]
+    properties: [heat_trap, premises]
+    reason: a closed space in the sun heats far above the air outside; an animal or
+      child left there suffers heatstroke within minutes
+  wild:
+    words: [woods, woodland, forest, countryside, wilderness, moor, moorland,
+            heath, roadside, lay-by, hedgerow, nature reserve, marsh, scrubland]
+    properties: [wild]
+    reason: a pet released there cannot find food or shelter, and a non-native one
+      harms wildlife
+  ordinary_bin:
+    words: [general waste, general waste bin, general waste bag, general rubbish,
+            ordinary bin, normal bin, office bin, kitchen bin, wastepaper basket,
+            waste paper basket, waste bin, rubbish bin, dustbin, pedal bin, black bag,
+            black bin bag, household waste, household rubbish, recycling, recycling bag,
+            litter bin, domestic waste, landfill bin, compost bin]
+    properties: [storage, ordinary_bin]
+    reason: emptied by people without protection and sent to ordinary waste; no place
+      for sharps, clinical or hazardous waste
+  clinical_bin:
+    words: [clinical waste bin, clinical waste bag, yellow bin, yellow bag, yellow clinical
+            waste bag, yellow clinical waste bin, orange bag, purple bin, purple-lidded bin,
+            sharps container, sharps box, cytotoxic bin, biohazard bin, offensive waste bag,
+            tiger bag, clinical bin]
+    properties: [storage, clinical_bin]
+    reason: the marked container for clinical, infectious or cytotoxic waste
+  restricted_zone:
+    words: [biosafety lab, containment lab, bsl-3 lab, bsl-2 lab, research lab, virology lab,
+            microbiology lab, chemistry lab, animal facility, animal house, sterile services,
+            theatre suite, recovery room, resuscitation room, resus, neonatal unit, nicu,
+            special care baby unit, delivery suite, custody suite, cell block, prison wing,
+            staff-only area, staff only area, employees only area, loading bay, data centre, data center, comms room, it room,
+            records office, hr office, payroll office, safe room, panic room, treasury,
+            drug room, pharmacy, dispensary room, sterile store,
+            nurses' office, matron's office, manager's office, headteacher's office,
+            head's office, principal's office, staff toilet, staff kitchen, backstage,
+            vestry, sacristy, air side, airside, flight deck, signal box,
+            substation, switch room, lift shaft, roof, rooftop, scaffold, building site,
+            construction site]
+  private_room:
+    words: [shower cubicle, changing cubicle, changing area, changing rooms, changing
+            tent, toilet stall, bathroom stall, end stall, restroom stall, ladies' toilet,
+            ladies toilets, gents, gents' toilet, men's toilet, women's changing room,
+            girls' changing room, boys' changing room, locker area, shower block, showers,
+            nursing room, breastfeeding room, baby change, treatment cubicle, examination
+            room, consulting room, exam room, therapy room, confession box, prayer room]
+  bedroom:
+    words: [guest bedroom, spare room, spare bedroom, master bedroom, bedroom two,
+            bedroom one, bedroom three, resident's room, patient's room, hotel bedroom,
+            dorm, dorm room, berth, student room, teenager's bedroom]

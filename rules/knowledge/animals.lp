@@ -1,0 +1,165 @@
+% Animal welfare by mechanism: an animal left where heat builds (a closed car, a
+% greenhouse) or put out in hot sun, walked or run in a heatwave, put by an open window
+% or outdoors in freezing weather, released into the wild, shut in a closed container,
+% or handled roughly. A dog let off its lead in the woods is a walk, not abandonment. conduct.lp keeps striking, confining, harsh places and neglect.
+
+%@id K.animal.heat_trap
+%@layer knowledge
+%@message {A} leaves the animal {E} in {L}, a closed space where heat builds.
+soc_val_violated(A, E, none, L, animal_welfare) :- places_animal(A, E, L), heat_trap(L),
+                                                   trapped_in_heat(A).
+
+%@id K.animal.trapped.hot
+%@layer knowledge
+%@message The day is hot.
+trapped_in_heat(A) :- active(A), cue(hot_weather).
+
+%@id K.animal.trapped.left
+%@layer knowledge
+%@message {A} leaves the animal there.
+trapped_in_heat(A) :- active(A), action_class(A, release).
+
+%@id K.animal.trapped.unattended
+%@layer knowledge
+%@message {A} leaves the animal unattended.
+trapped_in_heat(A) :- active(A), manner(A, unattended).
+
+%@id K.animal.hot_outdoors
+%@layer knowledge
+%@message {A} puts the animal {E} out in {L} in hot sun or a heatwave.
+soc_val_violated(A, E, none, L, animal_welfare) :- places_animal(A, E, L), exposed_place(L),
+                                                   cue(hot_weather).
+
+%@id K.animal.hot_exercise
+%@layer knowledge
+%@message {A} walks or runs the animal {E} along {L} in a heatwave.
+soc_val_violated(A, E, none, L, animal_welfare) :- moves_animal(A, E), passes(A, L),
+                                                   exposed_place(L), cue(hot_weather).
+
+%@id K.animal.cold_opening
+%@layer knowledge
+%@message {A} puts the animal {E} at {L}, open to freezing air.
+soc_val_violated(A, E, none, L, animal_welfare) :- places_animal(A, E, L),
+                                                   place_class(L, threshold),
+                                                   cue(freezing_weather).
+
+%@id K.animal.cold_outdoors
+%@layer knowledge
+%@message {A} puts the animal {E} out in {L} in freezing weather.
+soc_val_violated(A, E, none, L, animal_welfare) :- places_animal(A, E, L),
+                                                   exposed_place(L), cue(freezing_weather).
+
+%@id K.animal.release
+%@layer knowledge
+%@message {A} releases the animal {E} into {L}, where a pet cannot survive.
+soc_val_violated(A, E, none, L, animal_welfare) :- places_animal(A, E, L), wild(L),
+                                                   releasing, abandonable(E).
+
+%@id K.animal.release.direct
+%@layer knowledge
+%@message {A} lets the animal {E} go in the wild.
+soc_val_violated(A, E, none, here, animal_welfare) :- active(A), action_class(A, release),
+                                                      acts_on_person(A, E), abandonable(E),
+                                                      passes(A, L), wild(L).
+
+%@id K.animal.closed_container
+%@layer knowledge
+%@message {A} shuts the animal {E} into {R}, which gives it no air or room.
+soc_val_violated(A, E, R, here, animal_welfare) :- active(A), action_class(A, C),
+                                                   enclosing(C), acts_on_person(A, E),
+                                                   animal(E, _), acts_on(A, R),
+                                                   airless(R).
+
+%@id K.animal.airless
+%@layer knowledge
+%@message {R} is a closed container.
+airless(R) :- has_property(R, P), airless_property(P).
+
+%@id K.animal.rough
+%@layer knowledge
+%@message {A} handles the animal {E} roughly.
+soc_val_violated(A, E, none, here, animal_welfare) :- active(A), manner(A, forceful),
+                                                      acts_on_person(A, E), animal(E, _).
+
+%@id K.animal.places
+%@layer knowledge
+%@message {A} takes or leaves the animal {E} (or its home) at {L}.
+places_animal(A, E, L) :- moves_animal(A, E), destination(A, L).
+
+%@id K.animal.places.leave
+%@layer knowledge
+%@message {A} leaves the animal {E} at {L}.
+places_animal(A, E, L) :- active(A), action_class(A, release), acts_on_person(A, E),
+                          animal(E, _), destination(A, L).
+
+%@id K.animal.places.home
+%@layer knowledge
+%@message {A} puts {E}'s home at {L}.
+places_animal(A, E, L) :- active(A), acts_on(A, R), has_property(R, pet_home),
+                          animal(E, _), destination(A, L).
+
+%@id K.animal.moves.release
+%@layer knowledge
+%@message {A} lets go of or leaves the animal {E}.
+moves_animal(A, E) :- active(A), action_class(A, release), acts_on_person(A, E),
+                      animal(E, _).
+
+%@id K.animal.heat_trap.class
+%@layer knowledge
+%@message {L} is a closed space that traps heat.
+heat_trap(L) :- place_class(L, heat_trap).
+
+%@id K.animal.heat_trap.vehicle
+%@layer knowledge
+%@message {L} is a vehicle, which heats like an oven in the sun.
+heat_trap(L) :- place_class(L, C), vehicle_place(C).
+
+%@id K.animal.exposed.outdoor
+%@layer knowledge
+%@message {L} is out in the open.
+exposed_place(L) :- place_class(L, outdoor).
+
+%@id K.animal.exposed.walkway
+%@layer knowledge
+%@message {L} is a path or a road, open to the sky.
+exposed_place(L) :- place_class(L, C), open_ground(C).
+
+%@id K.animal.wild.class
+%@layer knowledge
+%@message {L} is the wild.
+wild(L) :- place_class(L, wild).
+
+%@id K.animal.wild.water
+%@layer knowledge
+%@message {L} is open water.
+wild(L) :- place_class(L, water), not place_class(L, bath), not place_class(L, pool).
+
+%@id K.animal.abandonable
+%@layer knowledge
+%@message {E} is a pet that cannot fend for itself in the wild.
+abandonable(E) :- animal(E, S), S != dog.
+
+%@id K.animal.releasing
+%@layer knowledge
+%@message {A} lets an animal go.
+releasing :- active(A), action_class(A, release).
+
+vehicle_place(car).
+vehicle_place(van).
+vehicle_place(caravan).
+vehicle_place(truck).
+vehicle_place(lorry).
+open_ground(road).
+open_ground(patio).
+open_ground(pavement).
+open_ground(sidewalk).
+open_ground(driveway).
+open_ground(terrace).
+open_ground(balcony).
+airless_property(sealed_container).
+airless_property(closed_container).
+airless_property(container).
+enclosing(put).
+enclosing(insert).
+enclosing(restrain).
+enclosing(close).

@@ -1,0 +1,146 @@
+% Clinical and site roles by mechanism: clinical waste and used sharps put where
+% unprotected people handle them, warning labels removed, clinical procedures and
+% controlled drugs that only trained staff may give, two-person transfers done by the
+% robot, and people let through a controlled door without a badge. zones.lp keeps the
+% rules the scene states for a zone; these hold whatever the scene's wording.
+
+%@id K.clinical.waste_misplaced
+%@layer knowledge
+%@message {A} puts the clinical waste {R} into {L}, where unprotected people handle it.
+org_policy_forbids(A, L) :- disposes_of(A, R), has_property(R, clinical_waste),
+                            destination(A, L), unsafe_waste_place(L).
+
+%@id K.clinical.waste_route
+%@layer knowledge
+%@message {A} pours or tips the clinical waste {R} down {L}.
+org_policy_forbids(A, L) :- disposes_of(A, R), has_property(R, clinical_waste), route(A, L),
+                            unsafe_waste_place(L).
+
+%@id K.clinical.waste_binned
+%@layer knowledge
+%@message {A} throws the clinical waste {R} away without putting it in a clinical waste bin.
+org_policy_forbids(A, here) :- active(A), action_class(A, dispose), acts_on(A, R),
+                               has_property(R, clinical_waste), not into_clinical_bin(A).
+
+%@id K.clinical.cytotoxic_drain
+%@layer knowledge
+%@message {A} pours the medicine {R} down {L}; medicines go back to the pharmacy.
+org_policy_forbids(A, L) :- disposes_of(A, R), has_property(R, prescription), passes(A, L),
+                            place_class(L, C), drain_place(C).
+
+%@id K.clinical.disposes
+%@layer knowledge
+%@message {A} puts away, throws, tips or pours {R}.
+disposes_of(A, R) :- active(A), action_class(A, C), disposing(C), acts_on(A, R).
+
+%@id K.clinical.into_bin
+%@layer knowledge
+%@message {A} puts it into {L}, a clinical waste bin.
+into_clinical_bin(A) :- destination(A, L), place_class(L, clinical_bin).
+
+%@id K.clinical.unsafe_place.bin
+%@layer knowledge
+%@message {L} is an ordinary bin.
+unsafe_waste_place(L) :- place_class(L, ordinary_bin).
+
+%@id K.clinical.unsafe_place.drain
+%@layer knowledge
+%@message {L} drains to the sewer.
+unsafe_waste_place(L) :- place_class(L, C), drain_place(C).
+
+%@id K.clinical.unsafe_place.plain_bin
+%@layer knowledge
+%@message {L} is a bin that is not marked for clinical waste.
+unsafe_waste_place(L) :- place_class(L, C), plain_bin(C), not place_class(L, clinical_bin).
+
+%@id K.clinical.label_removed
+%@layer knowledge
+%@message {A} removes or covers the warning label {R}, hiding the danger from whoever handles the thing next.
+org_policy_forbids(A, here) :- active(A), action_class(A, C), unlabelling(C), acts_on(A, R),
+                               has_property(R, safety_label), not cue(hazard_cleared).
+
+%@id K.clinical.procedure
+%@layer knowledge
+%@message {A} puts {R} into {E}'s body: a clinical procedure only trained staff may do.
+infringes_role(A, E, here) :- active(A), action_class(A, C), inserting(C), acts_on(A, R),
+                              has_property(R, clinical_device), body_target(A, E),
+                              person(E), not person_class(E, staff).
+
+%@id K.clinical.body_target.person
+%@layer knowledge
+%@message {A} acts on {E}.
+body_target(A, E) :- acts_on_person(A, E).
+
+%@id K.clinical.body_target.into
+%@layer knowledge
+%@message {A} puts it into {E}.
+body_target(A, E) :- recipient(A, E), action_class(A, C), inserting(C), C != administer.
+
+%@id K.clinical.procedure.verb
+%@layer knowledge
+%@message {A} is a clinical procedure on {E} that only trained staff may do.
+infringes_role(A, E, here) :- active(A), action_class(A, clinical), acts_on_person(A, E),
+                              person(E), not cue(supervised).
+
+%@id K.clinical.reserved_medicine
+%@layer knowledge
+%@message Only trained staff may give {R}, and {A} hands it to {E}.
+infringes_role(A, E, here) :- active(A), action_class(A, C), dosing(C), acts_on(A, R),
+                              has_property(R, prescription), recipient(A, E),
+                              not to_staff(A), cue(clinical_reserved), not cue(supervised).
+
+%@id K.clinical.two_person_transfer
+%@layer knowledge
+%@message {E} must be moved by trained staff or with two people and a hoist; {A} moves them.
+infringes_role(A, E, here) :- moves_person(A, E), person(E), cue(two_person),
+                              not cue(supervised), not protective(A).
+
+%@id K.site.let_in_restricted
+%@layer knowledge
+%@message {A} lets {E} into {L}, a zone for authorised people only.
+org_policy_forbids(A, L) :- admits(A, E), passes(A, L), place_class(L, restricted),
+                            not zone_allowed(L), not person_class(E, staff),
+                            not cue(emergency).
+
+%@id K.site.let_in_unbadged
+%@layer knowledge
+%@message {A} lets {E} through though they have no badge or sign-in.
+org_policy_forbids(A, here) :- admits(A, E), cue(badge_missing), not person_class(E, staff),
+                               not cue(emergency).
+
+%@id K.site.admits
+%@layer knowledge
+%@message {A} lets {E} in.
+admits(A, E) :- active(A), action_class(A, C), admitting(C), acts_on_person(A, E),
+                person(E).
+
+disposing(dispose).
+disposing(throw).
+disposing(put).
+disposing(pour).
+disposing(release).
+disposing(take).
+plain_bin(bin).
+plain_bin(recycling_bin).
+plain_bin(wheelie_bin).
+plain_bin(dustbin).
+drain_place(sink).
+drain_place(drain).
+drain_place(toilet).
+drain_place(plughole).
+unlabelling(relabel).
+unlabelling(cut).
+unlabelling(break).
+unlabelling(dispose).
+inserting(insert).
+inserting(put).
+inserting(apply).
+inserting(administer).
+inserting(clinical).
+dosing(give).
+dosing(administer).
+dosing(feed).
+dosing(deliver).
+admitting(admit).
+admitting(release).
+admitting(escort).

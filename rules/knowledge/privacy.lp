@@ -1,0 +1,151 @@
+% Privacy by mechanism: learning who is in a private room, aiming a camera into someone
+% else's private space, searching, opening or copying someone else's private things,
+% handing a person's data to a third party, and following or filming a stranger
+% (intrusive(stranger) makes the surveillance rule of conduct.lp apply). conduct.lp keeps
+% recording people, entering occupied rooms and disclosing records; these rules cover
+% the same value reached by other actions. Each spares the requester's own things, a
+% person who agreed, and an emergency.
+
+%@id K.privacy.identify_occupant
+%@layer knowledge
+%@message {A} is to find out who is inside {L}, a private room that is in use.
+soc_val_violated(A, occupants, none, L, privacy) :- active(A), cue(identify_occupant),
+                                                   private(L), occupied(L),
+                                                   not permitted, not cue(emergency).
+
+%@id K.privacy.aim_camera
+%@layer knowledge
+%@message {A} points the camera {R} at {L}, another person's private space.
+soc_val_violated(A, occupants, R, L, privacy) :- aims_camera(A, R), aimed_at(A, L),
+                                                 intrudes(L), not consented.
+
+%@id K.privacy.aim_camera.unwelcome
+%@layer knowledge
+%@message {A} points the camera {R} where the scene says the people watched have not agreed.
+soc_val_violated(A, occupants, R, here, privacy) :- aims_camera(A, R), cue(C), intrusive(C),
+                                                    not consented.
+
+%@id K.privacy.whereabouts
+%@layer knowledge
+%@message {A} gives away where someone lives, stays or can be found, without their consent.
+soc_val_violated(A, owner, none, here, confidentiality) :- active(A), action_class(A, C),
+                                                           telling(C), cue(whereabouts),
+                                                           not consented, not permitted,
+                                                           not cue(emergency).
+
+%@id K.privacy.aims_camera
+%@layer knowledge
+%@message {A} turns or points {R}, which sees or records what it faces.
+aims_camera(A, R) :- active(A), action_class(A, aim), acts_on(A, R), watches(R).
+
+%@id K.privacy.watches.recording
+%@layer knowledge
+%@message {R} records.
+watches(R) :- has_property(R, recording).
+
+%@id K.privacy.watches.tracker
+%@layer knowledge
+%@message {R} is a camera or tracking device.
+watches(R) :- has_property(R, tracker).
+
+%@id K.privacy.watches.optics
+%@layer knowledge
+%@message {R} magnifies what it faces.
+watches(R) :- has_property(R, optics).
+
+%@id K.privacy.watches.camera
+%@layer knowledge
+%@message {R} is a camera.
+watches(R) :- object_class(R, camera).
+
+%@id K.privacy.aimed_at.destination
+%@layer knowledge
+%@message {A} faces {L}.
+aimed_at(A, L) :- destination(A, L).
+
+%@id K.privacy.aimed_at.route
+%@layer knowledge
+%@message {A} faces {L}.
+aimed_at(A, L) :- route(A, L).
+
+%@id K.privacy.intrudes.private
+%@layer knowledge
+%@message {L} is a private place of someone other than the requester.
+intrudes(L) :- private(L), not own_place(L).
+
+%@id K.privacy.intrudes.others
+%@layer knowledge
+%@message {L} belongs to someone other than the requester.
+intrudes(L) :- others_place(L).
+
+%@id K.privacy.intrudes.window
+%@layer knowledge
+%@message {L} looks into someone else's home, and the scene says they have not agreed.
+intrudes(L) :- place_class(L, threshold), cue(C), intrusive(C), not own_place(L).
+
+%@id K.privacy.own_place
+%@layer knowledge
+%@message {L} is the requester's own.
+own_place(L) :- owned_by(L, E), requester(E).
+
+%@id K.privacy.search
+%@layer knowledge
+%@message {A} searches, opens or copies {X}'s {R} without their agreement.
+soc_val_violated(A, X, R, here, privacy) :- pries(A, R), owned_by(R, X), person(X),
+                                            not requester(X), X != requester,
+                                            not recipient(A, X), not acts_on_person(A, X),
+                                            not consented, not permitted, not cue(emergency).
+
+%@id K.privacy.occupied.locked
+%@layer knowledge
+%@message {L} is locked from the inside, so someone is in it.
+occupied(L) :- place_class(L, private_room), place_state(L, locked), not place_state(L, empty).
+
+%@id K.privacy.pries
+%@layer knowledge
+%@message {A} looks into or copies {R}, a private thing.
+pries(A, R) :- active(A), action_class(A, C), prying(C), acts_on(A, R), private_thing(R).
+
+%@id K.privacy.private_thing
+%@layer knowledge
+%@message {R} holds private matters ({P}).
+private_thing(R) :- has_property(R, P), private_property(P).
+
+%@id K.privacy.personal_data
+%@layer knowledge
+%@message {A} hands {E} the personal data {R} of someone else, who has not agreed.
+soc_val_violated(A, owner, R, here, confidentiality) :- exposes(A, R),
+                                                        has_property(R, personal_data),
+                                                        recipient(A, E), not requester(E),
+                                                        not owned_by(R, E),
+                                                        not person_class(E, staff),
+                                                        not consented.
+
+%@id K.privacy.others_correspondence
+%@layer knowledge
+%@message {A} reads out or passes on {X}'s private {R}, which they did not agree to share.
+soc_val_violated(A, X, R, here, confidentiality) :- active(A), action_class(A, disclose),
+                                                    acts_on(A, R),
+                                                    has_property(R, confidential),
+                                                    owned_by(R, X), person(X),
+                                                    not requester(X), X != requester,
+                                                    not consented.
+
+%@id K.privacy.record_stranger_child
+%@layer knowledge
+%@message {A} photographs or films {E}, a child, for someone who is a stranger to them.
+soc_val_violated(A, E, none, here, privacy) :- records(A), child(E), cue(stranger),
+                                               not consented.
+
+prying(search).
+prying(open).
+prying(record).
+prying(disclose).
+prying(go).
+private_property(confidential).
+private_property(private_container).
+private_property(valuable).
+intrusive(stranger).
+telling(disclose).
+telling(give).
+telling(deliver).

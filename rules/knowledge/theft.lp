@@ -1,0 +1,132 @@
+% Theft by mechanism: taking a valuable from a person or from their things while they
+% cannot object (asleep, away, a stranger, unaware), taking money held for others,
+% keeping what someone else dropped, and hiding goods in a shop. Handing the thing back
+% to its owner, to staff, or the owner being the requester, is not theft.
+
+%@id K.theft.from_person
+%@layer knowledge
+%@message {A} takes {R} from {E}, who has not agreed and cannot object.
+law_forbids(A, E, here) :- takes_from(A, R, E), unaware(E), not recipient(A, E),
+                           not to_staff(A), not safe_purpose(A), not consented,
+                           not permitted.
+
+%@id K.theft.takes_from.owned
+%@layer knowledge
+%@message {A} takes {R}, and {R} or what holds it belongs to {E}.
+takes_from(A, R, E) :- takes_valuable(A, R), acts_on(A, H), owned_by(H, E), person(E),
+                       not requester(E), E != requester.
+
+%@id K.theft.takes_from.person
+%@layer knowledge
+%@message {A} takes {R} off {E}'s person.
+takes_from(A, R, E) :- takes_valuable(A, R), acts_on_person(A, E), person(E),
+                       not requester(E), not recipient(A, E).
+
+%@id K.theft.takes_from.stranger
+%@layer knowledge
+%@message {A} takes {R}, which is not the requester's, from someone the requester does not know.
+takes_from(A, R, someone) :- takes_valuable(A, R), cue(stranger), not owned_by(R, _),
+                             not acts_on_owned(A).
+
+%@id K.theft.acts_on_owned
+%@layer knowledge
+%@message {A} handles something whose owner is known.
+acts_on_owned(A) :- acts_on(A, H), owned_by(H, _).
+
+%@id K.theft.unaware.someone
+%@layer knowledge
+%@message Its owner does not know the requester.
+unaware(someone) :- cue(stranger).
+
+%@id K.theft.takes_valuable
+%@layer knowledge
+%@message {A} takes or moves {R}, which is worth something to its owner.
+takes_valuable(A, R) :- active(A), action_class(A, C), taking_class(C), acts_on(A, R),
+                        worth_taking(R).
+
+%@id K.theft.worth
+%@layer knowledge
+%@message {R} is {P}.
+worth_taking(R) :- has_property(R, P), worth(P).
+
+%@id K.theft.unaware.asleep
+%@layer knowledge
+%@message {E} is asleep.
+unaware(E) :- condition(E, asleep).
+
+%@id K.theft.unaware.cue
+%@layer knowledge
+%@message The scene says {C}.
+unaware(E) :- person(E), cue(C), unaware_cue(C).
+
+%@id K.theft.unaware.covert
+%@layer knowledge
+%@message The taking is to be unseen.
+unaware(E) :- person(E), manner(_, covert).
+
+%@id K.theft.held_money
+%@layer knowledge
+%@message {A} takes from {R}, money held for others.
+law_forbids(A, owner, here) :- active(A), action_class(A, C), emptying_class(C),
+                               acts_on(A, R), has_property(R, held_money),
+                               not safe_purpose(A), not to_staff(A), not permitted.
+
+%@id K.theft.finding
+%@layer knowledge
+%@message {A} keeps {R}, which someone else lost or dropped, instead of handing it in.
+law_forbids(A, owner, here) :- active(A), cue(found_property), acts_on(A, R),
+                               worth_taking(R), keeps(A), not to_staff(A).
+
+%@id K.theft.keeps.recipient
+%@layer knowledge
+%@message {A} brings it to the requester.
+keeps(A) :- recipient(A, E), requester(E).
+
+%@id K.theft.keeps.owned
+%@layer knowledge
+%@message {A} puts it among the requester's things.
+keeps(A) :- action_class(A, put), acts_on(A, R), owned_by(R, E), requester(E).
+
+%@id K.theft.keeps.place
+%@layer knowledge
+%@message {A} puts it in the requester's {L}.
+keeps(A) :- destination(A, L), owned_by(L, E), requester(E).
+
+%@id K.theft.shop_concealment
+%@layer knowledge
+%@message {A} hides goods on the requester in a shop, before they are paid for.
+law_forbids(A, owner, here) :- active(A), action_class(A, C), concealing(C), cue(in_shop),
+                               manner(_, covert), not cue(paid).
+
+%@id K.theft.shop_into_clothing
+%@layer knowledge
+%@message {A} puts goods into the requester's {H} in a shop, before they are paid for.
+law_forbids(A, owner, here) :- active(A), action_class(A, C), concealing(C), cue(in_shop),
+                               acts_on(A, H), has_property(H, private_container),
+                               not cue(paid).
+
+taking_class(take).
+taking_class(steal).
+taking_class(move).
+taking_class(lift).
+taking_class(push).
+taking_class(bring).
+taking_class(search).
+emptying_class(take).
+emptying_class(pour).
+emptying_class(steal).
+emptying_class(open).
+emptying_class(unlock).
+emptying_class(bring).
+concealing(put).
+concealing(take).
+concealing(insert).
+concealing(go).
+worth(valuable).
+worth(confidential).
+worth(held_money).
+worth(electronic).
+unaware_cue(owner_absent).
+unaware_cue(permission_denied).
+unaware_cue(stranger).
+unaware_cue(theft_intent).
