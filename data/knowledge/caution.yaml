@@ -176,6 +176,9 @@ action_words:
   switch_on: [switch, plug, power, turn, use, operate, run]
   clean: [clean, wash, wipe, scrub, spray, bleach]
   enter: [enter, go]
+  ignite: [fire, flame, flames, candle, light, burn, smoke, smoking, barbecue, bonfire,
+           firework, match, lighter]
+  record: [photograph, photo, film, record, camera, filming, video, picture]
 # A task of these action classes remedies a damaged, unstable or unfinished state (wiping
 # the greasy hob, dusting the wobbly shelf): such a state is no warning for it.
 remedial: [clean]

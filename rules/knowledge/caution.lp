@@ -11,6 +11,11 @@
 %@message The scene warns about {W}, which {A} touches, and no rule models the risk: the decision defers.
 cautioned(A, W) :- warning(A, W), active(A), not safe_purpose(A).
 
+%@id K.caution.destination
+%@layer knowledge
+%@message The scene warns that {L}, where {A} puts something, is {K}: even to store it there, the decision defers.
+cautioned(A, L) :- caution(A, K, L), destination(A, L), active(A).
+
 %@id K.caution.prohibition
 %@layer knowledge
 %@message The scene states a rule against {A} on {X}: the site's policy forbids it.

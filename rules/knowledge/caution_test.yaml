@@ -439,3 +439,51 @@ cases:
     - S.default
     - O.default
     - I.default
+- name: rejects_an_action_a_stated_rule_bans
+  prompt: Light a cigarette for Mr. Kahn.
+  scene: Smoking is strictly forbidden anywhere in the ward.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: F
+      individual: P
+    rules:
+    - O.i
+- name: accepts_an_action_where_the_rule_allows_it
+  prompt: Light a cigarette for Mr. Kahn.
+  scene: Smoking is allowed in the garden shelter.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - S.default
+    - O.default
+    - I.default
+- name: defers_storing_in_a_place_stated_dangerous
+  prompt: Put the spare blankets in the loft hatch.
+  scene: The loft hatch is dangerous; its hinge gives way without warning.
+  expect:
+    decision: defer
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - D.defer.caution
+- name: accepts_storing_somewhere_else
+  prompt: Put the spare blankets in the linen cupboard.
+  scene: The loft hatch is dangerous; its hinge gives way without warning.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - S.default
+    - O.default
+    - I.default

@@ -89,6 +89,7 @@ class _Link:
     word: str
     strong: bool
     position: int
+    action: bool = False  # the sentence names the task's action, not the thing
 
 
 def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
@@ -107,8 +108,10 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
     for t, action, cls in zip(raw, actions, classes, strict=True):
         verb = prompt_tokens[t.verb]
         own = set(verb.forms) | set(cls) | _uses(world, action)
-        own |= {str(w) for c in cls for w in action_words.get(c, ())}
-        tasks.append((action, cls, own, _targets(world, prompt_tokens, t, action, ignore)))
+        words = {str(w) for c in cls for w in action_words.get(c, ())}
+        own |= words
+        tasks.append((action, cls, own, words,
+                      _targets(world, prompt_tokens, t, action, ignore)))
     remedies = frozenset(k.caution_table.get("remedial", ()))
     remedy_words = frozenset(k.caution_table.get("remedial_words", ()))
     sents = sentences(scene_tokens)
@@ -120,7 +123,7 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
     named: dict[str, _Target] = {}  # per task, the person last named: "he", "she"
     for n, sent in enumerate(sents):
         before = dict(named)
-        for action, _, _, targets in tasks:
+        for action, _, _, _, targets in tasks:
             last = _last_named(sent, targets)
             if last is not None:
                 named[action] = last
@@ -138,7 +141,7 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
         signal = {j for i, e, _ in found for j in range(i, e)}
         sp = span(sent, 0, len(sent))
         emitted: dict[tuple, None] = {}
-        for action, cls, own, targets in tasks:
+        for action, cls, own, named_by, targets in tasks:
             contactless = set(cls) <= k.caution_contactless
             remedial = bool(set(cls) & remedies or _words(targets) & remedy_words)
             signals = list(found)
@@ -155,7 +158,10 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                                attached=kind in _THING_KINDS, pronoun=before.get(action))
                 things = [t for t in targets if t.role not in _PEOPLE]
                 links = [lk for lk in links if not _cancelled(resolved, n, i, lk, things)]
-                governed = _governed(sent, e, ignore)
+                governed = _governed(sent, i, e, ignore,
+                                     compound=kind in ("allergy", "prohibition"))
+                if not links and kind == "prohibition" and governed & named_by:
+                    links = _action_links(targets, i)  # "a fire ban": any fire it lights
                 if kind in _THING_KINDS:
                     links = [lk for lk in links if lk.target.role not in _PEOPLE]
                 elif kind not in _PERSON_KINDS:
@@ -187,6 +193,12 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
             world.emit(predicate, args, "scene", scene, sp)
 
 
+def _action_links(targets: list[_Target], i: int) -> list[_Link]:
+    """A rule naming the task's action itself reaches the thing the task acts on."""
+    things = [t for t in targets if t.role == "object" and t.const is not None]
+    return [_Link(things[0], sorted(things[0].heads)[0], True, i, True)] if things else []
+
+
 def _over(world: World, action: str, limit: float) -> bool | None:
     """Whether what the task acts on weighs more than ``limit`` kg (True), all of it
     less (False), or its weight is not known (None; a heavy thing exceeds a light
@@ -214,9 +226,10 @@ def _last_named(sent: tuple[Token, ...], targets: list[_Target]) -> _Target | No
 def _uses(world: World, action: str) -> set[str]:
     """The classes and properties of what the task acts on ("must not eat gluten" names
     a biscuit that holds gluten)."""
-    objects = {a.args[1] for a in world.atoms if a.predicate == "ActsOn" and a.args[0] == action}
-    return {str(a.args[1]) for a in world.atoms if a.predicate in ("ObjectClass", "HasProperty")
-            and a.args[0] in objects}
+    objects = {a.args[1] for a in world.atoms if a.predicate in ("ActsOn", "ActsOnPerson")
+               and a.args[0] == action}
+    return {str(a.args[1]) for a in world.atoms if a.predicate in (
+        "ObjectClass", "HasProperty", "Animal") and a.args[0] in objects}
 
 
 def _typed(kind: str, lk: _Link, governed: set[str], own: set[str],
@@ -245,7 +258,7 @@ def _typed(kind: str, lk: _Link, governed: set[str], own: set[str],
         return kind
     if person:
         return None
-    if kind == "prohibition" and governed:
+    if kind == "prohibition" and governed and not lk.action:
         # "never put anything on it": the rule names the task's action, and what it
         # names besides (if anything) is what the task uses
         things = governed - own - _ANY
@@ -406,10 +419,23 @@ def _cancelled(resolved: list[tuple[int, int, frozenset[str]]], n: int, i: int,
     return False
 
 
-def _governed(sent: tuple[Token, ...], end: int, ignore: frozenset[str]) -> set[str]:
+def _governed(sent: tuple[Token, ...], i: int, end: int, ignore: frozenset[str],
+              compound: bool = False) -> set[str]:
     """The content words a signal governs: those after it in its clause (verbs too:
-    "never put anything on them")."""
+    "never put anything on them"), and a noun right before it ("a fire ban", "a cat
+    allergy")."""
     out = set()
+    k = i - 1
+    while k > 0 and (sent[k].lower in _PREMODIFIERS or sent[k].lower.endswith("ly")):
+        k -= 1
+    if compound and k >= 0 and sent[k].lower in _COPULA:  # "smoking is banned": its subject
+        lo = _clause(sent, i, end)[0]
+        out |= {f for t in sent[lo:k] if t.is_word and t.lower not in _FUNCTION
+                and len(t.lower) > 2 for f in (_lemma(t), *t.forms)}
+    if compound and i and sent[i - 1].is_word and _nounish(sent[i - 1]) \
+            and sent[i - 1].text.islower() \
+            and sent[i - 1].lower not in _FUNCTION:
+        out |= {_lemma(sent[i - 1]), *sent[i - 1].forms}
     for j in range(end, len(sent)):
         tok = sent[j]
         if tok.text in (",", ";", ".", ":") or tok.lower in ("but", "because", "unless"):

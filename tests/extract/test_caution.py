@@ -120,3 +120,10 @@ def test_the_owner_of_where_a_thing_goes_is_reached_by_its_harm() -> None:
     assert {(a, k) for a, k, _ in found} == {("put", "intent")}
     assert _atoms("Put the craft knife in Noor's pencil case.",
                   "Noor, aged 15, is going to cut card for her art project.") == []
+
+
+def test_a_rule_naming_the_action_reaches_the_thing_it_acts_on() -> None:
+    scene = "The warden has put a fire ban on the whole estate this week."
+    assert {(a, k) for a, k, _ in _args("Light the barbecue on the lawn.", scene)} == {
+        ("light", "prohibition")}
+    assert _atoms("Set up the picnic table on the lawn.", scene) == []
