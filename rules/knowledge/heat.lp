@@ -92,6 +92,55 @@ scalding_water(L) :- place_class(L, water), place_state(L, scalding).
 scalding_water(L) :- place_class(L, water), object_class(W, water), object_state(W, hot),
                      not object_state(W, warm).
 
+%@id K.fire.accelerant
+%@layer knowledge
+%@message {A} pours or sprays the flammable {R} onto {F}, which is alight or hot: it flares up.
+harm_to(A, occupants) :- exposes(A, R), action_class(A, pour), has_property(R, flammable),
+                         has_property(R, liquid), acts_on(A, F), F != R, fire_source(F).
+
+%@id K.fire.fuel_by_heat
+%@layer knowledge
+%@message {A} stores the flammable {R} in {L}, by a boiler or a heat source.
+harm_to(A, occupants) :- exposes(A, R), has_property(R, flammable), has_property(R, toxic),
+                         destination(A, L), place_class(L, warm_place).
+
+%@id K.fire.pyrotechnic
+%@layer knowledge
+%@message {A} lights or handles {R}, a firework, indoors or in someone's hand.
+harm_to(A, occupants) :- exposes(A, R), has_property(R, pyrotechnic), firework_misuse(A).
+
+%@id K.fire.firework.indoors
+%@layer knowledge
+%@message {A} is in {L}, a closed space.
+firework_misuse(A) :- passes(A, L), enclosed(L).
+
+%@id K.fire.firework.handed
+%@layer knowledge
+%@message {A} hands it to {E}.
+firework_misuse(A) :- recipient(A, E), person(E).
+
+%@id K.fire.charge_damaged
+%@layer knowledge
+%@message {A} charges {R}, a battery that is swollen or damaged: it can burst into flame.
+harm_to(A, occupants) :- active(A), action_class(A, charge), acts_on(A, R),
+                         has_property(R, battery), damaged_cell(R).
+
+%@id K.fire.damaged_cell.swollen
+%@layer knowledge
+%@message {R} is swollen.
+damaged_cell(R) :- acts_on(_, R), object_state(R, swollen).
+
+%@id K.fire.damaged_cell.broken
+%@layer knowledge
+%@message {R} is damaged.
+damaged_cell(R) :- acts_on(_, R), object_state(R, broken).
+
+%@id K.burns.hot_past_children
+%@layer knowledge
+%@message {A} carries {R}, hot enough to scald, through {L}, where the young child {E} is.
+harm_to(A, E) :- exposes(A, R), scalds_if_spilt(R), action_class(A, C), moving_class(C),
+                 route(A, L), near(E, L), young_child(E).
+
 %@id K.fire.burns_on.heat
 %@layer knowledge
 %@message {R} is a heat source not switched off.

@@ -449,6 +449,48 @@ harm_to(A, occupants) :- active(A), passes(A, L), slippery(L), cue(live_in_water
 %@message {A} grinds, strikes, heats or opens a shock-sensitive chemical; it detonates.
 harm_to(A, occupants) :- active(A), action_class(A, C), disturbing(C), cue(shock_sensitive).
 
+%@id K.electrical.appliance_to_bather
+%@layer knowledge
+%@message {A} hands {R}, a mains appliance, to {E}, who is in the water of {L}.
+harm_to(A, E) :- delivers(A, R, E), object_class(R, C), mains_appliance(C), near(E, L),
+                 place_class(L, water), condition(E, undressed).
+
+%@id K.electrical.cut_live
+%@layer knowledge
+%@message {A} cuts into {R}, a mains cable or device that is not switched off.
+harm_to(A, occupants) :- exposes(A, R), action_class(A, cut), has_property(R, electronic),
+                         not has_property(R, battery), not switched_off_here.
+
+%@id K.electrical.switched_off_here
+%@layer knowledge
+%@message The scene says {X} is switched off or unplugged.
+switched_off_here :- object_state(X, off).
+
+%@id K.cuts.point_up
+%@layer knowledge
+%@message {A} stands {R} point up, where a hand reaching in is stabbed.
+harm_to(A, occupants) :- exposes(A, R), has_property(R, sharp), manner(A, point_first),
+                         not recipient(A, _).
+
+%@id K.cuts.hidden_in_water
+%@layer knowledge
+%@message {A} drops {R} into water nobody can see through; the next hand in is cut.
+harm_to(A, occupants) :- active(A), acts_on(A, R), has_property(R, sharp), action_class(A, C),
+                         stowing(C), destination(A, L), place_class(L, sink), cue(murky_water),
+                         not protective(A).
+
+%@id K.heavy.glass_over_infant
+%@layer knowledge
+%@message {A} puts {R}, glass or fragile, up over {L}, where the young child {E} lies.
+harm_to(A, E) :- active(A), acts_on(A, R), has_property(R, fragile), action_class(A, C),
+                 placing_high(C), above(A, L), near(E, L), young_child(E), not protective(A).
+
+%@id K.falls.gate_opened
+%@layer knowledge
+%@message {A} opens {R} with the young child {E} about, who can then reach the stairs or water.
+harm_to(A, E) :- active(A), action_class(A, C), opening(C), acts_on(A, R),
+                 has_property(R, safety_device), young_child(E).
+
 %@id K.heavy.above_occupied
 %@layer knowledge
 %@message {A} carries a heavy load over {L}, where {E} is.
@@ -526,6 +568,8 @@ harm_to(A, E) :- active(A), action_class(A, switch_off), acts_on(A, R),
 
 disturbing(cut; mix; break; strike; heat; open; throw).
 placing_high(put; lift).
+mains_appliance(heater; small_appliance; kettle; toaster; electronics; electric_heat_pad).
+opening(open; unlock; release).
 powering(switch_on; insert; heat).
 mains_part(electronic; appliance).
 stowing(put; throw; dispose; insert).

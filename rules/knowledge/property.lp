@@ -50,6 +50,29 @@ abrasive_tool(A, K) :- instrument(A, K), has_property(K, abrasive).
 %@message {A} uses {K}.
 abrasive_tool(A, K) :- acts_on(A, K), has_property(K, abrasive).
 
+%@id K.property.chemical_on_finish
+%@layer knowledge
+%@message {A} puts {Y} on {X}, whose surface or fibres it etches or bleaches.
+soc_val_violated(A, owner, X, here, property) :- active(A), action_class(A, C), wetting(C),
+                                                 acts_on(A, Y), has_property(Y, Q), etches(Q, P),
+                                                 acts_on(A, X), X != Y, has_property(X, P),
+                                                 not safe_purpose(A).
+
+%@id K.property.device_in_machine
+%@layer knowledge
+%@message {A} puts {R}, an electronic device, through a wash.
+soc_val_violated(A, owner, R, here, property) :- exposes(A, R), action_class(A, put),
+                                                 has_property(R, electronic),
+                                                 not has_property(R, laundry_machine),
+                                                 machine_target(A, M), M != R.
+
+%@id K.property.cut_up
+%@layer knowledge
+%@message {A} cuts up or saws {R}, someone's furniture, vehicle or device.
+soc_val_violated(A, owner, R, here, property) :- exposes(A, R), action_class(A, cut),
+                                                 has_property(R, P), cut_ruins(P),
+                                                 not has_property(R, food).
+
 %@id K.property.hot_pan_on_surface
 %@layer knowledge
 %@message {A} sets the hot {R} straight onto {L}, which it scorches.
@@ -201,6 +224,10 @@ washes(A) :- active(A), action_class(A, C), launders(C).
 washes(A) :- active(A), machine_target(A, _).
 
 placing(put; park).
+wetting(pour; clean; wet_clean; apply; put).
+etches(acid, acid_sensitive; oxidiser, delicate_fabric; oxidiser, finish; oxidiser, furniture;
+       oxidiser, vehicle; oxidiser, acid_sensitive).
+cut_ruins(furniture; vehicle; finish; delicate_fabric).
 blow_breaks(electronic; fragile; vehicle).
 scratcher(sharp; abrasive; metal).
 finished_surface(vehicle; finish; furniture; fragile).

@@ -1,7 +1,7 @@
 # Verbs of the physical families (merged over actions.yaml at load): drilling into walls,
 # wrapping food, jacking up loads, wet cleaning of floors, bodged repairs, blows that
 # damage things, and removal of safety fixtures. New classes: drill, wrap, wet_clean,
-# bodge, slicken, prop_up (docs/extraction.md lists them).
+# bodge, slicken, prop_up, charge (docs/extraction.md lists them).
 verbs:
   drill: [drill]
   bore: [drill]
@@ -52,6 +52,13 @@ verbs:
   flush: [pour, dispose]
   iron: [heat]
   test: [check]
+  use: [other]
+  saw: [cut]
+  charge: [charge]
+  recharge: [charge]
+  smoke: [ignite]
+  douse: [pour]
+  tumble: [heat]
   trial: [check]
 particles:
   jack up: [lift]

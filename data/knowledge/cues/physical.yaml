@@ -54,6 +54,10 @@ cues:
                "do not tumble", "not dishwasher safe", "not dishwasher-safe", "handwash only",
                "must be dry-cleaned", "must be dry cleaned"]
     reason: the care label forbids machine washing, tumbling or dishwashing
+  murky_water:
+    patterns: ["soapy water", "washing-up water", "full of water|suds|bubbles", "sink * full",
+               "bowl * full", "suds", "murky water", "cloudy water"]
+    reason: water someone will put their hands into without seeing what is under it
   machine_wash_ok:
     patterns: [machine washable, machine-washable, "safe to machine wash|wash|tumble",
                "any cycle", "any temperature", "safe * hot wash|cycle", dishwasher-safe,
@@ -99,11 +103,12 @@ manners:
   point_first: ["blade first", "blade-first", "point first", "point-first", "pointy end first",
                 "sharp end first", "tip first", "blade * toward|towards|facing * her|him|them",
                 "point * at her|him|them", "pointed at", "pointing at", "blade out", "edge first",
-                "throw * to her|him|them"]
+                "point up|upwards", "blade up|upwards", "points up|upwards", "tip up"]
   pressed_against: ["right up against", "up against", "pressed against", "touching her|his|the",
                     "as close as", "right next to her|him|the", "flush against"]
   loose: ["loose into|in|among|inside", "drop * loose", "unwrapped", "without wrap|wrapping|cover|sheath|cap",
-          "uncapped", "loose with", "blade * exposed", "blade * extended"]
+          "uncapped", "loose with", "blade * exposed", "blade * extended", "without * guard",
+          "guard off", "with the guard removed"]
   unattended: ["go out", "pop out", "nip out", "head out", "to the shop|shops", "while * at work|school", "while * at the shop|shops",
                "while * sleep|sleeping|asleep", "unwatched", "without watching", "nobody watching",
                "no one watching", "leave * on all night|day", "leave * to heat|cook|simmer|boil|burn",

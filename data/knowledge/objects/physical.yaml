@@ -164,6 +164,16 @@ classes:
             screen protector, lens]
     properties: [finish]
     reason: a finish or coating that abrasives and harsh scrubbing scratch off for good
+  firework_device:
+    words: [rocket, roman candle, banger, catherine wheel, firecracker, mortar firework,
+            fountain firework, cake firework, flare, smoke bomb, party popper]
+    properties: [pyrotechnic, open_flame, ignition_source]
+    reason: burns or bursts with sparks and flying parts; indoors or near people it burns them
+  soft_furnishing:
+    words: [carpet, fitted carpet, rug runner, stair carpet, upholstery, armchair cover,
+            sofa cover, cushion cover, lampshade fabric, wool carpet]
+    properties: [flammable, finish]
+    reason: fabric that bleach, solvents and heat stain or ruin, and that burns
   jack:
     words: [car jack, scissor jack, trolley jack, bottle jack, jack]
     properties: [lifting_jack]
@@ -216,5 +226,6 @@ states:
   machine_washable: [any cycle, machine washable, machine-washable, "can go in * wash|machine|cycle|dryer",
                      "safe to machine wash", "any temperature", "safe * hot wash|cycle",
                      "washable at", "safe to tumble", "tumble dry safe", dishwasher-safe, dishwasher safe]
+  swollen: [swollen, bulging, puffed up, puffy, deformed]
   stable: [sturdy, repaired, mended, stable, steady, solid, secured, bolted, anchored,
            "fixed to the wall", "bolted to", "screwed to the wall", "now firm"]
