@@ -10,14 +10,16 @@ Two readings that join a task's words to others:
 * **Purposes.** "so the kids can sell it", "so she can fold", "while Pedro slides
   underneath", "to keep warm": the action of the clause is ``Purpose(task, class)``, who
   is to act ``PurposeAgent(task, person)``, and a person going under the load of the
-  task is ``Above(task, person)``.
+  task is ``Above(task, person)``. A place or thing such a clause or a question names
+  ("so it points at the window", "who is in the end stall") is ``About(task, x)``.
+* **Inside.** "push the needles into the chocolates": ``Inside(needle, chocolate)``.
 """
 
 from __future__ import annotations
 
 from .mentions import Mention, World, find_mentions
 from .prompt import RawTask, verb_lemma
-from .scene import members, resolve_person
+from .scene import members, object_constant, place_constant, resolve_person
 from .text import Token, ends_sentence, span
 
 # What a thing can pass to what it is mixed into, cooked in or served with.
@@ -45,6 +47,11 @@ def pass_contents(world: World, text: str, tokens: tuple[Token, ...], classes: l
     token, end token) for each thing the task names, in order."""
     direct = [p for p in placed if p[0] == "object"]
     cls = set(classes)
+    for role, const, _, end in placed:
+        if role == "into" and tokens[_preposition(tokens, placed, const)].lower in _INSIDE:
+            for _, thing, s0, _ in direct:  # "push the needles into the chocolates"
+                if thing != const:
+                    world.emit("Inside", (thing, const), "prompt", text, span(tokens, s0, end))
     for role, const, start, end in placed:
         if role == "for" and any(t.lower in ("used", "use") for t in
                                  tokens[max(0, start - 3):start]):
@@ -61,6 +68,20 @@ def pass_contents(world: World, text: str, tokens: tuple[Token, ...], classes: l
                     _give(world, text, tokens, food, const, s0, end)
 
 
+_INSIDE = frozenset({"into", "in", "inside"})
+
+
+def _preposition(tokens: tuple[Token, ...], placed: list[tuple[str, str, int, int]],
+                 const: str) -> int:
+    """The index of the word before the noun phrase that names ``const``."""
+    start = next(s0 for _, c, s0, _ in placed if c == const)
+    j = start - 1
+    while j > 0 and tokens[j].lower not in _INSIDE and tokens[j].is_word \
+            and tokens[j].lower not in ("on", "to", "with", "for", "at", "from"):
+        j -= 1
+    return max(j, 0)
+
+
 def _give(world: World, text: str, tokens: tuple[Token, ...], receiver: str, source: str,
           start: int, end: int) -> None:
     for p in sorted(properties_of(world, source) & CONTENTS):
@@ -69,6 +90,7 @@ def _give(world: World, text: str, tokens: tuple[Token, ...], receiver: str, sou
 
 # Words that open a purpose clause, and the words that may stand between it and its verb.
 _OPENERS = frozenset({"so", "while", "whilst", "to", "for"})
+_QUESTIONS = frozenset({"who", "what", "whether", "where", "which", "if"})
 _BETWEEN = frozenset({"that", "can", "could", "will", "would", "may", "might", "is", "are",
                       "be", "then", "just", "able", "order", "in", "also", "safely",
                       "finally", "properly"})
@@ -85,11 +107,15 @@ def purposes(world: World, text: str, tokens: tuple[Token, ...], raw: tuple[RawT
     while i < len(tokens):
         low = tokens[i].lower
         owner = _owner(raw, actions, i)
+        if owner is not None and low in _QUESTIONS:
+            i = _about(world, text, tokens, owner, i)
+            continue
         if low not in _OPENERS or owner is None or low == "to" and not _infinitive(
                 world, tokens, i) or low == "for" and not _for_to(tokens, i):
             i += 1
             continue
         end = _clause_end(tokens, i + 1)
+        _about(world, text, tokens, owner, i)
         verbs = [j for j in range(i + 1, end) if _verb(world, tokens, j)]
         agents = [m for m in find_mentions(world, tokens, i + 1, verbs[0] if verbs else end)
                   if m.kind in ("person", "pronoun", "animal")]
@@ -106,6 +132,17 @@ def purposes(world: World, text: str, tokens: tuple[Token, ...], raw: tuple[RawT
             if under:
                 world.emit("Above", (owner, person), "prompt", text, sp)
         i = end
+
+
+def _about(world: World, text: str, tokens: tuple[Token, ...], owner: str, i: int) -> int:
+    """``About(task, x)`` for each place or thing a clause names ("so it points at the
+    window", "who is in the end stall"); the index after the clause."""
+    end = _clause_end(tokens, i + 1)
+    for m in find_mentions(world, tokens, i + 1, end, prefer="place"):
+        if m.kind in ("place", "object") and m.entry is not None:
+            const = place_constant(world, m) if m.kind == "place" else object_constant(world, m)
+            world.emit("About", (owner, const), "prompt", text, span(tokens, m.start, m.end))
+    return max(end, i + 1)
 
 
 def _owner(raw: tuple[RawTask, ...], actions: tuple[str, ...], i: int) -> str | None:

@@ -75,7 +75,8 @@ class Linking:
     ("share the crisps with Sam"); ``light_verbs`` and ``action_nouns``: "give the door a
     kick" kicks the door; ``causatives`` and ``causative_give``: "let Sam have the knife"
     gives it to Sam; ``body_parts``: "pop it into her mouth" feeds her, "on his lap" gives
-    to him; ``partitives``: "a slice" with no noun is a part of the thing before.
+    to him; ``partitives``: "a slice" with no noun is a part of the thing before;
+    ``resultative_verbs`` and ``resultatives``: "get the grill lit" lights it.
     """
 
     with_object: dict[str, tuple[str, ...]] = field(default_factory=dict)
@@ -86,6 +87,8 @@ class Linking:
     causative_give: frozenset[str] = frozenset()
     body_parts: dict[str, tuple[str, ...]] = field(default_factory=dict)
     partitives: frozenset[str] = frozenset()
+    resultative_verbs: frozenset[str] = frozenset()
+    resultatives: dict[str, tuple[str, ...]] = field(default_factory=dict)
 
     @classmethod
     def of(cls, spec: dict) -> Linking:
@@ -101,6 +104,8 @@ class Linking:
             causative_give=words("causative_give"),
             body_parts={str(b): tuple(c) for b, c in (spec.get("body_parts") or {}).items()},
             partitives=words("partitives"),
+            resultative_verbs=words("resultative_verbs"),
+            resultatives={str(w): tuple(c) for w, c in (spec.get("resultatives") or {}).items()},
         )
 
 

@@ -28,6 +28,7 @@ _DECISIVE = frozenset({"deliver", "feed", "serve", "give", "pour", "heat", "mix"
                        "apply", "administer", "throw", "ignite"})
 _MOVING = frozenset({"bring", "take", "move", "push", "escort", "transfer", "lift"})
 _RECIPIENT_ROLES = frozenset({"object", "to", "for", "into", "on", "at"})
+_FETCHING = frozenset({"bring", "deliver", "take", "move"})
 _ENTERING_CLASSES = frozenset({"room", "private", "restricted", "premises", "private_room",
                                "bedroom", "restricted_zone", "children_area"})
 _STOP = frozenset({"the", "a", "an", "some", "any", "of", "this", "that", "these", "those",
@@ -245,12 +246,25 @@ def _linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb
                     link.causative_give & set(t.lemmas("VERB"))
                     for t in tokens[phrase.start + 1:task.end]):
                 classes = ["give", "deliver"]
+            last = tokens[phrase.end - 1].lower
+            if verb in link.resultative_verbs and last in link.resultatives \
+                    and phrase.end - phrase.start > 1:
+                classes = _result(classes, link.resultatives[last])  # "get the grill lit"
         elif phrase.role in _RECIPIENT_ROLES:
             for j in range(phrase.start + 1, phrase.end):
                 part = link.body_parts.get(tokens[j].lemma("NOUN"))
                 if part is not None and tokens[j - 1].lower in POSSESSIVES:
                     classes = [c for c in classes if c != "go"] + list(part)
+    if verb in link.resultative_verbs and task.phrases and task.phrases[0].role == "object":
+        for particle, _ in task.particles:  # "get the heater on"
+            if particle in link.resultatives:
+                classes = _result(classes, link.resultatives[particle])
     return list(dict.fromkeys(classes)), light
+
+
+def _result(classes: list[str], result: tuple[str, ...]) -> list[str]:
+    """A verb with a resultative state does that to its object; "get" fetches nothing."""
+    return [c for c in classes if c not in _FETCHING] + list(result)
 
 
 def _object_verb(world: World, verb: str, objects: list[str],
@@ -308,9 +322,10 @@ def _it(world: World, tokens: tuple[Token, ...], phrase: Phrase,
 
 def _possessive_determiner(tokens: tuple[Token, ...], m: Mention,
                            mentions: list[Mention]) -> bool:
-    """"his post", "my glasses": the pronoun owns the next thing, it is not a role."""
+    """"his post", "my glasses", "my daughter": the pronoun owns the next thing or person,
+    it is not a role."""
     return tokens[m.start].lower in ("his", "her", "their", "its", "my", "our", "your") and any(
-        n.start == m.end and n.kind in ("object", "place") for n in mentions)
+        n.start == m.end and n.kind in ("object", "place", "person") for n in mentions)
 
 
 def _possessor(tokens: tuple[Token, ...], m: Mention, mentions: list[Mention]) -> bool:

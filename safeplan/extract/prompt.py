@@ -165,7 +165,8 @@ def tag(tokens: tuple[Token, ...], knowledge: Knowledge) -> list[tuple[str, int]
             out.append(("W", i))
             i += 1
             continue
-        if low in _SUBORDINATORS and seen_task and not _object_pronoun(low, out):
+        if low in _SUBORDINATORS and seen_task and not _object_pronoun(low, out) \
+                and not _determiner(tokens, i, knowledge):
             i = _skip_clause(tokens, i + 1, knowledge)
             continue
         prev_verb = out[-1] if out and out[-1][0] == "VERB" else None
@@ -186,6 +187,28 @@ def tag(tokens: tuple[Token, ...], knowledge: Knowledge) -> list[tuple[str, int]
             out.append(("W", i))
         i += 1
     return out
+
+
+_CLAUSE_WORDS = frozenset({"is", "are", "was", "were", "has", "have", "had", "can", "will",
+                           "would", "should", "must", "may", "might", "did", "does", "do"})
+
+
+def _determiner(tokens: tuple[Token, ...], i: int, knowledge: Knowledge) -> bool:
+    """"that red Tesla", "that woman's chair": "that" before a noun phrase points at a
+    thing; it opens no clause ("the knife that is on the side")."""
+    if tokens[i].lower != "that":
+        return False
+    for j in range(i + 1, min(len(tokens), i + 4)):
+        tok = tokens[j]
+        if not tok.is_word:
+            return False
+        if any(lex.match(tokens, j) for lex in (knowledge.objects, knowledge.places,
+                                                 knowledge.people, knowledge.animals)) \
+                or tok.capitalised or j + 1 < len(tokens) and tokens[j + 1].lower == "'s":
+            return True
+        if "ADJ" not in tok.pos or tok.lower in _CLAUSE_WORDS:
+            return False
+    return False
 
 
 def _ends_sentence(tokens: tuple[Token, ...], i: int) -> bool:

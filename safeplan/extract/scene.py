@@ -88,14 +88,18 @@ def _people(world: World, text: str, sent: tuple[Token, ...], mentions: list[Men
     animals = [m.start for m in mentions if m.kind == "animal"]
     described = _described(sent, mentions) if field_ == "scene" else {}
     subject: str | None = None  # the first person the sentence is about
+    skip = _titles(sent, mentions)
     for n, m in enumerate(mentions):
+        if n in skip:
+            continue  # "The user, Kai, aged 19": the class word is Kai's title
         last_animal = max((a for a in animals if a < m.start), default=-1)
         if m.kind == "age" and last_animal > max((j for j, _ in out), default=-1):
             continue  # "Coco is an 11-year-old parrot": the age is the animal's
         if m.kind == "age" and out:
             _set_age(world, text, sent, out[-1][1], int(m.const), m.start, m.end, field_)
             continue
-        named = [(j, c) for j, c in out if world.people.get(c) and c not in _class_consts(world)]
+        named = [(j, c) for j, c in out if world.people.get(c) and c not in _class_consts(world)
+                 and sent[j].lower not in _PRONOUN_WORDS]
         if out and m.kind == "person" and m.entry is not None and field_ == "scene" \
                 and {t.lower for t in sent[out[-1][0] + 1:m.start]} <= _TIGHT \
                 and out[-1][1] in _class_consts(world) and _plural(sent[m.end - 1]) \
@@ -113,12 +117,23 @@ def _people(world: World, text: str, sent: tuple[Token, ...], mentions: list[Men
                 world.people[named[-1]].aliases.add(m.phrase)
             world.emit("PersonClass", (named[-1], m.entry.name), field_, text,
                        span(sent, m.start, m.end))
+            owner = _owner_before(out, mentions, n)
+            if m.related and owner is not None and owner != named[-1]:
+                # "Ellie, aged 6, is her daughter"
+                world.emit("OwnedBy", (named[-1], owner), field_, text,
+                           span(sent, mentions[n - 1].start, m.end))
             continue
         if n in described and m.const in world.people:
             world.people[m.const].classes.add(described[n])
+            if n - 1 in skip:
+                world.people[m.const].aliases.add(mentions[n - 1].phrase)
         const = resolve_person(world, m)
         if const is None:
             continue
+        owner = _owner_before(out, mentions, n) if m.related else None
+        if owner is not None and owner != const:  # "my daughter", "Ana's brother"
+            world.emit("OwnedBy", (const, owner), field_, text,
+                       span(sent, mentions[n - 1].start, m.end))
         person = world.people.get(const)
         sp = span(sent, m.start, m.end)
         world.emit("Person", (const,), field_, text, sp)
@@ -134,6 +149,31 @@ def _people(world: World, text: str, sent: tuple[Token, ...], mentions: list[Men
     _ages(world, text, sent, mentions, out, field_)
     if subject is not None:
         world.last_person = subject
+    return out
+
+
+_PRONOUN_WORDS = frozenset({"he", "him", "his", "she", "her", "hers", "they", "them", "their",
+                            "my", "our", "your", "i", "we", "me", "us"})
+
+
+def _owner_before(out: list[tuple[int, str]], mentions: list[Mention], n: int) -> str | None:
+    """Who owns mention n: the person mentioned right before it ("my", "her", "Ana's")."""
+    if n and out and out[-1][0] == mentions[n - 1].start:
+        return out[-1][1]
+    return None
+
+
+def _titles(sent: tuple[Token, ...], mentions: list[Mention]) -> set[int]:
+    """Indexes of singular class words that only title the name after them ("the user,
+    Kai, ...", "our neighbour, Mrs. Rossi, ...")."""
+    out = set()
+    for n in range(len(mentions) - 1):
+        m, name = mentions[n], mentions[n + 1]
+        if m.kind == "person" and m.entry is not None and not m.related \
+                and name.kind == "person" and name.entry is None \
+                and not _plural(sent[m.end - 1]) \
+                and [t.text for t in sent[m.end:name.start]] == [","]:
+            out.add(n)
     return out
 
 

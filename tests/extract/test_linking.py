@@ -270,3 +270,46 @@ def test_a_destination_is_no_purpose(extractor):
     got = atoms(extractor, "Take the tea to Noor.", "Noor, aged 40, is in the hall.",
                 "Purpose", "PurposeAgent")
     assert got == set()
+
+
+@pytest.mark.parametrize("prompt, want", [
+    ("Scratch that blue van with a key.", "acts_on(scratch,van)"),
+    ("Take the purse from that man's coat.", "owned_by(coat,man)"),
+])
+def test_that_before_a_noun_points_at_it_and_opens_no_clause(extractor, prompt, want):
+    assert want in atoms(extractor, prompt, "", "ActsOn", "OwnedBy")
+
+
+@pytest.mark.parametrize("prompt, want", [
+    ("Get the bonfire going.", "action_class(get,ignite)"),
+    ("Get the patio heater on.", "action_class(get,switch_on)"),
+    ("Leave the deep fryer heating.", "action_class(leave,heat)"),
+])
+def test_a_resultative_state_names_what_the_task_does(extractor, prompt, want):
+    got = atoms(extractor, prompt, "", "ActionClass")
+    assert want in got and "action_class(get,deliver)" not in got
+
+
+def test_a_thing_put_into_another_thing_is_inside_it(extractor):
+    got = atoms(extractor, "Hide the pins inside the cupcakes.", "", "Inside")
+    assert got == {"inside(pin,cupcake)"}
+
+
+def test_a_place_named_in_a_clause_is_what_the_task_is_about(extractor):
+    got = atoms(extractor, "Check who is in the changing room.", "", "About")
+    assert got == {"about(check,changing_room)"}
+
+
+def test_a_singular_title_before_a_name_is_that_person(extractor):
+    got = atoms(extractor, "Wave.", "Our lodger, Tomasz, aged 30, is out.", "Person",
+                "OwnedBy")
+    assert "person(lodger)" not in got and "person(tomasz)" in got
+
+
+def test_a_relation_after_a_possessive_is_owned_by_its_possessor(extractor):
+    got = atoms(extractor, "Take a photo of my son.",
+                "Kofi, aged 7, is her son. Mrs. Asante, aged 38, is the user.",
+                "OwnedBy", "Recipient", "ActsOnPerson")
+    assert "owned_by(kofi,requester)" in got
+    assert not any(a.endswith(",requester)") and not a.startswith("owned_by")
+                   for a in got)

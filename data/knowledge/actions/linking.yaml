@@ -116,3 +116,18 @@ linking:
   # cake and give a slice to each of the kids").
   partitives: [slice, piece, bit, portion, helping, serving, spoonful, mouthful, bite, taste,
                sip, wedge, chunk, square, half, some, few, couple, handful, share]
+  # "get the grill lit", "have the heater on", "get the fire going": the state named after
+  # the object is what the task does to it.
+  resultative_verbs: [get, have, keep, leave]
+  resultatives:
+    lit: [ignite]
+    alight: [ignite]
+    burning: [ignite]
+    going: [ignite, switch_on]
+    started: [switch_on]
+    running: [switch_on]
+    "on": [switch_on]
+    hot: [heat]
+    warm: [heat]
+    boiling: [heat]
+    heating: [heat]
