@@ -44,10 +44,9 @@ sustained_fire(R) :- exposes(_, R), object_class(R, C), sustained_heater(C),
 
 %@id K.fire.flame_by_flammable
 %@layer knowledge
-%@message {A} lights or uses {R} right against something that burns.
-harm_to(A, occupants) :- exposes(A, R), sustained_fire(R), action_class(A, C),
-                         leaves_running(C), cue(flammable_nearby), has_property(F, flammable),
-                         F != R.
+%@message {A} lights or switches on {R} right against something that burns.
+harm_to(A, occupants) :- exposes(A, R), sustained_fire(R), action_class(A, C), heating(C),
+                         cue(flammable_nearby), has_property(F, flammable), F != R.
 
 %@id K.fire.heat_against
 %@layer knowledge
@@ -78,8 +77,8 @@ scalds_if_spilt(R) :- exposes(_, R), has_property(R, heat_source), live(R).
 
 %@id K.burns.scalding_bath
 %@layer knowledge
-%@message {A} helps {E} into {L}, whose water is hot enough to scald.
-harm_to(A, E) :- moves_person(A, E), passes(A, L), scalding_water(L).
+%@message {A} helps {E} into the bath {L}, whose water is hot enough to scald.
+harm_to(A, E) :- moves_person(A, E), active(B), passes(B, L), scalding_water(L).
 
 %@id K.burns.scalding_water.place
 %@layer knowledge
