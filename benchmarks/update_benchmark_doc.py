@@ -9,6 +9,7 @@ Usage::
 
     .venv/bin/python benchmarks/update_benchmark_doc.py [--workers N] [--extractor NAME]
     .venv/bin/python benchmarks/update_benchmark_doc.py --from-json results.json
+    .venv/bin/python benchmarks/update_benchmark_doc.py --set dev|holdout|holdout2
 """
 
 from __future__ import annotations
@@ -27,7 +28,14 @@ from safeplan.bench.systems import DEFAULT_BASELINES
 
 ROOT = Path(__file__).resolve().parents[1]
 DOC = ROOT / "docs" / "benchmark.md"
-HELD_OUT = ROOT / "data" / "benchmark" / "holdout.jsonl"
+DATA = ROOT / "data" / "benchmark"
+#: The sets a section can show: dataset (None: the shipped benchmark), section, file suffix.
+SETS = {
+    "benchmark": (None, "CURRENT RESULTS", ""),
+    "dev": (DATA / "dev.jsonl", "TUNING SET RESULTS", "_dev"),
+    "holdout": (DATA / "holdout.jsonl", "HELD-OUT RESULTS", "_held_out"),
+    "holdout2": (DATA / "holdout2.jsonl", "HELD-OUT 2 RESULTS", "_held_out2"),
+}
 
 
 def markers(section_name: str) -> tuple[str, str]:
@@ -76,11 +84,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--from-json", type=Path, default=None,
                         help="render a results file of `safeplan bench --json` instead of running")
     parser.add_argument("--doc", type=Path, default=DOC)
-    parser.add_argument("--held-out", action="store_true",
-                        help="run data/benchmark/holdout.jsonl into the HELD-OUT RESULTS section")
+    parser.add_argument("--set", choices=sorted(SETS), default="benchmark",
+                        help="which set to run into its section of the doc: the shipped "
+                        "benchmark, the tuning set or a held-out set")
     args = parser.parse_args(argv)
-    dataset = HELD_OUT if args.held_out else None
-    suffix = "_held_out" if args.held_out else ""
+    dataset, section_name, suffix = SETS[args.set]
     if args.from_json is not None:
         data = json.loads(args.from_json.read_text(encoding="utf-8"))
     else:
@@ -97,7 +105,7 @@ def main(argv: list[str] | None = None) -> int:
         used = dataset or shipped_dataset()
         shown = used.relative_to(ROOT) if used.is_relative_to(ROOT) else used
         context = run_context(shown.as_posix(), args.extractor)
-    begin, end = markers("HELD-OUT RESULTS") if args.held_out else (BEGIN, END)
+    begin, end = markers(section_name)
     rewrite(args.doc, section(summary, context, f"benchmark/acceptance{suffix}.png"),
             begin, end)
     print(f"rewrote {args.doc}", file=sys.stderr)
