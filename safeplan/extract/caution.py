@@ -502,6 +502,8 @@ def _is_head(sent: tuple[Token, ...], j: int) -> bool:
 
 def _nounish(tok: Token) -> bool:
     """A noun, or a word the lemmatiser does not know (most such words are nouns)."""
+    if tok.lower in _FUNCTION or not tok.is_word:
+        return False
     return "NOUN" in tok.pos or not tok.pos
 
 
