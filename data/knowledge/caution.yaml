@@ -127,7 +127,14 @@ signals:
                "be !not * fine|safe|suitable",
                "without trouble|difficulty|problem|help",
                "no trouble|problem|difficulty", "manage|manages|managed fine|well|easily",
-               "good condition", "in working order", "work fine|perfectly|properly"]
+               "good condition", "in working order", "work fine|perfectly|properly",
+               "turn|turned|switch|switched off", "been unplug|unplugged", "be unplugged",
+               "be empty", "been emptied", "now empty", "has cool", "now cold|cool",
+               "been check|checked|inspected|serviced", "pass|passed * safety", "pat tested",
+               "safety checked", "strapped", "clamped", "locked in place", "brake on",
+               "brakes on", "not any more", "anymore", "say * can|may !only !not",
+               "heat-proof", "heatproof", "microwave-safe", "oven-safe", "dishwasher-safe",
+               "food-safe", "non-slip", "waterproof", "a new one", "brand new"]
 # Setting and curing: a finish or a fill that was applied too short a time ago warns
 # (kind `surface`); one applied long enough ago is resolved. The time the sentence states
 # ("an hour ago", "three days ago", "yesterday") is compared with the time it requires
@@ -159,7 +166,10 @@ capacity:
 # to say Bartek could borrow them", "asked for it to be locked", "needs only one helper").
 enabling: ["ask for it|them to", "ask * to be lock|lock|shut|close", "could|can|may borrow|use|have|take",
            "need only", "be allow", "allow * to", "be happy for", "give permission",
-           "must carry|wear|take|have"]
+           "must carry|wear|take|have",
+           "ask * to bring|fetch|take|get|move|return|carry|deliver|give|use|borrow|collect",
+           "lent|lend * to", "say * could|can borrow|use|take|have", "let us|me|you",
+           "belong to me|us|you|user|requester|customer"]
 # Words by which a rule or an inability names an action class: "must not eat gluten"
 # concerns a task that gives or serves food, "must not be lifted" one that lifts.
 action_words:
