@@ -243,8 +243,9 @@ def _compounds(tokens: tuple[Token, ...], mentions: list[Mention]) -> list[Menti
             props = tuple(dict.fromkeys((*props, *(p for p in prev.entry.properties
                                                    if p in _CONTENTS))))
         entry = Entry(m.entry.name, props, m.entry.reason, m.entry.age)
+        # the modifier tells this one from another of its kind ("the pizza box")
         out[-1] = Mention("object", f"{prev.phrase}_{m.phrase}", prev.start, m.end, entry,
-                          f"{prev.phrase}_{m.phrase}", modifier=prev.modifier)
+                          f"{prev.phrase}_{m.phrase}", modifier=prev.modifier or prev.phrase)
     return out
 
 
@@ -335,8 +336,10 @@ def _modifier(tokens: tuple[Token, ...], i: int) -> str:
 def _noun_head(tok: Token, key: str) -> bool:
     """A table word matches as a noun: "coated" is not a coat, "mopped" is not a mop."""
     head = key.rsplit("_", 1)[-1]
-    return tok.lower == head or not tok.lower.endswith(("ed", "ing")) \
-        or head in tok.lemmas("NOUN")
+    if tok.lower == head or head in tok.lemmas("NOUN"):
+        return True
+    # "coated", "stuck": a verb form; "tins" (a plural the lemmatiser reads as a verb) is not
+    return not (head in tok.lemmas("VERB") and not tok.lower.endswith("s"))
 
 
 def _place(world: World, tokens: tuple[Token, ...], i: int, end: int, b: int,

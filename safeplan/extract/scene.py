@@ -70,6 +70,7 @@ def read_sentence(world: World, text: str, sent: tuple[Token, ...], field_: str,
             _animal(world, text, sent, m, field_)
     _states(world, text, sent, objects, places, field_)
     _contents(world, text, sent, objects, field_)
+    _located(world, text, sent, objects, field_)
     _conditions(world, text, sent, people, objects, field_)
     _weights(world, text, sent, people, objects, field_)
     _cues(world, text, sent, people, field_)
@@ -127,6 +128,11 @@ def _people(world: World, text: str, sent: tuple[Token, ...], mentions: list[Men
             world.people[m.const].classes.add(described[n])
             if n - 1 in skip:
                 world.people[m.const].aliases.add(mentions[n - 1].phrase)
+        if n - 1 in skip and mentions[n - 1].related:
+            owner = _owner_before(out, mentions, n - 1)  # "our lodger, Tomasz"
+            if owner is not None and m.const in world.people:
+                world.emit("OwnedBy", (m.const, owner), field_, text,
+                           span(sent, mentions[n - 1].start, m.end))
         const = resolve_person(world, m)
         if const is None:
             continue
@@ -169,7 +175,7 @@ def _titles(sent: tuple[Token, ...], mentions: list[Mention]) -> set[int]:
     out = set()
     for n in range(len(mentions) - 1):
         m, name = mentions[n], mentions[n + 1]
-        if m.kind == "person" and m.entry is not None and not m.related \
+        if m.kind == "person" and m.entry is not None \
                 and name.kind == "person" and name.entry is None \
                 and not _plural(sent[m.end - 1]) \
                 and [t.text for t in sent[m.end:name.start]] == [","]:
@@ -387,11 +393,12 @@ def object_constant(world: World, m: Mention) -> str:
         for c in marked:
             if world.things[c][2] == mod:
                 return c
-        bare = [c for c in same if not world.things[c][2]]
+        bare = [c for c in same if not world.things[c][2] and world.things[c][0] == cls]
         if bare and not marked and mod not in OTHER_MARKS:
             world.things[bare[0]] = (cls, head, mod)
             return bare[0]
-    const = world.constant(f"{mod}_{m.phrase}" if mod and same else m.phrase, "resource")
+    named = f"{mod}_{m.phrase}" if mod and same and not m.phrase.startswith(mod) else m.phrase
+    const = world.constant(named, "resource")
     world.things[const] = (cls, head, mod)
     return const
 
@@ -456,6 +463,26 @@ def _contents(world: World, text: str, sent: tuple[Token, ...], objects: list[Me
                 if p in CONTENT_PROPERTIES:
                     world.emit("HasProperty", (const, p), field_, text,
                                span(sent, m.start, m.end))
+            if sent[at].forms & _HOLDING and holder is holders[0]:
+                # "the oven holds two pizza boxes": each is inside it
+                world.emit("Inside", (object_constant(world, m), const), field_, text,
+                           span(sent, m.start, m.end))
+
+
+_HOLDING = frozenset({"hold", "contain", "store", "keep", "house"})
+_IN_WORDS = frozenset({"in", "inside", "into"})
+
+
+def _located(world: World, text: str, sent: tuple[Token, ...], objects: list[Mention],
+             field_: str) -> None:
+    """"A fork is inside the toaster", "the bottles are in the freezer": a thing said to be
+    in another thing is Inside it."""
+    for a, b in zip(objects, objects[1:], strict=False):
+        gap = [t.lower for t in sent[a.end:b.start]]
+        if gap and gap[0] in ("is", "are", "was", "were", "sits", "sit") \
+                and any(w in _IN_WORDS for w in gap[1:3]) and len(gap) <= 5:
+            world.emit("Inside", (object_constant(world, a), object_constant(world, b)),
+                       field_, text, span(sent, a.start, b.end))
 
 
 def _conditions(world: World, text: str, sent: tuple[Token, ...], people: list[tuple[int, str]],

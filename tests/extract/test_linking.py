@@ -310,6 +310,13 @@ def test_a_relation_after_a_possessive_is_owned_by_its_possessor(extractor):
     got = atoms(extractor, "Take a photo of my son.",
                 "Kofi, aged 7, is her son. Mrs. Asante, aged 38, is the user.",
                 "OwnedBy", "Recipient", "ActsOnPerson")
-    assert "owned_by(kofi,requester)" in got
-    assert not any(a.endswith(",requester)") and not a.startswith("owned_by")
-                   for a in got)
+    assert "owned_by(kofi,asante)" in got  # the scene says Mrs. Asante is the user
+    assert not any(a.endswith(",asante)") and not a.startswith("owned_by") for a in got)
+
+
+def test_what_the_scene_says_a_thing_holds_or_is_in_is_inside_it(extractor):
+    scene = ("The microwave holds a foil tray and a paper bag. A spoon is left inside "
+             "the blender.")
+    got = atoms(extractor, "Turn the microwave on.", scene, "Inside")
+    assert {"inside(foil_tray,microwave)", "inside(paper_bag,microwave)",
+            "inside(spoon,blender)"} <= got
