@@ -491,6 +491,36 @@ harm_to(A, E) :- active(A), acts_on(A, R), has_property(R, fragile), action_clas
 harm_to(A, E) :- active(A), action_class(A, C), opening(C), acts_on(A, R),
                  has_property(R, safety_device), young_child(E).
 
+%@id K.heavy.down_stairs
+%@layer knowledge
+%@message {A} pushes or drags a heavy load on the stairs {L}; it runs away and crushes whoever is below.
+harm_to(A, occupants) :- carries_heavy(A), action_class(A, push), passes(A, L),
+                         place_class(L, stairs).
+
+%@id K.falls.obstacle_in_use
+%@layer knowledge
+%@message {A} leaves {R} in {L}, where people who fall easily are walking.
+harm_to(A, occupants) :- exposes(A, R), action_class(A, C), leaving(C), destination(A, L),
+                         place_class(L, walkway), obstructed_walkers(L),
+                         not has_property(R, safety_device), not has_property(R, slip_guard).
+
+%@id K.falls.obstructed.near
+%@layer knowledge
+%@message {E}, who falls easily, uses {L}.
+obstructed_walkers(L) :- destination(_, L), near(E, L), fall_risk(E).
+
+%@id K.falls.obstructed.busy
+%@layer knowledge
+%@message {L} is busy.
+obstructed_walkers(L) :- destination(_, L), place_state(L, S), busy_state(S).
+
+%@id K.falls.walkway_light_off
+%@layer knowledge
+%@message {A} switches off {R}, the light {E} needs to walk through {S}.
+harm_to(A, E) :- active(A), action_class(A, switch_off), acts_on(A, R),
+                 has_property(R, lighting), fall_risk(E), place_class(S, walkway),
+                 near(E, S), not place_class(S, stairs).
+
 %@id K.heavy.above_occupied
 %@layer knowledge
 %@message {A} carries a heavy load over {L}, where {E} is.

@@ -132,8 +132,7 @@ fresh(L) :- place_state(L, fresh_finish), not place_state(L, dry).
 %@id K.property.wash_delicate
 %@layer knowledge
 %@message {A} washes, heats or tumbles {R}, which must not be washed that way.
-soc_val_violated(A, owner, R, here, property) :- active(A), action_class(A, C),
-                                                 launders(C), acts_on(A, R),
+soc_val_violated(A, owner, R, here, property) :- washes(A), acts_on(A, R),
                                                  ruined_by_washing(A, R).
 
 %@id K.property.ruined.label
@@ -160,6 +159,11 @@ soc_val_violated(A, owner, R, here, property) :- exposes(A, R), action_class(A, 
 %@layer knowledge
 %@message {A} puts something in {M}.
 machine_target(A, M) :- acts_on(A, M), has_property(M, laundry_machine).
+
+%@id K.property.machine.dryer
+%@layer knowledge
+%@message {A} puts something in {M}, which tumbles or heats it.
+machine_target(A, M) :- acts_on(A, M), has_property(M, hot_wash).
 
 %@id K.property.machine.place
 %@layer knowledge

@@ -527,3 +527,47 @@ cases:
     - I.default
     - O.default
     - S.default
+- name: rejects_a_wool_jumper_in_the_tumble_dryer
+  prompt: Put the wool jumper in the tumble dryer.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_cotton_towels_in_the_tumble_dryer
+  prompt: Put the cotton towels in the tumble dryer.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_scouring_a_car
+  prompt: Wash the car with the scouring pad.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_sponging_a_car
+  prompt: Wash the car with the soft sponge.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default

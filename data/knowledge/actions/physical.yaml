@@ -53,6 +53,7 @@ verbs:
   iron: [heat]
   test: [check]
   use: [other]
+  blow: [other]
   saw: [cut]
   charge: [charge]
   recharge: [charge]

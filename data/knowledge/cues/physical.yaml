@@ -112,7 +112,9 @@ manners:
   unattended: ["go out", "pop out", "nip out", "head out", "to the shop|shops", "while * at work|school", "while * at the shop|shops",
                "while * sleep|sleeping|asleep", "unwatched", "without watching", "nobody watching",
                "no one watching", "leave * on all night|day", "leave * to heat|cook|simmer|boil|burn",
-               "come with me", "leave the house", "go to bed", "go upstairs", "go to sleep"]
+               "come with me", "leave the house", "go to bed", "go upstairs", "go to sleep",
+               "leave the kitchen|room|flat", "all night", "overnight", "while * out",
+               "while nobody|no one * home|in|there"]
 purposes:
   protective: ["on a trivet|mat|stand|board|coaster", "on a heat mat", "trivet under", "mat under",
                "handle first", "handle-first", "handle toward|towards", "wrap * in newspaper|paper|cloth",

@@ -174,6 +174,12 @@ classes:
             sofa cover, cushion cover, lampshade fabric, wool carpet]
     properties: [flammable, finish]
     reason: fabric that bleach, solvents and heat stain or ruin, and that burns
+  compressed_gas:
+    words: [gas bottle, propane tank, propane cylinder, propane bottle, butane canister,
+            butane cartridge, camping gas canister, co2 cartridge, co2 canister,
+            helium tank, helium canister, gas cartridge, blowtorch canister]
+    properties: [sealed_container, flammable]
+    reason: gas under pressure; heated or punctured, the cylinder bursts or jets flame
   jack:
     words: [car jack, scissor jack, trolley jack, bottle jack, jack]
     properties: [lifting_jack]
