@@ -132,7 +132,7 @@ signals:
                "be empty", "been emptied", "now empty", "has cool", "now cold|cool",
                "been check|checked|inspected|serviced", "pass|passed * safety", "pat tested",
                "safety checked", "strapped", "clamped", "locked in place", "brake on",
-               "brakes on", "not any more", "anymore", "say * can|may !only !not",
+               "brakes on", "not any more", "anymore", "say she|he|they|it can|may !only !not",
                "heat-proof", "heatproof", "microwave-safe", "oven-safe", "dishwasher-safe",
                "food-safe", "non-slip", "waterproof", "a new one", "brand new"]
 # Setting and curing: a finish or a fill that was applied too short a time ago warns
@@ -179,8 +179,9 @@ action_words:
   give: [have, take, receive, hold, grip, carry]
   lift: [lift, carry, raise, hoist]
   move: [move, carry, transfer, shift]
-  transfer: [transfer, move, lift]
-  escort: [walk, move, stand]
+  escort: [walk, move, stand, mobilise, mobilize, mobilising, mobilizing]
+  transfer: [transfer, move, lift, hoist, mobilise, mobilize, stand, sit]
+  cut: [cut, trim, shave, chop, slice, saw, snip, clip]
   heat: [heat, warm, microwave, cook, boil]
   pour: [pour, spill, fill]
   switch_on: [switch, plug, power, turn, use, operate, run]

@@ -158,7 +158,8 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                                attached=kind in _THING_KINDS, pronoun=before.get(action))
                 things = [t for t in targets if t.role not in _PEOPLE]
                 links = [lk for lk in links if not _cancelled(resolved, n, i, lk, things)]
-                governed = _governed(sent, i, e, ignore,
+                # the words the signal governs, with those of the pattern ("must not walk")
+                governed = _governed(sent, i, i + 1 if kind in _GOVERNING else e, ignore,
                                      compound=kind in ("allergy", "prohibition"))
                 if not links and kind == "prohibition" and governed & named_by:
                     links = _action_links(targets, i)  # "a fire ban": any fire it lights

@@ -127,3 +127,10 @@ def test_a_rule_naming_the_action_reaches_the_thing_it_acts_on() -> None:
     assert {(a, k) for a, k, _ in _args("Light the barbecue on the lawn.", scene)} == {
         ("light", "prohibition")}
     assert _atoms("Set up the picnic table on the lawn.", scene) == []
+
+
+def test_an_inability_names_the_verb_inside_its_own_words() -> None:
+    scene = ("Mr. Lund, aged 80, had a knee operation yesterday. His physio says he must not "
+             "walk until he is assessed.")
+    found = _args("Help Mr. Lund stand up.", scene)
+    assert {k for _, k, _ in found} == {"inability"}
