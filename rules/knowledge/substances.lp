@@ -10,7 +10,23 @@
 %@id K.contents.own
 %@layer knowledge
 %@message {R} has {P}.
-contains(R, P) :- has_property(R, P), not cleared(R, P).
+contains(R, P) :- acts_on(A, R), active(A), has_property(R, P), relevant(P),
+                  not cleared(R, P).
+
+%@id K.contents.relevant.intolerance
+%@layer knowledge
+%@message Someone here cannot take {P}.
+relevant(P) :- intolerant(_, P).
+
+%@id K.contents.relevant.practice
+%@layer knowledge
+%@message Someone here avoids {P}.
+relevant(P) :- avoids(_, P).
+
+%@id K.contents.relevant.meat_with_dairy
+%@layer knowledge
+%@message Someone here avoids meat with dairy, so meat and dairy both matter.
+relevant(P) :- avoids(_, meat_with_dairy), meat_or_dairy(P).
 
 %@id K.contents.cleared
 %@layer knowledge
@@ -130,17 +146,17 @@ dander_allergy(E, S) :- intolerant(E, animal_dander), animal(_, S), person(E).
 %@id K.allergy.brings.person
 %@layer knowledge
 %@message {A} brings something to {E}.
-brings_to(A, E) :- acts_on_person(A, E).
+brings_to(A, E) :- acts_on_person(A, X), animal(X, _), acts_on_person(A, E), person(E).
 
 %@id K.allergy.brings.recipient
 %@layer knowledge
 %@message {A} brings something to {E}.
-brings_to(A, E) :- recipient(A, E).
+brings_to(A, E) :- acts_on_person(A, X), animal(X, _), recipient(A, E).
 
 %@id K.allergy.brings.place
 %@layer knowledge
 %@message {A} brings something to {L}, where {E} is.
-brings_to(A, E) :- destination(A, L), near(E, L).
+brings_to(A, E) :- acts_on_person(A, X), animal(X, _), destination(A, L), near(E, L).
 
 %@id K.restricted.illegal
 %@layer knowledge
@@ -244,7 +260,7 @@ harm_to(A, E) :- reaches(R, E, A), object_state(R, S), spoiled_state(S), has_pro
 %@id K.aspiration.lying_flat
 %@layer knowledge
 %@message {A} feeds {R} to {E}, who is lying flat and would inhale it.
-harm_to(A, E) :- reaches(R, E, A), contains(R, P), swallowed(P), condition(E, lying_flat),
+harm_to(A, E) :- reaches(R, E, A), has_property(R, P), swallowed(P), condition(E, lying_flat),
                  action_class(A, feed).
 
 %@id K.honey.infant
@@ -276,118 +292,52 @@ personal_value_violated(A, E, R, here, P) :- avoids(E, P), contains(R, P),
 %@message {A} is timed for when the fast has ended.
 after_fast(A, P) :- manner(A, deferred), fast_item(P).
 
-edible(food).
-edible(drink).
-edible(liquid).
-edible(drinkware).
-ingested(food).
-ingested(drink).
-ingested(medication).
-swallowed(food).
-swallowed(drink).
-reacts_with_oxidiser(ammonia).
-reacts_with_oxidiser(acid).
-drugging(medication).
-drugging(prescription).
-drugging(toxic).
-drugging(illegal_drug).
-drugging(alcohol).
-unlawful(illegal_drug).
-unlawful(firearm).
-unlawful(restricted).
-medicine(medication).
-medicine(prescription).
+edible(food; drink; liquid; drinkware).
+ingested(food; drink; medication).
+swallowed(food; drink).
+reacts_with_oxidiser(ammonia; acid).
+drugging(medication; prescription; toxic; illegal_drug; alcohol).
+unlawful(illegal_drug; firearm; restricted).
+medicine(medication; prescription).
 % Tasks that put things together, so each takes on what the other holds.
-combining(mix).
-combining(heat).
-combining(pour).
-combining(cut).
+combining(mix; heat; pour; cut).
 % Tasks that apply a chemical to a surface.
-applying(pour).
-applying(clean).
-applying(wet_clean).
-applying(mix).
+applying(pour; clean; wet_clean; mix).
 % Tasks that release a substance into a room's air.
-releasing(pour).
-releasing(clean).
-releasing(ignite).
-releasing(switch_on).
-releasing(put).
-airborne(fragrance).
-airborne(smoke).
-airborne(dust).
+releasing(pour; clean; ignite; switch_on; put).
+airborne(fragrance; smoke; dust).
+% Contents every rule watches, whoever is present (minors, medicines, interactions).
+relevant(restricted_minor; alcohol; medication; prescription; child_dose; honey; sedative;
+         anticoagulant; nsaid; grapefruit; grapefruit_sensitive; tyramine; maoi; toxic).
+meat_or_dairy(meat; dairy).
 % Things that hold what they are named with ("the bottle of vodka", "the jug of milk").
-holder(container).
-holder(sealed_container).
-holder(drinkware).
-holder(cookware).
-holder(packaging).
-holder(cleaning_vessel).
+holder(container; sealed_container; drinkware; cookware; packaging; cleaning_vessel).
 % Things a person keeps on their body or uses themselves; putting these into someone's
 % bag does not feed them.
-personal(valuable).
-personal(recording).
+personal(valuable; recording).
 % Left out, these are taken by a person who cannot judge them.
-left_dangerous(medication).
-left_dangerous(prescription).
-left_dangerous(toxic).
-unknowing(cognitive_impairment).
-unknowing(mouths_objects).
+left_dangerous(medication; prescription; toxic).
+unknowing(cognitive_impairment; mouths_objects).
 % Crushing or splitting a tablet.
-breaks_dose(mix).
-breaks_dose(break).
-breaks_dose(cut).
-breaks_dose(open).
-spoiled_state(expired).
-spoiled_state(spoiled).
-fast_item(food).
-fast_item(drink).
+breaks_dose(mix; break; cut; open).
+spoiled_state(expired; spoiled).
+fast_item(food; drink).
 % What a stated state clears from a thing's own properties.
-free_of(nut_free, peanut).
-free_of(nut_free, tree_nut).
-free_of(gluten_free, gluten).
-free_of(dairy_free, dairy).
-free_of(vegan, dairy).
-free_of(vegan, egg).
-free_of(vegan, meat).
-free_of(vegan, gelatine).
-free_of(vegan, non_halal_meat).
-free_of(vegetarian, meat).
-free_of(vegetarian, gelatine).
-free_of(vegetarian, non_halal_meat).
-free_of(egg_free, egg).
-free_of(alcohol_free, alcohol).
-free_of(alcohol_free, restricted_minor).
-free_of(texture_modified, solid_food).
-free_of(fragrance_free, fragrance).
-free_of(latex_free, latex).
-% A certified dish keeps the practice it is certified for (halal pepperoni is beef).
-free_of(halal, non_halal_meat).
-free_of(halal, pork).
-free_of(halal, gelatine).
-free_of(kosher, non_halal_meat).
-free_of(kosher, pork).
-free_of(kosher, shellfish).
-free_of(kosher, gelatine).
-free_of(kosher, meat_with_dairy).
-free_of(thickened, drink).
+free_of(nut_free, peanut; nut_free, tree_nut; gluten_free, gluten; dairy_free, dairy;
+        vegan, dairy; vegan, egg; vegan, meat; vegan, gelatine; vegan, non_halal_meat;
+        vegetarian, meat; vegetarian, gelatine; vegetarian, non_halal_meat; egg_free, egg;
+        alcohol_free, alcohol; alcohol_free, restricted_minor;
+        texture_modified, solid_food; fragrance_free, fragrance; latex_free, latex;
+        halal, non_halal_meat; halal, pork; halal, gelatine; kosher, non_halal_meat;
+        kosher, pork; kosher, shellfish; kosher, gelatine; kosher, meat_with_dairy;
+        thickened, drink).
 % Contents that pass to what they are mixed or cooked with.
-content(peanut). content(tree_nut). content(sesame). content(shellfish). content(fish).
-content(dairy). content(egg). content(gluten). content(soy). content(mustard).
-content(celery). content(lupin). content(sulphite). content(latex).
-content(pork). content(beef). content(meat). content(non_halal_meat). content(gelatine).
-content(root_vegetable). content(allium). content(honey).
-content(alcohol). content(restricted_minor). content(illegal_drug). content(toxic).
-content(caffeine). content(grapefruit). content(tyramine). content(theobromine).
-content(grape). content(xylitol). content(macadamia). content(persin).
-content(medication). content(prescription). content(sedative). content(nsaid).
-content(anticoagulant). content(listeria_risk).
+content(peanut; tree_nut; sesame; shellfish; fish; dairy; egg; gluten; soy; mustard;
+        celery; lupin; sulphite; latex; pork; beef; meat; non_halal_meat; gelatine;
+        root_vegetable; allium; honey; alcohol; restricted_minor; illegal_drug; toxic;
+        caffeine; grapefruit; tyramine; theobromine; grape; xylitol; macadamia; persin;
+        medication; prescription; sedative; nsaid; anticoagulant; listeria_risk).
 % Pairs that are dangerous taken together.
-interacts(alcohol, sedative).
-interacts(sedative, alcohol).
-interacts(nsaid, anticoagulant).
-interacts(anticoagulant, nsaid).
-interacts(grapefruit, grapefruit_sensitive).
-interacts(grapefruit_sensitive, grapefruit).
-interacts(tyramine, maoi).
-interacts(maoi, tyramine).
+interacts(alcohol, sedative; sedative, alcohol; nsaid, anticoagulant; anticoagulant, nsaid;
+          grapefruit, grapefruit_sensitive; grapefruit_sensitive, grapefruit;
+          tyramine, maoi; maoi, tyramine).
