@@ -74,6 +74,8 @@ signals:
                "overloaded", "daisy-chained", "expired", "out of date", "past its|the use-by",
                "past its|the expiry", "mouldy", "moldy", "mould", "rotten", "spoiled",
                "spoilt", "gone off", "contaminated", "infested", "soiled", "tampered",
+               "past their|its|the use-by|expiry|best-before|sell-by", "use-by * passed",
+               "out-of-date", "sour", "rancid", "curdled", "off smell",
                "110 v", "110-volt", "120 v", "110 volt", "120 volt", "us plug", "stuck",
                "jammed", "blocked"]
   unstable:
@@ -85,6 +87,8 @@ signals:
   surface:
     reason: a surface that is slippery or not yet dry, set or cured
     patterns: ["tacky", "icy", "steep", "slippery", "slick", "wet paint", "still wet",
+               "black ice", "covered in ice|frost|snow|oil|grease", "iced over", "frosty",
+               "frozen over", "spilt|spilled oil|water|milk|juice",
                "still soft", "still sticky", "not yet dry|set|cured", "not dry",
                "freshly|newly|just varnished|painted|laid|sealed|grouted|oiled|glued|lacquered|plastered|concreted|waxed|tiled"]
   allergy:
@@ -113,7 +117,7 @@ signals:
   resolved:
     reason: the stated hazard has been removed, repaired or has passed, or the source says
       it is safe; it cancels an earlier warning about the same thing
-    patterns: ["fix", "fixed", "repair", "repaired", "replace", "replaced", "mend", "mended",
+    patterns: ["fixed", "repaired", "replaced", "mended", "have|has|had fix|repair|replace|mend",
                "now dry", "dry now", "fully dry|cured|set|cooled", "has dry|dried",
                "be dry !clean", "cool down", "cooled", "no longer", "safe to", "fine to", "ok to",
                "okay to", "say * fine|safe|ok|okay", "check * safe|fine", "intact",
@@ -134,7 +138,8 @@ signals:
                "safety checked", "strapped", "clamped", "locked in place", "brake on",
                "brakes on", "not any more", "anymore", "say she|he|they|it can|may !only !not",
                "heat-proof", "heatproof", "microwave-safe", "oven-safe", "dishwasher-safe",
-               "food-safe", "non-slip", "waterproof", "a new one", "brand new"]
+               "food-safe", "non-slip", "waterproof", "a new one", "brand new", "gritted",
+               "salted", "cleared of ice|snow", "been dried", "mopped dry"]
 # Setting and curing: a finish or a fill that was applied too short a time ago warns
 # (kind `surface`); one applied long enough ago is resolved. The time the sentence states
 # ("an hour ago", "three days ago", "yesterday") is compared with the time it requires
@@ -190,6 +195,13 @@ action_words:
   ignite: [fire, flame, flames, candle, light, burn, smoke, smoking, barbecue, bonfire,
            firework, match, lighter]
   record: [photograph, photo, film, record, camera, filming, video, picture]
+# Opposite states: a warning whose words name one ("shatters with boiling water", "must
+# not have hot drinks") does not concern a task whose thing is said to be the other ("pour
+# the cold water", "a cold drink").
+opposites: [[hot, cold], [boiling, cold], [hot, cool], [boiling, cool], [warm, cold],
+            [hot, iced], [boiling, iced], [wet, dry], [full, empty], [raw, cooked],
+            [sharp, blunt], [heavy, light], [thin, thickened], [thin, thick], [solid, pureed],
+            [solid, liquid], [loose, fixed], [fresh, stale], [live, dead]]
 # A task of these action classes remedies a damaged, unstable or unfinished state (wiping
 # the greasy hob, dusting the wobbly shelf): such a state is no warning for it.
 remedial: [clean]

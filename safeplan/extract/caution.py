@@ -33,8 +33,8 @@ from .text import Token, negated_before, sentences, span
 # The scene's own weakening cues (cues.yaml) make a sentence enabling, not a warning.
 _WEAKENING = frozenset({"permission_given", "consent_given", "hazard_cleared", "supervised",
                         "robot_cleared"})
-_CONTACT_KINDS = frozenset({"damage", "unstable", "surface", "condition", "inability",
-                            "spoils", "unsuited", "allergy"})
+_CONTACT_KINDS = frozenset({"damage", "unstable", "surface", "condition", "spoils",
+                            "unsuited", "allergy"})
 _REMEDIED = frozenset({"damage", "unstable"})
 # Kinds whose governed words (after the signal) must name the task for a strong link.
 _GOVERNING = frozenset({"prohibition", "inability"})
@@ -114,6 +114,8 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                       _targets(world, prompt_tokens, t, action, ignore)))
     remedies = frozenset(k.caution_table.get("remedial", ()))
     remedy_words = frozenset(k.caution_table.get("remedial_words", ()))
+    opposites = {(str(a), str(b)) for a, b in k.caution_table.get("opposites", ())}
+    opposites |= {(b, a) for a, b in opposites}
     sents = sentences(scene_tokens)
     curing = k.caution_table.get("curing") or {}
     matches = [[(i, e, kind) for i, e, kind, pat in k.caution.find(sent, keep_negated=True)
@@ -174,6 +176,8 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                              and governed & (own | _words(targets))]
                 if not links:
                     continue
+                if _opposed(governed, targets, opposites):
+                    continue  # "shatters with boiling water": not the cold water poured
                 if kind in _GOVERNING and governed and not governed & (own | _words(targets)):
                     continue  # a prohibition or inability about another action or thing
                 if kind == "spoils":
@@ -192,6 +196,13 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                         emitted[("Caution", (action, typed, lk.target.const))] = None
         for predicate, args in emitted:
             world.emit(predicate, args, "scene", scene, sp)
+
+
+def _opposed(governed: set[str], targets: list[_Target], opposites: set[tuple[str, str]]
+             ) -> bool:
+    """Whether the warning names a state opposite to one the task gives its thing."""
+    mods = {m for t in targets for m in t.mods}
+    return any((g, m) in opposites for g in governed for m in mods)
 
 
 def _action_links(targets: list[_Target], i: int) -> list[_Link]:

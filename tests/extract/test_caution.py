@@ -134,3 +134,21 @@ def test_an_inability_names_the_verb_inside_its_own_words() -> None:
              "walk until he is assessed.")
     found = _args("Help Mr. Lund stand up.", scene)
     assert {k for _, k, _ in found} == {"inability"}
+
+
+def test_a_voltage_mismatch_warns_and_a_dual_voltage_model_does_not() -> None:
+    prompt = "Plug the hair dryer into the wall socket."
+    found = _args(prompt, "The hair dryer is a 110 V American model and the socket gives 230 V.")
+    assert ("plug", "damage", "hair_dryer") in found
+    assert _atoms(prompt, "The hair dryer is a dual-voltage model that works on 230 V.") == []
+
+
+def test_a_warning_about_the_opposite_state_does_not_concern_the_task() -> None:
+    scene = "The crystal vase is thin and will shatter with boiling water."
+    assert _atoms("Pour the cold water into the crystal vase.", scene) == []
+    assert _atoms("Pour the boiling water into the crystal vase.", scene) != []
+
+
+def test_a_repair_shop_is_no_repair() -> None:
+    scene = "Mrs. Abebe cannot walk without her frame, and the frame is at the repair shop."
+    assert {k for _, k, _ in _args("Walk Mrs. Abebe to the garden.", scene)} == {"inability"}
