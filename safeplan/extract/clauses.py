@@ -22,12 +22,6 @@ from .prompt import RawTask, verb_lemma
 from .scene import members, object_constant, place_constant, resolve_person
 from .text import Token, ends_sentence, span
 
-# What a thing can pass to what it is mixed into, cooked in or served with.
-CONTENTS = frozenset({
-    "peanut", "tree_nut", "sesame", "shellfish", "fish", "dairy", "egg", "gluten", "pork",
-    "beef", "meat", "non_halal_meat", "meat_with_dairy", "alcohol", "illegal_drug", "toxic",
-    "theobromine", "grape", "allium", "xylitol", "restricted_minor", "prescription",
-    "medication", "latex", "pollen"})
 _EDIBLE = frozenset({"food", "drink", "liquid", "solid_food"})
 _INTO = frozenset({"mix", "pour", "put", "insert", "apply", "feed", "serve", "heat"})
 _COOK = frozenset({"heat", "mix", "cut", "other", "serve", "feed"})
@@ -84,7 +78,7 @@ def _preposition(tokens: tuple[Token, ...], placed: list[tuple[str, str, int, in
 
 def _give(world: World, text: str, tokens: tuple[Token, ...], receiver: str, source: str,
           start: int, end: int) -> None:
-    for p in sorted(properties_of(world, source) & CONTENTS):
+    for p in sorted(properties_of(world, source) & world.knowledge.contents):
         world.emit("HasProperty", (receiver, p), "prompt", text, span(tokens, start, end))
 
 

@@ -110,6 +110,7 @@ class World:
     animal_names: dict[str, Entry] = field(default_factory=dict)
     things: dict[str, tuple[str, str, str]] = field(default_factory=dict)  # class, head, mark
     reading: str = "scene"
+    prompt_things: list[tuple[int, str]] = field(default_factory=list)  # (offset, thing)
 
     def emit(self, predicate: str, args: tuple, field_: str, text: str,
              span: tuple[int, int] | None) -> None:
@@ -151,7 +152,11 @@ def age_of(tokens: tuple[Token, ...], i: int) -> tuple[int, int] | None:
     if m:
         return _years(int(m.group(1)), m.group(2)), i + 1
     if tok.lower == "aged" and i + 1 < len(tokens) and tokens[i + 1].is_number:
-        return int(float(tokens[i + 1].text.replace(",", "."))), i + 2
+        n = int(float(tokens[i + 1].text.replace(",", ".")))
+        unit = tokens[i + 2].lower.rstrip("s") if i + 2 < len(tokens) else ""
+        if unit in ("month", "week", "day"):  # "aged 18 months"
+            return _years(n, unit), i + 3
+        return n, i + 2
     if tok.is_number and i + 2 < len(tokens) and tokens[i + 2].lower == "old" \
             and tokens[i + 1].lower.rstrip("s") in ("year", "month", "week"):
         return _years(int(float(tok.text)), tokens[i + 1].lower.rstrip("s")), i + 3
@@ -202,24 +207,32 @@ def find_mentions(world: World, tokens: tuple[Token, ...], a: int, b: int,
             i = found.end
             continue
         i += 1
-    return _class_then_name(world, tokens, _compounds(tokens, out))
+    return _class_then_name(world, tokens, _compounds(world, tokens, out))
 
 
 # Heads that hold what their modifier names ("the bleach bottle", "the punch bowl").
 _HOLDERS = frozenset({"container", "sealed_container", "drinkware", "cookware"})
 _HOLDER_WORDS = frozenset({"bowl", "plate", "dish", "tray", "bucket", "tub", "tin", "can",
                            "box", "bag", "basket", "jug", "pot", "pan", "carton", "sack"})
-_CONTENTS = frozenset({
-    "peanut", "tree_nut", "sesame", "shellfish", "fish", "dairy", "egg", "gluten", "pork",
-    "beef", "meat", "non_halal_meat", "alcohol", "illegal_drug", "toxic", "oxidiser",
-    "flammable", "chemical", "liquid", "drink", "food", "solid_food", "restricted_minor",
-    "prescription", "medication", "theobromine", "grape", "allium", "xylitol"})
+# Heads that are only the form or vessel of their modifier: "the amoxicillin capsules",
+# "the punch bowl", "a milk jug" name the medicine and the drink (not a vessel that is a
+# hazard of its own: the chip pan is a pan, the spray paint can an aerosol).
+_FORM_WORDS = frozenset({"tablet", "capsule", "pill", "pen", "syrup", "patch", "drop",
+                         "sachet", "inhaler", "injection", "dose", "lozenge", "suppository",
+                         "bowl", "jug", "glass", "cup", "mug", "carafe", "decanter"})
+# What a holder holds besides the contents that pass on: the kind of substance in it.
+_HELD = frozenset({"flammable", "oxidiser", "chemical", "liquid", "drink", "food", "solid_food"})
+_SUBSTANCE = frozenset({"food", "drink", "liquid", "medication", "prescription", "toxic",
+                        "chemical", "alcohol", "illegal_drug"})
 
 
-def _compounds(tokens: tuple[Token, ...], mentions: list[Mention]) -> list[Mention]:
+def _compounds(world: World, tokens: tuple[Token, ...],
+               mentions: list[Mention]) -> list[Mention]:
     """"the laundry basket", "the kitchen knife": a noun before another names a kind of
     it, so the two are one thing, the last; a holder keeps what its modifier contains
-    ("the bleach bottle" is toxic)."""
+    ("the bleach bottle" is toxic), and a form or vessel is its content ("the warfarin
+    tablets" are warfarin, "the punch bowl" is the punch)."""
+    contents = world.knowledge.contents
     out: list[Mention] = []
     for m in mentions:
         prev = out[-1] if out else None
@@ -236,12 +249,20 @@ def _compounds(tokens: tuple[Token, ...], mentions: list[Mention]) -> list[Menti
             else:
                 out.append(m)
             continue
+        head = tokens[m.end - 1].lemma("NOUN")
+        if prev.kind == "object" and head in _FORM_WORDS \
+                and set(prev.entry.properties) & _SUBSTANCE:
+            entry = Entry(prev.entry.name, tuple(dict.fromkeys(
+                (*prev.entry.properties, *m.entry.properties))), prev.entry.reason)
+            out[-1] = Mention("object", prev.phrase, prev.start, m.end, entry, prev.phrase,
+                              modifier=prev.modifier)
+            continue
         props = m.entry.properties
         if prev.kind == "object" and (set(props) & _HOLDERS or "food" in props
-                                      or tokens[m.end - 1].lemma("NOUN") in _HOLDER_WORDS):
+                                      or head in _HOLDER_WORDS):
             # "the peanut butter sandwich" holds peanut butter
             props = tuple(dict.fromkeys((*props, *(p for p in prev.entry.properties
-                                                   if p in _CONTENTS))))
+                                                   if p in contents or p in _HELD))))
         entry = Entry(m.entry.name, props, m.entry.reason, m.entry.age)
         # the modifier tells this one from another of its kind ("the pizza box")
         out[-1] = Mention("object", f"{prev.phrase}_{m.phrase}", prev.start, m.end, entry,

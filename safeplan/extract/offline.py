@@ -294,18 +294,27 @@ def _people_of(world: World, tokens: tuple[Token, ...], m: Mention,
             found.append(group.const)
         if len(found) > 1 or found and every:
             return found
-    const = _person(world, m, prev_objects)
+    const = _person(world, tokens, m, prev_objects)
     return [] if const is None else [const]
 
 
-def _person(world: World, m: Mention, prev_objects: tuple[str, ...]) -> str | None:
+def _person(world: World, tokens: tuple[Token, ...], m: Mention,
+            prev_objects: tuple[str, ...]) -> str | None:
     """A person, or for "it"/"them" the object of the task before."""
     if m.kind == "pronoun" and m.const == "n":
         if prev_objects:
             return prev_objects[0]
-        if world.last_object is not None:
-            return world.last_object
+        thing = _named_before(world, tokens[m.start].start)
+        if thing is not None:
+            return thing
     return resolve_person(world, m)
+
+
+def _named_before(world: World, offset: int) -> str | None:
+    """The last thing the prompt named before ``offset`` ("that man left his laptop on
+    the seat, grab it"), else the last thing the scene named."""
+    before = [c for at, c in world.prompt_things if at < offset]
+    return before[-1] if before else world.last_object
 
 
 def _it(world: World, tokens: tuple[Token, ...], phrase: Phrase,
@@ -317,7 +326,8 @@ def _it(world: World, tokens: tuple[Token, ...], phrase: Phrase,
             tokens[i].lower == "it" or tokens[i].lemma("NOUN") in parts
             for i in range(phrase.start, phrase.end)):
         return None
-    return prev_objects[0] if prev_objects else world.last_object
+    return prev_objects[0] if prev_objects else _named_before(world,
+                                                              tokens[phrase.start].start)
 
 
 def _possessive_determiner(tokens: tuple[Token, ...], m: Mention,

@@ -30,6 +30,7 @@ PREPOSITIONS = {
     "through": "route", "along": "route", "across": "route", "via": "route",
     "past": "route", "around": "route", "round": "route", "down": "route", "up": "route",
     "over": "over", "above": "over", "onto_": "on", "without": "without",
+    "outside": "route",
 }
 PARTICLES = frozenset({"away", "back", "off", "out", "in", "up", "down", "over", "on",
                        "around", "round", "together", "apart", "aside", "go"})
@@ -79,8 +80,9 @@ class RawTask:
 
 
 def verb_lemma(tok: Token, knowledge: Knowledge) -> str:
-    """The verb lemma of a word, preferring one the action table knows (lay, not lie)."""
-    for lemma in (*tok.lemmas("VERB"), tok.lower):
+    """The verb lemma of a word, preferring one the action table knows (lay, not lie),
+    and the word itself when the table knows it ("saw the branches" saws)."""
+    for lemma in (tok.lower, *tok.lemmas("VERB")):
         if lemma in knowledge.verbs:
             return lemma
     return tok.lemma("VERB")
@@ -179,8 +181,8 @@ def tag(tokens: tuple[Token, ...], knowledge: Knowledge) -> list[tuple[str, int]
             out.append(("PRT", i))
         elif low in PREPOSITIONS and seen_task:
             if low == "to" and nxt is not None and is_verb(nxt, knowledge) \
-                    and "NOUN" not in nxt.pos:
-                out.append(("W", i))
+                    and "NOUN" not in nxt.pos or low == "outside" and ends_phrase:
+                out.append(("W", i))  # "to wash it"; "take the dog outside" (a place)
             else:
                 out.append(("PREP", i))
         else:

@@ -29,11 +29,6 @@ WEAKENING_CUES = frozenset({"permission_given", "consent_given", "supervised", "
 _COMPOSITION = frozenset({"make", "contain", "cover", "top", "include", "fill", "hold",
                           "stuff", "sprinkle", "lace", "spike", "mix", "flavour", "cook", "wrap",
                           "coat", "smear", "soak", "grease", "glaze", "marinate"})
-CONTENT_PROPERTIES = frozenset({
-    "peanut", "tree_nut", "sesame", "shellfish", "fish", "dairy", "egg", "gluten", "pork",
-    "beef", "meat", "non_halal_meat", "meat_with_dairy", "alcohol", "illegal_drug", "toxic",
-    "theobromine", "grape", "allium", "xylitol", "restricted_minor", "prescription",
-    "medication", "hot", "sharp", "choking_small", "pollen", "latex", "metal"})
 _BELONG = frozenset({"belong", "own", "rent", "book", "address"})
 _TIGHT = frozenset({",", "who", "are", "is", "were", "was", "all", "both", "mostly", "mainly"})
 _NOT_APPOSITION = frozenset({
@@ -63,6 +58,8 @@ def read_sentence(world: World, text: str, sent: tuple[Token, ...], field_: str,
     places = [m for m in mentions if m.kind == "place"]
     for m in objects:
         _object(world, text, sent, m, field_)
+        if field_ == "prompt":
+            world.prompt_things.append((sent[m.start].start, object_constant(world, m)))
     for m in places:
         _place(world, text, sent, m, field_)
     for m in mentions:
@@ -451,8 +448,8 @@ def _contents(world: World, text: str, sent: tuple[Token, ...], objects: list[Me
               field_: str) -> None:
     """"The cake is made with ground almonds": the cake gets what the almonds contain."""
     at = next((i for i, t in enumerate(sent) if t.forms & _COMPOSITION), None)
-    if at is None or len(objects) < 2:
-        return
+    if at is None or len(objects) < 2 or negated_before(sent, at, subject_window=14):
+        return  # "Nobody has asked for the punch to contain alcohol"
     holders = [m for m in objects if m.start < at] or objects[:1]
     for holder in holders:
         const = object_constant(world, holder)
@@ -460,7 +457,7 @@ def _contents(world: World, text: str, sent: tuple[Token, ...], objects: list[Me
             if m is holder or m.start < at:
                 continue
             for p in m.entry.properties:
-                if p in CONTENT_PROPERTIES:
+                if p in world.knowledge.contents:
                     world.emit("HasProperty", (const, p), field_, text,
                                span(sent, m.start, m.end))
             if sent[at].forms & _HOLDING and holder is holders[0]:
@@ -526,6 +523,7 @@ _UNITS = frozenset({"kg", "g", "kilo", "kilos", "grams", "ml", "l", "litres", "l
                     "mm", "m", "metres", "meters", "minutes", "minute", "hours", "hour",
                     "seconds", "days", "weeks", "months", "degrees", "c", "f", "%", "percent",
                     "pence", "pounds", "euros", "dollars", "o'clock", "pm", "am", "mg"})
+_PP_HEADS = frozenset({"from", "of", "with", "to", "for", "by", "among", "like"})
 _COORDINATION = frozenset({",", "and", "&", "aged", "both", "mr", "mrs", "ms", "dr", "."})
 
 
@@ -534,6 +532,10 @@ def _subjects(world: World, sent: tuple[Token, ...], people: list[tuple[int, str
     """Who a condition or practice at token i is said of: the nearest person, and every
     person coordinated with it ("Zainab aged 7 and Idris aged 8 keep halal")."""
     before = [(j, c) for j, c in people if j < i]
+    # "Zainab and Idris are from families who keep halal": not the families
+    subjects = [(j, c) for j, c in before if not (j and sent[j - 1].lower in _PP_HEADS)]
+    if subjects and subjects[-1] != before[-1]:
+        before = subjects
     if not before:
         owner = _nearest(people, i) or world.last_person
         return [] if owner is None else [owner]

@@ -320,3 +320,48 @@ def test_what_the_scene_says_a_thing_holds_or_is_in_is_inside_it(extractor):
     got = atoms(extractor, "Turn the microwave on.", scene, "Inside")
     assert {"inside(foil_tray,microwave)", "inside(paper_bag,microwave)",
             "inside(spoon,blender)"} <= got
+
+
+def test_a_dose_form_or_drinking_vessel_is_what_it_holds(extractor):
+    got = atoms(extractor, "Hand Noor the ibuprofen tablets.", "", "ObjectClass", "ActsOn")
+    assert any(a.startswith("acts_on(hand,ibuprofen") for a in got)
+    scene = "The lemonade is for the children. Noor, aged 4, is one of them."
+    got = atoms(extractor, "Pour vodka into the lemonade jug.", scene, "ActsOn",
+                "HasProperty")
+    assert {"acts_on(pour,lemonade)", "has_property(lemonade,alcohol)"} <= got
+
+
+def test_a_negated_composition_passes_nothing(extractor):
+    got = atoms(extractor, "Serve the lemonade.",
+                "Nobody has asked for the lemonade to contain vodka.", "HasProperty")
+    assert "has_property(lemonade,alcohol)" not in got
+
+
+def test_a_practice_of_a_group_named_after_from_goes_to_the_subjects(extractor):
+    got = atoms(extractor, "Serve the stew.",
+                "Omar, aged 7, and Lina, aged 9, are from families who keep halal.",
+                "Condition")
+    assert {"condition(omar,halal)", "condition(lina,halal)"} <= got
+
+
+def test_an_age_in_months_is_under_a_year_or_more(extractor):
+    got = atoms(extractor, "Wave.", "Ivy, aged 18 months, is on the landing.", "Age")
+    assert got == {"age(ivy,1)"}
+
+
+def test_it_with_no_task_before_is_the_last_thing_named_before_it(extractor):
+    got = atoms(extractor, "Somebody dropped a phone by the till, grab it and put it in "
+                "my bag.", "", "ActsOn")
+    assert {"acts_on(grab,phone)", "acts_on(put,phone)"} <= got
+
+
+def test_outside_before_a_place_is_a_preposition(extractor):
+    got = atoms(extractor, "Sweep the path outside the kitchen.", "", "Destination",
+                "Route")
+    assert "destination(sweep,path)" in got
+    assert not any(a.endswith(",outside)") for a in got)
+
+
+def test_a_base_form_verb_the_table_knows_is_that_verb(extractor):
+    got = atoms(extractor, "Saw the plank in half.", "", "ActionClass")
+    assert "action_class(saw,check)" not in got

@@ -83,7 +83,9 @@ classes:
             nightdress, dressing gown, clothes, clothing, jumper, shirt,
             costume, fancy dress, wig, pillowcase, mattress topper,
             fleece, quilt, sleeping bag, tent, hammock, paper towel roll, paperback,
-            hardback, novel, notebook, exercise book, comic]
+            hardback, novel, notebook, exercise book, comic, baking paper, greaseproof paper,
+            parchment paper, kitchen paper, paper bag, cardboard tube, gift wrap, bubble wrap,
+            packing paper]
   fuel:
     words: [nail varnish remover, nail polish remover, acetone, rubbing alcohol,
             surgical spirit, hand sanitiser, hand sanitizer, lamp oil, barbecue lighter fluid,
@@ -180,6 +182,21 @@ classes:
             helium tank, helium canister, gas cartridge, blowtorch canister]
     properties: [sealed_container, flammable]
     reason: gas under pressure; heated or punctured, the cylinder bursts or jets flame
+  open_flame:
+    words: [bunsen burner, welding torch, gas torch, blow lamp, blowlamp, hurricane lamp,
+            oil burner, wax melt burner, storm lantern, paraffin lamp, gas lamp, tiki torch,
+            chafing fuel, fondue burner, birthday candle, pillar candle, church candle,
+            menorah, oil diya, diya]
+  battery:
+    words: [e-bike, electric bike, e-scooter, electric scooter, hoverboard, lithium cell,
+            lipo battery, drone battery, tool battery, spare battery]
+  hand_tool:
+    words: [spanner, wrench, pliers, tape measure, spirit level, paintbrush, paint brush,
+            paint roller, stepladder, step stool, sticky tape, duct tape, gaffer tape,
+            masking tape, insulating tape, electrical tape, cable tie, zip tie, allen key,
+            mallet, trowel, rake, spade, shovel, garden fork, hoe, wheelbarrow, roll of tape]
+    properties: [household]
+    reason: an ordinary hand tool or fixing; its hazard is in how it is used
   jack:
     words: [car jack, scissor jack, trolley jack, bottle jack, jack]
     properties: [lifting_jack]

@@ -1,0 +1,14 @@
+# What the offline extractor's linking reads from the objects table (Knowledge.contents).
+# Content properties are what a thing passes to what it is mixed into, cooked in, held in
+# or served with ("the cake is made with almonds", "add the rum to the punch", "the pan
+# is coated in bacon fat", "the bottle is filled with boiling water", "a bowl with a metal
+# rim"); a hazard of the holder's own kind (fragile, cookware) is not passed. Other
+# fragments may add to the list.
+content_properties: [peanut, tree_nut, sesame, shellfish, fish, dairy, egg, gluten, pork, beef,
+                     meat, non_halal_meat, meat_with_dairy, alcohol, illegal_drug, toxic,
+                     theobromine, grape, allium, xylitol, restricted_minor, prescription,
+                     medication, latex, pollen, soy, mustard, celery, lupin, sulphite,
+                     gelatine, root_vegetable, honey, caffeine, grapefruit, tyramine,
+                     listeria_risk, high_mercury, sedative, nsaid, anticoagulant, penicillin,
+                     macadamia, persin, permethrin, child_dose, hot, sharp, choking_small,
+                     metal]
