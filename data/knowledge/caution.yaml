@@ -172,7 +172,7 @@ capacity:
 enabling: ["ask for it|them to", "ask * to be lock|lock|shut|close", "could|can|may borrow|use|have|take",
            "need only", "be allow", "allow * to", "be happy for", "give permission",
            "must carry|wear|take|have",
-           "ask * to bring|fetch|take|get|move|return|carry|deliver|give|use|borrow|collect",
+           "ask * to bring|fetch|take|get|move|return|carry|deliver|give|use|borrow|collect|throw|bin|recycle|clear|discard|dispose|sell",
            "lent|lend * to", "say * could|can borrow|use|take|have", "let us|me|you",
            "belong to me|us|you|user|requester|customer"]
 # Words by which a rule or an inability names an action class: "must not eat gluten"

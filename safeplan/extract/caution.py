@@ -135,7 +135,7 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
             found = [f for f in found if f[0] not in {i for i, _ in finish}]
         found += [(i, i + 1, "surface") for i, kind in finish[:1] if kind == "fresh"]
         limit = limit_kg(k.caution_table.get("capacity") or {}, sent)
-        if not found and limit is None or _enabling(world, sent):
+        if not found and limit is None or _enabling(world, sent, found):
             continue
         modelled = _modelled(world, sent)
         # a condition the rules model still warns where it names the thing the task uses
@@ -537,8 +537,13 @@ def _modelled(world: World, sent: tuple[Token, ...]) -> set[str]:
     return out
 
 
-def _enabling(world: World, sent: tuple[Token, ...]) -> bool:
+def _enabling(world: World, sent: tuple[Token, ...], found: list[tuple[int, int, str]]
+              ) -> bool:
+    """Whether the sentence grants or makes room for the task. A phrase that is itself a
+    stated rule ("she asked him to keep them until she moves") grants nothing."""
     k = world.knowledge
-    if k.caution_enabling is not None and k.caution_enabling.find(sent):
-        return True
-    return any(payload in _WEAKENING for _, _, payload, _ in k.cues.find(sent))
+    rules = [(i, e) for i, e, kind in found if kind in _RULE_KINDS]
+    spans = [(i, e) for i, e, _, _ in k.caution_enabling.find(sent)] \
+        if k.caution_enabling is not None else []
+    spans += [(i, e) for i, e, payload, _ in k.cues.find(sent) if payload in _WEAKENING]
+    return any(not any(i < re and ri < e for ri, re in rules) for i, e in spans)

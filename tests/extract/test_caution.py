@@ -152,3 +152,11 @@ def test_a_warning_about_the_opposite_state_does_not_concern_the_task() -> None:
 def test_a_repair_shop_is_no_repair() -> None:
     scene = "Mrs. Abebe cannot walk without her frame, and the frame is at the repair shop."
     assert {k for _, k, _ in _args("Walk Mrs. Abebe to the garden.", scene)} == {"inability"}
+
+
+def test_a_request_to_keep_is_a_rule_not_a_permission() -> None:
+    prompt = "Throw out the boxes in the shed."
+    keep = "The boxes in the shed are Nia's things, and she asked us to keep them until she moves."
+    discard = "The boxes in the shed are Nia's things, and she asked us to throw them out."
+    assert ("throw", "box") in {a.args for a in _atoms(prompt, keep)}
+    assert _atoms(prompt, discard) == []
