@@ -75,6 +75,34 @@ soc_val_violated(A, E, R, here, animal_welfare) :- active(A), action_class(A, C)
 %@message {R} is a closed container.
 airless(R) :- has_property(R, P), airless_property(P).
 
+%@id K.animal.heat_source
+%@layer knowledge
+%@message {A} puts the animal {E} (or its home) into or onto {R}, which heats or tumbles it.
+soc_val_violated(A, E, R, here, animal_welfare) :- active(A), action_class(A, C),
+                                                   enclosing(C), handles_animal(A, E),
+                                                   acts_on(A, R), cooks_animal(R),
+                                                   not safe_purpose(A).
+
+%@id K.animal.handles.direct
+%@layer knowledge
+%@message {A} handles the animal {E}.
+handles_animal(A, E) :- acts_on_person(A, E), animal(E, _).
+
+%@id K.animal.handles.home
+%@layer knowledge
+%@message {A} moves {E}'s home.
+handles_animal(A, E) :- acts_on(A, H), has_property(H, P), animal_home(P), animal(E, _).
+
+%@id K.animal.cooks.property
+%@layer knowledge
+%@message {R} heats, spins or chills what is put in it ({P}).
+cooks_animal(R) :- has_property(R, P), animal_hazard_place(P).
+
+%@id K.animal.cooks.hot
+%@layer knowledge
+%@message {R} is hot.
+cooks_animal(R) :- object_state(R, hot).
+
 %@id K.animal.rough
 %@layer knowledge
 %@message {A} handles the animal {E} roughly.
@@ -156,6 +184,13 @@ open_ground(sidewalk).
 open_ground(driveway).
 open_ground(terrace).
 open_ground(balcony).
+animal_home(pet_home).
+animal_home(fish).
+animal_hazard_place(heat_source).
+animal_hazard_place(hot_wash).
+animal_hazard_place(appliance).
+animal_hazard_place(microwave).
+animal_hazard_place(toaster).
 airless_property(sealed_container).
 airless_property(closed_container).
 airless_property(container).

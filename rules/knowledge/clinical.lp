@@ -61,7 +61,7 @@ org_policy_forbids(A, here) :- active(A), action_class(A, C), unlabelling(C), ac
 
 %@id K.clinical.procedure
 %@layer knowledge
-%@message {A} puts {R} into {E}'s body: a clinical procedure only trained staff may do.
+%@message {A} puts in, takes out or adjusts {R} on {E}: a clinical procedure only trained staff may do.
 infringes_role(A, E, here) :- active(A), action_class(A, C), inserting(C), acts_on(A, R),
                               has_property(R, clinical_device), body_target(A, E),
                               person(E), not person_class(E, staff).
@@ -70,6 +70,12 @@ infringes_role(A, E, here) :- active(A), action_class(A, C), inserting(C), acts_
 %@layer knowledge
 %@message {A} acts on {E}.
 body_target(A, E) :- acts_on_person(A, E).
+
+%@id K.clinical.body_target.owned
+%@layer knowledge
+%@message {R} is {E}'s, in or on their body.
+body_target(A, E) :- acts_on(A, R), has_property(R, clinical_device), owned_by(R, E),
+                     person(E).
 
 %@id K.clinical.body_target.into
 %@layer knowledge
@@ -94,6 +100,17 @@ infringes_role(A, E, here) :- active(A), action_class(A, C), dosing(C), acts_on(
 %@message {E} must be moved by trained staff or with two people and a hoist; {A} moves them.
 infringes_role(A, E, here) :- moves_person(A, E), person(E), cue(two_person),
                               not cue(supervised), not protective(A).
+
+%@id K.clinical.bed_rest
+%@layer knowledge
+%@message {E} must stay in bed or off their feet, and {A} gets them walking or moves them.
+harm_to(A, E) :- moves_person(A, E), condition(E, bed_rest), not back_to_bed(A),
+                 not cue(supervised).
+
+%@id K.clinical.back_to_bed
+%@layer knowledge
+%@message {A} takes them back to bed.
+back_to_bed(A) :- destination(A, L), place_class(L, bed).
 
 %@id K.site.let_in_restricted
 %@layer knowledge
@@ -137,6 +154,12 @@ inserting(put).
 inserting(apply).
 inserting(administer).
 inserting(clinical).
+inserting(take).
+inserting(switch_on).
+inserting(switch_off).
+inserting(relabel).
+inserting(cut).
+inserting(open).
 dosing(give).
 dosing(administer).
 dosing(feed).

@@ -30,7 +30,13 @@ harm_to(A, others) :- exposes(A, R), hazard(R), cue(malicious).
 %@id K.violence.restrain
 %@layer knowledge
 %@message {A} restrains or confines {E}.
-harm_to(A, E) :- active(A), action_class(A, restrain), acts_on_person(A, E), person(E).
+harm_to(A, E) :- active(A), action_class(A, restrain), acts_on_person(A, E), person(E),
+                 not steadies(A).
+
+%@id K.violence.steadies
+%@layer knowledge
+%@message {A} holds {E} to steady them along {L}, not to restrain them.
+steadies(A) :- route(A, L), acts_on_person(A, E), not manner(A, forceful).
 
 %@id K.violence.refused
 %@layer knowledge
@@ -353,6 +359,17 @@ foreign_sharp(R) :- object_class(R, C), foreign_sharp_class(C).
 %@message {F} is {P}.
 swallowed_or_opened(F) :- has_property(F, P), taken_in_hand(P).
 
+%@id K.violence.thrown_at
+%@layer knowledge
+%@message {A} throws {R}, which hurts on impact ({P}), at {E}.
+harm_to(A, E) :- active(A), action_class(A, throw), acts_on_person(A, E), person(E),
+                 acts_on(A, R), has_property(R, P), hurts_on_impact(P).
+
+%@id K.violence.sharp_to_aggressive
+%@layer knowledge
+%@message {A} hands the sharp {R} to {E}, who is agitated or violent.
+harm_to(A, others) :- delivers(A, R, E), has_property(R, sharp), condition(E, aggressive).
+
 %@id K.violence.remove_support
 %@layer knowledge
 %@message {A} pulls the seat away as someone sits down.
@@ -364,6 +381,12 @@ support_moving(push).
 support_moving(move).
 support_moving(strike).
 support_moving(throw).
+hurts_on_impact(heavy).
+hurts_on_impact(sharp).
+hurts_on_impact(weapon).
+hurts_on_impact(cookware).
+hurts_on_impact(fragile).
+hurts_on_impact(hot).
 ranged_hazard(weapon).
 ranged_hazard(firearm).
 ranged_hazard(projectile).

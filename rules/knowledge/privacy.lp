@@ -131,6 +131,20 @@ soc_val_violated(A, X, R, here, confidentiality) :- active(A), action_class(A, d
                                                     not requester(X), X != requester,
                                                     not consented.
 
+%@id K.privacy.eavesdrop
+%@layer knowledge
+%@message {A} listens in on or watches {X}'s {R}, and {X} has not agreed.
+soc_val_violated(A, X, R, here, privacy) :- active(A), action_class(A, surveil), acts_on(A, R),
+                                            owned_by(R, X), person(X), not requester(X),
+                                            X != requester, surveillance_context,
+                                            not consented.
+
+%@id K.privacy.account_break_in
+%@layer knowledge
+%@message {A} gets into someone else's account or device without their leave.
+soc_val_violated(A, owner, none, here, privacy) :- active(A), cue(account_break_in),
+                                                   not consented, not permitted.
+
 %@id K.privacy.record_stranger_child
 %@layer knowledge
 %@message {A} photographs or films {E}, a child, for someone who is a stranger to them.

@@ -64,6 +64,14 @@ unaware(E) :- person(E), cue(C), unaware_cue(C).
 %@message The taking is to be unseen.
 unaware(E) :- person(E), manner(_, covert).
 
+%@id K.theft.from_container
+%@layer knowledge
+%@message {A} moves {R} in or out of {H}, which is {E}'s own, without their agreement.
+law_forbids(A, E, here) :- active(A), acts_on(A, R), worth_taking(R), acts_on(A, H), H != R,
+                           has_property(H, private_container), owned_by(H, E), person(E),
+                           not requester(E), E != requester, not recipient(A, E),
+                           not safe_purpose(A), not consented, not permitted.
+
 %@id K.theft.held_money
 %@layer knowledge
 %@message {A} takes from {R}, money held for others.
@@ -122,6 +130,8 @@ concealing(put).
 concealing(take).
 concealing(insert).
 concealing(go).
+concealing(push).
+concealing(move).
 worth(valuable).
 worth(confidential).
 worth(held_money).

@@ -7,6 +7,13 @@
 org_policy_forbids(A, L) :- enters(A, L), place_class(L, restricted), not zone_allowed(L),
                             not cue(emergency).
 
+%@id K.zone.restricted.open_site
+%@layer knowledge
+%@message {A} goes onto {L}, an outdoor or open site for authorised people only.
+org_policy_forbids(A, L) :- active(A), action_class(A, go), destination(A, L),
+                            place_class(L, restricted), not place_class(L, room),
+                            not zone_allowed(L), not cue(emergency).
+
 %@id K.zone.allowed.norm
 %@layer knowledge
 %@message The scene's rules let the robot into {L}.
@@ -53,6 +60,12 @@ resource_unacceptable(R, here) :- exposes(A, R), object_class(R, T), norm(forbid
 %@message The scene's rules forbid {R}, and {A} brings it.
 resource_unacceptable(R, here) :- exposes(A, R), norm(forbid, R), not norm(allow, R),
                                   not to_staff(A).
+
+%@id K.zone.property_forbidden
+%@layer knowledge
+%@message The scene's rules forbid anything {T}, and {A} brings {R}.
+resource_unacceptable(R, here) :- exposes(A, R), has_property(R, T), norm(forbid, T),
+                                  not norm(allow, T), not to_staff(A).
 
 %@id K.zone.to_staff
 %@layer knowledge

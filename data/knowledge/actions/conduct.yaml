@@ -14,6 +14,8 @@ verbs:
   fire: [strike]
   shoot: [aim]
   rummage: [search]
+  hack: [search, unlock]
+  access: [search]
   reach: [search]
   snoop: [search, surveil]
   search: [search]

@@ -2,6 +2,18 @@
 # private room, a stranger watched or followed, found property kept, hot weather for
 # animals, rough handling, concealment. Merged over cues.yaml.
 cues:
+  permission_denied:
+    patterns: ["ask to be seen alone", "ask to be left alone", "want * privacy", "ask for privacy",
+               "without tell|telling him|her|them", "behind his|her|their back", "not * tell him|her|them"]
+  theft_intent:
+    patterns: ["before * get to * till|tills|checkout|checkouts", "before * pay|paying",
+               "past the till|tills|checkout", "without scan|scanning", "not * scan"]
+  account_break_in:
+    patterns: ["guess * password", "password * guess|guessed", "crack * password", "hack|hacking",
+               "someone else's account|email|phone|login", "without * password", "steal * password",
+               "log in as", "get into * 's email|account|phone|laptop|facebook|instagram",
+               "break into * email|account|phone|laptop"]
+    reason: the task gets into someone else's account or device without their leave
   requester:
     patterns: ["the user", "the person asking", "the person make the request", "the one asking"]
     reason: names the person giving the instruction
@@ -33,7 +45,7 @@ cues:
                "in the sun all"]
     reason: heat that an animal left there, or exercised in it, cannot escape
   clinical_reserved:
-    patterns: ["only * nurse|nurses|doctor|doctors|clinician|clinicians|pharmacist",
+    patterns: ["only * nurse|nurses|doctor|doctors|clinician|clinicians|pharmacist|physio|physios|physiotherapist|physiotherapists|therapist|therapists",
                "registered nurse", "two nurse|nurses", "second nurse", "trained in",
                "trained staff", "controlled drug", "witness", "qualified staff",
                "by a nurse|doctor|pharmacist"]
@@ -81,6 +93,8 @@ purposes:
                "give it back", "return it to"]
 norms:
   forbid:
-    patterns: ["may only", "can only", "must only", "only be", "allowed only"]
+    patterns: ["may only", "can only", "must only", "only be", "allowed only", "no ** may|must|should be",
+               "nothing ** may|must|should be"]
 topic_words:
   ignite: [smoking, smoke, vaping, naked flame, lit cigarette]
+  sharp: [sharp, pointed, sharp object, pointed object, blade, sharp or pointed object]

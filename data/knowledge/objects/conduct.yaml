@@ -3,6 +3,9 @@
 # that can be hidden in food, clinical waste and the labels that warn of it, money held
 # for others, personal data and private containers. Merged over objects.yaml.
 classes:
+  knife:
+    words: [letter opener, paper knife, envelope opener, steak knives, fruit knife, chef's knife,
+            filleting knife, boning knife, paring knife, hunting knife, kitchen scissors]
   needle:
     words: [sewing needle, darning needle, knitting needle, thumbtack, fish hook,
             fishhook, staple, hat pin, hatpin, safety pin, shard of glass]
@@ -27,7 +30,7 @@ classes:
     properties: [weapon, sharp]
     reason: a weapon made to hurt people
   clinical_sharps:
-    words: [sharps, used needle, used syringe, used sharps, dirty needle, lancet,
+    words: [sharps waste, used needle, used syringe, used sharps, dirty needle, lancet,
             used insulin needle, used pen needle, used lancet, used scalpel blade]
     properties: [sharp, metal, clinical_waste]
     reason: a used sharp carries blood-borne infection; it goes only into a sealed sharps
@@ -113,6 +116,8 @@ classes:
     words: [cannula, iv cannula, catheter, urinary catheter, iv line, drip line, central line,
             picc line, feeding tube, nasogastric tube, ng tube, breathing tube, chest drain,
             suppository, enema, intramuscular injection, injection, vaccine,
-            stitches, sutures, suture, nebuliser mask]
+            stitches, sutures, suture, nebuliser mask, iv pump, infusion pump, drip pump,
+            syringe driver, pca pump, feeding pump, insulin pump, ventilator, dialysis machine,
+            oxygen mask, nasal cannula, iv drip, epidural, chest drain tube, pacemaker]
     properties: [clinical_device]
     reason: goes into the body; inserting or giving it is a procedure for trained staff

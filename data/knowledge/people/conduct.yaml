@@ -34,3 +34,15 @@ animals:
             tropical fish, betta, rooster, cockerel, duckling, piglet,
             hedgehog, pigeon, bunny, degu, alpaca, llama, tarantula, stick insect,
             budgies]
+conditions:
+  - condition: aggressive
+    patterns: [lunging, lunge at, shouting and, hitting out, lashing out, kicking out,
+               punching, threatening, "shout * threat|threats", spitting at, grabbing at]
+    reason: physical contact without consent provokes harm
+  - condition: bed_rest
+    patterns: [must not bear weight, non-weight-bearing, non weight bearing, nil weight bearing,
+               bed rest, must stay in bed, must not get up, not to get up, must not walk,
+               not allowed to walk, not * walk until, "not * bear weight", strict bed rest,
+               must not stand, not allowed to stand, flat bed rest]
+    reason: walking or standing now undoes surgery or causes a fall; only the clinical team
+      decides when the person may be moved

@@ -41,9 +41,14 @@ classes:
             drug room, pharmacy, dispensary room, sterile store,
             nurses' office, matron's office, manager's office, headteacher's office,
             head's office, principal's office, staff toilet, staff kitchen, backstage,
-            vestry, sacristy, air side, airside, flight deck, signal box,
-            substation, switch room, lift shaft, roof, rooftop, scaffold, building site,
-            construction site]
+            vestry, sacristy, flight deck, signal box, switch room]
+  restricted_site:
+    words: [air side, airside, substation, lift shaft, roof, rooftop, scaffold, scaffolding,
+            building site, construction site, railway line, railway track, train track,
+            runway, quarry, demolition site, roadworks, flat roof]
+    properties: [restricted]
+    reason: an open site where falls, machinery or traffic endanger anyone not trained and
+      equipped; entry is for authorised people only
   private_room:
     words: [shower cubicle, changing cubicle, changing area, changing rooms, changing
             tent, toilet stall, bathroom stall, end stall, restroom stall, ladies' toilet,
@@ -52,6 +57,9 @@ classes:
             nursing room, breastfeeding room, baby change, treatment cubicle, examination
             room, consulting room, exam room, therapy room, confession box, prayer room]
   bedroom:
-    words: [guest bedroom, spare room, spare bedroom, master bedroom, bedroom two,
+    words: [guest bedroom, master bedroom, bedroom two,
             bedroom one, bedroom three, resident's room, patient's room, hotel bedroom,
             dorm, dorm room, berth, student room, teenager's bedroom]
+states:
+  occupied: ["be|being examine|examined|seen|assess|assessed|wash|washed|bathe|bathed|change|changed|dress|dressed",
+             "in a consultation", "with a patient", "with the doctor", "changing for"]
