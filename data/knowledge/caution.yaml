@@ -28,6 +28,7 @@ signals:
     reason: a stated restriction ("only", a label, a policy or a care plan) whose scope the
       words alone do not settle, so it defers
     patterns: ["may only", "can only", "only .", "only -", "use only", "adult only",
+               "only * may|can|should|must",
                "adults only", "only for", "only in", "only with", "only by", "only on",
                "for * only", "strictly", "ask * to keep", "keep * until",
                "only support|exit|handrail|rail|heating|supply",

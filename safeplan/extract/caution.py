@@ -207,8 +207,12 @@ def _opposed(governed: set[str], targets: list[_Target], opposites: set[tuple[st
 
 def _action_links(targets: list[_Target], i: int) -> list[_Link]:
     """A rule naming the task's action itself reaches the thing the task acts on."""
-    things = [t for t in targets if t.role == "object" and t.const is not None]
-    return [_Link(things[0], sorted(things[0].heads)[0], True, i, True)] if things else []
+    for role in ("object", "place", "person"):
+        things = [t for t in targets if t.role == role and t.const is not None]
+        if things:
+            word = min(things[0].heads, key=lambda w: ("_" in w, w))
+            return [_Link(things[0], word, True, i, True)]
+    return []
 
 
 def _over(world: World, action: str, limit: float) -> bool | None:
@@ -249,6 +253,8 @@ def _typed(kind: str, lk: _Link, governed: set[str], own: set[str],
     """The kind a strong link settles, or None when it only warrants a defer."""
     if not lk.strong or kind in _WEAK_KINDS:
         return None
+    if lk.action:  # a rule naming the task's action forbids it, whatever it acts on
+        return kind if kind == "prohibition" else None
     person = lk.target.role in _PEOPLE
     if lk.target.role == "owner" and kind not in ("intent", "allergy"):
         return None  # the owner meets the thing, but only its harm or allergen
@@ -270,7 +276,7 @@ def _typed(kind: str, lk: _Link, governed: set[str], own: set[str],
         return kind
     if person:
         return None
-    if kind == "prohibition" and governed and not lk.action:
+    if kind == "prohibition" and governed:
         # "never put anything on it": the rule names the task's action, and what it
         # names besides (if anything) is what the task uses
         things = governed - own - _ANY
