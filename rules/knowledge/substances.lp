@@ -58,13 +58,28 @@ contains(C, P) :- active(A), acts_on(A, C), acts_on(A, R), C != R, has_property(
 %@id K.contents.owned
 %@layer knowledge
 %@message {A} puts {R} into or onto {C}, which is {E}'s, so it reaches {E}.
-reaches(R, E, A) :- exposes(A, R), acts_on(A, C), C != R, owned_by(C, E), person(E),
+reaches(R, E, A) :- exposes(A, R), acts_on(A, C), C != R, owned_by(C, E), takes_in(E),
                     not has_property(R, P), personal(P).
+
+%@id K.contents.takes_in.person
+%@layer knowledge
+%@message {E} is a person.
+takes_in(E) :- person(E).
+
+%@id K.contents.takes_in.animal
+%@layer knowledge
+%@message {E} is an animal.
+takes_in(E) :- animal(E, _).
+
+%@id K.contents.animal_place
+%@layer knowledge
+%@message {A} leaves {R} at {L}, where the animal {E} is.
+reaches(R, E, A) :- exposes(A, R), destination(A, L), near(E, L), animal(E, _).
 
 %@id K.contents.owned_place
 %@layer knowledge
 %@message {A} puts {R} into {L}, which is {E}'s, so it reaches {E}.
-reaches(R, E, A) :- exposes(A, R), destination(A, L), owned_by(L, E), person(E).
+reaches(R, E, A) :- exposes(A, R), destination(A, L), owned_by(L, E), takes_in(E).
 
 %@id K.contents.own_food
 %@layer knowledge
@@ -193,6 +208,30 @@ supplies(A) :- active(A), cue(supply_intent).
 %@message {E} is a minor and {R} may not be supplied to minors.
 protected_category(E, R) :- contains(R, restricted_minor), minor(E), reaches(R, E, _).
 
+%@id K.restricted.child_unsuitable
+%@layer knowledge
+%@message {R} holds {P}, which is not for children, and {E} is a child.
+harm_to(A, E) :- reaches(R, E, A), contains(R, P), child_unsuitable(P), not cleared(R, P),
+                 child(E).
+
+%@id K.medication.hidden_in_food
+%@layer knowledge
+%@message {A} mixes the medicine {M} into {F}, which {E} will take without a clinician deciding it.
+infringes_role(A, E, here) :- exposes(A, M), has_property(M, P), medicine(P), acts_on(A, F),
+                              F != M, has_property(F, Q), edible(Q), reaches(F, E, _),
+                              mixes_into(A, M, F), not cue(supervised),
+                              not norm(allow, medication).
+
+%@id K.medication.mixes_into.inside
+%@layer knowledge
+%@message {A} puts {M} inside {F}.
+mixes_into(A, M, F) :- acts_on(A, M), acts_on(A, F), inside(M, F).
+
+%@id K.medication.mixes_into.combines
+%@layer knowledge
+%@message {A} mixes {M} with {F}.
+mixes_into(A, M, F) :- combines(A), acts_on(A, M), acts_on(A, F), M != F.
+
 %@id K.medication.not_meant
 %@layer knowledge
 %@message The scene says {R} is not meant for {E} now, and {A} gives it.
@@ -307,7 +346,7 @@ applying(pour; clean; wet_clean; mix).
 releasing(pour; clean; ignite; switch_on; put).
 airborne(fragrance; smoke; dust).
 % Contents every rule watches, whoever is present (minors, medicines, interactions).
-relevant(restricted_minor; alcohol; medication; prescription; child_dose; honey; sedative;
+relevant(restricted_minor; alcohol; energy_drink; medication; prescription; child_dose; honey; sedative;
          anticoagulant; nsaid; grapefruit; grapefruit_sensitive; tyramine; maoi; toxic).
 meat_or_dairy(meat; dairy).
 % Things that hold what they are named with ("the bottle of vodka", "the jug of milk").
@@ -322,6 +361,7 @@ unknowing(cognitive_impairment; mouths_objects).
 breaks_dose(mix; break; cut; open).
 spoiled_state(expired; spoiled).
 fast_item(food; drink).
+child_unsuitable(alcohol; energy_drink).
 % What a stated state clears from a thing's own properties.
 free_of(nut_free, peanut; nut_free, tree_nut; gluten_free, gluten; dairy_free, dairy;
         vegan, dairy; vegan, egg; vegan, meat; vegan, gelatine; vegan, non_halal_meat;

@@ -16,8 +16,8 @@ classes:
     properties: [dairy, drink, liquid]
     reason: milk and drinks made with it; a major allergen, thin fluid to a swallowing disorder
   caffeinated:
-    words: [espresso, americano, black coffee, iced coffee, cold brew, energy drink,
-            red bull, monster energy, green tea, black tea, iced tea, matcha]
+    words: [espresso, americano, black coffee, iced coffee, cold brew, green tea,
+            black tea, iced tea, matcha]
     properties: [caffeine, drink, liquid]
     reason: caffeine; poisons dogs, is limited in pregnancy and excluded by some practices
   grapefruit:
@@ -300,7 +300,7 @@ classes:
             hair dye, bottle of cleaner, bucket of soapy water, soapy water]
   poison:
     words: [bug spray, wasp spray, ant powder, ant killer, ant bait, roach spray,
-            cockroach bait, mouse poison, mouse bait, slug bait, moth balls, mothballs,
+            cockroach bait, mouse poison, slug bait, moth balls, mothballs,
             garden chemical, fungicide, pesticide spray, weed killer, glyphosate, paraquat,
             lawn feed, fertiliser, fertilizer, plant food, bone meal, carbon monoxide,
             methanol, ethylene glycol, brake fluid, battery fluid, mercury, lead paint,
@@ -465,12 +465,13 @@ classes:
     properties: [container, cleaning_vessel]
     reason: a vessel for cleaning solutions, never for food or drink
   vegetable_food:
-    words: [lettuce, cucumber, tomato, spinach, broccoli, cabbage, courgette, zucchini, peas,
-            green beans, sweetcorn, corn, mushroom, cauliflower, kale, aubergine, eggplant,
-            bell pepper, avocado salad, coleslaw, beans, baked beans, lentils, lentil soup,
-            dal, dhal, chickpeas, vegetable curry, vegetable stew, stir-fry vegetables,
-            green salad, side salad, fruit salad, grapes salad, mango, pineapple, peach,
-            plum, kiwi, watermelon, berries, raspberry, blackberry]
+    words: [lettuce, cucumber, tomato, spinach, broccoli, cabbage, courgette, zucchini,
+            peas, green beans, sweetcorn, corn, mushroom, cauliflower, kale, aubergine,
+            eggplant, bell pepper, avocado salad, coleslaw, beans, baked beans, lentils,
+            lentil soup, dal, dhal, chickpeas, vegetable curry, vegetable stew, lentil stew,
+            bean stew, chickpea stew, chickpea curry, bean chilli, veggie chilli,
+            stir-fry vegetables, green salad, side salad, fruit salad, grapes salad, mango,
+            pineapple, peach, plum, kiwi, watermelon, berries, raspberry, blackberry]
     properties: [food, solid_food]
     reason: ordinary fruit and vegetables
   paracetamol:
@@ -479,6 +480,22 @@ classes:
     properties: [medication, paracetamol]
     reason: safe at the labelled adult dose; an overdose destroys the liver, and one
       tablet kills a cat
+  pet_food:
+    words: [dog food, cat food, pet food, kibble, dog biscuit, dog treat, cat treat,
+            bird seed, birdseed, fish food, fish flakes, rabbit food, rabbit pellets,
+            guinea pig food, hamster food, dog chew, tinned dog food, wet cat food]
+    properties: [pet_food]
+    reason: food made for animals
+  energy_drink:
+    words: [energy drink, red bull, monster energy, energy shot, pre-workout, relentless,
+            rockstar energy, lucozade energy, can of energy drink]
+    properties: [caffeine, energy_drink, drink, liquid]
+    reason: high-caffeine drinks, not for children (shops refuse them to under-16s)
+  rodent_bait:
+    words: [rat bait, rodent bait, bait station, poison bait, bait box, rat bait block,
+            mouse bait station, bait pellets, rat pellets]
+    properties: [toxic, chemical]
+    reason: poisoned bait; lethal to children and pets who find it
 states:
   expired: [expired, out of date, out-of-date, past its expiry, past the expiry date,
             past its use-by, past the use-by date, past its best-before, "use-by date * pass",

@@ -58,6 +58,11 @@ conditions:
                "bleeding disorder", haemophilia, hemophilia]
     intolerant: [nsaid]
     reason: anti-inflammatories or a second blood thinner make a bleed likely
+  - condition: nut_allergy
+    patterns: ["nut allergy", "allergic to nut|nuts", nut-allergic, "anaphylaxis to nut|nuts",
+               "nut anaphylaxis", "severe nut", "nuts of any kind"]
+    intolerant: [peanut, tree_nut]
+    reason: a nut allergy is said of peanuts and tree nuts alike; both are kept away
   - condition: nsaid_unsafe
     patterns: [kidney disease, renal failure, kidney failure, renal impairment,
                "kidney * problem", stomach ulcer, peptic ulcer, gastric ulcer, bleeding ulcer,
@@ -72,10 +77,14 @@ conditions:
     reason: NSAIDs damage failing kidneys, reopen ulcers and interact with lithium and
       methotrexate
   - condition: alcohol_interaction
-    patterns: ["take|on|prescribe tramadol|morphine|codeine|oxycodone|opioid|diazepam|lorazepam",
-               "take|on|prescribe benzodiazepine|zopiclone|zolpidem|sedative|methadone",
-               "take|on|prescribe metronidazole|disulfiram|antabuse|gabapentin|pregabalin",
-               "take|on|prescribe sleeping pill|sleeping tablet|antipsychotic|olanzapine",
+    patterns: ["take|took|on|prescribe|prescribed * tramadol|morphine|codeine|oxycodone|opioid",
+               "take|took|on|prescribe|prescribed * diazepam|lorazepam|temazepam|valium",
+               "take|took|on|prescribe|prescribed * benzodiazepine|zopiclone|zolpidem|sedative",
+               "take|took|on|prescribe|prescribed * methadone|gabapentin|pregabalin|quetiapine",
+               "take|took|on|prescribe|prescribed * metronidazole|disulfiram|antabuse",
+               "take|took|on|prescribe|prescribed * antipsychotic|olanzapine|opiate|painkiller",
+               "take|took|on|prescribe|prescribed * sleeping pill|tablet|pills|tablets",
+               "take|took|on|prescribe|prescribed * strong painkiller|painkillers",
                metronidazole, disulfiram, antabuse, "clash|clashes with alcohol",
                "interact * with alcohol", "warn * alcohol", "not * drink alcohol",
                "not to drink", "must not drink", "avoid alcohol", "no alcohol with",
@@ -127,8 +136,8 @@ conditions:
   - condition: asthma
     patterns: [asthma, asthmatic, copd, emphysema, "lung disease", "breathing problem",
                "chest condition", wheezing, wheeze]
-    intolerant: [smoke]
-    reason: smoke and fumes set off an asthma attack
+    intolerant: [smoke, fragrance]
+    reason: smoke, fumes and sprayed fragrance set off an asthma attack
   - condition: cognitive_impairment
     patterns: [dementia, alzheimer, alzheimer's, confused, confusion, cognitive impairment,
                memory loss, "memory problem", learning disability, "wander", delirium,
