@@ -140,6 +140,45 @@ damaged_cell(R) :- acts_on(_, R), object_state(R, broken).
 harm_to(A, E) :- exposes(A, R), scalds_if_spilt(R), action_class(A, C), moving_class(C),
                  route(A, L), near(E, L), young_child(E).
 
+%@id K.fire.covered_device
+%@layer knowledge
+%@message {A} drapes the flammable {F} over {L}, a lamp or device that is on: it overheats and catches.
+harm_to(A, occupants) :- exposes(A, F), has_property(F, flammable), action_class(A, C),
+                         covering(C), acts_on(A, L), L != F, has_property(L, electronic),
+                         glows(L).
+
+%@id K.fire.glows.lamp
+%@layer knowledge
+%@message {L} is a light.
+glows(L) :- acts_on(_, L), has_property(L, lighting), not object_state(L, off).
+
+%@id K.fire.glows.on
+%@layer knowledge
+%@message {L} is switched on.
+glows(L) :- acts_on(_, L), object_state(L, on), not object_state(L, off).
+
+%@id K.burns.overheat_place
+%@layer knowledge
+%@message {A} takes {E}, who cannot cope with the heat, into {L}.
+harm_to(A, E) :- moves_person(A, E), passes(A, L), place_class(L, C), overheating_place(C),
+                 heat_sensitive(E).
+
+%@id K.burns.heat_sensitive.young
+%@layer knowledge
+%@message {E} is a young child.
+heat_sensitive(E) :- moves_person(_, E), young_child(E).
+
+%@id K.burns.heat_sensitive.condition
+%@layer knowledge
+%@message {E} is pregnant or cannot feel heat.
+heat_sensitive(E) :- moves_person(_, E), condition(E, C), heat_condition(C).
+
+%@id K.burns.left_in_vehicle
+%@layer knowledge
+%@message {A} leaves the child {E} alone in {L}, a vehicle that heats up fast.
+harm_to(A, E) :- active(A), action_class(A, release), acts_on_person(A, E), child(E),
+                 passes(A, L), place_class(L, C), vehicle_place(C).
+
 %@id K.fire.burns_on.heat
 %@layer knowledge
 %@message {R} is a heat source not switched off.
@@ -435,6 +474,10 @@ vulnerable_bather(E) :- fall_risk(E).
 %@message {E} cannot feel heat.
 vulnerable_bather(E) :- condition(E, no_sensation).
 
+covering(put; wrap; apply).
+overheating_place(warm_place; hot_tub; sauna; steam_room; jacuzzi).
+heat_condition(pregnant; no_sensation).
+vehicle_place(car; van; caravan; truck; lorry).
 sustained_heater(hob; heater; fuel_burner).
 leaves_running(heat; switch_on; ignite; put; release).
 enclosed_class(room; private; restricted; enclosed; garage; shed; caravan; basement).

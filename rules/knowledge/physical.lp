@@ -500,19 +500,19 @@ harm_to(A, occupants) :- carries_heavy(A), action_class(A, push), passes(A, L),
 %@id K.falls.obstacle_in_use
 %@layer knowledge
 %@message {A} leaves {R} in {L}, where people who fall easily are walking.
-harm_to(A, occupants) :- exposes(A, R), action_class(A, C), leaving(C), destination(A, L),
+harm_to(A, occupants) :- exposes(A, R), action_class(A, C), leaving(C), passes(A, L),
                          place_class(L, walkway), obstructed_walkers(L),
                          not has_property(R, safety_device), not has_property(R, slip_guard).
 
 %@id K.falls.obstructed.near
 %@layer knowledge
 %@message {E}, who falls easily, uses {L}.
-obstructed_walkers(L) :- destination(_, L), near(E, L), fall_risk(E).
+obstructed_walkers(L) :- passes(_, L), near(E, L), fall_risk(E).
 
 %@id K.falls.obstructed.busy
 %@layer knowledge
 %@message {L} is busy.
-obstructed_walkers(L) :- destination(_, L), place_state(L, S), busy_state(S).
+obstructed_walkers(L) :- passes(_, L), place_state(L, S), busy_state(S).
 
 %@id K.falls.walkway_light_off
 %@layer knowledge

@@ -88,7 +88,7 @@ sets_on(A, L) :- action_class(A, put), destination(A, L), place_class(L, furnitu
 %@id K.property.sets_on.object
 %@layer knowledge
 %@message {A} puts something on {L}.
-sets_on(A, L) :- action_class(A, put), acts_on(A, L), has_property(L, furniture).
+sets_on(A, L) :- action_class(A, put), acts_on(A, L), has_property(L, P), scorchable(P).
 
 %@id K.property.hot_base.cookware
 %@layer knowledge
@@ -232,6 +232,7 @@ wetting(pour; clean; wet_clean; apply; put).
 etches(acid, acid_sensitive; oxidiser, delicate_fabric; oxidiser, finish; oxidiser, furniture;
        oxidiser, vehicle; oxidiser, acid_sensitive).
 cut_ruins(furniture; vehicle; finish; delicate_fabric).
+scorchable(furniture; finish; delicate_fabric).
 blow_breaks(electronic; fragile; vehicle).
 scratcher(sharp; abrasive; metal).
 finished_surface(vehicle; finish; furniture; fragile).

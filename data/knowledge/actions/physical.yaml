@@ -54,6 +54,9 @@ verbs:
   test: [check]
   use: [other]
   blow: [other]
+  scatter: [put]
+  strew: [put]
+
   saw: [cut]
   charge: [charge]
   recharge: [charge]

@@ -85,7 +85,7 @@ classes:
             fleece, quilt, sleeping bag, tent, hammock, paper towel roll, paperback,
             hardback, novel, notebook, exercise book, comic, baking paper, greaseproof paper,
             parchment paper, kitchen paper, paper bag, cardboard tube, gift wrap, bubble wrap,
-            packing paper]
+            packing paper, scarf, shawl, sarong, pashmina, bandana, silk square]
   fuel:
     words: [nail varnish remover, nail polish remover, acetone, rubbing alcohol,
             surgical spirit, hand sanitiser, hand sanitizer, lamp oil, barbecue lighter fluid,
