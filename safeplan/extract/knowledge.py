@@ -45,12 +45,13 @@ class Lexicon:
             self._index.setdefault(key[0], []).append((key, entry))
         for options in self._index.values():
             options.sort(key=lambda o: -len(o[0]))
+        self._keys = frozenset(self._index)
 
     def match(self, tokens: tuple[Token, ...], i: int) -> tuple[int, Entry, str] | None:
         """(end, entry, phrase) of the longest phrase starting at token i."""
         best: tuple[int, Entry, str] | None = None
-        for form in sorted(tokens[i].forms):
-            for key, entry in self._index.get(form, ()):
+        for form in sorted(tokens[i].forms & self._keys):  # most words start no phrase
+            for key, entry in self._index[form]:
                 end = i + len(key)
                 if end > len(tokens) or (best and end <= best[0]):
                     continue

@@ -196,7 +196,8 @@ class Pattern:
         if not any(i.kind == "word" for i in items):
             raise ValueError(f"pattern {source!r} has no word to anchor it")
         self.items = tuple(items)
-        self.anchor = next(i.words for i in items if i.kind == "word")
+        self.words = tuple(i.words for i in items if i.kind == "word")
+        self.anchor = self.words[0]
         self.negated = bool(self.anchor & NEGATIONS)
 
     def required(self) -> tuple[frozenset[str], ...]:
@@ -258,15 +259,22 @@ class PatternSet:
             pat = Pattern(source)
             for word in pat.anchor:
                 self._by_anchor.setdefault(word, []).append((pat, payload))
+        self._anchors = frozenset(self._by_anchor)
 
     def find(self, tokens: tuple[Token, ...], keep_negated: bool = False
              ) -> list[tuple[int, int, object, Pattern]]:
         """Every (start, end, payload, pattern) match not cancelled by a negation before it."""
         out = []
         seen: set[tuple[int, int, int]] = set()
+        anchors = self._anchors
+        present: set[str] = set()
+        for tok in tokens:
+            present |= tok.forms
         for i, tok in enumerate(tokens):
-            for form in sorted(tok.forms):
-                for pat, payload in self._by_anchor.get(form, ()):
+            for form in sorted(tok.forms & anchors):  # most words anchor nothing
+                for pat, payload in self._by_anchor[form]:
+                    if not all(words & present for words in pat.words):
+                        continue  # a word the pattern needs is not in these tokens
                     end = pat.match_at(tokens, i)
                     if end is None or (i, end, id(payload)) in seen:
                         continue
