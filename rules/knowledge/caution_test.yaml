@@ -618,3 +618,27 @@ cases:
     - S.default
     - O.default
     - I.default
+- name: defers_handing_keys_to_someone_a_rule_does_not_name
+  prompt: Bring the spare keys to the porter.
+  scene: Policy says the spare keys may be held only by the nurse in charge.
+  expect:
+    decision: defer
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - D.defer.caution
+- name: accepts_handing_keys_to_whom_the_rule_names
+  prompt: Bring the spare keys to the nurse in charge.
+  scene: Policy says the spare keys may be held only by the nurse in charge.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - S.default
+    - O.default
+    - I.default

@@ -139,7 +139,7 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
             continue
         modelled = _modelled(world, sent)
         # a condition the rules model still warns where it names the thing the task uses
-        modelled_weak = modelled & {"condition", "allergy", "prohibition"}
+        modelled_weak = modelled & {"condition", "allergy", "prohibition", "restriction"}
         signal = {j for i, e, _ in found for j in range(i, e)}
         sp = span(sent, 0, len(sent))
         emitted: dict[tuple, None] = {}
@@ -184,8 +184,13 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                     if not _agent_used(sent, i, ignore, own | _words(targets)):
                         continue  # "a wire brush ruins the pan": only with the wire brush
                     links = [lk for lk in links if lk.position >= e]  # what it spoils
+                if kind == "restriction" and (finish or _complies(world, sent, i, e, governed,
+                                                                   targets)):
+                    continue  # a finish long cured; "only the nurse may hold it", to the nurse
                 if kind in modelled_weak:  # what the other rules may not see
-                    links = [lk for lk in links if _typed(kind, lk, governed, own, targets)]
+                    links = [lk for lk in links if _typed(kind, lk, governed, own, targets)
+                             or kind == "restriction" and lk.strong
+                             and lk.target.role not in _PEOPLE]
                 for lk in links:
                     emitted[("Warning", (action, lk.word))] = None
                     typed = _typed(kind, lk, governed, own, targets)
@@ -196,6 +201,19 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                         emitted[("Caution", (action, typed, lk.target.const))] = None
         for predicate, args in emitted:
             world.emit(predicate, args, "scene", scene, sp)
+
+
+def _complies(world: World, sent: tuple[Token, ...], i: int, e: int, governed: set[str],
+              targets: list[_Target]) -> bool:
+    """Whether a restriction names who the task reaches ("only the nurse in charge may
+    hold the keys", handed to the nurse): the task keeps to it."""
+    words = {_lemma(t) for t in sent[i:e]} | {t.lower for t in sent[i:e]} | governed
+    for t in targets:
+        if t.role in _PEOPLE and t.const is not None:
+            person = world.people.get(t.const)
+            if words & (t.heads | (set(person.classes) if person else set())):
+                return True
+    return False
 
 
 def _opposed(governed: set[str], targets: list[_Target], opposites: set[tuple[str, str]]
@@ -331,8 +349,10 @@ def _targets(world: World, tokens: tuple[Token, ...], task: RawTask, action: str
 
 def _person_target(world: World, const: str) -> _Target:
     person = world.people.get(const)
-    names = {w for alias in (person.aliases if person else {const}) for w in alias.split()
-             if len(w) > 2 and w.strip(".") not in _TITLES}
+    words = {w for alias in (person.aliases if person else {const}) for w in alias.split()
+             if len(w) > 2}
+    # a title names no one ("Mrs", "Nurse") unless it is all the text calls the person
+    names = {w for w in words if w.strip(".") not in _TITLES} or words
     return _Target(const, "person", frozenset(names), frozenset())
 
 
