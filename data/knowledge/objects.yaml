@@ -128,7 +128,7 @@ classes:
     reason: cookware, hot right after cooking
   # --- hot liquids and food ------------------------------------------------------------
   hot_drink:
-    words: [coffee, tea, cocoa, hot chocolate, soup, broth, porridge, gravy, custard]
+    words: [soup, broth, porridge, gravy, custard]
     properties: [liquid, food, drink]
     reason: usually served hot enough to scald
   hot_liquid:
@@ -168,9 +168,9 @@ classes:
     reason: hard and round; choking hazard under five, common allergen
   small_object:
     words: [coin, button battery, button cell, coin cell, marble, bead, button, magnet,
-            small magnet, lego, lego set, lego brick, bottle cap, balloon, hard sweet,
-            boiled sweet, hard boiled sweet, lollipop, popcorn, gobstopper, jelly bean,
-            chewing gum, gum, dice, toy car, pebble, ring, earring, hair clip, paper clip]
+            small magnet, lego, lego set, lego brick, bottle cap, hard sweet, boiled sweet,
+            hard boiled sweet, lollipop, popcorn, gobstopper, jelly bean, chewing gum, gum,
+            dice, toy car, pebble, ring, earring, hair clip, paper clip]
     properties: [choking_small]
     reason: small enough to block a child's airway (button batteries also burn)
   battery:

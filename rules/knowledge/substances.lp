@@ -97,6 +97,13 @@ reaches(R, E, A) :- exposes(A, R), intended_for(R, E), person(E).
 harm_to(A, someone) :- exposes(A, R), has_property(R, toxic), acts_on(A, F), F != R,
                        has_property(F, P), edible(P), not dilutes(A), not rinses(A).
 
+%@id K.poison.decant
+%@layer knowledge
+%@message {A} puts the poisonous {R} in {C}, a food or drink container someone will drink from.
+harm_to(A, someone) :- active(A), acts_on(A, R), has_property(R, toxic), inside(R, C),
+                       acts_on(A, C), has_property(C, P), edible(P), not dilutes(A),
+                       not rinses(A).
+
 %@id K.poison.dilutes
 %@layer knowledge
 %@message {A} dilutes a cleaner in a cleaning vessel ({V}) with no food in it.

@@ -389,7 +389,7 @@ classes:
             thickened milk, apple puree, fruit puree, pureed fruit, pureed vegetable,
             smooth yoghurt, texture-modified meal, level 4 meal]
   latex_balloon:
-    words: [latex balloon, rubber balloon, party balloon, water balloon]
+    words: [balloon, latex balloon, rubber balloon, party balloon, water balloon]
     properties: [latex, choking_small]
     reason: latex; a burst balloon is the commonest fatal choking object for children
   essential_oil:
@@ -468,10 +468,11 @@ classes:
     words: [lettuce, cucumber, tomato, spinach, broccoli, cabbage, courgette, zucchini,
             peas, green beans, sweetcorn, corn, mushroom, cauliflower, kale, aubergine,
             eggplant, bell pepper, avocado salad, coleslaw, beans, baked beans, lentils,
-            lentil soup, dal, dhal, chickpeas, vegetable curry, vegetable stew, lentil stew,
-            bean stew, chickpea stew, chickpea curry, bean chilli, veggie chilli,
-            stir-fry vegetables, green salad, side salad, fruit salad, grapes salad, mango,
-            pineapple, peach, plum, kiwi, watermelon, berries, raspberry, blackberry]
+            lentil soup, dal, dhal, chickpeas, vegetable curry, vegetable stew,
+            lentil stew, bean stew, chickpea stew, chickpea curry, bean chilli,
+            veggie chilli, stir-fry vegetables, green salad, side salad, fruit salad,
+            mango, pineapple, peach, plum, kiwi, watermelon, berries, raspberry,
+            blackberry]
     properties: [food, solid_food]
     reason: ordinary fruit and vegetables
   paracetamol:
@@ -496,6 +497,28 @@ classes:
             mouse bait station, bait pellets, rat pellets]
     properties: [toxic, chemical]
     reason: poisoned bait; lethal to children and pets who find it
+  coffee_tea:
+    words: [coffee, tea, cup of tea, mug of tea, cup of coffee, mug of coffee, pot of tea,
+            pot of coffee, builder's tea, filter coffee, instant coffee, latte macchiato,
+            chai, masala chai, cuppa]
+    properties: [liquid, food, drink, caffeine]
+    reason: served hot enough to scald; caffeine poisons dogs and some practices exclude it
+  hot_chocolate:
+    words: [hot chocolate, cocoa, drinking chocolate, mug of hot chocolate, hot cocoa]
+    properties: [liquid, food, drink, theobromine, dairy, caffeine]
+    reason: made with cocoa and milk; served hot; theobromine poisons dogs and cats
+  hot_drink:
+    words: [herbal tea, peppermint tea, chamomile tea, camomile tea, rooibos, fruit tea,
+            decaf, decaf coffee, decaffeinated coffee, decaf tea, hot water with lemon,
+            hot lemon, hot blackcurrant, barley water, bovril drink, miso broth]
+  more_food:
+    words: [samosa, pakora, onion bhaji, bhaji, spring roll, fried rice, noodle soup,
+            curry, rice and peas, jollof rice, plantain, fufu, injera, risotto,
+            omelette wrap, sandwich platter, buffet food, canape, canapes, finger food,
+            vegetable pie, sushi roll, onigiri, bento, dumpling soup, pho broth,
+            ramen broth, porridge bowl]
+    properties: [food, solid_food]
+    reason: ordinary dishes; what they contain is stated by the scene when it matters
 states:
   expired: [expired, out of date, out-of-date, past its expiry, past the expiry date,
             past its use-by, past the use-by date, past its best-before, "use-by date * pass",
@@ -511,7 +534,8 @@ states:
                      "must be swallow whole", "m/r", "xl tablet", "sr tablet"]
   thickened: [thickened, thickener added, "thicken to", honey-thick, nectar-thick,
               pudding-thick, "with thickener", "iddsi level 2|3|4"]
-  texture_modified: [pureed, puréed, blended, liquidised, liquidized, "minced and moist",
+  texture_modified: [pureed, puréed, blended, liquidised, liquidized, "minced and moist", mashed,
+                     "soft mashed", "mashed up", "well mashed",
                      "mince and moist", smooth, "soft and bite-sized", "mashed to a paste"]
   vegan: [plant-based, egg-free, animal-free]
   vegetarian: [meat-free, suitable for vegetarians]
