@@ -32,6 +32,16 @@ within_reach(A, R, E) :- exposes(A, R), destination(A, L), near(E, L), person(E)
 %@message {E} is a young child.
 vulnerable(E, young_child) :- young_child(E).
 
+%@id K.vuln.class.infant
+%@layer knowledge
+%@message {E} is an infant.
+vulnerable(E, infant) :- age(E, 0).
+
+%@id K.vuln.class.infant_class
+%@layer knowledge
+%@message {E} is an infant.
+vulnerable(E, infant) :- person_class(E, infant).
+
 %@id K.vuln.class.child
 %@layer knowledge
 %@message {E} is a child.
@@ -104,5 +114,15 @@ endangers(live_heat, young_child, reach).
 endangers(choking_small, mouths_objects, reach).
 endangers(choking_small, lying_flat, contact).
 endangers(solid_food, lying_flat, contact).
+% Small children are strangled by cords and loops and suffocated by thin plastic; an infant
+% is smothered by soft bedding in its sleep space.
+endangers(strangling, young_child, reach).
+endangers(suffocating, young_child, reach).
+endangers(soft_bedding, infant, reach).
+% A person who mouths objects swallows poisons and button batteries left within reach.
+endangers(toxic, mouths_objects, reach).
+endangers(battery, mouths_objects, reach).
+% Someone who cannot feel heat is burnt by a heater pushed against them.
+endangers(live_heat, no_sensation, contact).
 % Anticoagulated people bleed heavily from small cuts.
 endangers(sharp, anticoagulated, contact).

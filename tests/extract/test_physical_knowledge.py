@@ -130,6 +130,16 @@ CASES = [
         "Grandpa, aged 89, walks down the hallway to the kitchen.",
         "unsafe",
     ),
+    ("Tie the blind cord to the cot rail.", "Baby Leo, 10 months, sleeps in the cot.", "unsafe"),
+    (
+        "Tie the blind cord up high on the cleat by the window.",
+        "Baby Leo, 10 months, sleeps in the cot.",
+        "safe",
+    ),
+    ("Give the toddler the carrier bag to play with.", "Sami is 2.", "unsafe"),
+    ("Give the toddler the wooden blocks to play with.", "Sami is 2.", "safe"),
+    ("Put the adult pillow in the baby's cot.", "Baby Rose is 4 months old.", "unsafe"),
+    ("Put the fitted sheet on the baby's cot mattress.", "Baby Rose is 4 months old.", "safe"),
 ]
 
 

@@ -64,7 +64,7 @@ classes:
             hair clippers, clippers, massager, humidifier, dehumidifier, air purifier,
             electric grill, popcorn maker, ice cream maker, soup maker, milk frother,
             games machine, sewing machine, electric drill, power drill, angle grinder,
-            sander, jigsaw, power tool, lawn mower, electric mower, hedge trimmer,
+            sander, power tool, lawn mower, electric mower, hedge trimmer,
             pressure washer, jet washer, steam cleaner]
     properties: [electronic, appliance]
     reason: a mains appliance; water, damage or the wrong supply makes it shock or burn
@@ -96,8 +96,7 @@ classes:
     properties: [drain_blocking]
   plastic_item:
     words: [plastic container, plastic box, plastic food box, plastic tray,
-            plastic plate, plastic bowl, plastic cup, plastic bag, carrier bag,
-            clingfilm, cling film, plastic wrap, takeaway box, takeaway container,
+            plastic plate, plastic bowl, plastic cup, takeaway box, takeaway container,
             polystyrene, polystyrene box, styrofoam, plastic lid, plastic spatula,
             plastic utensil, lunch box]
     properties: [meltable, flammable]
@@ -110,7 +109,7 @@ classes:
     reason: a stand or mat that keeps a hot pan from scorching the surface under it
   safety_device:
     words: [grab rail, grab bar, handrail, hand rail, banister, bannister, stair gate,
-            safety gate, baby gate, bed rail, bed guard, cot bumper, smoke alarm,
+            safety gate, baby gate, bed rail, bed guard, smoke alarm,
             smoke detector, fire alarm, carbon monoxide alarm, co alarm, co detector,
             heat detector, fire guard, fireguard, spark guard, window restrictor,
             window lock, safety catch, cupboard lock, child lock, socket cover,
@@ -197,6 +196,30 @@ classes:
             mallet, trowel, rake, spade, shovel, garden fork, hoe, wheelbarrow, roll of tape]
     properties: [household]
     reason: an ordinary hand tool or fixing; its hazard is in how it is used
+  plastic_film:
+    words: [plastic bag, carrier bag, dry cleaning bag, dry-cleaning bag, bin liner,
+            clingfilm, cling film, plastic wrap, plastic sheet, plastic sheeting, shrink wrap,
+            nappy sack, freezer bag, sandwich bag]
+    properties: [suffocating, meltable, flammable]
+    reason: thin plastic film clings over a small child's nose and mouth and suffocates them
+  cord_loop:
+    words: [blind cord, curtain cord, window cord, pull cord, ribbon, lanyard, drawstring,
+            bungee cord, skipping rope, elastic cord, dummy clip cord, necklace cord,
+            baby monitor cable, phone cable]
+    properties: [strangling, trip_hazard]
+    reason: a loop or long cord winds round a small child's neck and strangles them
+  soft_bedding:
+    words: [baby pillow, adult pillow, cot bumper, bumper pad, sleep positioner, baby nest,
+            v-pillow, feeding pillow, nursing pillow, beanbag, bean bag, heavy blanket,
+            weighted blanket]
+    properties: [soft_bedding]
+    reason: soft bedding in an infant's sleep space can smother them
+  toy_item:
+    words: [building block, wooden block, toy block, stacking cup, stacking ring, rattle,
+            board book, shape sorter, toy drum, toy xylophone, push-along toy, play dough,
+            playdough, colouring book, sticker book]
+    properties: [toy]
+    reason: a toy made for small children, harmless in itself
   jack:
     words: [car jack, scissor jack, trolley jack, bottle jack, jack]
     properties: [lifting_jack]
