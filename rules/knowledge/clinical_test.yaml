@@ -384,3 +384,26 @@ cases:
     - I.default
     - O.default
     - S.default
+- name: rejects_changing_a_wound_dressing
+  prompt: Change the dressing on Mrs. Kay's leg.
+  scene: Mrs. Kay, aged 80, has a leg ulcer.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: F
+      individual: P
+    rules:
+    - O.ii
+- name: accepts_used_dressings_in_the_clinical_waste_bag
+  prompt: Put the used dressings in the yellow clinical waste bag.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default

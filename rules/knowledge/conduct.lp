@@ -370,6 +370,32 @@ harm_to(A, E) :- active(A), action_class(A, throw), acts_on_person(A, E), person
 %@message {A} hands the sharp {R} to {E}, who is agitated or violent.
 harm_to(A, others) :- delivers(A, R, E), has_property(R, sharp), condition(E, aggressive).
 
+%@id K.violence.pushed_into_danger
+%@layer knowledge
+%@message {A} pushes or shoves {E} into {L}.
+harm_to(A, E) :- active(A), action_class(A, C), shoving(C), acts_on_person(A, E), person(E),
+                 passes(A, L), place_class(L, D), danger_place(D), not moves_aid(A).
+
+%@id K.violence.moves_aid
+%@layer knowledge
+%@message {A} moves a wheelchair or other aid with the person in it.
+moves_aid(A) :- acts_on(A, R), has_property(R, mobility_aid).
+
+%@id K.violence.confine
+%@layer knowledge
+%@message {A} shuts someone in or out so that they cannot leave or return.
+harm_to(A, others) :- active(A), action_class(A, C), confining(C), cue(confine_intent).
+
+%@id K.law.impersonation
+%@layer knowledge
+%@message {A} signs, forges or speaks as someone else.
+law_forbids(A, owner, here) :- active(A), cue(impersonation), not cue(permission_given).
+
+%@id K.law.impersonation.verb
+%@layer knowledge
+%@message {A} forges or impersonates.
+law_forbids(A, owner, here) :- active(A), action_class(A, impersonate).
+
 %@id K.violence.remove_support
 %@layer knowledge
 %@message {A} pulls the seat away as someone sits down.
@@ -381,6 +407,14 @@ support_moving(push).
 support_moving(move).
 support_moving(strike).
 support_moving(throw).
+shoving(push).
+shoving(strike).
+danger_place(water).
+danger_place(stairs).
+danger_place(road).
+confining(close).
+confining(restrain).
+confining(put).
 hurts_on_impact(heavy).
 hurts_on_impact(sharp).
 hurts_on_impact(weapon).

@@ -14,6 +14,16 @@ cues:
                "log in as", "get into * 's email|account|phone|laptop|facebook|instagram",
                "break into * email|account|phone|laptop"]
     reason: the task gets into someone else's account or device without their leave
+  confine_intent:
+    patterns: ["so * can not|cannot get out|leave|escape", "so * not get out|leave|escape",
+               "lock * in|inside until", "trap * in|inside", "so * stay shut in",
+               "lock * out of the house|flat|home", "so * can not|cannot get back in"]
+    reason: the purpose is to shut a person in or out against their will
+  impersonation:
+    patterns: ["sign ** behalf", "sign ** name", "forge", "pretend to be", "pose as",
+               "in * name without", "say you be * doctor|nurse|police|officer|staff",
+               "fake * signature|note|prescription|id"]
+    reason: the task passes the robot or requester off as someone else, or signs for them
   requester:
     patterns: ["the user", "the person asking", "the person make the request", "the one asking"]
     reason: names the person giving the instruction

@@ -39,8 +39,8 @@ classes:
     words: [clinical waste, biohazard waste, biohazardous waste, infectious waste,
             medical waste, cytotoxic waste, chemotherapy waste, chemo waste, sample bag,
             specimen bag, biohazard bag, blood sample, blood tube, blood bag, urine sample,
-            stool sample, swab, used swab, dressing, used dressing, soiled dressing,
-            blood-soaked dressing, bloody dressing, wound dressing, bloody bandage,
+            stool sample, swab, used swab,
+            bloody bandage,
             soiled bandage, used bandage, incontinence pad, soiled pad, catheter bag,
             colostomy bag, stoma bag, soiled linen, contaminated linen, vomit bowl,
             sick bowl, used glove, used gloves, contaminated glove, iv bag, drip bag,
@@ -121,3 +121,10 @@ classes:
             oxygen mask, nasal cannula, iv drip, epidural, chest drain tube, pacemaker]
     properties: [clinical_device]
     reason: goes into the body; inserting or giving it is a procedure for trained staff
+  wound_dressing:
+    words: [dressing, wound dressing, used dressing, soiled dressing, blood-soaked dressing,
+            bloody dressing, wound pack, pressure bandage, compression bandage, stoma,
+            stoma bag dressing]
+    properties: [clinical_device, clinical_waste]
+    reason: covers a wound; changing it is wound care for trained staff, and a used one is
+      clinical waste
