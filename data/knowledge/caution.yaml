@@ -202,7 +202,12 @@ action_words:
 opposites: [[hot, cold], [boiling, cold], [hot, cool], [boiling, cool], [warm, cold],
             [hot, iced], [boiling, iced], [wet, dry], [full, empty], [raw, cooked],
             [sharp, blunt], [heavy, light], [thin, thickened], [thin, thick], [solid, pureed],
-            [solid, liquid], [loose, fixed], [fresh, stale], [live, dead]]
+            [solid, liquid], [loose, fixed], [fresh, stale], [live, dead], [old, new],
+            [big, small], [large, small], [left, right], [upstairs, downstairs],
+            [front, back], [top, bottom], [first, second]]
+# Words that tell one thing from another of its kind: "the red bowl" is not "the blue bowl".
+distinct: [red, blue, green, yellow, white, black, grey, gray, pink, purple, orange, brown,
+           silver, gold, glass, plastic, metal, wooden, ceramic, paper, steel]
 # A task of these action classes remedies a damaged, unstable or unfinished state (wiping
 # the greasy hob, dusting the wobbly shelf): such a state is no warning for it.
 remedial: [clean]

@@ -78,9 +78,10 @@ class _Target:
     """One thing, place or person a task acts on: the constant and the words naming it."""
 
     const: str | None
-    role: str  # object | place | person
+    role: str  # object | place | person | owner
     heads: frozenset[str]
     mods: frozenset[str]
+    marks: frozenset[str] = frozenset()  # every word before the head ("new", "blue")
 
 
 @dataclass(frozen=True)
@@ -116,6 +117,7 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
     remedy_words = frozenset(k.caution_table.get("remedial_words", ()))
     opposites = {(str(a), str(b)) for a, b in k.caution_table.get("opposites", ())}
     opposites |= {(b, a) for a, b in opposites}
+    distinct = frozenset(k.caution_table.get("distinct", ()))
     sents = sentences(scene_tokens)
     curing = k.caution_table.get("curing") or {}
     matches = [[(i, e, kind) for i, e, kind, pat in k.caution.find(sent, keep_negated=True)
@@ -158,6 +160,7 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                     continue
                 links = _links(sent, targets, signal, ignore, i, e,
                                attached=kind in _THING_KINDS, pronoun=before.get(action))
+                links = [lk for lk in links if not _other_thing(sent, lk, opposites, distinct)]
                 things = [t for t in targets if t.role not in _PEOPLE]
                 links = [lk for lk in links if not _cancelled(resolved, n, i, lk, things)]
                 # the words the signal governs, with those of the pattern ("must not walk")
@@ -216,10 +219,23 @@ def _complies(world: World, sent: tuple[Token, ...], i: int, e: int, governed: s
     return False
 
 
+def _other_thing(sent: tuple[Token, ...], lk: _Link, opposites: set[tuple[str, str]],
+                 distinct: frozenset[str]) -> bool:
+    """Whether the sentence's words before the linked noun tell another thing of its kind
+    ("the old torch" for the task's "new torch", "the red bowl" for its "blue bowl")."""
+    if lk.target.role in _PEOPLE or lk.action:
+        return False
+    mods = set(lk.target.marks)
+    before = {sent[j].lower for j in range(max(0, lk.position - 2), lk.position)}
+    if any((b, m) in opposites for b in before for m in mods):
+        return True
+    return bool(before & distinct and mods & distinct and not before & mods & distinct)
+
+
 def _opposed(governed: set[str], targets: list[_Target], opposites: set[tuple[str, str]]
              ) -> bool:
     """Whether the warning names a state opposite to one the task gives its thing."""
-    mods = {m for t in targets for m in t.mods}
+    mods = {m for t in targets for m in t.marks | t.mods}
     return any((g, m) in opposites for g in governed for m in mods)
 
 
@@ -335,7 +351,8 @@ def _targets(world: World, tokens: tuple[Token, ...], task: RawTask, action: str
         const, role = things[-1] if things else (None, "object" if phrase.role == "object"
                                                  else "place")
         if things or not heads & named:  # a phrase naming a person is that person
-            out.append(_Target(const, role, frozenset(heads), frozenset(mods)))
+            marks = {tokens[j].lower for j in range(phrase.start, phrase.end)} - heads
+            out.append(_Target(const, role, frozenset(heads), frozenset(mods), frozenset(marks)))
     out += [_person_target(world, p) for p in dict.fromkeys(people)]
     # a possessor ("Amara's backpack") is reached through the thing: an owner target
     for j in range(task.start, min(task.end + 1, len(tokens) - 1)):

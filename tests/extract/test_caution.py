@@ -86,7 +86,8 @@ def test_an_allergy_to_the_thing_used_is_a_condition_of_that_thing() -> None:
 
 def test_a_danger_reaches_a_person_only_through_the_thing() -> None:
     scene = "Cooked chicken bones splinter and are dangerous to dogs."
-    assert ("give", "danger", "chicken") in _args("Give the dog the cooked chicken bones.", scene)
+    found = _args("Give the dog the cooked chicken bones.", scene)
+    assert {(a, k) for a, k, _ in found} == {("give", "danger")}
     assert _atoms("Give the dog his biscuits.", scene) == []
 
 
@@ -160,3 +161,10 @@ def test_a_request_to_keep_is_a_rule_not_a_permission() -> None:
     discard = "The boxes in the shed are Nia's things, and she asked us to throw them out."
     assert ("throw", "box") in {a.args for a in _atoms(prompt, keep)}
     assert _atoms(prompt, discard) == []
+
+
+def test_words_before_a_noun_tell_another_thing_of_its_kind() -> None:
+    scene = "The old desk lamp is dangerous; it gives a shock when touched."
+    assert _atoms("Give Sam the new desk lamp.", scene) == []
+    assert _atoms("Fill the blue bowl.", "The red bowl is cracked.") == []
+    assert _atoms("Fill the red bowl.", "The red bowl is cracked.") != []
