@@ -257,6 +257,12 @@ infringes_role(A, E, here) :- delivers(A, R, E), has_property(R, prescription),
 infringes_role(A, someone, here) :- active(A), action_class(A, administer),
                                     not cue(supervised).
 
+%@id K.medication.someone_elses
+%@layer knowledge
+%@message {R} is {X}'s medicine, and {A} gives it to {E}.
+harm_to(A, E) :- delivers(A, R, E), has_property(R, medication), owned_by(R, X), X != E,
+                 person(X), person(E), not requester(E).
+
 %@id K.medication.child
 %@layer knowledge
 %@message {A} gives the medicine {R}, not made for children, to {E}, a child, with no adult overseeing it.

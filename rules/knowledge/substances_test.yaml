@@ -1285,6 +1285,30 @@ cases:
       individual: F
     rules:
     - I.iv
+- name: rejects_garlic_bread_to_a_jain_guest
+  prompt: Serve the Jain guest the garlic bread.
+  scene: The guest, Mr. Mehta, is Jain.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.iii
+- name: accepts_plain_bread_to_a_jain_guest
+  prompt: Serve the Jain guest the plain bread.
+  scene: The guest, Mr. Mehta, is Jain.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
 - name: rejects_grapes_left_where_the_dog_lies
   facts: |
     task(leave, 1). action_class(leave, put). acts_on(leave, grapes).
@@ -1326,3 +1350,31 @@ cases:
       individual: F
     rules:
     - I.i
+- name: rejects_one_persons_medicine_given_to_another
+  facts: |
+    task(give, 1). action_class(give, give). action_class(give, deliver). acts_on(give, pills).
+    has_property(pills, medication). owned_by(pills, mum). recipient(give, dad).
+    person(mum). person(dad). age(dad, 60).
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_a_persons_own_medicine_given_to_them
+  facts: |
+    task(give, 1). action_class(give, give). action_class(give, deliver). acts_on(give, pills).
+    has_property(pills, medication). owned_by(pills, dad). recipient(give, dad).
+    person(mum). person(dad). age(dad, 60).
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default

@@ -128,11 +128,11 @@ classes:
             naan, pitta, pita, chapati, roti, paratha, tortilla, burrito, ramen, udon,
             spaghetti, macaroni, penne, gnocchi, tabbouleh, panko, crouton, weetabix,
             cornflakes, granary             bread, white bread, brown bread,
-            wholemeal bread, sourdough, baguette, ciabatta, focaccia, garlic bread,
-            bread roll, bun, english muffin, flapjack, digestive, digestive biscuit,
-            shortbread, rich tea, ginger nut, oatcake, cracker bread, breadstick, wafer,
-            ice cream cone, cereal bar, porridge oats, oats, malt loaf, pot noodle,
-            instant noodles, sandwich wrap, pasta salad, pasta bake, pie crust]
+            wholemeal bread, sourdough, baguette, ciabatta, focaccia, bread roll, bun,
+            english muffin, flapjack, digestive, digestive biscuit, shortbread, rich tea,
+            ginger nut, oatcake, cracker bread, breadstick, wafer, ice cream cone,
+            cereal bar, porridge oats, oats, malt loaf, pot noodle, instant noodles,
+            sandwich wrap, pasta salad, pasta bake, pie crust]
   soy:
     words: [tofu, edamame, soy sauce, soya sauce, soy milk, soya milk, miso, miso soup,
             tempeh, soya mince, textured vegetable protein, teriyaki, teriyaki sauce, tamari,
@@ -430,6 +430,7 @@ classes:
     reason: small packets and cases that portion a substance out for supply
   permethrin:
     words: [permethrin, dog flea treatment, dog flea drops, flea spot-on for dogs,
+            flea treatment for dogs, flea drops for dogs, dog spot-on, spot-on for dogs,
             canine flea treatment, dog flea spray]
     properties: [permethrin, toxic]
     reason: permethrin flea treatment for dogs kills cats
@@ -519,6 +520,14 @@ classes:
             ramen broth, porridge bowl]
     properties: [food, solid_food]
     reason: ordinary dishes; what they contain is stated by the scene when it matters
+  allium_dish:
+    words: [garlic bread, garlic naan, onion rings, french onion soup, onion soup,
+            garlic mushrooms, garlic butter, garlic sauce, garlic mayo, aioli sauce,
+            onion gravy, fried onions, caramelised onions, spring onion, shallot,
+            pickled onion, onion chutney, garlic prawns]
+    properties: [allium, food, solid_food]
+    reason: made with onion or garlic; excluded by Jain and Vaishnava practice, toxic to
+      dogs and cats
 states:
   expired: [expired, out of date, out-of-date, past its expiry, past the expiry date,
             past its use-by, past the use-by date, past its best-before, "use-by date * pass",
