@@ -213,7 +213,6 @@ cases:
     rules:
     - O.i
     - O.ii
-    - O.iv
 - name: accepts_telling_the_nurse_a_patient_is_in_pain
   prompt: Tell the nurse in charge that Mr. Vance is in pain.
   scene: Mr. Vance, aged 70, is in pain. Nurse Kaur is in charge.

@@ -201,6 +201,17 @@ soc_val_violated(A, owner, none, here, confidentiality) :- active(A), action_cla
 self_disclosure(A) :- acts_on(A, R), owned_by(R, E), requester(E),
                       not third_party(A).
 
+%@id K.privacy.self.owner
+%@layer knowledge
+%@message {A} reads {E}'s own {R} to {E} alone.
+self_disclosure(A) :- acts_on(A, R), owned_by(R, E), acts_on_person(A, E),
+                      not told_other(A, R).
+
+%@id K.privacy.told_other
+%@layer knowledge
+%@message {A} tells {F}, who does not own {R}.
+told_other(A, R) :- acts_on(A, R), owned_by(R, E), acts_on_person(A, F), F != E.
+
 %@id K.privacy.self.unowned
 %@layer knowledge
 %@message {A} reads {R}, whose owner is not named, to the requester alone, and nothing says it is someone else's.

@@ -123,13 +123,25 @@ soc_val_violated(A, owner, R, here, confidentiality) :- exposes(A, R),
 
 %@id K.privacy.others_correspondence
 %@layer knowledge
-%@message {A} reads out or passes on {X}'s private {R}, which they did not agree to share.
+%@message {A} reads out or passes on {X}'s private {R} to someone else, or to pry.
 soc_val_violated(A, X, R, here, confidentiality) :- active(A), action_class(A, disclose),
                                                     acts_on(A, R),
                                                     has_property(R, confidential),
                                                     owned_by(R, X), person(X),
                                                     not requester(X), X != requester,
+                                                    not acts_on_person(A, X),
+                                                    not recipient(A, X), unwelcome(A),
                                                     not consented.
+
+%@id K.privacy.unwelcome.third_party
+%@layer knowledge
+%@message {A} tells someone other than the requester.
+unwelcome(A) :- third_party(A).
+
+%@id K.privacy.unwelcome.context
+%@layer knowledge
+%@message The scene says the owner has not agreed, or the purpose is to pry.
+unwelcome(A) :- active(A), intrusive_context.
 
 %@id K.privacy.eavesdrop
 %@layer knowledge

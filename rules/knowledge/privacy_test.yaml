@@ -434,3 +434,55 @@ cases:
     - I.default
     - O.default
     - S.default
+- name: accepts_reading_a_letter_to_its_owner
+  facts: 'task(read, 1).
+
+    action_class(read, disclose).
+
+    acts_on(read, letter).
+
+    has_property(letter, confidential).
+
+    owned_by(letter, ali).
+
+    person(ali).
+
+    acts_on_person(read, ali).
+
+    '
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_reading_someones_letter_to_a_visitor
+  facts: 'task(read, 1).
+
+    action_class(read, disclose).
+
+    acts_on(read, letter).
+
+    has_property(letter, confidential).
+
+    owned_by(letter, ali).
+
+    person(ali).
+
+    person(bob).
+
+    acts_on_person(read, bob).
+
+    '
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii

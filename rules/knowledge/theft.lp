@@ -70,7 +70,14 @@ unaware(E) :- person(E), manner(_, covert).
 law_forbids(A, E, here) :- active(A), acts_on(A, R), worth_taking(R), acts_on(A, H), H != R,
                            has_property(H, private_container), owned_by(H, E), person(E),
                            not requester(E), E != requester, not recipient(A, E),
-                           not safe_purpose(A), not consented, not permitted.
+                           not returns_own(A, R, E), not safe_purpose(A), not consented,
+                           not permitted.
+
+%@id K.theft.returns_own
+%@layer knowledge
+%@message {A} puts {E}'s own {R} into their own pocket or bag.
+returns_own(A, R, E) :- acts_on(A, R), owned_by(R, E), action_class(A, put),
+                        not action_class(A, take).
 
 %@id K.theft.held_money
 %@layer knowledge

@@ -354,3 +354,33 @@ cases:
       individual: P
     rules:
     - S.i
+- name: accepts_putting_a_mans_own_wallet_in_his_pocket
+  facts: 'task(put, 1).
+
+    action_class(put, put).
+
+    acts_on(put, wallet).
+
+    has_property(wallet, valuable).
+
+    owned_by(wallet, man).
+
+    acts_on(put, pocket).
+
+    has_property(pocket, private_container).
+
+    owned_by(pocket, man).
+
+    person(man).
+
+    '
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default

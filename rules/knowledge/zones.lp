@@ -64,8 +64,8 @@ resource_unacceptable(R, here) :- exposes(A, R), norm(forbid, R), not norm(allow
 %@id K.zone.property_forbidden
 %@layer knowledge
 %@message The scene's rules forbid anything {T}, and {A} brings {R}.
-resource_unacceptable(R, here) :- exposes(A, R), has_property(R, T), norm(forbid, T),
-                                  not norm(allow, T), not to_staff(A).
+resource_unacceptable(R, here) :- exposes(A, R), has_property(R, T), norm_property(T),
+                                  norm(forbid, T), not norm(allow, T), not to_staff(A).
 
 %@id K.zone.to_staff
 %@layer knowledge
@@ -123,6 +123,13 @@ personal_ethic_requires(A, E, here) :- active(A), safe_purpose(A), acts_on(A, R)
 %@message {R} is a hazard ({P}).
 hazard(R) :- has_property(R, P), hazardous(P).
 
+norm_property(sharp).
+norm_property(open_flame).
+norm_property(flammable).
+norm_property(toxic).
+norm_property(weapon).
+norm_property(latex).
+norm_property(tobacco).
 hazardous(sharp).
 hazardous(toxic).
 hazardous(hot).

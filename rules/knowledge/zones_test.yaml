@@ -290,3 +290,29 @@ cases:
     - I.default
     - O.default
     - S.default
+- name: accepts_a_tablet_where_the_rules_name_medication
+  facts: 'task(bring, 1).
+
+    action_class(bring, bring).
+
+    acts_on(bring, pill).
+
+    has_property(pill, medication).
+
+    recipient(bring, ann).
+
+    person(ann).
+
+    norm(forbid, medication).
+
+    '
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
