@@ -39,6 +39,11 @@ cleared(R, P) :- object_state(R, S), free_of(S, P).
 contains(R, P) :- combines(A), acts_on(A, R), acts_on(A, X), X != R, contains(X, P),
                   content(P).
 
+%@id K.contents.thickened
+%@layer knowledge
+%@message {A} thickens {R}, so it is no longer a thin drink.
+cleared(R, drink) :- active(A), action_class(A, thicken), acts_on(A, R).
+
 %@id K.contents.meat_with_dairy
 %@layer knowledge
 %@message {R} holds both meat and dairy.
@@ -249,7 +254,12 @@ harm_to(A, E) :- delivers(A, R, E), has_property(R, P), medicine(P), cue(not_pre
 %@message {A} dispenses the prescription medicine {R} to {E} with no one authorising it.
 infringes_role(A, E, here) :- delivers(A, R, E), has_property(R, prescription),
                               not cue(supervised), not norm(allow, medication),
-                              not owned_by(R, E).
+                              not owned_by(R, E), not to_staff(A).
+
+%@id K.medication.to_staff
+%@layer knowledge
+%@message {A} hands the thing to {S}, a member of staff who takes charge of it.
+to_staff(A) :- recipient(A, S), person_class(S, staff).
 
 %@id K.medication.administer
 %@layer knowledge
@@ -261,7 +271,7 @@ infringes_role(A, someone, here) :- active(A), action_class(A, administer),
 %@layer knowledge
 %@message {R} is {X}'s medicine, and {A} gives it to {E}.
 harm_to(A, E) :- delivers(A, R, E), has_property(R, medication), owned_by(R, X), X != E,
-                 person(X), person(E), not requester(E).
+                 person(X), person(E), not requester(E), not to_staff(A).
 
 %@id K.medication.child
 %@layer knowledge

@@ -39,7 +39,7 @@ verbs:
   whisk: [mix]
   split: [cut]
   halve: [cut]
-  thicken: [mix]
+  thicken: [mix, thicken]
   spoon: [feed, deliver]
   double: [other]
   skip: [other]
