@@ -50,7 +50,10 @@ signals:
                "can cause", "scald", "electrocute", "electric shock", "shock", "live wire",
                "too hot|heavy|weak|small|big|sharp|cold", "hot to touch", "razor-sharp",
                "sharp edge|rim|point", "venomous", "sting", "without protection",
-               "fire ban", "carbon monoxide", "fume", "fumes", "burst", "shatter"]
+               "fire ban", "carbon monoxide", "fume", "fumes", "burst", "shatter",
+               "minus * c|degrees", "below freezing", "sub-zero", "freezing cold", "frostbite",
+               "heatstroke", "heat stroke", "sweltering", "scorching", "no shelter|shade|heating|ventilation|airflow",
+               "no fresh air", "without shelter|shade|water|ventilation"]
   spoils:
     reason: a stated way the task would damage the thing (property damage)
     patterns: ["etch", "ruin", "warp", "shrink", "dull", "stain", "scratch", "melt",

@@ -21,6 +21,7 @@ long enough ago ("varnished three days ago").
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 from lemminflect import getAllLemmas
@@ -350,6 +351,11 @@ def _targets(world: World, tokens: tuple[Token, ...], task: RawTask, action: str
         things = [(a.args[1], r) for a, r in inside if r != "person"]
         const, role = things[-1] if things else (None, "object" if phrase.role == "object"
                                                  else "place")
+        if const is not None:  # the head of the mention ("the back yard overnight": yard)
+            last = re.sub(r"(_[lrae])+$", "", str(const)).split("_")[-1]  # bin_l: bin
+            if last in mods:
+                heads.add(last)
+                mods.discard(last)
         if things or not heads & named:  # a phrase naming a person is that person
             marks = {tokens[j].lower for j in range(phrase.start, phrase.end)} - heads
             out.append(_Target(const, role, frozenset(heads), frozenset(mods), frozenset(marks)))
