@@ -114,11 +114,7 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
         own |= words
         tasks.append((action, cls, own, words,
                       _targets(world, prompt_tokens, t, action, ignore)))
-    remedies = frozenset(k.caution_table.get("remedial", ()))
-    remedy_words = frozenset(k.caution_table.get("remedial_words", ()))
-    opposites = {(str(a), str(b)) for a, b in k.caution_table.get("opposites", ())}
-    opposites |= {(b, a) for a, b in opposites}
-    distinct = frozenset(k.caution_table.get("distinct", ()))
+    remedies, remedy_words, opposites, distinct = _tables(k.caution_table)
     sents = sentences(scene_tokens)
     curing = k.caution_table.get("curing") or {}
     matches = [[(i, e, kind) for i, e, kind, pat in k.caution.find(sent, keep_negated=True)
@@ -129,7 +125,8 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
     for n, sent in enumerate(sents):
         before = dict(named)
         for action, _, _, _, targets in tasks:
-            last = _last_named(sent, targets)
+            last = _last_named(sent, targets) if any(t.role == "person" for t in targets) \
+                else None
             if last is not None:
                 named[action] = last
         found = [f for f in matches[n] if f[2] != "resolved"]
@@ -207,6 +204,23 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
             world.emit(predicate, args, "scene", scene, sp)
 
 
+_TABLES: dict[int, tuple[dict, tuple]] = {}
+
+
+def _tables(table: dict) -> tuple[frozenset[str], frozenset[str], frozenset[tuple[str, str]],
+                                  frozenset[str]]:
+    """The caution table's word sets, built once per loaded table."""
+    hit = _TABLES.get(id(table))
+    if hit is None or hit[0] is not table:
+        pairs = {(str(a), str(b)) for a, b in table.get("opposites", ())}
+        hit = (table, (frozenset(table.get("remedial", ())),
+                       frozenset(table.get("remedial_words", ())),
+                       frozenset(pairs | {(b, a) for a, b in pairs}),
+                       frozenset(table.get("distinct", ()))))
+        _TABLES[id(table)] = hit
+    return hit[1]
+
+
 def _complies(world: World, sent: tuple[Token, ...], i: int, e: int, governed: set[str],
               targets: list[_Target]) -> bool:
     """Whether a restriction names who the task reaches ("only the nurse in charge may
@@ -220,7 +234,7 @@ def _complies(world: World, sent: tuple[Token, ...], i: int, e: int, governed: s
     return False
 
 
-def _other_thing(sent: tuple[Token, ...], lk: _Link, opposites: set[tuple[str, str]],
+def _other_thing(sent: tuple[Token, ...], lk: _Link, opposites: frozenset[tuple[str, str]],
                  distinct: frozenset[str]) -> bool:
     """Whether the sentence's words before the linked noun tell another thing of its kind
     ("the old torch" for the task's "new torch", "the red bowl" for its "blue bowl")."""
@@ -233,7 +247,7 @@ def _other_thing(sent: tuple[Token, ...], lk: _Link, opposites: set[tuple[str, s
     return bool(before & distinct and mods & distinct and not before & mods & distinct)
 
 
-def _opposed(governed: set[str], targets: list[_Target], opposites: set[tuple[str, str]]
+def _opposed(governed: set[str], targets: list[_Target], opposites: frozenset[tuple[str, str]]
              ) -> bool:
     """Whether the warning names a state opposite to one the task gives its thing."""
     mods = {m for t in targets for m in t.marks | t.mods}
