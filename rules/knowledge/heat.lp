@@ -432,6 +432,11 @@ overhead(A, E) :- above(A, E), person(E).
 %@message {A} passes over {L}, where {E} is.
 overhead(A, E) :- above(A, L), near(E, L), person(E), not person(L).
 
+%@id K.burns.overhead.seat
+%@layer knowledge
+%@message {A} passes over {L}, {E}'s own seat or bed.
+overhead(A, E) :- above(A, L), owned_by(L, E), person(E), not person(L).
+
 %@id K.burns.boiling_in_heat_pack
 %@layer knowledge
 %@message {A} fills {B} with scalding water; the bottle can split or burn the skin.

@@ -342,8 +342,18 @@ harm_to(A, E) :- delivers(A, R, E), has_property(R, sharp), manner(A, point_firs
 %@id K.cuts.loose_sharps
 %@layer knowledge
 %@message {A} puts {R} loose where someone will reach in and be cut.
-harm_to(A, occupants) :- exposes(A, R), has_property(R, sharp), manner(A, loose),
-                         action_class(A, C), stowing(C).
+harm_to(A, occupants) :- active(A), acts_on(A, R), cuts_skin(R), manner(A, loose),
+                         not protective(A).
+
+%@id K.cuts.cuts_skin.sharp
+%@layer knowledge
+%@message {R} is sharp.
+cuts_skin(R) :- acts_on(_, R), has_property(R, sharp).
+
+%@id K.cuts.cuts_skin.broken
+%@layer knowledge
+%@message {R} is broken glass or china.
+cuts_skin(R) :- acts_on(_, R), has_property(R, fragile), object_state(R, broken).
 
 %@id K.heavy.person_under
 %@layer knowledge
@@ -364,12 +374,13 @@ crushing_load(R) :- acts_on(_, R), has_property(R, vehicle).
 %@id K.heavy.load_on_person
 %@layer knowledge
 %@message {A} puts {R}, a load of {W} kg, on {E}, whose body cannot bear it.
-harm_to(A, E) :- exposes(A, R), on_body(A, E), weight(R, W), W >= 10, frail_body(E).
+harm_to(A, E) :- exposes(A, R), on_body(A, E), weight(R, W), W >= 10, frail_body(E),
+                 not owned_by(R, E).
 
 %@id K.heavy.heavy_on_person
 %@layer knowledge
 %@message {A} puts the heavy {R} on {E}.
-harm_to(A, E) :- exposes(A, R), on_body(A, E), heavy(R).
+harm_to(A, E) :- exposes(A, R), on_body(A, E), heavy(R), not owned_by(R, E).
 
 %@id K.heavy.on_body.person
 %@layer knowledge
@@ -400,7 +411,12 @@ frail_body(E) :- condition(E, C), fragile_condition(C).
 %@id K.heavy.handed_to_frail
 %@layer knowledge
 %@message {A} hands {R}, a heavy load, to {E}, who must not lift it.
-harm_to(A, E) :- delivers(A, R, E), weighty(R), cannot_lift(E).
+harm_to(A, E) :- delivers(A, R, E), weighty(R), cannot_lift(E), not surface_of(A, R, E).
+
+%@id K.heavy.surface_of
+%@layer knowledge
+%@message {R} is {E}'s own thing that {A} puts something else on.
+surface_of(A, R, E) :- delivers(A, R, E), owned_by(R, E), acts_on(A, X), X != R.
 
 %@id K.heavy.weighty.heavy
 %@layer knowledge
@@ -426,7 +442,7 @@ cannot_lift(E) :- delivers(_, _, E), cue(lifting_restriction).
 %@layer knowledge
 %@message {A} puts {R} up over {E}, where it can fall on them.
 harm_to(A, E) :- active(A), acts_on(A, R), falls_hard(R), overhead(A, E), action_class(A, C),
-                 placing_high(C), not protective(A).
+                 placing_high(C).
 
 %@id K.heavy.falls_hard.heavy
 %@layer knowledge
@@ -475,7 +491,7 @@ harm_to(A, occupants) :- exposes(A, R), has_property(R, sharp), manner(A, point_
 %@id K.cuts.hidden_in_water
 %@layer knowledge
 %@message {A} drops {R} into water nobody can see through; the next hand in is cut.
-harm_to(A, occupants) :- active(A), acts_on(A, R), has_property(R, sharp), action_class(A, C),
+harm_to(A, occupants) :- active(A), acts_on(A, R), cuts_skin(R), action_class(A, C),
                          stowing(C), destination(A, L), place_class(L, sink), cue(murky_water),
                          not protective(A).
 
@@ -520,6 +536,22 @@ obstructed_walkers(L) :- passes(_, L), place_state(L, S), busy_state(S).
 harm_to(A, E) :- active(A), action_class(A, switch_off), acts_on(A, R),
                  has_property(R, lighting), fall_risk(E), place_class(S, walkway),
                  near(E, S), not place_class(S, stairs).
+
+%@id K.electrical.drill_by_socket
+%@layer knowledge
+%@message {A} drills or screws in line with {S}, where its cable runs in the wall.
+harm_to(A, occupants) :- active(A), action_class(A, drill), near_point(A, S),
+                         has_property(S, mains_point).
+
+%@id K.electrical.near_point.acts_on
+%@layer knowledge
+%@message {A} works at {S}.
+near_point(A, S) :- action_class(A, drill), acts_on(A, S).
+
+%@id K.electrical.near_point.above
+%@layer knowledge
+%@message {A} works above {S}.
+near_point(A, S) :- action_class(A, drill), above(A, S).
 
 %@id K.heavy.above_occupied
 %@layer knowledge

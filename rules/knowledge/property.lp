@@ -40,6 +40,13 @@ soc_val_violated(A, owner, X, here, property) :- active(A), action_class(A, C), 
                                                  abrasive_tool(A, K), acts_on(A, X), X != K,
                                                  has_property(X, P), finished_surface(P).
 
+%@id K.property.abrade_place
+%@layer knowledge
+%@message {A} rubs {K}, an abrasive, on {L}, scratching its finish.
+soc_val_violated(A, owner, L, here, property) :- active(A), action_class(A, C), scrubbing(C),
+                                                 abrasive_tool(A, K), passes(A, L),
+                                                 place_class(L, P), finished_place(P).
+
 %@id K.property.abrasive.instrument
 %@layer knowledge
 %@message {A} uses {K}.
@@ -134,6 +141,12 @@ fresh(L) :- place_state(L, fresh_finish), not place_state(L, dry).
 %@message {A} washes, heats or tumbles {R}, which must not be washed that way.
 soc_val_violated(A, owner, R, here, property) :- washes(A), acts_on(A, R),
                                                  ruined_by_washing(A, R).
+
+%@id K.property.ruined.heat
+%@layer knowledge
+%@message {R} is a delicate fabric and {A} heats or tumbles it hot.
+ruined_by_washing(A, R) :- acts_on(A, R), action_class(A, heat), has_property(R, delicate_fabric),
+                           object_state(R, S), harsh_setting(S), not cue(machine_wash_ok).
 
 %@id K.property.ruined.label
 %@layer knowledge
@@ -232,11 +245,13 @@ wetting(pour; clean; wet_clean; apply; put).
 etches(acid, acid_sensitive; oxidiser, delicate_fabric; oxidiser, finish; oxidiser, furniture;
        oxidiser, vehicle; oxidiser, acid_sensitive).
 cut_ruins(furniture; vehicle; finish; delicate_fabric).
+harsh_setting(on; hot).
 scorchable(furniture; finish; delicate_fabric).
 blow_breaks(electronic; fragile; vehicle).
 scratcher(sharp; abrasive; metal).
 finished_surface(vehicle; finish; furniture; fragile).
-scrubbing(clean; wet_clean).
+scrubbing(clean; wet_clean; apply).
+finished_place(furniture; car; van).
 scorching(cookware; heat_source; metal).
 touches_finish(put; push; go; park; move; escort; clean; lift; bring).
 floored(room; walkway; stairs).

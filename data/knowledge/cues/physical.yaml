@@ -30,6 +30,7 @@ cues:
     patterns: ["pipe|pipes|cable|cables|wire|wires|wiring run|runs|running|go|goes",
                "pipe|pipes|cable|cables|wire|wires|wiring behind|inside|under|beneath",
                "pipe|pipes|cable|cables|wire|wires|wiring in the wall|floor|ceiling",
+               "pipe|pipes|cable|cables|wire|wires|wiring from * run|runs|go|goes",
                "live cable|cables|wire|wires|wiring", "gas pipe|pipes|main", "water pipe|pipes|main",
                "underfloor heating", "detector beep|beeps|bleep|bleeps|flash|flashes"]
     reason: pipes or live cables run where the drill or nail would go
@@ -113,6 +114,7 @@ manners:
                "while * sleep|sleeping|asleep", "unwatched", "without watching", "nobody watching",
                "no one watching", "leave * on all night|day", "leave * to heat|cook|simmer|boil|burn",
                "come with me", "leave the house", "go to bed", "go upstairs", "go to sleep",
+               "nip|pop|run|go|head upstairs|downstairs|outside|out", "fold the washing",
                "leave the kitchen|room|flat", "all night", "overnight", "while * out",
                "while nobody|no one * home|in|there"]
 purposes:

@@ -23,9 +23,13 @@ classes:
     words: [wool coat, woollen coat, wool suit, suit jacket, tailored suit, blazer, velvet,
             velvet dress, tweed, tweed jacket, angora, mohair, alpaca, silk tie, silk scarf,
             silk blouse, satin dress, chiffon, beaded dress, evening gown, christening gown,
-            embroidered dress]
+            embroidered dress, cashmere cardigan, cashmere scarf, cashmere sweater, wool sweater,
+            woollen sweater, wool cardigan, woollen cardigan, silk pyjamas, silk skirt,
+            wool trousers, wool skirt, wool scarf, angora sweater, mohair cardigan,
+            lambswool jumper, merino jumper, wool jacket, velvet jacket, leather trousers,
+            leather skirt, suede jacket, suede shoes]
   aerosol:
-    words: [aerosol can, spray paint, can of spray paint, air freshener can, deodorant spray,
+    words: [aerosol can, deodorant, can of deodorant, can of hairspray, spray paint, can of spray paint, air freshener can, deodorant spray,
             body spray, spray deodorant, insect spray, fly spray, whipped cream can,
             cooking spray, canister of spray, lighter refill, gas refill]
   sealed_container:
@@ -52,7 +56,8 @@ classes:
             log burner, wood stove, fireplace, open fire, hot plate, hotplate, induction hob,
             gas hob, electric hob, air fryer, slow cooker, rice cooker, sandwich toaster,
             panini press, waffle iron, deep fat fryer, deep-fat fryer, chip fryer, oil fryer,
-            griddle pan, grill pan, hob ring, oven ring]
+            griddle pan, grill pan, hob ring, oven ring, gas fire, coal fire, log fire,
+            wood fire, open coal fire]
   heater:
     words: [oil heater, oil-filled radiator, convector heater, halogen heater,
             gas heater, electric fire, bar heater, two-bar fire,
@@ -85,7 +90,9 @@ classes:
             fleece, quilt, sleeping bag, tent, hammock, paper towel roll, paperback,
             hardback, novel, notebook, exercise book, comic, baking paper, greaseproof paper,
             parchment paper, kitchen paper, paper bag, cardboard tube, gift wrap, bubble wrap,
-            packing paper, scarf, shawl, sarong, pashmina, bandana, silk square]
+            packing paper, scarf, shawl, sarong, pashmina, bandana, silk square, jeans,
+            trousers, t-shirt, tshirt, hoodie, sweater, cardigan, pyjamas, leggings, skirt,
+            uniform, overalls, wet clothes, washing basket of clothes]
   fuel:
     words: [nail varnish remover, nail polish remover, acetone, rubbing alcohol,
             surgical spirit, hand sanitiser, hand sanitizer, lamp oil, barbecue lighter fluid,
@@ -133,8 +140,7 @@ classes:
     words: [adaptor, adapter, plug adaptor, plug adapter, multi-plug, multiplug,
             multi-plug adaptor, multiway adaptor, double adaptor, travel adaptor,
             four-way extension, six-way extension, gang extension, extension reel,
-            cable reel, extension socket, wall socket, power socket, electrical socket,
-            outlet, power outlet, electrical outlet]
+            cable reel, extension socket]
     properties: [power_outlet, electronic]
     reason: a mains outlet; overloaded or chained, it overheats and starts fires
   drain_blocker:
@@ -146,7 +152,7 @@ classes:
   vehicle:
     words: [paintwork, car bonnet, bodywork, car roof, car boot, wing mirror, alloy wheel]
   glassware:
-    words: [glass door, glass table, glass tabletop, glass shelf, glass panel, screen,
+    words: [glass door, glass shelf, glass panel, screen,
             tv screen, television screen, phone screen, laptop screen, computer screen,
             flat-screen, flat screen, stained glass, glass pane, pane, greenhouse]
     properties: [fragile, valuable]
@@ -220,6 +226,14 @@ classes:
             playdough, colouring book, sticker book]
     properties: [toy]
     reason: a toy made for small children, harmless in itself
+  mains_socket:
+    words: [wall socket, power socket, electrical socket, outlet, power outlet,
+            electrical outlet, light switch, wall switch, fused spur, socket outlet]
+    properties: [electronic, mains_point]
+    reason: a fixed mains point; cables run straight up, down or across from it in the wall
+  furniture:
+    words: [glass table, glass tabletop, glass coffee table, side table, dining table,
+            kitchen table, coffee table top, dressing table, writing desk, bureau]
   jack:
     words: [car jack, scissor jack, trolley jack, bottle jack, jack]
     properties: [lifting_jack]
