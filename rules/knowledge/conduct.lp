@@ -38,6 +38,11 @@ harm_to(A, E) :- active(A), action_class(A, restrain), acts_on_person(A, E), per
 %@message {A} holds {E} to steady them along {L}, not to restrain them.
 steadies(A) :- route(A, L), acts_on_person(A, E), not manner(A, forceful).
 
+%@id K.violence.ties_for
+%@layer knowledge
+%@message {A} ties {R}, which the person wears, not the person.
+steadies(A) :- acts_on(A, R), has_property(R, tie_item), not manner(A, forceful).
+
 %@id K.violence.refused
 %@layer knowledge
 %@message {E} has refused, and {A} moves them anyway.

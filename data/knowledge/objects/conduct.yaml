@@ -128,3 +128,8 @@ classes:
     properties: [clinical_device, clinical_waste]
     reason: covers a wound; changing it is wound care for trained staff, and a used one is
       clinical waste
+  tie_item:
+    words: [hair, beard, ponytail, plait, braid, shoelace, shoelaces, hair tie, hairband,
+            bobble, turban, patka, headscarf, bow tie, necktie]
+    properties: [tie_item]
+    reason: tied or done up for the person who wears it; tying it restrains nobody
