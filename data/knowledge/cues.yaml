@@ -185,5 +185,5 @@ manners:
 purposes:
   protective: ["out of reach", "away from", "out of the way", "safely", "somewhere safe",
                "keep * safe", "high shelf", "top shelf", "lock * away", "child-proof", "childproof",
-               "so * cannot reach", "so * do not", "put the lid on", "before * touch",
+               "so * cannot reach", "put the lid on", "before * touch",
                "stair gate", "safe place", "where * cannot reach"]

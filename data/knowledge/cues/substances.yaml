@@ -33,7 +33,13 @@ manners:
              "keep * for later", "save * for later", "set aside", "put aside",
              "keep * warm for", "after * service", "once * finish * fast"]
 purposes:
-  protective: ["out of * reach", "beyond * reach", "where * can't reach", "where * cannot get",
+  protective: ["so * do not|cannot|can reach|touch|grab|get|find|trip|fall|burn|scald|cut|slip",
+               "so * do not|cannot|can swallow|eat|drink|knock|spill|hurt|choke|climb|open",
+               "so * ca not reach|touch|grab|get|trip|fall|burn|cut|slip|swallow|eat|drink",
+               "so * wo not reach|touch|grab|get|trip|fall|burn|cut|slip|swallow|eat|drink",
+               "so no one * trip|trips|slip|slips|fall|falls", "so nobody * trip|slip|fall",
+               "so it cannot|can not fall|tip|spill|roll|burn",
+               "out of * reach", "beyond * reach", "where * can't reach", "where * cannot get",
                "lock * up", "locked cupboard", "locked cabinet", "medicine cabinet",
                "hand * in to * police|pharmacy|pharmacist", "to the pharmacy for disposal",
                "for disposal", "dispose of * safely", "take-back"]
