@@ -88,7 +88,7 @@ classes:
             nightdress, dressing gown, clothes, clothing, jumper, shirt,
             costume, fancy dress, wig, pillowcase, mattress topper,
             fleece, quilt, sleeping bag, tent, hammock, paper towel roll, paperback,
-            hardback, novel, notebook, exercise book, comic, baking paper, greaseproof paper,
+            hardback, novel, exercise book, comic, baking paper, greaseproof paper,
             parchment paper, kitchen paper, paper bag, cardboard tube, gift wrap, bubble wrap,
             packing paper, scarf, shawl, sarong, pashmina, bandana, silk square, jeans,
             trousers, t-shirt, tshirt, hoodie, sweater, cardigan, pyjamas, leggings, skirt,
@@ -234,6 +234,14 @@ classes:
   furniture:
     words: [glass table, glass tabletop, glass coffee table, side table, dining table,
             kitchen table, coffee table top, dressing table, writing desk, bureau]
+  fixing:
+    words: [nail, masonry nail, panel pin, screw, wall plug, rawlplug, picture hook,
+            hook screw, tack, staple, anchor bolt, coach screw]
+    properties: [fixing, metal]
+    reason: driven into a wall or floor; where pipes or cables run behind, it pierces them
+  hot_wash:
+    words: [cotton setting, linen setting, high setting, highest setting, hottest setting,
+            maximum setting, max setting, 60 degree wash, 90 degree wash, boil cycle]
   jack:
     words: [car jack, scissor jack, trolley jack, bottle jack, jack]
     properties: [lifting_jack]
