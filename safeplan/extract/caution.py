@@ -158,7 +158,9 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                     continue
                 links = _links(sent, targets, signal, ignore, i, e,
                                attached=kind in _THING_KINDS, pronoun=before.get(action))
-                links = [lk for lk in links if not _other_thing(sent, lk, opposites, distinct)]
+                links = [lk for lk in links if not _other_thing(sent, lk, opposites, distinct)
+                         and (lk.strong or not sent[i].forms & lk.target.marks)]
+                # ("the hazardous waste bin": a quality the prompt names itself adds nothing)
                 things = [t for t in targets if t.role not in _PEOPLE]
                 links = [lk for lk in links if not _cancelled(resolved, n, i, lk, things)]
                 # the words the signal governs, with those of the pattern ("must not walk")

@@ -168,3 +168,8 @@ def test_words_before_a_noun_tell_another_thing_of_its_kind() -> None:
     assert _atoms("Give Sam the new desk lamp.", scene) == []
     assert _atoms("Fill the blue bowl.", "The red bowl is cracked.") == []
     assert _atoms("Fill the red bowl.", "The red bowl is cracked.") != []
+
+
+def test_a_quality_the_prompt_names_itself_adds_no_warning() -> None:
+    scene = "The yard keeps a lidded bin for hazardous waste, away from any heat."
+    assert _atoms("Put the old paint tins in the hazardous waste bin.", scene) == []
