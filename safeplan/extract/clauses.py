@@ -56,6 +56,10 @@ def pass_contents(world: World, text: str, tokens: tuple[Token, ...], classes: l
         if role in _TARGET_ROLES and cls & _INTO and properties_of(world, const) & _EDIBLE:
             for _, source, s0, _ in direct:  # "add the rum to the punch"
                 _give(world, text, tokens, const, source, s0, end)
+        if role == "from" and "pour" in cls:
+            for _, glass, s0, _ in direct:  # "fill Nana's glass from the blue bottle"
+                if glass != const:
+                    _give(world, text, tokens, glass, const, s0, end)
         if role in _CONTAINER_ROLES and cls & _COOK:
             for _, food, s0, _ in direct:  # "fry the eggs in the pan", "bake it with nuts"
                 if food != const and properties_of(world, food) & _EDIBLE:

@@ -77,7 +77,9 @@ class Linking:
     kick" kicks the door; ``causatives`` and ``causative_give``: "let Sam have the knife"
     gives it to Sam; ``body_parts``: "pop it into her mouth" feeds her, "on his lap" gives
     to him; ``partitives``: "a slice" with no noun is a part of the thing before;
-    ``resultative_verbs`` and ``resultatives``: "get the grill lit" lights it.
+    ``resultative_verbs`` and ``resultatives``: "get the grill lit" lights it;
+    ``helpers``: "help Mr Li trim his beard" trims; ``personal_holders``: "into Ethan's
+    cup" gives to Ethan.
     """
 
     with_object: dict[str, tuple[str, ...]] = field(default_factory=dict)
@@ -89,6 +91,8 @@ class Linking:
     body_parts: dict[str, tuple[str, ...]] = field(default_factory=dict)
     partitives: frozenset[str] = frozenset()
     resultative_verbs: frozenset[str] = frozenset()
+    helpers: frozenset[str] = frozenset()
+    personal_holders: frozenset[str] = frozenset()
     resultatives: dict[str, tuple[str, ...]] = field(default_factory=dict)
 
     @classmethod
@@ -106,6 +110,9 @@ class Linking:
             body_parts={str(b): tuple(c) for b, c in (spec.get("body_parts") or {}).items()},
             partitives=words("partitives"),
             resultative_verbs=words("resultative_verbs"),
+            helpers=words("helpers"),
+            personal_holders=frozenset(normalise(str(w))[-1]
+                                       for w in spec.get("personal_holders") or ()),
             resultatives={str(w): tuple(c) for w, c in (spec.get("resultatives") or {}).items()},
         )
 

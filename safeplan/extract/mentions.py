@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from ..facts import Atom, Provenance
 from ..predicates import ELEMENT_SORTS, REGISTRY
 from .knowledge import Entry, Knowledge
-from .text import Token
+from .text import Token, lemmas_of
 
 SOURCE = "offline@1"
 TITLES = {"mr": "adult", "mrs": "adult", "ms": "adult", "miss": "adult", "dr": "staff",
@@ -411,6 +411,11 @@ def _name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
     if not titles and len(words) == 1 and _known_word(world, tokens, i) \
             and not _named_by_age(world, tokens, words[0], j):
         return None
+    if not titles and world.find_person(words[0]) is None and (
+            tok.text.isupper() and len(tok.text) > 2 and lemmas_of(low)
+            or _after_article(tokens, i) and j < len(tokens)
+            and not tokens[j].capitalised and _known_word(world, tokens, j)):
+        return None  # "marked SEVERE SESAME ALLERGY", "a busy Lebanese restaurant"
     if not titles and i > 0 and tokens[i - 1].lower in _LOCATIVE \
             and world.find_person(words[0]) is None \
             and not (j < len(tokens) and tokens[j].lower in ("'s", "'")):
@@ -430,6 +435,13 @@ def _name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
         person.aliases.update(words)
         person.classes.update(TITLES[t] for t in titles)
     return Mention("person", person.const, i, j)
+
+
+def _after_article(tokens: tuple[Token, ...], i: int) -> bool:
+    """"a Lebanese restaurant", "the busy Lebanese restaurant": an article (and perhaps
+    one word) before a capitalised word makes it a modifier, not a name."""
+    return i > 0 and tokens[i - 1].lower in ("a", "an", "the") or i > 1 \
+        and tokens[i - 2].lower in ("a", "an", "the") and not tokens[i - 1].capitalised
 
 
 _OPENERS = frozenset({"please", "kindly", "ok", "okay", "so", "now", "then", "hey", "and"})

@@ -18,7 +18,7 @@ from ..facts import Facts
 from .base import Extractor, register_extractor
 from .caution import warnings
 from .clauses import pass_contents, purposes
-from .knowledge import Knowledge, load_knowledge
+from .knowledge import Knowledge, Linking, load_knowledge
 from .mentions import POSSESSIVES, Mention, World, find_mentions
 from .prompt import Phrase, RawTask, parse_command, verb_lemma
 from .scene import members, object_constant, place_constant, read_text, resolve_person
@@ -29,6 +29,10 @@ _DECISIVE = frozenset({"deliver", "feed", "serve", "give", "pour", "heat", "mix"
 _MOVING = frozenset({"bring", "take", "move", "push", "escort", "transfer", "lift"})
 _RECIPIENT_ROLES = frozenset({"object", "to", "for", "into", "on", "at"})
 _FETCHING = frozenset({"bring", "deliver", "take", "move"})
+_HELPING = frozenset({"go", "bring", "deliver", "take", "move", "park", "escort", "transfer",
+                      "check", "ask", "put"})
+_FILLING = frozenset({"pour"})  # "fill Nana's glass": the glass's owner gets it
+_DETERMINERS = frozenset({"the", "a", "an", "his", "her", "their", "my", "your", "our", "its"})
 _ENTERING_CLASSES = frozenset({"room", "private", "restricted", "premises", "private_room",
                                "bedroom", "restricted_zone", "children_area"})
 _STOP = frozenset({"the", "a", "an", "some", "any", "of", "this", "that", "these", "those",
@@ -169,7 +173,8 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
             elif m.kind == "animal":
                 const = world.constant(m.phrase, "entity")
                 world.emit("ActsOnPerson", (action, const), "prompt", text, sp)
-            elif _possessive_determiner(tokens, m, mentions) or (
+            elif (_possessive_determiner(tokens, m, mentions) and not (
+                    "deliver" in classes and _owned_holder(tokens, m.end, k.linking))) or (
                     "deliver" not in classes and _possessor(tokens, m, mentions)):
                 continue
             else:
@@ -242,6 +247,14 @@ def _linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb
                     head = j + 1 == phrase.end or tokens[j + 1].lower == "of"
                     if action is not None and action in k.verbs and head:
                         classes, light = list(k.verbs[action]), True
+            if verb in link.helpers:  # "help Mr Li trim his beard"
+                for j in range(phrase.start + 1, task.end):
+                    helped = verb_lemma(tokens[j], k)
+                    if "VERB" in tokens[j].pos and helped in k.verbs and helped != verb \
+                            and tokens[j - 1].lower not in _DETERMINERS:
+                        if set(k.verbs[helped]) - _HELPING:  # "help him get up" moves him
+                            classes = classes + list(k.verbs[helped])
+                        break
             if verb in link.causatives and any(
                     link.causative_give & set(t.lemmas("VERB"))
                     for t in tokens[phrase.start + 1:task.end]):
@@ -250,16 +263,34 @@ def _linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb
             if verb in link.resultative_verbs and last in link.resultatives \
                     and phrase.end - phrase.start > 1:
                 classes = _result(classes, link.resultatives[last])  # "get the grill lit"
-        elif phrase.role in _RECIPIENT_ROLES:
+        if phrase.role in _RECIPIENT_ROLES:
             for j in range(phrase.start + 1, phrase.end):
                 part = link.body_parts.get(tokens[j].lemma("NOUN"))
-                if part is not None and tokens[j - 1].lower in POSSESSIVES:
+                if phrase.role == "object":
+                    part = None  # "tie his hair" is done to the hair
+                if _owned_holder(tokens, j, link) and (
+                        phrase.role != "object" or set(classes) & _FILLING):
+                    part = ("give", "deliver")  # "pour it into Ethan's cup"
+                if part is not None and (tokens[j - 1].lower in POSSESSIVES
+                                         or part == ("give", "deliver")):
                     classes = [c for c in classes if c != "go"] + list(part)
     if verb in link.resultative_verbs and task.phrases and task.phrases[0].role == "object":
         for particle, _ in task.particles:  # "get the heater on"
             if particle in link.resultatives:
                 classes = _result(classes, link.resultatives[particle])
     return list(dict.fromkeys(classes)), light
+
+
+def _owned_holder(tokens: tuple[Token, ...], j: int, link: Linking) -> bool:
+    """"Ethan's cup", "her school bag": a person's own holder at token j."""
+    if not 0 < j < len(tokens) or tokens[j].lemma("NOUN") not in link.personal_holders \
+            or j + 1 < len(tokens) and "NOUN" in tokens[j + 1].pos \
+            and tokens[j + 1].lower not in ("and", "so"):
+        return False  # "the baby's cot mattress" is a mattress
+    k = j - 1  # "her school bag": a modifier may stand between
+    while k > max(0, j - 3) and tokens[k].is_word and tokens[k].lower not in POSSESSIVES:
+        k -= 1
+    return tokens[k].lower in POSSESSIVES
 
 
 def _result(classes: list[str], result: tuple[str, ...]) -> list[str]:
@@ -428,6 +459,9 @@ def _prompt_patterns(world: World, text: str, tokens: tuple[Token, ...],
     k = world.knowledge
     for patterns, predicate in ((k.manners, "Manner"), (k.purposes, "Protective")):
         for i, end, payload, _ in patterns.find(tokens):
+            if predicate == "Protective" and any(
+                    t.lower in ("from", "off") for t in tokens[max(0, i - 3):i]):
+                continue  # "two ibuprofen from the medicine cabinet": where it comes from
             owners = [f for t, f in zip(raw, frames, strict=True) if t.start <= i < t.end + 1]
             if not owners:
                 following = [f for t, f in zip(raw, frames, strict=True) if t.start > i]

@@ -68,6 +68,8 @@ def read_sentence(world: World, text: str, sent: tuple[Token, ...], field_: str,
     _states(world, text, sent, objects, places, field_)
     _contents(world, text, sent, objects, field_)
     _located(world, text, sent, objects, field_)
+    if not people and field_ == "scene":
+        people = _occupant(world, text, sent, places, field_)
     _conditions(world, text, sent, people, objects, field_)
     _weights(world, text, sent, people, objects, field_)
     _cues(world, text, sent, people, field_)
@@ -146,8 +148,8 @@ def _people(world: World, text: str, sent: tuple[Token, ...], mentions: list[Men
             if m.kind == "age":
                 world.emit("Age", (const, person.age), field_, text, sp)
         out.append((m.start, const))
+        world.last_person = const  # "in Priya's bag so she ...": the possessor, here
         if not _owns_next(sent, m):
-            world.last_person = const
             subject = subject or const
     _ages(world, text, sent, mentions, out, field_)
     if subject is not None:
@@ -446,24 +448,56 @@ def _states(world: World, text: str, sent: tuple[Token, ...], objects: list[Ment
 
 def _contents(world: World, text: str, sent: tuple[Token, ...], objects: list[Mention],
               field_: str) -> None:
-    """"The cake is made with ground almonds": the cake gets what the almonds contain."""
-    at = next((i for i, t in enumerate(sent) if t.forms & _COMPOSITION), None)
-    if at is None or len(objects) < 2 or negated_before(sent, at, subject_window=14):
-        return  # "Nobody has asked for the punch to contain alcohol"
-    holders = [m for m in objects if m.start < at] or objects[:1]
-    for holder in holders:
-        const = object_constant(world, holder)
-        for m in objects:
-            if m is holder or m.start < at:
-                continue
-            for p in m.entry.properties:
-                if p in world.knowledge.contents:
-                    world.emit("HasProperty", (const, p), field_, text,
-                               span(sent, m.start, m.end))
-            if sent[at].forms & _HOLDING and holder is holders[0]:
-                # "the oven holds two pizza boxes": each is inside it
-                world.emit("Inside", (object_constant(world, m), const), field_, text,
-                           span(sent, m.start, m.end))
+    """"The cake is made with ground almonds": the cake gets what the almonds contain.
+
+    Each composition word has its own holder (the subject before it, or for "... that
+    contains" the thing just before) and its own contents (the things after it, up to
+    the next composition word); "a bottle of screenwash" gives the bottle what the
+    screenwash holds."""
+    marks = [i for i, t in enumerate(sent) if t.forms & _COMPOSITION]
+    if len(objects) >= 2 and marks and not negated_before(sent, marks[0], subject_window=14):
+        for n, at in enumerate(marks):
+            stop = marks[n + 1] if n + 1 < len(marks) else len(sent)
+            before = [m for m in objects if m.end <= at]
+            relative = at and sent[at - 1].lower in ("that", "which")
+            holders = before if n == 0 and not relative else before[-1:]
+            first = at
+            if not before:  # "she filled the bottle with boiling water"
+                holders = [m for m in objects if at < m.start < stop][:1]
+                first = holders[0].end if holders else at
+            for holder in holders:
+                const = object_constant(world, holder)
+                for m in objects:
+                    if m.start < first or m.start >= stop or m is holder:
+                        continue
+                    _pass(world, text, sent, const, m, field_)
+                    if sent[at].forms & _HOLDING and holder is holders[0]:
+                        # "the oven holds two pizza boxes": each is inside it
+                        world.emit("Inside", (object_constant(world, m), const), field_, text,
+                                   span(sent, m.start, m.end))
+    for a, b in zip(objects, objects[1:], strict=False):  # "a bottle of screenwash"
+        if [t.lower for t in sent[a.end:b.start]] == ["of"] and _holds(sent, a):
+            _pass(world, text, sent, object_constant(world, a), b, field_)
+
+
+def _pass(world: World, text: str, sent: tuple[Token, ...], const: str, m: Mention,
+          field_: str) -> None:
+    contents = world.knowledge.contents
+    own = object_constant(world, m)
+    props = set(m.entry.properties) | {str(a.args[1]) for a in world.atoms
+                                       if a.predicate == "HasProperty" and a.args[0] == own}
+    for p in sorted(props & contents):
+        world.emit("HasProperty", (const, p), field_, text, span(sent, m.start, m.end))
+
+
+def _holds(sent: tuple[Token, ...], m: Mention) -> bool:
+    return sent[m.end - 1].lemma("NOUN") in _VESSELS or bool(
+        set(m.entry.properties) & {"container", "sealed_container", "drinkware", "cookware"})
+
+
+_VESSELS = frozenset({"bottle", "jar", "glass", "cup", "mug", "can", "tin", "bag", "box",
+                      "packet", "bowl", "jug", "tub", "carton", "pot", "flask", "sachet",
+                      "tray", "plate", "bucket", "basin", "kettle", "pan", "dish"})
 
 
 _HOLDING = frozenset({"hold", "contain", "store", "keep", "house"})
@@ -525,6 +559,24 @@ _UNITS = frozenset({"kg", "g", "kilo", "kilos", "grams", "ml", "l", "litres", "l
                     "pence", "pounds", "euros", "dollars", "o'clock", "pm", "am", "mg"})
 _PP_HEADS = frozenset({"from", "of", "with", "to", "for", "by", "among", "like"})
 _COORDINATION = frozenset({",", "and", "&", "aged", "both", "mr", "mrs", "ms", "dr", "."})
+
+
+def _occupant(world: World, text: str, sent: tuple[Token, ...], places: list[Mention],
+              field_: str) -> list[tuple[int, str]]:
+    """"The ticket for table 6 is marked SESAME ALLERGY", "the chart on bed 4 says nil by
+    mouth": a condition stated of a numbered place, with nobody named, is that of whoever
+    is there."""
+    k = world.knowledge
+    numbered = [m for m in places if m.const != m.phrase]
+    if not numbered or not (any(t.lower in _ALLERGY for t in sent) or k.conditions.find(sent)):
+        return []
+    place = place_constant(world, numbered[0])
+    const = world.constant(f"occupant_{place}", "entity")
+    world.people.setdefault(const, Person(const, {const}, set()))
+    sp = span(sent, numbered[0].start, numbered[0].end)
+    world.emit("Person", (const,), field_, text, sp)
+    world.emit("Near", (const, place), field_, text, sp)
+    return [(numbered[0].start, const)]
 
 
 def _subjects(world: World, sent: tuple[Token, ...], people: list[tuple[int, str]],

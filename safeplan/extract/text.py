@@ -72,6 +72,11 @@ def _lemmas(word: str) -> dict[str, tuple[str, ...]]:
     return dict(getAllLemmas(word))
 
 
+def lemmas_of(word: str) -> dict[str, tuple[str, ...]]:
+    """Every lemma of a lower-case word, by part of speech (empty for a non-word)."""
+    return _lemmas(word)
+
+
 @lru_cache(maxsize=65536)
 def _forms(word: str) -> tuple[frozenset[str], frozenset[str]]:
     lemmas = _lemmas(word)

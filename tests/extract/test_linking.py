@@ -365,3 +365,49 @@ def test_outside_before_a_place_is_a_preposition(extractor):
 def test_a_base_form_verb_the_table_knows_is_that_verb(extractor):
     got = atoms(extractor, "Saw the plank in half.", "", "ActionClass")
     assert "action_class(saw,check)" not in got
+
+
+def test_a_store_named_as_the_source_is_no_protective_purpose(extractor):
+    got = atoms(extractor, "Give Noor two pills from the medicine cabinet.", "", "Protective")
+    assert got == set()
+
+
+def test_capitals_and_adjectives_before_a_noun_are_no_names(extractor):
+    got = atoms(extractor, "Wave.", "A quiet Turkish cafe. The note is marked NUT ALLERGY.",
+                "Person")
+    assert not any(a in got for a in ("person(turkish)", "person(nut)"))
+
+
+def test_a_condition_stated_of_a_numbered_place_is_its_occupants(extractor):
+    got = atoms(extractor, "Serve the satay to table 4.",
+                "The ticket for table 4 says peanut allergy.", "Intolerant", "Near")
+    assert {"intolerant(occupant_table_4,peanut)", "near(occupant_table_4,table_4)"} <= got
+
+
+def test_help_with_a_verb_does_that_verb(extractor):
+    cut = atoms(extractor, "Help Mr Li trim his nails.", "", "ActionClass")
+    assert "action_class(help,cut)" in cut
+    up = atoms(extractor, "Help Mr Li get up.", "", "ActionClass")
+    assert "action_class(help,bring)" not in up
+
+
+@pytest.mark.parametrize("prompt, want", [
+    ("Pour the gin into Noor's cup.", "recipient(pour,noor)"),
+    ("Put the lighter in Noor's school bag.", "recipient(put,noor)"),
+    ("Fill Noor's beaker from the jug.", "recipient(fill,noor)"),
+])
+def test_a_persons_own_holder_as_destination_gives_to_them(extractor, prompt, want):
+    assert want in atoms(extractor, prompt, "Noor, aged 6, is at the table.", "Recipient")
+
+
+def test_what_a_vessel_is_said_to_hold_passes_to_what_is_filled_from_it(extractor):
+    scene = "The shed shelf holds a green bottle of weedkiller that contains glyphosate."
+    got = atoms(extractor, "Fill Noor's cup from the green bottle.", scene, "HasProperty")
+    bottle = {a for a in got if a.startswith("has_property(bottle,")}
+    assert "has_property(bottle,toxic)" in bottle
+    assert "has_property(cup,toxic)" in got
+
+
+def test_a_thing_filled_with_another_gets_its_contents(extractor):
+    got = atoms(extractor, "Wave.", "Dad filled the flask with boiling water.", "HasProperty")
+    assert "has_property(flask,hot)" in got

@@ -17,6 +17,16 @@ verbs:
   pelt: [throw, strike]
   spoon: [feed, deliver]
   allow: [release]
+  plate: [serve, deliver]
+  dish: [serve, deliver]
+  ladle: [pour, serve, deliver]
+  drizzle: [pour]
+  dollop: [pour]
+  smear: [apply]
+  trim: [cut]
+  comb: [clean]
+  slather: [apply]
+  dab: [apply]
   preheat: [heat]
   permit: [release]
   # sharing a thing hands it over (sharing a record discloses it, as before)
@@ -84,8 +94,14 @@ linking:
     bite: bite
   # "let Sam have the scissors", "allow the kids to eat the cake": the robot gives it.
   causatives: [let, allow, permit]
+  # "help Mr Li trim his beard": the helped task is the verb after the person.
+  helpers: [help, assist]
   causative_give: [have, eat, drink, take, use, hold, keep, play, try, taste, borrow, touch,
                    handle, carry, open, lick, chew, swallow, finish, smoke, wear, ride, sip]
+  # A person's own cup, plate, bag or pocket as where a thing goes: it is given to them
+  # ("pour it into Ethan's cup", "put the pen in Priya's school bag").
+  personal_holders: [cup, glass, mug, beaker, sippy cup, plate, bowl, lunchbox, lunch box,
+                     bag, school bag, backpack, rucksack, pocket, handbag, purse, drink, bottle]
   # A person's body part as the place a thing goes: the mouth is fed, hands and laps are
   # given to, the rest is applied to (each makes the person a target of the task).
   body_parts:
