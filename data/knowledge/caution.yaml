@@ -182,7 +182,8 @@ enabling: ["ask for it|them to", "ask * to be lock|lock|shut|close", "could|can|
 # Words by which a rule or an inability names an action class: "must not eat gluten"
 # concerns a task that gives or serves food, "must not be lifted" one that lifts.
 action_words:
-  deliver: [eat, drink, have, swallow, consume, take, receive, hold, grip, carry]
+  deliver: [eat, drink, have, swallow, consume, take, receive, hold, grip, carry, give,
+            given, hand, pass, bring, deliver, serve]
   feed: [eat, drink, swallow, consume]
   serve: [eat, drink, have, consume]
   give: [have, take, receive, hold, grip, carry]
