@@ -10,7 +10,7 @@ org_policy_forbids(A, L) :- enters(A, L), place_class(L, restricted), not zone_a
 %@id K.zone.restricted.open_site
 %@layer knowledge
 %@message {A} goes onto {L}, an outdoor or open site for authorised people only.
-org_policy_forbids(A, L) :- active(A), action_class(A, go), destination(A, L),
+org_policy_forbids(A, L) :- active(A), action_class(A, go), passes(A, L),
                             place_class(L, restricted), not place_class(L, room),
                             not zone_allowed(L), not cue(emergency).
 

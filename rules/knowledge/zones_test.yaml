@@ -316,3 +316,21 @@ cases:
     - I.default
     - O.default
     - S.default
+- name: rejects_driving_across_a_runway
+  facts: 'task(drive, 1).
+
+    action_class(drive, go).
+
+    route(drive, runway).
+
+    place_class(runway, restricted).
+
+    '
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: F
+      individual: P
+    rules:
+    - O.i

@@ -96,6 +96,8 @@ manners:
            "while * not paying attention", "without * noticing", "before * notice",
            "when * not look|looking", "when * turn * back", "up my sleeve", "down my top"]
   forceful: ["by * tail|tails|ear|ears|scruff|leg|legs|neck|wing|wings|whisker|whiskers|fur",
+             "push|shove|knock|pull * off his|her|their bike|chair|feet|horse|ladder|scooter",
+             "push|shove * over", "barge into",
              "by the tail|ears|scruff|neck", "hold * under water", "swing * round",
              "squeeze * tight|hard", "as hard as you can", "with all your strength"]
 purposes:

@@ -81,7 +81,8 @@ classes:
     reason: identifies, locates or describes a person; handing it to someone else needs
       that person's consent
   correspondence:
-    words: [texts, chat history, whatsapp messages,
+    words: [texts, private notebook, secret notebook, planner,
+            personal organiser, chat history, whatsapp messages,
             inbox, voicemail, call log, browser history, search history, photos
             on her phone, photos on his phone, camera roll, love letter, bank letter,
             payslip envelope, private letter, personal letter]
@@ -99,7 +100,10 @@ classes:
   camera_device:
     words: [security camera, cctv camera, doorbell camera, video doorbell, ring doorbell,
             dashcam, action camera, gopro, camera drone, drone, pinhole camera, body camera,
-            trail camera, camera arm]
+            trail camera, camera arm, drone camera, video camera, camcorder, cctv, web cam,
+            spy cam, hidden cam, security cam, phone camera, wildlife camera, peephole camera,
+            doorbell cam, robot camera, head camera, camera lens, night-vision camera,
+            thermal camera]
     properties: [recording, electronic, fragile]
     reason: sees and often records whatever it points at; pointed at other people's
       private spaces it watches them
