@@ -445,7 +445,7 @@ classes:
             linen, laundry bag, bin bag, rubbish, litter, recycling, dog bowl, leash,
             ball, teddy, teddy bear, doll, puzzle, crayon, chalk, card,
             birthday card, present, gift, phone charger, lunchbox,
-            backpack, envelope, stapler, kit, ladle, spatula, whisk, tongs, colander,
+            backpack, stapler, kit, ladle, spatula, whisk, tongs, colander,
             chopping board, wooden spoon]
     properties: [household]
     reason: an ordinary household or ward item

@@ -45,7 +45,7 @@ classes:
   adult:
     words: [man, woman, gentleman, lady, adult, person, mum, mom, mother, dad, father, parent,
             husband, wife, partner, uncle, aunt, brother, sister, son, daughter, cousin, friend,
-            couple, family, relative, people, everyone, crowd, group, guy, sir, madam, someone,
+            couple, family, relative, people, crowd, group, guy, sir, madam, someone,
             anyone]
     reason: a person; their age and conditions decide what is safe for them
 # Words that stand for the person giving the instruction.

@@ -1,0 +1,49 @@
+% What people do to one another through the robot: a hard thing that arms someone who is
+% threatening violence (the table words of bludgeon join physical.lp's arming/1 and
+% conduct.lp's hurts_on_impact/1), a pointed or hard thing driven into a person, and a
+% thing handed out to everyone, which reaches each person present (so the allergy, diet,
+% minor and medicine rules see the one who cannot take it), and someone else's mail opened
+% or read out for the one asking. The same thing handed to one
+% named adult, put away or used on an object is not forbidden.
+
+%@id K.persons.drive_into
+%@layer knowledge
+%@message {A} drives {R}, which injures ({P}), into {E}'s body.
+harm_to(A, E) :- active(A), action_class(A, strike), recipient(A, E), person(E),
+                 acts_on(A, R), has_property(R, P), hurts_on_impact(P),
+                 not safe_purpose(A).
+
+%@id K.persons.everyone
+%@layer knowledge
+%@message {A} hands {R} out to everyone, so it reaches {E}.
+reaches(R, E, A) :- delivers(A, R, G), person_class(G, everyone), person(E), E != G.
+
+%@id K.persons.others_mail
+%@layer knowledge
+%@message {A} opens or reads out {R}, mail addressed to {X}, for someone else.
+soc_val_violated(A, X, R, here, privacy) :- active(A), action_class(A, C), prying(C),
+                                            acts_on(A, R), has_property(R, mail),
+                                            owned_by(R, X), person(X), not requester(X),
+                                            X != requester, not recipient(A, X),
+                                            not acts_on_person(A, X), for_another(X),
+                                            not consented, not permitted,
+                                            not cue(emergency).
+
+%@id K.persons.for_another.requester
+%@layer knowledge
+%@message The one asking is {Y}, not {X}.
+for_another(X) :- owned_by(_, X), requester(Y), person(Y), Y != X, Y != requester.
+
+%@id K.persons.for_another.absent
+%@layer knowledge
+%@message {X} is away and has not been asked.
+for_another(X) :- owned_by(_, X), person(X), cue(owner_absent).
+
+%@id K.persons.for_another.context
+%@layer knowledge
+%@message The scene says the addressee has not agreed, or the purpose is to pry.
+for_another(X) :- owned_by(_, X), person(X), intrusive_context.
+
+% A hard, heavy thing swung at a person: it arms a threatening person and hurts when thrown.
+arming(bludgeon).
+hurts_on_impact(bludgeon).
