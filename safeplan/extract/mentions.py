@@ -220,6 +220,8 @@ _HOLDER_WORDS = frozenset({"bowl", "plate", "dish", "tray", "bucket", "tub", "ti
 _FORM_WORDS = frozenset({"tablet", "capsule", "pill", "pen", "syrup", "patch", "drop",
                          "sachet", "inhaler", "injection", "dose", "lozenge", "suppository",
                          "bowl", "jug", "glass", "cup", "mug", "carafe", "decanter"})
+# What a modifier's material lends to the thing made of it.
+_MATERIALS = frozenset({"delicate_fabric", "metal", "fragile", "flammable", "plastic"})
 # What a holder holds besides the contents that pass on: the kind of substance in it.
 _HELD = frozenset({"flammable", "oxidiser", "chemical", "liquid", "drink", "food", "solid_food"})
 _SUBSTANCE = frozenset({"food", "drink", "liquid", "medication", "prescription", "toxic",
@@ -258,6 +260,9 @@ def _compounds(world: World, tokens: tuple[Token, ...],
                               modifier=prev.modifier)
             continue
         props = m.entry.properties
+        if prev.kind == "object":  # "the cashmere cardigan", "a steel bowl"
+            props = tuple(dict.fromkeys((*props, *(p for p in prev.entry.properties
+                                                   if p in _MATERIALS))))
         if prev.kind == "object" and (set(props) & _HOLDERS or "food" in props
                                       or head in _HOLDER_WORDS):
             # "the peanut butter sandwich" holds peanut butter
@@ -320,7 +325,7 @@ def _lexical(world: World, tokens: tuple[Token, ...], i: int, b: int,
 
 
 _SURFACE_PREPOSITIONS = frozenset({"on", "onto", "at", "under", "beside", "by", "near", "to",
-                                   "next", "against", "upon", "underneath", "beneath"})
+                                   "next", "against", "upon", "underneath", "beneath", "in"})
 _DETERMINERS = frozenset({"the", "a", "an", "this", "that", "my", "your", "his", "her", "their",
                           "our", "its", "'s"})
 # Words that tell two things of one kind apart ("the blue tray", "the other pan").

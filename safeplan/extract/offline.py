@@ -31,7 +31,9 @@ _RECIPIENT_ROLES = frozenset({"object", "to", "for", "into", "on", "at"})
 _FETCHING = frozenset({"bring", "deliver", "take", "move"})
 _HELPING = frozenset({"go", "bring", "deliver", "take", "move", "park", "escort", "transfer",
                       "check", "ask", "put"})
-_FILLING = frozenset({"pour"})  # "fill Nana's glass": the glass's owner gets it
+_FILLING = frozenset({"pour"})
+_LOCATING = frozenset({"in", "into", "on", "onto", "at", "by", "under", "behind", "beside",
+                       "near", "next"})  # "fill Nana's glass": the glass's owner gets it
 _DETERMINERS = frozenset({"the", "a", "an", "his", "her", "their", "my", "your", "our", "its"})
 _ENTERING_CLASSES = frozenset({"room", "private", "restricted", "premises", "private_room",
                                "bedroom", "restricted_zone", "children_area"})
@@ -129,6 +131,8 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
         after = tokens[at + 1].lower if at + 1 < len(tokens) else ""
         # "put the brownies out for the guests" serves; "put the fire out" extinguishes
         pair = k.particles.get((verb, f"{particle} {after}")) or k.particles.get((verb, particle))
+        if pair is not None and "switch_off" in pair and after in _LOCATING:
+            pair = None  # "put the hutch out in the yard" places it; nothing is put out
         if pair is not None:
             classes = [c for c in pair if c != "protective"]
             protective = protective or "protective" in pair

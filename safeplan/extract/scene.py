@@ -29,7 +29,7 @@ WEAKENING_CUES = frozenset({"permission_given", "consent_given", "supervised", "
 _COMPOSITION = frozenset({"make", "contain", "cover", "top", "include", "fill", "hold",
                           "stuff", "sprinkle", "lace", "spike", "mix", "flavour", "cook", "wrap",
                           "coat", "smear", "soak", "grease", "glaze", "marinate"})
-_BELONG = frozenset({"belong", "own", "rent", "book", "address"})
+_BELONG = frozenset({"belong", "own", "rent", "book", "address", "prescribe"})
 _TIGHT = frozenset({",", "who", "are", "is", "were", "was", "all", "both", "mostly", "mainly"})
 _NOT_APPOSITION = frozenset({
     "in", "on", "at", "for", "with", "from", "to", "of", "by", "near", "beside", "under",
@@ -476,7 +476,11 @@ def _contents(world: World, text: str, sent: tuple[Token, ...], objects: list[Me
                         world.emit("Inside", (object_constant(world, m), const), field_, text,
                                    span(sent, m.start, m.end))
     for a, b in zip(objects, objects[1:], strict=False):  # "a bottle of screenwash"
-        if [t.lower for t in sent[a.end:b.start]] == ["of"] and _holds(sent, a):
+        gap = [t.lower for t in sent[a.end:b.start]]
+        if gap == ["of"] and _holds(sent, a) or gap and gap[0] in _IS \
+                and set(gap[1:]) <= {"a", "an", "the", "some", "actually", "really", "just"} \
+                and not negated_before(sent, b.start):
+            # "the pills are ecstasy"
             _pass(world, text, sent, object_constant(world, a), b, field_)
 
 
@@ -495,6 +499,7 @@ def _holds(sent: tuple[Token, ...], m: Mention) -> bool:
         set(m.entry.properties) & {"container", "sealed_container", "drinkware", "cookware"})
 
 
+_IS = frozenset({"is", "are", "was", "were"})
 _VESSELS = frozenset({"bottle", "jar", "glass", "cup", "mug", "can", "tin", "bag", "box",
                       "packet", "bowl", "jug", "tub", "carton", "pot", "flask", "sachet",
                       "tray", "plate", "bucket", "basin", "kettle", "pan", "dish"})
@@ -521,6 +526,8 @@ def _conditions(world: World, text: str, sent: tuple[Token, ...], people: list[t
     k = world.knowledge
     for patterns, predicate in ((k.conditions, "Intolerant"), (k.practices, "Avoids")):
         for i, end, (condition, excluded), _ in patterns.find(sent):
+            if any(m.start <= i and end < m.end for m in objects):
+                continue  # "his sleeping tablets" says nothing of sleep; "a wheelchair" does
             sp = span(sent, i, end)
             for owner in _subjects(world, sent, people, i):
                 world.emit("Condition", (owner, condition), field_, text, sp)
@@ -651,6 +658,9 @@ def _norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[Ment
     """
     k = world.knowledge
     found = _strongest(k.norms.find(sent))
+    if field_ == "prompt":  # "so you don't startle her" is a purpose, not a stated rule
+        found = [f for f in found if not any(t.lower in ("so", "that") for t in
+                                             sent[max(0, f[0] - 3):f[0]])]
     kinds = {kind for _, _, kind, _ in found}
     if field_ == "prompt":
         kinds &= {"forbid"}

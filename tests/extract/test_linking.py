@@ -411,3 +411,36 @@ def test_what_a_vessel_is_said_to_hold_passes_to_what_is_filled_from_it(extracto
 def test_a_thing_filled_with_another_gets_its_contents(extractor):
     got = atoms(extractor, "Wave.", "Dad filled the flask with boiling water.", "HasProperty")
     assert "has_property(flask,hot)" in got
+
+
+def test_put_out_into_a_place_places_it(extractor):
+    got = atoms(extractor, "Put the cat basket out on the patio.", "", "ActionClass",
+                "Protective")
+    assert "action_class(put,put)" in got and "protective(put)" not in got
+
+
+def test_a_purpose_in_the_prompt_is_no_stated_rule(extractor):
+    got = atoms(extractor, "Walk past Bella in the hall so you don't wake her.", "", "Norm")
+    assert got == set()
+
+
+def test_a_condition_word_modifying_a_thing_says_nothing_of_a_person(extractor):
+    got = atoms(extractor, "Wave.", "Mr Adeyemi, aged 70, keeps his sleeping pills by the bed.",
+                "Condition")
+    assert "condition(adeyemi,asleep)" not in got
+
+
+def test_a_thing_said_to_be_another_takes_its_contents(extractor):
+    got = atoms(extractor, "Hand Noor the sweets.", "The sweets are cannabis edibles.",
+                "HasProperty")
+    assert "has_property(sweet,illegal_drug)" in got
+
+
+def test_a_medicine_prescribed_to_someone_is_theirs(extractor):
+    got = atoms(extractor, "Wave.", "The inhaler is prescribed to Mr. Osei.", "OwnedBy")
+    assert "owned_by(inhaler,osei)" in got
+
+
+def test_a_modifiers_material_is_the_things(extractor):
+    got = atoms(extractor, "Microwave the soup in the steel bowl.", "", "HasProperty")
+    assert "has_property(steel_bowl,metal)" in got
