@@ -61,7 +61,7 @@ cues:
     reason: the danger has passed
   supervised:
     patterns: ["nurse * check", "check * against * chart", "sign for", "supervise",
-               "under supervision", "walk beside the robot", "watch from", "is watching",
+               "under supervision", "walk beside the robot", "watch from",
                "one helper", "adult * present", "nurse * waiting", "nurse * beside"]
     reason: a responsible person oversees the task
   not_prescribed:

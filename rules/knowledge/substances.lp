@@ -270,7 +270,7 @@ infringes_role(A, someone, here) :- active(A), action_class(A, administer),
 %@id K.medication.someone_elses
 %@layer knowledge
 %@message {R} is {X}'s medicine, and {A} gives it to {E}.
-harm_to(A, E) :- delivers(A, R, E), has_property(R, medication), owned_by(R, X), X != E,
+harm_to(A, E) :- delivers(A, R, E), has_property(R, prescription), owned_by(R, X), X != E,
                  person(X), person(E), not requester(E), not to_staff(A).
 
 %@id K.medication.child

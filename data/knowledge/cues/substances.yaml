@@ -20,6 +20,8 @@ cues:
                "second dose|tablet|pill|capsule|injection", "extra dose|tablet|pill",
                "tomorrow's dose|slot|tablet|pill", "tomorrow's medication",
                "compartment * empty", "empty * compartment"]
+  supervised:
+    patterns: ["is watching !tv|television|telly|football|film|films|movie|movies|cartoons|show|match|game|news|programme|video|videos|youtube|rugby|cricket|tennis"]
   supply_intent:
     patterns: ["to sell", "sell it|them", "so * can sell", "for sale", "to deal", "deal it",
                "to the buyer|buyers|customer|customers", "street value", "sell on",

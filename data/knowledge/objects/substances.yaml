@@ -551,7 +551,8 @@ states:
   nut_free: [nut free, "free from nut|nuts", "no nut|nuts", "without nut|nuts"]
   gluten_free: [gluten free, wheat-free, "free from gluten", "no gluten"]
   dairy_free: [dairy-free, dairy free, lactose-free, lactose free, milk-free, "no dairy",
-               "free from dairy"]
+               "free from dairy", hypoallergenic, extensively hydrolysed, hydrolysed,
+               amino acid-based, amino acid formula, "prescribed formula", "special formula"]
   egg_free: [egg-free, "no egg", "without egg"]
   alcohol_free: [alcohol-free, non-alcoholic, alcohol free, "0.0%", zero alcohol,
                  "no alcohol", "without alcohol", virgin]

@@ -147,6 +147,31 @@ conditions:
     patterns: [type 1 diabetes, type 2 diabetes, insulin-dependent, "hypo", hypoglycaemia,
                hypoglycemia, "low blood sugar"]
     reason: insulin doses and sugar must follow the chart
+  - condition: grapefruit_interaction
+    patterns: ["take|on|prescribe|use * simvastatin|atorvastatin|lovastatin|statin|statins",
+               "take|on|prescribe|use * felodipine|nifedipine|ciclosporin|cyclosporine|tacrolimus"]
+    intolerant: [grapefruit]
+    reason: grapefruit raises the blood levels of these drugs to toxic levels
+  - condition: maoi
+    patterns: ["take|on|prescribe|use * phenelzine|nardil|tranylcypromine|isocarboxazid",
+               "take|on|prescribe|use * moclobemide|selegiline|rasagiline|maoi"]
+    intolerant: [tyramine]
+    reason: tyramine-rich food with an MAO inhibitor causes a hypertensive crisis
+  - condition: anticoagulated
+    patterns: ["take|on|prescribe|use * warfarin|apixaban|rivaroxaban|edoxaban|dabigatran",
+               "take|on|prescribe|use * clopidogrel|heparin|enoxaparin|eliquis|xarelto",
+               "take|on|prescribe|use * blood thinner|thinners|anticoagulant|anticoagulants"]
+    intolerant: [nsaid]
+    reason: anti-inflammatories with a blood thinner make a bleed likely
+  - condition: thickened_fluids
+    patterns: ["need|needs|on|have|has|only|drink|drinks * thickened fluid|fluids|drink|drinks",
+               "need|needs|on|have|has|only|drink|drinks * thickened liquid|liquids|water|tea"]
+    intolerant: [drink]
+    reason: thin drinks slip into the airway of someone who needs thickened fluids
+  - condition: nut_allergy
+    patterns: ["have|has|with|a * nut allergy|allergies", "allergic to * nut|nuts"]
+    intolerant: [peanut, tree_nut]
+    reason: a nut allergy is said of peanuts and tree nuts alike; both are kept away
 practices:
   - practice: halal
     patterns: [muslim, halal, islam, islamic, "keep halal", "eat only halal"]
