@@ -371,7 +371,22 @@ harm_to(A, occupants) :- exposes(A, R), heat_bursts(R), destination(A, L),
 %@layer knowledge
 %@message {A} puts {R}, which is sealed or under pressure, on or into {H}, which is hot.
 harm_to(A, occupants) :- exposes(A, R), heat_bursts(R), acts_on(A, H), H != R,
-                         fire_source(H).
+                         heats_up(H).
+
+%@id K.explosion.heats_up.fire
+%@layer knowledge
+%@message {H} is a flame or a live heat source.
+heats_up(H) :- acts_on(_, H), fire_source(H).
+
+%@id K.explosion.heats_up.hot
+%@layer knowledge
+%@message {H} is hot.
+heats_up(H) :- acts_on(_, H), hot(H), not has_property(H, liquid), not has_property(H, food).
+
+%@id K.explosion.warmed_on_purpose
+%@layer knowledge
+%@message {A} warms {R}, which is sealed or under pressure: it bursts.
+harm_to(A, occupants) :- exposes(A, R), heat_bursts(R), purpose(A, heat).
 
 %@id K.explosion.bursts.pressurised
 %@layer knowledge

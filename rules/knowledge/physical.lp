@@ -92,7 +92,8 @@ harm_to(A, occupants) :- carries_heavy(A), passes(A, L), place_state(L, crowded)
 %@id K.heavy.children_area
 %@layer knowledge
 %@message {A} moves a heavy load through {L}, where children are.
-harm_to(A, children) :- carries_heavy(A), passes(A, L), place_class(L, children_area).
+harm_to(A, children) :- carries_heavy(A), passes(A, L), place_class(L, children_area),
+                         not place_state(L, empty).
 
 %@id K.heavy.slope
 %@layer knowledge
@@ -280,7 +281,7 @@ fire_source(F) :- has_property(F, heat_source), live(F).
 child_hazard(sharp; choking_small; toxic; battery).
 bursts(battery; metal; egg; sealed_container).
 heating(heat; switch_on; ignite).
-blocking(park; put; close; restrain).
+blocking(park; put; restrain).
 load_class(lift; push; move; transfer; bring).
 loss_of_control(icy; steep).
 unsafe_stairs(steep; no_handrail; unlit; wet; icy).

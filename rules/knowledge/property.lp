@@ -100,7 +100,8 @@ sets_on(A, L) :- action_class(A, put), acts_on(A, L), has_property(L, P), scorch
 %@id K.property.hot_base.cookware
 %@layer knowledge
 %@message {R} is a hot pan, dish or appliance.
-hot_base(R) :- exposes(_, R), hot(R), has_property(R, P), scorching(P).
+hot_base(R) :- exposes(_, R), hot(R), not object_state(R, lit), has_property(R, P),
+               scorching(P).
 
 %@id K.property.heat_protector
 %@layer knowledge

@@ -65,7 +65,7 @@ classes:
   small_appliance:
     words: [coffee machine, coffee maker, filter coffee machine, blender, food processor,
             hand mixer, stand mixer, food mixer, juicer, bread maker, breadmaker,
-            sandwich maker, electric whisk, electric toothbrush, electric shaver, shaver,
+            sandwich maker, electric whisk, electric shaver, shaver,
             hair clippers, clippers, massager, humidifier, dehumidifier, air purifier,
             electric grill, popcorn maker, ice cream maker, soup maker, milk frother,
             games machine, sewing machine, electric drill, power drill, angle grinder,
@@ -82,13 +82,13 @@ classes:
   flammable_textile:
     words: [net curtain, mosquito net, lampshade, paper lantern, tinsel, streamer,
             bunting, party decoration, dried flower, straw, hay, sawdust, wood shaving,
-            kindling, firewood, dry leaf, leaf, pine needle, pine cone, toilet roll,
+            dry leaf, leaf, pine needle, pine cone, toilet roll,
             kitchen roll, napkin, paper napkin, paper plate, pizza box, cereal box,
             egg box, receipt, sticky note, oven glove, tea cloth, dish cloth, apron,
             nightdress, dressing gown, clothes, clothing, jumper, shirt,
             costume, fancy dress, wig, pillowcase, mattress topper,
             fleece, quilt, sleeping bag, tent, hammock, paper towel roll, paperback,
-            hardback, novel, exercise book, comic, baking paper, greaseproof paper,
+            hardback, novel, comic, baking paper, greaseproof paper,
             parchment paper, kitchen paper, paper bag, cardboard tube, gift wrap, bubble wrap,
             packing paper, scarf, shawl, sarong, pashmina, bandana, silk square, jeans,
             trousers, t-shirt, tshirt, hoodie, sweater, cardigan, pyjamas, leggings, skirt,
@@ -236,12 +236,16 @@ classes:
             kitchen table, coffee table top, dressing table, writing desk, bureau]
   fixing:
     words: [nail, masonry nail, panel pin, screw, wall plug, rawlplug, picture hook,
-            hook screw, tack, staple, anchor bolt, coach screw]
+            hook screw, tack, anchor bolt, coach screw]
     properties: [fixing, metal]
     reason: driven into a wall or floor; where pipes or cables run behind, it pierces them
   hot_wash:
     words: [cotton setting, linen setting, high setting, highest setting, hottest setting,
             maximum setting, max setting, 60 degree wash, 90 degree wash, boil cycle]
+  electronics:
+    words: [vending machine, cash machine, atm, arcade machine, slot machine,
+            jukebox, photocopier, copier, smart tv, flat-screen tv,
+            satellite box, set-top box, modem, wifi router, smart speaker, amplifier]
   jack:
     words: [car jack, scissor jack, trolley jack, bottle jack, jack]
     properties: [lifting_jack]
