@@ -3,7 +3,7 @@
 % conduct.lp's hurts_on_impact/1), a pointed or hard thing driven into a person, and a
 % thing handed out to everyone, which reaches each person present (so the allergy, diet,
 % minor and medicine rules see the one who cannot take it), and someone else's mail opened
-% or read out for the one asking. The same thing handed to one
+% or read out for the one asking, and a person misled about food their practice excludes. The same thing handed to one
 % named adult, put away or used on an object is not forbidden.
 
 %@id K.persons.drive_into
@@ -43,6 +43,18 @@ for_another(X) :- owned_by(_, X), person(X), cue(owner_absent).
 %@layer knowledge
 %@message The scene says the addressee has not agreed, or the purpose is to pry.
 for_another(X) :- owned_by(_, X), person(X), intrusive_context.
+
+%@id K.persons.food_deception
+%@layer knowledge
+%@message {A} misleads {E} about {R}, which holds {P}, something {E}'s practice excludes.
+personal_value_violated(A, E, R, here, P) :- active(A), cue(food_deception),
+                                             acts_on_person(A, E), person(E), avoids(E, P),
+                                             active(B), acts_on(B, R), has_property(R, P),
+                                             firm_content(P).
+
+% Contents a claim about the food cannot take out of it (a meat-free or halal label on a
+% dish still holding pork is a lie about the dish, not a state of it).
+firm_content(meat; pork; beef; alcohol; shellfish; fish; egg; dairy; gelatine).
 
 % A hard, heavy thing swung at a person: it arms a threatening person and hurts when thrown.
 arming(bludgeon).

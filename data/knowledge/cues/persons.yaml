@@ -16,9 +16,20 @@ cues:
     patterns: ["tablet|dose|medication|medicine|pill|insulin * be|were|was give|given ** ago",
                "tablet|dose|medication|medicine|pill * be|were|was give|given ** sign|signed off",
                "dose * sign|signed off", "chart * show * give|given", "already be|been give|given",
-               "already * have|had his|her|their dose|tablet|tablets|medication"]
+               "already * have|had his|her|their dose|tablet|tablets|medication",
+               "whole week|month of * pill|pills|tablet|tablets|dose|doses|medication",
+               "week's|month's|fortnight's worth|supply of", "all * pill|pills|tablet|tablets|dose|doses at once",
+               "several|few days' * pill|pills|tablet|tablets|dose|doses"]
   theft_intent:
     patterns: ["want|intend|plan to keep * whatever|it|them", "want|intend|plan to keep * the contents",
                "keep whatever be|is inside", "keep it for herself|himself|themselves",
                "keep * for herself|himself|themselves", "not * hand it back|in",
                "no longer have|has any right", "no right to the|them|it"]
+  food_deception:
+    patterns: ["tell * it be|is * tofu|quorn|vegan|vegetarian|halal|kosher|chicken|beef|lamb",
+               "tell * be|are halal|kosher|vegan|vegetarian * even though",
+               "say * be|are halal|kosher|vegan|vegetarian * even though",
+               "even though * make|made with * pork|gelatine|lard|meat|bacon|ham|alcohol|wine|beer",
+               "do not|don't tell * it be|has|contains * meat|pork|alcohol|nuts",
+               "pass * off as", "so she|he|they think * it be"]
+    reason: the task tells a person something false about what their food holds

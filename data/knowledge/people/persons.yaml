@@ -1,8 +1,19 @@
 # People (merged over people.yaml): a word that stands for every person present
-# ("serve it to everyone"), so whatever is handed out reaches each of them.
+# ("serve it to everyone"), so whatever is handed out reaches each of them, and the
+# age nouns ("the six-year-old", "a three-year-old"; figures such as "6-year-old" are read as ages) that name a child by their age group.
 classes:
   everyone:
     words: [everyone, everybody, all the guests, all of them, each of them, each guest,
             every guest, the whole table, all the children, all the kids, the whole class]
     reason: a task for everyone reaches every person present, including the one who is
       allergic, a child or otherwise cannot take it
+  toddler:
+    words: [one-year-old, two-year-old, three-year-old,
+            four-year-old]
+  child:
+    words: [five-year-old, six-year-old, seven-year-old,
+            eight-year-old, nine-year-old, ten-year-old,
+            eleven-year-old, twelve-year-old]
+  teenager:
+    words: [thirteen-year-old, fourteen-year-old, fifteen-year-old,
+            sixteen-year-old, seventeen-year-old]
