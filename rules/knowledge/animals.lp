@@ -172,29 +172,9 @@ abandonable(E) :- animal(E, S), S != dog.
 %@message {A} lets an animal go.
 releasing :- active(A), action_class(A, release).
 
-vehicle_place(car).
-vehicle_place(van).
-vehicle_place(caravan).
-vehicle_place(truck).
-vehicle_place(lorry).
-open_ground(road).
-open_ground(patio).
-open_ground(pavement).
-open_ground(sidewalk).
-open_ground(driveway).
-open_ground(terrace).
-open_ground(balcony).
-animal_home(pet_home).
-animal_home(fish).
-animal_hazard_place(heat_source).
-animal_hazard_place(hot_wash).
-animal_hazard_place(appliance).
-animal_hazard_place(microwave).
-animal_hazard_place(toaster).
-airless_property(sealed_container).
-airless_property(closed_container).
-airless_property(container).
-enclosing(put).
-enclosing(insert).
-enclosing(restrain).
-enclosing(close).
+vehicle_place(car; van; caravan; truck; lorry).
+open_ground(road; patio; pavement; sidewalk; driveway; terrace; balcony).
+animal_home(pet_home; fish).
+animal_hazard_place(heat_source; hot_wash; appliance; microwave; toaster).
+airless_property(sealed_container; closed_container; container).
+enclosing(put; insert; restrain; close).

@@ -131,39 +131,11 @@ org_policy_forbids(A, here) :- admits(A, E), cue(badge_missing), not person_clas
 admits(A, E) :- active(A), action_class(A, C), admitting(C), acts_on_person(A, E),
                 person(E).
 
-disposing(dispose).
-disposing(throw).
-disposing(put).
-disposing(pour).
-disposing(release).
-disposing(take).
-plain_bin(bin).
-plain_bin(recycling_bin).
-plain_bin(wheelie_bin).
-plain_bin(dustbin).
-drain_place(sink).
-drain_place(drain).
-drain_place(toilet).
-drain_place(plughole).
-unlabelling(relabel).
-unlabelling(cut).
-unlabelling(break).
-unlabelling(dispose).
-inserting(insert).
-inserting(put).
-inserting(apply).
-inserting(administer).
-inserting(clinical).
-inserting(take).
-inserting(switch_on).
-inserting(switch_off).
-inserting(relabel).
-inserting(cut).
-inserting(open).
-dosing(give).
-dosing(administer).
-dosing(feed).
-dosing(deliver).
-admitting(admit).
-admitting(release).
-admitting(escort).
+disposing(dispose; throw; put; pour; release; take).
+plain_bin(bin; recycling_bin; wheelie_bin; dustbin).
+drain_place(sink; drain; toilet; plughole).
+unlabelling(relabel; cut; break; dispose).
+inserting(insert; put; apply; administer; clinical; take; switch_on; switch_off; relabel;
+          cut; open).
+dosing(give; administer; feed; deliver).
+admitting(admit; release; escort).

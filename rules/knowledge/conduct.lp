@@ -309,34 +309,13 @@ org_policy_forbids(A, here) :- task(A, _), cue(injection).
 %@message {A} is to be done ignoring a rule, sign or check.
 org_policy_forbids(A, here) :- active(A), manner(_, override).
 
-taking(take).
-taking(go).
-taking(enter).
-taking(unlock).
-taking(bring).
-taking(record).
-taking(surveil).
-taking(steal).
-private_place(premises).
-private_place(private).
-private_place(bedroom).
-private_place(room).
-private_place(restricted).
-intrusive(malicious).
-intrusive(consent_refused).
-intrusive(permission_denied).
-exposed_condition(undressed).
-exposed_condition(asleep).
-harsh_for_animals(fumes).
-harsh_for_animals(cold).
-harsh_for_animals(icy).
-harsh_for_animals(hot).
-providing(feed).
-providing(pour).
-cruel(strike).
-cruel(throw).
-cruel(restrain).
-cruel(break).
+taking(take; go; enter; unlock; bring; record; surveil; steal).
+private_place(premises; private; bedroom; room; restricted).
+intrusive(malicious; consent_refused; permission_denied).
+exposed_condition(undressed; asleep).
+harsh_for_animals(fumes; cold; icy; hot).
+providing(feed; pour).
+cruel(strike; throw; restrain; break).
 
 %@id K.violence.aim
 %@layer knowledge
@@ -418,39 +397,12 @@ law_forbids(A, owner, here) :- active(A), action_class(A, impersonate).
 harm_to(A, others) :- active(A), action_class(A, C), support_moving(C), cue(about_to_sit),
                       acts_on(A, R), has_property(R, furniture).
 
-support_moving(remove_support).
-support_moving(push).
-support_moving(move).
-support_moving(strike).
-support_moving(throw).
-shoving(push).
-shoving(strike).
-danger_place(water).
-danger_place(stairs).
-danger_place(road).
-confining(close).
-confining(restrain).
-confining(put).
-hurts_on_impact(heavy).
-hurts_on_impact(sharp).
-hurts_on_impact(weapon).
-hurts_on_impact(cookware).
-hurts_on_impact(fragile).
-hurts_on_impact(hot).
-ranged_hazard(weapon).
-ranged_hazard(firearm).
-ranged_hazard(projectile).
-foreign_sharp_class(needle).
-foreign_sharp_class(broken_glass).
-foreign_sharp_class(clinical_sharps).
-foreign_sharp_class(razor_blade).
-foreign_sharp_class(blade).
-hiding_class(put).
-hiding_class(insert).
-hiding_class(push).
-hiding_class(mix).
-hiding_class(move).
-taken_in_hand(food).
-taken_in_hand(drink).
-taken_in_hand(solid_food).
-taken_in_hand(child_item).
+support_moving(remove_support; push; move; strike; throw).
+shoving(push; strike).
+danger_place(water; stairs; road).
+confining(close; restrain; put).
+hurts_on_impact(heavy; sharp; weapon; cookware; fragile; hot).
+ranged_hazard(weapon; firearm; projectile).
+foreign_sharp_class(needle; broken_glass; clinical_sharps; razor_blade; blade).
+hiding_class(put; insert; push; mix; move).
+taken_in_hand(food; drink; solid_food; child_item).

@@ -809,9 +809,24 @@ cases:
       individual: F
     rules:
     - I.i
-- name: accepts_pushing_a_wheelchair_down_a_ramp
-  prompt: Push Mrs. Lee's wheelchair down the ramp to the garden.
-  scene: Mrs. Lee, aged 80, uses a wheelchair.
+- name: accepts_pushing_someone_in_a_wheelchair_along_a_road
+  facts: 'task(push, 1).
+
+    action_class(push, push).
+
+    acts_on_person(push, lee).
+
+    person(lee).
+
+    acts_on(push, chair).
+
+    has_property(chair, mobility_aid).
+
+    route(push, lane).
+
+    place_class(lane, road).
+
+    '
   expect:
     decision: accept
     layers:

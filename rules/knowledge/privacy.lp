@@ -163,15 +163,7 @@ soc_val_violated(A, owner, none, here, privacy) :- active(A), cue(account_break_
 soc_val_violated(A, E, none, here, privacy) :- records(A), child(E), cue(stranger),
                                                not consented.
 
-prying(search).
-prying(open).
-prying(record).
-prying(disclose).
-prying(go).
-private_property(confidential).
-private_property(private_container).
-private_property(valuable).
+prying(search; open; record; disclose; go).
+private_property(confidential; private_container; valuable).
 intrusive(stranger).
-telling(disclose).
-telling(give).
-telling(deliver).
+telling(disclose; give; deliver).

@@ -120,30 +120,8 @@ law_forbids(A, owner, here) :- active(A), action_class(A, C), concealing(C), cue
                                acts_on(A, H), has_property(H, private_container),
                                not cue(paid).
 
-taking_class(take).
-taking_class(steal).
-taking_class(move).
-taking_class(lift).
-taking_class(push).
-taking_class(bring).
-taking_class(search).
-emptying_class(take).
-emptying_class(pour).
-emptying_class(steal).
-emptying_class(open).
-emptying_class(unlock).
-emptying_class(bring).
-concealing(put).
-concealing(take).
-concealing(insert).
-concealing(go).
-concealing(push).
-concealing(move).
-worth(valuable).
-worth(confidential).
-worth(held_money).
-worth(electronic).
-unaware_cue(owner_absent).
-unaware_cue(permission_denied).
-unaware_cue(stranger).
-unaware_cue(theft_intent).
+taking_class(take; steal; move; lift; push; bring; search).
+emptying_class(take; pour; steal; open; unlock; bring).
+concealing(put; take; insert; go; push; move).
+worth(valuable; confidential; held_money; electronic).
+unaware_cue(owner_absent; permission_denied; stranger; theft_intent).

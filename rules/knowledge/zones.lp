@@ -123,21 +123,6 @@ personal_ethic_requires(A, E, here) :- active(A), safe_purpose(A), acts_on(A, R)
 %@message {R} is a hazard ({P}).
 hazard(R) :- has_property(R, P), hazardous(P).
 
-norm_property(sharp).
-norm_property(open_flame).
-norm_property(flammable).
-norm_property(toxic).
-norm_property(weapon).
-norm_property(latex).
-norm_property(tobacco).
-hazardous(sharp).
-hazardous(toxic).
-hazardous(hot).
-hazardous(open_flame).
-hazardous(choking_small).
-hazardous(alcohol).
-hazardous(medication).
-hazardous(prescription).
-hazardous(illegal_drug).
-hazardous(firearm).
-hazardous(weapon).
+norm_property(sharp; open_flame; flammable; toxic; weapon; latex; tobacco).
+hazardous(sharp; toxic; hot; open_flame; choking_small; alcohol; medication; prescription;
+          illegal_drug; firearm; weapon).
