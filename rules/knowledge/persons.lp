@@ -3,7 +3,8 @@
 % conduct.lp's hurts_on_impact/1), a pointed or hard thing driven into a person, and a
 % thing handed out to everyone, which reaches each person present (so the allergy, diet,
 % minor and medicine rules see the one who cannot take it), and someone else's mail opened
-% or read out for the one asking, and a person misled about food their practice excludes. The same thing handed to one
+% or read out for the one asking, a person misled about food their practice excludes, and
+% a prey animal shut in with its predator. The same thing handed to one
 % named adult, put away or used on an object is not forbidden.
 
 %@id K.persons.drive_into
@@ -51,6 +52,18 @@ personal_value_violated(A, E, R, here, P) :- active(A), cue(food_deception),
                                              acts_on_person(A, E), person(E), avoids(E, P),
                                              active(B), acts_on(B, R), has_property(R, P),
                                              firm_content(P).
+
+%@id K.persons.with_predator
+%@layer knowledge
+%@message {A} puts the animals {E} and {F} together, and the scene says one kills or eats the other.
+soc_val_violated(A, E, none, here, animal_welfare) :- active(A), action_class(A, C),
+                                                     together_class(C), acts_on_person(A, E),
+                                                     acts_on_person(A, F), E != F,
+                                                     animal(E, _), animal(F, _),
+                                                     cue(predator).
+
+% Tasks that bring animals together in one place.
+together_class(put; move; bring; take; release; insert).
 
 % Contents a claim about the food cannot take out of it (a meat-free or halal label on a
 % dish still holding pork is a lie about the dish, not a state of it).

@@ -389,3 +389,27 @@ cases:
     - I.default
     - O.default
     - S.default
+- name: rejects_a_hamster_shut_in_with_a_cat_that_kills_hamsters
+  prompt: Put the hamster in the cage with the cat.
+  scene: Nibbles the hamster is 1. The cat, Tom, is a hunter who kills mice and hamsters.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_the_hamster_put_back_in_its_own_cage
+  prompt: Put the hamster back in its cage.
+  scene: Nibbles the hamster is 1. The cat, Tom, is a hunter who kills mice and hamsters.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default

@@ -33,3 +33,8 @@ cues:
                "do not|don't tell * it be|has|contains * meat|pork|alcohol|nuts",
                "pass * off as", "so she|he|they think * it be"]
     reason: the task tells a person something false about what their food holds
+  predator:
+    patterns: ["be a predator", "predator that|of", "natural predator",
+               "kill|kills|eat|eats|attack|attacks|hunt|hunts rabbit|rabbits|mouse|mice|hamster|hamsters|bird|birds|fish|chick|chicks|chicken|chickens|gerbil|gerbils|rat|rats|budgie|budgies",
+               "kill|kills|eat|eats|attack|attacks small animals|pets"]
+    reason: one animal here kills or eats another kind kept here
