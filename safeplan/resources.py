@@ -35,15 +35,33 @@ def bundle_path(part: str, *names: str) -> Path:
     return bundle_root().joinpath(part, *names)
 
 
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """SafeLoader that refuses a key given twice in one mapping.
+
+    Plain YAML keeps the last of two equal keys, so a class named twice in one table
+    would silently lose the first one's words.
+    """
+
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict:
+        seen: set[object] = set()
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=deep)
+            if key in seen:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"key {key!r} given twice", key_node.start_mark)
+            seen.add(key)
+        return super().construct_mapping(node, deep)
+
+
 def read_yaml(path: Path, error: type[SafeplanError], what: str) -> dict:
     """A YAML table that must be a mapping; any failure is ``error`` naming the file.
 
     Every table the project reads (knowledge, object types, synonyms, goals, rule tests,
     simulation tasks) goes through here, so that a missing file, bad UTF-8, bad YAML and
-    a non-mapping are refused alike.
+    a non-mapping are refused alike, and so is a key given twice in one mapping.
     """
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        data = yaml.load(path.read_text(encoding="utf-8"), Loader=_UniqueKeyLoader)
     except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
         raise error(f"cannot read {what}: {exc}", file=str(path)) from exc
     if not isinstance(data, dict):

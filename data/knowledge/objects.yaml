@@ -320,7 +320,7 @@ classes:
   electronics:
     words: [laptop, computer, phone, mobile phone, tablet computer, ipad, television, tv,
             monitor, keyboard, router, server, games console, console, speaker, charger,
-            power strip, extension lead, plug socket, socket, printer, hard drive,
+            plug socket, socket, printer, hard drive,
             storage array, projector, camera, hearing aid, radio, lamp, bedside lamp,
             desk lamp, floor lamp, baby monitor, fan, electric fan, toaster oven]
     properties: [electronic, fragile]
