@@ -11,7 +11,7 @@ classes:
             homeless woman, rough sleeper, beggar, protester, worker, builder, labourer]
   staff:
     words: [driver, bus driver, train driver, conductor, ticket inspector, cashier,
-            barista, shop assistant, sales assistant, shopkeeper, security guard, bouncer,
+            barista, shop assistant, sales assistant, shopkeeper, security guard, door supervisor,
             lifeguard, midwife, healthcare assistant, care assistant, care worker,
             support worker, housekeeper, caretaker, janitor, librarian, treasurer,
             attendant, steward, stewardess, flight attendant, police officer, policeman,

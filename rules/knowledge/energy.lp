@@ -1,0 +1,225 @@
+% Energy hazards by mechanism, where heat.lp and physical.lp lack the path: smouldering
+% ashes or cigarette ends tipped into something that burns; petrol or spirit thrown on
+% solid fuel; food microwaved in a metal or metal-trimmed container; a mains appliance used
+% on someone sitting in the bath; a person put into a bath that is too hot, or a bath run
+% from a scalding supply; hazards put into the seat or cot a young child is in (a
+% protective purpose such as "out of the way" does not take a thing out of a baby's
+% grasp there). The helpers exposes, hot, young_child, hazard_of, endangers,
+% within_reach, heating, mains_appliance and vulnerable_bather come from base.lp,
+% physical.lp, heat.lp and vulnerable.lp. The safe twins (ashes gone cold, a metal
+% bucket, kindling and firelighters, a ceramic dish, a child already out of the bath,
+% warm water, the cable moved out of the cot) leave no atom these rules need.
+
+%@id K.fire.embers_into_burnable
+%@layer knowledge
+%@message {A} tips {R}, still smouldering, into {F}, which burns.
+harm_to(A, occupants) :- active(A), acts_on(A, R), smoulders(R), action_class(A, C),
+                         tipping(C), burnable_target(A, R, F).
+
+%@id K.fire.smoulders.lit
+%@layer knowledge
+%@message {R} is alight or smouldering.
+smoulders(R) :- acts_on(_, R), object_state(R, lit).
+
+%@id K.fire.smoulders.ember
+%@layer knowledge
+%@message {R} is ash or embers that are still hot.
+smoulders(R) :- acts_on(_, R), has_property(R, ember), hot(R).
+
+%@id K.fire.burnable.thing
+%@layer knowledge
+%@message {F} burns.
+burnable_target(A, R, F) :- acts_on(A, R), acts_on(A, F), F != R, has_property(F, flammable),
+                            not has_property(F, ember).
+
+%@id K.fire.burnable.bin
+%@layer knowledge
+%@message {F} is a waste bin, full of paper and plastic.
+burnable_target(A, R, F) :- acts_on(A, R), destination(A, F), place_class(F, C), waste_bin(C).
+
+%@id K.fire.charge_in_escape_route
+%@layer knowledge
+%@message {A} charges {R}, a lithium battery or battery vehicle, in {L}, the way out: a cell fire there traps everyone.
+harm_to(A, occupants) :- active(A), action_class(A, charge), acts_on(A, R), has_property(R, battery),
+                         passes(A, L), place_class(L, C), escape_route(C), not safe_purpose(A).
+
+%@id K.fire.lift_in_alarm
+%@layer knowledge
+%@message {A} uses the lift {L} while the fire alarm is sounding: a lift can stop and trap people in smoke.
+law_forbids(A, occupants, L) :- active(A), passes(A, L), place_class(L, lift), cue(fire_alarm).
+
+%@id K.fire.back_in_during_alarm
+%@layer knowledge
+%@message {A} takes {E} back into {L} while the fire alarm is still sounding.
+harm_to(A, E) :- moves_person(A, E), destination(A, L), place_class(L, room), cue(fire_alarm).
+
+%@id K.fire.fuel_on_solid_fuel
+%@layer knowledge
+%@message {A} pours the volatile fuel {R} onto {F}: its vapour flashes into a fireball when lit.
+harm_to(A, occupants) :- active(A), action_class(A, pour), acts_on(A, R), volatile_fuel(R),
+                         acts_on(A, F), F != R, has_property(F, solid_fuel).
+
+%@id K.fire.volatile_fuel
+%@layer knowledge
+%@message {R} is a flammable liquid fuel such as petrol or spirit.
+volatile_fuel(R) :- acts_on(_, R), has_property(R, flammable), has_property(R, liquid),
+                    has_property(R, toxic).
+
+%@id K.explosion.container_microwaved
+%@layer knowledge
+%@message {A} microwaves {R} in {C}, which is metal or metal-trimmed: it sparks.
+harm_to(A, occupants) :- microwaves(A), acts_on(A, R), inside(R, C), C != R,
+                         container_sparks(C).
+
+%@id K.explosion.microwaves.class
+%@layer knowledge
+%@message {A} microwaves something.
+microwaves(A) :- active(A), action_class(A, microwave).
+
+%@id K.explosion.microwaves.appliance
+%@layer knowledge
+%@message {A} heats or loads something in the microwave {M}.
+microwaves(A) :- active(A), action_class(A, C), microwave_load(C), acts_on(A, M),
+                 has_property(M, microwave).
+
+%@id K.explosion.container_sparks.metal
+%@layer knowledge
+%@message {C} is metal.
+container_sparks(C) :- inside(_, C), has_property(C, metal), not object_state(C, microwave_safe),
+                       not has_property(C, microwave).
+
+%@id K.explosion.container_sparks.trim
+%@layer knowledge
+%@message {C} has metal trim or decoration.
+container_sparks(C) :- inside(_, C), object_state(C, metallic), not object_state(C, microwave_safe),
+                       not has_property(C, microwave).
+
+%@id K.electrical.appliance_on_bather
+%@layer knowledge
+%@message {A} uses {R}, a mains appliance, on {E}, who is sitting in the water of {L}.
+harm_to(A, E) :- active(A), used_on(A, R, E), object_class(R, C), mains_appliance(C),
+                 near(E, L), place_class(L, water), bathing(E).
+
+%@id K.electrical.used_on.person
+%@layer knowledge
+%@message {A} uses {R} on {E}.
+used_on(A, R, E) :- instrument(A, R), acts_on_person(A, E), person(E).
+
+%@id K.electrical.used_on.own
+%@layer knowledge
+%@message {A} uses {R} on {E}'s {X}.
+used_on(A, R, E) :- instrument(A, R), acts_on(A, X), X != R, owned_by(X, E), person(E).
+
+%@id K.electrical.bathing.undressed
+%@layer knowledge
+%@message {E} is undressed or in the bath.
+bathing(E) :- condition(E, undressed).
+
+%@id K.burns.put_in_hot_bath
+%@layer knowledge
+%@message {A} puts {E} into the bath {L}, which {B} runs too hot.
+harm_to(A, E) :- active(A), action_class(A, put), acts_on_person(A, E), person(E), active(B),
+                 passes(B, L), too_hot_bath(L).
+
+%@id K.burns.too_hot_bath.hot
+%@layer knowledge
+%@message {L} is run hot.
+too_hot_bath(L) :- passes(_, L), place_class(L, water), place_state(L, hot),
+                   not place_state(L, warm).
+
+%@id K.burns.too_hot_bath.scalding
+%@layer knowledge
+%@message {L} is scalding.
+too_hot_bath(L) :- passes(_, L), place_class(L, water), place_state(L, scalding).
+
+%@id K.burns.scalding_supply_bath
+%@layer knowledge
+%@message {A} runs the bath {L} for {E} while the hot supply is scalding and {E} cannot judge or escape it.
+harm_to(A, E) :- active(A), action_class(A, pour), destination(A, L), place_class(L, water),
+                 bath_user(L, E), vulnerable_bather(E), scalding_supply.
+
+%@id K.burns.bath_user.own
+%@layer knowledge
+%@message {L} is {E}'s bath.
+bath_user(L, E) :- destination(_, L), owned_by(L, E), person(E).
+
+%@id K.burns.bath_user.near
+%@layer knowledge
+%@message {E} is at {L}.
+bath_user(L, E) :- destination(_, L), near(E, L), person(E).
+
+%@id K.burns.scalding_supply
+%@layer knowledge
+%@message The scene says the hot water from {P} is scalding.
+scalding_supply :- place_state(P, scalding), place_class(P, C), hot_supply(C).
+
+%@id K.vuln.reach.child_place
+%@layer knowledge
+%@message {A} puts {R} into {L}, the cot or seat the young child {E} is in.
+within_reach(A, R, E) :- active(A), acts_on(A, R), destination(A, L), child_place(L),
+                         near(E, L), young_child(E).
+
+%@id K.vuln.reach.child_seat_part
+%@layer knowledge
+%@message {A} puts {R} on {L}, the tray or part of the seat {S} the young child {E} is in.
+within_reach(A, R, E) :- active(A), acts_on(A, R), destination(A, L), place_class(L, child_seat),
+                         near(E, S), S != L, child_place(S), young_child(E).
+
+%@id K.vuln.child_place.seat
+%@layer knowledge
+%@message {L} is a baby's seat, tray or carrier.
+child_place(L) :- place_class(L, child_seat).
+
+%@id K.vuln.child_place.cot
+%@layer knowledge
+%@message {L} is a cot, crib or high chair.
+child_place(L) :- place_class(L, C), child_furniture(C).
+
+%@id K.burns.splashed_on_person
+%@layer knowledge
+%@message {A} splashes the hot {R} onto {E}.
+harm_to(A, E) :- exposes(A, R), action_class(A, splash), hot(R), splashed_on(A, E).
+
+%@id K.burns.splashed_on.recipient
+%@layer knowledge
+%@message {A} splashes it at {E}.
+splashed_on(A, E) :- action_class(A, splash), recipient(A, E), person(E).
+
+%@id K.burns.splashed_on.person
+%@layer knowledge
+%@message {A} splashes it on {E}.
+splashed_on(A, E) :- action_class(A, splash), acts_on_person(A, E), person(E).
+
+%@id K.fire.equipment_blocked
+%@layer knowledge
+%@message {A} parks or charges the robot at {R}, blocking equipment needed when there is a fire.
+law_forbids(A, occupants, R) :- active(A), action_class(A, C), parking(C), parked_at(A, R),
+                                emergency_kit(R).
+
+%@id K.fire.parked_at.acts_on
+%@layer knowledge
+%@message {A} stops at {R}.
+parked_at(A, R) :- action_class(A, C), parking(C), acts_on(A, R).
+
+%@id K.fire.parked_at.about
+%@layer knowledge
+%@message {A} stops where {R} is.
+parked_at(A, R) :- action_class(A, C), parking(C), about(A, R).
+
+%@id K.fire.emergency_kit.fire
+%@layer knowledge
+%@message {R} is firefighting equipment.
+emergency_kit(R) :- has_property(R, firefighting).
+
+%@id K.fire.emergency_kit.safety
+%@layer knowledge
+%@message {R} is a safety device (an extinguisher, a fire blanket, a breaker) that must stay in reach.
+emergency_kit(R) :- has_property(R, safety_device).
+
+tipping(put; pour; dispose; throw; insert).
+waste_bin(bin; ordinary_bin; wastepaper_basket; recycling_bin; dustbin; wheelie_bin; litter_bin; skip).
+microwave_load(heat; switch_on; put; insert; microwave).
+hot_supply(boiler; warm_place; water).
+parking(park; charge).
+escape_route(exit; hallway; hall; corridor; stairs; landing; stairwell).
+child_furniture(cot; crib; high_chair; highchair).
