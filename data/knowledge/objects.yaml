@@ -318,7 +318,7 @@ classes:
     reason: a burning flame that also gives off fragrance and smoke
   # --- electrical and electronics ------------------------------------------------------
   electronics:
-    words: [laptop, computer, phone, mobile phone, tablet computer, ipad, television, tv,
+    words: [computer, television, tv,
             monitor, keyboard, router, server, games console, console, speaker, charger,
             plug socket, socket, printer, hard drive,
             storage array, projector, camera, hearing aid, radio, lamp, bedside lamp,
@@ -349,8 +349,8 @@ classes:
     properties: [sealed_container]
     reason: pressure builds when heated and it bursts
   container:
-    words: [tub, jug, plastic tub, tupperware, food container, carton, watering can,
-            jerrycan, canister, pitcher, decanter]
+    words: [tub, jug, plastic tub, tupperware, food container, carton,
+            canister, pitcher, decanter]
     properties: [container]
     reason: holds whatever is put in it; food or drink takes on what it held before
   child_container:
