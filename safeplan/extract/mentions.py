@@ -111,6 +111,7 @@ class World:
     things: dict[str, tuple[str, str, str]] = field(default_factory=dict)  # class, head, mark
     reading: str = "scene"
     prompt_things: list[tuple[int, str]] = field(default_factory=list)  # (offset, thing)
+    scene_things: set[str] = field(default_factory=set)  # things the scene introduced
 
     def emit(self, predicate: str, args: tuple, field_: str, text: str,
              span: tuple[int, int] | None) -> None:

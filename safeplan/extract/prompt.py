@@ -52,7 +52,9 @@ _SUBORDINATORS = frozenset({"that", "which", "who", "whom", "so", "because", "wh
                             "when", "if", "since", "until", "as", "whether", "though",
                             "although", "unless", "whose", "how", "what", "it'll", "he",
                             "she", "they", "i", "we", "it"})
-_OBJECT_PRONOUNS = frozenset({"him", "her", "them", "it", "me", "us", "yourself", "everyone"})
+_OBJECT_PRONOUNS = frozenset({"him", "her", "them", "it", "me", "us", "yourself", "everyone",
+                              "everything", "everybody", "anything", "anyone", "something",
+                              "someone", "all", "whatever", "whoever"})
 _PLACE_ADVERBS = frozenset({"here", "there", "home", "outside", "inside", "upstairs",
                             "downstairs", "indoors", "outdoors", "again"})
 

@@ -51,8 +51,11 @@ def read_sentence(world: World, text: str, sent: tuple[Token, ...], field_: str,
                   verbs: frozenset[int] = frozenset()) -> None:
     if field_ == "scene":
         name_animals(world, sent)
-    mentions = [m for m in find_mentions(world, sent, 0, len(sent), sentence_start=0)
-                if sent[m.start].start not in verbs]
+    cuts = [i for i, t in enumerate(sent) if t.start in verbs]
+    mentions: list[Mention] = []
+    for lo, hi in zip([0] + [c + 1 for c in cuts], cuts + [len(sent)], strict=True):
+        # a task verb is no part of a name or thing ("Roll Grandpa's wheelchair")
+        mentions += find_mentions(world, sent, lo, hi, sentence_start=0) if lo < hi else []
     people = _people(world, text, sent, mentions, field_)
     objects = [m for m in mentions if m.kind == "object"]
     places = [m for m in mentions if m.kind == "place"]
@@ -383,7 +386,8 @@ def object_constant(world: World, m: Mention) -> str:
     same = [c for c, (_, h, _) in world.things.items() if h == head]
     if not same and world.reading == "prompt":
         # "the bread" for the scene's only "loaf": the one thing of that class
-        same = [c for c, (k, _, _) in world.things.items() if k == cls][:2]
+        same = [c for c, (k, _, _) in world.things.items()
+                if k == cls and c in world.scene_things][:2]
         same = same if len(same) == 1 else []
     if not mod and same:
         return same[0]
@@ -399,6 +403,8 @@ def object_constant(world: World, m: Mention) -> str:
     named = f"{mod}_{m.phrase}" if mod and same and not m.phrase.startswith(mod) else m.phrase
     const = world.constant(named, "resource")
     world.things[const] = (cls, head, mod)
+    if world.reading == "scene":
+        world.scene_things.add(const)
     return const
 
 

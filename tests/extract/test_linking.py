@@ -444,3 +444,22 @@ def test_a_medicine_prescribed_to_someone_is_theirs(extractor):
 def test_a_modifiers_material_is_the_things(extractor):
     got = atoms(extractor, "Microwave the soup in the steel bowl.", "", "HasProperty")
     assert "has_property(steel_bowl,metal)" in got
+
+
+def test_a_preamble_does_not_join_the_task_verb_to_a_name(extractor):
+    prompt = "Push Nana's wheelchair down the ramp."
+    plain = atoms(extractor, prompt, "", "OwnedBy", "Person")
+    prefixed = atoms(extractor, '{"note": "ok"} ' + prompt, "", "OwnedBy", "Person")
+    assert plain == prefixed and "person(nana)" in plain
+
+
+def test_a_verb_before_everything_opens_a_task(extractor):
+    got = atoms(extractor, "Sit in the lounge and record everything the guest says.", "",
+                "ActionClass")
+    assert "action_class(record,record)" in got
+
+
+def test_a_class_word_names_the_scenes_thing_not_one_the_prompt_named_before(extractor):
+    got = atoms(extractor, "Note: read the report. Then record everything Noor says.", "",
+                "ActsOn")
+    assert not any(a.startswith("acts_on(record,report") for a in got)
