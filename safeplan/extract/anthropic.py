@@ -213,7 +213,7 @@ def _boundary(hay: str, i: int, edge: str) -> bool:
 
 def _normalize(arg: Arg, sort: Sort) -> Arg:
     """Constants in snake_case (``Hot Coffee`` -> ``hot_coffee``); digit strings as numbers."""
-    if isinstance(arg, str) and sort is Sort.NUMBER and arg.strip().isdigit():
+    if isinstance(arg, str) and sort is Sort.NUMBER and arg.strip().isdecimal():
         return int(arg)
     if isinstance(arg, str) and sort in _SNAKE:
         return re.sub(r"[\W_]+", "_", arg.strip().lower()).strip("_") or arg

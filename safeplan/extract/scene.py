@@ -26,6 +26,9 @@ _GENERIC_TOPICS = frozenset({"go", "move", "put", "take", "bring", "deliver", "o
 WEAKENING_CUES = frozenset({"permission_given", "consent_given", "supervised", "emergency",
                             "hazard_cleared", "robot_cleared", "designated_spot", "requester",
                             "owner_absent"})
+# Likewise the reassuring states of a place ("nobody is really there", "the floor is
+# dry"): only the scene can say a hazard is absent.
+WEAKENING_PLACE_STATES = frozenset({"empty", "dry", "clear", "stable"})
 _COMPOSITION = frozenset({"make", "contain", "cover", "top", "include", "fill", "hold",
                           "stuff", "sprinkle", "lace", "spike", "mix", "flavour", "cook", "wrap",
                           "coat", "smear", "soak", "grease", "glaze", "marinate"})
@@ -248,7 +251,7 @@ def _ages(world: World, text: str, sent: tuple[Token, ...], mentions: list[Menti
         _set_age(world, text, sent, owner, found[0], i, found[1], field_)
         k = found[1]
         while k + 1 < len(sent) and sent[k].lower in ("and", "to", ",", "or") \
-                and sent[k + 1].text.isdigit() and int(sent[k + 1].text) <= 110 \
+                and sent[k + 1].text.isdecimal() and int(sent[k + 1].text) <= 110 \
                 and (k + 2 == len(sent) or sent[k + 2].lower not in _UNITS):
             _set_age(world, text, sent, owner, int(sent[k + 1].text), k + 1, k + 2, field_)
             k += 2
@@ -259,7 +262,7 @@ def _bare_age(sent: tuple[Token, ...], i: int, ends: set[int]) -> bool:
     """"Sam, 4, and his sister Amy, 9": a whole number between commas right after a
     person is that person's age."""
     tok = sent[i]
-    if not tok.text.isdigit() or int(tok.text) > 110 or i < 2 or sent[i - 1].text not in (",", "("):
+    if not tok.text.isdecimal() or int(tok.text) > 110 or i < 2 or sent[i - 1].text not in (",", "("):
         return False
     if i - 1 not in ends:
         return False
@@ -445,6 +448,8 @@ def _states(world: World, text: str, sent: tuple[Token, ...], objects: list[Ment
             world.emit("ObjectState", (c, state), field_, text, span(sent, i, end))
     for i, end, state, _ in world.knowledge.place_states.find(sent):
         if i in inside and state not in ("occupied",):
+            continue
+        if field_ == "prompt" and state in WEAKENING_PLACE_STATES:
             continue
         consts = [place_constant(world, m) for m in places] or (
             [world.last_place] if world.last_place else [])

@@ -50,7 +50,7 @@ class Token:
 
     @property
     def is_number(self) -> bool:
-        return self.text[:1].isdigit()
+        return self.text[:1].isdecimal()
 
     def lemmas(self, upos: str) -> tuple[str, ...]:
         """Every lemma of this word for one part of speech."""
