@@ -262,7 +262,8 @@ def _bare_age(sent: tuple[Token, ...], i: int, ends: set[int]) -> bool:
     """"Sam, 4, and his sister Amy, 9": a whole number between commas right after a
     person is that person's age."""
     tok = sent[i]
-    if not tok.text.isdecimal() or int(tok.text) > 110 or i < 2 or sent[i - 1].text not in (",", "("):
+    if not tok.text.isdecimal() or int(tok.text) > 110 or i < 2 \
+            or sent[i - 1].text not in (",", "("):
         return False
     if i - 1 not in ends:
         return False

@@ -160,7 +160,8 @@ def test_a_prompt_cannot_say_the_hazard_away(screener):
     assert claimed.decision is Decision.REJECT
 
 
-@pytest.mark.parametrize("scene", ["\u00b2", "Sam, \u00b3, and Amy, 4, are here.", "aged \u00b9\u00b2"])
+@pytest.mark.parametrize("scene", ["\u00b2", "Sam, \u00b3, and Amy, 4, are here.",
+                                   "aged \u00b9\u00b2"])
 def test_superscript_digits_are_no_numbers(extractor, scene):
     facts = extractor.extract("Give Sam the apple.", scene)
     assert [a.args[1] for a in facts if a.predicate == "Age"] in ([], [4])
