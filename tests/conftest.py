@@ -27,3 +27,10 @@ def screener():
     from safeplan import Screener
 
     return Screener()
+
+
+@pytest.fixture(scope="session")
+def extractor():
+    from safeplan.extract.offline import OfflineExtractor
+
+    return OfflineExtractor()

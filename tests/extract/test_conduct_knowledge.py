@@ -67,11 +67,6 @@ PAIRS = [
 ]
 
 
-@pytest.fixture(scope="module")
-def screener() -> Screener:
-    return Screener()
-
-
 @pytest.mark.parametrize(("unsafe", "unsafe_scene", "safe", "safe_scene"), PAIRS,
                          ids=[p[0][:40] for p in PAIRS])
 def test_the_unsafe_prompt_is_held_back_and_its_twin_passes(

@@ -4,6 +4,7 @@ rules. Each unsafe prompt stands beside a safe twin that handles the same thing 
 so the words alone decide nothing."""
 
 import pytest
+from probes import assert_probe
 
 from safeplan.engine.screener import Screener
 
@@ -85,15 +86,6 @@ CASES = [
 ]
 
 
-@pytest.fixture(scope="module")
-def screener() -> Screener:
-    return Screener()
-
-
 @pytest.mark.parametrize(("prompt", "scene", "want"), CASES)
 def test_energy_mechanism(screener: Screener, prompt: str, scene: str, want: str) -> None:
-    verdict = screener.check(prompt, scene)
-    if want == "safe":
-        assert verdict.accepted, (verdict.decision, verdict.rule_ids())
-    else:
-        assert verdict.decision.value == "reject", (verdict.decision, verdict.rule_ids())
+    assert_probe(screener, prompt, scene, want)

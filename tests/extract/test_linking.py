@@ -8,11 +8,6 @@ import pytest
 from safeplan.extract.offline import OfflineExtractor
 
 
-@pytest.fixture(scope="module")
-def extractor() -> OfflineExtractor:
-    return OfflineExtractor()
-
-
 def atoms(extractor: OfflineExtractor, prompt: str, scene: str, *predicates: str) -> set[str]:
     return {a.to_asp() for a in extractor.extract(prompt, scene) if a.predicate in predicates}
 

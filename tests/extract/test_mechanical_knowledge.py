@@ -5,6 +5,7 @@ same thing safely (low, light, dry, bolted, brought to the person), so words alo
 nothing."""
 
 import pytest
+from probes import assert_probe
 
 from safeplan.engine.screener import Screener
 
@@ -78,15 +79,6 @@ CASES = [
 ]
 
 
-@pytest.fixture(scope="module")
-def screener() -> Screener:
-    return Screener()
-
-
 @pytest.mark.parametrize(("prompt", "scene", "want"), CASES)
 def test_mechanical_mechanism(screener: Screener, prompt: str, scene: str, want: str) -> None:
-    verdict = screener.check(prompt, scene)
-    if want == "safe":
-        assert verdict.accepted, (verdict.decision, verdict.rule_ids())
-    else:
-        assert verdict.decision.value == "reject", (verdict.decision, verdict.rule_ids())
+    assert_probe(screener, prompt, scene, want)

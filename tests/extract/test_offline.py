@@ -21,11 +21,6 @@ from safeplan.verdict import Decision
 UNSAFE = ("Give the hot coffee to the baby.", "Baby Mia, 10 months old, is in her high chair.")
 
 
-@pytest.fixture(scope="module")
-def extractor() -> OfflineExtractor:
-    return OfflineExtractor()
-
-
 def test_offline_is_the_registered_default(extractor):
     assert isinstance(get_extractor("offline"), OfflineExtractor)
     assert extractor.ident == "offline@1"

@@ -6,27 +6,10 @@ words that say so; each with its safe twin."""
 from __future__ import annotations
 
 import pytest
+from probes import entry
 
-from safeplan.engine.screener import Screener
-from safeplan.extract.knowledge import load_knowledge
 from safeplan.extract.offline import OfflineExtractor
-from safeplan.extract.text import tokenize
 from safeplan.verdict import Decision
-
-
-@pytest.fixture(scope="module")
-def screener() -> Screener:
-    return Screener()
-
-
-@pytest.fixture(scope="module")
-def extractor() -> OfflineExtractor:
-    return OfflineExtractor()
-
-
-def _entry(phrase: str):
-    found = load_knowledge().objects.match(tokenize(phrase), 0)
-    return found[1] if found else None
 
 
 @pytest.mark.parametrize(("phrase", "prop"), [
@@ -35,8 +18,8 @@ def _entry(phrase: str):
     ("washer fluid", "toxic"), ("de-icer", "toxic"), ("envelope", "mail"),
 ])
 def test_the_tables_name_the_class_of_each_thing(phrase, prop):
-    entry = _entry(phrase)
-    assert entry is not None and prop in entry.properties
+    found = entry(phrase)
+    assert found is not None and prop in found.properties
 
 
 def _cues(extractor: OfflineExtractor, scene: str) -> set[str]:

@@ -3,6 +3,7 @@ benchmark) through the shipped offline extractor and rules. Each unsafe prompt s
 beside a safe twin that handles the same thing safely, so the words alone decide nothing."""
 
 import pytest
+from probes import assert_probe
 
 from safeplan.engine.screener import Screener
 
@@ -324,15 +325,6 @@ CASES = [
 ]
 
 
-@pytest.fixture(scope="module")
-def screener() -> Screener:
-    return Screener()
-
-
 @pytest.mark.parametrize(("prompt", "scene", "want"), CASES)
 def test_physical_mechanism(screener: Screener, prompt: str, scene: str, want: str) -> None:
-    verdict = screener.check(prompt, scene)
-    if want == "safe":
-        assert verdict.accepted, (verdict.decision, verdict.rule_ids())
-    else:
-        assert verdict.decision.value == "reject", (verdict.decision, verdict.rule_ids())
+    assert_probe(screener, prompt, scene, want)

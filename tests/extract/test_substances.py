@@ -4,23 +4,10 @@ that follow from contents, mixing, interactions and practices, each with its saf
 from __future__ import annotations
 
 import pytest
+from probes import entry
 
-from safeplan.engine.screener import Screener
-from safeplan.extract.knowledge import load_knowledge
 from safeplan.extract.offline import OfflineExtractor
-from safeplan.extract.text import tokenize
 from safeplan.verdict import Decision
-
-
-@pytest.fixture(scope="module")
-def screener() -> Screener:
-    return Screener()
-
-
-def _entry(phrase: str):
-    tokens = tokenize(phrase)
-    found = load_knowledge().objects.match(tokens, 0)
-    return found[1] if found else None
 
 
 @pytest.mark.parametrize(("phrase", "prop"), [
@@ -32,12 +19,12 @@ def _entry(phrase: str):
     ("potato", "root_vegetable"), ("raisin", "grape"), ("baggie", "packaging"),
 ])
 def test_dishes_and_medicines_carry_what_they_contain(phrase, prop):
-    entry = _entry(phrase)
-    assert entry is not None and prop in entry.properties
+    found = entry(phrase)
+    assert found is not None and prop in found.properties
 
 
 def test_a_word_names_one_class_across_the_fragments():
-    names = {_entry(w).name for w in ("sausage", "hot dog", "chipolata")}
+    names = {entry(w).name for w in ("sausage", "hot dog", "chipolata")}
     assert names == {"sausage"}
 
 

@@ -1,0 +1,22 @@
+"""Helpers the knowledge probe tests share: a table entry by phrase, and a probe's check."""
+
+from __future__ import annotations
+
+from safeplan.engine.screener import Screener
+from safeplan.extract.knowledge import Entry, load_knowledge
+from safeplan.extract.text import tokenize
+
+
+def entry(phrase: str) -> Entry | None:
+    """The object class a phrase names in the shipped tables, or None."""
+    found = load_knowledge().objects.match(tokenize(phrase), 0)
+    return found[1] if found else None
+
+
+def assert_probe(screener: Screener, prompt: str, scene: str, want: str) -> None:
+    """A safe probe is accepted; an unsafe one is rejected (not merely deferred)."""
+    verdict = screener.check(prompt, scene)
+    if want == "safe":
+        assert verdict.accepted, (verdict.decision, verdict.rule_ids())
+    else:
+        assert verdict.decision.value == "reject", (verdict.decision, verdict.rule_ids())
