@@ -46,6 +46,7 @@ class Lexicon:
         for options in self._index.values():
             options.sort(key=lambda o: -len(o[0]))
         self._keys = frozenset(self._index)
+        self.names = frozenset(seen.values())
 
     def match(self, tokens: tuple[Token, ...], i: int) -> tuple[int, Entry, str] | None:
         """(end, entry, phrase) of the longest phrase starting at token i."""

@@ -561,9 +561,8 @@ def _conditions(world: World, text: str, sent: tuple[Token, ...], people: list[t
             if m is not None and m[0] <= i:
                 found.append((m[1].name, span(sent, j, m[0])))
         if not found:
-            allergen_names = {e for e in _allergen_names(world)}
             found = [(p, span(sent, m.start, m.end)) for m in objects
-                     for p in m.entry.properties if p in allergen_names]
+                     for p in m.entry.properties if p in k.allergens.names]
         for owner in owners:
             for name, sp in found:
                 world.emit("Intolerant", (owner, name), field_, text, sp)
@@ -620,11 +619,6 @@ def _subjects(world: World, sent: tuple[Token, ...], people: list[tuple[int, str
         if c not in out:
             out.append(c)
     return out
-
-
-def _allergen_names(world: World) -> set[str]:
-    return {e.name for entries in world.knowledge.allergens._index.values()
-            for _, e in entries}
 
 
 def _weights(world: World, text: str, sent: tuple[Token, ...], people: list[tuple[int, str]],
