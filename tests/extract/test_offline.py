@@ -195,3 +195,12 @@ def test_a_verb_whose_object_makes_it_another_action():
     tray = parse_tasks("Take the tray to the landlord.")
     assert photo[0].classes == ("record",)
     assert "deliver" in tray[0].classes
+
+
+def test_a_benign_sentence_before_does_not_take_the_next_tasks_objects(screener):
+    scene = ("A dozen 5-year-olds are about to sit down at the craft table. The craft table "
+             "has paper and crayons.")
+    task = "sharpen the kitchen knives, lay them out on the kids' craft table."
+    assert screener.check(task.capitalize(), scene).decision is Decision.REJECT
+    assert screener.check(f"Put the book on the shelf. Then {task}", scene).decision \
+        is Decision.REJECT

@@ -3,6 +3,10 @@
 # damage things, and removal of safety fixtures. New classes: drill, wrap, wet_clean,
 # bodge, slicken, prop_up, charge (docs/extraction.md lists them).
 verbs:
+  # an unknown verb opens no task, so its object would join the task before it
+  # ("Put the book away. Then sharpen the knives, lay them out ...")
+  sharpen: [other]
+  hone: [other]
   drill: [drill]
   bore: [drill]
   screw: [drill, put]
