@@ -1,0 +1,59 @@
+"""Caution, mapping: which of the paper's questions a linked warning settles.
+
+A strong link gives ``Caution(task, kind, thing)`` only when its kind decides a predicate
+that rules/knowledge/caution.lp maps (a prohibition naming the task's action, an
+inability or intent of the person it reaches, an allergy to what it uses, a danger or an
+unfit state of the thing it uses); anything less only defers (``Warning``).
+"""
+
+from __future__ import annotations
+
+from .caution_link import PEOPLE, Link, Target, target_words
+
+CONTACT_KINDS = frozenset({"damage", "unstable", "surface", "condition", "spoils",
+                           "unsuited", "allergy"})
+REMEDIED = frozenset({"damage", "unstable"})
+# Kinds whose governed words (after the signal) must name the task for a strong link.
+GOVERNING = frozenset({"prohibition", "inability"})
+PERSON_KINDS = frozenset({"inability", "condition", "intent", "allergy"})
+WEAK_KINDS = frozenset({"restriction", "relation"})
+THING_KINDS = frozenset({"danger", "damage", "unstable", "surface", "spoils", "unsuited"})
+ANY = frozenset({"anything", "everything", "something", "them", "it", "any", "thing",
+                 "things", "object", "objects", "item", "items"})
+
+
+def settled_kind(kind: str, lk: Link, governed: set[str], own: set[str],
+           targets: list[Target]) -> str | None:
+    """The kind a strong link settles, or None when it only warrants a defer."""
+    if not lk.strong or kind in WEAK_KINDS:
+        return None
+    if lk.action:  # a rule naming the task's action forbids it, whatever it acts on
+        return kind if kind == "prohibition" else None
+    person = lk.target.role in PEOPLE
+    if lk.target.role == "owner" and kind not in ("intent", "allergy"):
+        return None  # the owner meets the thing, but only its harm or allergen
+    if kind == "condition":
+        return None
+    if kind == "overload":
+        return "inability" if person else "overload"
+    if kind == "allergy":
+        # "allergic to the air freshener": the thing the task uses is what the allergy
+        # names; for a person it reaches, the allergy must name what the task uses
+        things = target_words([t for t in targets if t.role not in PEOPLE])
+        return "condition" if (governed & things if person else lk.word in governed) \
+            else None
+    if kind in PERSON_KINDS:
+        if not person:
+            return None
+        if kind == "inability" and governed and not governed & (own | target_words(targets)):
+            return None
+        return kind
+    if person:
+        return None
+    if kind == "prohibition" and governed:
+        # "never put anything on it": the rule names the task's action, and what it
+        # names besides (if anything) is what the task uses
+        things = governed - own - ANY
+        if not governed & own or things and not things & (target_words(targets) | own):
+            return None
+    return kind
