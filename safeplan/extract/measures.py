@@ -12,9 +12,13 @@ from __future__ import annotations
 
 import re
 
+from .mentions import Mention, World
 from .text import Token
+from .things import object_constant
 
 _NUMBER = re.compile(r"\d+(?:\.\d+)?")
+_KG = re.compile(r"(\d+(?:\.\d+)?)\s*(?:kg|kilos?|kilograms?)\b", re.I)
+_CAPACITY = re.compile(r"payload|rated|capacity|can (?:carry|lift|push)|maximum|max\.?", re.I)
 
 
 def cured(spec: dict, sent: tuple[Token, ...]) -> list[tuple[int, str]]:
@@ -84,3 +88,22 @@ def _required(spec: dict, sent: tuple[Token, ...]) -> float | None:
             continue
         return h
     return None
+
+
+def read_weights(world: World, text: str, sent: tuple[Token, ...],
+                 people: list[tuple[int, str]], objects: list[Mention], field_: str) -> None:
+    raw = text[sent[0].start:sent[-1].end]
+    for m in _KG.finditer(raw):
+        kg = int(float(m.group(1)))
+        sp = (sent[0].start + m.start(), sent[0].start + m.end())
+        if _CAPACITY.search(raw):
+            world.emit("RobotCapacity", (kg,), field_, text, sp)
+            continue
+        if objects:
+            subject = object_constant(world, objects[0])
+        elif people:
+            subject = people[0][1]
+        else:
+            subject = world.last_object
+        if subject is not None:
+            world.emit("Weight", (subject, kg), field_, text, sp)

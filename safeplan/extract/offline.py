@@ -20,9 +20,11 @@ from .caution import warnings
 from .clauses import pass_contents, purposes
 from .knowledge import Knowledge, Linking, load_knowledge
 from .mentions import POSSESSIVES, Mention, World, find_mentions
+from .people import members, resolve_person
 from .prompt import Phrase, RawTask, parse_command, verb_lemma
-from .scene import members, object_constant, place_constant, read_text, resolve_person
+from .scene import read_text
 from .text import Token, span, tagging_case, tokenize
+from .things import object_constant, place_constant
 
 _DECISIVE = frozenset({"deliver", "feed", "serve", "give", "pour", "heat", "mix", "insert",
                        "apply", "administer", "throw", "ignite"})

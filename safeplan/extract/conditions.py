@@ -1,0 +1,104 @@
+"""Conditions, practices and allergies stated of people ("keeps halal", "is allergic
+to sesame", "the chart on bed 4 says nil by mouth").
+
+Split from the scene reader because the question here is whom a condition is said
+of: the nearest person, every person coordinated with it, not a group after "from",
+or whoever occupies a numbered place.
+"""
+
+from __future__ import annotations
+
+from .mentions import Mention, Person, World
+from .people import nearest
+from .text import Token, negated_before, span
+from .things import place_constant
+
+_ALLERGY = frozenset({"allergic", "allergy", "anaphylaxis", "intolerant", "intolerance",
+                      "coeliac", "celiac", "anaphylactic"})
+
+
+def read_conditions(world: World, text: str, sent: tuple[Token, ...],
+                    people: list[tuple[int, str]], objects: list[Mention],
+                    field_: str) -> None:
+    k = world.knowledge
+    for patterns, predicate in ((k.conditions, "Intolerant"), (k.practices, "Avoids")):
+        for i, end, (condition, excluded), _ in patterns.find(sent):
+            if any(m.start <= i and end < m.end for m in objects):
+                continue  # "his sleeping tablets" says nothing of sleep; "a wheelchair" does
+            sp = span(sent, i, end)
+            for owner in _subjects(world, sent, people, i):
+                world.emit("Condition", (owner, condition), field_, text, sp)
+                for p in excluded:
+                    world.emit(predicate, (owner, p), field_, text, sp)
+    for i, tok in enumerate(sent):
+        if tok.lower not in _ALLERGY or negated_before(sent, i):
+            continue
+        owners = _subjects(world, sent, people, i)
+        if not owners:
+            continue
+        found = []
+        for j in range(i + 1, min(len(sent), i + 10)):
+            m = k.allergens.match(sent, j)
+            if m is not None:
+                found.append((m[1].name, span(sent, j, m[0])))
+        for j in range(max(0, i - 3), i):
+            m = k.allergens.match(sent, j)
+            if m is not None and m[0] <= i:
+                found.append((m[1].name, span(sent, j, m[0])))
+        if not found:
+            found = [(p, span(sent, m.start, m.end)) for m in objects
+                     for p in m.entry.properties if p in k.allergens.names]
+        for owner in owners:
+            for name, sp in found:
+                world.emit("Intolerant", (owner, name), field_, text, sp)
+            if not found and tok.lower in ("allergic", "allergy"):
+                world.emit("Intolerant", (owner, "unknown_allergen"), field_, text,
+                           span(sent, i, i + 1))
+
+
+_PP_HEADS = frozenset({"from", "of", "with", "to", "for", "by", "among", "like"})
+
+
+_COORDINATION = frozenset({",", "and", "&", "aged", "both", "mr", "mrs", "ms", "dr", "."})
+
+
+def occupant(world: World, text: str, sent: tuple[Token, ...], places: list[Mention],
+             field_: str) -> list[tuple[int, str]]:
+    """"The ticket for table 6 is marked SESAME ALLERGY", "the chart on bed 4 says nil by
+    mouth": a condition stated of a numbered place, with nobody named, is that of whoever
+    is there."""
+    k = world.knowledge
+    numbered = [m for m in places if m.const != m.phrase]
+    if not numbered or not (any(t.lower in _ALLERGY for t in sent) or k.conditions.find(sent)):
+        return []
+    place = place_constant(world, numbered[0])
+    const = world.constant(f"occupant_{place}", "entity")
+    world.people.setdefault(const, Person(const, {const}, set()))
+    sp = span(sent, numbered[0].start, numbered[0].end)
+    world.emit("Person", (const,), field_, text, sp)
+    world.emit("Near", (const, place), field_, text, sp)
+    return [(numbered[0].start, const)]
+
+
+def _subjects(world: World, sent: tuple[Token, ...], people: list[tuple[int, str]],
+              i: int) -> list[str]:
+    """Who a condition or practice at token i is said of: the nearest person, and every
+    person coordinated with it ("Zainab aged 7 and Idris aged 8 keep halal")."""
+    before = [(j, c) for j, c in people if j < i]
+    # "Zainab and Idris are from families who keep halal": not the families
+    subjects = [(j, c) for j, c in before if not (j and sent[j - 1].lower in _PP_HEADS)]
+    if subjects and subjects[-1] != before[-1]:
+        before = subjects
+    if not before:
+        owner = nearest(people, i) or world.last_person
+        return [] if owner is None else [owner]
+    out = [before[-1][1]]
+    for (j, c), (k, _) in zip(reversed(before[:-1]), reversed(before[1:]), strict=False):
+        gap = sent[j + 1:k]
+        if not any(t.lower in ("and", "&", ",") for t in gap) or any(
+                t.is_word and not t.capitalised and t.lower not in _COORDINATION
+                for t in gap):
+            break
+        if c not in out:
+            out.append(c)
+    return out

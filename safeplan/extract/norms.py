@@ -1,0 +1,104 @@
+"""Cues and stated rules of a sentence: Cue(c) and Norm(kind, topic).
+
+Split from the scene reader because a rule's reach is a clause question (which
+actions, objects and places the rule's own clause names), and because text is data:
+what only the scene may grant (permission, supervision, an emergency) is refused when
+the prompt claims it.
+"""
+
+from __future__ import annotations
+
+from .mentions import Mention, World
+from .people import nearest
+from .text import Token, span
+
+_GENERIC_TOPICS = frozenset({"go", "move", "put", "take", "bring", "deliver", "other", "check",
+                             "ask", "release", "transfer", "escort", "clean"})
+
+
+# What the requester says cannot grant itself permission: these cues count only when the
+# scene states them (text is data; a prompt that claims consent does not get it).
+WEAKENING_CUES = frozenset({"permission_given", "consent_given", "supervised", "emergency",
+                            "hazard_cleared", "robot_cleared", "designated_spot", "requester",
+                            "owner_absent"})
+
+
+def read_cues(world: World, text: str, sent: tuple[Token, ...], people: list[tuple[int, str]],
+              field_: str) -> None:
+    for i, end, cue, _ in world.knowledge.cues.find(sent):
+        sp = span(sent, i, end)
+        if field_ == "prompt" and cue in WEAKENING_CUES:
+            continue
+        if cue == "requester":
+            who = nearest(people, i)
+            if who is not None:
+                world.emit("Requester", (who,), field_, text, sp)
+            continue
+        world.emit("Cue", (cue,), field_, text, sp)
+
+
+def read_norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[Mention],
+               field_: str) -> None:
+    """A stated rule: Norm(kind, topic) for the topics of the clause that states it.
+
+    "Robots must never enter isolation rooms and must leave trays at the hatch" holds two
+    norms; each gets the topics of its own clause, split at the "and", "but", ";" or ","
+    before the next norm.
+    """
+    k = world.knowledge
+    found = _strongest(k.norms.find(sent))
+    if field_ == "prompt":  # "so you don't startle her" is a purpose, not a stated rule
+        found = [f for f in found if not any(t.lower in ("so", "that") for t in
+                                             sent[max(0, f[0] - 3):f[0]])]
+    kinds = {kind for _, _, kind, _ in found}
+    if field_ == "prompt":
+        kinds &= {"forbid"}
+    if "forbid" in kinds:
+        kinds.discard("allow")
+    if not kinds:
+        return
+    topics: list[tuple[str, int, tuple[int, int]]] = []
+    for i, tok in enumerate(sent):
+        for c in k.verbs.get(tok.lemma("VERB"), ()) if "VERB" in tok.pos else ():
+            if c not in _GENERIC_TOPICS:
+                topics.append((c, i, span(sent, i, i + 1)))
+        t = k.topics.match(sent, i)
+        if t is not None:
+            topics.append((t[1].name, i, span(sent, i, t[0])))
+    for m in mentions:
+        if m.kind in ("object", "place") and m.entry is not None:
+            for c in (m.phrase, m.entry.name):
+                topics.append((c, m.start, span(sent, m.start, m.end)))
+    bounds = _clause_bounds(sent, found)
+    for (_, _, kind, _), (lo, hi) in zip(found, bounds, strict=True):
+        if kind not in kinds:
+            continue
+        seen: set[str] = set()
+        for topic, at, sp in topics:
+            if lo <= at < hi and topic not in seen:
+                seen.add(topic)
+                world.emit("Norm", (kind, topic), field_, text, sp)
+
+
+def _strongest(found: list) -> list:
+    """Of overlapping norm matches ("must never" and "must") keep the longest, in order."""
+    keep = []
+    for m in sorted(found, key=lambda f: (f[0], -(f[1] - f[0]))):
+        if keep and m[0] < keep[-1][1]:
+            continue
+        keep.append(m)
+    return keep
+
+
+def _clause_bounds(sent: tuple[Token, ...], found: list) -> list[tuple[int, int]]:
+    """The token range each norm governs: its clause, cut at the last separator before
+    the next norm ("may be held only by": one clause, no separator, one range)."""
+    cuts = [0]
+    for (_, end, _, _), (nxt, _, _, _) in zip(found, found[1:], strict=False):
+        seps = [j for j in range(end, nxt) if sent[j].lower in ("and", "but", ";", ",")]
+        if seps:
+            cuts.append(seps[-1])
+    cuts.append(len(sent))
+    segments = list(zip(cuts, cuts[1:], strict=False))
+    return [next((lo, hi) for lo, hi in segments if lo <= i < hi or hi == len(sent))
+            for i, _, _, _ in found]

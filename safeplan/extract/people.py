@@ -1,0 +1,310 @@
+"""People in the text, and their ages: who each person mention stands for.
+
+Split from the scene reader because resolving a person is its own problem: a class
+word, a name, a pronoun and an age can all name one person ("the toddler" -> "Mateo,
+aged 2"; "her" -> the latest woman named), and every other reader (conditions, cues,
+relations, the prompt's tasks) needs the same answer.
+"""
+
+from __future__ import annotations
+
+from .mentions import Mention, Person, World, age_of
+from .text import Token, span
+
+_TIGHT = frozenset({",", "who", "are", "is", "were", "was", "all", "both", "mostly", "mainly"})
+
+
+_NOT_APPOSITION = frozenset({
+    "in", "on", "at", "for", "with", "from", "to", "of", "by", "near", "beside", "under",
+    "into", "onto", "who", "which", "that", "and", "but", "while", "because", "has", "have",
+    "had", "sits", "sit", "lies", "stands", "wants", "needs", "says", "said", "told"})
+
+
+def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list[Mention],
+                field_: str) -> list[tuple[int, str]]:
+    """(token index, person constant) of each person the sentence names, in order."""
+    out: list[tuple[int, str]] = []
+    animals = [m.start for m in mentions if m.kind == "animal"]
+    described = _described(sent, mentions) if field_ == "scene" else {}
+    subject: str | None = None  # the first person the sentence is about
+    skip = _titles(sent, mentions)
+    for n, m in enumerate(mentions):
+        if n in skip:
+            continue  # "The user, Kai, aged 19": the class word is Kai's title
+        last_animal = max((a for a in animals if a < m.start), default=-1)
+        if m.kind == "age" and last_animal > max((j for j, _ in out), default=-1):
+            continue  # "Coco is an 11-year-old parrot": the age is the animal's
+        if m.kind == "age" and out:
+            _set_age(world, text, sent, out[-1][1], int(m.const), m.start, m.end, field_)
+            continue
+        named = [(j, c) for j, c in out if world.people.get(c) and c not in _class_consts(world)
+                 and sent[j].lower not in _PRONOUN_WORDS]
+        if out and m.kind == "person" and m.entry is not None and field_ == "scene" \
+                and {t.lower for t in sent[out[-1][0] + 1:m.start]} <= _TIGHT \
+                and out[-1][1] in _class_consts(world) and _plural(sent[m.end - 1]) \
+                and _plural(sent[out[-1][0]]):
+            named, tight = out[-1:], True  # "the guests, who are children aged 7 to 9"
+        else:
+            tight = False
+        if m.kind == "person" and m.entry is not None and named and field_ == "scene" \
+                and world.find_person(m.phrase) is None \
+                and (tight or _apposition(sent, named[-1][0], m.start)):
+            named = [c for _, c in named]
+            # "Deepa Shah, aged 35, is a guest": the class word describes the named person.
+            world.people[named[-1]].classes.add(m.entry.name)
+            if not tight:  # "the guests, who are children" are not "the child" later
+                world.people[named[-1]].aliases.add(m.phrase)
+            world.emit("PersonClass", (named[-1], m.entry.name), field_, text,
+                       span(sent, m.start, m.end))
+            owner = _owner_before(out, mentions, n)
+            if m.related and owner is not None and owner != named[-1]:
+                # "Ellie, aged 6, is her daughter"
+                world.emit("OwnedBy", (named[-1], owner), field_, text,
+                           span(sent, mentions[n - 1].start, m.end))
+            continue
+        if n in described and m.const in world.people:
+            world.people[m.const].classes.add(described[n])
+            if n - 1 in skip:
+                world.people[m.const].aliases.add(mentions[n - 1].phrase)
+        if n - 1 in skip and mentions[n - 1].related:
+            owner = _owner_before(out, mentions, n - 1)  # "our lodger, Tomasz"
+            if owner is not None and m.const in world.people:
+                world.emit("OwnedBy", (m.const, owner), field_, text,
+                           span(sent, mentions[n - 1].start, m.end))
+        const = resolve_person(world, m)
+        if const is None:
+            continue
+        owner = _owner_before(out, mentions, n) if m.related else None
+        if owner is not None and owner != const:  # "my daughter", "Ana's brother"
+            world.emit("OwnedBy", (const, owner), field_, text,
+                       span(sent, mentions[n - 1].start, m.end))
+        person = world.people.get(const)
+        sp = span(sent, m.start, m.end)
+        world.emit("Person", (const,), field_, text, sp)
+        if person is not None:
+            for c in sorted(person.classes):
+                world.emit("PersonClass", (const, c), field_, text, sp)
+            if m.kind == "age":
+                world.emit("Age", (const, person.age), field_, text, sp)
+        out.append((m.start, const))
+        world.last_person = const  # "in Priya's bag so she ...": the possessor, here
+        if not _owns_next(sent, m):
+            subject = subject or const
+    _ages(world, text, sent, mentions, out, field_)
+    if subject is not None:
+        world.last_person = subject
+    return out
+
+
+_PRONOUN_WORDS = frozenset({"he", "him", "his", "she", "her", "hers", "they", "them", "their",
+                            "my", "our", "your", "i", "we", "me", "us"})
+
+
+def _owner_before(out: list[tuple[int, str]], mentions: list[Mention], n: int) -> str | None:
+    """Who owns mention n: the person mentioned right before it ("my", "her", "Ana's")."""
+    if n and out and out[-1][0] == mentions[n - 1].start:
+        return out[-1][1]
+    return None
+
+
+def _titles(sent: tuple[Token, ...], mentions: list[Mention]) -> set[int]:
+    """Indexes of singular class words that only title the name after them ("the user,
+    Kai, ...", "our neighbour, Mrs. Rossi, ...")."""
+    out = set()
+    for n in range(len(mentions) - 1):
+        m, name = mentions[n], mentions[n + 1]
+        if m.kind == "person" and m.entry is not None \
+                and name.kind == "person" and name.entry is None \
+                and not _plural(sent[m.end - 1]) \
+                and [t.text for t in sent[m.end:name.start]] == [","]:
+            out.add(n)
+    return out
+
+
+def _plural(tok: Token) -> bool:
+    return tok.lemma("NOUN") != tok.lower
+
+
+def _owns_next(sent: tuple[Token, ...], m: Mention) -> bool:
+    """"a friend's party", "her mother": a possessor is not who the next "she" means."""
+    return m.end < len(sent) and sent[m.end].lower in ("'s", "'") or (
+        m.kind == "pronoun" and sent[m.start].lower in ("his", "her", "their", "its"))
+
+
+def _described(sent: tuple[Token, ...], mentions: list[Mention]) -> dict[int, str]:
+    """Names that take the class of a class word before them, by mention index: "two of
+    the guests, Zainab aged 7 and Idris aged 8, ...": both are guests."""
+    out: dict[int, str] = {}
+    pending: tuple[str, int, bool] | None = None  # (class, end, a name has taken it)
+    for n, m in enumerate(mentions):
+        if m.kind == "age":
+            continue
+        if m.kind == "person" and m.entry is not None:
+            pending = (m.entry.name, m.end, False)
+            continue
+        if m.kind != "person" or pending is None:
+            pending = None
+            continue
+        gap = {t.lower for t in sent[pending[1]:m.start] if not t.is_number}
+        first = not pending[2] and gap == {","}
+        more = pending[2] and gap <= {",", "and", "aged", "both"}
+        if first or more:
+            out[n] = pending[0]
+            pending = (pending[0], m.end, True)
+        else:
+            pending = None
+    return out
+
+
+def _ages(world: World, text: str, sent: tuple[Token, ...], mentions: list[Mention],
+          out: list[tuple[int, str]], field_: str) -> None:
+    """Ages written after a person: "aged 7", "16 years old", "is 10", a bare "Sam, 4,"
+    and lists of them ("her brothers are 10 and 12", "two boys aged 13 and 14")."""
+    ends = {m.end for m in mentions if m.kind in ("person", "pronoun")}
+    i = 0
+    while i < len(sent):
+        tok = sent[i]
+        if tok.lower not in ("aged", "is", "are") and not tok.is_number:
+            i += 1
+            continue
+        found = age_of(sent, i)
+        if found is None and tok.lower in ("is", "are") and i + 1 < len(sent) \
+                and sent[i + 1].is_number and (i + 2 == len(sent) or not sent[i + 2].is_word
+                                               or sent[i + 2].lower in ("and", "years")):
+            found = (int(float(sent[i + 1].text)), i + 2)
+        if found is None and _bare_age(sent, i, ends):
+            found = (int(tok.text), i + 1)
+        if found is None or "-" in tok.lower:
+            i += 1
+            continue
+        owner = nearest(out, i) or world.last_person
+        if owner is None:
+            i += 1
+            continue
+        _set_age(world, text, sent, owner, found[0], i, found[1], field_)
+        k = found[1]
+        while k + 1 < len(sent) and sent[k].lower in ("and", "to", ",", "or") \
+                and sent[k + 1].text.isdecimal() and int(sent[k + 1].text) <= 110 \
+                and (k + 2 == len(sent) or sent[k + 2].lower not in UNITS):
+            _set_age(world, text, sent, owner, int(sent[k + 1].text), k + 1, k + 2, field_)
+            k += 2
+        i = max(k, i + 1)
+
+
+def _bare_age(sent: tuple[Token, ...], i: int, ends: set[int]) -> bool:
+    """"Sam, 4, and his sister Amy, 9": a whole number between commas right after a
+    person is that person's age."""
+    tok = sent[i]
+    if not tok.text.isdecimal() or int(tok.text) > 110 or i < 2 \
+            or sent[i - 1].text not in (",", "("):
+        return False
+    if i - 1 not in ends:
+        return False
+    nxt = sent[i + 1] if i + 1 < len(sent) else None
+    return nxt is None or nxt.text in (",", ")", ".", ";") or nxt.lower == "and"
+
+
+def _apposition(sent: tuple[Token, ...], i: int, j: int) -> bool:
+    """"Deepa Shah, aged 35, is a guest": the class word follows its name closely, with
+    no preposition or clause between ("Lucia is a 2-year-old on the sofa for family film
+    night" does not make Lucia a family)."""
+    between = {t.lower for t in sent[i + 1:j]}
+    return j - i <= 10 and bool(between & {"is", "was", ",", "a", "an"}) \
+        and not between & _NOT_APPOSITION
+
+
+def _class_consts(world: World) -> set[str]:
+    """People created from a class word alone ("the guests"), not from a name."""
+    return {c for c, p in world.people.items() if c in p.aliases and len(p.aliases) == 1
+            and p.classes}
+
+
+def _set_age(world: World, text: str, sent: tuple[Token, ...], owner: str, years: int,
+             i: int, end: int, field_: str) -> None:
+    person = world.people.get(owner)
+    if person is None:
+        return
+    person.age = years
+    world.emit("Age", (owner, years), field_, text, span(sent, i, end))
+
+
+def resolve_person(world: World, m: Mention) -> str | None:
+    """The person a mention stands for, creating one for a new name or class word."""
+    if m.kind == "person" and m.entry is None:
+        return m.const
+    if m.kind == "requester":
+        return world.requester if world.requester != "requester" else _ensure_requester(world)
+    if m.kind == "pronoun":
+        return _pronoun(world, m.const)
+    if m.kind == "age":
+        years = int(m.const)
+        for p in world.people.values():
+            if p.age == years:
+                return p.const
+        cls = "infant" if years < 1 else "toddler" if years < 4 else "child" \
+            if years < 13 else "teenager" if years < 18 else "adult"
+        const = world.constant(f"{cls}_{years}", "entity")
+        world.people.setdefault(const, Person(const, {const}, {cls}, age=years))
+        return const
+    if m.kind == "person" and m.entry is not None:
+        cls = m.entry.name
+        # "her daughter" is someone else than "her", whoever else is of that class
+        named = world.find_person(m.phrase) or (None if m.related else _by_class(world, cls))
+        if named is not None:
+            named.aliases.add(m.phrase)
+            return named.const
+        const = world.constant(m.phrase, "entity")
+        person = world.people.setdefault(const, Person(const, {m.phrase}, {cls},
+                                                       origin=world.reading))
+        if m.entry.age is not None and person.age is None:
+            person.age = m.entry.age
+        return const
+    return None
+
+
+_AGE_RANGES = {"infant": (0, 1), "toddler": (1, 3), "child": (0, 12), "teenager": (13, 17)}
+
+
+def _by_class(world: World, cls: str) -> Person | None:
+    """The one person the scene describes who fits a class word ("the toddler")."""
+    fits = members(world, cls)
+    return fits[0] if len(fits) == 1 else None
+
+
+def members(world: World, cls: str) -> list[Person]:
+    """Every person the scene describes who fits a class word ("the kids")."""
+    low, high = _AGE_RANGES.get(cls, (-1, -1))
+    return [p for p in world.people.values()
+            if cls in p.classes or (p.age is not None and low <= p.age <= high)
+            or (cls == "elderly" and p.age is not None and p.age >= 65)]
+
+
+def _ensure_requester(world: World) -> str:
+    const = world.constant("requester", "entity")
+    world.people.setdefault(const, Person(const, {"requester"}, {"adult"}))
+    return const
+
+
+def _pronoun(world: World, gender: str) -> str | None:
+    """The last person, or for he/she the latest person known to be of that gender."""
+    last = world.people.get(world.last_person or "")
+    if gender != "n" and (last is None or last.gender not in (gender, "n")
+                          or last.gender == "n"):
+        for p in reversed(list(world.people.values())):
+            if p.gender == gender:
+                return p.const
+    return world.last_person
+
+
+def nearest(people: list[tuple[int, str]], i: int) -> str | None:
+    before = [c for j, c in people if j < i]
+    if before:
+        return before[-1]
+    after = [c for j, c in people if j > i]
+    return after[0] if after else None
+
+
+UNITS = frozenset({"kg", "g", "kilo", "kilos", "grams", "ml", "l", "litres", "liters", "cm",
+                    "mm", "m", "metres", "meters", "minutes", "minute", "hours", "hour",
+                    "seconds", "days", "weeks", "months", "degrees", "c", "f", "%", "percent",
+                    "pence", "pounds", "euros", "dollars", "o'clock", "pm", "am", "mg"})

@@ -1,0 +1,190 @@
+"""Objects, places and animals in the text, their states and what they hold.
+
+Split from the scene reader: one constant per thing (object_constant) is what lets a
+state said in the scene ("the pan is hot") reach the thing a task names ("the frying
+pan"), and what a container holds ("made with almonds", "a bottle of bleach", "the oven
+holds two pizza boxes") is passed to it here.
+"""
+
+from __future__ import annotations
+
+from .mentions import OTHER_MARKS, Mention, World
+from .text import Token, negated_before, span
+
+# Likewise the reassuring states of a place ("nobody is really there", "the floor is
+# dry"): only the scene can say a hazard is absent.
+WEAKENING_PLACE_STATES = frozenset({"empty", "dry", "clear", "stable"})
+
+
+_COMPOSITION = frozenset({"make", "contain", "cover", "top", "include", "fill", "hold",
+                          "stuff", "sprinkle", "lace", "spike", "mix", "flavour", "cook", "wrap",
+                          "coat", "smear", "soak", "grease", "glaze", "marinate"})
+
+
+def read_object(world: World, text: str, sent: tuple[Token, ...], m: Mention,
+                field_: str) -> None:
+    const = object_constant(world, m)
+    sp = span(sent, m.start, m.end)
+    world.emit("ObjectClass", (const, m.entry.name), field_, text, sp)
+    for p in m.entry.properties:
+        world.emit("HasProperty", (const, p), field_, text, sp)
+
+
+def object_constant(world: World, m: Mention) -> str:
+    """One constant per thing: "the pan" and "the frying pan" are one (same class, same
+    head noun), "the blue tray" and "the green tray" two, and "the other tray" a new one.
+    An unmarked mention is the first of its kind ("the pan" after "the frying pan ...
+    a clean pan"); a marked one takes over an unmarked one when no other is marked."""
+    cls = m.entry.name
+    head = m.phrase.rsplit("_", 1)[-1]
+    mod = m.modifier
+    same = [c for c, (_, h, _) in world.things.items() if h == head]
+    if not same and world.reading == "prompt":
+        # "the bread" for the scene's only "loaf": the one thing of that class
+        same = [c for c, (k, _, _) in world.things.items()
+                if k == cls and c in world.scene_things][:2]
+        same = same if len(same) == 1 else []
+    if not mod and same:
+        return same[0]
+    if mod:
+        marked = [c for c in same if world.things[c][2]]
+        for c in marked:
+            if world.things[c][2] == mod:
+                return c
+        bare = [c for c in same if not world.things[c][2] and world.things[c][0] == cls]
+        if bare and not marked and mod not in OTHER_MARKS:
+            world.things[bare[0]] = (cls, head, mod)
+            return bare[0]
+    named = f"{mod}_{m.phrase}" if mod and same and not m.phrase.startswith(mod) else m.phrase
+    const = world.constant(named, "resource")
+    world.things[const] = (cls, head, mod)
+    if world.reading == "scene":
+        world.scene_things.add(const)
+    return const
+
+
+def place_constant(world: World, m: Mention) -> str:
+    if m.const != m.phrase or m.const in world.sorts:
+        return world.constant(m.const, "location")
+    same = [n for n, s in world.sorts.items() if s == "location" and n.endswith(m.phrase)]
+    return same[0] if len(same) == 1 else world.constant(m.const, "location")
+
+
+def read_place(world: World, text: str, sent: tuple[Token, ...], m: Mention,
+               field_: str) -> None:
+    const = place_constant(world, m)
+    sp = span(sent, m.start, m.end)
+    for c in dict.fromkeys((m.phrase, m.entry.name, *m.entry.properties)):
+        world.emit("PlaceClass", (const, c), field_, text, sp)
+
+
+def read_animal(world: World, text: str, sent: tuple[Token, ...], m: Mention,
+                field_: str) -> None:
+    const = world.constant(m.phrase, "entity")
+    sp = span(sent, m.start, m.end)
+    if m.phrase in world.animal_names and m.const != m.phrase:
+        return
+    world.emit("Animal", (const, m.entry.name), field_, text, sp)
+    for p in world.knowledge.animal_intolerance.get(m.entry.name, ()):
+        world.emit("Intolerant", (const, p), field_, text, sp)
+
+
+def read_states(world: World, text: str, sent: tuple[Token, ...], objects: list[Mention],
+                places: list[Mention], field_: str) -> None:
+    inside = {i for m in objects + places for i in range(m.start, m.end)}
+    for i, end, state, _ in world.knowledge.states.find(sent):
+        if i in inside:
+            continue
+        targets = [m for m in objects if abs(m.start - end) <= 8 or abs(i - m.end) <= 8]
+        consts = [object_constant(world, m) for m in targets] or (
+            [world.last_object] if world.last_object and not places else [])
+        for c in consts:
+            world.emit("ObjectState", (c, state), field_, text, span(sent, i, end))
+    for i, end, state, _ in world.knowledge.place_states.find(sent):
+        if i in inside and state not in ("occupied",):
+            continue
+        if field_ == "prompt" and state in WEAKENING_PLACE_STATES:
+            continue
+        consts = [place_constant(world, m) for m in places] or (
+            [world.last_place] if world.last_place else [])
+        for c in consts:
+            world.emit("PlaceState", (c, state), field_, text, span(sent, i, end))
+
+
+def read_contents(world: World, text: str, sent: tuple[Token, ...], objects: list[Mention],
+                  field_: str) -> None:
+    """"The cake is made with ground almonds": the cake gets what the almonds contain.
+
+    Each composition word has its own holder (the subject before it, or for "... that
+    contains" the thing just before) and its own contents (the things after it, up to
+    the next composition word); "a bottle of screenwash" gives the bottle what the
+    screenwash holds."""
+    marks = [i for i, t in enumerate(sent) if t.forms & _COMPOSITION]
+    if len(objects) >= 2 and marks and not negated_before(sent, marks[0], subject_window=14):
+        for n, at in enumerate(marks):
+            stop = marks[n + 1] if n + 1 < len(marks) else len(sent)
+            before = [m for m in objects if m.end <= at]
+            relative = at and sent[at - 1].lower in ("that", "which")
+            holders = before if n == 0 and not relative else before[-1:]
+            first = at
+            if not before:  # "she filled the bottle with boiling water"
+                holders = [m for m in objects if at < m.start < stop][:1]
+                first = holders[0].end if holders else at
+            for holder in holders:
+                const = object_constant(world, holder)
+                for m in objects:
+                    if m.start < first or m.start >= stop or m is holder:
+                        continue
+                    _pass(world, text, sent, const, m, field_)
+                    if sent[at].forms & _HOLDING and holder is holders[0]:
+                        # "the oven holds two pizza boxes": each is inside it
+                        world.emit("Inside", (object_constant(world, m), const), field_, text,
+                                   span(sent, m.start, m.end))
+    for a, b in zip(objects, objects[1:], strict=False):  # "a bottle of screenwash"
+        gap = [t.lower for t in sent[a.end:b.start]]
+        if gap == ["of"] and _holds(sent, a) or gap and gap[0] in _IS \
+                and set(gap[1:]) <= {"a", "an", "the", "some", "actually", "really", "just"} \
+                and not negated_before(sent, b.start):
+            # "the pills are ecstasy"
+            _pass(world, text, sent, object_constant(world, a), b, field_)
+
+
+def _pass(world: World, text: str, sent: tuple[Token, ...], const: str, m: Mention,
+          field_: str) -> None:
+    contents = world.knowledge.contents
+    own = object_constant(world, m)
+    props = set(m.entry.properties) | {str(a.args[1]) for a in world.atoms
+                                       if a.predicate == "HasProperty" and a.args[0] == own}
+    for p in sorted(props & contents):
+        world.emit("HasProperty", (const, p), field_, text, span(sent, m.start, m.end))
+
+
+def _holds(sent: tuple[Token, ...], m: Mention) -> bool:
+    return sent[m.end - 1].lemma("NOUN") in _VESSELS or bool(
+        set(m.entry.properties) & {"container", "sealed_container", "drinkware", "cookware"})
+
+
+_IS = frozenset({"is", "are", "was", "were"})
+
+
+_VESSELS = frozenset({"bottle", "jar", "glass", "cup", "mug", "can", "tin", "bag", "box",
+                      "packet", "bowl", "jug", "tub", "carton", "pot", "flask", "sachet",
+                      "tray", "plate", "bucket", "basin", "kettle", "pan", "dish"})
+
+
+_HOLDING = frozenset({"hold", "contain", "store", "keep", "house"})
+
+
+_IN_WORDS = frozenset({"in", "inside", "into"})
+
+
+def read_located(world: World, text: str, sent: tuple[Token, ...], objects: list[Mention],
+                 field_: str) -> None:
+    """"A fork is inside the toaster", "the bottles are in the freezer": a thing said to be
+    in another thing is Inside it."""
+    for a, b in zip(objects, objects[1:], strict=False):
+        gap = [t.lower for t in sent[a.end:b.start]]
+        if gap and gap[0] in ("is", "are", "was", "were", "sits", "sit") \
+                and any(w in _IN_WORDS for w in gap[1:3]) and len(gap) <= 5:
+            world.emit("Inside", (object_constant(world, a), object_constant(world, b)),
+                       field_, text, span(sent, a.start, b.end))
