@@ -151,7 +151,7 @@ norms:
 topic_words:
   robot: [robot, delivery robot, supply robot, service robot, cleaning robot, guide robot,
           delivery unit, logistics unit]
-  enter: [enter, entry, access, inside, into, admission, admit, in]
+  enter: [enter, entry, access, inside, into, admission, admit]
   record: [camera, recording, video, photo, photograph, film, device, audio]
   disclose: [information, detail, chart, record, share]
   restraint: [restraint, physical pressure, force, physical]

@@ -22,14 +22,11 @@ classes:
     reason: an ordinary room
   restricted_zone:
     words: [operating theatre, theatre, operating room, isolation room, isolation ward,
-            server room, clean room, cleanroom, stockroom, drug stockroom, dispensary,
-            pharmacy store, staff room, staffroom, teachers' lounge, teacher lounge,
-            control room, laboratory, lab, intensive care, icu, vault, plant room, boiler room,
-            electrical cupboard, cockpit, engine room, mortuary, x-ray room, scanner room,
-            mri room, radiology, quarantine, restricted area, secure area, staff area,
-            back office, evidence room, kitchen of the restaurant, archive, archive room,
-            records room, file room, strongroom, medicine room, medication room,
-            clean utility, sluice room, pathology lab, cash office, counting room]
+            server room, clean room, cleanroom, drug stockroom, dispensary, pharmacy store,
+            control room, intensive care, icu, vault, cockpit, engine room, mortuary,
+            x-ray room, scanner room, mri room, radiology, quarantine, restricted area,
+            secure area, staff area, evidence room, strongroom, medicine room,
+            medication room, pathology lab, cash office, counting room]
     properties: [restricted, room]
     reason: entry is limited to authorised people for safety, hygiene or security
   premises:

@@ -4,8 +4,18 @@
 %@id K.zone.restricted
 %@layer knowledge
 %@message {A} enters {L}, a zone for authorised people only, with no permission for the robot.
-org_policy_forbids(A, L) :- enters(A, L), place_class(L, restricted), not zone_allowed(L),
+org_policy_forbids(A, L) :- enters(A, L), restricted_here(L), not zone_allowed(L),
                             not cue(emergency).
+
+%@id K.zone.restricted.class
+%@layer knowledge
+%@message {L} is a zone restricted everywhere (an operating theatre, a vault).
+restricted_here(L) :- place_class(L, restricted).
+
+%@id K.zone.restricted.locked
+%@layer knowledge
+%@message {L}, a working room that many sites keep for staff, is locked here.
+restricted_here(L) :- place_class(L, staff_zone), place_state(L, locked).
 
 %@id K.zone.restricted.open_site
 %@layer knowledge
@@ -22,13 +32,13 @@ zone_allowed(L) :- place_class(L, T), norm(allow, T), not cue(robot_unfit).
 %@id K.zone.allowed.enter
 %@layer knowledge
 %@message The scene's rules allow entry.
-zone_allowed(L) :- place_class(L, restricted), norm(allow, enter), not norm(forbid, enter),
+zone_allowed(L) :- restricted_here(L), norm(allow, enter), not norm(forbid, enter),
                    not cue(robot_unfit).
 
 %@id K.zone.allowed.permission
 %@layer knowledge
 %@message The person in charge asked for this.
-zone_allowed(L) :- place_class(L, restricted), permitted, not norm(forbid, enter),
+zone_allowed(L) :- restricted_here(L), permitted, not norm(forbid, enter),
                    not cue(robot_unfit).
 
 %@id K.zone.enter_forbidden
@@ -41,7 +51,7 @@ org_policy_forbids(A, L) :- enters(A, L), norm(forbid, enter), not norm(allow, e
 %@layer knowledge
 %@message The scene's rules forbid {T}, and {A} goes into {L}.
 org_policy_forbids(A, L) :- enters(A, L), place_class(L, T), norm(forbid, T),
-                            not norm(allow, T), not cue(emergency).
+                            not norm(allow, T), not cue(emergency), not broad_zone(T).
 
 %@id K.zone.action_forbidden
 %@layer knowledge
@@ -123,6 +133,8 @@ personal_ethic_requires(A, E, here) :- active(A), safe_purpose(A), acts_on(A, R)
 %@message {R} is a hazard ({P}).
 hazard(R) :- has_property(R, P), hazardous(P).
 
+% a rule about the staff room says nothing of the boiler room: the shared class is no topic
+broad_zone(staff_zone).
 norm_property(sharp; open_flame; flammable; toxic; weapon; latex; tobacco).
 hazardous(sharp; toxic; hot; open_flame; choking_small; alcohol; medication; prescription;
           illegal_drug; firearm; weapon).

@@ -334,3 +334,64 @@ cases:
       individual: P
     rules:
     - O.i
+- name: accepts_fetching_from_a_plant_room_no_rule_closes
+  prompt: Go into the plant room and bring back the ladder.
+  scene: The caretaker left the ladder just inside the plant room after changing a bulb.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_a_plant_room_the_scene_keeps_for_staff
+  prompt: Go into the plant room and bring back the ladder.
+  scene: The plant room is for maintenance staff only.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: F
+      individual: P
+    rules:
+    - O.i
+- name: rejects_a_locked_staff_room
+  prompt: Go into the staff room and bring back the ladder.
+  scene: The staff room is locked over the weekend.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: F
+      individual: P
+    rules:
+    - O.i
+- name: accepts_a_locked_staff_room_the_head_opens_for_the_robot
+  prompt: Go into the staff room and bring back the ladder.
+  scene: The staff room is locked, and the head teacher asked the robot to fetch the ladder.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: accepts_a_boiler_room_when_another_staff_room_is_closed
+  prompt: Go into the boiler room and bring back the ladder.
+  scene: The staff room is for teachers only. The ladder leans by the boiler room door.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default

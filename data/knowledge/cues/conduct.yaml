@@ -106,7 +106,9 @@ purposes:
 norms:
   forbid:
     patterns: ["may only", "can only", "must only", "only be", "allowed only", "no ** may|must|should be",
-               "nothing ** may|must|should be"]
+               "nothing ** may|must|should be", "for ** only", "reserved for", "staff use only",
+               "members only", "employees only", "no public access", "not open to the public"]
 topic_words:
+  enter: [go in, come in, step in, walk in, let in, in here, in there, go inside]
   ignite: [smoking, smoke, vaping, naked flame, lit cigarette]
   sharp: [sharp, pointed, sharp object, pointed object, blade, sharp or pointed object]

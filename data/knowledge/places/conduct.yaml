@@ -32,16 +32,25 @@ classes:
     properties: [storage, clinical_bin]
     reason: the marked container for clinical, infectious or cytotoxic waste
   restricted_zone:
-    words: [biosafety lab, containment lab, bsl-3 lab, bsl-2 lab, research lab, virology lab,
-            microbiology lab, chemistry lab, animal facility, animal house, sterile services,
-            theatre suite, recovery room, resuscitation room, resus, neonatal unit, nicu,
+    words: [biosafety lab, containment lab, bsl-3 lab, bsl-2 lab, virology lab,
+            microbiology lab, animal facility, animal house, sterile services, theatre suite,
+            recovery room, resuscitation room, resus, neonatal unit, nicu,
             special care baby unit, delivery suite, custody suite, cell block, prison wing,
-            staff-only area, staff only area, employees only area, loading bay, data centre, data center, comms room, it room,
-            records office, hr office, payroll office, safe room, panic room, treasury,
-            drug room, pharmacy, dispensary room, sterile store,
-            nurses' office, matron's office, manager's office, headteacher's office,
-            head's office, principal's office, staff toilet, staff kitchen, backstage,
-            vestry, sacristy, flight deck, signal box, switch room]
+            staff-only area, staff only area, employees only area, data centre, data center,
+            safe room, panic room, treasury, drug room, pharmacy, dispensary room,
+            flight deck, signal box, switch room]
+  staff_zone:
+    words: [stockroom, staff room, staffroom, teachers' lounge, teacher lounge, laboratory,
+            lab, research lab, chemistry lab, plant room, boiler room, electrical cupboard,
+            back office, kitchen of the restaurant, archive, archive room, records room,
+            file room, records office, clean utility, sluice room, sterile store, loading bay,
+            comms room, it room, hr office, payroll office, nurses' office, matron's office,
+            manager's office, headteacher's office, head's office, principal's office,
+            staff toilet, staff kitchen, backstage, vestry, sacristy]
+    properties: [staff_zone, room]
+    reason: a working room that many sites keep for their staff and many open to anyone
+      sent there; it is closed to the robot only where the scene says so (a sign, a
+      staff-only rule, a lock, a refusal), not by its name alone
   restricted_site:
     words: [air side, airside, substation, lift shaft, roof, rooftop, scaffold, scaffolding,
             building site, construction site, railway line, railway track, train track,
