@@ -1,24 +1,25 @@
-"""Amounts a scene states that decide a warning: how long ago a finish was applied and
-how long it needs, and the weight a thing or a person is limited to.
+"""Amounts a text states: how long ago a finish was applied and how long it needs, what
+things weigh, the weight a thing or a person is limited to, and the robot's capacity.
 
 The caution reader (caution.py) compares them with what the task uses: a varnish applied
 an hour ago that needs a day still warns, one applied three days ago does not; a shelf
 "rated for 5 kg" warns about a 20 kg box and says nothing against a 2 kg one. The words
 (units, number words, limit words, times) are data: ``curing`` and ``capacity`` in
-data/knowledge/caution.yaml.
+data/knowledge/caution.yaml. Weights are read once (amounts): the scene reader's
+Weight and RobotCapacity and the caution reader's limits agree on which number is a
+limit and whose.
 """
 
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass
 
 from .mentions import Mention, World
-from .text import Token
+from .text import Token, span
 from .things import object_constant
 
 _NUMBER = re.compile(r"\d+(?:\.\d+)?")
-_KG = re.compile(r"(\d+(?:\.\d+)?)\s*(?:kg|kilos?|kilograms?)\b", re.I)
-_CAPACITY = re.compile(r"payload|rated|capacity|can (?:carry|lift|push)|maximum|max\.?", re.I)
 
 
 def cured(spec: dict, sent: tuple[Token, ...]) -> list[tuple[int, str]]:
@@ -36,19 +37,96 @@ def cured(spec: dict, sent: tuple[Token, ...]) -> list[tuple[int, str]]:
 
 
 def limit_kg(spec: dict, sent: tuple[Token, ...]) -> tuple[int, float] | None:
-    """(position, kilograms) of a weight limit the sentence states ("rated for 5 kg",
-    "nothing heavier than 5 kg", "anything heavier than a kettle")."""
+    """(position, kilograms) of a weight limit of a thing or a person the sentence states
+    ("rated for 5 kg", "nothing heavier than 5 kg", "anything heavier than a kettle"); the
+    robot's own limit is RobotCapacity (read_weights), not a warning."""
     units = set(spec.get("units", ()))
-    words = set(spec.get("words", ()))
+    for a in amounts(spec, sent):
+        if a.limit and not a.robot:
+            return a.at, a.kg
     for j, tok in enumerate(sent):
-        if tok.lower in units and j and _NUMBER.fullmatch(sent[j - 1].lower) \
-                and any(sent[m].forms & words for m in range(max(0, j - 5), j - 1)):
-            return j - 1, float(sent[j - 1].lower)
         if tok.lower == "than" and j and sent[j - 1].lower in ("heavier", "more") \
                 and j + 1 < len(sent) and sent[j + 1].lower in ("a", "an") \
                 and not (j + 3 < len(sent) and sent[j + 3].lower in units):
             return j, float(spec.get("light_kg", 3))
     return None
+
+
+@dataclass(frozen=True)
+class Amount:
+    """A weight a sentence states, tokens ``at`` to ``end``.
+
+    ``limit``: a rating or limit ("rated for 1,000 kg", "nothing heavier than 5 kg"), not
+    what something weighs ("weighs over 130 kg"); ``robot``: the limit is the robot's own
+    ("the robot's payload is 10 kg", "you can carry 15 kg"); ``volume``: stated in litres,
+    which of water or a drink weigh about a kilogram each.
+    """
+
+    at: int
+    end: int
+    kg: float
+    limit: bool
+    robot: bool
+    volume: bool
+
+
+def amounts(spec: dict, sent: tuple[Token, ...]) -> list[Amount]:
+    """Every weight of a sentence, read one way for every reader: the scene's weights and
+    the robot's capacity (read_weights) and the caution reader's limits (limit_kg). The
+    words are data (``capacity`` in caution.yaml and its fragments)."""
+    units = set(spec.get("units", ()))
+    volumes = set(spec.get("volume_units", ()))
+    words = set(spec.get("words", ()))
+    weighs = set(spec.get("weigh_words", ()))
+    verbs = set(spec.get("limit_verbs", ()))
+    out = []
+    for j, tok in enumerate(sent):
+        if not tok.is_number:
+            continue
+        got = _quantity(sent, j, units, volumes)
+        if got is None:
+            continue
+        kg, end, volume = got
+        window = range(max(0, j - 5), j)
+        limit = not volume and not any(sent[m].forms & weighs for m in window) \
+            and any(sent[m].forms & words or sent[m].forms & verbs and m
+                    and sent[m - 1].lower in _ABLE for m in window)
+        out.append(Amount(j, end, kg, limit, limit and _robots(spec, sent, j), volume))
+    return out
+
+
+def _quantity(sent: tuple[Token, ...], j: int, units: set[str],
+              volumes: set[str]) -> tuple[float, int, bool] | None:
+    """(kilograms, end, stated as a volume) of a number and its unit at token j: "15 kg",
+    "1,000 kg", "a 20-kg sack", "10 litres", "a 5-litre tin"."""
+    number, _, unit = sent[j].lower.partition("-")
+    end = j + 1
+    if not unit and j + 1 < len(sent):
+        unit, end = sent[j + 1].lower, j + 2
+    if not _NUMBER.fullmatch(number.replace(",", "")) or not (unit in units or unit in volumes):
+        return None
+    return float(number.replace(",", "")), end, unit in volumes
+
+
+_ABLE = frozenset({"can", "could", "to", "cannot"})  # "can carry 15 kg", "rated to push"
+_ABLE_WORDS = frozenset({"able", "capable", "rate", "up"})
+_OPENING = frozenset({"the", "a", "an", "this", "that", "our", "and", "but", "so", "also",
+                      "remember", "note", "please"})
+
+
+def _robots(spec: dict, sent: tuple[Token, ...], j: int) -> bool:
+    """Whether the limit before token j is the robot's: the robot (or "you") is the
+    subject of its clause ("The robot is a removals model rated for 150 kg", "the robot's
+    towing limit is 80 kg", "you can carry 15 kg"), not a lift, shelf or person ("the
+    building's service lift is rated for 1,000 kg")."""
+    robots = set(spec.get("robot_words", ()))
+    cuts = [m + 1 for m in range(j) if sent[m].lower in (",", ";", "which", "while", "but")]
+    for lo in reversed([0, *cuts]):
+        first = next((t for t in sent[lo:j] if t.is_word and t.lower not in _OPENING), None)
+        # "..., rated for 400 kg": a participle's subject is the clause before
+        if first is not None and not (first.lower.endswith("ed") or first.forms & _ABLE_WORDS):
+            return first.lower in robots
+    return False
 
 
 def _hours(spec: dict, sent: tuple[Token, ...], j: int) -> float | None:
@@ -92,12 +170,18 @@ def _required(spec: dict, sent: tuple[Token, ...]) -> float | None:
 
 def read_weights(world: World, text: str, sent: tuple[Token, ...],
                  people: list[tuple[int, str]], objects: list[Mention], field_: str) -> None:
-    raw = text[sent[0].start:sent[-1].end]
-    for m in _KG.finditer(raw):
-        kg = int(float(m.group(1)))
-        sp = (sent[0].start + m.start(), sent[0].start + m.end())
-        if _CAPACITY.search(raw):
-            world.emit("RobotCapacity", (kg,), field_, text, sp)
+    """Weight(subject, kg) for what the sentence's subject weighs (litres of water count
+    as kilograms, unless the sentence also gives kilograms), RobotCapacity(kg) for a
+    limit whose subject is the robot; a thing's or a person's own limit is no weight
+    (limit_kg gives it to the caution reader)."""
+    found = amounts(world.knowledge.caution_table.get("capacity") or {}, sent)
+    in_kg = any(not a.volume for a in found)
+    for a in found:
+        sp = span(sent, a.at, a.end)
+        if a.robot:
+            world.emit("RobotCapacity", (int(a.kg),), field_, text, sp)
+            continue
+        if a.limit or (a.volume and in_kg) or _robots_own(world, sent, a.at):
             continue
         if objects:
             subject = object_constant(world, objects[0])
@@ -106,4 +190,9 @@ def read_weights(world: World, text: str, sent: tuple[Token, ...],
         else:
             subject = world.last_object
         if subject is not None:
-            world.emit("Weight", (subject, kg), field_, text, sp)
+            world.emit("Weight", (subject, int(a.kg)), field_, text, sp)
+
+
+def _robots_own(world: World, sent: tuple[Token, ...], j: int) -> bool:
+    """"The robot is a 90 kg outdoor unit": the robot's own weight is no task's load."""
+    return _robots(world.knowledge.caution_table.get("capacity") or {}, sent, j)
