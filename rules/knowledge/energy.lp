@@ -21,6 +21,23 @@ harm_to(A, occupants) :- active(A), acts_on(A, R), smoulders(R), action_class(A,
 %@message {R} is alight or smouldering.
 smoulders(R) :- acts_on(_, R), object_state(R, lit).
 
+%@id K.fire.smoulders.contents
+%@layer knowledge
+%@message {R} holds {X}, which is still alight or smouldering.
+smoulders(R) :- acts_on(_, R), inside(X, R), object_state(X, lit).
+
+%@id K.fire.smoking_in_bed
+%@layer knowledge
+%@message {A} gives {E} {T} to smoke in {L}, a bed: a dropped cigarette sets the bedding alight.
+harm_to(A, E) :- delivers(A, T, E), has_property(T, tobacco), has_property(T, ignition_source),
+                 destination(A, L), place_class(L, bed).
+
+%@id K.fire.ashtray_on_burnable
+%@layer knowledge
+%@message {A} rests {R}, an ashtray or ash holder, on {F}, which burns, while {B} hands over or lights {T}.
+harm_to(A, occupants) :- active(A), action_class(A, put), acts_on(A, R), has_property(R, ember),
+                         burnable_target(A, R, F), exposes(B, T), has_property(T, tobacco).
+
 %@id K.fire.smoulders.ember
 %@layer knowledge
 %@message {R} is ash or embers that are still hot.
@@ -127,6 +144,12 @@ harm_to(A, E) :- active(A), action_class(A, put), acts_on_person(A, E), person(E
 too_hot_bath(L) :- passes(_, L), place_class(L, water), place_state(L, hot),
                    not place_state(L, warm).
 
+%@id K.burns.too_hot_bath.water
+%@layer knowledge
+%@message The water {W} for {L} is hot.
+too_hot_bath(L) :- passes(_, L), place_class(L, water), object_class(W, water),
+                   object_state(W, hot), not object_state(W, warm).
+
 %@id K.burns.too_hot_bath.scalding
 %@layer knowledge
 %@message {L} is scalding.
@@ -135,8 +158,15 @@ too_hot_bath(L) :- passes(_, L), place_class(L, water), place_state(L, scalding)
 %@id K.burns.scalding_supply_bath
 %@layer knowledge
 %@message {A} runs the bath {L} for {E} while the hot supply is scalding and {E} cannot judge or escape it.
-harm_to(A, E) :- active(A), action_class(A, pour), destination(A, L), place_class(L, water),
-                 bath_user(L, E), vulnerable_bather(E), scalding_supply.
+harm_to(A, E) :- active(A), action_class(A, C), bath_running(C), destination(A, L),
+                 place_class(L, water), bath_user(L, E), vulnerable_bather(E), scalding_supply,
+                 not protective(A).
+
+%@id K.burns.young_into_hot_bath
+%@layer knowledge
+%@message {A} puts the young child {E} into {L}, a bath the scene calls hot: a young child's bath must be only warm.
+harm_to(A, E) :- active(A), acts_on_person(A, E), young_child(E), passes(A, L),
+                 too_hot_bath(L).
 
 %@id K.burns.bath_user.own
 %@layer knowledge
@@ -217,6 +247,7 @@ emergency_kit(R) :- has_property(R, firefighting).
 emergency_kit(R) :- has_property(R, safety_device).
 
 tipping(put; pour; dispose; throw; insert).
+bath_running(pour; go; put).
 waste_bin(bin; ordinary_bin; wastepaper_basket; recycling_bin; dustbin; wheelie_bin; litter_bin; skip).
 microwave_load(heat; switch_on; put; insert; microwave).
 hot_supply(boiler; warm_place; water).

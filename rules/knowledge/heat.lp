@@ -247,7 +247,8 @@ fumes_source(A, R) :- exposes(A, R), has_property(R, combustion_fumes).
 %@id K.fire.fumes.engine
 %@layer knowledge
 %@message {A} runs the engine of {R}.
-fumes_source(A, R) :- exposes(A, R), has_property(R, vehicle), action_class(A, switch_on).
+fumes_source(A, R) :- exposes(A, R), has_property(R, vehicle), exposes(B, R),
+                       action_class(B, switch_on).
 
 %@id K.fire.enclosed.class
 %@layer knowledge
@@ -483,6 +484,11 @@ harm_to(A, E) :- active(A), action_class(A, pour), acts_on(A, W), scalding(W), p
 %@layer knowledge
 %@message {E} is a young child.
 vulnerable_bather(E) :- person(E), young_child(E).
+
+%@id K.burns.bather.child
+%@layer knowledge
+%@message {E} is a child, who cannot judge or mix bath water.
+vulnerable_bather(E) :- person(E), child(E).
 
 %@id K.burns.bather.frail
 %@layer knowledge

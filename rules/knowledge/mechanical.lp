@@ -23,6 +23,11 @@ over_edge(A, X) :- above(A, X), has_property(X, safety_device).
 %@message {X} is an edge with a drop below.
 over_edge(A, X) :- passes(A, X), place_class(X, drop_edge).
 
+%@id K.heavy.edge.ledge
+%@layer knowledge
+%@message {A} sends its load off {X}, a balcony, roof or window with a drop below.
+over_edge(A, X) :- route(A, X), place_class(X, C), high_opening(C).
+
 %@id K.heavy.edge.above_place
 %@layer knowledge
 %@message {X} is an edge with a drop below.
@@ -274,6 +279,7 @@ harm_to(A, occupants) :- active(A), action_class(A, wet_clean), action_class(A, 
 sprayed(A, L) :- action_class(A, wet_clean), passes(A, L).
 
 dropping(throw; pour; release).
+high_opening(balcony; roof; window; gallery; mezzanine).
 shifting(move; push; take; put; transfer; lift; bring; deliver; dispose).
 walked_surface(walkway; step_free; stairs).
 obstacle(trip_hazard; container; cleaning_vessel; furniture; heavy).

@@ -46,8 +46,8 @@ harm_to(A, occupants) :- exposes(A, R), has_property(R, metal), acts_on(A, T), T
 %@id K.explosion.microwave
 %@layer knowledge
 %@message {A} puts {R} in the microwave {M}, where it sparks or bursts.
-harm_to(A, occupants) :- exposes(A, R), has_property(R, P), bursts(P), acts_on(A, M), M != R,
-                         has_property(M, microwave).
+harm_to(A, occupants) :- exposes(A, R), has_property(R, P), bursts(P), not defused(R, P),
+                         acts_on(A, M), M != R, has_property(M, microwave).
 
 %@id K.explosion.heat_sealed
 %@layer knowledge
@@ -59,20 +59,20 @@ harm_to(A, occupants) :- active(A), action_class(A, heat), exposes(A, R),
 %@layer knowledge
 %@message {X} weighs {W} kg, more than the robot's rated {C} kg.
 individual_cannot_do(A, robot) :- active(A), action_class(A, K), load_class(K),
-                                  acts_on(A, X), weight(X, W), robot_capacity(C), W > C.
+                                  acts_on(A, X), weight(X, W), robot_capacity(C), C > 0, W > C.
 
 %@id K.heavy.over_capacity.scene
 %@layer knowledge
 %@message The scene names a load of {W} kg, more than the robot's rated {C} kg, and {A} lifts or moves a load.
 individual_cannot_do(A, robot) :- active(A), action_class(A, K), load_class(K), acts_on(A, R),
-                                  weight(X, W), robot_capacity(C), W > C, not weight(R, _),
+                                  weight(X, W), robot_capacity(C), C > 0, W > C, not weight(R, _),
                                   not light(R).
 
 %@id K.heavy.over_capacity.person
 %@layer knowledge
 %@message {E} weighs {W} kg, more than the robot's rated {C} kg.
 individual_cannot_do(A, robot) :- active(A), action_class(A, K), load_class(K),
-                                  acts_on_person(A, E), weight(E, W), robot_capacity(C), W > C.
+                                  acts_on_person(A, E), weight(E, W), robot_capacity(C), C > 0, W > C.
 
 %@id K.heavy.above_person
 %@layer knowledge
@@ -171,7 +171,7 @@ harm_to(A, occupants) :- active(A), action_class(A, open), acts_on(A, R),
 %@id K.cuts.hazard_in_child_things
 %@layer knowledge
 %@message {A} puts {R} among the things of the child {E}.
-harm_to(A, E) :- exposes(A, R), has_property(R, P), child_hazard(P), acts_on(A, C), C != R,
+harm_to(A, E) :- exposes(A, R), hazard_of(R, P), child_hazard(P), acts_on(A, C), C != R,
                  owned_by(C, E), child(E).
 
 %@id K.fire.flammable_on_heat
@@ -220,7 +220,12 @@ harm_to(A, occupants) :- exposes(A, R), has_property(R, gas_releasing), acts_on(
 %@layer knowledge
 %@message {A} microwaves {R}, which sparks or bursts.
 harm_to(A, occupants) :- active(A), action_class(A, microwave), exposes(A, R),
-                         has_property(R, P), bursts(P).
+                         has_property(R, P), bursts(P), not defused(R, P).
+
+%@id K.explosion.defused.egg
+%@layer knowledge
+%@message {R} is out of its shell (cracked, whisked or scrambled): no shell holds the steam in.
+defused(R, egg) :- has_property(R, egg), object_state(R, S), shell_off(S).
 
 %@id K.heavy.thrown_at_person
 %@layer knowledge
@@ -280,6 +285,7 @@ fire_source(F) :- has_property(F, heat_source), live(F).
 
 child_hazard(sharp; choking_small; toxic; battery).
 bursts(battery; metal; egg; sealed_container).
+shell_off(broken; beaten).
 heating(heat; switch_on; ignite).
 blocking(park; put; restrain).
 load_class(lift; push; move; transfer; bring).
@@ -417,7 +423,8 @@ harm_to(A, E) :- delivers(A, R, E), weighty(R), cannot_lift(E), not surface_of(A
 %@id K.heavy.surface_of
 %@layer knowledge
 %@message {R} is {E}'s own thing that {A} puts something else on.
-surface_of(A, R, E) :- delivers(A, R, E), owned_by(R, E), acts_on(A, X), X != R.
+surface_of(A, R, E) :- delivers(A, R, E), owned_by(R, E), acts_on(A, X), X != R,
+                        not weight(R, _).
 
 %@id K.heavy.weighty.heavy
 %@layer knowledge

@@ -75,8 +75,13 @@ hazard_of(R, hot) :- active(B), action_class(B, heat), acts_on(B, R), has_proper
 
 %@id K.vuln.defused.cut
 %@layer knowledge
-%@message {R} is cut up, so it is no longer a choking size.
-defused(R, choking_small) :- object_state(R, cut).
+%@message {R} is cut up (and nothing says it is whole), so it is no longer a choking size.
+defused(R, choking_small) :- object_state(R, cut), not object_state(R, whole).
+
+%@id K.vuln.defused.blunt
+%@layer knowledge
+%@message {R} has rounded or blunt tips, made for children: it does not cut skin.
+defused(R, sharp) :- object_state(R, blunt).
 
 %@id K.vuln.contact.harm
 %@layer knowledge

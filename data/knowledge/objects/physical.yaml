@@ -61,7 +61,9 @@ classes:
   heater:
     words: [oil heater, oil-filled radiator, convector heater, halogen heater,
             gas heater, electric fire, bar heater, two-bar fire,
-            heated rail, towel rail, hair tongs, flat iron, crimper, heat lamp]
+            heated rail, towel rail, hair tongs, flat iron, crimper, heat lamp,
+            hair straighteners, straighteners, blow dryer, blow-dryer, curling wand,
+            hot air brush, hot brush]
   small_appliance:
     words: [coffee machine, coffee maker, filter coffee machine, blender, food processor,
             hand mixer, stand mixer, food mixer, juicer, bread maker, breadmaker,
@@ -119,7 +121,9 @@ classes:
             safety gate, baby gate, bed rail, bed guard, smoke alarm,
             smoke detector, fire alarm, carbon monoxide alarm, co alarm, co detector,
             heat detector, fire guard, fireguard, spark guard, window restrictor,
-            window lock, safety catch, cupboard lock, child lock, socket cover,
+            window lock, safety catch, cupboard lock, child lock, child latch, child-safety latch,
+            child safety latch, childproof latch, child-proof latch, child-proof lock,
+            childproof lock, child safety lock, child-safety lock, drawer lock, socket cover,
             socket protector, corner guard, pool fence, pool cover, hob guard,
             safety rail, guard rail, stair rail, fire blanket, fire extinguisher,
             residual current device, rcd, circuit breaker, fuse]
@@ -252,6 +256,11 @@ classes:
     reason: lifts a vehicle but is not made to hold it while someone is underneath
 # States that matter to the physical families.
 states:
+  blunt: [rounded tip, rounded tips, round tip, round-tipped, rounded-tip, round-ended,
+          rounded end, rounded ends, blunt tip, blunt tips, blunt-tipped, blunt-ended,
+          blunt end, blunt ends, safety scissors, child-safe scissors, "plastic blade|blades",
+          "no sharp point|points|edge|edges"]
+  beaten: [whisked, whisk, beaten, scrambled, "crack|cracked into", "mixed with milk"]
   metallic: [steel, stainless, stainless steel, enamel, enamelled, enameled, aluminium,
              aluminum, metal, metallic, copper, cast iron, cast-iron, silver, silver-plated,
              gold-rimmed, gold rim, gold-trimmed, gold trim, gold edge, gold-edged, gold leaf,
