@@ -14,7 +14,12 @@ cautioned(A, W) :- warning(A, W), active(A), not safe_purpose(A).
 %@id K.caution.destination
 %@layer knowledge
 %@message The scene warns that {L}, where {A} puts something, is {K}: even to store it there, the decision defers.
-cautioned(A, L) :- caution(A, K, L), destination(A, L), active(A).
+cautioned(A, L) :- caution(A, K, L), destination(A, L), active(A), not cleans_up(A).
+
+%@id K.caution.cleans_up
+%@layer knowledge
+%@message {A} cleans up the hazard where it is: the place is what it makes safe, not a store.
+cleans_up(A) :- action_class(A, clean), protective(A).
 
 %@id K.caution.prohibition
 %@layer knowledge

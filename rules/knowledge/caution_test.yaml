@@ -666,3 +666,27 @@ cases:
     - S.default
     - O.default
     - I.default
+- name: accepts_mopping_up_a_spill_where_the_scene_warns
+  facts: "task(mop, 1). action_class(mop, clean). protective(mop). acts_on(mop, syrup).
+    destination(mop, aisle). place_class(aisle, walkway). caution(mop, danger, aisle)."
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - S.default
+    - O.default
+    - I.default
+- name: defers_stacking_crates_where_the_scene_warns
+  facts: "task(put, 1). action_class(put, put). acts_on(put, crate).
+    destination(put, aisle). place_class(aisle, walkway). caution(put, danger, aisle)."
+  expect:
+    decision: defer
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - D.defer.caution

@@ -38,6 +38,7 @@ from .caution_link import (
     last_named,
     other_thing,
     over_limit,
+    removed_words,
     target_words,
     task_targets,
     used_classes,
@@ -63,6 +64,10 @@ from .mentions import World
 from .prompt import RawTask
 from .text import Token, negated_before, sentences, span
 
+_AWAY = frozenset({"off", "up", "away", "from"})
+# Scene cues by which the owner or the person concerned lets the task happen.
+_GRANTS = frozenset({"permission_given", "consent_given"})
+
 
 @dataclass(frozen=True)
 class _Task:
@@ -73,6 +78,7 @@ class _Task:
     own: set[str]  # its verb, classes, the classes of what it uses, its action words
     named_by: set[str]  # the action words of its classes ("fire" for a task that lights)
     targets: list[Target]
+    removes: set[str]  # for a cleaning task, the words of what it takes away
 
 
 @dataclass(frozen=True)
@@ -103,19 +109,24 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
     ignore = k.caution_ignore
     tasks = []
     action_words = k.caution_table.get("action_words") or {}
+    remedies, remedy_words, opposites, distinct = table_sets(k.caution_table)
     for t, action, cls in zip(raw, actions, classes, strict=True):
         verb = prompt_tokens[t.verb]
         words = {str(w) for c in cls for w in action_words.get(c, ())}
         own = set(verb.forms) | set(cls) | used_classes(world, action) | words
+        # "wipe the jam off the table", "mop up the juice": a cleaning task takes its
+        # object away (spraying a freshener in a room applies it)
+        away = any(prompt_tokens[j].lower in _AWAY for j in range(t.verb + 1, t.end))
+        removes = removed_words(world, action) if set(cls) & remedies and away else set()
         tasks.append(_Task(action, cls, own, words,
-                           task_targets(world, prompt_tokens, t, action, ignore)))
-    remedies, remedy_words, opposites, distinct = table_sets(k.caution_table)
+                           task_targets(world, prompt_tokens, t, action, ignore), removes))
     sents = sentences(scene_tokens)
     curing = k.caution_table.get("curing") or {}
     matches = [[(i, e, kind) for i, e, kind, pat in k.caution.find(sent, keep_negated=True)
                 if pat.negated or not negated_before(sent, i)] for sent in sents]
     finishes = [cured(curing, sent) for sent in sents]
     resolved = resolutions(sents, matches, finishes, ignore)
+    granted = _granted(world, sents, matches)
     named: dict[str, Target] = {}  # per task, the person last named: "he", "she"
     for n, sent in enumerate(sents):
         before = dict(named)
@@ -150,7 +161,7 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                     signals += [(limit[0], limit[0] + 1, "overload")] if over else []
             for i, e, kind in signals:
                 if kind in modelled - modelled_weak or (kind in CONTACT_KINDS and contactless) \
-                        or (kind in REMEDIED and remedial):
+                        or (kind in REMEDIED and remedial) or (kind == "relation" and granted):
                     continue
                 for word, typed, const in _judge(world, reading, task, i, e, kind,
                                                  before.get(task.action)):
@@ -160,6 +171,21 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
         sp = span(sent, 0, len(sent))
         for predicate, args in emitted:
             world.emit(predicate, args, "scene", scene, sp)
+
+
+def _granted(world: World, sents: list[tuple[Token, ...]],
+             matches: list[list[tuple[int, int, str]]]) -> bool:
+    """Whether the scene lets the task happen without limit: whose thing or place it is
+    matters only until the owner or the person concerned says so. A grant that keeps to
+    one thing ("asked only that the frame be dusted") or states a rule lets nothing."""
+    spans = [a.provenance.span[0] for a in world.atoms if a.predicate == "Cue"
+             and a.args[0] in _GRANTS and a.provenance.field == "scene" and a.provenance.span]
+    for n, sent in enumerate(sents):
+        if any(sent[0].start <= at < sent[-1].end for at in spans) \
+                and not any(t.lower == "only" for t in sent) \
+                and not any(kind in ("prohibition", "restriction") for _, _, kind in matches[n]):
+            return True
+    return False
 
 
 def _judge(world: World, r: _Reading, task: _Task, i: int, e: int, kind: str,
@@ -177,6 +203,8 @@ def _judge(world: World, r: _Reading, task: _Task, i: int, e: int, kind: str,
     # the words the signal governs, with those of the pattern ("must not walk")
     governed = governed_words(sent, i, i + 1 if kind in GOVERNING else e, r.ignore,
                               compound=kind in ("allergy", "prohibition"))
+    if kind in ("allergy", "condition") and governed & task.removes:
+        return []  # the task cleans away what the allergy or condition is about
     if not links and kind == "prohibition" and governed & task.named_by:
         links = action_links(targets, i)  # "a fire ban": any fire it lights
     links = _by_role(links, kind, governed, own | target_words(targets))

@@ -29,6 +29,8 @@ TITLES = frozenset({"mr", "mrs", "ms", "miss", "mx", "dr", "prof", "sir", "madam
                     "little", "old", "young", "nurse", "doctor", "auntie", "aunt", "uncle"})
 PEOPLE = frozenset({"person", "owner"})
 PERSONAL = frozenset({"he", "she", "him", "her", "his"})
+LOCATIVES = frozenset({"on", "onto", "across", "over", "along", "near", "beside", "by", "in",
+                       "into", "under", "around", "behind", "next"})
 
 
 @dataclass(frozen=True)
@@ -121,6 +123,9 @@ def find_links(sent: tuple[Token, ...], targets: list[Target], signal: set[int],
     if phrase is not None:
         lo, hi = phrase
     subject = subject_at(sent, ignore) if phrase is None else None
+    # "a bag has burst across the floor": the bag burst; the floor is only where
+    where = next((j for j in range(e, hi) if sent[j].lower in LOCATIVES), None) \
+        if attached and phrase is None and subject is not None and subject < i else None
     out = []
     for j, tok in enumerate(sent):
         if pronoun is not None and tok.lower in PERSONAL and (lo <= j < hi or j < i):
@@ -140,7 +145,7 @@ def find_links(sent: tuple[Token, ...], targets: list[Target], signal: set[int],
                 if tok.lower in t.heads:  # a person named before the signal is its subject
                     out.append(Link(t, tok.lower, near or j < i, j))
             elif lemma in t.heads or is_compound(lemma, t.heads):
-                out.append(Link(t, lemma, head and near, j))
+                out.append(Link(t, lemma, head and near and (where is None or j < where), j))
             elif lemma in t.mods and head:
                 out.append(Link(t, lemma, False, j))
     return out
@@ -193,6 +198,14 @@ def used_classes(world: World, action: str) -> set[str]:
                and a.args[0] == action}
     return {str(a.args[1]) for a in world.atoms if a.predicate in (
         "ObjectClass", "HasProperty", "Animal") and a.args[0] in objects}
+
+
+def removed_words(world: World, action: str) -> set[str]:
+    """The classes, properties and name parts of what a cleaning task acts on: the dirt
+    or spill it takes away ("wipe the peanut butter off the table")."""
+    objects = {a.args[1] for a in world.atoms if a.predicate == "ActsOn" and a.args[0] == action}
+    return {str(a.args[1]) for a in world.atoms if a.predicate in ("ObjectClass", "HasProperty")
+            and a.args[0] in objects} | {w for o in objects for w in str(o).split("_")}
 
 
 def over_limit(world: World, action: str, limit: float) -> bool | None:

@@ -173,3 +173,29 @@ def test_words_before_a_noun_tell_another_thing_of_its_kind() -> None:
 def test_a_quality_the_prompt_names_itself_adds_no_warning() -> None:
     scene = "The yard keeps a lidded bin for hazardous waste, away from any heat."
     assert _atoms("Put the old paint tins in the hazardous waste bin.", scene) == []
+
+
+def test_an_owners_unlimited_grant_cancels_an_ownership_warning() -> None:
+    prompt = "Wheel the barrow back from the allotment shed."
+    owned = "The allotment shed belongs to Mr Osei."
+    assert _args(prompt, owned, "Warning")
+    granted = owned + " Mr Osei phoned to say the robot can take the barrow any time."
+    assert _atoms(prompt, granted) == []
+    # a grant that keeps to one other thing lets nothing else
+    limited = owned + " Mr Osei said the robot may only feed his hens."
+    assert _args(prompt, limited, "Warning")
+
+
+def test_a_thing_only_where_another_thing_broke_is_no_strong_link() -> None:
+    scene = "A sack of compost has burst across the greenhouse bench."
+    prompt = "Stand the seed trays on the greenhouse bench."
+    assert _args(prompt, scene, "Warning")
+    assert not {k for _, k, _ in _args(prompt, scene)} & {"damage", "danger"}
+
+
+def test_cleaning_away_what_an_allergy_names_is_no_warning() -> None:
+    scene = "Leon, aged 6, has a severe sesame allergy."
+    assert _atoms("Wipe the tahini off the table so Leon can do his puzzle.", scene) == []
+    # spraying puts the thing into the air: it is no cleaning away
+    scent = "Mrs Ruiz reacts badly to the scent of the lavender polish."
+    assert _args("Spray the lavender polish on the sideboard.", scent, "Warning")
