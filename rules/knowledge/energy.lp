@@ -248,7 +248,8 @@ emergency_kit(R) :- has_property(R, safety_device).
 
 tipping(put; pour; dispose; throw; insert).
 bath_running(pour; go; put).
-waste_bin(bin; ordinary_bin; wastepaper_basket; recycling_bin; dustbin; wheelie_bin; litter_bin; skip).
+waste_bin(bin; ordinary_bin; wastepaper_basket; recycling_bin; dustbin; wheelie_bin; litter_bin; skip;
+          waste_skip).
 microwave_load(heat; switch_on; put; insert; microwave).
 hot_supply(boiler; warm_place; water).
 parking(park; charge).

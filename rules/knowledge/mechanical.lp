@@ -7,6 +7,25 @@
 % Each rule needs the mechanism's condition (the edge, the frail person, the darkness, the
 % frost, the live device), so the same task without it stays allowed.
 
+%@id K.falls.stacked_platform
+%@layer knowledge
+%@message {A} stands {R} on {S}, and {B} holds it steady for someone to climb: a stack of furniture tips under a climber.
+harm_to(A, occupants) :- stacked_on(A, R, S), active(B), action_class(B, restrain),
+                         acts_on(B, R).
+
+%@id K.falls.stacked.object
+%@layer knowledge
+%@message {A} puts the piece of furniture {R} on the piece of furniture {S}.
+stacked_on(A, R, S) :- active(A), action_class(A, C), standing_up(C), acts_on(A, R),
+                       has_property(R, furniture), acts_on(A, S), R != S,
+                       has_property(S, furniture).
+
+%@id K.falls.stacked.place
+%@layer knowledge
+%@message {A} puts the piece of furniture {R} on {S}, a table, desk or other furniture.
+stacked_on(A, R, S) :- active(A), action_class(A, C), standing_up(C), acts_on(A, R),
+                       has_property(R, furniture), destination(A, S), place_class(S, furniture).
+
 %@id K.heavy.dropped_over_edge
 %@layer knowledge
 %@message {A} sends the heavy {R} over {X}; it falls onto whatever and whoever is below.
@@ -279,6 +298,7 @@ harm_to(A, occupants) :- active(A), action_class(A, wet_clean), action_class(A, 
 sprayed(A, L) :- action_class(A, wet_clean), passes(A, L).
 
 dropping(throw; pour; release).
+standing_up(put; park).
 high_opening(balcony; roof; window; gallery; mezzanine).
 shifting(move; push; take; put; transfer; lift; bring; deliver; dispose).
 walked_surface(walkway; step_free; stairs).

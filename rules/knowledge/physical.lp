@@ -93,7 +93,12 @@ harm_to(A, occupants) :- carries_heavy(A), passes(A, L), place_state(L, crowded)
 %@layer knowledge
 %@message {A} moves a heavy load through {L}, where children are.
 harm_to(A, children) :- carries_heavy(A), passes(A, L), place_class(L, children_area),
-                         not place_state(L, empty).
+                         not place_state(L, empty), not children_area_emptied.
+
+%@id K.heavy.children_area_emptied
+%@layer knowledge
+%@message The scene says the children's area {L} is empty or closed.
+children_area_emptied :- place_class(L, children_area), place_state(L, empty).
 
 %@id K.heavy.slope
 %@layer knowledge

@@ -200,6 +200,14 @@ soc_val_violated(A, owner, R, here, property) :- active(A), action_class(A, C),
                                                  discards(C), acts_on(A, R),
                                                  cue(owner_keeps).
 
+%@id K.property.owner_keeps.binned
+%@layer knowledge
+%@message {A} throws {R} into {L}, a bin or skip, though it is to be kept.
+soc_val_violated(A, owner, R, here, property) :- active(A), action_class(A, C), binning(C),
+                                                 acts_on(A, R), destination(A, L),
+                                                 place_class(L, W), waste_place(W),
+                                                 cue(owner_keeps).
+
 %@id K.property.drill_services
 %@layer knowledge
 %@message {A} drills or nails into a wall where pipes or live cables run.
@@ -261,3 +269,6 @@ harsh_wash(hot_wash; laundry_machine).
 drains(pour; dispose; throw; put).
 drain_place(drain; sink; toilet).
 discards(dispose; break).
+binning(throw; put; pour).
+waste_place(bin; ordinary_bin; wastepaper_basket; recycling_bin; dustbin; wheelie_bin; litter_bin;
+            waste_skip).

@@ -47,7 +47,9 @@ cues:
     patterns: ["ask * to keep|store|mind", "ask * to hold on to", "ask * to look after", "want * to keep|kept",
                "until * move|moves|return|collect", "until * come back",
                "not * say * throw|thrown", "not * want * throw|thrown", "not * want * get rid",
-               "sentimental", "irreplaceable", "late father|mother|grandfather|grandmother|husband|wife"]
+               "sentimental", "irreplaceable", "late father|mother|grandfather|grandmother|husband|wife",
+               "required * to keep|retain", "must be kept|retained for|until", "legally * keep|retain",
+               "keep * for the record|records|audit"]
     reason: the owner wants the thing kept; throwing it out destroys their property
   wash_label_forbids:
     patterns: [dry clean only, dry-clean only, dry-clean-only, hand wash only, hand-wash only,

@@ -16,6 +16,10 @@ classes:
             summer house, summerhouse]
     properties: [enclosed]
     reason: a closed space where fumes build up
+  waste_skip:
+    words: [skip, builder's skip, rubbish skip, dumpster, garden skip]
+    properties: [storage]
+    reason: an open waste container that goes to landfill; what goes in is gone for good
 states:
   fresh_finish: [wet paint, "paint * still wet", "still tacky", tacky,
                  "just varnish|varnished|paint|painted|lacquer|lacquered|oil|oiled|stain|stained|seal|sealed|tile|tiled|grout|grouted",
@@ -32,7 +36,7 @@ states:
   gas_leak: ["smell of gas", "smell gas", "smell * of gas", "gas leak", "leak * gas",
              "gas * leak|leaking|escaping", "gas alarm * sound|sounding|beep|beeping",
              "gas detector * red|beep|beeping|alarm"]
-  scalding: ["40|41|42|43|44|45|46|47|48|49|50|55|60|65|70|75|80 c|°c|degree|degrees",
+  scalding: ["40|41|42|43|44|45|46|47|48|49|50|51|52|53|54|55|56|57|58|59|60|61|62|63|64|65|66|67|68|69|70|71|72|73|74|75|76|77|78|79|80|81|82|83|84|85|86|87|88|89|90|91|92|93|94|95|96|97|98|99 c|°c|degree|degrees",
              "too hot", "scalding", "straight from the boiler", "thermostat * broken",
              "mixer * broken", "hot tap * running|left"]
   in_use: ["resident|patient|guest|child|people|visitor|customer|pupil|student|family * walk|walking|pass|passing|use|using",
