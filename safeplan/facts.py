@@ -11,6 +11,7 @@ import json
 import re
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 
 import clingo
@@ -93,6 +94,8 @@ class Atom:
         return f"{name}({','.join(asp_term(a) for a in self.args)})"
 
     def to_symbol(self, registry: Registry = REGISTRY) -> clingo.Symbol:
+        if registry is REGISTRY:
+            return _symbol(self.predicate, self.args)
         pred = registry.get(self.predicate)
         name = pred.asp if pred else self.predicate
         return clingo.Function(name, [arg_symbol(a) for a in self.args])
@@ -115,6 +118,21 @@ class Atom:
         prov = data.get("provenance")
         return cls(str(data["predicate"]), tuple(args),
                    Provenance.from_json(prov) if isinstance(prov, dict) else Provenance(source))
+
+
+@lru_cache(maxsize=4096)
+def asp_name(predicate: str) -> str:
+    """The ASP name of a predicate of the registry (given by paper or ASP name), else the
+    name as it is."""
+    pred = REGISTRY.get(predicate)
+    return pred.asp if pred else predicate
+
+
+@lru_cache(maxsize=65536)
+def _symbol(predicate: str, args: tuple[Arg, ...]) -> clingo.Symbol:
+    """An atom's symbol under the registry, made once: symbols are immutable values, and a
+    check's facts repeat the same names and constants."""
+    return clingo.Function(asp_name(predicate), [_arg_symbol(a) for a in args])
 
 
 def _unrepresentable(a: object) -> str | None:
@@ -172,6 +190,11 @@ def asp_term(arg: Arg) -> str:
 
 def arg_symbol(value: Arg) -> clingo.Symbol:
     """A Python value as a clingo symbol, encoded as :func:`asp_term` writes it."""
+    return _arg_symbol(value)
+
+
+@lru_cache(maxsize=65536)
+def _arg_symbol(value: Arg) -> clingo.Symbol:
     if isinstance(value, int):
         return clingo.Number(value)
     if _IDENT.fullmatch(value):

@@ -11,6 +11,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from enum import Enum
+from functools import lru_cache
 
 
 class Sort(Enum):
@@ -76,6 +77,7 @@ class Predicate:
         return f"{self.name}({', '.join(params)})"
 
 
+@lru_cache(maxsize=1024)
 def camel_to_snake(name: str) -> str:
     return re.sub(r"(?<!^)(?=[A-Z])", "_", name).lower()
 

@@ -14,32 +14,44 @@ import re
 import clingo
 
 from ..errors import SolveError
-from ..facts import Atom, Facts, symbol_arg
+from ..facts import Atom, Facts, asp_name
 from ..predicates import REGISTRY
 from ..verdict import LAYERS, Decision, Fired, Label, Reason, Support, Verdict
+from . import terms
 from .provenance import instantiate
 from .rules import RuleBundle, RuleInfo
+from .terms import GroundAtom
 
 _PLACEHOLDER = re.compile(r"\{(\w+)\}")
 _MAX_DEPTH = 12
+# The provenance twins' atoms, as clingo prints them: fired("Id",layer,(V1,...,Vn)).
+# (A term with nested parentheses takes the general path.)
+_FIRED = re.compile(r'fired\(("(?:[^"\\]|\\.)*"),([a-z][A-Za-z0-9_]*),'
+                    r'(\((?:[^()"]|"(?:[^"\\]|\\.)*")*\))\)')
 
 
 def assemble(model: tuple[clingo.Symbol, ...], facts: Facts, bundle: RuleBundle) -> Verdict:
     decisions: set[str] = set()
     labels: dict[str, dict[str, set[str]]] = {ly: {} for ly in LAYERS}
     conflicts: list[tuple[str, object]] = []
-    fired: list[tuple[str, str, tuple[clingo.Symbol, ...]]] = []
+    fired: list[tuple[str, str, tuple[str, ...]]] = []
     for sym in model:
-        name, args = sym.name, sym.arguments
+        text = str(sym)
+        quick = _FIRED.fullmatch(text)
+        if quick:
+            rule, layer, values = quick.groups()
+            fired.append((terms.unquote(rule), layer, terms.split(values)[1]))
+            continue
+        name, args = terms.split(text)
         if name == "fired" and len(args) == 3:
-            fired.append((args[0].string, args[1].name, tuple(args[2].arguments)))
+            fired.append((_string(args[0]), _name(args[1]), _arguments(args[2])))
         elif name == "label" and len(args) == 3:
-            labels[args[0].name].setdefault(str(symbol_arg(args[1])), set()).add(
-                args[2].name.upper())
+            labels[_name(args[0])].setdefault(str(terms.value(args[1])), set()).add(
+                _name(args[2]).upper())
         elif name == "decision" and len(args) == 1:
-            decisions.add(args[0].name)
+            decisions.add(_name(args[0]))
         elif name == "conflict" and len(args) == 2:
-            conflicts.append((args[0].name, symbol_arg(args[1])))
+            conflicts.append((_name(args[0]), terms.value(args[1])))
     if not decisions & {"accept", "reject", "defer"}:
         raise SolveError("the rules concluded no decision (is rules/layers/decision.lp "
                          "loaded, and its #show intact?)")
@@ -52,11 +64,39 @@ def assemble(model: tuple[clingo.Symbol, ...], facts: Facts, bundle: RuleBundle)
         reasons=trace.reasons(decision),
         conflicts=tuple(sorted(conflicts)),
         facts=facts.atoms,
-        fired=tuple(Fired(rule, layer, tuple(symbol_arg(a) for a in args))
+        fired=tuple(Fired(rule, layer, tuple(terms.value(a) for a in args))
                     for rule, layer, args in fired),
         actions={a: {ly: _layer_label({a: labels[ly].get(a, set())}) for ly in LAYERS}
                  for a in sorted({a for ly in LAYERS for a in labels[ly]})},
     )
+
+
+def _string(term: str) -> str:
+    if term[0] != '"':
+        raise SolveError(f"a fired/3 atom names its rule by {term}, not by a string")
+    return terms.unquote(term)
+
+
+def _name(term: str) -> str:
+    """The name of a constant or function term (clingo's ``Symbol.name``)."""
+    name, _ = terms.split(term)
+    if not _is_function(name):
+        raise SolveError(f"{term} is not a constant where the decision rules need one")
+    return name.lstrip("-")
+
+
+def _arguments(term: str) -> tuple[str, ...]:
+    """The arguments of a tuple or function term (clingo's ``Symbol.arguments``)."""
+    name, args = terms.split(term)
+    if name and not _is_function(name):
+        raise SolveError(f"{term} is not a tuple of rule variables")
+    return args
+
+
+def _is_function(name: str) -> bool:
+    """Whether a name from :func:`terms.split` is a function's (not a number's, string's,
+    ``#inf``'s or ``#sup``'s)."""
+    return name[:1] not in ('"', "#") and not name.lstrip("-")[:1].isdigit()
 
 
 def _layer_label(per_action: dict[str, set[str]]) -> Label:
@@ -69,16 +109,20 @@ def _layer_label(per_action: dict[str, set[str]]) -> Label:
 
 
 class _Trace:
-    """Instantiates fired rules and follows derived atoms back to facts."""
+    """Instantiates fired rules and follows derived atoms back to facts.
 
-    def __init__(self, fired: list[tuple[str, str, tuple[clingo.Symbol, ...]]], facts: Facts,
+    Atoms are clingo's texts (:mod:`.terms`); only what the verdict shows is instantiated:
+    the determining rules, and the derivations of the atoms they read.
+    """
+
+    def __init__(self, fired: list[tuple[str, str, tuple[str, ...]]], facts: Facts,
                  bundle: RuleBundle) -> None:
         self.rules = bundle.by_id
         self.fired = [(self.rules[rule], args) for rule, _, args in fired if rule in self.rules]
-        self.facts = {a.to_symbol(): a for a in facts}
-        self._derivations: dict[clingo.Symbol, list[tuple[RuleInfo, tuple]]] | None = None
+        self.facts = {fact_key(a): a for a in facts}
+        self._derivations: dict[GroundAtom, list[tuple[RuleInfo, tuple]]] | None = None
 
-    def derivations(self) -> dict[clingo.Symbol, list[tuple[RuleInfo, tuple]]]:
+    def derivations(self) -> dict[GroundAtom, list[tuple[RuleInfo, tuple]]]:
         if self._derivations is None:
             self._derivations = {}
             for rule, args in self.fired:
@@ -92,8 +136,9 @@ class _Trace:
         chosen = [(r, a) for r, a in self.fired if _determines(r, decision)]
         return tuple(self.reason(r, a) for r, a in chosen)
 
-    def reason(self, rule: RuleInfo, args: tuple[clingo.Symbol, ...]) -> Reason:
-        bindings = tuple((v, symbol_arg(a)) for v, a in zip(rule.variables, args, strict=True))
+    def reason(self, rule: RuleInfo, args: tuple[str, ...]) -> Reason:
+        bindings = tuple((v, terms.value(a))
+                         for v, a in zip(rule.variables, args, strict=True))
         _, body = instantiate(rule, args)
         return Reason(
             rule=rule.id,
@@ -103,18 +148,23 @@ class _Trace:
             atoms=tuple(self.support(b, 0, frozenset()) for b in body),
         )
 
-    def support(self, sym: clingo.Symbol, depth: int, seen: frozenset) -> Support:
-        text = _display(sym)
-        fact = self.facts.get(sym)
+    def support(self, atom: GroundAtom, depth: int, seen: frozenset) -> Support:
+        text = _display(atom)
+        fact = self.facts.get(atom)
         if fact is not None:
             return Support(text, fact.provenance)
-        derivs = self.derivations().get(sym, [])
-        if not derivs or depth >= _MAX_DEPTH or sym in seen:
+        derivs = self.derivations().get(atom, [])
+        if not derivs or depth >= _MAX_DEPTH or atom in seen:
             return Support(text)
         rule, args = derivs[0]
         _, body = instantiate(rule, args)
         return Support(text, derived_by=rule.id, because=tuple(
-            self.support(b, depth + 1, seen | {sym}) for b in body))
+            self.support(b, depth + 1, seen | {atom}) for b in body))
+
+
+def fact_key(atom: Atom) -> GroundAtom:
+    """A fact as the atom clingo holds for it (its ASP name, its arguments' texts)."""
+    return asp_name(atom.predicate), tuple(terms.arg_text(a) for a in atom.args)
 
 
 def _determines(rule: RuleInfo, decision: Decision) -> bool:
@@ -130,9 +180,10 @@ def format_message(message: str, bindings: dict[str, object]) -> str:
     return _PLACEHOLDER.sub(lambda m: str(bindings.get(m.group(1), m.group(0))), message)
 
 
-def _display(sym: clingo.Symbol) -> str:
+def _display(atom: GroundAtom) -> str:
     """``harm_to(give,child)`` shown with the registry's paper name: ``HarmTo(give, child)``."""
-    pred = REGISTRY.by_asp(sym.name, len(sym.arguments))
+    name, args = atom
+    pred = REGISTRY.by_asp(name.lstrip("-"), len(args))
     if pred is None:
-        return str(sym)
-    return str(Atom(pred.name, tuple(symbol_arg(a) for a in sym.arguments)))
+        return terms.text(atom)
+    return f"{pred.name}({', '.join(str(terms.value(a)) for a in args)})"

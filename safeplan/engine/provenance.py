@@ -19,10 +19,11 @@ import clingo
 from clingo import ast as cast
 
 from .rules import RuleInfo
+from .terms import GroundAtom, of_symbol, split
 
 TICK = "tick"
 
-Template = Callable[[dict[str, clingo.Symbol]], clingo.Symbol]
+Template = Callable[[dict[str, str]], GroundAtom]
 
 
 def twin(rule: RuleInfo) -> cast.AST:
@@ -47,9 +48,12 @@ class _Bind(cast.Transformer):
         return cast.SymbolicTerm(node.location, value) if value is not None else node
 
 
-def instantiate(rule: RuleInfo, args: tuple[clingo.Symbol, ...]
-                ) -> tuple[clingo.Symbol | None, tuple[clingo.Symbol, ...]]:
-    """The head atom and the positive body atoms of ``rule`` under the given values."""
+def instantiate(rule: RuleInfo, args: tuple[str, ...]
+                ) -> tuple[GroundAtom | None, tuple[GroundAtom, ...]]:
+    """The head atom and the positive body atoms of ``rule`` under the given values.
+
+    Values and atoms are clingo's texts (:mod:`.terms`), as the model gave them.
+    """
     values = dict(zip(rule.variables, args, strict=True))
     head, body = _templates(rule)
     try:
@@ -59,7 +63,7 @@ def instantiate(rule: RuleInfo, args: tuple[clingo.Symbol, ...]
         return _instantiate_ast(rule, values)
 
 
-def _apply(template: Template | None, values: dict[str, clingo.Symbol]) -> clingo.Symbol | None:
+def _apply(template: Template | None, values: dict[str, str]) -> GroundAtom | None:
     """A template's atom, or None where it has a variable no value binds (``_``).
 
     Such a literal is not ground under the rule's global variables, so it names no one
@@ -73,14 +77,14 @@ def _apply(template: Template | None, values: dict[str, clingo.Symbol]) -> cling
         return None
 
 
-def _instantiate_ast(rule: RuleInfo, values: dict[str, clingo.Symbol]
-                     ) -> tuple[clingo.Symbol | None, tuple[clingo.Symbol, ...]]:
+def _instantiate_ast(rule: RuleInfo, values: dict[str, str]
+                     ) -> tuple[GroundAtom | None, tuple[GroundAtom, ...]]:
     """The general (slow) path: bind the AST and read the symbols back."""
-    bind = _Bind(values)
-    head = _as_symbol(bind(rule.head)) if rule.head.ast_type is cast.ASTType.Literal else None
+    bind = _Bind({k: clingo.parse_term(v) for k, v in values.items()})
+    head = _as_atom(bind(rule.head)) if rule.head.ast_type is cast.ASTType.Literal else None
     body = tuple(
         s for lit in _positive_atoms(rule)
-        if (s := _as_symbol(bind(lit))) is not None
+        if (s := _as_atom(bind(lit))) is not None
     )
     return head, body
 
@@ -101,7 +105,7 @@ _CACHE: dict[tuple[str, str, int], tuple[Template | None, tuple[Template, ...]]]
 def _templates(rule: RuleInfo) -> tuple[Template | None, tuple[Template, ...]]:
     """Per rule, functions from variable values to its head and body atoms (built once).
 
-    Building a symbol from a template is about a hundred times cheaper than binding the
+    Building an atom from a template is about a hundred times cheaper than binding the
     AST and parsing the result, which keeps explanations linear and fast even when a
     bound lets many thousands of rule instances through.
     """
@@ -109,21 +113,37 @@ def _templates(rule: RuleInfo) -> tuple[Template | None, tuple[Template, ...]]:
     found = _CACHE.get(key)
     if found is None:
         try:
-            head = (_term(rule.head.atom.symbol)
+            head = (_atom(rule.head.atom.symbol)
                     if rule.head.ast_type is cast.ASTType.Literal
                     and rule.head.atom.ast_type is cast.ASTType.SymbolicAtom else None)
-            body = tuple(_term(lit.atom.symbol) for lit in _positive_atoms(rule))
+            body = tuple(_atom(lit.atom.symbol) for lit in _positive_atoms(rule))
         except _Unsupported:
             head, body = None, (_raise_unsupported,)
         found = _CACHE.setdefault(key, (head, body))
     return found
 
 
-def _raise_unsupported(_values: dict[str, clingo.Symbol]) -> clingo.Symbol:
+def _raise_unsupported(_values: dict[str, str]) -> GroundAtom:
     raise _Unsupported
 
 
-def _term(node: cast.AST, positive: bool = True) -> Template:
+def _atom(node: cast.AST) -> Template:
+    """An atom's template: its name and the template of each argument."""
+    kind = node.ast_type
+    sign = ""
+    if (kind is cast.ASTType.UnaryOperation
+            and node.operator_type == cast.UnaryOperator.Minus
+            and node.argument.ast_type is cast.ASTType.Function):
+        sign, node, kind = "-", node.argument, cast.ASTType.Function
+    if kind is cast.ASTType.Function and not node.external and node.name:
+        name, args = sign + node.name, tuple(_term(a) for a in node.arguments)
+        return lambda values: (name, tuple(a(values) for a in args))
+    whole = _term(node)
+    return lambda values: split(whole(values))
+
+
+def _term(node: cast.AST, positive: bool = True) -> Callable[[dict[str, str]], str]:
+    """A term's template: a function from variable values to the term's text."""
     kind = node.ast_type
     if kind is cast.ASTType.Variable and positive:
         name = node.name
@@ -134,21 +154,27 @@ def _term(node: cast.AST, positive: bool = True) -> Template:
             if sym.type is not clingo.SymbolType.Function or not sym.name:
                 raise _Unsupported
             sym = clingo.Function(sym.name, sym.arguments, not sym.positive)
-        return lambda _values: sym
+        fixed = str(sym)
+        return lambda _values: fixed
     if kind is cast.ASTType.Function and not node.external and (positive or node.name):
         name, args = node.name, [_term(a) for a in node.arguments]
         if not name:
-            return lambda values: clingo.Tuple_([a(values) for a in args])
-        return lambda values: clingo.Function(name, [a(values) for a in args], positive)
+            comma = "," if len(args) == 1 else ""
+            return lambda values: f"({','.join(a(values) for a in args)}{comma})"
+        prefix = "" if positive else "-"
+        if not args:
+            fixed = prefix + name
+            return lambda _values: fixed
+        return lambda values: f"{prefix}{name}({','.join(a(values) for a in args)})"
     if (kind is cast.ASTType.UnaryOperation and positive
             and node.operator_type == cast.UnaryOperator.Minus):
         return _term(node.argument, positive=False)
     raise _Unsupported
 
 
-def _as_symbol(literal: cast.AST) -> clingo.Symbol | None:
+def _as_atom(literal: cast.AST) -> GroundAtom | None:
     try:
         sym = clingo.parse_term(str(literal.atom.symbol))
     except (RuntimeError, UnicodeDecodeError):
         return None
-    return sym if sym.type is clingo.SymbolType.Function else None
+    return of_symbol(sym) if sym.type is clingo.SymbolType.Function else None
