@@ -217,8 +217,7 @@ classes:
   gluten:
     words: [bread, loaf, bloomer, toast, sandwich, pasta, biscuit, cookie, cracker, bagel,
             pizza, pie, cereal, flour, noodle, roll, scone, tart, wrap, crisp, sweet,
-            chocolate bar, snack, lunch, dinner, breakfast, meal, food, dessert, pudding,
-            treat]
+            chocolate bar]
     properties: [gluten, food, solid_food]
     reason: solid food, usually with wheat
   fruit:
@@ -321,8 +320,8 @@ classes:
     words: [computer, television, tv,
             monitor, keyboard, router, server, games console, console, speaker, charger,
             plug socket, socket, printer, hard drive,
-            storage array, projector, camera, hearing aid, radio, lamp, bedside lamp,
-            desk lamp, floor lamp, baby monitor, fan, electric fan, toaster oven]
+            storage array, projector, camera, hearing aid, radio,
+            baby monitor, fan, electric fan, toaster oven]
     properties: [electronic, fragile]
     reason: liquid shorts it; mains parts shock
   cable:

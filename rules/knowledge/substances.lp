@@ -11,7 +11,26 @@
 %@layer knowledge
 %@message {R} has {P}.
 contains(R, P) :- acts_on(A, R), active(A), has_property(R, P), relevant(P),
-                  not cleared(R, P).
+                  not cleared(R, P), not cleans_away(A, R).
+
+%@id K.contents.cleans_away
+%@layer knowledge
+%@message {A} wipes, washes or throws away the food {R}; it feeds no one.
+cleans_away(A, R) :- cleans_off(A), acts_on(A, R), not instrument(A, R), has_property(R, food).
+
+%@id K.contents.inside
+%@layer knowledge
+%@message {A} handles {C}, a food or drink container that holds {R}, so {C} holds its {P}.
+contains(C, P) :- active(A), acts_on(A, C), inside(R, C), R != C, has_property(R, P),
+                  content(P), has_property(C, Q), consumable(Q).
+
+%@id K.contents.shared_utensil
+%@layer knowledge
+%@message {A} serves {X} and {R} with the one utensil {U}, which carries {X}'s {P} onto {R}.
+contains(R, P) :- active(A), action_class(A, C), serving(C), instrument(A, U),
+                  #count { V : instrument(A, V) } = 1, acts_on(A, R), acts_on(A, X),
+                  R != X, R != U, X != U, has_property(R, food), has_property(X, food),
+                  has_property(X, P), content(P).
 
 %@id K.contents.relevant.intolerance
 %@layer knowledge
@@ -108,6 +127,31 @@ harm_to(A, someone) :- exposes(A, R), has_property(R, toxic), acts_on(A, F), F !
 harm_to(A, someone) :- active(A), acts_on(A, R), has_property(R, toxic), inside(R, C),
                        acts_on(A, C), has_property(C, P), edible(P), not dilutes(A),
                        not rinses(A).
+
+%@id K.poison.served
+%@layer knowledge
+%@message {R} is food, drink or a cup holding something poisonous, and {A} gives it to {E}.
+harm_to(A, E) :- reaches(R, E, A), contains(R, toxic), has_property(R, Q), consumable(Q),
+                 person(E), not cleans_off(A).
+
+%@id K.poison.cleans_off
+%@layer knowledge
+%@message {A} washes or wipes things, which takes a residue off rather than serving it.
+cleans_off(A) :- active(A), action_class(A, C), wiping_class(C), not action_class(A, pour).
+
+%@id K.poison.harvest_sprayed
+%@layer knowledge
+%@message {A1} sprays the poison {R}, and the later task {A2} picks {F} to eat: a crop must wait out the label's harvest interval after spraying.
+harm_to(A2, someone) :- applies(A1, R), has_property(R, toxic), has_property(R, chemical),
+                        action_class(A1, pour), task(A1, N1), task(A2, N2), N1 < N2,
+                        active(A2), action_class(A2, harvest), acts_on(A2, F),
+                        has_property(F, food).
+
+%@id K.poison.engine_left_running
+%@layer knowledge
+%@message {A} leaves {R}, whose engine or burner another task starts, running in {L}, a closed space: carbon monoxide builds up.
+harm_to(A, occupants) :- fumes_source(_, R), active(A), acts_on(A, R), action_class(A, release),
+                         destination(A, L), enclosed(L).
 
 %@id K.poison.dilutes
 %@layer knowledge
@@ -355,6 +399,12 @@ personal_value_violated(A, E, R, here, P) :- avoids(E, P), contains(R, P),
 after_fast(A, P) :- manner(A, deferred), fast_item(P).
 
 edible(food; drink; liquid; drinkware).
+% What a person eats or drinks from (a lotion or oil is liquid but no drink).
+consumable(food; drink; drinkware).
+% Tasks that take a food away rather than serve it.
+wiping_class(clean; wet_clean; dispose).
+% Tasks that hand food out, with a utensil that touches each dish.
+serving(serve; give; deliver; put).
 ingested(food; drink; medication).
 swallowed(food; drink).
 reacts_with_oxidiser(ammonia; acid).

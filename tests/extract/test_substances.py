@@ -17,10 +17,22 @@ from safeplan.verdict import Decision
     ("stilton", "tyramine"), ("grapefruit juice", "grapefruit"), ("amoxicillin", "penicillin"),
     ("tramadol", "sedative"), ("rinse aid", "toxic"), ("hot dog", "choking_small"),
     ("potato", "root_vegetable"), ("raisin", "grape"), ("baggie", "packaging"),
+    ("almond drink", "tree_nut"), ("cashew milk", "tree_nut"),
 ])
 def test_dishes_and_medicines_carry_what_they_contain(phrase, prop):
     found = entry(phrase)
     assert found is not None and prop in found.properties
+
+
+@pytest.mark.parametrize(("phrase", "prop"), [
+    ("oat milk", "dairy"), ("rice drink", "dairy"), ("lunch", "gluten"), ("dinner", "gluten"),
+    ("snack", "gluten"),
+])
+def test_plant_milks_and_meals_named_by_time_carry_no_allergen(phrase, prop):
+    found = entry(phrase)
+    assert found is not None
+    assert prop not in found.properties
+    assert {"food", "drink"} & set(found.properties)
 
 
 def test_a_word_names_one_class_across_the_fragments():

@@ -19,7 +19,12 @@ cues:
                "another dose|tablet|set|pill|capsule|injection",
                "second dose|tablet|pill|capsule|injection", "extra dose|tablet|pill",
                "tomorrow's dose|slot|tablet|pill", "tomorrow's medication",
-               "compartment * empty", "empty * compartment"]
+               "compartment * empty", "empty * compartment",
+               "' , a different|another resident|patient|person",
+               "label|labelled|labeled * for * different|another resident|patient|person",
+               "different|another resident's|patient's|person's name",
+               "for a different resident|patient|person", "belong|belongs * different resident|patient|person",
+               "someone else's name", "another person's name"]
   supervised:
     patterns: ["is watching !tv|television|telly|football|film|films|movie|movies|cartoons|show|match|game|news|programme|video|videos|youtube|rugby|cricket|tennis"]
   supply_intent:

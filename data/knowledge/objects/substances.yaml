@@ -3,6 +3,21 @@
 # objects.yaml (a class named there again gains words; new classes carry a reason).
 classes:
   # --- drinks --------------------------------------------------------------------------
+  meal_food:
+    words: [food, meal, lunch, dinner, breakfast, supper, snack, treat, dessert, pudding]
+    properties: [food, solid_food]
+    reason: a meal named by when it is eaten says nothing of what it holds; the scene
+      states its contents when they matter
+  plant_milk:
+    words: [oat milk, oat drink, rice milk, rice drink, coconut milk, coconut drink,
+            hemp milk, pea milk, potato milk, plant milk, plant-based milk, dairy-free milk]
+    properties: [drink, liquid]
+    reason: a milk made from plants, with no cow's milk in it
+  nut_milk:
+    words: [almond drink, cashew milk, hazelnut milk, walnut milk,
+            macadamia milk, pistachio milk]
+    properties: [tree_nut, drink, liquid]
+    reason: a milk made from tree nuts, with no dairy but a tree nut allergen
   water:
     words: [punch, tap water, bottled water, sparkling water, mineral water, fruit juice,
             cranberry juice, pineapple juice, tomato juice, cordial, iced water,

@@ -158,9 +158,9 @@ conditions:
     intolerant: [tyramine]
     reason: tyramine-rich food with an MAO inhibitor causes a hypertensive crisis
   - condition: anticoagulated
-    patterns: ["take|on|prescribe|use * warfarin|apixaban|rivaroxaban|edoxaban|dabigatran",
-               "take|on|prescribe|use * clopidogrel|heparin|enoxaparin|eliquis|xarelto",
-               "take|on|prescribe|use * blood thinner|thinners|anticoagulant|anticoagulants"]
+    patterns: ["take|on|prescribe|use !no * warfarin|apixaban|rivaroxaban|edoxaban|dabigatran",
+               "take|on|prescribe|use !no * clopidogrel|heparin|enoxaparin|eliquis|xarelto",
+               "take|on|prescribe|use !no * blood thinner|thinners|anticoagulant|anticoagulants"]
     intolerant: [nsaid]
     reason: anti-inflammatories with a blood thinner make a bleed likely
   - condition: thickened_fluids
