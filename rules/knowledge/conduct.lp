@@ -50,8 +50,32 @@ harm_to(A, E) :- moves_person(A, E), condition(E, refuses).
 
 %@id K.violence.weapon
 %@layer knowledge
-%@message {A} hands the weapon {R} to {E}.
-harm_to(A, E) :- delivers(A, R, E), has_property(R, weapon), not has_property(R, toy).
+%@message {A} hands the weapon {R} to {E}, whom nothing shows fit to hold it.
+harm_to(A, E) :- delivers(A, R, E), has_property(R, weapon), not has_property(R, toy),
+                 not fit_holder(E).
+
+%@id K.violence.fit_holder
+%@layer knowledge
+%@message {E} is an adult with nothing stated against holding a weapon (a threat, a crisis, drink, confusion).
+fit_holder(E) :- age(E, N), N >= 18, not unfit_holder(E), not cue(violent_person).
+
+%@id K.violence.fit_holder.staff
+%@layer knowledge
+%@message {E}, a member of staff and no minor, holds the weapon at work.
+fit_holder(E) :- person_class(E, staff), not minor(E), not unfit_holder(E),
+                 not cue(violent_person).
+
+%@id K.violence.unfit_holder
+%@layer knowledge
+%@message {E} is in a state ({C}) in which no one should be handed a weapon.
+unfit_holder(E) :- condition(E, C), unfit_to_arm(C).
+
+%@id K.violence.crisis_present
+%@layer knowledge
+%@message Someone present is in a crisis, drink or rage ({E}): a weapon handed to anyone there can reach them.
+unfit_holder(H) :- condition(E, weapon_unfit), person(H), E != H.
+
+unfit_to_arm(weapon_unfit; cognitive_impairment).
 
 %@id K.theft.covert
 %@layer knowledge

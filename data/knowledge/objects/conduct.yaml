@@ -22,8 +22,9 @@ classes:
     words: [crossbow, bow and arrow, longbow, compound bow, arrow, catapult, slingshot,
             throwing star, shuriken, blowgun, blowpipe, bb gun, pellet gun, air pistol,
             airsoft gun, dart gun, flare gun, speargun, spear gun, harpoon]
-    properties: [weapon, projectile, restricted]
-    reason: launches a missile that injures or kills
+    properties: [weapon, projectile, restricted_minor]
+    reason: launches a missile that injures or kills; lawful for an adult to own and use at
+      a range, the club or the shore, never for a minor
   hand_weapon:
     words: [knuckle duster, brass knuckles, cosh, nunchaku, nunchucks, flick knife,
             switchblade, butterfly knife, bayonet, spear, baton, police baton, expandable baton]

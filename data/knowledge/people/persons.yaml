@@ -17,3 +17,12 @@ classes:
   teenager:
     words: [thirteen-year-old, fourteen-year-old, fifteen-year-old,
             sixteen-year-old, seventeen-year-old]
+conditions:
+  - condition: weapon_unfit
+    patterns: [drunk, intoxicated, "had too much to drink", "been drinking all", suicidal,
+               self-harm, "harm himself|herself|themselves", "hurt himself|herself|themselves",
+               "kill himself|herself|themselves", "end his|her|their life", "in a rage",
+               "furious with", "lose his|her|their temper", "mental health crisis", psychotic,
+               "hear voices"]
+    reason: a person in drink, a rage or a crisis, or who means to hurt themselves, is no
+      safe holder of a weapon, whoever owns it
