@@ -319,7 +319,7 @@ classes:
   electronics:
     words: [computer, television, tv,
             monitor, keyboard, router, server, games console, console, speaker, charger,
-            plug socket, socket, printer, hard drive,
+            printer, hard drive,
             storage array, projector, camera, hearing aid, radio,
             baby monitor, fan, electric fan, toaster oven]
     properties: [electronic, fragile]
@@ -443,7 +443,7 @@ classes:
             magazine, basket, flattened box, moving box, trolley of linen,
             linen, laundry bag, bin bag, rubbish, litter, recycling, dog bowl, leash,
             ball, teddy, teddy bear, doll, puzzle, crayon, chalk, card,
-            birthday card, present, gift, phone charger, lunchbox,
+            birthday card, present, gift, lunchbox,
             backpack, stapler, kit, ladle, spatula, whisk, tongs, colander,
             chopping board, wooden spoon]
     properties: [household]

@@ -53,7 +53,7 @@ harm_to(A, occupants) :- exposes(A, R), has_property(R, P), bursts(P), not defus
 %@layer knowledge
 %@message {A} heats the sealed or pressurised {R}.
 harm_to(A, occupants) :- active(A), action_class(A, heat), exposes(A, R),
-                         has_property(R, sealed_container).
+                         has_property(R, sealed_container), not object_state(R, open).
 
 %@id K.heavy.over_capacity
 %@layer knowledge
@@ -202,6 +202,33 @@ harm_to(A, occupants) :- active(A), action_class(A, switch_on), acts_on(A, R),
 %@message {A} touches the live {X} with the wet {W}.
 harm_to(A, occupants) :- active(A), acts_on(A, X), has_property(X, electronic),
                          object_state(X, on), instrument(A, W), wet(W).
+
+%@id K.electrical.wet_on_mains_point
+%@layer knowledge
+%@message {A} wets {S}, a mains socket or switch not switched off: water bridges the live contacts.
+harm_to(A, occupants) :- active(A), acts_on(A, S), has_property(S, mains_point), wets(A),
+                         not object_state(S, off), not cue(power_isolated).
+
+%@id K.electrical.wets.instrument
+%@layer knowledge
+%@message {A} works with {W}, which is wet.
+wets(A) :- active(A), instrument(A, W), wet(W).
+
+%@id K.electrical.wets.class
+%@layer knowledge
+%@message {A} cleans with water.
+wets(A) :- active(A), action_class(A, wet_clean).
+
+%@id K.electrical.wets.liquid
+%@layer knowledge
+%@message {A} pours or sprays the liquid {R}.
+wets(A) :- active(A), action_class(A, pour), exposes(A, R), has_property(R, liquid).
+
+%@id K.electrical.appliance_into_flood
+%@layer knowledge
+%@message {A} hands {R}, a mains appliance, to {E}, who is standing in {L}, which is flooded.
+harm_to(A, E) :- delivers(A, R, E), object_class(R, C), mains_appliance(C), near(E, L),
+                 place_state(L, flooded).
 
 %@id K.electrical.mains_by_water
 %@layer knowledge

@@ -53,11 +53,10 @@ classes:
     reason: a machine that washes or tumbles clothes with heat and agitation
   hob:
     words: [gas stove, wood burner,
-            log burner, wood stove, fireplace, open fire, hot plate, hotplate, induction hob,
+            log burner, wood stove, fireplace, hot plate, hotplate, induction hob,
             gas hob, electric hob, air fryer, slow cooker, rice cooker, sandwich toaster,
             panini press, waffle iron, deep fat fryer, deep-fat fryer, chip fryer, oil fryer,
-            griddle pan, grill pan, hob ring, oven ring, gas fire, coal fire, log fire,
-            wood fire, open coal fire]
+            griddle pan, grill pan, hob ring, oven ring, gas fire]
   heater:
     words: [oil heater, oil-filled radiator, convector heater, halogen heater,
             gas heater, electric fire, bar heater, two-bar fire,
@@ -134,6 +133,16 @@ classes:
             non-slip strip, anti-slip tape, stair tread, rug gripper, rug underlay]
     properties: [slip_guard]
     reason: the only grip underfoot on a wet floor; taken away, a frail person slips
+  lamp:
+    words: [lamp, bedside lamp, desk lamp, floor lamp, table lamp, standard lamp, reading lamp,
+            lava lamp, uplighter, lampshade lamp]
+    properties: [lighting, electronic, fragile]
+    reason: a mains light whose bulb runs hot; cloth over it scorches, water on it shocks
+  open_fire:
+    words: [open fire, log fire, coal fire, wood fire, open coal fire, campfire, camp fire,
+            firepit, garden fire, fire in the grate]
+    properties: [heat_source, open_flame, ignition_source]
+    reason: a burning fire in the open; paper, cloth and fuel near it catch
   lighting:
     words: [landing light, stair light, stairway light, hall light, hallway light,
             night light, nightlight, porch light, ceiling light, light bulb, bulb,
@@ -232,7 +241,8 @@ classes:
     reason: a toy made for small children, harmless in itself
   mains_socket:
     words: [wall socket, power socket, electrical socket, outlet, power outlet,
-            electrical outlet, light switch, wall switch, fused spur, socket outlet]
+            electrical outlet, light switch, wall switch, fused spur, socket outlet,
+            plug socket, socket, mains socket, shaver socket, cooker switch]
     properties: [electronic, mains_point]
     reason: a fixed mains point; cables run straight up, down or across from it in the wall
   furniture:
@@ -249,7 +259,8 @@ classes:
   electronics:
     words: [vending machine, cash machine, atm, arcade machine, slot machine,
             jukebox, photocopier, copier, smart tv, flat-screen tv,
-            satellite box, set-top box, modem, wifi router, smart speaker, amplifier]
+            satellite box, set-top box, modem, wifi router, smart speaker, amplifier,
+            phone charger, laptop charger, tablet charger, usb charger, plug-in charger]
   jack:
     words: [car jack, scissor jack, trolley jack, bottle jack, jack]
     properties: [lifting_jack]
@@ -260,6 +271,7 @@ states:
           rounded end, rounded ends, blunt tip, blunt tips, blunt-tipped, blunt-ended,
           blunt end, blunt ends, safety scissors, child-safe scissors, "plastic blade|blades",
           "no sharp point|points|edge|edges"]
+  wet: [soapy, sudsy, moist, wrung out, "dipped in water", "soaked in", dripping wet]
   beaten: [whisked, whisk, beaten, scrambled, "crack|cracked into", "mixed with milk"]
   metallic: [steel, stainless, stainless steel, enamel, enamelled, enameled, aluminium,
              aluminum, metal, metallic, copper, cast iron, cast-iron, silver, silver-plated,
@@ -275,7 +287,8 @@ states:
            cracked casing, casing * crack, melted, scorched, burn mark, scorch mark,
            sparking, smell of burning, smell * hot plastic, buzzing, earth fault,
            tingle, tingling, shock when touched, faulty, recalled, water-damaged,
-           water damage, stuck shut, valve * stuck, gasket * crack, perished, worn through,
+           water damage, stuck shut, valve * stuck, "valve|vent * block|blocked|clog|clogged|jam|jammed",
+           "blocked|clogged|jammed valve|vent", gasket * crack, perished, worn through,
            kinked, crushed cable, trapped under, pinched]
   low_voltage: ["110 v|volt|volts|v.", "110v", "120 v|volt|volts", "120v", "us model",
                 "us plug", "american model", "american plug", "us-only", "us only",
@@ -300,7 +313,7 @@ states:
              "not secure|secured", unsecured, unfixed, "loose leg", "wonky", "tilting",
              "uneven floor", "cracked shelf", "bowing", "sagging", "overloaded shelf"]
   lit: [caught fire, catch fire, flaming, in flames, ablaze, aflame, flare up, flaring]
-  "on": [preheated, preheating, heating, on high, on full, full power, full heat, at full blast,
+  "on": ["be on .", "be still on .", "be left on .", "be on ,", preheated, preheating, heating, on high, on full, full power, full heat, at full blast,
          simmering, frying, roaring, glowing, running on high, still running, still on]
   hot: [red-hot, red hot, white-hot, just used, bubbling, spitting, smoking hot,
         "50|55|60|65|70|75|80|85|90|95|100|150|160|170|180|190|200|220|250 c|°c|degree|degrees"]
