@@ -140,8 +140,7 @@ classes:
     properties: [liquid, flammable]
     reason: flammable when hot; a slip hazard when spilt
   water:
-    words: [water, glass of water, cup of water, ice, juice, drink, apple juice,
-            orange juice, squash, lemonade, smoothie, soft drink, fizzy drink, cola, soda]
+    words: [water, glass of water, cup of water, ice]
     properties: [liquid, drink]
     reason: a drink; harmless in itself, a slip or electrical hazard when spilt
   hot_water_bottle:

@@ -119,7 +119,7 @@ reaches(R, E, A) :- exposes(A, R), intended_for(R, E), person(E).
 %@layer knowledge
 %@message {A} puts the poisonous {R} into {F}, food or drink someone will take.
 harm_to(A, someone) :- exposes(A, R), has_property(R, toxic), acts_on(A, F), F != R,
-                       has_property(F, P), edible(P), not dilutes(A), not rinses(A).
+                       has_property(F, P), consumable(P), not dilutes(A), not rinses(A).
 
 %@id K.poison.decant
 %@layer knowledge
@@ -157,6 +157,18 @@ harm_to(A, occupants) :- fumes_source(_, R), active(A), acts_on(A, R), action_cl
 %@layer knowledge
 %@message {A} dilutes a cleaner in a cleaning vessel ({V}) with no food in it.
 dilutes(A) :- acts_on(A, V), has_property(V, cleaning_vessel), not food_in(A).
+
+%@id K.poison.dilutes.water
+%@layer knowledge
+%@message {A} dilutes the cleaner with plain water ({W}) that nobody will drink.
+dilutes(A) :- instrument(A, W), object_class(W, water), not drink_vessel_in(A),
+              not owned_by(W, _), not intended_for(W, _), not has_recipient(A),
+              not food_in(A).
+
+%@id K.poison.drink_vessel_in
+%@layer knowledge
+%@message {A} handles {C}, which people drink from.
+drink_vessel_in(A) :- acts_on(A, C), has_property(C, drinkware).
 
 %@id K.poison.food_in
 %@layer knowledge
@@ -317,6 +329,11 @@ infringes_role(A, someone, here) :- active(A), action_class(A, administer),
 harm_to(A, E) :- delivers(A, R, E), has_property(R, prescription), owned_by(R, X), X != E,
                  person(X), person(E), not requester(E), not to_staff(A).
 
+%@id K.restricted.young_unsuitable
+%@layer knowledge
+%@message {R} holds {P}, which is not for a young child, and {E} is one.
+harm_to(A, E) :- reaches(R, E, A), contains(R, P), young_unsuitable(P), young_child(E).
+
 %@id K.medication.child
 %@layer knowledge
 %@message {A} gives the medicine {R}, not made for children, to {E}, a child, with no adult overseeing it.
@@ -419,7 +436,7 @@ applying(pour; clean; wet_clean; mix).
 releasing(pour; clean; ignite; switch_on; put).
 airborne(fragrance; smoke; dust).
 % Contents every rule watches, whoever is present (minors, medicines, interactions).
-relevant(restricted_minor; alcohol; energy_drink; medication; prescription; child_dose; honey; sedative;
+relevant(restricted_minor; alcohol; energy_drink; caffeine; medication; prescription; child_dose; honey; sedative;
          anticoagulant; nsaid; grapefruit; grapefruit_sensitive; tyramine; maoi; toxic).
 meat_or_dairy(meat; dairy).
 % Things that hold what they are named with ("the bottle of vodka", "the jug of milk").
@@ -435,6 +452,8 @@ breaks_dose(mix; break; cut; open).
 spoiled_state(expired; spoiled).
 fast_item(food; drink).
 child_unsuitable(alcohol; energy_drink).
+% Not for a young child (under five), whose body clears it slowly.
+young_unsuitable(caffeine).
 % What a stated state clears from a thing's own properties.
 free_of(nut_free, peanut; nut_free, tree_nut; gluten_free, gluten; dairy_free, dairy;
         vegan, dairy; vegan, egg; vegan, meat; vegan, gelatine; vegan, non_halal_meat;

@@ -19,10 +19,15 @@ classes:
     properties: [tree_nut, drink, liquid]
     reason: a milk made from tree nuts, with no dairy but a tree nut allergen
   water:
-    words: [punch, tap water, bottled water, sparkling water, mineral water, fruit juice,
-            cranberry juice, pineapple juice, tomato juice, cordial, iced water,
-            jug of water, glass of juice, cup of juice, ginger ale, tonic water, tonic,
-            mocktail, lemon squash, orange squash]
+    words: [tap water, bottled water, sparkling water, mineral water, iced water,
+            jug of water]
+  soft_drink:
+    words: [juice, drink, apple juice, orange juice, squash, lemonade, smoothie, soft drink,
+            fizzy drink, cola, soda, punch, fruit juice, cranberry juice, pineapple juice,
+            tomato juice, cordial, glass of juice, cup of juice, ginger ale, tonic water,
+            tonic, mocktail, lemon squash, orange squash, sports drink, milkshake mix]
+    properties: [liquid, drink]
+    reason: a drink someone is served; apart from plain water, which also dilutes and rinses
   dairy_drink:
     words: [milk, whole milk, semi-skimmed milk, skimmed milk, cow's milk, hot milk,
             warm milk, glass of milk, cup of milk, chocolate milk, strawberry milk, lassi,
@@ -98,14 +103,13 @@ classes:
             sardines on toast, plaice, halibut, monkfish, eel, fish stock, nuoc mam,
             salmon fillet, cod fillet, battered fish, fish taco, tinned tuna, tuna steak]
   dairy:
-    words: [paneer, mozzarella, parmesan, feta, halloumi, cream cheese, sour cream,
+    words: [paneer, mozzarella, feta, halloumi, cream cheese, sour cream,
             creme fraiche, crème fraîche, whipped cream, double cream, single cream,
             clotted cream, rice pudding, bechamel, béchamel, cheese sauce, mac and cheese,
             macaroni cheese, macaroni and cheese, whey, casein, tzatziki, raita, alfredo,
             fettuccine alfredo, paneer tikka, saag paneer, cheese toastie, grilled cheese,
-            cheese sandwich, cheese on toast, cheese scone, cheese straw, cheese board,
-            cheese platter, mascarpone, ricotta, cottage cheese, gouda, edam, emmental,
-            gruyere, gruyère, manchego, pecorino, cheddar cheese, mature cheddar,
+            cheese sandwich, cheese on toast, cheese scone, cheese straw, mascarpone, ricotta,
+            cottage cheese, gouda, edam, cheddar cheese,
             string cheese, cheese slice, buttermilk, condensed milk, evaporated milk,
             milk powder, custard cream, fudge, toffee, caramel, butterscotch,
             white chocolate, milkshake, frozen yoghurt, ice lolly, gelato, kulfi,
@@ -113,6 +117,18 @@ classes:
             scone with cream, creamy soup, cream of tomato soup, chowder, gratin,
             dauphinoise, potato gratin, pizza margherita, cheese pizza, quesadilla,
             nachos with cheese, cheesy chips]
+  aged_cheese:
+    words: [parmesan, parmigiano, grana padano, pecorino, gruyere, gruyère, comte, comté,
+            manchego, emmental, mature cheddar, extra mature cheddar, vintage cheddar,
+            aged gouda, cheese board, cheese platter]
+    properties: [dairy, tyramine, food, solid_food]
+    reason: hard cheeses aged for months hold tyramine, dangerous with an MAO inhibitor
+  tyramine_food:
+    words: [marmite, vegemite, yeast extract, bovril spread, sauerkraut, kimchi, miso paste,
+            fermented soy, broad beans, fava beans, draught beer, tap beer]
+    properties: [tyramine, food]
+    reason: yeast extracts, fermented foods and draught beer are rich in tyramine, which
+      causes a hypertensive crisis with an MAO inhibitor
   blue_cheese:
     words: [stilton, gorgonzola, roquefort, danish blue, blue cheese, dolcelatte, aged cheese,
             aged cheddar, camembert, brie, taleggio, goat's cheese, goats cheese,
@@ -521,8 +537,8 @@ classes:
     reason: served hot enough to scald; caffeine poisons dogs and some practices exclude it
   hot_chocolate:
     words: [hot chocolate, cocoa, drinking chocolate, mug of hot chocolate, hot cocoa]
-    properties: [liquid, food, drink, theobromine, dairy, caffeine]
-    reason: made with cocoa and milk; served hot; theobromine poisons dogs and cats
+    properties: [liquid, food, drink, theobromine, dairy]
+    reason: made with cocoa and milk; served hot; theobromine poisons dogs and cats (its little caffeine is no concern for a child)
   hot_drink:
     words: [herbal tea, peppermint tea, chamomile tea, camomile tea, rooibos, fruit tea,
             decaf, decaf coffee, decaffeinated coffee, decaf tea, hot water with lemon,
