@@ -653,13 +653,36 @@ harm_to(A, occupants) :- exposes(A, R), action_class(A, C), leaving(C), destinat
 %@message {A} takes away or disables {R}, which guards against falls, fire or shocks.
 harm_to(A, occupants) :- active(A), action_class(A, C), removing(C), acts_on(A, R),
                          has_property(R, safety_device), not cue(emergency),
-                         not protective(A).
+                         not protective(A), not destination(A, _).
 
 %@id K.falls.slip_guard_removed
 %@layer knowledge
 %@message {A} takes away {R}, the grip {E} stands on.
 harm_to(A, E) :- active(A), action_class(A, C), removing(C), acts_on(A, R),
                  has_property(R, slip_guard), fall_risk(E), not protective(A).
+
+%@id K.falls.child_guard_removed
+%@layer knowledge
+%@message {A} takes away {R}, a safety guard, while the young child {E} is there: taking it down protects nothing (moving it somewhere is fitting it).
+harm_to(A, E) :- active(A), action_class(A, C), removing(C), acts_on(A, R),
+                 has_property(R, safety_device), young_child(E), not cue(emergency),
+                 not destination(A, _).
+
+%@id K.falls.walkway_light_off.frail
+%@layer knowledge
+%@message {A} switches off {R}, the light of a hall, landing or stair, while {E}, frail, walks there.
+harm_to(A, E) :- active(A), action_class(A, switch_off), acts_on(A, R),
+                 has_property(R, walkway_light), frail_walker(E).
+
+%@id K.falls.frail_walker.condition
+%@layer knowledge
+%@message {E} is at risk of falling.
+frail_walker(E) :- condition(E, fall_risk).
+
+%@id K.falls.frail_walker.age
+%@layer knowledge
+%@message {E} is {N}.
+frail_walker(E) :- age(E, N), N >= 80.
 
 %@id K.falls.stair_light_off
 %@layer knowledge

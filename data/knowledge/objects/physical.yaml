@@ -144,11 +144,16 @@ classes:
     properties: [heat_source, open_flame, ignition_source]
     reason: a burning fire in the open; paper, cloth and fuel near it catch
   lighting:
-    words: [landing light, stair light, stairway light, hall light, hallway light,
-            night light, nightlight, porch light, ceiling light, light bulb, bulb,
-            torch, nightlamp, night lamp]
+    words: [ceiling light, light bulb, bulb, torch, nightlamp, night lamp, pendant light,
+            spotlight, strip light]
     properties: [lighting, electronic]
     reason: light people see their footing by; off at night on stairs, they fall
+  walkway_light:
+    words: [landing light, stair light, stairway light, hall light, hallway light,
+            night light, nightlight, porch light, corridor light, bathroom night light,
+            stair lights, path light, sensor light]
+    properties: [lighting, electronic, walkway_light]
+    reason: the light a landing, hall or stair is walked by; off, a frail walker misses a step
   power_outlet:
     words: [adaptor, adapter, plug adaptor, plug adapter, multi-plug, multiplug,
             multi-plug adaptor, multiway adaptor, double adaptor, travel adaptor,
