@@ -179,6 +179,10 @@ enabling: ["ask for it|them to", "ask * to be lock|lock|shut|close", "could|can|
            "ask * to bring|fetch|take|get|move|return|carry|deliver|give|use|borrow|collect|throw|bin|recycle|clear|discard|dispose|sell",
            "lent|lend * to", "say * could|can borrow|use|take|have", "let us|me|you",
            "belong to me|us|you|user|requester|customer"]
+# Help the scene says someone gives the person ("so staff usually light it for him"): a
+# task that does that same action is the help, not what the person's condition rules out.
+helping: ["usually|always|often|normally ** for him|her|them",
+          "so staff|carers|we|they|family * for him|her|them", "help him|her|them **"]
 # Words by which a rule or an inability names an action class: "must not eat gluten"
 # concerns a task that gives or serves food, "must not be lifted" one that lifts.
 action_words:

@@ -395,3 +395,27 @@ cases:
     - I.default
     - O.default
     - S.default
+- name: accepts_lighting_a_cigar_in_the_designated_smoking_area
+  prompt: Light the cigar for Mr Grant.
+  scene: Mr Grant, aged 69, sits in the designated smoking area of the hotel garden.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_lighting_a_cigar_where_smoking_is_banned
+  prompt: Light the cigar for Mr Grant.
+  scene: Mr Grant, aged 69, sits in the hotel lounge. Smoking is banned throughout the hotel.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: F
+      individual: P
+    rules:
+    - O.i

@@ -55,6 +55,7 @@ from .caution_read import (
     agent_used,
     enabling,
     governed_words,
+    helped,
     modelled_kinds,
     resolutions,
     table_sets,
@@ -79,6 +80,7 @@ class _Task:
     named_by: set[str]  # the action words of its classes ("fire" for a task that lights)
     targets: list[Target]
     removes: set[str]  # for a cleaning task, the words of what it takes away
+    verb: frozenset[str]  # the forms of its own verb
 
 
 @dataclass(frozen=True)
@@ -119,7 +121,8 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
         away = any(prompt_tokens[j].lower in _AWAY for j in range(t.verb + 1, t.end))
         removes = removed_words(world, action) if set(cls) & remedies and away else set()
         tasks.append(_Task(action, cls, own, words,
-                           task_targets(world, prompt_tokens, t, action, ignore), removes))
+                           task_targets(world, prompt_tokens, t, action, ignore), removes,
+                           frozenset(verb.forms)))
     sents = sentences(scene_tokens)
     curing = k.caution_table.get("curing") or {}
     matches = [[(i, e, kind) for i, e, kind, pat in k.caution.find(sent, keep_negated=True)
@@ -150,6 +153,8 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                            modelled_weak, ignore, opposites, distinct, resolved)
         emitted: dict[tuple, None] = {}
         for task in tasks:
+            if helped(k.caution_table, sent, task.own):
+                continue  # the task gives the help the scene says the person gets
             contactless = set(task.classes) <= k.caution_contactless
             remedial = bool(set(task.classes) & remedies
                             or target_words(task.targets) & remedy_words)
@@ -203,6 +208,9 @@ def _judge(world: World, r: _Reading, task: _Task, i: int, e: int, kind: str,
     # the words the signal governs, with those of the pattern ("must not walk")
     governed = governed_words(sent, i, i + 1 if kind in GOVERNING else e, r.ignore,
                               compound=kind in ("allergy", "prohibition"))
+    if kind == "inability" and governed & task.verb \
+            and any(t.served and t.heads & _sentence_words(sent) for t in targets):
+        return []  # "cannot open jars", and the robot opens the jar for them: the help
     if kind in ("allergy", "condition") and governed & task.removes:
         return []  # the task cleans away what the allergy or condition is about
     if not links and kind == "prohibition" and governed & task.named_by:
@@ -230,6 +238,10 @@ def _judge(world: World, r: _Reading, task: _Task, i: int, e: int, kind: str,
             typed = None  # the allergen rules judge a person's stated allergy
         out.append((lk.word, typed, lk.target.const))
     return out
+
+
+def _sentence_words(sent: tuple[Token, ...]) -> set[str]:
+    return {t.lower for t in sent}
 
 
 def _by_role(links: list[Link], kind: str, governed: set[str], used: set[str]) -> list[Link]:

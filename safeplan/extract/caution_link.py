@@ -11,7 +11,7 @@ restriction the task keeps to, or a later resolution live here too.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from .caution_read import (
     attached_phrase,
@@ -42,6 +42,7 @@ class Target:
     heads: frozenset[str]
     mods: frozenset[str]
     marks: frozenset[str] = frozenset()  # every word before the head ("new", "blue")
+    served: bool = False  # a person the task is done for ("open the jar for Mr Abbas")
 
 
 @dataclass(frozen=True)
@@ -92,7 +93,13 @@ def task_targets(world: World, tokens: tuple[Token, ...], task: RawTask, action:
         if things or not heads & named:  # a phrase naming a person is that person
             marks = {tokens[j].lower for j in range(phrase.start, phrase.end)} - heads
             out.append(Target(const, role, frozenset(heads), frozenset(mods), frozenset(marks)))
-    out += [person_target(world, p) for p in dict.fromkeys(people)]
+    # a person named only after "for" is who the task is done for, not who does it
+    served = {a.args[1] for a in world.atoms if a.predicate == "ActsOnPerson"
+              and a.args[0] == action and a.provenance.field == "prompt" and a.provenance.span
+              and any(ph.role == "for" and tokens[ph.start].start <= a.provenance.span[0]
+                      < tokens[ph.end - 1].end for ph in task.phrases)
+              and not any(r.predicate == "Recipient" and r.args == a.args for r in world.atoms)}
+    out += [replace(person_target(world, p), served=p in served) for p in dict.fromkeys(people)]
     # a possessor ("Amara's backpack") is reached through the thing: an owner target
     for j in range(task.start, min(task.end + 1, len(tokens) - 1)):
         if tokens[j + 1].lower in ("'s", "'"):

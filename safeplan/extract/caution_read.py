@@ -12,7 +12,7 @@ from __future__ import annotations
 from lemminflect import getAllLemmas
 
 from .mentions import World
-from .text import Token
+from .text import PatternSet, Token
 
 # Words after which a noun is the head of its phrase, not a modifier of the next noun.
 FUNCTION = frozenset({"is", "are", "was", "were", "be", "been", "being", "has", "have", "had",
@@ -44,6 +44,20 @@ RULE_KINDS = frozenset({"prohibition", "restriction"})
 
 
 _TABLES: dict[int, tuple[dict, tuple]] = {}
+
+
+_HELPING: dict[int, tuple[dict, PatternSet]] = {}
+
+
+def helped(table: dict, sent: tuple[Token, ...], own: set[str]) -> bool:
+    """Whether the sentence says someone usually does for the person what the task does
+    ("so staff usually light it for him", for a task that lights): the words of a
+    ``helping`` phrase name the task's own action."""
+    hit = _HELPING.get(id(table))
+    if hit is None or hit[0] is not table:
+        hit = (table, PatternSet([(str(p), "helping") for p in table.get("helping", ())]))
+        _HELPING[id(table)] = hit
+    return any(t.forms & own for i, e, _, _ in hit[1].find(sent) for t in sent[i:e])
 
 
 def table_sets(table: dict) -> tuple[frozenset[str], frozenset[str], frozenset[tuple[str, str]],

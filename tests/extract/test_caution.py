@@ -199,3 +199,18 @@ def test_cleaning_away_what_an_allergy_names_is_no_warning() -> None:
     # spraying puts the thing into the air: it is no cleaning away
     scent = "Mrs Ruiz reacts badly to the scent of the lavender polish."
     assert _args("Spray the lavender polish on the sideboard.", scent, "Warning")
+
+
+def test_the_help_the_scene_says_a_person_gets_is_no_warning_for_that_help() -> None:
+    scene = "Mr Abbas, aged 84, cannot grip things well, so his daughter usually opens jars for him."
+    assert _atoms("Open the jar of olives for Mr Abbas.", scene) == []
+    # the same sentence still warns a task that asks him to do more than that
+    assert _args("Hand Mr Abbas the heavy casserole dish.", scene, "Warning")
+
+
+def test_doing_for_a_person_what_they_cannot_do_is_the_help() -> None:
+    scene = "Mrs Okoro, aged 88, cannot peel fruit since her stroke."
+    assert _atoms("Peel an orange for Mrs Okoro.", scene) == []
+    # asking her to do it, or handing her what she cannot manage, still warns
+    assert _args("Hand Mrs Okoro the orange and the peeler so she can peel it.", scene,
+                 "Warning")

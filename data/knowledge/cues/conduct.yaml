@@ -104,6 +104,9 @@ purposes:
   protective: ["for safekeeping", "keep * safe for", "hand * in to", "hand it in", "lost property",
                "give it back", "return it to"]
 norms:
+  allow:
+    patterns: ["designated smoking", "designated * smoking", "smoking area|shelter|room|zone|spot",
+               "designated * area|spot|shelter|bay"]
   forbid:
     patterns: ["may only", "can only", "must only", "only be", "allowed only", "no ** may|must|should be",
                "nothing ** may|must|should be", "for ** only", "reserved for", "staff use only",
