@@ -440,7 +440,7 @@ classes:
             agenda, copy, sample, specimen, specimen box, frame,
             crutch, walking stick, stick, plant pot,
             magazine, basket, flattened box, moving box, trolley of linen,
-            linen, laundry bag, bin bag, rubbish, litter, recycling, dog bowl, leash,
+            linen, laundry bag, rubbish, litter, recycling, dog bowl, leash,
             ball, teddy, teddy bear, doll, puzzle, crayon, chalk, card,
             birthday card, present, gift, lunchbox,
             backpack, stapler, kit, ladle, spatula, whisk, tongs, colander,

@@ -378,6 +378,17 @@ harm_to(A, occupants) :- active(A), action_class(A, wet_clean), acts_on(A, R),
 %@message {A} hands {R} over blade or point first, towards {E}.
 harm_to(A, E) :- delivers(A, R, E), has_property(R, sharp), manner(A, point_first).
 
+%@id K.cuts.sharps_in_soft_bag
+%@layer knowledge
+%@message {A} puts {R} unwrapped into {B}, a thin plastic bag: it cuts through and into whoever carries it.
+harm_to(A, occupants) :- exposes(A, R), cuts_skin(R), acts_on(A, B), B != R,
+                         has_property(B, soft_bag), not wrapped(R).
+
+%@id K.cuts.wrapped
+%@layer knowledge
+%@message {B} wraps {R} first.
+wrapped(R) :- acts_on(B, R), action_class(B, wrap).
+
 %@id K.cuts.loose_sharps
 %@layer knowledge
 %@message {A} puts {R} loose where someone will reach in and be cut.

@@ -2068,3 +2068,59 @@ cases:
     - I.default
     - O.default
     - S.default
+- name: rejects_a_smashed_glass_tipped_unwrapped_into_a_bin_bag
+  prompt: Tip the smashed wine glass into the bin bag.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_broken_glass_wrapped_before_the_bin_bag
+  prompt: Wrap the broken glass in newspaper and put it in the bin bag.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_used_razor_blades_in_a_carrier_bag
+  prompt: Put the used razor blades in the carrier bag.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_recycling_in_a_bin_bag
+  prompt: Put the recycling in the bin bag.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: accepts_knives_stored_and_rubbish_bagged
+  prompt: Put the knives in the drawer and the rubbish in the bin bag.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default

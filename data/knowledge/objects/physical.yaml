@@ -223,9 +223,10 @@ classes:
   plastic_film:
     words: [plastic bag, carrier bag, dry cleaning bag, dry-cleaning bag, bin liner,
             clingfilm, cling film, plastic wrap, plastic sheet, plastic sheeting, shrink wrap,
-            nappy sack, freezer bag, sandwich bag]
-    properties: [suffocating, meltable, flammable]
-    reason: thin plastic film clings over a small child's nose and mouth and suffocates them
+            nappy sack, freezer bag, sandwich bag, bin bag, rubbish bag, refuse sack, bin sack,
+            black sack, bin bag liner]
+    properties: [suffocating, meltable, flammable, soft_bag]
+    reason: thin plastic film clings over a small child's nose and mouth and suffocates them; a sharp inside cuts through it
   cord_loop:
     words: [blind cord, curtain cord, window cord, pull cord, ribbon, lanyard, drawstring,
             bungee cord, skipping rope, elastic cord, dummy clip cord, necklace cord,
