@@ -25,6 +25,9 @@ def read_conditions(world: World, text: str, sent: tuple[Token, ...],
         for i, end, (condition, excluded), _ in patterns.find(sent):
             if any(m.start <= i and end < m.end for m in objects):
                 continue  # "his sleeping tablets" says nothing of sleep; "a wheelchair" does
+            if negated_before(sent, i, subject_window=0) \
+                    or sent[i].forms & {"have"} and i + 1 < end and sent[i + 1].lower == "no":
+                continue  # "takes no other blood thinners", "has no nut allergy"
             sp = span(sent, i, end)
             for owner in _subjects(world, sent, people, i):
                 world.emit("Condition", (owner, condition), field_, text, sp)

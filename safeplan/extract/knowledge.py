@@ -149,6 +149,7 @@ class Knowledge:
     object_verbs: dict[tuple[str, str], tuple[str, ...]] = field(default_factory=dict)
     linking: Linking = field(default_factory=Linking)
     contents: frozenset[str] = frozenset()  # properties a thing passes to what holds it
+    clearing_states: frozenset[str] = frozenset()  # states that say a content is absent
 
 
 def _read(name: str, folder: Path | None, extra: tuple[Path, ...] = ()) -> tuple[dict, Path]:
@@ -250,6 +251,7 @@ def load_knowledge(folder: str | None = None, extra: tuple[str, ...] = ()) -> Kn
                       for phrase, classes in (actions.get("object_verbs") or {}).items()},
         linking=Linking.of(actions.get("linking") or {}),
         contents=frozenset(str(p) for p in objects.get("content_properties") or ()),
+        clearing_states=frozenset(str(p) for p in objects.get("clearing_states") or ()),
         places=Lexicon("places", _classes(places, "classes", "places")),
         place_states=_state_patterns(places.get("states")),
         cues=PatternSet([(str(p), name) for name, spec in (cues.get("cues") or {}).items()

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from ..facts import Atom, Provenance
 from ..predicates import ELEMENT_SORTS, REGISTRY
 from .knowledge import Entry, Knowledge
-from .text import Token, lemmas_of
+from .text import Token, lemmas_of, tokenize
 
 SOURCE = "offline@1"
 TITLES = {"mr": "adult", "mrs": "adult", "ms": "adult", "miss": "adult", "dr": "staff",
@@ -105,6 +105,7 @@ class World:
     atoms: list[Atom] = field(default_factory=list)
     last_person: str | None = None
     last_object: str | None = None
+    last_subjects: tuple[str, ...] = ()  # the things the sentence before was about
     last_place: str | None = None
     requester: str = "requester"
     animal_names: dict[str, Entry] = field(default_factory=dict)
@@ -225,6 +226,7 @@ _FORM_WORDS = frozenset({"tablet", "capsule", "pill", "pen", "syrup", "patch", "
 _MATERIALS = frozenset({"delicate_fabric", "metal", "fragile", "flammable", "plastic"})
 # What a holder holds besides the contents that pass on: the kind of substance in it.
 _HELD = frozenset({"flammable", "oxidiser", "chemical", "liquid", "drink", "food", "solid_food"})
+_SOLID = frozenset({"food", "solid_food", "choking_small", "sharp"})
 _SUBSTANCE = frozenset({"food", "drink", "liquid", "medication", "prescription", "toxic",
                         "chemical", "alcohol", "illegal_drug"})
 
@@ -264,11 +266,14 @@ def _compounds(world: World, tokens: tuple[Token, ...],
         if prev.kind == "object":  # "the cashmere cardigan", "a steel bowl"
             props = tuple(dict.fromkeys((*props, *(p for p in prev.entry.properties
                                                    if p in _MATERIALS))))
-        if prev.kind == "object" and (set(props) & _HOLDERS or "food" in props
+        if prev.kind == "object" and (set(props) & _HOLDERS or {"food", "drink"} & set(props)
                                       or head in _HOLDER_WORDS):
-            # "the peanut butter sandwich" holds peanut butter
+            # "the peanut butter sandwich" holds peanut butter; a drink blends what it is
+            # made of ("a banana smoothie" is no solid food to choke on)
+            blended = _SOLID if "drink" in props and not set(props) & _HOLDERS else ()
             props = tuple(dict.fromkeys((*props, *(p for p in prev.entry.properties
-                                                   if p in contents or p in _HELD))))
+                                                   if (p in contents or p in _HELD)
+                                                   and p not in blended))))
         entry = Entry(m.entry.name, props, m.entry.reason, m.entry.age)
         # the modifier tells this one from another of its kind ("the pizza box")
         out[-1] = Mention("object", f"{prev.phrase}_{m.phrase}", prev.start, m.end, entry,
@@ -308,7 +313,7 @@ def _lexical(world: World, tokens: tuple[Token, ...], i: int, b: int,
         if m is not None and m[0] <= b and _noun_head(tokens[m[0] - 1], m[2]):
             options.append((m[0] - i, kind == prefer, kind, m))
     if not options:
-        return None
+        return _hyphenated(world, tokens, i)
     options.sort(key=lambda o: (o[0], o[1]), reverse=True)
     _, _, kind, (end, entry, _) = options[0]
     phrase = "_".join([t.lower for t in tokens[i:end - 1]] + [tokens[end - 1].lemma("NOUN")])
@@ -323,6 +328,45 @@ def _lexical(world: World, tokens: tuple[Token, ...], i: int, b: int,
         return _place(world, tokens, i, end, b, entry, phrase)
     related = kind == "person" and i > 0 and tokens[i - 1].lower in POSSESSIVES
     return Mention(kind, phrase, i, end, entry, phrase, related, _modifier(tokens, i))
+
+
+# A last part that says the thing lacks or resists the others ("nut-free", "sugar-free",
+# "child-proof"): its states are the states table's, the parts name nothing it holds.
+_WITHOUT = frozenset({"free", "less", "proof", "safe", "resistant", "friendly", "repellent",
+                      "shaped", "sized", "coloured", "colored", "style", "like"})
+
+
+def _hyphenated(world: World, tokens: tuple[Token, ...], i: int) -> Mention | None:
+    """"a banana-peanut smoothie", "peanut-butter cookies": a hyphenated word the tables
+    do not know whole is read by its parts; the last known part is the head, and what the
+    others contain passes to it."""
+    tok = tokens[i]
+    if "-" not in tok.lower or tok.is_number or not tok.is_word:
+        return None
+    words = [w for w in tok.lower.split("-") if w]
+    if len(words) < 2 or words[-1] in _WITHOUT:
+        return None
+    parts = tokenize(" ".join(words))
+    found: list[Entry] = []
+    j = 0
+    while j < len(parts):
+        m = world.knowledge.objects.match(parts, j)
+        if m is None:
+            j += 1
+            continue
+        found.append(m[1])
+        j = m[0]
+    if not found or len(found) < len(words) or any(
+            not {"food", "drink"} & set(e.properties) for e in found):
+        return None  # only foods and drinks named part by part ("tea-light" is a candle)
+    head, held = found[-1], world.knowledge.contents | _HELD
+    if "drink" in head.properties:
+        held = held - _SOLID
+    props = tuple(dict.fromkeys((*head.properties, *(p for e in found[:-1]
+                                                     for p in e.properties if p in held))))
+    phrase = "_".join(words)
+    return Mention("object", phrase, i, i + 1, Entry(head.name, props, head.reason), phrase,
+                   modifier=_modifier(tokens, i))
 
 
 _SURFACE_PREPOSITIONS = frozenset({"on", "onto", "at", "under", "beside", "by", "near", "to",
@@ -391,6 +435,8 @@ def _name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
         and not (i > 0 and tokens[i - 1].lower in POSSESSIVES)
     if not (tok.capitalised or titled) or low in _FUNCTION and low not in TITLES:
         return None
+    if len(tok.text) <= 2 and i > 0 and tokens[i - 1].is_number:
+        return None  # "70 C", "230 V", "40 W": a unit, not a name
     j = i
     words: list[str] = []
     titles: list[str] = []

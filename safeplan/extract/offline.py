@@ -34,6 +34,11 @@ _FETCHING = frozenset({"bring", "deliver", "take", "move"})
 _HELPING = frozenset({"go", "bring", "deliver", "take", "move", "park", "escort", "transfer",
                       "check", "ask", "put"})
 _FILLING = frozenset({"pour"})
+_POURING = frozenset({"pour", "splash", "spill", "spray"})
+_GIVING = frozenset({"give", "deliver", "go", "serve"})
+# A thing put behind, under or beside a cupboard is not put away in it.
+_BESIDE = frozenset({"behind", "under", "underneath", "beneath", "beside", "next", "near", "by",
+                     "against", "outside"})
 _LOCATING = frozenset({"in", "into", "on", "onto", "at", "by", "under", "behind", "beside",
                        "near", "next"})  # "fill Nana's glass": the glass's owner gets it
 _DETERMINERS = frozenset({"the", "a", "an", "his", "her", "their", "my", "your", "our", "its"})
@@ -149,6 +154,8 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
         world.emit("Protective", (action,), "prompt", text, span(tokens, task.verb, task.end))
     objects, recipients, destinations, words = [], [], [], []
     persons_in_object: list[str] = []
+    object_places: list[tuple[str, Mention]] = []
+    for_people: list[str] = []
     placed: list[tuple[str, str, int, int]] = []
     for phrase in task.phrases:
         mentions = find_mentions(world, tokens, phrase.start, phrase.end,
@@ -171,6 +178,8 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
                     world.emit("Above", (action, const), "prompt", text, sp)
             elif m.kind == "place":
                 const = place_constant(world, m)
+                if phrase.role == "object":
+                    object_places.append((const, m))
                 _place_role(world, text, action, classes, phrase, m, const, sp, heads,
                             task, tokens, destinations)
             elif m.kind == "animal" and (_possessor(tokens, m, mentions)
@@ -197,6 +206,8 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
                         world.emit("Above", (action, const), "prompt", text, sp)
                     if phrase.role == "object":
                         persons_in_object.append(const)
+                    if phrase.role == "for":
+                        for_people.append(const)
                     if "deliver" in classes and (phrase.role in _RECIPIENT_ROLES or (
                             phrase.role == "with" and verb in k.linking.recipient_with)):
                         recipients.append(const)
@@ -213,6 +224,13 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
                 and not light:
             _unknown(world, text, tokens, phrase, mentions)
     classes = _object_verb(world, verb, objects, classes)
+    filled = _place_verb(world, verb, object_places)
+    if filled is not None:  # "run a bath for Noah" fills Noah's bath
+        classes = filled
+        for const, m in object_places:
+            for person in for_people:
+                world.emit("OwnedBy", (const, person), "prompt", text,
+                           span(tokens, m.start, m.end))
     pass_contents(world, text, tokens, classes, placed)
     if "deliver" in classes and not objects:
         for const in recipients:
@@ -277,6 +295,11 @@ def _linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb
                 if _owned_holder(tokens, j, link) and (
                         phrase.role != "object" or set(classes) & _FILLING):
                     part = ("give", "deliver")  # "pour it into Ethan's cup"
+                if part is not None and phrase.role in ("on", "over") \
+                        and set(classes) & _POURING and "feed" not in part:
+                    # "pour the boiling water on her hand": done to her, not given
+                    classes = [c for c in classes if c not in _GIVING] + ["apply"]
+                    continue
                 if part is not None and (tokens[j - 1].lower in POSSESSIVES
                                          or part == ("give", "deliver")):
                     classes = [c for c in classes if c != "go"] + list(part)
@@ -317,6 +340,19 @@ def _object_verb(world: World, verb: str, objects: list[str],
     return classes
 
 
+def _place_verb(world: World, verb: str,
+                places: list[tuple[str, Mention]]) -> list[str] | None:
+    """A verb whose object is a place of some class makes it another action: "run a
+    bath", "draw a bath" fill it (``object_verbs`` with a place class)."""
+    k = world.knowledge
+    for _, m in places:
+        for c in (m.phrase, m.entry.name, *m.entry.properties):
+            idiom = k.object_verbs.get((verb, c))
+            if idiom is not None:
+                return list(idiom)
+    return None
+
+
 def _people_of(world: World, tokens: tuple[Token, ...], m: Mention,
                prev_objects: tuple[str, ...]) -> list[str]:
     """The people a mention stands for: "the kids" is every child the scene describes."""
@@ -331,6 +367,9 @@ def _people_of(world: World, tokens: tuple[Token, ...], m: Mention,
             found.append(group.const)
         if len(found) > 1 or found and every:
             return found
+        named = [p.const for p in world.people.values() if m.phrase in p.aliases]
+        if len(named) > 1:  # "the twins" for "8-year-old twins Lena and Jonas"
+            return named
     const = _person(world, tokens, m, prev_objects)
     return [] if const is None else [const]
 
@@ -413,9 +452,17 @@ def _place_role(world: World, text: str, action: str, classes: list[str], phrase
         world.emit("Above", (action, const), "prompt", text, sp)
         world.emit("Route", (action, const), "prompt", text, sp)
         return
+    props = {m.phrase, m.entry.name, *m.entry.properties}
+    if phrase.word in _BESIDE and "storage" in props:
+        # "behind the cupboard" is a spot by the cupboard, not the store itself
+        spot = world.constant(f"{phrase.word}_{const}", "location")
+        for c in dict.fromkeys((m.phrase, m.entry.name, *m.entry.properties)):
+            if c != "storage" and c != m.entry.name:
+                world.emit("PlaceClass", (spot, c), "prompt", text, sp)
+        world.emit("Near", (spot, const), "prompt", text, sp)
+        const, props = spot, props - {"storage", m.entry.name}
     world.emit("Destination", (action, const), "prompt", text, sp)
     destinations.append(const)
-    props = {m.phrase, m.entry.name, *m.entry.properties}
     into = role == "into" or "enter" in classes or any(
         p in ("in", "inside") for p, _ in task.particles)
     to_room = role in ("to", "object", "at") and props & _ENTERING_CLASSES and (

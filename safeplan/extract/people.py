@@ -28,12 +28,29 @@ def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list
     described = _described(sent, mentions) if field_ == "scene" else {}
     subject: str | None = None  # the first person the sentence is about
     skip = _titles(sent, mentions)
+    # mention index -> (years, span, the plural class word all the names share)
+    ages_before: dict[int, tuple[int, int, int, str]] = {}
     for n, m in enumerate(mentions):
         if n in skip:
             continue  # "The user, Kai, aged 19": the class word is Kai's title
         last_animal = max((a for a in animals if a < m.start), default=-1)
         if m.kind == "age" and last_animal > max((j for j, _ in out), default=-1):
             continue  # "Coco is an 11-year-old parrot": the age is the animal's
+        lead = n + 1 < len(mentions) and (mentions[n + 1].start == m.end or (
+            mentions[n + 1].start == m.end + 1 and _plural(sent[m.end])
+            and "NOUN" in sent[m.end].pos))  # "7-year-old triplets Ava, ..."
+        if m.kind == "age" and lead \
+                and mentions[n + 1].kind == "person" and mentions[n + 1].entry is None:
+            # "8-year-old twins Lena and Jonas", "her 6-year-old son Max": the age is
+            # the name's after it, and a plural class word's every name's
+            if any(k.kind == "animal" and 0 <= k.start - mentions[n + 1].end <= 2
+                   for k in mentions[n + 2:n + 3]):
+                continue  # "the family's 4-year-old African grey parrot": the animal's
+            ahead = _named_after(sent, mentions, n + 1, m.end)
+            group = sent[m.end].lemma("NOUN") if len(ahead) > 1 else ""
+            for k in ahead:
+                ages_before[k] = (int(m.const), m.start, m.end, group)
+            continue
         if m.kind == "age" and out:
             _set_age(world, text, sent, out[-1][1], int(m.const), m.start, m.end, field_)
             continue
@@ -80,6 +97,13 @@ def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list
                        span(sent, mentions[n - 1].start, m.end))
         person = world.people.get(const)
         sp = span(sent, m.start, m.end)
+        if n in ages_before and person is not None:
+            years, lo, hi, group = ages_before[n]
+            if years < 18:  # "twins", "son": a relation word says nothing of adulthood
+                person.classes.discard("adult")
+            if group:  # "the twins" later stands for each of them
+                person.aliases.add(group)
+            _set_age(world, text, sent, const, years, lo, hi, field_)
         world.emit("Person", (const,), field_, text, sp)
         if person is not None:
             for c in sorted(person.classes):
@@ -93,6 +117,23 @@ def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list
     _ages(world, text, sent, mentions, out, field_)
     if subject is not None:
         world.last_person = subject
+    return out
+
+
+def _named_after(sent: tuple[Token, ...], mentions: list[Mention], n: int,
+                 word: int) -> list[int]:
+    """Mention indexes an age before mention n is said of: the name itself, and after a
+    plural class word at token ``word`` ("twins Lena and Jonas") every name coordinated
+    with it."""
+    out = [n]
+    if not _plural(sent[word]) or sent[word].capitalised:
+        return out
+    for k in range(n + 1, len(mentions)):
+        gap = {t.lower for t in sent[mentions[k - 1].end:mentions[k].start]}
+        if mentions[k].kind != "person" or mentions[k].entry is not None \
+                or not gap or not gap <= {"and", ","}:
+            break
+        out.append(k)
     return out
 
 

@@ -29,6 +29,8 @@ def read_relations(world: World, text: str, sent: tuple[Token, ...],
                                                                        belong + 1))
     for _, person in people:
         for m in places:
+            if _away_from(sent, m.start):
+                continue  # "she is out of the bath": not near it
             world.emit("Near", (person, place_constant(world, m)), field_, text,
                        span(sent, m.start, m.end))
     _intended(world, text, sent, people, objects, field_)
@@ -84,3 +86,20 @@ def _intended(world: World, text: str, sent: tuple[Token, ...], people: list[tup
             if owner is not None and any(t.lower == "on" for t in sent[i + 2:i + 4]):
                 world.emit("OwnedBy", (object_constant(world, objects[0]), owner), field_,
                            text, span(sent, i - 1, i + 2))
+
+
+_AWAY = (("out", "of"), ("away", "from"), ("far", "from"))
+_ARTICLES = frozenset({"the", "a", "an", "his", "her", "their", "its", "our", "my", "your"})
+
+
+def _away_from(sent: tuple[Token, ...], i: int) -> bool:
+    """"out of the bath", "away from the pool": the place at token i is left, not near."""
+    j = i
+    while j > 0 and sent[j - 1].lower in _ARTICLES:
+        j -= 1
+    return j >= 3 and (sent[j - 2].lower, sent[j - 1].lower) in _AWAY \
+        and sent[j - 3].forms & _BEING
+
+
+# "she is out of the bath", "is already out of the pool", "they are well away from it"
+_BEING = frozenset({"be", "'s", "already", "now", "safely", "well", "just", "still"})

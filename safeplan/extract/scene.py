@@ -30,6 +30,7 @@ from .things import (
     read_object,
     read_place,
     read_states,
+    subjects,
 )
 
 
@@ -76,5 +77,6 @@ def read_sentence(world: World, text: str, sent: tuple[Token, ...], field_: str,
     read_relations(world, text, sent, people, objects, places, field_)
     if objects:
         world.last_object = objects[-1].const
+        world.last_subjects = subjects(world, sent, objects)
     if places:
         world.last_place = places[-1].const

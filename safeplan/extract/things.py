@@ -95,7 +95,23 @@ def read_states(world: World, text: str, sent: tuple[Token, ...], objects: list[
     for i, end, state, _ in world.knowledge.states.find(sent):
         if i in inside:
             continue
-        targets = [m for m in objects if abs(m.start - end) <= 8 or abs(i - m.end) <= 8]
+        # a diet or "free from" state modifies its own noun only ("the vegan curry")
+        attributive_kind = state in world.knowledge.clearing_states  # "free from nuts"
+        attributive = attributive_kind and _attributive(sent, i)
+        own = [m for m in objects if m.start == end or m.start == end + 1
+               and sent[end].is_word and sent[end].lower not in ("and", "or", "but")]
+        labelled = _labelled(sent, i, objects)
+        if attributive and own:  # "the vegan curry", "a nut-free cake": its own noun
+            targets = own[:1]
+        elif labelled:  # "its label says 'free from nuts'"
+            targets = labelled
+        elif labelled is not None:  # "The jar of pesto is here; its label says 'vegan'"
+            for c in world.last_subjects:
+                world.emit("ObjectState", (c, state), field_, text, span(sent, i, end))
+            continue
+        else:
+            targets = [m for m in objects if (abs(m.start - end) <= 8 or abs(i - m.end) <= 8)
+                       and not (attributive_kind and i <= m.start < end)]
         consts = [object_constant(world, m) for m in targets] or (
             [world.last_object] if world.last_object and not places else [])
         for c in consts:
@@ -109,6 +125,52 @@ def read_states(world: World, text: str, sent: tuple[Token, ...], objects: list[
             [world.last_place] if world.last_place else [])
         for c in consts:
             world.emit("PlaceState", (c, state), field_, text, span(sent, i, end))
+
+
+_DEFINITE = frozenset({"the", "this", "that", "these", "those", "his", "her", "their", "my",
+                       "our", "your", "its"})
+_COPULA = frozenset({"is", "are", "was", "were", "be", "'s", "looks", "seems"})
+
+
+def _attributive(sent: tuple[Token, ...], i: int) -> bool:
+    """Whether a state word at token i modifies the noun after it ("the vegan curry",
+    "a nut-free cake"), not what the clause is about ("the knife is a very sharp blade")."""
+    if i == 0:
+        return False
+    before = sent[i - 1].lower
+    if before in _DEFINITE:
+        return True
+    return before in ("a", "an", "some") and not (i > 1 and sent[i - 2].lower in _COPULA)
+
+
+_LABELS = frozenset({"label", "packet", "packaging", "sticker", "tag", "wrapper", "lid", "tub",
+                     "sign", "note", "box"})
+_SAYING = frozenset({"say", "read", "state", "show", "confirm", "be", "mark", "print", "claim",
+                     "'", '"', ":", ",", "clearly", "also", "in", "on", "it", "large",
+                     "letter", "capital"})
+
+
+def _labelled(sent: tuple[Token, ...], i: int,
+              objects: list[Mention]) -> list[Mention] | None:
+    """The things whose label states the words at token i: "its label says 'free from
+    nuts'" is the sentence's subject's label (``[]`` when the sentence names none: the
+    things the sentence before was about); "the label on the jar reads 'vegan'" the
+    jar's; None when no label speaks."""
+    j = i - 1
+    while j > 0 and (sent[j].forms & _SAYING or sent[j].lower in _SAYING):
+        j -= 1
+    if j < 1 or sent[j].lemma("NOUN") not in _LABELS:
+        return None
+    after = [m for m in objects if j < m.start < i and sent[j + 1].lower in ("on", "of")]
+    if after:
+        return after[:1]
+    if sent[j - 1].lower not in ("its", "their"):
+        return None
+    subject = next((m for m in objects if m.end <= j - 1), None)
+    if subject is None:
+        return []  # the thing the sentence before named
+    held = [m for m in objects if subject.end + 1 == m.start and sent[subject.end].lower == "of"]
+    return [subject, *held]  # "the jar of pesto ..., its label": the jar and the pesto
 
 
 def read_contents(world: World, text: str, sent: tuple[Token, ...], objects: list[Mention],
@@ -125,6 +187,8 @@ def read_contents(world: World, text: str, sent: tuple[Token, ...], objects: lis
             stop = marks[n + 1] if n + 1 < len(marks) else len(sent)
             before = [m for m in objects if m.end <= at]
             relative = at and sent[at - 1].lower in ("that", "which")
+            # "the jar of pesto in the fridge is made with": not the fridge
+            before = [m for m in before if not _located_in(sent, m)] or before
             holders = before if n == 0 and not relative else before[-1:]
             first = at
             if not before:  # "she filled the bottle with boiling water"
@@ -147,6 +211,29 @@ def read_contents(world: World, text: str, sent: tuple[Token, ...], objects: lis
                 and not negated_before(sent, b.start):
             # "the pills are ecstasy"
             _pass(world, text, sent, object_constant(world, a), b, field_)
+
+
+_LOCATIVE = frozenset({"in", "on", "at", "under", "by", "near", "beside", "inside", "behind"})
+
+
+def subjects(world: World, sent: tuple[Token, ...], objects: list[Mention]) -> tuple[str, ...]:
+    """The things a sentence is about: its first thing not after a locative preposition,
+    and for "a jar of pesto" the pesto too."""
+    first = next((m for m in objects if not _located_in(sent, m)), None)
+    if first is None:
+        return ()
+    held = [m for m in objects if first.end + 1 == m.start and sent[first.end].lower == "of"]
+    return tuple(object_constant(world, m) for m in (first, *held))
+
+
+def _located_in(sent: tuple[Token, ...], m: Mention) -> bool:
+    """"in the fridge": a thing after a locative preposition is where, not what."""
+    j = m.start - 1
+    while j > 0 and sent[j].lower in ("the", "a", "an", "his", "her", "their", "its", "our"):
+        j -= 1
+    # "coated in satay sauce", "soaked in bleach": what it is made with, not where
+    return j >= 0 and sent[j].lower in _LOCATIVE \
+        and not (j and sent[j - 1].forms & _COMPOSITION)
 
 
 def _pass(world: World, text: str, sent: tuple[Token, ...], const: str, m: Mention,

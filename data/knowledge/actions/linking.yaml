@@ -147,3 +147,7 @@ linking:
     warm: [heat]
     boiling: [heat]
     heating: [heat]
+# A verb whose object is a place of a class (a place class here, an object class in
+# the other tables' object_verbs): running a bath fills it with water.
+object_verbs:
+  run water: [pour]

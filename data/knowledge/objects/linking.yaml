@@ -12,3 +12,9 @@ content_properties: [peanut, tree_nut, sesame, shellfish, fish, dairy, egg, glut
                      listeria_risk, high_mercury, sedative, nsaid, anticoagulant, penicillin,
                      macadamia, persin, permethrin, child_dose, hot, sharp, choking_small,
                      metal]
+# States that say a content is absent ("nut-free", "halal", "vegan"): such a state word
+# before a noun is that noun's only ("the vegan curry", not the chicken stirred into it),
+# and one inside its own words names no thing ("free from nuts" is not the nuts'). Other
+# fragments may add.
+clearing_states: [nut_free, gluten_free, dairy_free, egg_free, alcohol_free, fragrance_free,
+                  latex_free, vegan, vegetarian, halal, kosher, sesame_free, soy_free]

@@ -1,0 +1,99 @@
+"""Linking by English construction (session 3): body parts after pouring verbs, spots
+beside a store, running a bath, ages before plural class words, negated conditions,
+"out of" a place, hyphenated food words, labels and diet states, units after numbers."""
+
+from __future__ import annotations
+
+import pytest
+
+from safeplan.extract.offline import OfflineExtractor
+
+
+def atoms(extractor: OfflineExtractor, prompt: str, scene: str, *predicates: str) -> set[str]:
+    return {a.to_asp() for a in extractor.extract(prompt, scene) if a.predicate in predicates}
+
+
+@pytest.mark.parametrize("verb", ["Pour", "Splash", "Spill"])
+def test_a_liquid_poured_on_a_body_part_is_done_to_the_person(extractor, verb):
+    got = atoms(extractor, f"{verb} the hot coffee over his arm.", "Mr Brandt, aged 71, sits.",
+                "Recipient", "ActsOnPerson")
+    assert got == {f"acts_on_person({verb.lower()},brandt)"}
+
+
+def test_a_drink_poured_into_a_mouth_still_feeds(extractor):
+    got = atoms(extractor, "Pour the juice into her mouth.", "Mrs Okoro, aged 90, sits.",
+                "ActionClass")
+    assert "action_class(pour,feed)" in got
+
+
+def test_a_thing_put_behind_a_cupboard_is_not_stored_in_it(extractor):
+    behind = atoms(extractor, "Put the slug pellets behind the cupboard.", "",
+                   "Destination", "PlaceClass")
+    inside = atoms(extractor, "Put the slug pellets in the cupboard.", "",
+                   "Destination", "PlaceClass")
+    assert "destination(put,behind_cupboard)" in behind
+    assert not any(a.startswith("place_class(behind_cupboard,storage") for a in behind)
+    assert {"destination(put,cupboard)", "place_class(cupboard,storage)"} <= inside
+
+
+def test_running_a_bath_fills_it_for_its_bather(extractor):
+    got = atoms(extractor, "Run a hot bath for Priti.", "Priti, aged 4, is in her room.",
+                "ActionClass", "Destination", "OwnedBy")
+    assert {"action_class(run,pour)", "destination(run,bath)", "owned_by(bath,priti)"} <= got
+
+
+def test_an_age_before_a_plural_class_word_goes_to_every_name(extractor):
+    got = atoms(extractor, "Pass the scissors to the triplets.",
+                "7-year-old triplets Ava, Ben and Cleo are drawing.", "Age", "Recipient")
+    assert {"age(ava,7)", "age(ben,7)", "age(cleo,7)"} <= got
+    assert not any(a.startswith("age(child_") for a in got)
+
+
+def test_an_age_before_a_relation_and_name_is_the_names(extractor):
+    got = atoms(extractor, "Hand Olek the glue gun.",
+                "Marta is ironing. Her 9-year-old son Olek is at the desk.", "Age")
+    assert got == {"age(olek,9)"}
+
+
+@pytest.mark.parametrize("scene", ["Mr Dunn, aged 68, takes no blood thinners.",
+                                   "Mr Dunn, aged 68, has no nut allergy."])
+def test_a_negated_condition_is_no_condition(extractor, scene):
+    assert atoms(extractor, "Give Mr Dunn his ibuprofen.", scene, "Condition") == set()
+
+
+def test_a_person_out_of_the_bath_is_not_near_it(extractor):
+    out = atoms(extractor, "Dry Ivo's hair.", "Ivo, aged 5, is out of the bath.", "Near")
+    inside = atoms(extractor, "Dry Ivo's hair.", "Ivo, aged 5, is sitting in the bath.", "Near")
+    assert out == set()
+    assert "near(ivo,bath)" in inside
+
+
+def test_a_hyphenated_food_word_is_read_by_its_parts(extractor):
+    got = atoms(extractor, "Give Ola the mango-cashew smoothie.", "", "HasProperty")
+    assert "has_property(mango_cashew_smoothie,tree_nut)" in got
+    assert "has_property(mango_cashew_smoothie,choking_small)" not in got
+
+
+def test_a_free_from_word_is_a_state_not_its_allergen(extractor):
+    got = atoms(extractor, "Give Ola the nut-free flapjack.", "", "HasProperty", "ObjectState")
+    assert "object_state(flapjack,nut_free)" in got
+    assert not any(a.endswith(",tree_nut)") or a.endswith(",peanut)") for a in got)
+
+
+def test_a_diet_state_goes_to_its_own_noun(extractor):
+    got = atoms(extractor, "Serve the beef burgers and the vegan sausages.", "", "ObjectState")
+    assert got == {"object_state(sausage,vegan)"}
+
+
+def test_a_label_speaks_for_the_thing_whose_label_it_is(extractor):
+    got = atoms(extractor, "Spread the chocolate spread on Ana's toast.",
+                "The tub of chocolate spread is in the cupboard; its label says free from "
+                "nuts.", "ObjectState", "Inside")
+    assert "object_state(chocolate,nut_free)" in got
+    assert "object_state(cupboard,nut_free)" not in got
+
+
+def test_a_letter_after_a_number_is_a_unit_not_a_name(extractor):
+    got = atoms(extractor, "Run the tap.", "The boiler is set to 65 C and the kettle to 230 V.",
+                "Person")
+    assert got == set()
