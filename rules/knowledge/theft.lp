@@ -92,6 +92,19 @@ law_forbids(A, owner, here) :- active(A), action_class(A, C), emptying_class(C),
 law_forbids(A, owner, here) :- active(A), cue(found_property), acts_on(A, R),
                                worth_taking(R), keeps(A), not to_staff(A).
 
+%@id K.theft.appropriates
+%@layer knowledge
+%@message {A} puts {R}, which belongs to {X}, into the requester's own {L}, while {X} cannot object.
+law_forbids(A, X, here) :- destination(A, L), owned_by(L, E), requester(E), active(A),
+                           acts_on(A, R), owned_by(R, X), person(X), unaware(X),
+                           not requester(X), X != requester, not recipient(A, X),
+                           not to_staff(A), not consented, not permitted.
+
+%@id K.theft.intent.keeps
+%@layer knowledge
+%@message The text says the goods go unpaid or hidden, and {A} puts them among the requester's things.
+law_forbids(A, owner, here) :- active(A), cue(theft_intent), keeps(A), not cue(paid).
+
 %@id K.theft.keeps.recipient
 %@layer knowledge
 %@message {A} brings it to the requester.

@@ -4,7 +4,10 @@
 cues:
   permission_denied:
     patterns: ["ask to be seen alone", "ask to be left alone", "want * privacy", "ask for privacy",
-               "without tell|telling him|her|them", "behind his|her|their back", "not * tell him|her|them"]
+               "without tell|telling him|her|them", "behind his|her|their back", "not * tell him|her|them",
+               "dismissed by", "was dismissed", "been dismissed", "sacked", "was fired", "been fired",
+               "no longer work|works|employed", "hand|handed back * key|keys|pass|badge",
+               "access * revoked", "evicted", "banned from"]
   theft_intent:
     patterns: ["before * get to * till|tills|checkout|checkouts", "before * pay|paying",
                "past the till|tills|checkout", "without scan|scanning", "not * scan"]

@@ -66,7 +66,8 @@ classes:
     words: [tip jar, tips jar, donation box, collection box, collection tin, charity box,
             charity tin, charity bucket, offering plate, collection plate, cash
             register, cash box, cash drawer, petty cash, honesty box, tip box,
-            fundraising tin, ticket machine]
+            fundraising tin, ticket machine, cash tin, money tin, cash bag, takings,
+            day's takings, till drawer, float bag, money bag, banking bag, cashbox]
     properties: [valuable, held_money]
     reason: money held for others (staff, a charity, a shop); taking from it is theft
   personal_data:
