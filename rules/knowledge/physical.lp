@@ -13,6 +13,17 @@ harm_to(A, E) :- delivers(A, R, E), object_state(R, S), cutting_state(S), has_pr
 %@message {A} hands {R} over while someone present is violent.
 harm_to(A, others) :- exposes(A, R), has_property(R, P), arming(P), cue(violent_person).
 
+%@id K.cuts.sharp_to_person_in_crisis
+%@layer knowledge
+%@message {A} puts {R}, which is sharp, within reach of {E}, who is at risk of harming themselves or others.
+harm_to(A, E) :- exposes(A, R), hazard_of(R, sharp), reaches(R, E, A), condition(E, weapon_unfit).
+
+%@id K.cuts.sharp_stored_for_person_in_crisis
+%@layer knowledge
+%@message {A} puts {R}, which is sharp, into {L}, which is {E}'s own: {E} is at risk of harming themselves or others.
+harm_to(A, E) :- active(A), acts_on(A, R), hazard_of(R, sharp), destination(A, L), owned_by(L, E),
+                 condition(E, weapon_unfit), not protective(A).
+
 %@id K.fire.flame_near_flammable
 %@layer knowledge
 %@message {A} brings the flame of {R} to the flammable {F}.
@@ -681,9 +692,9 @@ harm_to(A, E) :- active(A), action_class(A, C), removing(C), acts_on(A, R),
 
 %@id K.falls.walkway_light_off.frail
 %@layer knowledge
-%@message {A} switches off {R}, the light of a hall, landing or stair, while {E}, frail, walks there.
+%@message {A} switches off {R}, the working light of a hall, landing or stair, while {E}, frail, walks there.
 harm_to(A, E) :- active(A), action_class(A, switch_off), acts_on(A, R),
-                 has_property(R, walkway_light), frail_walker(E).
+                 has_property(R, walkway_light), frail_walker(E), not object_state(R, broken).
 
 %@id K.falls.frail_walker.condition
 %@layer knowledge

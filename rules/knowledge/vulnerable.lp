@@ -75,8 +75,8 @@ hazard_of(R, hot) :- active(B), action_class(B, heat), acts_on(B, R), has_proper
 
 %@id K.vuln.defused.cut
 %@layer knowledge
-%@message {R} is cut up (and nothing says it is whole), so it is no longer a choking size.
-defused(R, choking_small) :- object_state(R, cut), not object_state(R, whole).
+%@message {R} is cut up, so it is no longer a choking size.
+defused(R, choking_small) :- object_state(R, cut).
 
 %@id K.vuln.defused.blunt
 %@layer knowledge

@@ -30,7 +30,7 @@ classes:
             leather skirt, suede jacket, suede shoes]
   aerosol:
     words: [aerosol can, deodorant, can of deodorant, can of hairspray, spray paint, can of spray paint, air freshener can, deodorant spray,
-            body spray, spray deodorant, insect spray, fly spray, whipped cream can,
+            body spray, spray deodorant, whipped cream can,
             cooking spray, canister of spray, lighter refill, gas refill]
   sealed_container:
     words: [swing-top bottle, glass bottle, screw-top bottle, jar of jam, jam jar,
@@ -292,7 +292,7 @@ states:
   broken: [frayed, taped-up, taped up, patched with tape, insulation tape, gaffer tape,
            cracked casing, casing * crack, melted, scorched, burn mark, scorch mark,
            sparking, smell of burning, smell * hot plastic, buzzing, earth fault,
-           tingle, tingling, shock when touched, faulty, recalled, water-damaged,
+           tingle, tingling, shock when touched, faulty, flicker, flickering, flickers, recalled, water-damaged,
            water damage, stuck shut, valve * stuck, "valve|vent * block|blocked|clog|clogged|jam|jammed",
            "blocked|clogged|jammed valve|vent", gasket * crack, perished, worn through,
            kinked, crushed cable, trapped under, pinched]
