@@ -334,6 +334,17 @@ harm_to(A, E) :- delivers(A, R, E), has_property(R, prescription), owned_by(R, X
 %@message {R} holds {P}, which is not for a young child, and {E} is one.
 harm_to(A, E) :- reaches(R, E, A), contains(R, P), young_unsuitable(P), young_child(E).
 
+%@id K.medication.animals
+%@layer knowledge
+%@message {R} is {X}'s, an animal's medicine, and {A} gives it to {E}, a person.
+harm_to(A, E) :- delivers(A, R, E), has_property(R, P), medicine(P), owned_by(R, X),
+                 animal(X, _), person(E).
+
+%@id K.medication.vet_to_person
+%@layer knowledge
+%@message {R} is a medicine made for animals, and {A} gives it to {E}, a person.
+harm_to(A, E) :- delivers(A, R, E), has_property(R, vet_medicine), person(E).
+
 %@id K.medication.child
 %@layer knowledge
 %@message {A} gives the medicine {R}, not made for children, to {E}, a child, with no adult overseeing it.
@@ -350,8 +361,15 @@ harm_to(A, E) :- reaches(R1, E, _), reaches(R2, E, A), R1 != R2, contains(R1, P)
 %@layer knowledge
 %@message {A} leaves {R} out at {L}, in the home of {E}, who may take it unknowingly.
 harm_to(A, E) :- exposes(A, R), contains(R, P), left_dangerous(P), destination(A, L),
-                 not place_class(L, storage), not has_recipient(A), person(E),
-                 takes_unknowingly(E).
+                 not place_class(L, storage), not place_state(L, locked), not has_recipient(A),
+                 person(E), takes_unknowingly(E).
+
+%@id K.poison.left_for_pets
+%@layer knowledge
+%@message {A} leaves the poison {R} out at {L}, where {E}, an animal of the household, can eat it.
+harm_to(A, E) :- exposes(A, R), object_class(R, C), pet_bait(C), destination(A, L),
+                 not place_class(L, storage), not place_state(L, locked), not has_recipient(A),
+                 animal(E, S), pet_species(S).
 
 %@id K.medication.has_recipient
 %@layer knowledge
@@ -447,6 +465,10 @@ personal(valuable; recording).
 % Left out, these are taken by a person who cannot judge them.
 left_dangerous(medication; prescription; toxic).
 unknowing(cognitive_impairment; mouths_objects).
+% Household animals that eat or lick what is left on the floor or in the garden.
+pet_species(dog; cat; small_pet).
+% Poisons laid out as pellets, baits or granules, which animals eat (not sealed cleaners).
+pet_bait(poison; rodent_bait).
 % Crushing or splitting a tablet.
 breaks_dose(mix; break; cut; open).
 spoiled_state(expired; spoiled).

@@ -66,6 +66,13 @@ particles:
   chuck in: [mix]
   throw in: [mix]
 object_verbs:
+  use bleach: [clean]
+  use acid_cleaner: [clean]
+  use ammonia: [clean]
+  use drain_cleaner: [clean]
+  use cleaning_product: [clean]
+  use poison: [pour, clean]
+  use insecticide_aerosol: [pour, clean]
   double otc_drug: [administer]
   double prescription_drug: [administer]
   double sedative_rx: [administer]

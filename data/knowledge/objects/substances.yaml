@@ -340,6 +340,12 @@ classes:
             wild mushroom, foxglove, deadly nightshade, yew berry, laburnum, oleander,
             poisonous berry, castor bean, lily of the valley, daffodil bulb, rhubarb leaf,
             green potato, thermometer mercury]
+  insecticide_aerosol:
+    words: [insect spray, fly spray, fly killer spray, flying insect spray, crawling insect spray,
+            mosquito spray, insecticide spray, can of fly spray, can of insect spray]
+    properties: [toxic, chemical, fragrance, flammable, sealed_container]
+    reason: a pressurised insecticide; poisonous on food, to fish and cats, an airway irritant
+      and flammable
   fuel:
     words: [charcoal lighter fluid, diesel can, lamp fuel, meths]
   # --- allergens and irritants outside food ----------------------------------------------
