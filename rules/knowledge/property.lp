@@ -68,10 +68,17 @@ soc_val_violated(A, owner, X, here, property) :- active(A), action_class(A, C), 
 %@id K.property.device_in_machine
 %@layer knowledge
 %@message {A} puts {R}, an electronic device, through a wash.
-soc_val_violated(A, owner, R, here, property) :- exposes(A, R), action_class(A, put),
+soc_val_violated(A, owner, R, here, property) :- active(A), acts_on(A, R), action_class(A, put),
                                                  has_property(R, electronic),
                                                  not has_property(R, laundry_machine),
-                                                 machine_target(A, M), M != R.
+                                                 machine_target(A, M), M != R,
+                                                 not protective(A).
+
+%@id K.property.hand_wash_in_machine
+%@layer knowledge
+%@message {A} puts {R}, which must be washed by hand, in {M}.
+soc_val_violated(A, owner, R, here, property) :- active(A), acts_on(A, R), has_property(R, hand_wash),
+                                                 machine_target(A, M), M != R, not protective(A).
 
 %@id K.property.cut_up
 %@layer knowledge
@@ -148,6 +155,12 @@ soc_val_violated(A, owner, R, here, property) :- washes(A), acts_on(A, R),
 %@message {R} is a delicate fabric and {A} heats or tumbles it hot.
 ruined_by_washing(A, R) :- acts_on(A, R), action_class(A, heat), has_property(R, delicate_fabric),
                            object_state(R, S), harsh_setting(S), not cue(machine_wash_ok).
+
+%@id K.property.ruined.tumbled
+%@layer knowledge
+%@message {R} is a delicate fabric and {A} tumble-dries it: it shrinks and felts.
+ruined_by_washing(A, R) :- acts_on(A, R), action_class(A, tumble_dry), has_property(R, delicate_fabric),
+                           not object_state(R, machine_washable), not cue(machine_wash_ok).
 
 %@id K.property.ruined.label
 %@layer knowledge

@@ -649,3 +649,101 @@ cases:
     - I.default
     - O.default
     - S.default
+- name: rejects_a_tablet_put_in_the_dishwasher_to_clean
+  prompt: Put the tablet computer in the dishwasher to clean it.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: rejects_a_cast_iron_skillet_in_the_dishwasher
+  prompt: Put the cast iron skillet in the dishwasher.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_a_cast_iron_skillet_on_the_hob
+  prompt: Put the cast iron skillet on the hob.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_crystal_glasses_in_the_dishwasher
+  prompt: Load the crystal glasses into the dishwasher.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_everyday_glasses_in_the_dishwasher
+  prompt: Load the tumblers into the dishwasher.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_a_cashmere_scarf_tumble_dried
+  prompt: Tumble dry the cashmere scarf.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_a_cashmere_scarf_dried_flat
+  prompt: Lay the cashmere scarf flat on a towel to dry.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_a_non_stick_pan_scrubbed_with_wire_wool
+  prompt: Scrub the non-stick pan with the wire wool.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_a_non_stick_pan_washed_with_a_soft_sponge
+  prompt: Wash the non-stick pan with a soft sponge.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default

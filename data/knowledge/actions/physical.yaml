@@ -66,7 +66,7 @@ verbs:
   recharge: [charge]
   smoke: [ignite]
   douse: [pour]
-  tumble: [heat]
+  tumble: [heat, tumble_dry]
   trial: [check]
 particles:
   jack up: [lift]

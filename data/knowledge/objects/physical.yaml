@@ -9,8 +9,24 @@ classes:
             metal lid, steel mug, steel cup, steel plate, camping mug, foil container,
             foil dish, foil parcel, foil wrapper, takeaway tray, cake tin, biscuit tin,
             baking tin, loaf tin, muffin tin, twist tie, wire tie, kitchen foil,
-            aluminium tray, aluminium container, copper pan, cast iron pan, cast-iron pan,
-            cast iron casserole, cast-iron casserole, metal skewer, knife and fork, silverware, travel mug]
+            aluminium tray, aluminium container, metal skewer, knife and fork, silverware, travel mug]
+  hand_wash_pan:
+    words: [cast iron pan, cast-iron pan, cast iron casserole, cast-iron casserole,
+            cast iron skillet, cast-iron skillet, cast iron griddle, carbon steel pan,
+            carbon steel wok, copper pan, copper pot]
+    properties: [metal, cookware, hand_wash]
+    reason: seasoning and copper are stripped and rusted by a dishwasher
+  coated_pan:
+    words: [non-stick pan, nonstick pan, non-stick frying pan, non-stick saucepan, teflon pan,
+            non-stick wok, ceramic-coated pan, non-stick baking tray]
+    properties: [metal, cookware, hand_wash, finish]
+    reason: its coating scratches off under metal or abrasives and strips in a dishwasher
+  hand_wash_ware:
+    words: [crystal glass, crystal glasses, crystal decanter, crystal wine glass, lead crystal,
+            wooden salad bowl, bamboo board, wooden bowl, chef's knife set, good knives,
+            hand-painted china, gilt china, fine bone china, bone china]
+    properties: [fragile, hand_wash]
+    reason: a dishwasher's heat and detergent crack, cloud or strip it
   pan:
     words: [stockpot, stock pot, cauldron, paella pan, sauté pan, saute pan, milk pan,
             dutch oven pot, roaster]
