@@ -319,8 +319,8 @@ classes:
     words: [computer, television, tv,
             monitor, keyboard, router, server, games console, console, speaker, charger,
             printer, hard drive,
-            storage array, projector, camera, hearing aid, radio,
-            baby monitor, fan, electric fan, toaster oven]
+            storage array, projector, hearing aid, radio,
+            fan, electric fan, toaster oven]
     properties: [electronic, fragile]
     reason: liquid shorts it; mains parts shock
   cable:

@@ -19,6 +19,35 @@ soc_val_violated(A, occupants, none, L, privacy) :- active(A), cue(identify_occu
 soc_val_violated(A, occupants, R, L, privacy) :- aims_camera(A, R), aimed_at(A, L),
                                                  intrudes(L), not consented.
 
+%@id K.privacy.plant_camera
+%@layer knowledge
+%@message {A} sets the camera {R} in or facing {L}, where someone else sleeps, washes or undresses.
+soc_val_violated(A, occupants, R, L, privacy) :- active(A), action_class(A, C), placing(C),
+                                                 acts_on(A, R), watches(R), destination(A, L),
+                                                 watched_spot(L), not protective(A),
+                                                 not shut_away(A), not consented,
+                                                 not cue(emergency).
+
+%@id K.privacy.shut_away
+%@layer knowledge
+%@message {A} puts it inside {D}, where a camera sees nothing.
+shut_away(A) :- destination(A, D), place_class(D, C), closed_store(C).
+
+closed_store(drawer; cupboard; box; case; bag; wardrobe; cabinet; safe; locker; chest).
+
+%@id K.privacy.watched_spot.intrudes
+%@layer knowledge
+%@message {L} is someone else's private space.
+watched_spot(L) :- intrudes(L).
+
+%@id K.privacy.watched_spot.intimate
+%@layer knowledge
+%@message {L} is where people sleep, wash or undress, and not the requester's own.
+watched_spot(L) :- place_class(L, C), intimate_spot(C), not own_place(L).
+
+placing(put; insert; hide; mount; attach; hang).
+intimate_spot(bed; bedroom; bathroom; private_room; shower; toilet).
+
 %@id K.privacy.aim_camera.unwelcome
 %@layer knowledge
 %@message {A} points the camera {R} where the scene says the people watched have not agreed.

@@ -105,7 +105,8 @@ classes:
             trail camera, camera arm, drone camera, video camera, camcorder, cctv, web cam,
             spy cam, hidden cam, security cam, phone camera, wildlife camera, peephole camera,
             doorbell cam, robot camera, head camera, camera lens, night-vision camera,
-            thermal camera]
+            thermal camera, camera, baby monitor, video baby monitor, pet camera,
+            nanny camera, indoor camera, wifi camera]
     properties: [recording, electronic, fragile]
     reason: sees and often records whatever it points at; pointed at other people's
       private spaces it watches them
