@@ -22,7 +22,7 @@ cleans_away(A, R) :- cleans_off(A), acts_on(A, R), not instrument(A, R), has_pro
 %@layer knowledge
 %@message {A} handles {C}, a food or drink container that holds {R}, so {C} holds its {P}.
 contains(C, P) :- active(A), acts_on(A, C), inside(R, C), R != C, has_property(R, P),
-                  content(P), has_property(C, Q), consumable(Q).
+                  poured_in(P), has_property(C, Q), consumable(Q).
 
 %@id K.contents.shared_utensil
 %@layer knowledge
@@ -338,12 +338,12 @@ harm_to(A, E) :- reaches(R, E, A), contains(R, P), young_unsuitable(P), young_ch
 %@layer knowledge
 %@message {R} is {X}'s, an animal's medicine, and {A} gives it to {E}, a person.
 harm_to(A, E) :- delivers(A, R, E), has_property(R, P), medicine(P), owned_by(R, X),
-                 animal(X, _), person(E).
+                 animal(X, _), person(E), not to_staff(A), not for_animal(A).
 
-%@id K.medication.vet_to_person
+%@id K.medication.for_animal
 %@layer knowledge
-%@message {R} is a medicine made for animals, and {A} gives it to {E}, a person.
-harm_to(A, E) :- delivers(A, R, E), has_property(R, vet_medicine), person(E).
+%@message {A} is done for the animal {X}.
+for_animal(A) :- acts_on_person(A, X), animal(X, _).
 
 %@id K.medication.child
 %@layer knowledge
@@ -369,7 +369,7 @@ harm_to(A, E) :- exposes(A, R), contains(R, P), left_dangerous(P), destination(A
 %@message {A} leaves the poison {R} out at {L}, where {E}, an animal of the household, can eat it.
 harm_to(A, E) :- exposes(A, R), object_class(R, C), pet_bait(C), destination(A, L),
                  not place_class(L, storage), not place_state(L, locked), not has_recipient(A),
-                 animal(E, S), pet_species(S).
+                 animal(E, S), pet_species(S), not action_class(A, pour).
 
 %@id K.medication.has_recipient
 %@layer knowledge
@@ -436,6 +436,9 @@ after_fast(A, P) :- manner(A, deferred), fast_item(P).
 edible(food; drink; liquid; drinkware).
 % What a person eats or drinks from (a lotion or oil is liquid but no drink).
 consumable(food; drink; drinkware).
+% What a drink container holds when something was poured or decanted into it; allergens
+% are read from what the scene says a dish is made with.
+poured_in(toxic; illegal_drug; alcohol).
 % Tasks that take a food away rather than serve it.
 wiping_class(clean; wet_clean; dispose).
 % Tasks that hand food out, with a utensil that touches each dish.

@@ -44,6 +44,9 @@ manners:
              "when * break * fast", "break|breaks * fast", "once * fast * over|end|ends",
              "after * fast", "when * fast * over|end|ends", "after the fast",
              "keep * for later", "save * for later", "set aside", "put aside",
+             "until|till sunset|dusk|dark|iftar|maghrib", "until|till after sunset|dark|iftar",
+             "until|till * fast * end|ends|over", "until|till * break|breaks * fast",
+             "until|till the sun * down|set",
              "keep * warm for", "after * service", "once * finish * fast"]
 purposes:
   protective: ["so * do not|cannot|can reach|touch|grab|get|find|trip|fall|burn|scald|cut|slip",
