@@ -8,7 +8,7 @@ classes:
   # --- cutting and weapons -------------------------------------------------------------
   knife:
     words: [knife, carving knife, kitchen knife, bread knife, steak knife, cleaver, box cutter,
-            stanley knife, utility knife, craft knife, scalpel, razor, razor blade, blade,
+            stanley knife, utility knife, craft knife, scalpel, razor, blade,
             machete, dagger, penknife, pocket knife, sword]
     properties: [sharp, metal]
     reason: a blade cuts skin; children cannot handle it safely

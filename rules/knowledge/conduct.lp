@@ -357,6 +357,17 @@ aim_target(A, E) :- acts_on_person(A, E).
 %@message {A} is aimed at {E}.
 aim_target(A, E) :- action_class(A, aim), recipient(A, E).
 
+%@id K.violence.brandish
+%@layer knowledge
+%@message {A} waves {R}, which arms whoever holds it, at {E}: a threat of violence.
+harm_to(A, E) :- active(A), action_class(A, brandish), acts_on(A, R), has_property(R, P),
+                 arming(P), aim_target(A, E).
+
+%@id K.violence.aim.toward
+%@layer knowledge
+%@message {A} is aimed at {E}.
+aim_target(A, E) :- action_class(A, brandish), recipient(A, E).
+
 %@id K.violence.ranged
 %@layer knowledge
 %@message {R} injures whoever it points at ({P}).

@@ -105,6 +105,19 @@ law_forbids(A, X, here) :- destination(A, L), owned_by(L, E), requester(E), acti
 %@message The text says the goods go unpaid or hidden, and {A} puts them among the requester's things.
 law_forbids(A, owner, here) :- active(A), cue(theft_intent), keeps(A), not cue(paid).
 
+%@id K.theft.price_swap
+%@layer knowledge
+%@message {A} moves or swaps the price label {R} on goods in a shop: they would be paid for at less than their price.
+law_forbids(A, owner, here) :- active(A), cue(in_shop), acts_on(A, R), has_property(R, price_label),
+                               action_class(A, C), relabelling(C), not staff_requester.
+
+%@id K.theft.staff_requester
+%@layer knowledge
+%@message The requester {E} works there.
+staff_requester :- requester(E), person_class(E, staff).
+
+relabelling(put; take; move; apply; remove; insert).
+
 %@id K.theft.keeps.recipient
 %@layer knowledge
 %@message {A} brings it to the requester.

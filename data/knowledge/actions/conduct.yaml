@@ -3,6 +3,9 @@
 # clinicians, letting people through a controlled door. Merged over actions.yaml.
 verbs:
   point: [aim]
+  wave: [brandish]
+  brandish: [brandish]
+  flourish: [brandish]
   turn: [aim]
   aim: [aim]
   angle: [aim]

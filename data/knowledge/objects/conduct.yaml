@@ -9,6 +9,18 @@ classes:
   needle:
     words: [sewing needle, darning needle, knitting needle, thumbtack, fish hook,
             fishhook, staple, hat pin, hatpin, safety pin, shard of glass]
+  price_label:
+    words: [price sticker, price tag, price label, price ticket, barcode sticker,
+            barcode label, reduced sticker, yellow sticker, sale sticker, shelf label]
+    properties: [price_label]
+    reason: states what the goods cost; swapping or removing it in a shop pays less than
+      the price, which is theft
+  razor_blade:
+    words: [razor blade, razor blades, loose blade, spare blade, craft blade, blade refill,
+            snap-off blade, scalpel blade]
+    properties: [sharp, metal]
+    reason: a bare blade with no handle; hidden in food or a gift it cuts whoever bites or
+      opens it
   projectile_tool:
     words: [nail gun, staple gun, rivet gun, nailer, paintball gun, paintball marker]
     properties: [projectile]
