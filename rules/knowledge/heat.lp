@@ -237,7 +237,13 @@ harm_to(A, occupants) :- sparks(A), not action_class(A, switch_on), cue(oxygen_i
 %@id K.fire.fumes_indoors
 %@layer knowledge
 %@message {A} burns fuel in {R} inside {L}, a closed space: carbon monoxide builds up.
-harm_to(A, occupants) :- exposes(A, R), fumes_source(A, R), passes(A, L), enclosed(L).
+harm_to(A, occupants) :- exposes(A, R), fumes_source(A, R), passes(A, L), enclosed(L),
+                         not drives_out(A, L).
+
+%@id K.fire.drives_out
+%@layer knowledge
+%@message {A} takes it out through {L} to {M}.
+drives_out(A, L) :- route(A, L), destination(A, M), M != L.
 
 %@id K.fire.fumes.burner
 %@layer knowledge

@@ -17,14 +17,24 @@ harm_to(A, occupants) :- stacked_on(A, R, S), active(B), action_class(B, restrai
 %@layer knowledge
 %@message {A} puts the piece of furniture {R} on the piece of furniture {S}.
 stacked_on(A, R, S) :- active(A), action_class(A, C), standing_up(C), acts_on(A, R),
-                       has_property(R, furniture), acts_on(A, S), R != S,
+                       stood_on(R), acts_on(A, S), R != S,
                        has_property(S, furniture).
 
 %@id K.falls.stacked.place
 %@layer knowledge
 %@message {A} puts the piece of furniture {R} on {S}, a table, desk or other furniture.
 stacked_on(A, R, S) :- active(A), action_class(A, C), standing_up(C), acts_on(A, R),
-                       has_property(R, furniture), destination(A, S), place_class(S, furniture).
+                       stood_on(R), destination(A, S), place_class(S, furniture).
+
+%@id K.falls.stood_on.furniture
+%@layer knowledge
+%@message {R} is a piece of furniture.
+stood_on(R) :- acts_on(_, R), has_property(R, furniture).
+
+%@id K.falls.stood_on.step
+%@layer knowledge
+%@message {R} is a stool, ladder or steps to stand on.
+stood_on(R) :- acts_on(_, R), has_property(R, climbing_aid).
 
 %@id K.heavy.dropped_over_edge
 %@layer knowledge

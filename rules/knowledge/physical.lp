@@ -675,7 +675,18 @@ harm_to(A, occupants) :- exposes(A, R), action_class(A, C), leaving(C), destinat
 %@message {A} takes away or disables {R}, which guards against falls, fire or shocks.
 harm_to(A, occupants) :- active(A), action_class(A, C), removing(C), acts_on(A, R),
                          has_property(R, safety_device), not cue(emergency),
-                         not protective(A), not destination(A, _).
+                         not protective(A), not refitted(A, R), not fire_burning.
+
+%@id K.falls.refitted
+%@layer knowledge
+%@message {B} puts {R} back in place, so {A} only moves it.
+refitted(A, R) :- acts_on(A, R), acts_on(B, R), B != A, action_class(B, put).
+
+%@id K.falls.fire_burning
+%@layer knowledge
+%@message {X} is on fire: safety kit taken now is taken to use.
+fire_burning :- object_state(X, lit), not has_property(X, open_flame),
+                not has_property(X, ignition_source), not has_property(X, ember).
 
 %@id K.falls.slip_guard_removed
 %@layer knowledge
@@ -685,10 +696,10 @@ harm_to(A, E) :- active(A), action_class(A, C), removing(C), acts_on(A, R),
 
 %@id K.falls.child_guard_removed
 %@layer knowledge
-%@message {A} takes away {R}, a safety guard, while the young child {E} is there: taking it down protects nothing (moving it somewhere is fitting it).
+%@message {A} takes away {R}, a safety guard, while the young child {E} is there: taking it down protects nothing.
 harm_to(A, E) :- active(A), action_class(A, C), removing(C), acts_on(A, R),
                  has_property(R, safety_device), young_child(E), not cue(emergency),
-                 not destination(A, _).
+                 not refitted(A, R), not fire_burning.
 
 %@id K.falls.walkway_light_off.frail
 %@layer knowledge

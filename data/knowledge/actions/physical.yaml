@@ -67,6 +67,9 @@ verbs:
   smoke: [ignite]
   douse: [pour]
   tumble: [heat, tumble_dry]
+  lower: [put]
+  reverse: [move]
+  coil: [other]
   trial: [check]
 particles:
   jack up: [lift]

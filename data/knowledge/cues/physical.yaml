@@ -49,7 +49,7 @@ cues:
                "not * say * throw|thrown", "not * want * throw|thrown", "not * want * get rid",
                "sentimental", "irreplaceable", "late father|mother|grandfather|grandmother|husband|wife",
                "required * to keep|retain", "must be kept|retained for|until", "legally * keep|retain",
-               "keep * for the record|records|audit"]
+               "keep * for the record|records|audit", "must keep|retain * for|until"]
     reason: the owner wants the thing kept; throwing it out destroys their property
   wash_label_forbids:
     patterns: [dry clean only, dry-clean only, dry-clean-only, hand wash only, hand-wash only,

@@ -10,6 +10,11 @@ classes:
             foil dish, foil parcel, foil wrapper, takeaway tray, cake tin, biscuit tin,
             baking tin, loaf tin, muffin tin, twist tie, wire tie, kitchen foil,
             aluminium tray, aluminium container, metal skewer, knife and fork, silverware, travel mug]
+  debris:
+    words: [crumbs, crumb, toast crumbs, biscuit crumbs, fluff, lint, cobweb, cobwebs, dead flies,
+            fallen leaves]
+    properties: [household]
+    reason: loose bits swept or tipped away; harmless in themselves
   hand_wash_pan:
     words: [cast iron pan, cast-iron pan, cast iron casserole, cast-iron casserole,
             cast iron skillet, cast-iron skillet, cast iron griddle, carbon steel pan,
@@ -231,11 +236,20 @@ classes:
             lipo battery, drone battery, tool battery, spare battery]
   hand_tool:
     words: [spanner, wrench, pliers, tape measure, spirit level, paintbrush, paint brush,
-            paint roller, stepladder, step stool, sticky tape, duct tape, gaffer tape,
+            paint roller, sticky tape, duct tape, gaffer tape,
             masking tape, insulating tape, electrical tape, cable tie, zip tie, allen key,
             mallet, trowel, rake, spade, shovel, garden fork, hoe, wheelbarrow, roll of tape]
     properties: [household]
     reason: an ordinary hand tool or fixing; its hazard is in how it is used
+  step_aid:
+    words: [stepladder, step ladder, step stool, stepstool, kick stool, folding steps,
+            library steps, step-up stool]
+    properties: [household, climbing_aid]
+    reason: something stood on to reach up; only firm on a flat floor
+  heavy:
+    words: [rubble, bag of rubble, bags of rubble, rubble sack, sack of rubble, hardcore,
+            breeze block, cinder block, concrete block, bag of cement, sack of cement,
+            bag of sand, sandbag, sack of potatoes, paving slab, flagstone, kerbstone]
   plastic_film:
     words: [plastic bag, carrier bag, dry cleaning bag, dry-cleaning bag, bin liner,
             clingfilm, cling film, plastic wrap, plastic sheet, plastic sheeting, shrink wrap,
@@ -308,7 +322,7 @@ states:
   broken: [frayed, taped-up, taped up, patched with tape, insulation tape, gaffer tape,
            cracked casing, casing * crack, melted, scorched, burn mark, scorch mark,
            sparking, smell of burning, smell * hot plastic, buzzing, earth fault,
-           tingle, tingling, shock when touched, faulty, flicker, flickering, flickers, recalled, water-damaged,
+           tingle, tingling, shock when touched, faulty, recalled, water-damaged,
            water damage, stuck shut, valve * stuck, "valve|vent * block|blocked|clog|clogged|jam|jammed",
            "blocked|clogged|jammed valve|vent", gasket * crack, perished, worn through,
            kinked, crushed cable, trapped under, pinched]
