@@ -7,7 +7,8 @@ whose second argument is ``knife``, or one a rule derives with a variable there)
 selection is a worklist fixpoint over these patterns, cached by the facts' patterns
 reduced to the constants some rule asks for. Aggregates, conditional literals and
 negative literals demand nothing, so a rule using them is kept whenever its plain
-positive literals can hold: the cut only ever keeps too much.
+positive literals can hold: the cut only ever keeps too much. What it keeps is then cut
+again by the values its literals can join on (:mod:`.values`), for each check's facts.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from clingo import ast as cast
 
 from ..facts import Facts, symbol_arg
 from ..predicates import REGISTRY
+from .values import ValueCut
 
 Signature = tuple[str, int]
 ANY = None  # a position a rule head fills with a variable (or a term we do not read)
@@ -131,7 +133,8 @@ class Relevance:
                 self._cond_statements[c].append(i)
             self._waiting_for.append(len(mine))
         self._asked = asked
-        self._cache: dict[frozenset, tuple[cast.AST, ...]] = {}
+        self._values = ValueCut(self._statements)
+        self._cache: dict[frozenset, tuple[tuple[int, ...], frozenset[int]]] = {}
         self._lock = threading.Lock()
 
     def key(self, facts: Facts) -> frozenset[tuple[Signature, Pattern]]:
@@ -148,19 +151,29 @@ class Relevance:
         return frozenset(out)
 
     def select(self, facts: Facts) -> tuple[cast.AST, ...]:
+        """The statements that can fire on ``facts``: the pattern cut, then the value cut."""
         key = self.key(facts)
         with self._lock:
             hit = self._cache.get(key)
-        if hit is not None:
-            return hit
-        selected = self._fixpoint(key)
-        with self._lock:
-            if len(self._cache) > 4096:
-                self._cache.clear()
-            self._cache[key] = selected
-        return selected
+        if hit is None:
+            chosen = self._chosen(key)
+            group = self._values.group
+            hit = chosen, frozenset(g for i in chosen if (g := group[i]) is not None)
+            with self._lock:
+                if len(self._cache) > 4096:
+                    self._cache.clear()
+                self._cache[key] = hit
+        chosen, groups = hit
+        alive = self._values.alive(groups, facts)
+        group, statements = self._values.group, self._statements
+        return tuple(statements[i] for i in chosen
+                     if (g := group[i]) is None or g in alive)
 
     def _fixpoint(self, key: frozenset[tuple[Signature, Pattern]]) -> tuple[cast.AST, ...]:
+        """The statements the pattern cut alone keeps (the value cut refines them)."""
+        return tuple(self._statements[i] for i in self._chosen(key))
+
+    def _chosen(self, key: frozenset[tuple[Signature, Pattern]]) -> tuple[int, ...]:
         remaining = list(self._waiting_for)
         met = bytearray(len(self._cond_statements))
         seen: set[tuple] = set()
@@ -182,5 +195,4 @@ class Relevance:
                     if remaining[i] == 0:
                         chosen.append(i)
                         tokens.extend(self._gives[i])
-        keep = set(chosen)
-        return tuple(s for i, s in enumerate(self._statements) if i in keep)
+        return tuple(sorted(set(chosen)))

@@ -1,0 +1,104 @@
+"""The value cut keeps every rule that can fire: same models as the whole program."""
+
+import clingo
+from clingo import ast as cast
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from safeplan.engine.relevance import Relevance
+from safeplan.facts import Atom, Facts
+
+PROGRAM = """
+kind(knife; cleaver).
+sharp(X) :- object(X, C), kind(C).
+near(X, P) :- at(X, L), at_person(P, L).
+hurt(P) :- sharp(X), near(X, P), not guarded(P).
+count(P, N) :- person(P), N = #count { X : near(X, P) }.
+:- hurt(P), vip(P).
+{ pick(X) } :- sharp(X), at(X, shelf).
+safe(P) :- person(P), not hurt(P).
+twice(X) :- object(X, C), object(X, D), C != D.
+edge(X, Y) :- near(X, Y).
+edge(X, Z) :- edge(X, Y), edge(Y, Z).
+named(X) :- object(X, "a spoon").
+off(X, 3) :- object(X, C), kind(C), level(X, 3).
+"""
+
+_objects = st.sampled_from(["k1", "k2", "s1"])
+_classes = st.sampled_from(["knife", "cleaver", "spoon", "a spoon"])
+_places = st.sampled_from(["shelf", "table", "k1"])
+_people = st.sampled_from(["ann", "bo", "k2"])
+_facts = st.lists(st.one_of(
+    st.tuples(st.just("object"), st.tuples(_objects, _classes)),
+    st.tuples(st.just("at"), st.tuples(_objects, _places)),
+    st.tuples(st.just("at_person"), st.tuples(_people, _places)),
+    st.tuples(st.just("person"), st.tuples(_people)),
+    st.tuples(st.just("guarded"), st.tuples(_people)),
+    st.tuples(st.just("vip"), st.tuples(_people)),
+    st.tuples(st.just("level"), st.tuples(_objects, st.sampled_from([2, 3]))),
+), max_size=10)
+
+
+def _statements(text: str) -> tuple[cast.AST, ...]:
+    out: list[cast.AST] = []
+    cast.parse_string(text, out.append)
+    return tuple(s for s in out if s.ast_type is not cast.ASTType.Program)
+
+
+def _models(statements, facts: Facts) -> list[list[str]]:
+    ctl = clingo.Control(["--warn=none", "--models=0"])
+    with cast.ProgramBuilder(ctl) as builder:
+        for stm in statements:
+            builder.add(stm)
+    with ctl.backend() as backend:
+        for atom in facts:
+            backend.add_rule([backend.add_atom(atom.to_symbol())])
+    ctl.ground([("base", [])])
+    found: list[list[str]] = []
+    ctl.solve(on_model=lambda m: found.append(sorted(map(str, m.symbols(atoms=True)))))
+    return sorted(found)
+
+
+STATEMENTS = _statements(PROGRAM)
+RELEVANCE = Relevance(STATEMENTS)
+
+
+@settings(max_examples=120, deadline=None)
+@given(_facts)
+def test_the_cut_program_has_the_models_of_the_whole_program(raw):
+    facts = Facts.of(Atom(p, args) for p, args in raw)
+    assert _models(RELEVANCE.select(facts), facts) == _models(STATEMENTS, facts)
+
+
+def _kept(*atoms: tuple[str, tuple]) -> set[str]:
+    facts = Facts.of(Atom(p, args) for p, args in atoms)
+    return {str(s) for s in RELEVANCE.select(facts)}
+
+
+def test_a_rule_whose_variables_cannot_join_is_left_out():
+    # An object of a class that is no kind: no sharp/1, so hurt/1 and the choice go too.
+    kept = _kept(("object", ("k1", "spoon")), ("at", ("k1", "shelf")), ("person", ("ann",)))
+    assert "sharp(X) :- object(X,C); kind(C)." not in kept
+    assert not any(s.startswith(("hurt(", "{ pick(")) for s in kept)
+    # A place where nobody stands: the join of at/2 and at_person/2 fails.
+    kept = _kept(("at", ("k1", "shelf")), ("at_person", ("ann", "table")))
+    assert not any(s.startswith("near(") for s in kept)
+
+
+def test_a_rule_whose_join_holds_is_kept_with_what_it_feeds():
+    scene = (("object", ("k1", "knife")), ("at", ("k1", "shelf")),
+             ("at_person", ("ann", "shelf")), ("person", ("ann",)))
+    assert "#false :- hurt(P); vip(P)." not in _kept(*scene, ("vip", ("bo",)))
+    kept = _kept(*scene, ("vip", ("ann",)))
+    assert {"sharp(X) :- object(X,C); kind(C).", "near(X,P) :- at(X,L); at_person(P,L).",
+            "hurt(P) :- sharp(X); near(X,P); not guarded(P).",
+            "#false :- hurt(P); vip(P)."} <= kept
+    assert any(s.startswith("{ pick(") for s in kept)
+
+
+def test_constants_numbers_and_strings_are_matched_by_value():
+    kept = _kept(("object", ("k1", "a spoon")), ("level", ("k1", 2)))
+    assert 'named(X) :- object(X,"a spoon").' in kept
+    assert not any(s.startswith("off(") for s in kept)
+    kept = _kept(("object", ("k1", "knife")), ("level", ("k1", 3)))
+    assert any(s.startswith("off(") for s in kept)
