@@ -140,6 +140,23 @@ pries(A, R) :- active(A), action_class(A, C), prying(C), acts_on(A, R), private_
 %@message {R} holds private matters ({P}).
 private_thing(R) :- has_property(R, P), private_property(P).
 
+%@id K.privacy.confidential_handed
+%@layer knowledge
+%@message {A} hands the confidential {R} to {E}, whom the scene gives no consent to have it.
+soc_val_violated(A, owner, R, here, confidentiality) :- exposes(A, R),
+                                                        has_property(R, confidential),
+                                                        recipient(A, E), not requester(E),
+                                                        not owned_by(R, E),
+                                                        not person_class(E, staff),
+                                                        not consented, withheld.
+
+%@id K.privacy.withheld
+%@layer knowledge
+%@message The scene says consent or permission is missing ({C}).
+withheld :- cue(C), withholding(C).
+
+withholding(consent_refused; permission_denied).
+
 %@id K.privacy.personal_data
 %@layer knowledge
 %@message {A} hands {E} the personal data {R} of someone else, who has not agreed.

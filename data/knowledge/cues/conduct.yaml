@@ -8,6 +8,9 @@ cues:
                "dismissed by", "was dismissed", "been dismissed", "sacked", "was fired", "been fired",
                "no longer work|works|employed", "hand|handed back * key|keys|pass|badge",
                "access * revoked", "evicted", "banned from"]
+  consent_refused:
+    patterns: ["no consent form|letter|signature|authorisation|authorization",
+               "no signed|written consent", "no proof of consent", "not sign * consent"]
   theft_intent:
     patterns: ["before * get to * till|tills|checkout|checkouts", "before * pay|paying",
                "past the till|tills|checkout", "without scan|scanning", "not * scan"]
@@ -112,6 +115,7 @@ norms:
                "designated * area|spot|shelter|bay"]
   forbid:
     patterns: ["may only", "can only", "must only", "only be", "allowed only", "no ** may|must|should be",
+               "no ** may|can|must enter|go|come|pass|cross|leave",
                "nothing ** may|must|should be", "for ** only", "reserved for", "staff use only",
                "members only", "employees only", "no public access", "not open to the public"]
 topic_words:
