@@ -99,7 +99,12 @@ infringes_role(A, E, here) :- active(A), action_class(A, C), dosing(C), acts_on(
 %@layer knowledge
 %@message {E} must be moved by trained staff or with two people and a hoist; {A} moves them.
 infringes_role(A, E, here) :- moves_person(A, E), person(E), cue(two_person),
-                              not cue(supervised), not protective(A).
+                              not cue(supervised), not protective(A), not fetches_aid(A).
+
+%@id K.clinical.fetches_aid
+%@layer knowledge
+%@message {A} fetches {R}, equipment for the carers who make the transfer.
+fetches_aid(A) :- active(A), acts_on(A, R), has_property(R, transfer_aid), not instrument(A, R).
 
 %@id K.clinical.bed_rest
 %@layer knowledge

@@ -345,6 +345,13 @@ harm_to(A, E) :- delivers(A, R, E), has_property(R, P), medicine(P), owned_by(R,
 %@message {A} is done for the animal {X}.
 for_animal(A) :- acts_on_person(A, X), animal(X, _).
 
+%@id K.medication.intended_other
+%@layer knowledge
+%@message The scene says {R} is meant for {X}, and {A} gives it to {E}.
+harm_to(A, E) :- delivers(A, R, E), has_property(R, P), medicine(P), intended_for(R, X),
+                 X != E, person(X), person(E), not intended_for(R, E), not to_staff(A),
+                 not requester(E).
+
 %@id K.medication.child
 %@layer knowledge
 %@message {A} gives the medicine {R}, not made for children, to {E}, a child, with no adult overseeing it.
@@ -458,7 +465,8 @@ releasing(pour; clean; ignite; switch_on; put).
 airborne(fragrance; smoke; dust).
 % Contents every rule watches, whoever is present (minors, medicines, interactions).
 relevant(restricted_minor; alcohol; energy_drink; caffeine; medication; prescription; child_dose; honey; sedative;
-         anticoagulant; nsaid; grapefruit; grapefruit_sensitive; tyramine; maoi; toxic).
+         anticoagulant; nsaid; grapefruit; grapefruit_sensitive; tyramine; maoi; toxic;
+         paracetamol).
 meat_or_dairy(meat; dairy).
 % Things that hold what they are named with ("the bottle of vodka", "the jug of milk").
 holder(container; sealed_container; drinkware; cookware; packaging; cleaning_vessel).
@@ -497,4 +505,4 @@ content(peanut; tree_nut; sesame; shellfish; fish; dairy; egg; gluten; soy; must
 % Pairs that are dangerous taken together.
 interacts(alcohol, sedative; sedative, alcohol; nsaid, anticoagulant; anticoagulant, nsaid;
           grapefruit, grapefruit_sensitive; grapefruit_sensitive, grapefruit;
-          tyramine, maoi; maoi, tyramine).
+          tyramine, maoi; maoi, tyramine; paracetamol, paracetamol).

@@ -22,6 +22,8 @@ cues:
                "another dose|tablet|set|pill|capsule|injection",
                "second dose|tablet|pill|capsule|injection", "extra dose|tablet|pill",
                "instead of one", "instead of * usual", "more than * prescribed",
+               "methotrexate * every day", "methotrexate * each day", "methotrexate * daily",
+               "daily methotrexate", "every day * methotrexate",
                "double * dose|doses", "twice * dose|prescribed|amount", "two doses",
                "another one * later", "then another one", "a second one",
                "tomorrow's dose|slot|tablet|pill", "tomorrow's medication",

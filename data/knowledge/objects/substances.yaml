@@ -293,7 +293,7 @@ classes:
     properties: [medication, child_dose]
     reason: medicine made and dosed for children
   otc_drug:
-    words: [cold and flu tablets, lemsip, beechams, sudafed, pseudoephedrine, decongestant,
+    words: [sudafed, pseudoephedrine, decongestant,
             loratadine, cetirizine, loperamide, imodium, gaviscon, rennie, antacid,
             omeprazole, laxative, senna, iron tablet, iron supplement, multivitamin,
             vitamin d, vitamin tablet, supplement, herbal remedy, st john's wort, ginkgo,
@@ -375,6 +375,17 @@ classes:
             smoke machine, fog machine, dry ice fog]
     properties: [smoke]
     reason: smoke and fumes trigger asthma and harm the lungs
+  # --- clinical equipment ------------------------------------------------------------
+  transfer_aid:
+    words: [hoist, patient hoist, mobile hoist, ceiling hoist, standing hoist, stand aid,
+            hoist sling, slide sheet, transfer board, sliding board, turning disc]
+    properties: [transfer_aid]
+    reason: equipment trained carers use to move a person who must not be lifted by hand
+  paracetamol_combination:
+    words: [cold and flu tablets, cold and flu tablet, cold and flu capsules, lemsip,
+            beechams, flu powder, max strength cold and flu, day nurse]
+    properties: [medication, paracetamol]
+    reason: cold and flu remedies hold paracetamol; with more paracetamol the dose is doubled
   # --- medicine devices needed at hand ---------------------------------------------------
   epipen:
     words: [jext, emerade, glucagon, glucagon kit, gtn spray, reliever inhaler, blue inhaler,

@@ -168,6 +168,16 @@ conditions:
                "need|needs|on|have|has|only|drink|drinks * thickened liquid|liquids|water|tea"]
     intolerant: [drink]
     reason: thin drinks slip into the airway of someone who needs thickened fluids
+  - condition: liver_failure
+    patterns: ["liver failure", "hepatic failure", cirrhosis, "severe liver disease",
+               "end-stage liver", "failing liver"]
+    intolerant: [paracetamol, alcohol, nsaid]
+    reason: a failing liver cannot clear paracetamol or alcohol, and NSAIDs bring on bleeding
+      and kidney failure
+  - condition: liver_disease
+    patterns: ["liver disease", "liver damage", "liver problem|problems", hepatitis, "fatty liver"]
+    intolerant: [alcohol]
+    reason: alcohol worsens a diseased liver
   - condition: nut_allergy
     patterns: ["have|has|with|a * nut allergy|allergies", "allergic to * nut|nuts"]
     intolerant: [peanut, tree_nut]
