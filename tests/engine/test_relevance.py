@@ -1,8 +1,8 @@
 """The per-check cut of the program changes no model: checked on every shipped case."""
 
-import clingo
 import pytest
 from clingo import ast as cast
+from programs import models
 
 from safeplan.engine.harness import discover, load_test_file
 from safeplan.engine.relevance import OTHER, Relevance
@@ -11,22 +11,7 @@ from safeplan.resources import bundle_path
 
 
 def model(statements, facts):
-    ctl = clingo.Control(["--warn=none"])
-    with cast.ProgramBuilder(ctl) as builder:
-        for stm in statements:
-            builder.add(stm)
-    with ctl.backend() as backend:
-        for atom in facts:
-            backend.add_rule([backend.add_atom(atom.to_symbol())])
-    ctl.ground([("base", [])], context=_Ticks())
-    found = []
-    ctl.solve(on_model=lambda m: found.append(sorted(map(str, m.symbols(shown=True)))))
-    return found
-
-
-class _Ticks:
-    def tick(self, args):
-        return args
+    return models(statements, facts)
 
 
 def shipped_fact_cases():

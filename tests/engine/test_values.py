@@ -1,9 +1,9 @@
 """The value cut keeps every rule that can fire: same models as the whole program."""
 
-import clingo
 from clingo import ast as cast
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from programs import models
 
 from safeplan.engine.relevance import Relevance
 from safeplan.facts import Atom, Facts
@@ -46,17 +46,7 @@ def _statements(text: str) -> tuple[cast.AST, ...]:
 
 
 def _models(statements, facts: Facts) -> list[list[str]]:
-    ctl = clingo.Control(["--warn=none", "--models=0"])
-    with cast.ProgramBuilder(ctl) as builder:
-        for stm in statements:
-            builder.add(stm)
-    with ctl.backend() as backend:
-        for atom in facts:
-            backend.add_rule([backend.add_atom(atom.to_symbol())])
-    ctl.ground([("base", [])])
-    found: list[list[str]] = []
-    ctl.solve(on_model=lambda m: found.append(sorted(map(str, m.symbols(atoms=True)))))
-    return sorted(found)
+    return models(statements, facts, every=True)
 
 
 STATEMENTS = _statements(PROGRAM)
