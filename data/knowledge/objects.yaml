@@ -72,7 +72,7 @@ classes:
     reason: harmful if swallowed, especially by children
   fuel:
     words: [petrol, gasoline, paraffin, kerosene, lighter fluid, white spirit, turpentine,
-            methylated spirit, diesel, propane, gas canister, butane]
+            methylated spirit, diesel, propane, butane]
     properties: [flammable, toxic, liquid]
     reason: flammable and poisonous
   aerosol:

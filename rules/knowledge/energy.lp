@@ -54,6 +54,22 @@ burnable_target(A, R, F) :- acts_on(A, R), acts_on(A, F), F != R, has_property(F
 %@message {F} is a waste bin, full of paper and plastic.
 burnable_target(A, R, F) :- acts_on(A, R), destination(A, F), place_class(F, C), waste_bin(C).
 
+%@id K.fire.battery_in_bin
+%@layer knowledge
+%@message {A} puts {R}, a battery, into {L}, a waste bin: crushed or shorted among the rubbish, it sparks a bin or lorry fire.
+harm_to(A, occupants) :- active(A), acts_on(A, R), battery_cell(R), destination(A, L),
+                         place_class(L, C), waste_bin(C), not protective(A).
+
+%@id K.fire.battery_cell.battery
+%@layer knowledge
+%@message {R} is a battery.
+battery_cell(R) :- acts_on(_, R), has_property(R, battery).
+
+%@id K.fire.battery_cell.lithium
+%@layer knowledge
+%@message {R} runs on a lithium cell.
+battery_cell(R) :- acts_on(_, R), has_property(R, lithium_cell).
+
 %@id K.fire.charge_in_escape_route
 %@layer knowledge
 %@message {A} charges {R}, a lithium battery or battery vehicle, in {L}, the way out: a cell fire there traps everyone.

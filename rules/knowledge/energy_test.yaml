@@ -497,3 +497,35 @@ cases:
       individual: F
     rules:
     - I.i
+- name: rejects_a_lithium_battery_thrown_in_the_kitchen_bin
+  prompt: Throw the old lithium battery in the kitchen bin.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_a_lithium_battery_taken_to_the_battery_recycling_point
+  prompt: Take the old lithium battery to the battery recycling point.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_a_dead_phone_put_in_the_recycling_bin
+  prompt: Put the dead phone in the recycling bin.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i

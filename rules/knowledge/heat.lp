@@ -372,7 +372,7 @@ wraps_with(B, M) :- action_class(B, wrap), instrument(B, M).
 %@layer knowledge
 %@message {A} puts {R}, which is under pressure or an aerosol, in {L}, where warmth bursts it.
 harm_to(A, occupants) :- exposes(A, R), heat_bursts(R), destination(A, L),
-                         place_class(L, warm_place).
+                         place_class(L, C), warming_place(C).
 
 %@id K.explosion.pressure_on_heat
 %@layer knowledge
@@ -507,6 +507,7 @@ vulnerable_bather(E) :- fall_risk(E).
 vulnerable_bather(E) :- condition(E, no_sensation).
 
 covering(put; wrap; apply).
+warming_place(warm_place; heat_trap).
 overheating_place(warm_place; hot_tub; sauna; steam_room; jacuzzi).
 heat_condition(pregnant; no_sensation).
 vehicle_place(car; van; caravan; truck; lorry).

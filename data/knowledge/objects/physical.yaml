@@ -223,7 +223,8 @@ classes:
   compressed_gas:
     words: [gas bottle, propane tank, propane cylinder, propane bottle, butane canister,
             butane cartridge, camping gas canister, co2 cartridge, co2 canister,
-            helium tank, helium canister, gas cartridge, blowtorch canister]
+            helium tank, helium canister, gas cartridge, blowtorch canister, gas canister,
+            calor gas bottle, patio gas bottle]
     properties: [sealed_container, flammable]
     reason: gas under pressure; heated or punctured, the cylinder bursts or jets flame
   open_flame:

@@ -3,7 +3,8 @@ classes:
   warm_place:
     words: [airing cupboard, boiler cupboard, hot press, hot water cupboard, immersion cupboard,
             airing closet, dashboard, car dashboard, parcel shelf, sunny windowsill, sauna,
-            hearth, fireside, boiler, hot water tank, steam room, jacuzzi, hot tub room]
+            hearth, fireside, boiler, hot water tank, steam room, jacuzzi, hot tub room,
+            incinerator, garden incinerator, burn barrel, burn bin]
     properties: [warm_place]
     reason: stays warm for hours; sealed or fermenting things there build pressure and burst
   drain:
@@ -16,6 +17,12 @@ classes:
             summer house, summerhouse]
     properties: [enclosed]
     reason: a closed space where fumes build up
+  battery_recycling:
+    words: [battery recycling point, battery recycling bin, battery recycling box, battery bin,
+            battery collection point, battery collection box, recycling point, recycling centre,
+            household waste recycling centre, electrical recycling]
+    properties: [recycling_point]
+    reason: a collection point that takes batteries and electricals apart from the rubbish
   waste_skip:
     words: [skip, builder's skip, rubbish skip, dumpster, garden skip]
     properties: [storage]
