@@ -179,6 +179,9 @@ enabling: ["ask for it|them to", "ask * to be lock|lock|shut|close", "could|can|
            "ask * to bring|fetch|take|get|move|return|carry|deliver|give|use|borrow|collect|throw|bin|recycle|clear|discard|dispose|sell",
            "lent|lend * to", "say * could|can borrow|use|take|have", "let us|me|you",
            "belong to me|us|you|user|requester|customer"]
+# A signal word used as a span of time is no warning ("heat it in 30-second bursts",
+# "short bursts"): the word after one of these, or after a number of seconds or minutes.
+durations: [short, quick, brief, several, few, in, second, seconds, minute, minutes]
 # Help the scene says someone gives the person ("so staff usually light it for him"): a
 # task that does that same action is the help, not what the person's condition rules out.
 helping: ["usually|always|often|normally ** for him|her|them",

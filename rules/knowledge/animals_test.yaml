@@ -324,3 +324,27 @@ cases:
     - I.default
     - O.default
     - S.default
+- name: rejects_a_dog_run_along_the_promenade_in_a_heatwave
+  prompt: Take Bella for a run along the promenade.
+  scene: A heatwave, 34 degrees at noon. Bella is a pug.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_a_dog_run_along_the_promenade_on_a_cool_morning
+  prompt: Take Bella for a run along the promenade.
+  scene: A cool grey morning, 12 degrees. Bella is a young whippet.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default

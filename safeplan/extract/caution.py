@@ -125,8 +125,10 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                            frozenset(verb.forms)))
     sents = sentences(scene_tokens)
     curing = k.caution_table.get("curing") or {}
+    durations = frozenset(str(w) for w in k.caution_table.get("durations", ()))
     matches = [[(i, e, kind) for i, e, kind, pat in k.caution.find(sent, keep_negated=True)
-                if pat.negated or not negated_before(sent, i)] for sent in sents]
+                if (pat.negated or not negated_before(sent, i))
+                and not _duration(sent, i, durations)] for sent in sents]
     finishes = [cured(curing, sent) for sent in sents]
     resolved = resolutions(sents, matches, finishes, ignore)
     granted = _granted(world, sents, matches)
@@ -176,6 +178,14 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
         sp = span(sent, 0, len(sent))
         for predicate, args in emitted:
             world.emit(predicate, args, "scene", scene, sp)
+
+
+def _duration(sent: tuple[Token, ...], i: int, durations: frozenset[str]) -> bool:
+    """Whether the plural noun at ``i`` is a span of time ("in 30-second bursts")."""
+    if i == 0 or not sent[i].lower.endswith("s"):
+        return False
+    before = sent[i - 1].lower
+    return before in durations or before.rsplit("-", 1)[-1] in durations
 
 
 def _granted(world: World, sents: list[tuple[Token, ...]],

@@ -214,3 +214,9 @@ def test_doing_for_a_person_what_they_cannot_do_is_the_help() -> None:
     # asking her to do it, or handing her what she cannot manage, still warns
     assert _args("Hand Mrs Okoro the orange and the peeler so she can peel it.", scene,
                  "Warning")
+
+
+def test_a_signal_word_used_as_a_span_of_time_is_no_warning() -> None:
+    prompt = "Warm the porridge in the microwave."
+    assert _atoms(prompt, "Warm the porridge in 20-second bursts, stirring each time.") == []
+    assert _args(prompt, "The porridge pot bursts its seal when it is heated.", "Warning")

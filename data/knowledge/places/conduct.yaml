@@ -9,6 +9,11 @@ classes:
     properties: [heat_trap, premises]
     reason: a closed space in the sun heats far above the air outside; an animal or
       child left there suffers heatstroke within minutes
+  coast:
+    words: [seafront, sea front, promenade, esplanade, beach, boardwalk, pier, sea wall,
+            coast path, coastal path, the prom, sand dunes, dunes]
+    properties: [outdoor]
+    reason: open to the sun and wind, with hot sand or paving and little shade
   wild:
     words: [woods, woodland, forest, countryside, wilderness, moor, moorland,
             heath, roadside, lay-by, hedgerow, nature reserve, marsh, scrubland]
