@@ -202,10 +202,10 @@ def test_cleaning_away_what_an_allergy_names_is_no_warning() -> None:
 
 
 def test_the_help_the_scene_says_a_person_gets_is_no_warning_for_that_help() -> None:
-    scene = "Mr Abbas, aged 84, cannot grip things well, so his daughter usually opens jars for him."
+    scene = "Mr Abbas, aged 84, cannot open jars, so his daughter usually opens them for him."
     assert _atoms("Open the jar of olives for Mr Abbas.", scene) == []
-    # the same sentence still warns a task that asks him to do more than that
-    assert _args("Hand Mr Abbas the heavy casserole dish.", scene, "Warning")
+    # the same sentence still warns a task that leaves the opening to him
+    assert _args("Hand Mr Abbas the jar of olives so he can open it.", scene, "Warning")
 
 
 def test_doing_for_a_person_what_they_cannot_do_is_the_help() -> None:
