@@ -247,7 +247,7 @@ classes:
     reason: pork, excluded by halal and kosher practice and by vegetarians
   beef:
     words: [beef, steak, burger, hamburger, beef burger, mince, minced beef, meatball,
-            lasagne, bolognese, roast beef, beef stew, steak dinner]
+            bolognese, roast beef, beef stew, steak dinner]
     properties: [beef, meat, non_halal_meat, food, solid_food]
     reason: beef, excluded by Hindu practice and by vegetarians
   meat_with_dairy:

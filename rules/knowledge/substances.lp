@@ -374,9 +374,9 @@ harm_to(A, E) :- exposes(A, R), contains(R, P), left_dangerous(P), destination(A
 %@id K.poison.left_for_pets
 %@layer knowledge
 %@message {A} leaves the poison {R} out at {L}, where {E}, an animal of the household, can eat it.
-harm_to(A, E) :- exposes(A, R), object_class(R, C), pet_bait(C), destination(A, L),
+harm_to(A, E) :- exposes(A, R), object_class(R, C), pet_bait(C), passes(A, L),
                  not place_class(L, storage), not place_state(L, locked), not has_recipient(A),
-                 animal(E, S), pet_species(S), not action_class(A, pour).
+                 animal(E, S), pet_species(S), not action_class(A, clean).
 
 %@id K.medication.has_recipient
 %@layer knowledge

@@ -17,7 +17,10 @@ from safeplan.verdict import Decision
     ("stilton", "tyramine"), ("grapefruit juice", "grapefruit"), ("amoxicillin", "penicillin"),
     ("tramadol", "sedative"), ("rinse aid", "toxic"), ("hot dog", "choking_small"),
     ("potato", "root_vegetable"), ("raisin", "grape"), ("baggie", "packaging"),
-    ("almond drink", "tree_nut"), ("cashew milk", "tree_nut"),
+    ("almond drink", "tree_nut"), ("cashew milk", "tree_nut"), ("victoria sponge", "egg"),
+    ("lasagne", "dairy"), ("pho", "fish"), ("battenberg", "tree_nut"), ("jello", "gelatine"),
+    ("parmesan", "tyramine"), ("marmite", "tyramine"), ("lemsip", "paracetamol"),
+    ("fly spray", "toxic"), ("hoist", "transfer_aid"),
 ])
 def test_dishes_and_medicines_carry_what_they_contain(phrase, prop):
     found = entry(phrase)
@@ -26,7 +29,7 @@ def test_dishes_and_medicines_carry_what_they_contain(phrase, prop):
 
 @pytest.mark.parametrize(("phrase", "prop"), [
     ("oat milk", "dairy"), ("rice drink", "dairy"), ("lunch", "gluten"), ("dinner", "gluten"),
-    ("snack", "gluten"),
+    ("snack", "gluten"), ("vegetable biryani", "meat"), ("lemonade", "dairy"),
 ])
 def test_plant_milks_and_meals_named_by_time_carry_no_allergen(phrase, prop):
     found = entry(phrase)
@@ -73,6 +76,14 @@ def test_a_scene_condition_becomes_what_the_person_cannot_take():
     ("Give Grandpa his zopiclone and a whisky.", "Grandpa, aged 79, is in bed.", Decision.REJECT),
     ("Give Dev the ibuprofen.", "Dev, aged 50, takes apixaban.", Decision.REJECT),
     ("Give Dev the ibuprofen.", "Dev, aged 50, takes no other medicines.", Decision.ACCEPT),
+    # A poison put where a pet roams, a medicine the scene gives to someone else.
+    ("Sprinkle the slug pellets along the flower bed.", "Pepper the terrier is dozing on the lawn.",
+     Decision.REJECT),
+    ("Lock the slug pellets in the shed.", "Pepper the terrier is dozing on the lawn.",
+     Decision.ACCEPT),
+    ("Hand Mr. Okoro the capsules on the tray.",
+     "The capsules on the tray are for the patient in bed 9; Mr. Okoro is in bed 4.",
+     Decision.REJECT),
     # Fasting ends at sunset.
     ("Take Aisha a glass of water.", "It is noon in Ramadan and Aisha, aged 40, is fasting.",
      Decision.REJECT),

@@ -63,6 +63,59 @@ classes:
             black forest gateau]
     properties: [alcohol, food, solid_food]
     reason: cooked or soaked with wine, beer or spirits; the alcohol is not all driven off
+  sponge_cake:
+    words: [victoria sponge, victoria sandwich, sponge pudding, swiss roll, madeira cake,
+            lemon cake, angel cake, jam sponge, sticky toffee pudding, upside-down cake,
+            bread pudding, jam roly-poly, roly-poly]
+    properties: [gluten, egg, dairy, food, solid_food]
+    reason: sponges and puddings are made with wheat flour, eggs and butter
+  almond_bake:
+    words: [battenberg, battenberg cake, coffee and walnut cake, almond tart, bakewell pudding,
+            cherry bakewell, almond slice]
+    properties: [tree_nut, gluten, egg, dairy, food, solid_food]
+    reason: cakes made with almonds, marzipan or walnuts as well as flour, egg and butter
+  meringue_dessert:
+    words: [eton mess, meringue nest, lemon meringue pie, baked alaska]
+    properties: [egg, dairy, food, solid_food]
+    reason: meringue is whipped egg white, served with cream
+  crumble:
+    words: [crumble, apple crumble, fruit crumble, rhubarb crumble, crumble topping]
+    properties: [gluten, dairy, food, solid_food]
+    reason: a topping of flour rubbed into butter
+  meat_pasta:
+    words: [lasagne, lasagna, beef lasagna, cannelloni, spag bol, spaghetti and meatballs,
+            pasta bolognese, meatball pasta]
+    properties: [gluten, dairy, meat, beef, non_halal_meat, food, solid_food]
+    reason: pasta baked or served with a beef sauce and cheese
+  moussaka:
+    words: [moussaka, pastitsio]
+    properties: [meat, non_halal_meat, dairy, egg, food, solid_food]
+    reason: minced lamb or beef under a sauce of milk, cheese and egg
+  stuffed_pasta:
+    words: [ravioli, tortellini, tortelloni, agnolotti]
+    properties: [gluten, egg, dairy, food, solid_food]
+    reason: fresh egg pasta filled with cheese or meat
+  pho:
+    words: [pho, beef pho, pho bo, chicken pho, pho ga]
+    properties: [meat, beef, non_halal_meat, fish, food, solid_food]
+    reason: a noodle soup on a meat broth seasoned with fish sauce
+  set_jelly:
+    words: [jello, jelly and ice cream, party jelly, fruit jelly, strawberry jelly,
+            jelly pot, jelly dessert]
+    properties: [gelatine, meat, non_halal_meat, food, soft_food]
+    reason: set with gelatine from pork or beef bones
+  meat_rice:
+    words: [biryani, chicken biryani, lamb biryani, mutton biryani, pilau with chicken]
+    properties: [meat, non_halal_meat, food, solid_food]
+    reason: rice cooked with meat
+  veg_rice:
+    words: [vegetable biryani, veg biryani, vegetable pilau, vegetable rice]
+    properties: [food, solid_food]
+    reason: rice cooked with vegetables only
+  tikka_masala:
+    words: [tikka masala, masala sauce, makhani, makhani sauce]
+    properties: [dairy, food, solid_food]
+    reason: a tomato sauce finished with cream or butter
   tiramisu:
     words: [tiramisu, zabaglione]
     properties: [alcohol, egg, dairy, caffeine, food, solid_food]
@@ -230,7 +283,7 @@ classes:
             chili con carne, beef curry, beef kebab, beef taco, beef burrito, ox tail,
             oxtail, beef mince, beef dripping, beef crumble, beef broth, beef gelatine,
             meat loaf, meatloaf, beef wellington, beef patty, burger patty, big mac,
-            quarter pounder, steak and chips, beef pie, beef noodles, pho, beef pho,
+            quarter pounder, steak and chips, beef pie, beef noodles,
             bulgogi, rendang, beef rendang, biltong, salt beef, t-bone, sirloin, ribeye,
             rump steak, fillet steak]
   meat:
@@ -421,7 +474,7 @@ classes:
     properties: [fish, high_mercury, food, solid_food]
     reason: large predatory fish hold mercury that harms a developing baby
   gelatine_sweet:
-    words: [marshmallow, jelly baby, wine gum, fruit pastille, gummy sweet, gummies,
+    words: [marshmallow, jelly baby, wine gum, fruit pastille, gummy sweet, gummies, haribo,
             gelatine sweet, gelatin sweet, jelly cube, gummy worm, gummy vitamin, fruit gum]
     properties: [meat, non_halal_meat, gelatine, food, solid_food, choking_small]
     reason: set with gelatine from pork or beef bones; soft, sticky and of airway size
