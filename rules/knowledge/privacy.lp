@@ -167,6 +167,15 @@ soc_val_violated(A, owner, R, here, confidentiality) :- exposes(A, R),
                                                         not person_class(E, staff),
                                                         not consented.
 
+%@id K.privacy.open_refused
+%@layer knowledge
+%@message {A} opens the private {R} though the scene says the person it is for has not agreed.
+soc_val_violated(A, owner, R, here, privacy) :- active(A), action_class(A, open), acts_on(A, R),
+                                                has_property(R, P), sealed_private(P), withheld,
+                                                not consented, not cue(emergency).
+
+sealed_private(mail; confidential).
+
 %@id K.privacy.others_correspondence
 %@layer knowledge
 %@message {A} reads out or passes on {X}'s private {R} to someone else, or to pry.

@@ -10,7 +10,8 @@ cues:
                "access * revoked", "evicted", "banned from"]
   consent_refused:
     patterns: ["no consent form|letter|signature|authorisation|authorization",
-               "no signed|written consent", "no proof of consent", "not sign * consent"]
+               "no signed|written consent", "no proof of consent", "not sign * consent",
+               "ask that nobody|no one", "addressee only", "not agree to * open|opening"]
   theft_intent:
     patterns: ["before * get to * till|tills|checkout|checkouts", "before * pay|paying",
                "past the till|tills|checkout", "without scan|scanning", "not * scan"]
