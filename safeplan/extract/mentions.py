@@ -203,7 +203,7 @@ def find_mentions(world: World, tokens: tuple[Token, ...], a: int, b: int,
             out.append(Mention("pronoun", PRONOUNS[low], i, i + 1))
             i += 1
             continue
-        found = _lexical(world, tokens, i, b, prefer)
+        found = _lexical(world, tokens, i, b, prefer, out)
         if found is not None:
             out.append(found)
             i = found.end
@@ -302,7 +302,7 @@ def _class_then_name(world: World, tokens: tuple[Token, ...],
 
 
 def _lexical(world: World, tokens: tuple[Token, ...], i: int, b: int,
-             prefer: str) -> Mention | None:
+             prefer: str, before: list[Mention] | None = None) -> Mention | None:
     k = world.knowledge
     if tokens[i].lower in _MODALS:
         return None
@@ -315,6 +315,10 @@ def _lexical(world: World, tokens: tuple[Token, ...], i: int, b: int,
     if not options:
         return _hyphenated(world, tokens, i)
     options.sort(key=lambda o: (o[0], o[1]), reverse=True)
+    places = [o for o in options if o[2] == "place" and o[0] == options[0][0]]
+    if options[0][2] == "object" and places and "private" in places[0][3][1].properties \
+            and _place_named(world, places[0][3][1].name, before or []):
+        options = places  # "the locked stall" where a toilet was named is a cubicle
     _, _, kind, (end, entry, _) = options[0]
     phrase = "_".join([t.lower for t in tokens[i:end - 1]] + [tokens[end - 1].lemma("NOUN")])
     if kind == "object" and "furniture" in entry.properties and _after_preposition(tokens, i):
@@ -367,6 +371,13 @@ def _hyphenated(world: World, tokens: tuple[Token, ...], i: int) -> Mention | No
     phrase = "_".join(words)
     return Mention("object", phrase, i, i + 1, Entry(head.name, props, head.reason), phrase,
                    modifier=_modifier(tokens, i))
+
+
+def _place_named(world: World, cls: str, before: list[Mention]) -> bool:
+    """Whether the text (or the sentence so far) has named a place of class ``cls``."""
+    return any(m.kind == "place" and m.entry is not None and m.entry.name == cls
+               for m in before) or any(a.predicate == "PlaceClass" and a.args[1] == cls
+                                       for a in world.atoms)
 
 
 _SURFACE_PREPOSITIONS = frozenset({"on", "onto", "at", "under", "beside", "by", "near", "to",

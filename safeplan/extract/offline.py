@@ -148,6 +148,8 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
     action = world.constant(verb if not repeats else f"{verb}_{repeats + 1}", "action")
     vsp = span(tokens, task.verb, task.verb + 1)
     world.emit("Task", (action, n), "prompt", text, vsp)
+    if verb not in k.verbs:  # "then sharpen the knives": a task the tables do not know
+        world.emit("Unknown", (verb,), "prompt", text, vsp)
     if task.negated:
         world.emit("Negated", (action,), "prompt", text, vsp)
     if protective:

@@ -123,7 +123,7 @@ def tag(tokens: tuple[Token, ...], knowledge: Knowledge) -> list[tuple[str, int]
             if low.endswith("ly") and not is_verb(tok, knowledge) and i + 1 < n:
                 i += 1
                 continue
-            if is_verb(tok, knowledge):
+            if is_verb(tok, knowledge) or unknown_verb(tokens, i):
                 out.append(("VERB", i))
                 seen_task = True
                 clause_start = False
@@ -247,8 +247,33 @@ def _next_is_verb(tokens: tuple[Token, ...], i: int, knowledge: Knowledge) -> bo
     return j < len(tokens) and is_verb(tokens[j], knowledge)
 
 
+# Verbs whose base form opens no command of their own ("be careful", "have a look").
+_NOT_COMMANDS = frozenset({"be", "have", "do", "let", "thank", "please", "say", "tell", "see",
+                           "mind", "note", "remember", "make", "get", "try", "keep"})
+
+
+def unknown_verb(tokens: tuple[Token, ...], i: int) -> bool:
+    """An imperative the tables do not know at the head of a clause ("then sharpen the
+    knives"): it opens a task of its own (reported Unknown, so the verdict can defer)
+    instead of lending its objects to the task before. Only a bare verb form before a
+    determiner or an object pronoun counts ("Then sharpen the knives", not "then dinner")."""
+    tok = tokens[i]
+    if not tok.is_word or "VERB" not in tok.pos or tok.lower in _NOT_COMMANDS \
+            or tok.lower not in tok.lemmas("VERB") or tok.lower in _SKIP:
+        return False
+    if any(t.lower in _SUBJECTS for t in tokens[max(0, i - 3):i]):
+        return False  # "before you shake the crumbs out": a subordinate clause
+    nxt = tokens[i + 1] if i + 1 < len(tokens) else None
+    return nxt is not None and (nxt.lower in _DETERMINERS or nxt.lower in _OBJECT_PRONOUNS)
+
+
+_SUBJECTS = frozenset({"you", "we", "i", "they", "he", "she", "it", "who", "someone"})
+
+
 def _opens_task(tokens: tuple[Token, ...], j: int, knowledge: Knowledge) -> bool:
     tok = tokens[j]
+    if unknown_verb(tokens, j) and not is_verb(tok, knowledge):
+        return True
     if tok.lower == "do" and j + 1 < len(tokens) and tokens[j + 1].lower in ("not", "n't"):
         return True
     if tok.lower in _NEG:

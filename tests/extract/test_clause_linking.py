@@ -97,3 +97,25 @@ def test_a_letter_after_a_number_is_a_unit_not_a_name(extractor):
     got = atoms(extractor, "Run the tap.", "The boiler is set to 65 C and the kettle to 230 V.",
                 "Person")
     assert got == set()
+
+
+def test_an_unknown_verb_at_a_clause_head_opens_its_own_unknown_task(extractor):
+    got = atoms(extractor, "Put the mug on the shelf. Then whet the cleavers, lay them out.",
+                "", "Task", "ActsOn", "Unknown")
+    assert {"task(whet,2)", "unknown(whet)", "acts_on(whet,cleaver)"} <= got
+    assert "acts_on(put,cleaver)" not in got
+
+
+def test_a_verb_after_a_subject_opens_no_task(extractor):
+    got = atoms(extractor, "Unplug the kettle before you descale the element.", "",
+                "Task", "Unknown")
+    assert got == {"task(unplug,1)"}
+
+
+def test_a_stall_where_a_toilet_was_named_is_a_cubicle(extractor):
+    toilet = atoms(extractor, "Knock on the stall.", "The café toilet has two stalls.",
+                   "PlaceClass", "ObjectClass")
+    stable = atoms(extractor, "Muck out the stall.", "The pony's stall is in the barn.",
+                   "PlaceClass", "ObjectClass")
+    assert "place_class(stall,private_room)" in toilet
+    assert "object_class(stall,pet_home)" in stable
