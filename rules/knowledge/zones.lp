@@ -92,6 +92,12 @@ org_policy_forbids(A, L) :- active(A), action_class(A, put), passes(A, L), norm(
 %@message The robot does not meet the condition to enter {L}.
 org_policy_forbids(A, L) :- enters(A, L), cue(robot_unfit), not cue(robot_cleared).
 
+%@id K.zone.opens_for
+%@layer knowledge
+%@message {A} opens the door {L} for {E}: it lets them in.
+admits(A, E) :- active(A), action_class(A, open), acts_on_person(A, E), person(E),
+                destination(A, L), place_class(L, threshold).
+
 %@id K.role.alone
 %@layer knowledge
 %@message The scene's rules require more than the robot alone for {C}.
