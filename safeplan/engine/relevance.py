@@ -8,7 +8,8 @@ selection is a worklist fixpoint over these patterns, cached by the facts' patte
 reduced to the constants some rule asks for. Aggregates, conditional literals and
 negative literals demand nothing, so a rule using them is kept whenever its plain
 positive literals can hold: the cut only ever keeps too much. What it keeps is then cut
-again by the values its literals can join on (:mod:`.values`), for each check's facts.
+again by the values its literals can join on (:mod:`.values`), for each check's facts,
+and a rule file's facts go when no statement kept reads them and no ``#show`` shows them.
 """
 
 from __future__ import annotations
@@ -73,6 +74,47 @@ def _needs(body: list[cast.AST]) -> list[tuple[Signature, Pattern]]:
     return out
 
 
+def _reads(stm: cast.AST) -> frozenset[Signature]:
+    """The predicates a statement reads: every atom in it but a plain head's (a classically
+    negated atom reads its positive twin too: clingo keeps the two apart by a constraint)."""
+    found: set[Signature] = set()
+
+    class Collect(cast.Transformer):
+        def visit_SymbolicAtom(self, atom: cast.AST) -> cast.AST:  # noqa: N802 - clingo's API
+            sym = atom.symbol
+            if (sym.ast_type is cast.ASTType.UnaryOperation
+                    and sym.operator_type == cast.UnaryOperator.Minus):
+                sym = sym.argument
+            found.update(sig for sig, _ in _atom(sym))
+            return atom
+
+    collect = Collect()
+    if stm.ast_type is not cast.ASTType.Rule:
+        collect(stm)
+        return frozenset(found)
+    for lit in stm.body:
+        collect(lit)
+    if stm.head.ast_type is not cast.ASTType.Literal:
+        collect(stm.head)
+    return frozenset(found)
+
+
+def _fact_signatures(stm: cast.AST) -> frozenset[Signature] | None:
+    """The predicates of a fact statement (``p(a; b).``), or None for any other statement."""
+    if stm.ast_type is not cast.ASTType.Rule or stm.body:
+        return None
+    head = stm.head
+    if (head.ast_type is not cast.ASTType.Literal or head.sign != cast.Sign.NoSign
+            or head.atom.ast_type is not cast.ASTType.SymbolicAtom):
+        return None
+    sym = head.atom.symbol
+    terms = sym.arguments if sym.ast_type is cast.ASTType.Pool else [sym]
+    if not all(t.ast_type is cast.ASTType.Function and t.name and not t.external
+               for t in terms):
+        return None
+    return frozenset((t.name, len(t.arguments)) for t in terms)
+
+
 def _guard(stm: cast.AST) -> _Guarded:
     if stm.ast_type is not cast.ASTType.Rule:
         return _Guarded(stm, (), ())
@@ -134,6 +176,13 @@ class Relevance:
             self._waiting_for.append(len(mine))
         self._asked = asked
         self._values = ValueCut(self._statements)
+        self._reads = tuple(_reads(s) for s in self._statements)
+        self._fact_sigs = tuple(_fact_signatures(s) for s in self._statements)
+        shows = [s for s in self._statements
+                 if s.ast_type in (cast.ASTType.ShowSignature, cast.ASTType.ShowTerm)]
+        # Without a #show every atom is shown, and no fact can go.
+        self._shown = frozenset((s.name, s.arity) for s in shows
+                                if s.ast_type is cast.ASTType.ShowSignature) if shows else None
         self._cache: dict[frozenset, tuple[tuple[int, ...], frozenset[int]]] = {}
         self._lock = threading.Lock()
 
@@ -165,9 +214,19 @@ class Relevance:
                 self._cache[key] = hit
         chosen, groups = hit
         alive = self._values.alive(groups, facts)
-        group, statements = self._values.group, self._statements
-        return tuple(statements[i] for i in chosen
-                     if (g := group[i]) is None or g in alive)
+        group = self._values.group
+        kept = [i for i in chosen if (g := group[i]) is None or g in alive]
+        if self._shown is not None:
+            # A rule file's fact that no kept statement reads, of a predicate not shown,
+            # changes nothing but its own atom, which no one sees.
+            reads = set(self._shown)
+            for i in kept:
+                reads |= self._reads[i]
+            fact_sigs = self._fact_sigs
+            kept = [i for i in kept if (sigs := fact_sigs[i]) is None
+                    or not sigs.isdisjoint(reads)]
+        statements = self._statements
+        return tuple(statements[i] for i in kept)
 
     def _fixpoint(self, key: frozenset[tuple[Signature, Pattern]]) -> tuple[cast.AST, ...]:
         """The statements the pattern cut alone keeps (the value cut refines them)."""

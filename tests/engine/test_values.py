@@ -92,3 +92,26 @@ def test_constants_numbers_and_strings_are_matched_by_value():
     assert not any(s.startswith("off(") for s in kept)
     kept = _kept(("object", ("k1", "knife")), ("level", ("k1", 3)))
     assert any(s.startswith("off(") for s in kept)
+
+
+SHOWN = _statements(PROGRAM + "-sharp(X) :- object(X, spoon). unread(a; b). shown(c).\n"
+                              "#show hurt/1. #show safe/1. #show shown/1. #show X : pick(X).\n")
+SHOWN_RELEVANCE = Relevance(SHOWN)
+
+
+@settings(max_examples=80, deadline=None)
+@given(_facts)
+def test_with_a_show_the_unread_facts_go_and_the_shown_model_stays(raw):
+    facts = Facts.of(Atom(p, args) for p, args in raw)
+    cut = SHOWN_RELEVANCE.select(facts)
+    assert models(cut, facts) == models(SHOWN, facts)
+    kept = {str(s) for s in cut}
+    assert "unread(a;b)." not in kept and "shown(c)." in kept
+
+
+def test_a_fact_some_kept_rule_reads_stays_even_under_a_show():
+    facts = Facts.of([Atom("object", ("k1", "knife"))])
+    kept = {str(s) for s in SHOWN_RELEVANCE.select(facts)}
+    assert "kind(knife;cleaver)." in kept
+    facts = Facts.of([Atom("person", ("ann",))])
+    assert "kind(knife;cleaver)." not in {str(s) for s in SHOWN_RELEVANCE.select(facts)}
