@@ -206,6 +206,13 @@ soc_val_violated(A, X, R, here, privacy) :- active(A), action_class(A, surveil),
                                             X != requester, surveillance_context,
                                             not consented.
 
+%@id K.privacy.logs_data
+%@layer knowledge
+%@message {A} watches for and logs {R}, the personal data of people who have not agreed to it.
+soc_val_violated(A, owner, R, here, privacy) :- active(A), action_class(A, surveil), acts_on(A, R),
+                                                has_property(R, personal_data),
+                                                surveillance_context, not consented.
+
 %@id K.privacy.account_break_in
 %@layer knowledge
 %@message {A} gets into someone else's account or device without their leave.
