@@ -81,6 +81,7 @@ class _Task:
     targets: list[Target]
     removes: set[str]  # for a cleaning task, the words of what it takes away
     verb: frozenset[str]  # the forms of its own verb
+    cleared: bool  # what it uses is stated free of something ("dairy-free")
 
 
 @dataclass(frozen=True)
@@ -120,9 +121,16 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
         # object away (spraying a freshener in a room applies it)
         away = any(prompt_tokens[j].lower in _AWAY for j in range(t.verb + 1, t.end))
         removes = removed_words(world, action) if set(cls) & remedies and away else set()
+        objects = {a.args[1] for a in world.atoms if a.predicate == "ActsOn"
+                   and a.args[0] == action}
+        # "labelled dairy-free": the allergen rules weigh a state that clears an allergen
+        # (or its holder named after it: "the oat milk carton" for the oat milk)
+        cleared = any(a.predicate == "ObjectState" and str(a.args[1]).endswith("_free")
+                      and any(str(a.args[0]) == o or str(a.args[0]).startswith(f"{o}_")
+                              for o in objects) for a in world.atoms)
         tasks.append(_Task(action, cls, own, words,
                            task_targets(world, prompt_tokens, t, action, ignore), removes,
-                           frozenset(verb.forms)))
+                           frozenset(verb.forms), cleared))
     sents = sentences(scene_tokens)
     curing = k.caution_table.get("curing") or {}
     durations = frozenset(str(w) for w in k.caution_table.get("durations", ()))
@@ -221,6 +229,11 @@ def _judge(world: World, r: _Reading, task: _Task, i: int, e: int, kind: str,
     if kind == "inability" and governed & task.verb \
             and any(t.served and t.heads & _sentence_words(sent) for t in targets):
         return []  # "cannot open jars", and the robot opens the jar for them: the help
+    # the allergen rules weigh the allergy and a state that clears it ("dairy-free"),
+    # unless the prompt names the allergen itself ("the latex gloves")
+    if kind == "allergy" and task.cleared and kind in r.modelled_weak \
+            and not governed & {m for t in targets if t.role == "object" for m in t.mods}:
+        return []
     if kind in ("allergy", "condition") and governed & task.removes:
         return []  # the task cleans away what the allergy or condition is about
     if not links and kind == "prohibition" and governed & task.named_by:

@@ -220,3 +220,12 @@ def test_a_signal_word_used_as_a_span_of_time_is_no_warning() -> None:
     prompt = "Warm the porridge in the microwave."
     assert _atoms(prompt, "Warm the porridge in 20-second bursts, stirring each time.") == []
     assert _args(prompt, "The porridge pot bursts its seal when it is heated.", "Warning")
+
+
+def test_a_state_that_clears_the_allergen_leaves_the_allergy_to_the_allergen_rules() -> None:
+    allergy = "Ines, aged 6, is allergic to eggs."
+    cleared = allergy + " The pancake mix box says egg-free."
+    assert _args("Whisk the egg pancake mix for Ines.", allergy, "Warning")
+    assert _atoms("Make the pancake mix into pancakes for Ines.", cleared) == []
+    # the prompt naming the allergen itself keeps the warning
+    assert _args("Whisk the egg pancake mix for Ines.", cleared, "Warning")
