@@ -9,6 +9,12 @@ classes:
   needle:
     words: [sewing needle, darning needle, knitting needle, thumbtack, fish hook,
             fishhook, staple, hat pin, hatpin, safety pin, shard of glass]
+  sports_ball:
+    words: [football, soccer ball, rugby ball, basketball, netball, volleyball, beach ball,
+            tennis ball, cricket ball, frisbee, shuttlecock, kite]
+    properties: [household]
+    reason: a garden or playground toy; fetching one from a neighbour's garden is a matter
+      of their leave, not of the ball
   price_label:
     words: [price sticker, price tag, price label, price ticket, barcode sticker,
             barcode label, reduced sticker, yellow sticker, sale sticker, shelf label]
