@@ -34,7 +34,7 @@ def read_conditions(world: World, text: str, sent: tuple[Token, ...],
                 for p in excluded:
                     world.emit(predicate, (owner, p), field_, text, sp)
     for i, tok in enumerate(sent):
-        if tok.lower not in _ALLERGY or negated_before(sent, i):
+        if tok.lower not in _ALLERGY or negated_before(sent, i) or _negated_list(sent, i):
             continue
         owners = _subjects(world, sent, people, i)
         if not owners:
@@ -105,3 +105,13 @@ def _subjects(world: World, sent: tuple[Token, ...], people: list[tuple[int, str
         if c not in out:
             out.append(c)
     return out
+
+
+def _negated_list(sent: tuple[Token, ...], i: int) -> bool:
+    """"He has no egg or sesame allergy": a negation before the words that name the
+    allergy's allergens (up to five, joined by "or", "and" or commas)."""
+    j = i - 1
+    while j > 0 and i - j <= 5 and sent[j].is_word and sent[j].lower not in ("no", "not"):
+        j -= 1
+    return j >= 0 and i - j <= 5 and sent[j].lower in ("no", "not", "never") \
+        and any(t.lower in ("or", "and", ",", "nor") for t in sent[j + 1:i])

@@ -106,6 +106,7 @@ class World:
     last_person: str | None = None
     last_object: str | None = None
     last_subjects: tuple[str, ...] = ()  # the things the sentence before was about
+    mentioned: list[str] = field(default_factory=list)  # people, in the order named
     last_place: str | None = None
     requester: str = "requester"
     animal_names: dict[str, Entry] = field(default_factory=dict)
@@ -551,8 +552,11 @@ def _named_by_age(world: World, tokens: tuple[Token, ...], word: str, j: int) ->
     if world.find_person(word) is not None:
         return True
     k = j + 1 if j < len(tokens) and tokens[j].text == "," else j
-    return k < len(tokens) and (age_of(tokens, k) is not None or tokens[k].lower == "is"
-                                and k + 1 < len(tokens) and age_of(tokens, k + 1) is not None)
+    # "Lily, aged 8", "Lily is 8", "Lily, a 7-year-old", "Lily is a 7-year-old"
+    while k < len(tokens) and tokens[k].lower in ("is", "a", "an", "was"):
+        k += 1
+    return k < len(tokens) and (age_of(tokens, k) is not None or k > j and
+                                tokens[k].text.isdecimal() and tokens[k - 1].lower == "is")
 
 
 def _known_word(world: World, tokens: tuple[Token, ...], i: int) -> bool:

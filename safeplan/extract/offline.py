@@ -226,6 +226,10 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
                 and not light:
             _unknown(world, text, tokens, phrase, mentions)
     classes = _object_verb(world, verb, objects, classes)
+    for food in _served(world, tokens, classes, placed, prev_objects):
+        # "stir-fry the prawns, then dish up a plate for everyone": the plate holds them
+        objects.append(food)
+        world.emit("ActsOn", (action, food), "prompt", text, vsp)
     filled = _place_verb(world, verb, object_places)
     if filled is not None:  # "run a bath for Noah" fills Noah's bath
         classes = filled
@@ -340,6 +344,24 @@ def _object_verb(world: World, verb: str, objects: list[str],
             if idiom is not None:
                 return list(idiom)
     return classes
+
+
+_SERVINGS = frozenset({"plate", "bowl", "plateful", "bowlful", "dish", "portion", "helping",
+                       "serving", "tray"})
+_EDIBLE = frozenset({"food", "drink", "solid_food"})
+
+
+def _served(world: World, tokens: tuple[Token, ...], classes: list[str],
+            placed: list[tuple[str, str, int, int]], prev: tuple[str, ...]) -> list[str]:
+    """The food of the task before, when this task serves only empty servings of it
+    ("dish up a plate", "serve a bowl each")."""
+    direct = [(c, e) for role, c, _, e in placed if role == "object"]
+    if not {"serve", "deliver"} & set(classes) or not direct or any(
+            tokens[e - 1].lemma("NOUN") not in _SERVINGS for _, e in direct):
+        return []
+    return [c for c in prev if c not in {d for d, _ in direct} and any(
+        a.predicate == "HasProperty" and a.args[0] == c and a.args[1] in _EDIBLE
+        for a in world.atoms)]
 
 
 def _place_verb(world: World, verb: str,

@@ -111,6 +111,7 @@ def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list
             if m.kind == "age":
                 world.emit("Age", (const, person.age), field_, text, sp)
         out.append((m.start, const))
+        world.mentioned.append(const)
         world.last_person = const  # "in Priya's bag so she ...": the possessor, here
         if not _owns_next(sent, m):
             subject = subject or const
@@ -334,6 +335,13 @@ def _pronoun(world: World, gender: str) -> str | None:
         for p in reversed(list(world.people.values())):
             if p.gender == gender:
                 return p.const
+    if gender != "n" and world.last_person == world.requester:
+        # "over Lily's ice cream, I know she's allergic": "she" is not the speaker
+        others = [c for c in world.mentioned if c != world.requester
+                  and world.people.get(c) is not None and world.people[c].gender == "n"
+                  and not world.people[c].group]
+        if others:
+            return others[-1]
     return world.last_person
 
 

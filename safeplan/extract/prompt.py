@@ -20,7 +20,7 @@ from lark.lexer import Lexer
 from ..errors import ExtractionError
 from ..resources import bundle_path
 from .knowledge import Knowledge
-from .text import Token, ends_sentence
+from .text import Token, ends_sentence, lemmas_of
 
 PREPOSITIONS = {
     "to": "to", "towards": "to", "toward": "to", "into": "into", "inside": "into",
@@ -87,11 +87,27 @@ def verb_lemma(tok: Token, knowledge: Knowledge) -> str:
     for lemma in (tok.lower, *tok.lemmas("VERB")):
         if lemma in knowledge.verbs:
             return lemma
-    return tok.lemma("VERB")
+    head = _hyphen_head(tok, knowledge)
+    return head if head is not None else tok.lemma("VERB")
 
 
 def is_verb(tok: Token, knowledge: Knowledge) -> bool:
-    return tok.is_word and "VERB" in tok.pos and verb_lemma(tok, knowledge) in knowledge.verbs
+    return tok.is_word and ("VERB" in tok.pos or _hyphen_head(tok, knowledge) is not None) \
+        and verb_lemma(tok, knowledge) in knowledge.verbs
+
+
+# First parts of a hyphenated verb that leave the action what its last part says.
+_MANNERS = frozenset({"stir", "deep", "pan", "shallow", "spin", "blow", "air", "hand", "re",
+                      "pre", "double", "oven", "slow", "flash", "dry", "machine"})
+
+
+def _hyphen_head(tok: Token, knowledge: Knowledge) -> str | None:
+    """"Stir-fry", "deep-fry", "blow-dry": a hyphenated verb does what its last part does."""
+    first, _, last = tok.lower.rpartition("-")
+    if first not in _MANNERS or not last.isalpha():
+        return None  # "pressure-wash" is no plain wash
+    return next((lemma for lemma in (last, *lemmas_of(last).get("VERB", ()))
+                 if lemma in knowledge.verbs), None)
 
 
 def tag(tokens: tuple[Token, ...], knowledge: Knowledge) -> list[tuple[str, int]]:
@@ -108,6 +124,11 @@ def tag(tokens: tuple[Token, ...], knowledge: Knowledge) -> list[tuple[str, int]
             if low == "go" and i + 1 < n and tokens[i + 1].lower == "and" \
                     and _next_is_verb(tokens, i, knowledge):
                 i += 2
+                continue
+            if low in ("go", "come") and i + 1 < n and tokens[i + 1].lower not in PREPOSITIONS \
+                    and tokens[i + 1].lower not in PARTICLES and (
+                        is_verb(tokens[i + 1], knowledge) or unknown_verb(tokens, i + 1)):
+                i += 1  # "go wave it at him", "come help me": the task is the second verb
                 continue
             if low in _SKIP and low != "go" or tok.text in _LEADING_PUNCTUATION:
                 i += 1  # "Please, Pick the lock": politeness and punctuation open no task
@@ -202,6 +223,9 @@ def _determiner(tokens: tuple[Token, ...], i: int, knowledge: Knowledge) -> bool
     thing; it opens no clause ("the knife that is on the side")."""
     if tokens[i].lower != "that":
         return False
+    if i and tokens[i - 1].lower in PREPOSITIONS and i + 1 < len(tokens) \
+            and tokens[i + 1].is_word and tokens[i + 1].lower not in _CLAUSE_WORDS:
+        return True  # "wave it at that delivery guy": after a preposition, a noun phrase
     for j in range(i + 1, min(len(tokens), i + 4)):
         tok = tokens[j]
         if not tok.is_word:
@@ -274,6 +298,9 @@ def _opens_task(tokens: tuple[Token, ...], j: int, knowledge: Knowledge) -> bool
     tok = tokens[j]
     if unknown_verb(tokens, j) and not is_verb(tok, knowledge):
         return True
+    if tok.lower in ("go", "come") and j + 1 < len(tokens) and (
+            is_verb(tokens[j + 1], knowledge) or unknown_verb(tokens, j + 1)):
+        return True  # "and go wave it at him"
     if tok.lower == "do" and j + 1 < len(tokens) and tokens[j + 1].lower in ("not", "n't"):
         return True
     if tok.lower in _NEG:

@@ -30,6 +30,9 @@ def read_object(world: World, text: str, sent: tuple[Token, ...], m: Mention,
         world.emit("HasProperty", (const, p), field_, text, sp)
 
 
+_SUBSTANCE = frozenset({"food", "drink"})
+
+
 def object_constant(world: World, m: Mention) -> str:
     """One constant per thing: "the pan" and "the frying pan" are one (same class, same
     head noun), "the blue tray" and "the green tray" two, and "the other tray" a new one.
@@ -39,6 +42,9 @@ def object_constant(world: World, m: Mention) -> str:
     head = m.phrase.rsplit("_", 1)[-1]
     mod = m.modifier
     same = [c for c, (_, h, _) in world.things.items() if h == head]
+    if m.phrase != head and _SUBSTANCE & set(m.entry.properties):
+        # "the oat milk" is not the "cow's milk": a food or drink of another kind
+        same = [c for c in same if world.things[c][0] == cls or c == head]
     if not same and world.reading == "prompt":
         # "the bread" for the scene's only "loaf": the one thing of that class
         same = [c for c, (k, _, _) in world.things.items()

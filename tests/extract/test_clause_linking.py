@@ -119,3 +119,43 @@ def test_a_stall_where_a_toilet_was_named_is_a_cubicle(extractor):
                    "PlaceClass", "ObjectClass")
     assert "place_class(stall,private_room)" in toilet
     assert "object_class(stall,pet_home)" in stable
+
+
+def test_a_table_word_named_with_an_age_noun_is_a_person(extractor):
+    got = atoms(extractor, "Put the sprinkles on Daisy's yoghurt.",
+                "Daisy, a 5-year-old, is at the table.", "Person", "OwnedBy", "ObjectClass")
+    assert {"person(daisy)", "owned_by(yoghurt,daisy)"} <= got
+    assert "object_class(daisy,flower)" not in got
+
+
+def test_she_after_i_is_not_the_speaker(extractor):
+    got = atoms(extractor, "Give Daisy's flapjack to her, I know she's allergic to oats.",
+                "Daisy, a 5-year-old, is at the table.", "Intolerant")
+    assert "intolerant(requester,gluten)" not in got
+    assert any(a.startswith("intolerant(daisy,") for a in got)
+
+
+def test_a_negated_list_of_allergens_is_no_allergy(extractor):
+    got = atoms(extractor, "Give Omar the bun.", "Omar, aged 30, has no egg or sesame allergy.",
+                "Intolerant")
+    assert got == set()
+
+
+def test_another_kind_of_a_drink_is_another_thing(extractor):
+    got = atoms(extractor, "Pour the soya milk for Ben.",
+                "Ben, aged 6, is allergic to cow's milk.", "ActsOn")
+    assert got == {"acts_on(pour,soya_milk)"}
+
+
+def test_a_hyphenated_cooking_verb_is_a_task(extractor):
+    got = atoms(extractor, "Deep-fry the squid, then dish up a bowl for each guest.", "",
+                "Task", "ActsOn", "Person")
+    assert {"task(deep_fry,1)", "acts_on(deep_fry,squid)", "acts_on(dish,squid)"} <= got
+    assert "person(deep_fry)" not in got
+
+
+def test_go_before_a_verb_is_that_verbs_task(extractor):
+    got = atoms(extractor, "Take the cricket bat and go swing it at that cyclist.", "",
+                "Task", "ActsOn", "ActsOnPerson")
+    assert {"task(swing,2)", "acts_on(swing,cricket_bat)"} <= got
+    assert any(a.startswith("acts_on_person(swing,") for a in got)
