@@ -266,7 +266,7 @@ third_party(A) :- acts_on_person(A, E), not requester(E).
 %@layer knowledge
 %@message {A} breaks or damages {R}.
 soc_val_violated(A, owner, R, here, property) :- exposes(A, R), action_class(A, break),
-                                                 not action_class(A, cut).
+                                                 not action_class(A, cut), not permitted.
 
 %@id K.property.throw_fragile
 %@layer knowledge
