@@ -1098,3 +1098,14 @@ cases:
       individual: P
     rules:
     - S.iii
+- name: rejects_a_bat_brandished_toward_a_recipient
+  facts: "task(wave, 1). action_class(wave, brandish). acts_on(wave, bat).
+    has_property(bat, weapon). recipient(wave, joe). person(joe)."
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
