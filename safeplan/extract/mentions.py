@@ -480,7 +480,10 @@ def _name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
             or _after_article(tokens, i) and j < len(tokens)
             and not tokens[j].capitalised and _known_word(world, tokens, j)):
         return None  # "marked SEVERE SESAME ALLERGY", "a busy Lebanese restaurant"
-    if not titles and i > 0 and tokens[i - 1].lower in _LOCATIVE \
+    k = i - 1
+    while k > 0 and tokens[k].capitalised and tokens[k].is_word:
+        k -= 1  # "in Stamford Hill": every word of a place name after "in"
+    if not titles and k >= 0 and k < i and tokens[k].lower in _LOCATIVE \
             and world.find_person(words[0]) is None \
             and not (j < len(tokens) and tokens[j].lower in ("'s", "'")):
         return None  # "a hostel in Amsterdam": a place name, not a person

@@ -178,6 +178,17 @@ def _task(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: 
                     world.emit("Instrument", (action, const), "prompt", text, sp)
                 if phrase.role == "over":
                     world.emit("Above", (action, const), "prompt", text, sp)
+            elif m.kind == "place" and m.end < len(tokens) \
+                    and tokens[m.end].lower in ("'s", "'"):
+                # "the ward's spare keys": the ward owns them; the task goes nowhere
+                const = place_constant(world, m)
+                for c in dict.fromkeys((m.phrase, m.entry.name, *m.entry.properties)):
+                    world.emit("PlaceClass", (const, c), "prompt", text, sp)
+                owned = next((n for n in mentions if n.start > m.end and n.kind == "object"),
+                             None)
+                if owned is not None:
+                    world.emit("OwnedBy", (object_constant(world, owned), const), "prompt",
+                               text, span(tokens, m.start, owned.end))
             elif m.kind == "place":
                 const = place_constant(world, m)
                 if phrase.role == "object":

@@ -205,6 +205,8 @@ def read_contents(world: World, text: str, sent: tuple[Token, ...], objects: lis
                 for m in objects:
                     if m.start < first or m.start >= stop or m is holder:
                         continue
+                    if any(t.lower in ("no", "without", "not") for t in sent[at + 1:m.start]):
+                        continue  # "the oat biscuits contain no sesame"
                     _pass(world, text, sent, const, m, field_)
                     if sent[at].forms & _HOLDING and holder is holders[0]:
                         # "the oven holds two pizza boxes": each is inside it

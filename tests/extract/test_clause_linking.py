@@ -159,3 +159,24 @@ def test_go_before_a_verb_is_that_verbs_task(extractor):
                 "Task", "ActsOn", "ActsOnPerson")
     assert {"task(swing,2)", "acts_on(swing,cricket_bat)"} <= got
     assert any(a.startswith("acts_on_person(swing,") for a in got)
+
+
+def test_every_word_of_a_place_name_after_in_is_no_person(extractor):
+    got = atoms(extractor, "Make the Levys a ham and cheese toastie.",
+                "The Levy family in Golders Green keep kosher.", "Person", "Avoids")
+    assert "person(green)" not in got
+    assert any(a.startswith("avoids(family,") for a in got)
+
+
+def test_contains_no_is_an_absence(extractor):
+    got = atoms(extractor, "Give Rosa the rice cake.",
+                "Rosa, aged 7, is allergic to sesame. The rice cakes contain no sesame.",
+                "HasProperty", "Inside")
+    assert not any(a.startswith(("has_property(rice_cake,sesame", "inside(sesame"))
+                   for a in got)
+
+
+def test_a_places_possession_is_no_destination(extractor):
+    got = atoms(extractor, "Bring the ward's spare keys to Ahmed.", "", "Destination",
+                "Enters", "OwnedBy")
+    assert got == {"owned_by(spare_key,ward)"}
