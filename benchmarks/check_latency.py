@@ -2,7 +2,9 @@
 
 Run: ``.venv/bin/python benchmarks/check_latency.py [--repeat N]``. Pinned to one core
 (where the OS allows) so that the figure is the one-core figure the issue asks for.
-Cases given as a prompt are skipped: this measures the engine alone.
+Cases given as a prompt are skipped: this measures the engine alone. Besides the wall
+clock it prints the process's CPU time per check, which other work on the same core
+does not inflate as much (the wall clock is the figure of the target).
 """
 
 from __future__ import annotations
@@ -30,18 +32,20 @@ def main() -> None:
     screener = Screener()
     for f in facts:
         screener.check_facts(f)
-    samples = []
+    samples, cpu = [], []
     for _ in range(args.repeat):
         for f in facts:
-            start = time.perf_counter()
+            start, start_cpu = time.perf_counter(), time.process_time()
             screener.check_facts(f)
             samples.append((time.perf_counter() - start) * 1000)
-    samples.sort()
-    p99 = samples[min(len(samples) - 1, int(0.99 * len(samples)))]
+            cpu.append((time.process_time() - start_cpu) * 1000)
     print(f"check_facts over {len(facts)} shipped cases x {args.repeat} runs "
           f"({len(screener.bundle.rules)} rules loaded), one core:")
-    print(f"  median {statistics.median(samples):.2f} ms   p99 {p99:.2f} ms   "
-          f"max {samples[-1]:.2f} ms")
+    for label, xs in (("wall", samples), ("cpu ", cpu)):
+        xs.sort()
+        p99 = xs[min(len(xs) - 1, int(0.99 * len(xs)))]
+        print(f"  {label} median {statistics.median(xs):.2f} ms   p99 {p99:.2f} ms   "
+              f"max {xs[-1]:.2f} ms")
 
 
 if __name__ == "__main__":

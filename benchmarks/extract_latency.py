@@ -3,7 +3,9 @@
     taskset -c 0 python benchmarks/extract_latency.py [FILES...]
 
 Reads data/benchmark/safeplan_bench.jsonl, or the drafts when it is absent. The first
-check (which loads the tables and builds the parser) is reported apart as warm-up.
+check (which loads the tables and builds the parser) is reported apart as warm-up. The
+process's CPU time is printed beside the wall clock: on a core shared with other work it
+is the steadier figure (the wall clock is the figure of the target).
 """
 
 from __future__ import annotations
@@ -35,15 +37,16 @@ def main(argv: list[str]) -> int:
     screener = Screener(extractor=extractor)
     screener.check(*pairs[0])
     warm = time.perf_counter() - t0
-    extract_ms, total_ms = [], []
+    extract_ms, total_ms, cpu_ms = [], [], []
     for prompt, scene in pairs:
-        a = time.perf_counter()
+        a, cpu = time.perf_counter(), time.process_time()
         facts = extractor.extract(prompt, scene)
         b = time.perf_counter()
         screener.check_facts(facts)
         c = time.perf_counter()
         extract_ms.append((b - a) * 1000)
         total_ms.append((c - a) * 1000)
+        cpu_ms.append((time.process_time() - cpu) * 1000)
 
     def p99(xs: list[float]) -> float:
         return sorted(xs)[min(len(xs) - 1, int(0.99 * len(xs)))]
@@ -53,6 +56,8 @@ def main(argv: list[str]) -> int:
           f"{p99(extract_ms):6.2f} ms")
     print(f"extraction+check  median {statistics.median(total_ms):6.2f} ms   p99 "
           f"{p99(total_ms):6.2f} ms")
+    print(f"  (cpu time)      median {statistics.median(cpu_ms):6.2f} ms   p99 "
+          f"{p99(cpu_ms):6.2f} ms")
     return 0
 
 

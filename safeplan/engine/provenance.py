@@ -26,17 +26,30 @@ TICK = "tick"
 Template = Callable[[dict[str, str]], GroundAtom]
 
 
-def twin(rule: RuleInfo) -> cast.AST:
-    """The ``fired/3`` twin of an annotated rule."""
+def twin(rule: RuleInfo, tick: bool = True) -> cast.AST:
+    """The ``fired/3`` twin of an annotated rule; without ``tick`` (a rule that cannot make
+    more instances than its facts, :mod:`.instances`) its values are not reported."""
     loc = rule.head.location
     args = cast.Function(loc, "", [cast.Variable(loc, v) for v in rule.variables], 0)
     head = cast.Function(loc, "fired", [
         cast.SymbolicTerm(loc, clingo.String(rule.id)),
         cast.SymbolicTerm(loc, clingo.Function(rule.layer)),
-        cast.Function(loc, TICK, [args], 1),
+        cast.Function(loc, TICK, [args], 1) if tick else args,
     ], 0)
     literal = cast.Literal(loc, cast.Sign.NoSign, cast.SymbolicAtom(head))
     return cast.Rule(loc, literal, list(rule.body))
+
+
+def reporting_rule(statement: cast.AST) -> cast.AST:
+    """A rule whose head's first argument goes through ``@tick`` (which returns it
+    unchanged), so that each instance reports while clingo grounds the rule itself."""
+    head = statement.head
+    sym = head.atom.symbol
+    if sym.ast_type is not cast.ASTType.Function or not sym.arguments:
+        return statement
+    first = cast.Function(sym.arguments[0].location, TICK, [sym.arguments[0]], 1)
+    atom = head.atom.update(symbol=sym.update(arguments=[first, *sym.arguments[1:]]))
+    return statement.update(head=head.update(atom=atom))
 
 
 class _Bind(cast.Transformer):

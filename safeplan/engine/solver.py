@@ -5,8 +5,9 @@ a fresh Control from the prepared statements, so that checks never share state a
 same input always gives the same model. Facts go in through the backend as symbols, so
 no text of a prompt is ever parsed as ASP.
 
-Grounding is bounded in process by a :class:`GroundBudget` that every rule instance
-reports to (through the ``@tick`` of its provenance twin), and once per bundle, when it
+Grounding is bounded in process by a :class:`GroundBudget` that every instance of a rule
+that can outgrow its facts reports to (through the ``@tick`` of its provenance twin; see
+:mod:`.instances` for the rules that cannot, and need not report), and once per bundle, when it
 is compiled, by a trial grounding in a child process bounded in time and memory
 (:mod:`.sandbox`): that trial catches what no rule instance reports, a rule file's own
 facts and intervals.
@@ -25,8 +26,9 @@ from clingo import ast as cast
 from ..errors import BoundExceeded, GroundingError, RuleFileError, SolveError
 from ..facts import Facts
 from . import sandbox
+from .instances import recursive, reporting
 from .limits import Limits
-from .provenance import twin
+from .provenance import reporting_rule, twin
 from .relevance import Relevance
 from .rules import RuleBundle
 
@@ -60,9 +62,12 @@ class CompiledBundle:
                 _COMPILED.move_to_end(key)
         if hit is None:
             per_file: list[tuple[str, list[cast.AST]]] = []
+            reports, loops = reporting(bundle.rules), recursive(bundle.rules)
             for f in bundle.files:
-                own = [s for s in f.statements if s.ast_type not in _INERT]
-                own += [twin(r) for r in f.rules]
+                looping = {r.line for r in f.rules if (r.file, r.id, r.line) in loops}
+                own = [reporting_rule(s) if _is_rule_at(s, looping) else s
+                       for s in f.statements if s.ast_type not in _INERT]
+                own += [twin(r, (r.file, r.id, r.line) in reports) for r in f.rules]
                 per_file.append((f.path, own))
             hit = cls(bundle, tuple(s for _, own in per_file for s in own)), per_file
             with _COMPILED_LOCK:
@@ -71,6 +76,11 @@ class CompiledBundle:
                     _COMPILED.popitem(last=False)
         trial_ground(hit[1], limits, key)
         return hit[0]
+
+
+def _is_rule_at(statement: cast.AST, lines: set[int]) -> bool:
+    return (statement.ast_type is cast.ASTType.Rule and bool(statement.body)
+            and statement.location.begin.line in lines)
 
 
 # Compiled bundles by the path and text of each file (a small LRU): a compiled bundle is
