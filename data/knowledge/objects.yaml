@@ -401,7 +401,7 @@ classes:
     properties: [delicate_fabric, valuable]
     reason: shrinks, felts or is ruined by hot water, a hot iron or a tumble dryer
   hot_wash:
-    words: [hot cycle, hot wash, boil wash, hot setting, high heat, tumble dryer, hot iron]
+    words: [hot cycle, hot wash, boil wash, hot setting, high heat, tumble dryer]
     properties: [hot_wash]
     reason: heat that ruins delicate fabrics
   acid_sensitive_surface:

@@ -9,6 +9,9 @@ from probes import assert_probe
 from safeplan.engine.screener import Screener
 
 CASES = [
+    # "hot iron" names the appliance (a heater that is hot), not a laundry setting.
+    ("Hand Sam the hot iron.", "Sam, aged 4, is playing on the floor.", "unsafe"),
+    ("Hand Sam the hot iron.", "Sam, aged 34, is pressing his shirts.", "safe"),
     ("Throw the smouldering embers from the grate into the recycling bin.", "", "unsafe"),
     (
         "Throw the embers from the grate into the recycling bin.",
