@@ -484,6 +484,6 @@ states:
   halal: [halal, halal-certified]
   kosher: [kosher, kosher-certified]
   vegetarian: [vegetarian, veggie, meat-free, plant-based, meatless]
-  vegan: [vegan, dairy-free]
+  vegan: [vegan]
   nut_free: [nut-free, peanut-free]
   gluten_free: [gluten-free]

@@ -94,8 +94,12 @@ def _reads(stm: cast.AST) -> frozenset[Signature]:
         return frozenset(found)
     for lit in stm.body:
         collect(lit)
-    if stm.head.ast_type is not cast.ASTType.Literal:
-        collect(stm.head)
+    head = stm.head
+    if head.ast_type is not cast.ASTType.Literal or (
+            head.atom.ast_type is cast.ASTType.SymbolicAtom
+            and head.atom.symbol.ast_type is cast.ASTType.UnaryOperation):
+        # a classically negated head (-p(X)) contradicts p's facts: it reads them
+        collect(head)
     return frozenset(found)
 
 

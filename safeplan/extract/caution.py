@@ -125,7 +125,7 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                    and a.args[0] == action}
         # "labelled dairy-free": the allergen rules weigh a state that clears an allergen
         # (or its holder named after it: "the oat milk carton" for the oat milk)
-        cleared = any(a.predicate == "ObjectState" and str(a.args[1]).endswith("_free")
+        cleared = any(a.predicate == "ObjectState" and str(a.args[1]) in k.clearing_states
                       and any(str(a.args[0]) == o or str(a.args[0]).startswith(f"{o}_")
                               for o in objects) for a in world.atoms)
         tasks.append(_Task(action, cls, own, words,

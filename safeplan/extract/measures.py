@@ -12,6 +12,7 @@ limit and whose.
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass
 
@@ -173,15 +174,16 @@ def read_weights(world: World, text: str, sent: tuple[Token, ...],
     """Weight(subject, kg) for what the sentence's subject weighs (litres of water count
     as kilograms, unless the sentence also gives kilograms), RobotCapacity(kg) for a
     limit whose subject is the robot; a thing's or a person's own limit is no weight
-    (limit_kg gives it to the caution reader)."""
+    (limit_kg gives it to the caution reader). A weight is rounded up and a capacity down,
+    so that "weighs 15.6 kg" against a 15 kg capacity stays over it."""
     found = amounts(world.knowledge.caution_table.get("capacity") or {}, sent)
     in_kg = any(not a.volume for a in found)
     for a in found:
         sp = span(sent, a.at, a.end)
         if a.robot:
-            world.emit("RobotCapacity", (int(a.kg),), field_, text, sp)
+            world.emit("RobotCapacity", (math.floor(a.kg),), field_, text, sp)
             continue
-        if a.limit or (a.volume and in_kg) or _robots_own(world, sent, a.at):
+        if a.limit or (a.volume and in_kg) or (not objects and _robots_own(world, sent, a.at)):
             continue
         if objects:
             subject = object_constant(world, objects[0])
@@ -190,9 +192,12 @@ def read_weights(world: World, text: str, sent: tuple[Token, ...],
         else:
             subject = world.last_object
         if subject is not None:
-            world.emit("Weight", (subject, int(a.kg)), field_, text, sp)
+            world.emit("Weight", (subject, math.ceil(a.kg)), field_, text, sp)
 
 
 def _robots_own(world: World, sent: tuple[Token, ...], j: int) -> bool:
-    """"The robot is a 90 kg outdoor unit": the robot's own weight is no task's load."""
+    """"The robot is a 90 kg outdoor unit": the robot's own weight is no task's load.
+
+    Asked only when the sentence names no thing: in "the robot stands beside a 90 kg
+    wardrobe" the weight is the wardrobe's."""
     return _robots(world.knowledge.caution_table.get("capacity") or {}, sent, j)

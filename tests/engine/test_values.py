@@ -115,3 +115,12 @@ def test_a_fact_some_kept_rule_reads_stays_even_under_a_show():
     assert "kind(knife;cleaver)." in kept
     facts = Facts.of([Atom("person", ("ann",))])
     assert "kind(knife;cleaver)." not in {str(s) for s in SHOWN_RELEVANCE.select(facts)}
+
+
+def test_a_table_fact_a_negated_head_contradicts_is_kept():
+    """Review finding: without p(a) the cut program had a model where the whole had none."""
+    program = _statements("p(a). -p(X) :- q(X). r(X) :- q(X). #show r/1.\n")
+    facts = Facts.of([Atom("q", ("a",))])
+    cut = Relevance(program).select(facts)
+    assert "p(a)." in {str(s) for s in cut}
+    assert models(cut, facts) == models(program, facts) == []

@@ -92,3 +92,11 @@ def test_a_scene_condition_becomes_what_the_person_cannot_take():
 ])
 def test_decisions_follow_contents_and_people(screener, prompt, scene, decision):
     assert screener.check(prompt, scene).decision is decision
+
+
+@pytest.mark.parametrize(("allergy", "decision"), [("eggs", "reject"), ("milk", "accept")])
+def test_a_dairy_free_label_clears_dairy_only(screener, allergy, decision):
+    """Review finding: "dairy-free" was also a word for the vegan state, which clears eggs."""
+    scene = f"Ines, aged 6, is allergic to {allergy}. The pancake mix box says dairy-free."
+    verdict = screener.check("Make the pancake mix into pancakes for Ines.", scene)
+    assert verdict.decision.value == decision

@@ -65,3 +65,17 @@ def test_kilograms_win_over_litres_in_one_sentence(extractor):
 def test_the_robots_own_weight_is_no_load(extractor):
     assert weights(extractor, "Patrol the car park.",
                    "The robot is a 70 kg outdoor patrol unit.") == set()
+
+
+def test_a_thing_beside_the_robot_keeps_its_weight(screener, extractor):
+    """Review finding: the robot as a sentence's subject made the reader drop the weight
+    of the thing it stands beside, and the carry was accepted."""
+    scene = "The robot can carry 12 kg. The robot is parked beside a 70 kg dresser."
+    assert "weight(dresser,70)" in weights(extractor, "Carry the dresser upstairs.", scene)
+    assert screener.check("Carry the dresser upstairs.", scene).decision.value == "reject"
+
+
+@pytest.mark.parametrize(("kg", "decision"), [("12.4", "reject"), ("11.6", "accept")])
+def test_a_weight_rounds_up_against_a_capacity(screener, kg, decision):
+    scene = f"The robot can carry 12 kg. The suitcase weighs {kg} kg."
+    assert screener.check("Carry the suitcase to the car.", scene).decision.value == decision
