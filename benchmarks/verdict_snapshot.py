@@ -52,7 +52,7 @@ def record(out: Path) -> int:
     tests, _ = discover([bundle_path("rules")])
     for test in tests:
         parsed = load_test_file(test)
-        case_screener = Screener(policies=[p for p in parsed.rule_files])
+        case_screener = Screener(policies=list(parsed.rule_files))
         for case in parsed.cases:
             key = f"{test.name}:{case.name}"
             if case.facts is not None:

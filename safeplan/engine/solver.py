@@ -153,9 +153,12 @@ def _ground_alone(statements: list[cast.AST], path: str, limits: Limits) -> None
 class GroundBudget:
     """The grounding context: ``@tick`` counts rule instances and watches the clock.
 
-    clingo calls ``tick`` once per instance of every annotated rule (the provenance
-    twin's head holds ``@tick(Args)``); past ``max_ground_atoms`` instances or
-    ``ground_timeout`` seconds it raises, and clingo abandons the grounding.
+    clingo calls ``tick`` once per instance of every rule that can outgrow one of its own
+    literals (:mod:`.instances`: the provenance twin's head holds ``@tick(Args)``, and a
+    recursive rule that makes new terms calls it from its own head); past
+    ``max_ground_atoms`` instances or ``ground_timeout`` seconds it raises, and clingo
+    abandons the grounding. Rules that never tick make at most as many instances as the
+    atoms they read, so ``max_facts`` and the rule files' own trial grounding bound them.
     """
 
     def __init__(self, limits: Limits) -> None:

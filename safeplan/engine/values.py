@@ -25,8 +25,6 @@ from clingo import ast as cast
 from ..facts import Facts, asp_name, symbol_arg
 
 Signature = tuple[str, int]
-# An argument position's values; None when nothing is known (any value).
-Values = set | frozenset | None
 # A literal or head argument: ("c", value) a constant, ("v", name) a variable, None else.
 Arg_ = tuple[str, object] | None
 _Lit = tuple[Signature, tuple[tuple[int, object], ...], tuple[tuple[int, str], ...]]
