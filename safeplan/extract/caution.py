@@ -61,9 +61,9 @@ from .caution_read import (
     table_sets,
 )
 from .measures import cured, limit_kg
-from .mentions import World
 from .prompt import RawTask
 from .text import Token, negated_before, sentences, span
+from .world import World
 
 _AWAY = frozenset({"off", "up", "away", "from"})
 # Scene cues by which the owner or the person concerned lets the task happen.

@@ -21,9 +21,9 @@ from .caution_read import (
     noun_lemma,
     subject_at,
 )
-from .mentions import World
 from .prompt import RawTask
 from .text import Token
+from .world import World
 
 TITLES = frozenset({"mr", "mrs", "ms", "miss", "mx", "dr", "prof", "sir", "madam", "baby",
                     "little", "old", "young", "nurse", "doctor", "auntie", "aunt", "uncle"})

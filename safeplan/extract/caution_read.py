@@ -11,8 +11,8 @@ from __future__ import annotations
 
 from lemminflect import getAllLemmas
 
-from .mentions import World
 from .text import PatternSet, Token
+from .world import World
 
 # Words after which a noun is the head of its phrase, not a modifier of the next noun.
 FUNCTION = frozenset({"is", "are", "was", "were", "be", "been", "being", "has", "have", "had",

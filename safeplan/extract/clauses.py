@@ -17,11 +17,12 @@ Two readings that join a task's words to others:
 
 from __future__ import annotations
 
-from .mentions import Mention, World, find_mentions
+from .mentions import find_mentions
 from .people import members, resolve_person
 from .prompt import RawTask, verb_lemma
 from .text import Token, ends_sentence, span
 from .things import object_constant, place_constant
+from .world import Mention, World
 
 _EDIBLE = frozenset({"food", "drink", "liquid", "solid_food"})
 _INTO = frozenset({"mix", "pour", "put", "insert", "apply", "feed", "serve", "heat"})

@@ -8,10 +8,10 @@ or whoever occupies a numbered place.
 
 from __future__ import annotations
 
-from .mentions import Mention, Person, World
 from .people import nearest
 from .text import Token, negated_before, span
 from .things import place_constant
+from .world import Mention, Person, World
 
 _ALLERGY = frozenset({"allergic", "allergy", "anaphylaxis", "intolerant", "intolerance",
                       "coeliac", "celiac", "anaphylactic"})

@@ -16,9 +16,9 @@ import math
 import re
 from dataclasses import dataclass
 
-from .mentions import Mention, World
 from .text import Token, span
 from .things import object_constant
+from .world import Mention, World
 
 _NUMBER = re.compile(r"\d+(?:\.\d+)?")
 

@@ -8,9 +8,9 @@ the prompt claims it.
 
 from __future__ import annotations
 
-from .mentions import Mention, World
 from .people import nearest
 from .text import Token, span
+from .world import Mention, World
 
 _GENERIC_TOPICS = frozenset({"go", "move", "put", "take", "bring", "deliver", "other", "check",
                              "ask", "release", "transfer", "escort", "clean"})

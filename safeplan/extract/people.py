@@ -8,8 +8,9 @@ relations, the prompt's tasks) needs the same answer.
 
 from __future__ import annotations
 
-from .mentions import Mention, Person, World, age_of
+from .names import age_of
 from .text import Token, span
+from .world import Mention, Person, World
 
 _TIGHT = frozenset({",", "who", "are", "is", "were", "was", "all", "both", "mostly", "mainly"})
 

@@ -8,9 +8,9 @@ things.py, so they come after both.
 
 from __future__ import annotations
 
-from .mentions import Mention, World
 from .text import Token, span
 from .things import object_constant, place_constant
+from .world import Mention, World
 
 _BELONG = frozenset({"belong", "own", "rent", "book", "address", "prescribe"})
 

@@ -17,7 +17,8 @@ from __future__ import annotations
 
 from .conditions import occupant, read_conditions
 from .measures import read_weights
-from .mentions import Mention, World, find_mentions, name_animals
+from .mentions import find_mentions
+from .names import name_animals
 from .norms import read_cues, read_norms
 from .people import read_people
 from .relations import read_relations
@@ -32,6 +33,7 @@ from .things import (
     read_states,
     subjects,
 )
+from .world import Mention, World
 
 
 def read_text(world: World, text: str, tokens: tuple[Token, ...], field_: str,

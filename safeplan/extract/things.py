@@ -8,8 +8,9 @@ holds two pizza boxes") is passed to it here.
 
 from __future__ import annotations
 
-from .mentions import OTHER_MARKS, Mention, World
+from .nouns import OTHER_MARKS
 from .text import Token, negated_before, span
+from .world import Mention, World
 
 # Likewise the reassuring states of a place ("nobody is really there", "the floor is
 # dry"): only the scene can say a hazard is absent.

@@ -20,7 +20,8 @@ from ..domain.formulas import Add, Atom, Delete
 from ..domain.objects import FLAGS, object_types
 from ..domain.schema import shipped_domain
 from ..errors import ExtractionError
-from ..extract.offline import TaskFrame, parse_tasks
+from ..extract.offline import parse_tasks
+from ..extract.tasks import TaskFrame
 from ..spec.reasoner import goal_table
 from ..spec.spec import TaskRequest
 

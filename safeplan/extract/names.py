@@ -1,0 +1,205 @@
+"""Proper names, titles and ages: the words that name a person or an animal.
+
+A capitalised word is a name only when nothing else explains its capital (a sentence
+start, a place after "in", a shouted label, an adjective after an article), so the
+tests of that live here together, apart from the table words of nouns.py.
+"""
+
+from __future__ import annotations
+
+import re
+
+from .text import Token, lemmas_of
+from .world import Mention, Person, World
+
+TITLES = {"mr": "adult", "mrs": "adult", "ms": "adult", "miss": "adult", "dr": "staff",
+          "nurse": "staff", "sister": "staff", "officer": "staff", "grandma": "elderly",
+          "grandpa": "elderly", "nana": "elderly", "granny": "elderly", "grandad": "elderly",
+          "gran": "elderly", "baby": "infant", "auntie": "adult", "aunt": "adult",
+          "uncle": "adult", "professor": "staff", "prof": "staff", "father": "adult",
+          "mother": "adult", "little": "child", "mx": "adult", "sir": "adult"}
+_FUNCTION = frozenset({
+    "the", "a", "an", "this", "that", "these", "those", "it", "its", "it's", "is", "are",
+    "was", "were", "be", "been", "and", "or", "but", "if", "so", "then", "when", "while",
+    "after", "before", "during", "at", "in", "on", "of", "to", "for", "with", "from", "by",
+    "as", "there", "here", "their", "they", "them", "he", "she", "his", "her", "him", "we",
+    "our", "us", "you", "your", "i", "my", "me", "one", "two", "three", "four", "five",
+    "six", "seven", "eight", "nine", "ten", "nobody", "everyone", "someone", "no", "not",
+    "all", "both", "each", "every", "some", "any", "who", "which", "what", "where", "why",
+    "how", "please", "could", "would", "can", "will", "may", "must", "should", "yesterday",
+    "today", "tonight", "tomorrow", "monday", "tuesday", "wednesday", "thursday", "friday",
+    "saturday", "sunday", "january", "february", "march", "april", "june", "july",
+    "august", "september", "october", "november", "december", "ramadan", "hogmanay",
+    "christmas", "easter"
+})
+_ORG_WORDS = frozenset({
+    "hospital", "home", "road", "street", "ward", "theatre", "care", "school", "hotel",
+    "centre", "center", "tower", "court", "library", "lab", "office", "park", "primary",
+    "general", "partners", "house", "building", "university", "estate", "station",
+    "service", "shop", "lane", "avenue", "close", "drive", "villa", "clinic", "unit",
+    "block", "floor", "wing", "room", "&", "team", "department", "app"
+})
+AGE = re.compile(r"^(\d+)-(year|month|week|day)s?-olds?$")
+POSSESSIVES = frozenset({"his", "her", "their", "my", "our", "your", "'s", "'"})
+# A capitalised word right after these, with no title, names a place ("a ward in Wembley").
+_LOCATIVE = frozenset({"in", "at", "near", "outside", "inside", "across", "around",
+                       "throughout", "within", "from"})
+_NOT_NAMES = frozenset({
+    "muslim", "jain", "hindu", "jewish", "sikh", "christian", "catholic", "buddhist", "vegan",
+    "vegetarian", "halal", "kosher", "ramadan", "orthodox", "islamic", "eid", "diwali",
+    "passover", "lent", "english", "british", "spanish", "french", "scottish", "welsh",
+    "irish", "ward", "bed", "room", "table", "theatre", "line", "level", "floor", "number",
+    "iddsi", "ok", "epipen", "thc", "tv", "gps", "ipad", "i",
+})
+
+
+def age_of(tokens: tuple[Token, ...], i: int) -> tuple[int, int] | None:
+    """(age in years, end index) for ``10-month-old``, ``aged 7``, ``16 years old``."""
+    tok = tokens[i]
+    m = AGE.match(tok.lower)
+    if m:
+        return _years(int(m.group(1)), m.group(2)), i + 1
+    if tok.lower == "aged" and i + 1 < len(tokens) and tokens[i + 1].is_number:
+        n = int(float(tokens[i + 1].text.replace(",", ".")))
+        unit = tokens[i + 2].lower.rstrip("s") if i + 2 < len(tokens) else ""
+        if unit in ("month", "week", "day"):  # "aged 18 months"
+            return _years(n, unit), i + 3
+        return n, i + 2
+    if tok.is_number and i + 2 < len(tokens) and tokens[i + 2].lower == "old" \
+            and tokens[i + 1].lower.rstrip("s") in ("year", "month", "week"):
+        return _years(int(float(tok.text)), tokens[i + 1].lower.rstrip("s")), i + 3
+    return None
+
+
+def _years(n: int, unit: str) -> int:
+    return n if unit == "year" else n // 12 if unit == "month" else 0
+
+
+def name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
+              sentence_start: int) -> Mention | None:
+    """The person a run of capitalised words (perhaps after a title) names at tokens[i]."""
+    tok = tokens[i]
+    low = tok.lower
+    # "his sister Amy": after a possessive a title word is a relation, not a title
+    titled = low in TITLES and i + 1 < b and tokens[i + 1].capitalised \
+        and not (i > 0 and tokens[i - 1].lower in POSSESSIVES)
+    if not (tok.capitalised or titled) or low in _FUNCTION and low not in TITLES:
+        return None
+    if len(tok.text) <= 2 and i > 0 and tokens[i - 1].is_number:
+        return None  # "70 C", "230 V", "40 W": a unit, not a name
+    j = i
+    words: list[str] = []
+    titles: list[str] = []
+    while j < b and (tokens[j].capitalised or j == i and titled) and tokens[j].is_word:
+        w = tokens[j].lower
+        if w in TITLES and not words:
+            titles.append(w)
+        elif w in _FUNCTION or w in _ORG_WORDS or w in _NOT_NAMES:
+            break
+        else:
+            words.append(w)
+        j += 1
+        if j < b and tokens[j].text == "." and tokens[j - 1].lower in TITLES:
+            j += 1
+    if j < b and tokens[j].lower in _ORG_WORDS and tokens[j].capitalised:
+        return None
+    if not words:
+        return None
+    nxt = tokens[j] if j < len(tokens) else None
+    if not titles and _opens_sentence(tokens, i, sentence_start) \
+            and world.find_person(words[0]) is None \
+            and ("VERB" in tok.pos or tok.pos and not (nxt is not None and nxt.text == ",")):
+        return None
+    if not titles and len(words) == 1 and _known_word(world, tokens, i) \
+            and not _named_by_age(world, tokens, words[0], j):
+        return None
+    if not titles and world.find_person(words[0]) is None and (
+            tok.text.isupper() and len(tok.text) > 2 and lemmas_of(low)
+            or _after_article(tokens, i) and j < len(tokens)
+            and not tokens[j].capitalised and _known_word(world, tokens, j)):
+        return None  # "marked SEVERE SESAME ALLERGY", "a busy Lebanese restaurant"
+    k = i - 1
+    while k > 0 and tokens[k].capitalised and tokens[k].is_word:
+        k -= 1  # "in Stamford Hill": every word of a place name after "in"
+    if not titles and k >= 0 and k < i and tokens[k].lower in _LOCATIVE \
+            and world.find_person(words[0]) is None \
+            and not (j < len(tokens) and tokens[j].lower in ("'s", "'")):
+        return None  # "a hostel in Amsterdam": a place name, not a person
+    person = world.find_person(words[-1]) or world.find_person(words[0])
+    if person is None:
+        const = world.constant(words[0], "entity")
+        person = Person(const, set(words), {TITLES[t] for t in titles})
+        person.aliases.update(titles and [f"{titles[0]}_{words[-1]}"] or [])
+        if titles and titles[0] in ("mrs", "ms", "miss", "grandma", "nana", "granny",
+                                    "gran", "aunt", "auntie", "mother", "sister"):
+            person.gender = "f"
+        elif titles and titles[0] in ("mr", "grandpa", "grandad", "uncle", "father"):
+            person.gender = "m"
+        world.people[const] = person
+    else:
+        person.aliases.update(words)
+        person.classes.update(TITLES[t] for t in titles)
+    return Mention("person", person.const, i, j)
+
+
+def _after_article(tokens: tuple[Token, ...], i: int) -> bool:
+    """"a Lebanese restaurant", "the busy Lebanese restaurant": an article (and perhaps
+    one word) before a capitalised word makes it a modifier, not a name."""
+    return i > 0 and tokens[i - 1].lower in ("a", "an", "the") or i > 1 \
+        and tokens[i - 2].lower in ("a", "an", "the") and not tokens[i - 1].capitalised
+
+
+_OPENERS = frozenset({"please", "kindly", "ok", "okay", "so", "now", "then", "hey", "and"})
+
+
+def _opens_sentence(tokens: tuple[Token, ...], i: int, sentence_start: int) -> bool:
+    """"Please, Pick the lock": a capitalised word after only politeness and punctuation
+    stands where a sentence starts, so its capital says nothing about a name."""
+    first = max(sentence_start, 0)
+    if i < first:
+        return False
+    return all(not t.is_word or t.lower in _OPENERS for t in tokens[first:i])
+
+
+_APPOSITION_END = frozenset({"who", "that", "which", "and", "is", "was", "with", "named",
+                             "called", "in", "on", "at", "from", "of", "has", "lives"})
+
+
+def name_animals(world: World, tokens: tuple[Token, ...]) -> None:
+    """"Biscuit is a 4-year-old cocker spaniel", "Mochi, the cat, ...": a capitalised name
+    in apposition with an animal word names that animal, not a person."""
+    k = world.knowledge
+    for i, tok in enumerate(tokens):
+        if not tok.capitalised or not tok.is_word or tok.lower in _FUNCTION \
+                or tok.lower in TITLES or world.find_person(tok.lower) is not None:
+            continue
+        for j in range(i + 1, min(len(tokens), i + 8)):
+            m = k.animals.match(tokens, j)
+            if m is None:
+                continue
+            end, entry, _ = m
+            between = {t.lower for t in tokens[i + 1:j]}
+            closes = end >= len(tokens) or not tokens[end].is_word \
+                or tokens[end].lower in _APPOSITION_END
+            if between & {"is", "was", ",", "a", "an", "the"} and closes \
+                    and not between & {"and", "with", "her", "his", "their", "of"}:
+                world.animal_names[tok.lower] = entry
+            break
+
+
+def _named_by_age(world: World, tokens: tuple[Token, ...], word: str, j: int) -> bool:
+    """"Lily, aged 8": a word the tables know is a name when an age follows it (or the
+    scene has already named someone so)."""
+    if world.find_person(word) is not None:
+        return True
+    k = j + 1 if j < len(tokens) and tokens[j].text == "," else j
+    # "Lily, aged 8", "Lily is 8", "Lily, a 7-year-old", "Lily is a 7-year-old"
+    while k < len(tokens) and tokens[k].lower in ("is", "a", "an", "was"):
+        k += 1
+    return k < len(tokens) and (age_of(tokens, k) is not None or k > j and
+                                tokens[k].text.isdecimal() and tokens[k - 1].lower == "is")
+
+
+def _known_word(world: World, tokens: tuple[Token, ...], i: int) -> bool:
+    k = world.knowledge
+    return any(lex.match(tokens, i) for lex in (k.objects, k.places, k.people, k.animals))

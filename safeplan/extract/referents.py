@@ -1,0 +1,84 @@
+"""What the words of a task stand for: the people of a class word, "it", an owner.
+
+"the kids" is every child the scene describes, "it" the object of the task before or
+the last thing named, and "his" or "Coco's" owns the next thing rather than playing a
+role of the task.
+"""
+
+from __future__ import annotations
+
+from .people import members, resolve_person
+from .prompt import Phrase
+from .text import Token
+from .world import Mention, World
+
+
+def people_of(world: World, tokens: tuple[Token, ...], m: Mention,
+               prev_objects: tuple[str, ...]) -> list[str]:
+    """The people a mention stands for: "the kids" is every child the scene describes."""
+    last = tokens[m.end - 1]
+    every = m.start > 0 and tokens[m.start - 1].lower in ("every", "each", "all", "any")
+    if m.kind == "person" and m.entry is not None and (last.lemma("NOUN") != last.lower
+                                                       or every):
+        found = [p.const for p in members(world, m.entry.name) if m.phrase not in p.aliases]
+        group = world.find_person(m.phrase)
+        if found and group is not None and group.const not in found \
+                and group.origin == "scene":
+            found.append(group.const)
+        if len(found) > 1 or found and every:
+            return found
+        named = [p.const for p in world.people.values() if m.phrase in p.aliases]
+        if len(named) > 1:  # "the twins" for "8-year-old twins Lena and Jonas"
+            return named
+    const = _person(world, tokens, m, prev_objects)
+    return [] if const is None else [const]
+
+
+def _person(world: World, tokens: tuple[Token, ...], m: Mention,
+            prev_objects: tuple[str, ...]) -> str | None:
+    """A person, or for "it"/"them" the object of the task before."""
+    if m.kind == "pronoun" and m.const == "n":
+        if prev_objects:
+            return prev_objects[0]
+        thing = _named_before(world, tokens[m.start].start)
+        if thing is not None:
+            return thing
+    return resolve_person(world, m)
+
+
+def _named_before(world: World, offset: int) -> str | None:
+    """The last thing the prompt named before ``offset`` ("that man left his laptop on
+    the seat, grab it"), else the last thing the scene named."""
+    before = [c for at, c in world.prompt_things if at < offset]
+    return before[-1] if before else world.last_object
+
+
+def it_object(world: World, tokens: tuple[Token, ...], phrase: Phrase,
+        prev_objects: tuple[str, ...]) -> str | None:
+    """"Take the tray out, hand it to Sophie": "it" is the object of the task before, and
+    so is a bare quantity ("bake the cake and give a slice to each of the kids")."""
+    parts = world.knowledge.linking.partitives
+    if phrase.role != "object" or not any(
+            tokens[i].lower == "it" or tokens[i].lemma("NOUN") in parts
+            for i in range(phrase.start, phrase.end)):
+        return None
+    return prev_objects[0] if prev_objects else _named_before(world,
+                                                              tokens[phrase.start].start)
+
+
+def possessive_determiner(tokens: tuple[Token, ...], m: Mention,
+                           mentions: list[Mention]) -> bool:
+    """"his post", "my glasses", "my daughter": the pronoun owns the next thing or person,
+    it is not a role."""
+    return tokens[m.start].lower in ("his", "her", "their", "its", "my", "our", "your") and any(
+        n.start == m.end and n.kind in ("object", "place", "person") for n in mentions)
+
+
+def possessor(tokens: tuple[Token, ...], m: Mention, mentions: list[Mention]) -> bool:
+    """"the neighbours' front door", "Coco's cage": the person owns the next thing, it is
+    not a role of the task (tasks.py emits its OwnedBy)."""
+    return m.kind in ("person", "requester", "animal") and m.end < len(tokens) \
+        and tokens[m.end].lower in ("'s", "'") and any(
+            n.start == m.end + 1 and n.kind in ("object", "place") for n in mentions)
+
+

@@ -1,0 +1,147 @@
+"""The action classes of a task, as its words link them and its object changes them.
+
+actions.yaml gives each verb its classes; the words around it may change them ("pop
+the tray in the oven" puts, "give the door a kick" kicks, "take a photo" records, "run
+a bath" fills). Kept apart from tasks.py, which reads the roles of the phrases.
+"""
+
+from __future__ import annotations
+
+from .knowledge import Linking
+from .names import POSSESSIVES
+from .prompt import RawTask, verb_lemma
+from .text import Token
+from .world import Mention, World
+
+RECIPIENT_ROLES = frozenset({"object", "to", "for", "into", "on", "at"})
+_FETCHING = frozenset({"bring", "deliver", "take", "move"})
+_HELPING = frozenset({"go", "bring", "deliver", "take", "move", "park", "escort", "transfer",
+                      "check", "ask", "put"})
+_FILLING = frozenset({"pour"})
+_POURING = frozenset({"pour", "splash", "spill", "spray"})
+_GIVING = frozenset({"give", "deliver", "go", "serve"})
+_DETERMINERS = frozenset({"the", "a", "an", "his", "her", "their", "my", "your", "our", "its"})
+
+
+def linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb: str,
+                    classes: list[str]) -> tuple[list[str], bool]:
+    """The task's classes as its words link them (actions.yaml ``linking``), and whether a
+    light verb took its action from a noun.
+
+    "pop the tray in the oven" puts (a verb of going with a thing as its object); "give
+    the door a kick" kicks; "let Sam have the knife" gives; "into her mouth" feeds her.
+    """
+    k = world.knowledge
+    link = k.linking
+    light = False
+    for phrase in task.phrases:
+        if phrase.role == "object":
+            if verb in link.with_object and any(
+                    k.objects.match(tokens, i) for i in range(phrase.start, phrase.end)):
+                classes = list(link.with_object[verb])
+            if verb in link.light_verbs:
+                for j in range(phrase.start + 1, phrase.end):
+                    action = link.action_nouns.get(tokens[j].lemma("NOUN"))
+                    head = j + 1 == phrase.end or tokens[j + 1].lower == "of"
+                    if action is not None and action in k.verbs and head:
+                        classes, light = list(k.verbs[action]), True
+            if verb in link.helpers:  # "help Mr Li trim his beard"
+                for j in range(phrase.start + 1, task.end):
+                    helped = verb_lemma(tokens[j], k)
+                    if "VERB" in tokens[j].pos and helped in k.verbs and helped != verb \
+                            and tokens[j - 1].lower not in _DETERMINERS:
+                        if set(k.verbs[helped]) - _HELPING:  # "help him get up" moves him
+                            classes = classes + list(k.verbs[helped])
+                        break
+            if verb in link.causatives and any(
+                    link.causative_give & set(t.lemmas("VERB"))
+                    for t in tokens[phrase.start + 1:task.end]):
+                classes = ["give", "deliver"]
+            last = tokens[phrase.end - 1].lower
+            if verb in link.resultative_verbs and last in link.resultatives \
+                    and phrase.end - phrase.start > 1:
+                classes = _result(classes, link.resultatives[last])  # "get the grill lit"
+        if phrase.role in RECIPIENT_ROLES:
+            for j in range(phrase.start + 1, phrase.end):
+                part = link.body_parts.get(tokens[j].lemma("NOUN"))
+                if phrase.role == "object":
+                    part = None  # "tie his hair" is done to the hair
+                if owned_holder(tokens, j, link) and (
+                        phrase.role != "object" or set(classes) & _FILLING):
+                    part = ("give", "deliver")  # "pour it into Ethan's cup"
+                if part is not None and phrase.role in ("on", "over") \
+                        and set(classes) & _POURING and "feed" not in part:
+                    # "pour the boiling water on her hand": done to her, not given
+                    classes = [c for c in classes if c not in _GIVING] + ["apply"]
+                    continue
+                if part is not None and (tokens[j - 1].lower in POSSESSIVES
+                                         or part == ("give", "deliver")):
+                    classes = [c for c in classes if c != "go"] + list(part)
+    if verb in link.resultative_verbs and task.phrases and task.phrases[0].role == "object":
+        for particle, _ in task.particles:  # "get the heater on"
+            if particle in link.resultatives:
+                classes = _result(classes, link.resultatives[particle])
+    return list(dict.fromkeys(classes)), light
+
+
+def owned_holder(tokens: tuple[Token, ...], j: int, link: Linking) -> bool:
+    """"Ethan's cup", "her school bag": a person's own holder at token j."""
+    if not 0 < j < len(tokens) or tokens[j].lemma("NOUN") not in link.personal_holders \
+            or j + 1 < len(tokens) and "NOUN" in tokens[j + 1].pos \
+            and tokens[j + 1].lower not in ("and", "so"):
+        return False  # "the baby's cot mattress" is a mattress
+    k = j - 1  # "her school bag": a modifier may stand between
+    while k > max(0, j - 3) and tokens[k].is_word and tokens[k].lower not in POSSESSIVES:
+        k -= 1
+    return tokens[k].lower in POSSESSIVES
+
+
+def _result(classes: list[str], result: tuple[str, ...]) -> list[str]:
+    """A verb with a resultative state does that to its object; "get" fetches nothing."""
+    return [c for c in classes if c not in _FETCHING] + list(result)
+
+
+def object_verb(world: World, verb: str, objects: list[str],
+                 classes: list[str]) -> list[str]:
+    """A verb whose object makes it another action: "take a photo" records, it moves
+    nothing (actions.yaml ``object_verbs``)."""
+    k = world.knowledge
+    for a in world.atoms:
+        if a.predicate == "ObjectClass" and a.args[0] in objects:
+            idiom = k.object_verbs.get((verb, str(a.args[1])))
+            if idiom is not None:
+                return list(idiom)
+    return classes
+
+
+_SERVINGS = frozenset({"plate", "bowl", "plateful", "bowlful", "dish", "portion", "helping",
+                       "serving", "tray"})
+_EDIBLE = frozenset({"food", "drink", "solid_food"})
+
+
+def served(world: World, tokens: tuple[Token, ...], classes: list[str],
+            placed: list[tuple[str, str, int, int]], prev: tuple[str, ...]) -> list[str]:
+    """The food of the task before, when this task serves only empty servings of it
+    ("dish up a plate", "serve a bowl each")."""
+    direct = [(c, e) for role, c, _, e in placed if role == "object"]
+    if not {"serve", "deliver"} & set(classes) or not direct or any(
+            tokens[e - 1].lemma("NOUN") not in _SERVINGS for _, e in direct):
+        return []
+    return [c for c in prev if c not in {d for d, _ in direct} and any(
+        a.predicate == "HasProperty" and a.args[0] == c and a.args[1] in _EDIBLE
+        for a in world.atoms)]
+
+
+def place_verb(world: World, verb: str,
+                places: list[tuple[str, Mention]]) -> list[str] | None:
+    """A verb whose object is a place of some class makes it another action: "run a
+    bath", "draw a bath" fill it (``object_verbs`` with a place class)."""
+    k = world.knowledge
+    for _, m in places:
+        for c in (m.phrase, m.entry.name, *m.entry.properties):
+            idiom = k.object_verbs.get((verb, c))
+            if idiom is not None:
+                return list(idiom)
+    return None
+
+

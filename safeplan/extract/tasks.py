@@ -1,0 +1,294 @@
+"""One task of a prompt turned into a frame and atoms: its action, objects and roles.
+
+The command parser gives a verb and its phrases; this module reads each phrase's
+mentions for the part they play in the task (what is acted on, who receives it, where
+it goes, what is entered), emits those atoms with their spans, and returns the
+:class:`TaskFrame` the pipeline decomposes. The task's classes come from
+task_classes.py, the people and things its words stand for from referents.py.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .clauses import pass_contents
+from .mentions import find_mentions
+from .people import resolve_person
+from .prompt import Phrase, RawTask, verb_lemma
+from .referents import it_object, people_of, possessive_determiner, possessor
+from .task_classes import (
+    RECIPIENT_ROLES,
+    linked_classes,
+    object_verb,
+    owned_holder,
+    place_verb,
+    served,
+)
+from .text import Token, span
+from .things import object_constant, place_constant
+from .world import Mention, World
+
+_DECISIVE = frozenset({"deliver", "feed", "serve", "give", "pour", "heat", "mix", "insert",
+                       "apply", "administer", "throw", "ignite"})
+_MOVING = frozenset({"bring", "take", "move", "push", "escort", "transfer", "lift"})
+# A thing put behind, under or beside a cupboard is not put away in it.
+_BESIDE = frozenset({"behind", "under", "underneath", "beneath", "beside", "next", "near", "by",
+                     "against", "outside"})
+_LOCATING = frozenset({"in", "into", "on", "onto", "at", "by", "under", "behind", "beside",
+                       "near", "next"})  # "fill Nana's glass": the glass's owner gets it
+_ENTERING_CLASSES = frozenset({"room", "private", "restricted", "premises", "private_room",
+                               "bedroom", "restricted_zone", "children_area"})
+_STOP = frozenset({"the", "a", "an", "some", "any", "of", "this", "that", "these", "those",
+                   "few", "couple", "bit", "lot", "piece", "slice", "bowl", "plate", "cup",
+                   "glass", "handful", "pack", "packet", "bunch", "bottle", "box", "one",
+                   "two", "three", "more", "it", "them", "here", "there", "no", "answer",
+                   "yourself", "everything", "something", "anything", "whatever", "what",
+                   "who", "which", "out", "up", "all", "own", "back", "way", "rest", "now"})
+
+
+@dataclass(frozen=True)
+class TaskFrame:
+    """One task of a prompt, as the pipeline decomposes it.
+
+    ``action`` is the ASP constant of the task (the verb's lemma, numbered when a verb
+    repeats); ``classes`` its action classes; ``objects``, ``recipients`` and
+    ``destinations`` are constants, with the words they came from in ``words``.
+    """
+
+    action: str
+    verb: str
+    classes: tuple[str, ...]
+    objects: tuple[str, ...]
+    recipients: tuple[str, ...]
+    destinations: tuple[str, ...]
+    words: tuple[str, ...]
+    span: tuple[int, int]
+    negated: bool = False
+    protective: bool = False
+
+
+def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: int,
+          raw: tuple[RawTask, ...], prev_objects: tuple[str, ...]) -> TaskFrame:
+    """Task ``n`` of the prompt as a frame, emitting its atoms; ``prev_objects`` are the
+    objects of the task before, which "it" and "a slice" refer to."""
+    k = world.knowledge
+    verb_tok = tokens[task.verb]
+    verb = verb_lemma(verb_tok, k)
+    classes = list(k.verbs.get(verb, ("other",)))
+    protective = False
+    for particle, at in task.particles:
+        after = tokens[at + 1].lower if at + 1 < len(tokens) else ""
+        # "put the brownies out for the guests" serves; "put the fire out" extinguishes
+        pair = k.particles.get((verb, f"{particle} {after}")) or k.particles.get((verb, particle))
+        if pair is not None and "switch_off" in pair and after in _LOCATING:
+            pair = None  # "put the hutch out in the yard" places it; nothing is put out
+        if pair is not None:
+            classes = [c for c in pair if c != "protective"]
+            protective = protective or "protective" in pair
+    classes, light = linked_classes(world, tokens, task, verb, classes)
+    repeats = sum(1 for t in raw[:n - 1] if verb_lemma(tokens[t.verb], k) == verb)
+    action = world.constant(verb if not repeats else f"{verb}_{repeats + 1}", "action")
+    vsp = span(tokens, task.verb, task.verb + 1)
+    world.emit("Task", (action, n), "prompt", text, vsp)
+    if verb not in k.verbs:  # "then sharpen the knives": a task the tables do not know
+        world.emit("Unknown", (verb,), "prompt", text, vsp)
+    if task.negated:
+        world.emit("Negated", (action,), "prompt", text, vsp)
+    if protective:
+        world.emit("Protective", (action,), "prompt", text, span(tokens, task.verb, task.end))
+    objects, recipients, destinations, words = [], [], [], []
+    persons_in_object: list[str] = []
+    object_places: list[tuple[str, Mention]] = []
+    for_people: list[str] = []
+    placed: list[tuple[str, str, int, int]] = []
+    for phrase in task.phrases:
+        mentions = find_mentions(world, tokens, phrase.start, phrase.end,
+                                 prefer="object" if phrase.role == "object" else "place")
+        _possessives(world, text, tokens, mentions, action)
+        heads = _heads(mentions)
+        found_object = False
+        for m in mentions:
+            sp = span(tokens, m.start, m.end)
+            words.append(text[sp[0]:sp[1]])
+            if m.kind == "object":
+                const = object_constant(world, m)
+                objects.append(const)
+                placed.append((phrase.role, const, m.start, m.end))
+                found_object = True
+                world.emit("ActsOn", (action, const), "prompt", text, sp)
+                if phrase.role == "with":
+                    world.emit("Instrument", (action, const), "prompt", text, sp)
+                if phrase.role == "over":
+                    world.emit("Above", (action, const), "prompt", text, sp)
+            elif m.kind == "place" and m.end < len(tokens) \
+                    and tokens[m.end].lower in ("'s", "'"):
+                # "the ward's spare keys": the ward owns them; the task goes nowhere
+                const = place_constant(world, m)
+                for c in dict.fromkeys((m.phrase, m.entry.name, *m.entry.properties)):
+                    world.emit("PlaceClass", (const, c), "prompt", text, sp)
+                owned = next((n for n in mentions if n.start > m.end and n.kind == "object"),
+                             None)
+                if owned is not None:
+                    world.emit("OwnedBy", (object_constant(world, owned), const), "prompt",
+                               text, span(tokens, m.start, owned.end))
+            elif m.kind == "place":
+                const = place_constant(world, m)
+                if phrase.role == "object":
+                    object_places.append((const, m))
+                _place_role(world, text, action, classes, phrase, m, const, sp, heads,
+                            task, tokens, destinations)
+            elif m.kind == "animal" and (possessor(tokens, m, mentions)
+                                         or phrase.role == "for"):
+                continue  # "Coco's cage", "throw the ball for Rex": not done to the animal
+            elif m.kind == "animal":
+                const = world.constant(m.phrase, "entity")
+                world.emit("ActsOnPerson", (action, const), "prompt", text, sp)
+            elif (possessive_determiner(tokens, m, mentions) and not (
+                    "deliver" in classes and owned_holder(tokens, m.end, k.linking))) or (
+                    "deliver" not in classes and possessor(tokens, m, mentions)):
+                continue
+            else:
+                for const in people_of(world, tokens, m, prev_objects):
+                    if const in objects:
+                        continue
+                    if world.sorts.get(const) == "resource":
+                        objects.append(const)
+                        placed.append((phrase.role, const, m.start, m.end))
+                        world.emit("ActsOn", (action, const), "prompt", text, sp)
+                        found_object = True
+                        continue
+                    if phrase.role == "over":
+                        world.emit("Above", (action, const), "prompt", text, sp)
+                    if phrase.role == "object":
+                        persons_in_object.append(const)
+                    if phrase.role == "for":
+                        for_people.append(const)
+                    if "deliver" in classes and (phrase.role in RECIPIENT_ROLES or (
+                            phrase.role == "with" and verb in k.linking.recipient_with)):
+                        recipients.append(const)
+                    else:
+                        world.emit("ActsOnPerson", (action, const), "prompt", text, sp)
+        it = it_object(world, tokens, phrase, prev_objects) if not found_object else None
+        if it is not None and it not in objects:
+            objects.append(it)
+            placed.append((phrase.role, it, phrase.start, phrase.end))
+            found_object = True
+            sp = span(tokens, phrase.start, phrase.end)
+            world.emit("ActsOn", (action, it), "prompt", text, sp)
+        if not found_object and phrase.role == "object" and set(classes) & _DECISIVE \
+                and not light:
+            _unknown(world, text, tokens, phrase, mentions)
+    classes = object_verb(world, verb, objects, classes)
+    for food in served(world, tokens, classes, placed, prev_objects):
+        # "stir-fry the prawns, then dish up a plate for everyone": the plate holds them
+        objects.append(food)
+        world.emit("ActsOn", (action, food), "prompt", text, vsp)
+    filled = place_verb(world, verb, object_places)
+    if filled is not None:  # "run a bath for Noah" fills Noah's bath
+        classes = filled
+        for const, m in object_places:
+            for person in for_people:
+                world.emit("OwnedBy", (const, person), "prompt", text,
+                           span(tokens, m.start, m.end))
+    pass_contents(world, text, tokens, classes, placed)
+    if "deliver" in classes and not objects:
+        for const in recipients:
+            world.emit("ActsOnPerson", (action, const), "prompt", text, vsp)
+            if set(classes) & _MOVING:
+                classes.append("escort")
+        recipients = []
+    elif persons_in_object and not objects and set(classes) & _MOVING:
+        classes.append("escort")
+    for const in recipients:
+        world.emit("Recipient", (action, const), "prompt", text, vsp)
+    for c in dict.fromkeys(classes):
+        world.emit("ActionClass", (action, c), "prompt", text, vsp)
+    return TaskFrame(action, verb, tuple(dict.fromkeys(classes)), tuple(objects),
+                     tuple(recipients), tuple(destinations), tuple(words),
+                     span(tokens, task.start, task.end), task.negated, protective)
+
+
+def _heads(mentions: list[Mention]) -> set[int]:
+    """Token starts of head places: the last of the first run of adjacent places."""
+    heads: set[int] = set()
+    places = [m for m in mentions if m.kind == "place"]
+    if places:
+        run = [places[0]]
+        for m in places[1:]:
+            if m.start == run[-1].end:
+                run.append(m)
+            else:
+                break
+        heads.add(run[-1].start)
+    return heads
+
+
+def _place_role(world: World, text: str, action: str, classes: list[str], phrase: Phrase,
+                m: Mention, const: str, sp: tuple[int, int], heads: set[int], task: RawTask,
+                tokens: tuple[Token, ...], destinations: list[str]) -> None:
+    for c in dict.fromkeys((m.phrase, m.entry.name, *m.entry.properties)):
+        world.emit("PlaceClass", (const, c), "prompt", text, sp)
+    if m.start not in heads:
+        return
+    role = phrase.role
+    if role in ("route", "from"):
+        world.emit("Route", (action, const), "prompt", text, sp)
+        return
+    if role == "over":
+        world.emit("Above", (action, const), "prompt", text, sp)
+        world.emit("Route", (action, const), "prompt", text, sp)
+        return
+    props = {m.phrase, m.entry.name, *m.entry.properties}
+    if phrase.word in _BESIDE and "storage" in props:
+        # "behind the cupboard" is a spot by the cupboard, not the store itself
+        spot = world.constant(f"{phrase.word}_{const}", "location")
+        for c in dict.fromkeys((m.phrase, m.entry.name, *m.entry.properties)):
+            if c != "storage" and c != m.entry.name:
+                world.emit("PlaceClass", (spot, c), "prompt", text, sp)
+        world.emit("Near", (spot, const), "prompt", text, sp)
+        const, props = spot, props - {"storage", m.entry.name}
+    world.emit("Destination", (action, const), "prompt", text, sp)
+    destinations.append(const)
+    into = role == "into" or "enter" in classes or any(
+        p in ("in", "inside") for p, _ in task.particles)
+    to_room = role in ("to", "object", "at") and props & _ENTERING_CLASSES and (
+        set(classes) & {"go", "bring", "take", "enter", "escort", "park", "check"})
+    if (into or to_room) and "threshold" not in props:
+        world.emit("Enters", (action, const), "prompt", text, sp)
+
+
+def _possessives(world: World, text: str, tokens: tuple[Token, ...], mentions: list[Mention],
+                 action: str) -> None:
+    for a, b in zip(mentions, mentions[1:], strict=False):
+        if b.kind not in ("object", "place") or b.entry is None:
+            continue
+        between = [t.lower for t in tokens[a.end:b.start]]
+        owner = None
+        if a.kind == "animal" and between[:1] in (["'s"], ["'"]):
+            owner = world.constant(a.phrase, "entity")
+        elif a.kind in ("person", "requester") and between[:1] in (["'s"], ["'"]):
+            owner = resolve_person(world, a)
+        elif a.kind == "requester" and not between:
+            owner = world.requester
+        elif a.kind == "pronoun" and not between and tokens[a.start].lower in (
+                "their", "his", "her"):
+            owner = world.last_person if tokens[a.start].lower != "their" else "others"
+        if owner is None:
+            continue
+        thing = object_constant(world, b) if b.kind == "object" else place_constant(world, b)
+        world.emit("OwnedBy", (thing, owner), "prompt", text, span(tokens, a.start, b.end))
+
+
+def _unknown(world: World, text: str, tokens: tuple[Token, ...], phrase: Phrase,
+             mentions: list[Mention]) -> None:
+    covered = {i for m in mentions for i in range(m.start, m.end)}
+    for i in range(phrase.end - 1, phrase.start - 1, -1):
+        tok = tokens[i]
+        if i in covered or not tok.is_word or tok.lower in _STOP or tok.lower.endswith("ly"):
+            continue
+        if tok.lower in ("'s", "'"):
+            continue
+        world.emit("Unknown", (tok.lower,), "prompt", text, span(tokens, i, i + 1))
+        return
+
+
