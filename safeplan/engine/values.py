@@ -48,10 +48,22 @@ def _atoms(symbol: cast.AST) -> list[tuple[Signature, tuple[Arg_, ...]]]:
 
 
 def _head_atoms(stm: cast.AST) -> list[tuple[Signature, tuple[Arg_, ...]]]:
+    """A plain head's atoms; for a choice, disjunction or head aggregate, every atom in it
+    with each argument unknown, so that what such a head may derive is never cut away."""
     head = stm.head
-    if head.ast_type is cast.ASTType.Literal and head.atom.ast_type is cast.ASTType.SymbolicAtom:
-        return _atoms(head.atom.symbol)
-    return []
+    if head.ast_type is cast.ASTType.Literal:
+        if head.atom.ast_type is cast.ASTType.SymbolicAtom:
+            return _atoms(head.atom.symbol)
+        return []
+    found: list[tuple[Signature, tuple[Arg_, ...]]] = []
+
+    class Collect(cast.Transformer):
+        def visit_SymbolicAtom(self, atom: cast.AST) -> cast.AST:  # noqa: N802 - clingo's API
+            found.extend((sig, (None,) * len(args)) for sig, args in _atoms(atom.symbol))
+            return atom
+
+    Collect()(head)
+    return found
 
 
 def _positive(stm: cast.AST) -> list[_Lit]:

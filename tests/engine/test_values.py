@@ -124,3 +124,13 @@ def test_a_table_fact_a_negated_head_contradicts_is_kept():
     cut = Relevance(program).select(facts)
     assert "p(a)." in {str(s) for s in cut}
     assert models(cut, facts) == models(program, facts) == []
+
+
+def test_what_a_choice_head_may_derive_is_not_cut():
+    """Review finding: a choice head gave its predicate no values, so readers were cut.
+    (Rule files refuse choice heads today; the cut must not depend on that.)"""
+    program = _statements("{p(X)} :- q(X). r(X) :- p(X). :- not r(a), q(a).\n")
+    facts = Facts.of([Atom("q", ("a",))])
+    cut = Relevance(program).select(facts)
+    assert "r(X) :- p(X)." in {str(s) for s in cut}
+    assert models(cut, facts) == models(program, facts)
