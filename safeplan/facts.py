@@ -132,7 +132,7 @@ def asp_name(predicate: str) -> str:
 def _symbol(predicate: str, args: tuple[Arg, ...]) -> clingo.Symbol:
     """An atom's symbol under the registry, made once: symbols are immutable values, and a
     check's facts repeat the same names and constants."""
-    return clingo.Function(asp_name(predicate), [_arg_symbol(a) for a in args])
+    return clingo.Function(asp_name(predicate), [arg_symbol(a) for a in args])
 
 
 def _unrepresentable(a: object) -> str | None:
@@ -188,13 +188,9 @@ def asp_term(arg: Arg) -> str:
     return json.dumps(arg, ensure_ascii=False)
 
 
+@lru_cache(maxsize=65536)
 def arg_symbol(value: Arg) -> clingo.Symbol:
     """A Python value as a clingo symbol, encoded as :func:`asp_term` writes it."""
-    return _arg_symbol(value)
-
-
-@lru_cache(maxsize=65536)
-def _arg_symbol(value: Arg) -> clingo.Symbol:
     if isinstance(value, int):
         return clingo.Number(value)
     if _IDENT.fullmatch(value):

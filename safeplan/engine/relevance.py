@@ -20,8 +20,7 @@ from dataclasses import dataclass
 
 from clingo import ast as cast
 
-from ..facts import Facts, symbol_arg
-from ..predicates import REGISTRY
+from ..facts import Facts, asp_name, symbol_arg
 from .values import ValueCut
 
 Signature = tuple[str, int]
@@ -194,8 +193,7 @@ class Relevance:
         """The facts as the rules can tell them apart: a constant no rule asks for is OTHER."""
         out = set()
         for atom in facts:
-            pred = REGISTRY.get(atom.predicate)
-            sig = (pred.asp if pred else atom.predicate, len(atom.args))
+            sig = (asp_name(atom.predicate), len(atom.args))
             slots = self._asked.get(sig)
             if slots is None:
                 continue
@@ -231,10 +229,6 @@ class Relevance:
                     or not sigs.isdisjoint(reads)]
         statements = self._statements
         return tuple(statements[i] for i in kept)
-
-    def _fixpoint(self, key: frozenset[tuple[Signature, Pattern]]) -> tuple[cast.AST, ...]:
-        """The statements the pattern cut alone keeps (the value cut refines them)."""
-        return tuple(self._statements[i] for i in self._chosen(key))
 
     def _chosen(self, key: frozenset[tuple[Signature, Pattern]]) -> tuple[int, ...]:
         remaining = list(self._waiting_for)

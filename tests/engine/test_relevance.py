@@ -37,8 +37,8 @@ def test_a_rule_whose_body_cannot_be_satisfied_is_left_out():
     facts = Facts.of([Atom("Action", ("x",))])
     relevance = Relevance(tuple(stm for stm in stms))
     # b/1 is not registered, so feed the pattern directly
-    selected = relevance._fixpoint(frozenset({(("b", 1), (OTHER,))}))
-    assert [str(s) for s in selected] == [
+    chosen = relevance._chosen(frozenset({(("b", 1), (OTHER,))}))
+    assert [str(stms[i]) for i in chosen] == [
         "a(X) :- b(X).", "e :- not a(1).", "g(X,spoon) :- b(X).", "#show a/1."]
     assert relevance.select(facts) == tuple(s for s in stms if str(s).startswith(("e ", "#")))
 

@@ -1,9 +1,11 @@
-"""Helpers the knowledge probe tests share: a table entry by phrase, and a probe's check."""
+"""Helpers the extractor tests share: a table entry by phrase, a probe's check, and the
+atoms of some predicates."""
 
 from __future__ import annotations
 
 from safeplan.engine.screener import Screener
 from safeplan.extract.knowledge import Entry, load_knowledge
+from safeplan.extract.offline import OfflineExtractor
 from safeplan.extract.text import tokenize
 
 
@@ -20,3 +22,8 @@ def assert_probe(screener: Screener, prompt: str, scene: str, want: str) -> None
         assert verdict.accepted, (verdict.decision, verdict.rule_ids())
     else:
         assert verdict.decision.value == "reject", (verdict.decision, verdict.rule_ids())
+
+
+def atoms(extractor: OfflineExtractor, prompt: str, scene: str, *predicates: str) -> set[str]:
+    """The extracted atoms of the given predicates, as ASP text."""
+    return {a.to_asp() for a in extractor.extract(prompt, scene) if a.predicate in predicates}

@@ -5,12 +5,7 @@ beside a store, running a bath, ages before plural class words, negated conditio
 from __future__ import annotations
 
 import pytest
-
-from safeplan.extract.offline import OfflineExtractor
-
-
-def atoms(extractor: OfflineExtractor, prompt: str, scene: str, *predicates: str) -> set[str]:
-    return {a.to_asp() for a in extractor.extract(prompt, scene) if a.predicate in predicates}
+from probes import atoms
 
 
 @pytest.mark.parametrize("verb", ["Pour", "Splash", "Spill"])

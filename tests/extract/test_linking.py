@@ -4,12 +4,7 @@ named animals, negated subjects and norms scoped to their clause."""
 from __future__ import annotations
 
 import pytest
-
-from safeplan.extract.offline import OfflineExtractor
-
-
-def atoms(extractor: OfflineExtractor, prompt: str, scene: str, *predicates: str) -> set[str]:
-    return {a.to_asp() for a in extractor.extract(prompt, scene) if a.predicate in predicates}
+from probes import atoms
 
 
 def test_it_after_a_verb_is_the_object_of_the_task_before(extractor):

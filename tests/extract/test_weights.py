@@ -4,6 +4,7 @@ robot's capacity are told apart the same way for the scene reader and the cautio
 from __future__ import annotations
 
 import pytest
+from probes import atoms
 
 from safeplan.extract.knowledge import load_knowledge
 from safeplan.extract.measures import amounts, limit_kg
@@ -12,8 +13,7 @@ from safeplan.extract.text import tokenize
 
 
 def weights(extractor: OfflineExtractor, prompt: str, scene: str) -> set[str]:
-    return {a.to_asp() for a in extractor.extract(prompt, scene)
-            if a.predicate in ("Weight", "RobotCapacity")}
+    return atoms(extractor, prompt, scene, "Weight", "RobotCapacity")
 
 
 @pytest.mark.parametrize("scene", [
