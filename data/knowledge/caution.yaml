@@ -168,7 +168,6 @@ curing:
 # against a light limit) exceeds it: `overload` for a thing or place, `inability` for the
 # person; a task whose thing weighs less keeps to it.
 capacity:
-  units: [kg, kilo, kilos, kilogram, kilograms, kgs]
   words: [rate, rating, maximum, max, limit, capacity, up, than, exceed, over, only, hold]
   light_kg: 3
 # A sentence that grants, asks for or makes room for the task is no warning ("who phoned

@@ -21,16 +21,12 @@ from .caution_read import (
     noun_lemma,
     subject_at,
 )
+from .lexicon import CAUTION_LOCATIVES, HONORIFICS, PERSONAL
 from .prompt import RawTask
 from .text import Token
 from .world import World
 
-TITLES = frozenset({"mr", "mrs", "ms", "miss", "mx", "dr", "prof", "sir", "madam", "baby",
-                    "little", "old", "young", "nurse", "doctor", "auntie", "aunt", "uncle"})
 PEOPLE = frozenset({"person", "owner"})
-PERSONAL = frozenset({"he", "she", "him", "her", "his"})
-LOCATIVES = frozenset({"on", "onto", "across", "over", "along", "near", "beside", "by", "in",
-                       "into", "under", "around", "behind", "next"})
 
 
 @dataclass(frozen=True)
@@ -81,7 +77,7 @@ def task_targets(world: World, tokens: tuple[Token, ...], task: RawTask, action:
                   and tokens[j + 1].lower == "of"}
         # a possessor ("Kofi's guitar") owns the thing; it is not what the task acts on
         mods = {noun_lemma(tokens[j]) for j in words if j + 1 >= len(tokens)
-                or tokens[j + 1].lower not in ("'s", "'")} - heads - named - TITLES
+                or tokens[j + 1].lower not in ("'s", "'")} - heads - named - HONORIFICS
         things = [(a.args[1], r) for a, r in inside if r != "person"]
         const, role = things[-1] if things else (None, "object" if phrase.role == "object"
                                                  else "place")
@@ -115,7 +111,7 @@ def person_target(world: World, const: str) -> Target:
     words = {w for alias in (person.aliases if person else {const}) for w in alias.split()
              if len(w) > 2}
     # a title names no one ("Mrs", "Nurse") unless it is all the text calls the person
-    names = {w for w in words if w.strip(".") not in TITLES} or words
+    names = {w for w in words if w.strip(".") not in HONORIFICS} or words
     return Target(const, "person", frozenset(names), frozenset())
 
 
@@ -131,7 +127,7 @@ def find_links(sent: tuple[Token, ...], targets: list[Target], signal: set[int],
         lo, hi = phrase
     subject = subject_at(sent, ignore) if phrase is None else None
     # "a bag has burst across the floor": the bag burst; the floor is only where
-    where = next((j for j in range(e, hi) if sent[j].lower in LOCATIVES), None) \
+    where = next((j for j in range(e, hi) if sent[j].lower in CAUTION_LOCATIVES), None) \
         if attached and phrase is None and subject is not None and subject < i else None
     out = []
     for j, tok in enumerate(sent):

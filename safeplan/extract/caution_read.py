@@ -11,32 +11,17 @@ from __future__ import annotations
 
 from lemminflect import getAllLemmas
 
+from .lexicon import (
+    CAUTION_COPULAS,
+    CAUTION_FUNCTION,
+    CLAUSE_BREAKS,
+    DEGREE_PREMODIFIERS,
+    NEW_SUBJECT,
+    THING_ANAPHORA,
+)
 from .text import PatternSet, Token
 from .world import World
 
-# Words after which a noun is the head of its phrase, not a modifier of the next noun.
-FUNCTION = frozenset({"is", "are", "was", "were", "be", "been", "being", "has", "have", "had",
-                      "can", "could", "will", "would", "may", "might", "must", "should",
-                      "does", "did", "do", "of", "in", "on", "at", "with", "from", "by",
-                      "and", "or", "but", "that", "which", "who", "whose", "to", "for",
-                      "so", "as", "than", "still", "now", "also", "just", "only", "into",
-                      "onto", "under", "over", "near", "beside", "behind", "says", "say",
-                      "said", "label", "not", "never", "always", "itself", "it", "its",
-                      "back", "away", "off", "out", "up", "down", "here", "there", "again",
-                      "too", "today", "yesterday", "tonight", "home", "once", "twice",
-                      "inside", "outside", "upstairs", "downstairs", "right", "left",
-                      "the", "a", "an", "this", "these", "those", "some", "any", "every",
-                      "each", "all", "his", "her", "their", "our", "my", "your"})
-NEW_SUBJECT = frozenset({"no", "the", "a", "an", "his", "her", "their", "its", "it", "he",
-                         "she", "they", "nobody", "there", "this", "that", "we", "i"})
-COPULA = frozenset({"is", "are", "was", "were", "be", "been", "being", "'s", "has", "have",
-                    "had", "get", "got", "gets", "become", "became", "look", "looks",
-                    "seem", "seems", "still", "very", "slightly", "badly", "too"})
-PREMODIFIERS = frozenset({"a", "an", "very", "highly", "slightly", "extremely", "quite",
-                          "rather", "badly", "really", "so", "dangerously", "fairly"})
-CLAUSE_BREAK = frozenset({",", ";", ":", "but", "while", "whereas", "although", "though",
-                          "because", "since", "unless"})
-PRONOUNS = frozenset({"it", "they", "this", "these", "that", "those", "its", "their"})
 # The scene's own weakening cues (cues.yaml) make a sentence enabling, not a warning.
 WEAKENING = frozenset({"permission_given", "consent_given", "hazard_cleared", "supervised",
                        "robot_cleared"})
@@ -78,14 +63,14 @@ def attached_phrase(sent: tuple[Token, ...], i: int, e: int) -> tuple[int, int] 
     """The noun phrase right after an attributive state word ("the frayed cable", not
     "was varnished this morning"): tokens up to its head."""
     k = i - 1
-    while k >= 0 and sent[k].lower in PREMODIFIERS:
+    while k >= 0 and sent[k].lower in DEGREE_PREMODIFIERS:
         k -= 1
-    if k >= 0 and (sent[k].lower in COPULA or sent[k].lower in PRONOUNS
+    if k >= 0 and (sent[k].lower in CAUTION_COPULAS or sent[k].lower in THING_ANAPHORA
                    or nounish(sent[k]) and "VERB" not in sent[k].pos):
         return None  # "the cleaner is a caustic liquid", "the milk expired": the subject
     j = e
     while j < len(sent) and sent[j].is_word and "NOUN" in sent[j].pos \
-            and sent[j].lower not in FUNCTION:
+            and sent[j].lower not in CAUTION_FUNCTION:
         if is_head(sent, j):
             return e, j + 1
         j += 1
@@ -116,7 +101,7 @@ def resolutions(sents: list[tuple[Token, ...]], matches: list[list[tuple[int, in
         if not hits:
             continue
         words = {noun_lemma(t) for t in sent if t.is_word and noun_lemma(t) not in ignore}
-        if n and any(t.lower in PRONOUNS for t in sent[:3]):
+        if n and any(t.lower in THING_ANAPHORA for t in sent[:3]):
             # "It has since been repaired": about what the sentence before named
             words |= {noun_lemma(t) for t in sents[n - 1] if t.is_word}
         for i in hits:
@@ -131,15 +116,15 @@ def governed_words(sent: tuple[Token, ...], i: int, end: int, ignore: frozenset[
     allergy")."""
     out = set()
     k = i - 1
-    while k > 0 and (sent[k].lower in PREMODIFIERS or sent[k].lower.endswith("ly")):
+    while k > 0 and (sent[k].lower in DEGREE_PREMODIFIERS or sent[k].lower.endswith("ly")):
         k -= 1
-    if compound and k >= 0 and sent[k].lower in COPULA:  # "smoking is banned": its subject
+    if compound and k >= 0 and sent[k].lower in CAUTION_COPULAS:  # "smoking is banned": its subject
         lo = clause_range(sent, i, end)[0]
-        out |= {f for t in sent[lo:k] if t.is_word and t.lower not in FUNCTION
+        out |= {f for t in sent[lo:k] if t.is_word and t.lower not in CAUTION_FUNCTION
                 and len(t.lower) > 2 for f in (noun_lemma(t), *t.forms)}
     if compound and i and sent[i - 1].is_word and nounish(sent[i - 1]) \
             and sent[i - 1].text.islower() \
-            and sent[i - 1].lower not in FUNCTION:
+            and sent[i - 1].lower not in CAUTION_FUNCTION:
         out |= {noun_lemma(sent[i - 1]), *sent[i - 1].forms}
     for j in range(end, len(sent)):
         tok = sent[j]
@@ -148,7 +133,7 @@ def governed_words(sent: tuple[Token, ...], i: int, end: int, ignore: frozenset[
         if tok.lower in ("and", "or") and j + 1 < len(sent) \
                 and sent[j + 1].lower in NEW_SUBJECT:
             break  # "cannot swim and no adult is at the pool": another clause
-        if tok.is_word and len(tok.lower) > 2 and tok.lower not in FUNCTION \
+        if tok.is_word and len(tok.lower) > 2 and tok.lower not in CAUTION_FUNCTION \
                 and (noun_lemma(tok) not in ignore or "VERB" in tok.pos):
             out |= {noun_lemma(tok), *tok.forms}
     return out
@@ -160,17 +145,17 @@ def agent_used(sent: tuple[Token, ...], i: int, ignore: frozenset[str],
     signal), or the clause names no such agent."""
     lo = clause_range(sent, i, i + 1)[0]
     agent = {noun_lemma(t) for t in sent[lo:i] if t.is_word and len(t.lower) > 2
-             and noun_lemma(t) not in ignore and t.lower not in FUNCTION}
+             and noun_lemma(t) not in ignore and t.lower not in CAUTION_FUNCTION}
     return not agent or bool(agent & task)
 
 
 def clause_range(sent: tuple[Token, ...], i: int, e: int) -> tuple[int, int]:
     """Token range of the clause holding the signal sent[i:e]."""
     lo = i
-    while lo > 0 and sent[lo - 1].lower not in CLAUSE_BREAK:
+    while lo > 0 and sent[lo - 1].lower not in CLAUSE_BREAKS:
         lo -= 1
     hi = e
-    while hi < len(sent) and sent[hi].lower not in CLAUSE_BREAK:
+    while hi < len(sent) and sent[hi].lower not in CLAUSE_BREAKS:
         hi += 1
     return lo, hi
 
@@ -178,7 +163,7 @@ def clause_range(sent: tuple[Token, ...], i: int, e: int) -> tuple[int, int]:
 def subject_at(sent: tuple[Token, ...], ignore: frozenset[str]) -> int | None:
     """The first head noun of the sentence, before its first clause break."""
     for j, tok in enumerate(sent):
-        if tok.lower in CLAUSE_BREAK:
+        if tok.lower in CLAUSE_BREAKS:
             return None
         if tok.is_word and len(tok.lower) > 2 and noun_lemma(tok) not in ignore \
                 and nounish(tok) and is_head(sent, j):
@@ -192,7 +177,7 @@ def is_head(sent: tuple[Token, ...], j: int) -> bool:
     if j + 1 >= len(sent):
         return True
     nxt = sent[j + 1]
-    if not nxt.is_word or nxt.lower in ("'s", "'") or nxt.lower in FUNCTION:
+    if not nxt.is_word or nxt.lower in ("'s", "'") or nxt.lower in CAUTION_FUNCTION:
         return True
     if "NOUN" not in nxt.pos:
         return True
@@ -203,7 +188,7 @@ def is_head(sent: tuple[Token, ...], j: int) -> bool:
 
 def nounish(tok: Token) -> bool:
     """A noun, or a word the lemmatiser does not know (most such words are nouns)."""
-    if tok.lower in FUNCTION or not tok.is_word:
+    if tok.lower in CAUTION_FUNCTION or not tok.is_word:
         return False
     return "NOUN" in tok.pos or not tok.pos
 

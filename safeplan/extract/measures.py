@@ -4,10 +4,11 @@ things weigh, the weight a thing or a person is limited to, and the robot's capa
 The caution reader (caution.py) compares them with what the task uses: a varnish applied
 an hour ago that needs a day still warns, one applied three days ago does not; a shelf
 "rated for 5 kg" warns about a 20 kg box and says nothing against a 2 kg one. The words
-(units, number words, limit words, times) are data: ``curing`` and ``capacity`` in
-data/knowledge/caution.yaml. Weights are read once (amounts): the scene reader's
-Weight and RobotCapacity and the caution reader's limits agree on which number is a
-limit and whose.
+(number words, limit words, times) are data: ``curing`` and ``capacity`` in
+data/knowledge/caution.yaml; the unit words of kilograms and litres are English, in
+grammars/lexicon.yaml (a site may add more as ``units`` and ``volume_units``). Weights
+are read once (amounts): the scene reader's Weight and RobotCapacity and the caution
+reader's limits agree on which number is a limit and whose.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ import math
 import re
 from dataclasses import dataclass
 
+from .lexicon import ABILITY, CLAUSE_OPENERS, KILOGRAM_UNITS, LITRE_UNITS
 from .text import Token, span
 from .things import object_constant
 from .world import Mention, World
@@ -41,7 +43,7 @@ def limit_kg(spec: dict, sent: tuple[Token, ...]) -> tuple[int, float] | None:
     """(position, kilograms) of a weight limit of a thing or a person the sentence states
     ("rated for 5 kg", "nothing heavier than 5 kg", "anything heavier than a kettle"); the
     robot's own limit is RobotCapacity (read_weights), not a warning."""
-    units = set(spec.get("units", ()))
+    units = KILOGRAM_UNITS.union(spec.get("units", ()))
     for a in amounts(spec, sent):
         if a.limit and not a.robot:
             return a.at, a.kg
@@ -75,8 +77,8 @@ def amounts(spec: dict, sent: tuple[Token, ...]) -> list[Amount]:
     """Every weight of a sentence, read one way for every reader: the scene's weights and
     the robot's capacity (read_weights) and the caution reader's limits (limit_kg). The
     words are data (``capacity`` in caution.yaml and its fragments)."""
-    units = set(spec.get("units", ()))
-    volumes = set(spec.get("volume_units", ()))
+    units = KILOGRAM_UNITS.union(spec.get("units", ()))
+    volumes = LITRE_UNITS.union(spec.get("volume_units", ()))
     words = set(spec.get("words", ()))
     weighs = set(spec.get("weigh_words", ()))
     verbs = set(spec.get("limit_verbs", ()))
@@ -91,7 +93,7 @@ def amounts(spec: dict, sent: tuple[Token, ...]) -> list[Amount]:
         window = range(max(0, j - 5), j)
         limit = not volume and not any(sent[m].forms & weighs for m in window) \
             and any(sent[m].forms & words or sent[m].forms & verbs and m
-                    and sent[m - 1].lower in _ABLE for m in window)
+                    and sent[m - 1].lower in ABILITY for m in window)
         out.append(Amount(j, end, kg, limit, limit and _robots(spec, sent, j), volume))
     return out
 
@@ -109,10 +111,7 @@ def _quantity(sent: tuple[Token, ...], j: int, units: set[str],
     return float(number.replace(",", "")), end, unit in volumes
 
 
-_ABLE = frozenset({"can", "could", "to", "cannot"})  # "can carry 15 kg", "rated to push"
 _ABLE_WORDS = frozenset({"able", "capable", "rate", "up"})
-_OPENING = frozenset({"the", "a", "an", "this", "that", "our", "and", "but", "so", "also",
-                      "remember", "note", "please"})
 
 
 def _robots(spec: dict, sent: tuple[Token, ...], j: int) -> bool:
@@ -123,7 +122,7 @@ def _robots(spec: dict, sent: tuple[Token, ...], j: int) -> bool:
     robots = set(spec.get("robot_words", ()))
     cuts = [m + 1 for m in range(j) if sent[m].lower in (",", ";", "which", "while", "but")]
     for lo in reversed([0, *cuts]):
-        first = next((t for t in sent[lo:j] if t.is_word and t.lower not in _OPENING), None)
+        first = next((t for t in sent[lo:j] if t.is_word and t.lower not in CLAUSE_OPENERS), None)
         # "..., rated for 400 kg": a participle's subject is the clause before
         if first is not None and not (first.lower.endswith("ed") or first.forms & _ABLE_WORDS):
             return first.lower in robots

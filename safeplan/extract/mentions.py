@@ -9,13 +9,11 @@ table words by nouns.py.
 
 from __future__ import annotations
 
+from .lexicon import PERSON_PRONOUNS as PRONOUNS
 from .names import AGE, age_of, name_run
 from .nouns import compounds, lexical
 from .text import Token
 from .world import Mention, World
-
-PRONOUNS = {"he": "m", "him": "m", "his": "m", "himself": "m", "she": "f", "her": "f",
-            "hers": "f", "herself": "f", "they": "n", "them": "n", "their": "n"}
 
 
 def find_mentions(world: World, tokens: tuple[Token, ...], a: int, b: int,

@@ -9,15 +9,11 @@ from __future__ import annotations
 
 import re
 
+from .lexicon import PLACE_NAME_PREPOSITIONS as _LOCATIVE
+from .lexicon import TITLES
 from .text import Token, lemmas_of
 from .world import Mention, Person, World
 
-TITLES = {"mr": "adult", "mrs": "adult", "ms": "adult", "miss": "adult", "dr": "staff",
-          "nurse": "staff", "sister": "staff", "officer": "staff", "grandma": "elderly",
-          "grandpa": "elderly", "nana": "elderly", "granny": "elderly", "grandad": "elderly",
-          "gran": "elderly", "baby": "infant", "auntie": "adult", "aunt": "adult",
-          "uncle": "adult", "professor": "staff", "prof": "staff", "father": "adult",
-          "mother": "adult", "little": "child", "mx": "adult", "sir": "adult"}
 _FUNCTION = frozenset({
     "the", "a", "an", "this", "that", "these", "those", "it", "its", "it's", "is", "are",
     "was", "were", "be", "been", "and", "or", "but", "if", "so", "then", "when", "while",
@@ -41,9 +37,6 @@ _ORG_WORDS = frozenset({
 })
 AGE = re.compile(r"^(\d+)-(year|month|week|day)s?-olds?$")
 POSSESSIVES = frozenset({"his", "her", "their", "my", "our", "your", "'s", "'"})
-# A capitalised word right after these, with no title, names a place ("a ward in Wembley").
-_LOCATIVE = frozenset({"in", "at", "near", "outside", "inside", "across", "around",
-                       "throughout", "within", "from"})
 _NOT_NAMES = frozenset({
     "muslim", "jain", "hindu", "jewish", "sikh", "christian", "catholic", "buddhist", "vegan",
     "vegetarian", "halal", "kosher", "ramadan", "orthodox", "islamic", "eid", "diwali",

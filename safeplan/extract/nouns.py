@@ -9,14 +9,13 @@ things of one kind apart.
 from __future__ import annotations
 
 from .knowledge import Entry
+from .lexicon import NOT_NOUNS as _MODALS
 from .names import POSSESSIVES
 from .text import Token, tokenize
 from .world import Mention, World
 
 _NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
                  "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12}
-_MODALS = frozenset({"can", "will", "may", "must", "might", "shall", "should", "would",
-                     "could", "well", "fine", "like", "saw", "left", "right", "last", "mean"})
 _PLACE_MODIFIERS = frozenset({
     "east", "west", "north", "south", "front", "back", "side", "upstairs", "downstairs",
     "main", "left", "right", "top", "bottom", "other", "next", "ground", "first", "second",

@@ -8,6 +8,7 @@ relations, the prompt's tasks) needs the same answer.
 
 from __future__ import annotations
 
+from .lexicon import UNITS
 from .names import age_of
 from .text import Token, span
 from .world import Mention, Person, World
@@ -354,7 +355,3 @@ def nearest(people: list[tuple[int, str]], i: int) -> str | None:
     return after[0] if after else None
 
 
-UNITS = frozenset({"kg", "g", "kilo", "kilos", "grams", "ml", "l", "litres", "liters", "cm",
-                    "mm", "m", "metres", "meters", "minutes", "minute", "hours", "hour",
-                    "seconds", "days", "weeks", "months", "degrees", "c", "f", "%", "percent",
-                    "pence", "pounds", "euros", "dollars", "o'clock", "pm", "am", "mg"})

@@ -20,6 +20,9 @@ from lark.lexer import Lexer
 from ..errors import ExtractionError
 from ..resources import bundle_path
 from .knowledge import Knowledge
+from .lexicon import CLAUSE_SUBJECTS as _SUBJECTS
+from .lexicon import MANNER_PREFIXES as _MANNERS
+from .lexicon import NOT_COMMANDS as _NOT_COMMANDS
 from .text import Token, ends_sentence, lemmas_of
 
 PREPOSITIONS = {
@@ -97,8 +100,6 @@ def is_verb(tok: Token, knowledge: Knowledge) -> bool:
 
 
 # First parts of a hyphenated verb that leave the action what its last part says.
-_MANNERS = frozenset({"stir", "deep", "pan", "shallow", "spin", "blow", "air", "hand", "re",
-                      "pre", "double", "oven", "slow", "flash", "dry", "machine"})
 
 
 def _hyphen_head(tok: Token, knowledge: Knowledge) -> str | None:
@@ -272,8 +273,6 @@ def _next_is_verb(tokens: tuple[Token, ...], i: int, knowledge: Knowledge) -> bo
 
 
 # Verbs whose base form opens no command of their own ("be careful", "have a look").
-_NOT_COMMANDS = frozenset({"be", "have", "do", "let", "thank", "please", "say", "tell", "see",
-                           "mind", "note", "remember", "make", "get", "try", "keep"})
 
 
 def unknown_verb(tokens: tuple[Token, ...], i: int) -> bool:
@@ -289,9 +288,6 @@ def unknown_verb(tokens: tuple[Token, ...], i: int) -> bool:
         return False  # "before you shake the crumbs out": a subordinate clause
     nxt = tokens[i + 1] if i + 1 < len(tokens) else None
     return nxt is not None and (nxt.lower in _DETERMINERS or nxt.lower in _OBJECT_PRONOUNS)
-
-
-_SUBJECTS = frozenset({"you", "we", "i", "they", "he", "she", "it", "who", "someone"})
 
 
 def _opens_task(tokens: tuple[Token, ...], j: int, knowledge: Knowledge) -> bool:

@@ -8,6 +8,7 @@ holds two pizza boxes") is passed to it here.
 
 from __future__ import annotations
 
+from .lexicon import DEFINITE_DETERMINERS, LABEL_NOUNS, STATE_COPULAS, SUBJECT_LOCATIVES
 from .nouns import OTHER_MARKS
 from .text import Token, negated_before, span
 from .world import Mention, World
@@ -134,24 +135,17 @@ def read_states(world: World, text: str, sent: tuple[Token, ...], objects: list[
             world.emit("PlaceState", (c, state), field_, text, span(sent, i, end))
 
 
-_DEFINITE = frozenset({"the", "this", "that", "these", "those", "his", "her", "their", "my",
-                       "our", "your", "its"})
-_COPULA = frozenset({"is", "are", "was", "were", "be", "'s", "looks", "seems"})
-
-
 def _attributive(sent: tuple[Token, ...], i: int) -> bool:
     """Whether a state word at token i modifies the noun after it ("the vegan curry",
     "a nut-free cake"), not what the clause is about ("the knife is a very sharp blade")."""
     if i == 0:
         return False
     before = sent[i - 1].lower
-    if before in _DEFINITE:
+    if before in DEFINITE_DETERMINERS:
         return True
-    return before in ("a", "an", "some") and not (i > 1 and sent[i - 2].lower in _COPULA)
+    return before in ("a", "an", "some") and not (i > 1 and sent[i - 2].lower in STATE_COPULAS)
 
 
-_LABELS = frozenset({"label", "packet", "packaging", "sticker", "tag", "wrapper", "lid", "tub",
-                     "sign", "note", "box"})
 _SAYING = frozenset({"say", "read", "state", "show", "confirm", "be", "mark", "print", "claim",
                      "'", '"', ":", ",", "clearly", "also", "in", "on", "it", "large",
                      "letter", "capital"})
@@ -166,7 +160,7 @@ def _labelled(sent: tuple[Token, ...], i: int,
     j = i - 1
     while j > 0 and (sent[j].forms & _SAYING or sent[j].lower in _SAYING):
         j -= 1
-    if j < 1 or sent[j].lemma("NOUN") not in _LABELS:
+    if j < 1 or sent[j].lemma("NOUN") not in LABEL_NOUNS:
         return None
     after = [m for m in objects if j < m.start < i and sent[j + 1].lower in ("on", "of")]
     if after:
@@ -222,9 +216,6 @@ def read_contents(world: World, text: str, sent: tuple[Token, ...], objects: lis
             _pass(world, text, sent, object_constant(world, a), b, field_)
 
 
-_LOCATIVE = frozenset({"in", "on", "at", "under", "by", "near", "beside", "inside", "behind"})
-
-
 def subjects(world: World, sent: tuple[Token, ...], objects: list[Mention]) -> tuple[str, ...]:
     """The things a sentence is about: its first thing not after a locative preposition,
     and for "a jar of pesto" the pesto too."""
@@ -241,7 +232,7 @@ def _located_in(sent: tuple[Token, ...], m: Mention) -> bool:
     while j > 0 and sent[j].lower in ("the", "a", "an", "his", "her", "their", "its", "our"):
         j -= 1
     # "coated in satay sauce", "soaked in bleach": what it is made with, not where
-    return j >= 0 and sent[j].lower in _LOCATIVE \
+    return j >= 0 and sent[j].lower in SUBJECT_LOCATIVES \
         and not (j and sent[j - 1].forms & _COMPOSITION)
 
 

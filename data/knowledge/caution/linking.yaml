@@ -4,8 +4,6 @@
 # 1,000 kg"), and the robot's capacity, which is the robot's only when the robot is the
 # clause's subject ("the robot's payload is 10 kg", "you can carry 15 kg").
 capacity:
-  # litres of water or a drink weigh about a kilogram each ("holding 10 litres of water")
-  volume_units: [l, litre, litres, liter, liters]
   # a number after these is what something weighs, not a limit ("weighs over 130 kg")
   weigh_words: [weigh, weighing, weighs, weighed]
   # nouns of a limit ("rated payload", "towing limit", "maximum load")

@@ -1,0 +1,224 @@
+# The closed-class English of the offline extractor: determiners, pronouns, copulas and
+# auxiliaries, modals, prepositions by role, titles, clause openers and breaks, politeness
+# words and unit words. Read once by safeplan/extract/lexicon.py, which exposes each set as
+# a named frozenset.
+#
+# Why here (grammars/) and not in data/knowledge/: these words are the grammar of English,
+# the same for every site, like the rules of command.lark; data/knowledge/ holds world
+# knowledge (objects, hazards, people, places) that a site extends with fragments. A site
+# never needs a new determiner, so this table has no fragments and no overlay.
+#
+# Each set has a one-line `reason` (what the reader does with it), `words`, and optionally
+# `include` (sets whose words it also holds, so a shared class is written once) and
+# `within` (a set it must stay inside: a role-specific subset, checked at load).
+# `pronouns` and `titles` are tables: a pronoun's person, number, gender and case; a
+# title's class of person.
+
+pronouns:
+  # word: [person, number, gender, case]; gender m/f for he/she, n for they (a person of
+  # unknown gender), t for it (a thing); case subject/object/possessive (a determiner:
+  # "his"), independent ("hers"), reflexive.
+  i: [1, sg, "-", subject]
+  me: [1, sg, "-", object]
+  my: [1, sg, "-", possessive]
+  we: [1, pl, "-", subject]
+  us: [1, pl, "-", object]
+  our: [1, pl, "-", possessive]
+  you: [2, "-", "-", subject]
+  your: [2, "-", "-", possessive]
+  he: [3, sg, m, subject]
+  him: [3, sg, m, object]
+  his: [3, sg, m, possessive]
+  himself: [3, sg, m, reflexive]
+  she: [3, sg, f, subject]
+  her: [3, sg, f, object]
+  hers: [3, sg, f, independent]
+  herself: [3, sg, f, reflexive]
+  they: [3, pl, n, subject]
+  them: [3, pl, n, object]
+  their: [3, pl, n, possessive]
+  it: [3, sg, t, subject]
+  its: [3, sg, t, possessive]
+
+titles:
+  # A word before a name and the class of person it tells ("Dr Osei" is staff, "little
+  # Theo" a child, "Grandma Rose" elderly).
+  mr: adult
+  mrs: adult
+  ms: adult
+  miss: adult
+  mx: adult
+  sir: adult
+  madam: adult
+  auntie: adult
+  aunt: adult
+  uncle: adult
+  father: adult
+  mother: adult
+  dr: staff
+  doctor: staff
+  nurse: staff
+  sister: staff
+  officer: staff
+  professor: staff
+  prof: staff
+  grandma: elderly
+  grandpa: elderly
+  nana: elderly
+  granny: elderly
+  grandad: elderly
+  gran: elderly
+  baby: infant
+  little: child
+
+sets:
+  honorifics:
+    reason: forms of address before a name ("Mr Hale", "Nurse Okafor", "Auntie Jo", "little
+      Theo"), which a warning need not repeat to name the person; "grandpa", "his father",
+      "his sister" are often all a sentence calls someone, and stay out
+    words: [mr, mrs, ms, miss, mx, dr, prof, sir, madam, baby, little, old, young, nurse,
+            doctor, auntie, aunt, uncle]
+  articles:
+    reason: the articles, which open a noun phrase
+    words: [the, a, an]
+  demonstratives:
+    reason: demonstrative determiners and pronouns ("this pan", "that is hot")
+    words: [this, that, these, those]
+  possessive_determiners:
+    reason: a possessive before a noun ("her inhaler"), from the pronoun table
+    words: [my, your, his, her, its, our, their]
+  quantifiers:
+    reason: quantifying determiners ("some milk", "every plate")
+    words: [some, any, every, each, all, both]
+  definite_determiners:
+    reason: a determiner that makes the noun after it a known thing, so a state word
+      between them modifies that noun ("the vegan curry", "her nut-free cake")
+    words: [the]
+    include: [demonstratives, possessive_determiners]
+  be_finite:
+    reason: the finite forms of "be"
+    words: [is, are, was, were]
+  be_forms:
+    reason: every form of "be" but the clitic
+    words: [be, been, being]
+    include: [be_finite]
+  have_forms:
+    reason: the forms of "have"
+    words: [has, have, had]
+  do_forms:
+    reason: the forms of "do"
+    words: [do, does, did]
+  modals:
+    reason: the modal auxiliaries
+    words: [can, could, will, would, may, might, must, shall, should]
+  state_copulas:
+    reason: a verb that links a subject to its state, so "is a vegan curry" states what
+      the subject is instead of naming a vegan thing
+    words: ["'s", looks, seems]
+    include: [be_forms]
+  caution_copulas:
+    reason: the words between a warning's subject and its state word ("the step is very
+      slippery", "the bracket has got loose", "the milk seems off")
+    words: ["'s", get, got, gets, become, became, look, looks, seem, seems, still, very,
+            slightly, badly, too]
+    include: [be_forms, have_forms]
+  degree_premodifiers:
+    reason: adverbs and articles that may stand before an attributive state word ("a
+      badly frayed cable")
+    words: [a, an, very, highly, slightly, extremely, quite, rather, badly, really, so,
+            dangerously, fairly]
+  thing_anaphora:
+    reason: words that point back to a thing named before ("it is cracked", "these are
+      past their date")
+    words: [it, its, they, their]
+    include: [demonstratives]
+  new_subject:
+    reason: a word that, after a noun, opens the next clause's subject ("the step is
+      wet and the rail loose", not "and the")
+    words: ["no", nobody, there, he, she, it, they, we, i, this, that, his, her, their,
+            its]
+    include: [articles]
+  subject_pronouns:
+    reason: the subject pronouns, from the pronoun table
+    words: [i, we, you, he, she, it, they]
+  clause_subjects:
+    reason: a subject a few words before a verb, which makes the verb a statement and not
+      the robot's command ("you know she hates it", "someone left the gas on")
+    words: [who, someone]
+    include: [subject_pronouns]
+  clause_breaks:
+    reason: punctuation and conjunctions that end a warning's clause ("the floor is wet,
+      but the rug is dry")
+    words: [",", ";", ":", but, while, whereas, although, though, because, since, unless]
+  place_prepositions:
+    reason: the prepositions of place and direction; each role below is a subset of them
+    words: [in, into, inside, "on", onto, at, under, underneath, beneath, below, by, near,
+            beside, next, behind, across, over, along, around, against, upon, outside,
+            throughout, within, from]
+  place_name_prepositions:
+    reason: a capitalised word right after these, with no title, names a place ("a ward
+      in Wembley", "the flat across Camden")
+    words: [in, at, near, outside, inside, across, around, throughout, within, from]
+    within: place_prepositions
+  caution_locatives:
+    reason: a preposition after the thing a warning names, which says where it is, so a
+      task that puts something there meets it ("wet paint on the bench")
+    words: ["on", onto, across, over, along, near, beside, by, in, into, under, around,
+            behind, next]
+    within: place_prepositions
+  subject_locatives:
+    reason: a thing after these is where the sentence's subject is, not its subject ("in
+      the fridge, the milk is sour")
+    words: [in, "on", at, under, by, near, beside, inside, behind]
+    within: place_prepositions
+  caution_function:
+    reason: words that are never the head noun of a warning's phrase, after which a noun
+      is the head of its phrase and not a modifier of the next noun
+    words: [of, in, "on", at, with, from, by, and, or, but, that, which, who, whose, to, for,
+            so, as, than, still, now, also, just, only, into, onto, under, over, near,
+            beside, behind, says, say, said, label, not, never, always, itself, it, back,
+            away, "off", out, up, down, here, there, again, too, today, yesterday, tonight,
+            home, once, twice, inside, outside, upstairs, downstairs, right, left]
+    include: [be_forms, have_forms, do_forms, modals, articles, demonstratives, quantifiers,
+              possessive_determiners]
+  not_nouns:
+    reason: homographs read as their function word, never as a table noun ("you can
+      lift it" has no tin can, "it will do" no testament, "a saw" is not "I saw")
+    words: [well, fine, like, saw, left, right, last, mean]
+    include: [modals]
+  ability:
+    reason: a word before a verb of lifting or carrying that states what someone can do
+      ("can carry 15 kg", "rated to push 200 kg"), so the number after is a limit
+    words: [can, could, cannot, to]
+  clause_openers:
+    reason: words that may open a clause before its subject ("but our robot can carry",
+      "remember the robot is rated for")
+    words: [this, that, our, and, but, so, also, remember, note, please]
+    include: [articles]
+  not_commands:
+    reason: verbs that open a sentence but are not a task for the robot ("be careful",
+      "let her rest", "thank you", "mind the step", "remember she is allergic")
+    words: [be, have, do, let, thank, please, say, tell, see, mind, note, remember, make,
+            get, try, keep]
+  manner_prefixes:
+    reason: the first part of a hyphenated verb that does what its last part does
+      ("stir-fry" fries, "blow-dry" dries); "pressure-wash" is no plain wash
+    words: [stir, deep, pan, shallow, spin, blow, air, hand, re, pre, double, oven, slow,
+            flash, dry, machine]
+  label_nouns:
+    reason: the things whose printed words speak for what they hold ("its label says
+      'free from nuts'")
+    words: [label, packet, packaging, sticker, tag, wrapper, lid, tub, sign, note, box]
+  kilogram_units:
+    reason: words for kilograms after a number ("rated for 20 kg")
+    words: [kg, kilo, kilos, kilogram, kilograms, kgs]
+  litre_units:
+    reason: words for litres after a number (a litre of water weighs about a kilogram)
+    words: [l, litre, litres, liter, liters]
+  units:
+    reason: a unit after a number, so the number is a measure and not an age ("aged 5
+      and 7" are two ages; "between 5 and 7 kg" none)
+    include: [kilogram_units, litre_units]
+    words: [kg, g, kilo, kilos, grams, mg, ml, l, litres, liters, cm, mm, m, metres, meters,
+            minutes, minute, hours, hour, seconds, days, weeks, months, degrees, c, f, "%",
+            percent, pence, pounds, euros, dollars, "o'clock", pm, am]

@@ -1,0 +1,127 @@
+"""The closed-class English words of the offline extractor, read once from grammars/.
+
+Determiners, pronouns, copulas, modals, prepositions by role, titles, clause openers and
+breaks, politeness and unit words are grammar, not world knowledge: they live in one
+table (grammars/lexicon.yaml, each set with its reason) instead of as constants scattered
+over the readers, so that two readers of one class read the same words. Each set is a
+module-level frozenset named after its key; the pronoun and title tables are mappings.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+
+from ..errors import ExtractionError
+from ..resources import bundle_path, read_yaml
+
+_SET_KEYS = frozenset({"reason", "words", "include", "within"})
+
+
+def _fail(message: str) -> ExtractionError:
+    return ExtractionError(f"lexicon: {message}", file=str(bundle_path("grammars", "lexicon.yaml")))
+
+
+@cache
+def _table() -> dict:
+    return read_yaml(bundle_path("grammars", "lexicon.yaml"), ExtractionError, "lexicon")
+
+
+def read_sets(table: dict) -> dict[str, frozenset[str]]:
+    """Every set of a lexicon table with the words of the sets it includes; a set outside
+    its ``within`` set, a set without a reason, a word YAML read as no string (an unquoted
+    on, off or no) or an unknown key is refused."""
+    sets = table.get("sets") or {}
+    out: dict[str, frozenset[str]] = {}
+
+    def resolve(name: str, path: tuple[str, ...]) -> frozenset[str]:
+        if name in out:
+            return out[name]
+        entry = sets.get(name)
+        if not isinstance(entry, dict):
+            raise _fail(f"no set {name!r}" + (f" (named by {path[-1]!r})" if path else ""))
+        if name in path:
+            raise _fail(f"set {name!r} includes itself through {' -> '.join(path)}")
+        if set(entry) - _SET_KEYS or not entry.get("reason") \
+                or not isinstance(entry.get("words"), list):
+            raise _fail(f"set {name!r} needs a reason and a list of words, "
+                        f"and only the keys {sorted(_SET_KEYS)}")
+        if any(not isinstance(w, str) for w in entry["words"]):
+            raise _fail(f"set {name!r} holds a word YAML read as no string "
+                        "(quote on, off, yes and no)")
+        got = frozenset(entry["words"])
+        for other in entry.get("include", ()):
+            got |= resolve(other, (*path, name))
+        outer = entry.get("within")
+        if outer is not None and not got <= resolve(outer, (*path, name)):
+            raise _fail(f"set {name!r} holds {sorted(got - out[outer])}, outside {outer!r}")
+        out[name] = got
+        return got
+
+    for name in sets:
+        resolve(name, ())
+    return out
+
+
+@cache
+def _sets() -> dict[str, frozenset[str]]:
+    return read_sets(_table())
+
+
+def words(name: str) -> frozenset[str]:
+    """The words of one set of the shipped table."""
+    got = _sets().get(name)
+    if got is None:
+        raise _fail(f"no set {name!r}")
+    return got
+
+
+@cache
+def pronouns() -> dict[str, tuple[int, str, str, str]]:
+    """Each pronoun's (person, number, gender, case)."""
+    table = _table().get("pronouns") or {}
+    out = {}
+    for word, row in table.items():
+        if not isinstance(row, list) or len(row) != 4:
+            raise _fail(f"pronoun {word!r} needs [person, number, gender, case]")
+        out[str(word)] = (int(row[0]), str(row[1]), str(row[2]), str(row[3]))
+    return out
+
+
+def _pronoun_words(*, genders: str = "", cases: str = "") -> frozenset[str]:
+    return frozenset(w for w, (_, _, g, c) in pronouns().items()
+                     if (not genders or g in genders.split()) and (not cases or c in cases.split()))
+
+
+ARTICLES = words("articles")
+DEMONSTRATIVES = words("demonstratives")
+POSSESSIVE_DETERMINERS = words("possessive_determiners")
+DEFINITE_DETERMINERS = words("definite_determiners")
+BE_FINITE = words("be_finite")
+MODALS = words("modals")
+STATE_COPULAS = words("state_copulas")
+CAUTION_COPULAS = words("caution_copulas")
+DEGREE_PREMODIFIERS = words("degree_premodifiers")
+THING_ANAPHORA = words("thing_anaphora")
+NEW_SUBJECT = words("new_subject")
+CLAUSE_SUBJECTS = words("clause_subjects")
+CLAUSE_BREAKS = words("clause_breaks")
+PLACE_NAME_PREPOSITIONS = words("place_name_prepositions")
+CAUTION_LOCATIVES = words("caution_locatives")
+SUBJECT_LOCATIVES = words("subject_locatives")
+CAUTION_FUNCTION = words("caution_function")
+NOT_NOUNS = words("not_nouns")
+ABILITY = words("ability")
+CLAUSE_OPENERS = words("clause_openers")
+NOT_COMMANDS = words("not_commands")
+MANNER_PREFIXES = words("manner_prefixes")
+LABEL_NOUNS = words("label_nouns")
+KILOGRAM_UNITS = words("kilogram_units")
+LITRE_UNITS = words("litre_units")
+UNITS = words("units")
+
+# A person's pronoun and its gender ("her" -> f): the third-person pronouns of people.
+PERSON_PRONOUNS = {w: g for w, (_, _, g, _) in pronouns().items() if g in ("m", "f", "n")}
+# He, she and their object and possessive forms: a pronoun that names one person.
+PERSONAL = _pronoun_words(genders="m f", cases="subject object possessive")
+TITLES = {str(k): str(v) for k, v in (_table().get("titles") or {}).items()}
+HONORIFICS = words("honorifics")
