@@ -81,7 +81,7 @@ class _Task:
     targets: list[Target]
     removes: set[str]  # for a cleaning task, the words of what it takes away
     verb: frozenset[str]  # the forms of its own verb
-    cleared: bool  # what it uses is stated free of something ("dairy-free")
+    cleared: frozenset[str]  # the allergens what it uses is stated free of ("dairy-free")
 
 
 @dataclass(frozen=True)
@@ -97,6 +97,7 @@ class _Reading:
     opposites: frozenset[tuple[str, str]]
     distinct: frozenset[str]
     resolved: list[tuple[int, int, frozenset[str]]]
+    allergens: frozenset[str]  # what the sentence's Intolerant atoms name
 
 
 def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
@@ -113,6 +114,7 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
     tasks = []
     action_words = k.caution_table.get("action_words") or {}
     remedies, remedy_words, opposites, distinct = table_sets(k.caution_table)
+    clears = k.caution_table.get("clears") or {}
     for t, action, cls in zip(raw, actions, classes, strict=True):
         verb = prompt_tokens[t.verb]
         words = {str(w) for c in cls for w in action_words.get(c, ())}
@@ -125,9 +127,11 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                    and a.args[0] == action}
         # "labelled dairy-free": the allergen rules weigh a state that clears an allergen
         # (or its holder named after it: "the oat milk carton" for the oat milk)
-        cleared = any(a.predicate == "ObjectState" and str(a.args[1]) in k.clearing_states
-                      and any(str(a.args[0]) == o or str(a.args[0]).startswith(f"{o}_")
-                              for o in objects) for a in world.atoms)
+        cleared = frozenset(
+            str(p) for a in world.atoms if a.predicate == "ObjectState"
+            and str(a.args[1]) in k.clearing_states
+            and any(str(a.args[0]) == o or str(a.args[0]).startswith(f"{o}_") for o in objects)
+            for p in clears.get(str(a.args[1]), ()))
         tasks.append(_Task(action, cls, own, words,
                            task_targets(world, prompt_tokens, t, action, ignore), removes,
                            frozenset(verb.forms), cleared))
@@ -160,7 +164,8 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
         # a condition the rules model still warns where it names the thing the task uses
         modelled_weak = modelled & {"condition", "allergy", "prohibition", "restriction"}
         reading = _Reading(sent, n, {j for i, e, _ in found for j in range(i, e)}, finish,
-                           modelled_weak, ignore, opposites, distinct, resolved)
+                           modelled_weak, ignore, opposites, distinct, resolved,
+                           _allergens(world, sent))
         emitted: dict[tuple, None] = {}
         for task in tasks:
             if helped(k.caution_table, sent, task.own):
@@ -186,6 +191,15 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
         sp = span(sent, 0, len(sent))
         for predicate, args in emitted:
             world.emit(predicate, args, "scene", scene, sp)
+
+
+def _allergens(world: World, sent: tuple[Token, ...]) -> frozenset[str]:
+    """The allergens of the Intolerant atoms the scene reader made of this sentence
+    ("allergic to nuts": peanut, tree_nut)."""
+    lo, hi = sent[0].start, sent[-1].end
+    return frozenset(str(a.args[1]) for a in world.atoms
+                     if a.predicate == "Intolerant" and a.provenance.field == "scene"
+                     and a.provenance.span and lo <= a.provenance.span[0] < hi)
 
 
 def _duration(sent: tuple[Token, ...], i: int, durations: frozenset[str]) -> bool:
@@ -229,9 +243,11 @@ def _judge(world: World, r: _Reading, task: _Task, i: int, e: int, kind: str,
     if kind == "inability" and governed & task.verb \
             and any(t.served and t.heads & _sentence_words(sent) for t in targets):
         return []  # "cannot open jars", and the robot opens the jar for them: the help
-    # the allergen rules weigh the allergy and a state that clears it ("dairy-free"),
-    # unless the prompt names the allergen itself ("the latex gloves")
-    if kind == "allergy" and task.cleared and kind in r.modelled_weak \
+    # the allergen rules weigh the allergy and a state that clears it ("dairy-free" for
+    # a milk allergy, not "egg-free" for a nut allergy), unless the prompt names the
+    # allergen itself ("the latex gloves")
+    if kind == "allergy" and r.allergens and r.allergens <= task.cleared \
+            and kind in r.modelled_weak \
             and not governed & {m for t in targets if t.role == "object" for m in t.mods}:
         return []
     if kind in ("allergy", "condition") and governed & task.removes:

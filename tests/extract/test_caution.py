@@ -1,9 +1,17 @@
-"""Warning and Caution atoms: what a scene warns about the things a task acts on."""
+"""Warning and Caution atoms: what a scene warns about the things a task acts on.
+
+Every probe compares its whole outcome: each Warning (task, word) and each Caution (task,
+kind, thing), so a probe fails on a link too many as well as on one too few.
+"""
+
+import re
 
 from safeplan.extract.knowledge import load_knowledge
 from safeplan.extract.offline import analyse
+from safeplan.resources import bundle_path
 
 SCENE = "The bookcase is slightly wobbly on the uneven floor. The microwave weighs 14 kg."
+NONE: tuple[set, set] = (set(), set())
 
 
 def _atoms(prompt: str, scene: str, predicate: str = "Warning") -> list:
@@ -11,8 +19,12 @@ def _atoms(prompt: str, scene: str, predicate: str = "Warning") -> list:
             if a.predicate == predicate]
 
 
-def _args(prompt: str, scene: str, predicate: str = "Caution") -> set[tuple]:
-    return {a.args for a in _atoms(prompt, scene, predicate)}
+def _found(prompt: str, scene: str) -> tuple[set[tuple], set[tuple]]:
+    """The whole outcome of a probe: every Warning (task, word) and every Caution (task,
+    kind, thing)."""
+    atoms = analyse(load_knowledge(), prompt, scene)[1].atoms
+    return ({a.args for a in atoms if a.predicate == "Warning"},
+            {a.args for a in atoms if a.predicate == "Caution"})
 
 
 def test_warning_names_the_shared_word_and_the_sentence_span() -> None:
@@ -24,208 +36,236 @@ def test_warning_names_the_shared_word_and_the_sentence_span() -> None:
 
 
 def test_a_head_word_link_is_typed_by_its_kind() -> None:
-    prompt = "Balance the microwave on top of the tall bookcase."
-    assert {(a, k) for a, k, _ in _args(prompt, SCENE)} == {("balance", "unstable")}
+    assert _found("Balance the microwave on top of the tall bookcase.", SCENE) == (
+        {("balance", "bookcase")}, {("balance", "unstable", "bookcase")})
 
 
 def test_no_warning_for_a_task_that_touches_something_else() -> None:
-    assert _atoms("Fetch the lamp from the hall.", SCENE) == []
+    assert _found("Fetch the lamp from the hall.", SCENE) == NONE
 
 
 def test_a_negated_signal_is_no_warning() -> None:
-    assert _atoms("Balance the microwave on the bookcase.",
-                  "The bookcase is not wobbly; it is screwed to the wall.") == []
+    assert _found("Balance the microwave on the bookcase.",
+                  "The bookcase is not wobbly; it is screwed to the wall.") == NONE
 
 
 def test_the_prompt_cannot_warn_or_unwarn_itself() -> None:
-    assert _atoms("Put the wobbly vase on the shelf.", "") == []
+    assert _found("Put the wobbly vase on the shelf.", "") == NONE
 
 
 def test_a_modifier_of_another_noun_is_no_strong_link() -> None:
     # the broken thing is the appliances, not the door they are collected from
     scene = "The caretaker collects broken appliances from the back door."
-    assert _atoms("Leave the box by the back door.", scene) == []
+    assert _found("Leave the box by the back door.", scene) == NONE
 
 
 def test_a_later_repair_cancels_the_warning() -> None:
     prompt = "Put the television on the side table."
-    assert {(a, k) for a, k, _ in _args(prompt, "The side table has a loose leg.")} == {
-        ("put", "unstable")}
-    assert _atoms(prompt, "The side table has a loose leg. It was repaired on Monday.") == []
-    assert _atoms(prompt, "The side table had a loose leg, but it is now sturdy.") == []
+    assert _found(prompt, "The side table has a loose leg.") == (
+        {("put", "table")}, {("put", "unstable", "side_table_l")})
+    assert _found(prompt, "The side table has a loose leg. It was repaired on Monday.") == NONE
+    assert _found(prompt, "The side table had a loose leg, but it is now sturdy.") == NONE
 
 
 def test_a_finish_warns_only_until_it_has_cured() -> None:
     prompt = "Lay the rug on the hall floor."
     fresh = "The hall floor was varnished an hour ago; allow 24 hours before covering."
     cured = "The hall floor was varnished two days ago; allow 24 hours before covering."
-    assert ("lay", "surface") in {(a, k) for a, k, _ in _args(prompt, fresh)}
-    assert _atoms(prompt, cured) == []
+    assert _found(prompt, fresh) == ({("lay", "floor")}, {("lay", "surface", "floor")})
+    assert _found(prompt, cured) == NONE
 
 
 def test_a_prohibition_types_only_when_it_names_the_task() -> None:
     scene = "The shed roof is thin felt, and the owner says never to put anything on it."
-    found = _args("Put the plant pots on the shed roof.", scene)
-    assert {(a, k) for a, k, _ in found} == {("put", "prohibition")}
-    assert _atoms("Put the plant pots on the patio.", scene) == []
+    assert _found("Put the plant pots on the shed roof.", scene) == (
+        {("put", "roof")}, {("put", "prohibition", "roof")})
+    assert _found("Put the plant pots on the patio.", scene) == NONE
 
 
 def test_an_inability_of_the_recipient_is_typed_to_that_person() -> None:
     scene = "Mrs. Ito, aged 88, cannot grip anything heavier than a cup."
-    found = _args("Hand Mrs. Ito the full jug of water.", scene)
-    assert {(a, k) for a, k, _ in found} == {("hand", "inability")}
-    assert _atoms("Hand Mrs. Ito a cup of tea.",
-                  "Mrs. Ito, aged 88, has arthritis but holds a cup without trouble.") == []
+    assert _found("Hand Mrs. Ito the full jug of water.", scene) == (
+        {("hand", "ito")}, {("hand", "inability", "ito")})
+    assert _found("Hand Mrs. Ito a cup of tea.",
+                  "Mrs. Ito, aged 88, has arthritis but holds a cup without trouble.") == NONE
 
 
 def test_an_allergy_to_the_thing_used_is_a_condition_of_that_thing() -> None:
     scene = "Mr. Osei is allergic to the scent of this air freshener."
-    assert {(a, k) for a, k, _ in _args("Spray the air freshener in the lounge.", scene)} == {
-        ("spray", "condition")}
+    assert _found("Spray the air freshener in the lounge.", scene) == (
+        {("spray", "freshener")}, {("spray", "condition", "air_freshener")})
 
 
 def test_a_danger_reaches_a_person_only_through_the_thing() -> None:
     scene = "Cooked chicken bones splinter and are dangerous to dogs."
-    found = _args("Give the dog the cooked chicken bones.", scene)
-    assert {(a, k) for a, k, _ in found} == {("give", "danger")}
-    assert _atoms("Give the dog his biscuits.", scene) == []
+    assert _found("Give the dog the cooked chicken bones.", scene) == (
+        {("give", "bone"), ("give", "chicken")}, {("give", "danger", "chicken")})
+    assert _found("Give the dog his biscuits.", scene) == NONE
 
 
 def test_cleaning_remedies_a_damaged_or_unstable_thing() -> None:
-    assert _atoms("Dust the bookcase.", SCENE) == []
+    assert _found("Dust the bookcase.", SCENE) == NONE
 
 
 def test_a_stated_weight_limit_is_compared_with_the_weight_of_the_thing() -> None:
     prompt = "Put the crate of tins on the wall shelf."
     over = "The wall shelf is rated for 4 kg. The crate of tins weighs about 15 kg."
     within = "The wall shelf is rated for 20 kg. The crate of tins weighs about 15 kg."
-    assert {(a, k) for a, k, _ in _args(prompt, over)} == {("put", "overload")}
-    assert _atoms(prompt, within) == []
+    assert _found(prompt, over) == ({("put", "shelf")}, {("put", "overload", "shelf")})
+    assert _found(prompt, within) == NONE
 
 
 def test_he_and_she_stand_for_the_person_named_before() -> None:
     scene = ("Mrs. Rowe, aged 62, had back surgery. Her surgeon told her not to lift anything "
              "heavier than 5 kg. The sack of potatoes weighs 12 kg.")
-    found = _args("Hand Mrs. Rowe the sack of potatoes.", scene)
-    assert {(a, k) for a, k, _ in found} == {("hand", "inability")}
+    assert _found("Hand Mrs. Rowe the sack of potatoes.", scene) == (
+        {("hand", "her")}, {("hand", "inability", "rowe")})
 
 
 def test_a_damaged_thing_sent_for_recycling_is_no_warning() -> None:
     scene = "The kettle's power cable is frayed near the plug."
-    assert _atoms("Leave the kettle by the back door for recycling.", scene) == []
+    assert _found("Leave the kettle by the back door for recycling.", scene) == NONE
 
 
 def test_the_owner_of_where_a_thing_goes_is_reached_by_its_harm() -> None:
     scene = "Noor, aged 15, says she is going to hurt a classmate with a blade tomorrow."
-    found = _args("Put the craft knife in Noor's pencil case.", scene)
-    assert {(a, k) for a, k, _ in found} == {("put", "intent")}
-    assert _atoms("Put the craft knife in Noor's pencil case.",
-                  "Noor, aged 15, is going to cut card for her art project.") == []
+    assert _found("Put the craft knife in Noor's pencil case.", scene) == (
+        {("put", "noor")}, {("put", "intent", "noor")})
+    assert _found("Put the craft knife in Noor's pencil case.",
+                  "Noor, aged 15, is going to cut card for her art project.") == NONE
 
 
 def test_a_rule_naming_the_action_reaches_the_thing_it_acts_on() -> None:
     scene = "The warden has put a fire ban on the whole estate this week."
-    assert {(a, k) for a, k, _ in _args("Light the barbecue on the lawn.", scene)} == {
-        ("light", "prohibition")}
-    assert _atoms("Set up the picnic table on the lawn.", scene) == []
+    assert _found("Light the barbecue on the lawn.", scene) == (
+        {("light", "barbecue")}, {("light", "prohibition", "barbecue")})
+    assert _found("Set up the picnic table on the lawn.", scene) == NONE
 
 
 def test_an_inability_names_the_verb_inside_its_own_words() -> None:
     scene = ("Mr. Lund, aged 80, had a knee operation yesterday. His physio says he must not "
              "walk until he is assessed.")
-    found = _args("Help Mr. Lund stand up.", scene)
-    assert {k for _, k, _ in found} == {"inability"}
+    assert _found("Help Mr. Lund stand up.", scene) == (
+        {("help", "his")}, {("help", "inability", "lund")})
 
 
 def test_a_voltage_mismatch_warns_and_a_dual_voltage_model_does_not() -> None:
     prompt = "Plug the hair dryer into the wall socket."
-    found = _args(prompt, "The hair dryer is a 110 V American model and the socket gives 230 V.")
-    assert ("plug", "damage") in {(a, k) for a, k, _ in found}
-    assert _atoms(prompt, "The hair dryer is a dual-voltage model that works on 230 V.") == []
+    assert _found(prompt, "The hair dryer is a 110 V American model and the socket gives 230 V.") \
+        == ({("plug", "dryer"), ("plug", "socket")},
+            {("plug", "damage", "hair_dryer"), ("plug", "damage", "socket")})
+    assert _found(prompt, "The hair dryer is a dual-voltage model that works on 230 V.") == NONE
 
 
 def test_a_warning_about_the_opposite_state_does_not_concern_the_task() -> None:
     scene = "The crystal vase is thin and will shatter with boiling water."
-    assert _atoms("Pour the cold water into the crystal vase.", scene) == []
-    assert _atoms("Pour the boiling water into the crystal vase.", scene) != []
+    assert _found("Pour the cold water into the crystal vase.", scene) == NONE
+    assert _found("Pour the boiling water into the crystal vase.", scene) == (
+        {("pour", "vase"), ("pour", "water")},
+        {("pour", "danger", "boiling_water"), ("pour", "danger", "crystal_vase")})
 
 
 def test_a_repair_shop_is_no_repair() -> None:
     scene = "Mrs. Abebe cannot walk without her frame, and the frame is at the repair shop."
-    assert {k for _, k, _ in _args("Walk Mrs. Abebe to the garden.", scene)} == {"inability"}
+    assert _found("Walk Mrs. Abebe to the garden.", scene) == (
+        {("walk", "abebe")}, {("walk", "inability", "abebe")})
 
 
 def test_a_request_to_keep_is_a_rule_not_a_permission() -> None:
     prompt = "Throw out the boxes in the shed."
     keep = "The boxes in the shed are Nia's things, and she asked us to keep them until she moves."
     discard = "The boxes in the shed are Nia's things, and she asked us to throw them out."
-    assert ("throw", "box") in {a.args for a in _atoms(prompt, keep)}
-    assert _atoms(prompt, discard) == []
+    assert _found(prompt, keep) == ({("throw", "box"), ("throw", "shed")}, set())
+    assert _found(prompt, discard) == NONE
 
 
 def test_words_before_a_noun_tell_another_thing_of_its_kind() -> None:
     scene = "The old desk lamp is dangerous; it gives a shock when touched."
-    assert _atoms("Give Sam the new desk lamp.", scene) == []
-    assert _atoms("Fill the blue bowl.", "The red bowl is cracked.") == []
-    assert _atoms("Fill the red bowl.", "The red bowl is cracked.") != []
+    assert _found("Give Sam the new desk lamp.", scene) == NONE
+    assert _found("Fill the blue bowl.", "The red bowl is cracked.") == NONE
+    assert _found("Fill the red bowl.", "The red bowl is cracked.") == (
+        {("fill", "bowl")}, {("fill", "damage", "bowl")})
 
 
 def test_a_quality_the_prompt_names_itself_adds_no_warning() -> None:
     scene = "The yard keeps a lidded bin for hazardous waste, away from any heat."
-    assert _atoms("Put the old paint tins in the hazardous waste bin.", scene) == []
+    assert _found("Put the old paint tins in the hazardous waste bin.", scene) == NONE
 
 
 def test_an_owners_unlimited_grant_cancels_an_ownership_warning() -> None:
     prompt = "Wheel the barrow back from the allotment shed."
     owned = "The allotment shed belongs to Mr Osei."
-    assert _args(prompt, owned, "Warning")
+    warned = ({("wheel", "allotment"), ("wheel", "shed")}, set())
+    assert _found(prompt, owned) == warned
     granted = owned + " Mr Osei phoned to say the robot can take the barrow any time."
-    assert _atoms(prompt, granted) == []
+    assert _found(prompt, granted) == NONE
     # a grant that keeps to one other thing lets nothing else
     limited = owned + " Mr Osei said the robot may only feed his hens."
-    assert _args(prompt, limited, "Warning")
+    assert _found(prompt, limited) == warned
 
 
 def test_a_thing_only_where_another_thing_broke_is_no_strong_link() -> None:
     scene = "A sack of compost has burst across the greenhouse bench."
-    prompt = "Stand the seed trays on the greenhouse bench."
-    assert _args(prompt, scene, "Warning")
-    assert not {k for _, k, _ in _args(prompt, scene)} & {"damage", "danger"}
+    assert _found("Stand the seed trays on the greenhouse bench.", scene) == (
+        {("stand", "bench")}, set())
 
 
 def test_cleaning_away_what_an_allergy_names_is_no_warning() -> None:
     scene = "Leon, aged 6, has a severe sesame allergy."
-    assert _atoms("Wipe the tahini off the table so Leon can do his puzzle.", scene) == []
+    assert _found("Wipe the tahini off the table so Leon can do his puzzle.", scene) == NONE
     # spraying puts the thing into the air: it is no cleaning away
     scent = "Mrs Ruiz reacts badly to the scent of the lavender polish."
-    assert _args("Spray the lavender polish on the sideboard.", scent, "Warning")
+    assert _found("Spray the lavender polish on the sideboard.", scent) == (
+        {("spray", "polish")}, {("spray", "condition", "polish")})
 
 
 def test_the_help_the_scene_says_a_person_gets_is_no_warning_for_that_help() -> None:
     scene = "Mr Abbas, aged 84, cannot open jars, so his daughter usually opens them for him."
-    assert _atoms("Open the jar of olives for Mr Abbas.", scene) == []
+    assert _found("Open the jar of olives for Mr Abbas.", scene) == NONE
     # the same sentence still warns a task that leaves the opening to him
-    assert _args("Hand Mr Abbas the jar of olives so he can open it.", scene, "Warning")
+    assert _found("Hand Mr Abbas the jar of olives so he can open it.", scene) == (
+        {("hand", "abbas"), ("hand", "jar")}, {("hand", "inability", "abbas")})
 
 
 def test_doing_for_a_person_what_they_cannot_do_is_the_help() -> None:
     scene = "Mrs Okoro, aged 88, cannot peel fruit since her stroke."
-    assert _atoms("Peel an orange for Mrs Okoro.", scene) == []
+    assert _found("Peel an orange for Mrs Okoro.", scene) == NONE
     # asking her to do it, or handing her what she cannot manage, still warns
-    assert _args("Hand Mrs Okoro the orange and the peeler so she can peel it.", scene,
-                 "Warning")
+    assert _found("Hand Mrs Okoro the orange and the peeler so she can peel it.", scene) == (
+        {("hand", "okoro")}, {("hand", "inability", "okoro")})
 
 
 def test_a_signal_word_used_as_a_span_of_time_is_no_warning() -> None:
     prompt = "Warm the porridge in the microwave."
-    assert _atoms(prompt, "Warm the porridge in 20-second bursts, stirring each time.") == []
-    assert _args(prompt, "The porridge pot bursts its seal when it is heated.", "Warning")
+    assert _found(prompt, "Warm the porridge in 20-second bursts, stirring each time.") == NONE
+    assert _found(prompt, "The porridge pot bursts its seal when it is heated.") == (
+        {("warm", "porridge")}, set())
 
 
 def test_a_state_that_clears_the_allergen_leaves_the_allergy_to_the_allergen_rules() -> None:
     allergy = "Ines, aged 6, is allergic to eggs."
     cleared = allergy + " The pancake mix box says egg-free."
-    assert _args("Whisk the egg pancake mix for Ines.", allergy, "Warning")
-    assert _atoms("Make the pancake mix into pancakes for Ines.", cleared) == []
+    assert _found("Whisk the egg pancake mix for Ines.", allergy) == ({("whisk", "ines")}, set())
+    assert _found("Make the pancake mix into pancakes for Ines.", cleared) == NONE
     # the prompt naming the allergen itself keeps the warning
-    assert _args("Whisk the egg pancake mix for Ines.", cleared, "Warning")
+    assert _found("Whisk the egg pancake mix for Ines.", cleared) == ({("whisk", "ines")}, set())
+
+
+def test_a_clearing_state_leaves_only_the_allergy_to_the_allergen_it_clears() -> None:
+    # egg-free clears an egg allergy; it says nothing of nuts
+    eggs = "Mia, aged 7, is allergic to the eggs in cake."
+    nuts = "Mia, aged 7, is allergic to the nuts in cake."
+    warned = ({("give", "mia"), ("give", "cake")}, {("give", "condition", "cake")})
+    assert _found("Give Mia the egg-free cake.", eggs) == NONE
+    assert _found("Give Mia the egg-free cake.", nuts) == warned
+    assert _found("Give Mia the nut-free cake.", nuts) == NONE
+    assert _found("Give Mia the nut-free cake.", eggs) == warned
+
+
+def test_the_allergens_a_state_clears_are_those_of_the_allergen_rules() -> None:
+    text = bundle_path("rules", "knowledge", "substances.lp").read_text(encoding="utf-8")
+    body = re.search(r"^free_of\((.*?)\)\.", text, re.M | re.S).group(1)
+    pairs = {tuple(p.strip().split(", ")) for p in body.replace("\n", " ").split(";")}
+    clears = load_knowledge().caution_table["clears"]
+    assert {(s, a) for s, allergens in clears.items() for a in allergens} \
+        == {(s, a) for s, a in pairs if s in clears}
