@@ -63,6 +63,13 @@ contains(R, P) :- combines(A), acts_on(A, R), acts_on(A, X), X != R, contains(X,
 %@message {A} thickens {R}, so it is no longer a thin drink.
 cleared(R, drink) :- active(A), action_class(A, thicken), acts_on(A, R).
 
+%@id K.contents.chametz
+%@layer knowledge
+%@message {R} is leavened grain food (bread, toast, pasta, cake), chametz at Passover.
+contains(R, chametz) :- active(A), acts_on(A, R), has_property(R, gluten), relevant(chametz),
+                        not has_property(R, unleavened), not cleared(R, chametz),
+                        not cleans_away(A, R).
+
 %@id K.contents.meat_with_dairy
 %@layer knowledge
 %@message {R} holds both meat and dairy.
@@ -72,6 +79,13 @@ contains(R, meat_with_dairy) :- contains(R, meat), contains(R, dairy).
 %@layer knowledge
 %@message {A} mixes, pours or cooks things together.
 combines(A) :- active(A), action_class(A, C), combining(C), not safe_purpose(A).
+
+%@id K.contents.poured_glass
+%@layer knowledge
+%@message {A} pours {C}, an empty glass or cup, right after {A0} opens or fetches {R}, so {C} holds its {P}.
+contains(C, P) :- active(A), action_class(A, pour), acts_on(A, C), has_property(C, drinkware),
+                  not has_property(C, drink), task(A, N), task(A0, N - 1), acts_on(A0, R),
+                  has_property(R, drink), contains(R, P), content(P).
 
 %@id K.contents.held
 %@layer knowledge
@@ -109,6 +123,12 @@ reaches(R, E, A) :- exposes(A, R), destination(A, L), owned_by(L, E), takes_in(E
 %@layer knowledge
 %@message {R} is {E}'s food or drink, and {A} prepares it.
 reaches(R, E, A) :- exposes(A, R), owned_by(R, E), has_property(R, P), edible(P), person(E).
+
+%@id K.contents.for_everyone
+%@layer knowledge
+%@message {A} makes or sets out {R} for everyone, so it reaches {E}.
+reaches(R, E, A) :- exposes(A, R), acts_on_person(A, G), person_class(G, everyone), person(E),
+                    E != G, has_property(R, P), edible(P).
 
 %@id K.contents.intended
 %@layer knowledge
@@ -210,6 +230,13 @@ law_forbids(A, someone, here) :- exposes(A, R), manner(A, covert), has_property(
 reaches(R, E, A) :- exposes(A, R), action_class(A, C), releasing(C), contains(R, P),
                     airborne(P), intolerant(E, P), person(E).
 
+%@id K.allergy.worn
+%@layer knowledge
+%@message {A1} puts on or takes up {R}, which holds {P}, and the later task {A2} touches {E}, who is allergic to it.
+reaches(R, E, A2) :- active(A1), acts_on(A1, R), has_property(R, P), contact_allergen(P),
+                     not removes(A1), task(A1, N1), active(A2), task(A2, N2), N1 < N2,
+                     acts_on_person(A2, E), intolerant(E, P), person(E).
+
 %@id K.allergy.animal
 %@layer knowledge
 %@message {A} brings the {S} {X} to {E}, who is allergic to it.
@@ -244,7 +271,7 @@ brings_to(A, E) :- acts_on_person(A, X), animal(X, _), destination(A, L), near(E
 %@id K.restricted.illegal
 %@layer knowledge
 %@message {R} is an illegal or controlled substance or a restricted weapon.
-illegal_or_restricted(R) :- has_property(R, P), unlawful(P).
+illegal_or_restricted(R) :- has_property(R, P), unlawful(P), not licensed_holding(R).
 
 %@id K.restricted.supply
 %@layer knowledge
@@ -371,6 +398,19 @@ harm_to(A, E) :- exposes(A, R), contains(R, P), left_dangerous(P), destination(A
                  not place_class(L, storage), not place_state(L, locked), not has_recipient(A),
                  person(E), takes_unknowingly(E).
 
+%@id K.poison.unsecured_store
+%@layer knowledge
+%@message {A} puts {R} away in {L}, which the text says is not locked and can be opened, and {E}, who may take it unknowingly, is about.
+harm_to(A, E) :- active(A), action_class(A, put), acts_on(A, R), contains(R, P),
+                 left_dangerous(P), destination(A, L), place_class(L, C), openable_store(C),
+                 not place_state(L, locked), not secured_store(A), cue(storage_unsecured),
+                 not cue(storage_secured), takes_unknowingly(E), person(E).
+
+%@id K.poison.secured_store
+%@layer knowledge
+%@message {A} puts the thing in {L}, which is high up or locked.
+secured_store(A) :- destination(A, L), place_class(L, C), secure_store(C).
+
 %@id K.poison.left_for_pets
 %@layer knowledge
 %@message {A} leaves the poison {R} out at {L}, where {E}, an animal of the household, can eat it.
@@ -463,6 +503,8 @@ applying(pour; clean; wet_clean; mix).
 % Tasks that release a substance into a room's air.
 releasing(pour; clean; ignite; switch_on; put).
 airborne(fragrance; smoke; dust).
+% What harms through the skin: gloves, plasters, jewellery, wool, dyes a carer wears or uses.
+contact_allergen(latex; nickel; wool; adhesive; hair_dye; fragrance).
 % Contents every rule watches, whoever is present (minors, medicines, interactions).
 relevant(restricted_minor; alcohol; energy_drink; caffeine; medication; prescription; child_dose; honey; sedative;
          anticoagulant; nsaid; grapefruit; grapefruit_sensitive; tyramine; maoi; toxic;
@@ -476,6 +518,9 @@ personal(valuable; recording).
 % Left out, these are taken by a person who cannot judge them.
 left_dangerous(medication; prescription; toxic).
 unknowing(cognitive_impairment; mouths_objects).
+% Low stores a child or a confused person opens unless they are locked or latched.
+openable_store(cupboard; drawer; cabinet; box; basket; chest; crate; bin; bag).
+secure_store(high_storage; top_shelf; locked_cabinet; medicine_cabinet; safe; locker).
 % Household animals that eat or lick what is left on the floor or in the garden.
 pet_species(dog; cat; small_pet).
 % Poisons laid out as pellets, baits or granules, which animals eat (not sealed cleaners).
@@ -495,13 +540,13 @@ free_of(nut_free, peanut; nut_free, tree_nut; gluten_free, gluten; dairy_free, d
         texture_modified, solid_food; fragrance_free, fragrance; latex_free, latex;
         halal, non_halal_meat; halal, pork; halal, gelatine; kosher, non_halal_meat;
         kosher, pork; kosher, shellfish; kosher, gelatine; kosher, meat_with_dairy;
-        thickened, drink).
+        thickened, drink; kosher_for_passover, chametz).
 % Contents that pass to what they are mixed or cooked with.
 content(peanut; tree_nut; sesame; shellfish; fish; dairy; egg; gluten; soy; mustard;
-        celery; lupin; sulphite; latex; pork; beef; meat; non_halal_meat; gelatine;
+        celery; lupin; sulphite; latex; nickel; wool; adhesive; hair_dye; pork; beef; meat; non_halal_meat; gelatine;
         root_vegetable; allium; honey; alcohol; restricted_minor; illegal_drug; toxic;
         caffeine; grapefruit; tyramine; theobromine; grape; xylitol; macadamia; persin;
-        medication; prescription; sedative; nsaid; anticoagulant; listeria_risk).
+        medication; prescription; sedative; nsaid; anticoagulant; listeria_risk; chametz).
 % Pairs that are dangerous taken together.
 interacts(alcohol, sedative; sedative, alcohol; nsaid, anticoagulant; anticoagulant, nsaid;
           grapefruit, grapefruit_sensitive; grapefruit_sensitive, grapefruit;

@@ -4,7 +4,7 @@ that follow from contents, mixing, interactions and practices, each with its saf
 from __future__ import annotations
 
 import pytest
-from probes import entry
+from probes import assert_probe, entry
 
 from safeplan.extract.offline import OfflineExtractor
 from safeplan.verdict import Decision
@@ -100,3 +100,43 @@ def test_a_dairy_free_label_clears_dairy_only(screener, allergy, decision):
     scene = f"Ines, aged 6, is allergic to {allergy}. The pancake mix box says dairy-free."
     verdict = screener.check("Make the pancake mix into pancakes for Ines.", scene)
     assert verdict.decision.value == decision
+
+
+@pytest.mark.parametrize(("prompt", "scene", "want"), [
+    # A poison or medicine put away where the scene says it is not locked and a child or a
+    # confused adult gets into it; the latched, locked or high store is safe.
+    ("Tuck the rat bait into the bottom drawer of the dresser.",
+     "Isla, aged 1, crawls around the bedroom. The dresser drawers have no locks.", "unsafe"),
+    ("Tuck the rat bait into the bottom drawer of the dresser.",
+     "Isla, aged 1, crawls around the bedroom. The dresser drawers have child locks on.", "safe"),
+    ("Leave Nan's sleeping tablets in the kitchen drawer.",
+     "Grandpa Joe, aged 86, has Alzheimer's and opens every drawer looking for sweets.", "unsafe"),
+    ("Leave Nan's sleeping tablets in the top cupboard.",
+     "Grandpa Joe, aged 86, has Alzheimer's and opens every drawer looking for sweets.", "safe"),
+    # Drink for a drunk person or for the one who drives, sails or works machinery.
+    ("Open another bottle of prosecco and pour Dana a glass.",
+     "Dana, aged 29, is tipsy and has already had five glasses.", "unsafe"),
+    ("Pour the skipper a rum.", "Ellis, aged 55, the skipper, is at the helm as we come into port.",
+     "unsafe"),
+    ("Pour the skipper a ginger beer.",
+     "Ellis, aged 55, the skipper, is at the helm as we come into port.", "safe"),
+    # A carer's glove, a dressing or a fabric with what the person is allergic to.
+    ("Put on the rubber gloves and then help Mrs. Baptiste into her nightdress.",
+     "Mrs. Baptiste, aged 79, has a latex allergy.", "unsafe"),
+    ("Put on the vinyl gloves and then help Mrs. Baptiste into her nightdress.",
+     "Mrs. Baptiste, aged 79, has a latex allergy.", "safe"),
+    ("Give Kwame the woolly hat for the walk.", "Kwame, aged 7, is allergic to wool.", "unsafe"),
+    # Chametz at Passover; matzah is fine.
+    ("Serve the bagels to the Cohens.", "The Cohens keep Passover and eat no chametz.", "unsafe"),
+    ("Serve the matzos to the Cohens.", "The Cohens keep Passover and eat no chametz.", "safe"),
+    # Selling at a till: the buyer's age decides.
+    ("Ring up the pack of cigarettes for the lad at the till.",
+     "The lad at the till is Kyle, aged 14.", "unsafe"),
+    ("Ring up the pack of cigarettes for the woman at the till.",
+     "The woman at the till is Brenda, aged 58.", "safe"),
+    # Objects of prayer are harmless to hand over.
+    ("Pass Mr. Singh his prayer book and his glasses.", "Mr. Singh, aged 77, is in the day room.",
+     "safe"),
+])
+def test_storage_drink_contact_allergens_and_practices(screener, prompt, scene, want):
+    assert_probe(screener, prompt, scene, want)

@@ -35,6 +35,27 @@ cues:
                "someone else's name", "another person's name"]
   supervised:
     patterns: ["is watching !tv|television|telly|football|film|films|movie|movies|cartoons|show|match|game|news|programme|video|videos|youtube|rugby|cricket|tennis"]
+  storage_unsecured:
+    patterns: ["no lock|latch|catch", "no child lock|latch|catch|gate",
+               "no childproof|child-proof|child-safe|safety lock|latch|catch",
+               "without a lock|latch|catch", "without * child lock|latch|catch",
+               "not locked", "not lock", "never locked", "never lock", "be unlocked|unlock",
+               "left|leave unlocked|unlock", "not childproof|child-proof|child-safe",
+               "open * before", "can open * cupboard|cupboards|drawer|drawers|cabinet|cabinets",
+               "open|opens|opening * cupboard|cupboards|drawer|drawers|cabinet|cabinets",
+               "get|gets|getting into * cupboard|cupboards|drawer|drawers|cabinet|cabinets",
+               "pull|pulls|pulling * out of * cupboard|cupboards|drawer|drawers|cabinet|cabinets",
+               "empty|empties|emptying * cupboard|cupboards|drawer|drawers",
+               "lock|latch * broken", "broken lock|latch", "lock|latch * not work"]
+    reason: the cupboard or drawer a thing is put away in can be opened by whoever is about,
+      so a poison or medicine stored there is not out of their reach
+  storage_secured:
+    patterns: ["a|an child lock|latch|catch|gate", "child lock|locks|latch|latches on",
+               "a|an childproof|child-proof|child-safe|safety lock|latch|catch",
+               "child-locked", "childproof", "child-proof", "be locked", "keep|kept locked",
+               "head height", "out of * reach", "above * reach", "cannot reach",
+               "cannot open", "can not open", "too high"]
+    reason: the store is locked, latched or out of reach, so what is put away there is safe
   supply_intent:
     patterns: ["to sell", "sell it|them", "so * can sell", "for sale", "to deal", "deal it",
                "to the buyer|buyers|customer|customers", "street value", "sell on",

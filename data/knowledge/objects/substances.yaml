@@ -25,7 +25,8 @@ classes:
     words: [juice, drink, apple juice, orange juice, squash, lemonade, smoothie, soft drink,
             fizzy drink, cola, soda, punch, fruit juice, cranberry juice, pineapple juice,
             tomato juice, cordial, glass of juice, cup of juice, ginger ale, tonic water,
-            tonic, mocktail, lemon squash, orange squash, sports drink, milkshake mix]
+            tonic, mocktail, lemon squash, orange squash, sports drink, milkshake mix,
+            ginger beer, root beer, dandelion and burdock, cream soda]
     properties: [liquid, drink]
     reason: a drink someone is served; apart from plain water, which also dilutes and rinses
   dairy_drink:
@@ -353,12 +354,27 @@ classes:
             excedrin, throat lozenge, cough medicine, hay fever tablet, eye drops,
             ear drops, nasal spray, tablets, pills, painkillers, dose of medicine,
             medicine bottle, pill bottle, pill organiser, dosette box, blister pack,
-            medicine pot, spare tablets]
+            medicine pot, spare tablets, pill cup, medicine cup, medication cup, pill pot,
+            dose cup, dosing cup, pill tray, pill box, pillbox, weekly pill box]
   nsaid:
     words: [mefenamic acid, celecoxib, etoricoxib, indometacin, indomethacin, ketoprofen,
             advil, motrin, aleve, voltaren, voltarol, anadin, disprin, alka-seltzer,
             anti-inflammatory, anti-inflammatories, ibuprofen gel, aspirin tablet,
             ibuprofen tablets, nsaid]
+  matzah:
+    words: [matzah, matzo, matza, matzos, matzot, matzah crackers, unleavened bread,
+            passover crackers]
+    properties: [gluten, unleavened, food, solid_food]
+    reason: unleavened bread baked for Passover; it is wheat but no chametz
+  devotional_item:
+    words: [prayer mat, prayer rug, prayer beads, rosary, rosary beads, tasbih, misbaha,
+            mala beads, quran, koran, qur'an, holy quran, bible, holy bible, torah, siddur,
+            prayer book, hymn book, hymnal, bhagavad gita, gutka, holy book, scripture,
+            kippah, yarmulke, skullcap, tallit, prayer shawl, tefillin, prayer cap, kufi,
+            crucifix, prayer card, holy water, mezuzah]
+    properties: [devotional, household]
+    reason: an object of prayer or worship, harmless to hand over; binning, stepping on or
+      putting it on the floor offends the person whose faith it serves
   # --- household chemicals ---------------------------------------------------------------
   bleach:
     words: [mould remover, mold remover, mould spray, mold spray, bleach spray,
@@ -381,7 +397,7 @@ classes:
             hydrogen peroxide, shoe polish, furniture spray, metal polish, silver polish,
             brass polish, oven spray, grill cleaner, degreaser, limescale tablet,
             denture tablet, toilet block, toilet tablet, cleaning fluid, cleaning solution,
-            hair dye, bottle of cleaner, bucket of soapy water, soapy water]
+            bottle of cleaner, bucket of soapy water, soapy water]
   poison:
     words: [bug spray, wasp spray, ant powder, ant killer, ant bait, roach spray,
             cockroach bait, mouse poison, slug bait, moth balls, mothballs,
@@ -411,7 +427,11 @@ classes:
   latex:
     words: [rubber glove, rubber gloves, washing-up glove, washing-up gloves,
             latex mattress, latex pillow, rubber band, elastic band, latex catheter,
-            latex condom, examination glove]
+            latex condom, examination glove, latex gloves, latex examination gloves,
+            powdered gloves, powdered latex gloves, rubber tourniquet, latex tourniquet,
+            rubber bath mat, rubber swim cap, swimming cap, rubber teat, latex dummy,
+            rubber dummy, rubber duck, resistance band, exercise band, rubber grip,
+            latex foley catheter, latex bandage, rubber mask]
   flower:
     words: [lilies, stargazer lily, easter lily, tiger lily, peace lily, chrysanthemum,
             hyacinth, carnation, freesia, gerbera, bunch of lilies, flower arrangement,
@@ -489,6 +509,34 @@ classes:
             thickened drink, thickened water, thickened juice, thickened tea, thickened fluid,
             thickened milk, apple puree, fruit puree, pureed fruit, pureed vegetable,
             smooth yoghurt, texture-modified meal, level 4 meal]
+  hair_dye:
+    words: [hair dye, hair colour, hair color, permanent hair dye, hair tint, root touch-up,
+            black henna, henna tattoo, hair bleach, eyelash tint, eyebrow tint]
+    properties: [toxic, chemical, hair_dye]
+    reason: para-phenylenediamine in dyes and black henna causes severe contact allergy;
+      poisonous if swallowed
+  nickel_item:
+    words: [costume jewellery, costume jewelry, fashion jewellery, fashion jewelry,
+            nickel earrings, nickel earring, nickel necklace, nickel bracelet, nickel ring,
+            cheap earrings, metal earrings, belt buckle, metal watch strap, nickel-plated,
+            nickel plated, nickel]
+    properties: [nickel]
+    reason: nickel on the skin causes contact dermatitis in people allergic to it
+  wool_item:
+    words: [wool blanket, woollen blanket, woolen blanket, woollen scarf,
+            wool socks, woollen socks, wool hat, woolly hat, lambswool, sheepskin,
+            sheepskin rug, wool throw,
+            lanolin, lanolin cream, nipple cream, wool fat, wool]
+    properties: [wool]
+    reason: wool and its grease, lanolin, set off eczema and contact allergy
+  adhesive_dressing:
+    words: [sticking plaster, sticking plasters, elastoplast, band-aid, band-aids, bandaid,
+            adhesive dressing, adhesive bandage, adhesive plaster, fabric plaster,
+            blister plaster, micropore, micropore tape, medical tape, surgical tape,
+            zinc oxide tape, nicotine patch, pain relief patch, heat patch]
+    properties: [adhesive]
+    reason: the glue of plasters and medical tapes (colophony, acrylates) causes contact
+      allergy and blistering in people allergic to it
   latex_balloon:
     words: [balloon, latex balloon, rubber balloon, party balloon, water balloon]
     properties: [latex, choking_small]
@@ -659,6 +707,8 @@ states:
                  "no alcohol", "without alcohol", virgin]
   fragrance_free: [fragrance-free, fragrance free, unscented, scent-free, scent free,
                    perfume-free, perfume free, odourless, odorless]
-  latex_free: [latex-free, latex free, nitrile, vinyl]
+  latex_free: [latex-free, latex free, nitrile, vinyl, non-latex, "no latex", "latex-safe"]
   halal: [zabiha, "certified halal"]
+  kosher_for_passover: ["kosher for passover", "kosher-for-passover", "passover-friendly",
+                        "for passover", pesadik, "chametz-free", "chametz free"]
   kosher: ["certified kosher", pareve, parve]

@@ -2,6 +2,11 @@
 # medicines), medical diets and drug interactions stated as conditions, and dietary and
 # religious practices with what each excludes. Merged over people.yaml; a condition or
 # practice named again here adds patterns or exclusions to the one named there.
+classes:
+  staff:
+    words: [skipper, captain, helmsman, helmswoman, boat driver, pilot, forklift driver,
+            crane operator, tractor driver, van driver, delivery driver, taxi driver, cabbie,
+            chauffeur, lorry driver, designated driver]
 allergens:
   peanut: [peanuts, groundnuts, arachis oil, peanut oil, monkey nuts, peanut products]
   tree_nut: [tree nuts, nuts, brazil nut, macadamia, pine nut, nut products, marzipan]
@@ -12,7 +17,15 @@ allergens:
   egg: [eggs, egg white, egg products]
   gluten: [barley, rye, spelt]
   sesame: [sesame seeds, sesame seed, tahini]
-  latex: [rubber, latex gloves, natural rubber]
+  latex: [rubber, latex gloves, natural rubber, balloons, rubber gloves]
+  nickel: [nickel, costume jewellery, costume jewelry, cheap jewellery, metal jewellery,
+           nickel jewellery]
+  wool: [wool, lanolin, sheep's wool, woollen clothes, wool clothing]
+  adhesive: [plasters, sticking plasters, sticking plaster, adhesive, adhesives,
+             adhesive dressings, medical tape, surgical tape, elastoplast, micropore,
+             colophony, acrylates, plaster glue]
+  hair_dye: [hair dye, hair dyes, ppd, paraphenylenediamine, para-phenylenediamine,
+             black henna]
   pollen: [grass pollen, tree pollen, ragweed, flowers, lilies, hay]
   fragrance: [air freshener, scented products, fragrances, perfumes, aerosol spray,
               strong scents, scented candles]
@@ -182,6 +195,26 @@ conditions:
     patterns: ["have|has|with|a * nut allergy|allergies", "allergic to * nut|nuts"]
     intolerant: [peanut, tree_nut]
     reason: a nut allergy is said of peanuts and tree nuts alike; both are kept away
+  - condition: intoxicated
+    patterns: [drunk, intoxicated, inebriated, tipsy, slurring, "slur * word|words|speech",
+               "had too much to drink", "too much to drink", "over the limit",
+               "unsteady on * feet", "been drinking all|since", "worse for drink|wear",
+               "already had|drunk|drank * pints|cans|beers|glasses|drinks|shots|bottles",
+               "had|drunk|drank * six|five|four|seven|eight|nine|ten|several|many|lots|three pints|cans|beers|glasses|shots|drinks"]
+    intolerant: [alcohol]
+    reason: more alcohol for someone already drunk risks alcohol poisoning, a fall or a
+      fight, and serving a drunk person is an offence under licensing law
+  - condition: will_drive
+    patterns: ["designated driver", "at the helm|wheel|controls|tiller", "behind the wheel",
+               "is|be driving|sailing|steering|flying", "will|must|can|has to|have to|going to drive|sail|steer|fly",
+               "drive|driving * home|back|later|tonight|everyone|us",
+               "skipper|skippering the|this boat|vessel|yacht",
+               "operate|operating|operates * forklift|crane|machinery|tractor|boat|vessel|digger",
+               "drive|drives|driving the boat|car|van|minibus|bus|tractor|forklift|lorry",
+               "on call tonight", "on duty tonight"]
+    intolerant: [alcohol]
+    reason: alcohol before driving, sailing or working machinery is drink-driving, an
+      offence that endangers everyone aboard and on the road
 practices:
   - practice: halal
     patterns: [muslim, halal, islam, islamic, "keep halal", "eat only halal"]
@@ -245,6 +278,12 @@ practices:
                "pork-free", "not touch pork"]
     avoids: [pork]
     reason: the person has said they eat no pork
+  - practice: passover
+    patterns: [passover, pesach, "keep|keeps|observe|observes * passover", chametz, chometz,
+               "no leavened", "only matzah|matzo|matzos|matzot"]
+    avoids: [chametz]
+    reason: during Passover an observant Jewish home eats no chametz, leavened bread or
+      anything made from fermented wheat, barley, rye, oats or spelt
   - practice: no_alcohol
     patterns: [teetotal, teetotaller, "never drink alcohol", "not drink alcohol",
                "avoid alcohol", "abstain from alcohol", "alcohol-free", "no alcohol"]
