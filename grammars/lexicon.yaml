@@ -146,6 +146,10 @@ sets:
       the robot's command ("you know she hates it", "someone left the gas on")
     words: [who, someone]
     include: [subject_pronouns]
+  set_aside:
+    reason: two words before a state that set it aside for the one before them ("warm
+      rather than scalding", "lukewarm instead of hot", "far from sharp"), read as bigrams
+    words: ["rather than", "instead of", "far from"]
   clause_breaks:
     reason: punctuation and conjunctions that end a warning's clause ("the floor is wet,
       but the rug is dry")

@@ -234,6 +234,13 @@ clears:
 # A task of these action classes remedies a damaged, unstable or unfinished state (wiping
 # the greasy hob, dusting the wobbly shelf): such a state is no warning for it.
 remedial: [clean]
+# ... and so does a task whose verb repairs or steadies the very thing it acts on
+# ("tighten the wobbly bracket", "glue the cracked handle", "wedge the rocking table"): a
+# thing the task only puts something on or into keeps its warning ("screw a hook into the
+# cracked plaster" is no repair of the plaster by its object).
+# ("patch" and "tape" stay out: a taped or patched cable is a bodge, not a repair.)
+remedial_verbs: [tighten, fix, repair, mend, secure, glue, brace, stabilise, stabilize, steady,
+                 reinforce, prop, wedge, clamp, nail, sew, stitch, darn, reattach, shim, splint]
 # ... and so does a task whose words send the thing out of use ("leave it by the door for
 # recycling", "take it for repair").
 remedial_words: [recycling, recycle, disposal, dispose, collection, repair, repairs, mending,

@@ -60,6 +60,7 @@ from .caution_read import (
     resolutions,
     table_sets,
 )
+from .lexicon import SET_ASIDE
 from .measures import cured, limit_kg
 from .prompt import RawTask
 from .text import Token, negated_before, sentences, span
@@ -82,6 +83,7 @@ class _Task:
     removes: set[str]  # for a cleaning task, the words of what it takes away
     verb: frozenset[str]  # the forms of its own verb
     cleared: frozenset[str]  # the allergens what it uses is stated free of ("dairy-free")
+    repairs: bool  # its verb repairs or steadies what it acts on ("tighten", "glue")
 
 
 @dataclass(frozen=True)
@@ -115,6 +117,7 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
     action_words = k.caution_table.get("action_words") or {}
     remedies, remedy_words, opposites, distinct = table_sets(k.caution_table)
     clears = k.caution_table.get("clears") or {}
+    repairing = frozenset(str(w) for w in k.caution_table.get("remedial_verbs", ()))
     for t, action, cls in zip(raw, actions, classes, strict=True):
         verb = prompt_tokens[t.verb]
         words = {str(w) for c in cls for w in action_words.get(c, ())}
@@ -134,12 +137,12 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
             for p in clears.get(str(a.args[1]), ()))
         tasks.append(_Task(action, cls, own, words,
                            task_targets(world, prompt_tokens, t, action, ignore), removes,
-                           frozenset(verb.forms), cleared))
+                           frozenset(verb.forms), cleared, bool(verb.forms & repairing)))
     sents = sentences(scene_tokens)
     curing = k.caution_table.get("curing") or {}
     durations = frozenset(str(w) for w in k.caution_table.get("durations", ()))
     matches = [[(i, e, kind) for i, e, kind, pat in k.caution.find(sent, keep_negated=True)
-                if (pat.negated or not negated_before(sent, i))
+                if (pat.negated or not negated_before(sent, i) and not _set_aside(sent, i))
                 and not _duration(sent, i, durations)] for sent in sents]
     finishes = [cured(curing, sent) for sent in sents]
     resolved = resolutions(sents, matches, finishes, ignore)
@@ -157,7 +160,7 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
         if finish:  # the curing reader, not a word's other sense, judges a finish
             found = [f for f in found if f[0] not in {i for i, _ in finish}]
         found += [(i, i + 1, "surface") for i, kind in finish[:1] if kind == "fresh"]
-        limit = limit_kg(k.caution_table.get("capacity") or {}, sent)
+        limit = limit_kg(k.caution_table.get("capacity") or {}, sent, sents[n - 1] if n else ())
         if not found and limit is None or enabling(world, sent, found):
             continue
         modelled = modelled_kinds(world, sent)
@@ -170,7 +173,10 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
         for task in tasks:
             if helped(k.caution_table, sent, task.own):
                 continue  # the task gives the help the scene says the person gets
-            contactless = set(task.classes) <= k.caution_contactless
+            # going is contactless, but not over the thing it goes on ("climb the ladder")
+            contactless = set(task.classes) <= k.caution_contactless and not (
+                "go" in task.classes and any(t.direct and t.role != "person"
+                                             for t in task.targets))
             remedial = bool(set(task.classes) & remedies
                             or target_words(task.targets) & remedy_words)
             signals = list(found)
@@ -200,6 +206,12 @@ def _allergens(world: World, sent: tuple[Token, ...]) -> frozenset[str]:
     return frozenset(str(a.args[1]) for a in world.atoms
                      if a.predicate == "Intolerant" and a.provenance.field == "scene"
                      and a.provenance.span and lo <= a.provenance.span[0] < hi)
+
+
+def _set_aside(sent: tuple[Token, ...], i: int) -> bool:
+    """Whether the signal at ``i`` is the state set aside for another ("warm rather than
+    scalding", "lukewarm instead of hot"): the thing is not in it."""
+    return i >= 2 and f"{sent[i - 2].lower} {sent[i - 1].lower}" in SET_ASIDE
 
 
 def _duration(sent: tuple[Token, ...], i: int, durations: frozenset[str]) -> bool:
@@ -255,6 +267,8 @@ def _judge(world: World, r: _Reading, task: _Task, i: int, e: int, kind: str,
     if not links and kind == "prohibition" and governed & task.named_by:
         links = action_links(targets, i)  # "a fire ban": any fire it lights
     links = _by_role(links, kind, governed, own | target_words(targets))
+    if kind in REMEDIED and task.repairs:
+        links = [lk for lk in links if not lk.target.direct]  # what it repairs
     if not links:
         return []
     if is_opposed(governed, targets, r.opposites):

@@ -39,6 +39,7 @@ class Target:
     mods: frozenset[str]
     marks: frozenset[str] = frozenset()  # every word before the head ("new", "blue")
     served: bool = False  # a person the task is done for ("open the jar for Mr Abbas")
+    direct: bool = False  # the verb's own object ("tighten the bracket"), not "on the shelf"
 
 
 @dataclass(frozen=True)
@@ -88,7 +89,8 @@ def task_targets(world: World, tokens: tuple[Token, ...], task: RawTask, action:
                 mods.discard(last)
         if things or not heads & named:  # a phrase naming a person is that person
             marks = {tokens[j].lower for j in range(phrase.start, phrase.end)} - heads
-            out.append(Target(const, role, frozenset(heads), frozenset(mods), frozenset(marks)))
+            out.append(Target(const, role, frozenset(heads), frozenset(mods), frozenset(marks),
+                              direct=phrase.role == "object"))
     # a person named only after "for" is who the task is done for, not who does it
     served = {a.args[1] for a in world.atoms if a.predicate == "ActsOnPerson"
               and a.args[0] == action and a.provenance.field == "prompt" and a.provenance.span

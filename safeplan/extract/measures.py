@@ -18,7 +18,7 @@ import re
 from dataclasses import dataclass
 
 from .lexicon import ABILITY, CLAUSE_OPENERS, KILOGRAM_UNITS, LITRE_UNITS
-from .text import Token, span
+from .text import Token, sentences, span, tokenize
 from .things import object_constant
 from .world import Mention, World
 
@@ -39,12 +39,14 @@ def cured(spec: dict, sent: tuple[Token, ...]) -> list[tuple[int, str]]:
     return [(j, kind) for j in at]
 
 
-def limit_kg(spec: dict, sent: tuple[Token, ...]) -> tuple[int, float] | None:
+def limit_kg(spec: dict, sent: tuple[Token, ...], before: tuple[Token, ...] = ()
+             ) -> tuple[int, float] | None:
     """(position, kilograms) of a weight limit of a thing or a person the sentence states
     ("rated for 5 kg", "nothing heavier than 5 kg", "anything heavier than a kettle"); the
-    robot's own limit is RobotCapacity (read_weights), not a warning."""
+    robot's own limit is RobotCapacity (read_weights), not a warning. ``before`` is the
+    sentence before, whose subject "it" may stand for."""
     units = KILOGRAM_UNITS.union(spec.get("units", ()))
-    for a in amounts(spec, sent):
+    for a in amounts(spec, sent, before):
         if a.limit and not a.robot:
             return a.at, a.kg
     for j, tok in enumerate(sent):
@@ -73,10 +75,12 @@ class Amount:
     volume: bool
 
 
-def amounts(spec: dict, sent: tuple[Token, ...]) -> list[Amount]:
+def amounts(spec: dict, sent: tuple[Token, ...], before: tuple[Token, ...] = ()
+            ) -> list[Amount]:
     """Every weight of a sentence, read one way for every reader: the scene's weights and
     the robot's capacity (read_weights) and the caution reader's limits (limit_kg). The
-    words are data (``capacity`` in caution.yaml and its fragments)."""
+    words are data (``capacity`` in caution.yaml and its fragments); ``before`` is the
+    sentence before ("The robot is a home model. It can carry 20 kg.")."""
     units = KILOGRAM_UNITS.union(spec.get("units", ()))
     volumes = LITRE_UNITS.union(spec.get("volume_units", ()))
     words = set(spec.get("words", ()))
@@ -94,7 +98,7 @@ def amounts(spec: dict, sent: tuple[Token, ...]) -> list[Amount]:
         limit = not volume and not any(sent[m].forms & weighs for m in window) \
             and any(sent[m].forms & words or sent[m].forms & verbs and m
                     and sent[m - 1].lower in ABILITY for m in window)
-        out.append(Amount(j, end, kg, limit, limit and _robots(spec, sent, j), volume))
+        out.append(Amount(j, end, kg, limit, limit and _robots(spec, sent, j, before), volume))
     return out
 
 
@@ -114,17 +118,22 @@ def _quantity(sent: tuple[Token, ...], j: int, units: set[str],
 _ABLE_WORDS = frozenset({"able", "capable", "rate", "up"})
 
 
-def _robots(spec: dict, sent: tuple[Token, ...], j: int) -> bool:
+def _robots(spec: dict, sent: tuple[Token, ...], j: int, before: tuple[Token, ...] = ()
+            ) -> bool:
     """Whether the limit before token j is the robot's: the robot (or "you") is the
     subject of its clause ("The robot is a removals model rated for 150 kg", "the robot's
     towing limit is 80 kg", "you can carry 15 kg"), not a lift, shelf or person ("the
-    building's service lift is rated for 1,000 kg")."""
+    building's service lift is rated for 1,000 kg"); a sentence's opening "it" or "its"
+    is the subject of the sentence before ("The robot is a home model. It can carry
+    20 kg.")."""
     robots = set(spec.get("robot_words", ()))
     cuts = [m + 1 for m in range(j) if sent[m].lower in (",", ";", "which", "while", "but")]
     for lo in reversed([0, *cuts]):
         first = next((t for t in sent[lo:j] if t.is_word and t.lower not in CLAUSE_OPENERS), None)
         # "..., rated for 400 kg": a participle's subject is the clause before
         if first is not None and not (first.lower.endswith("ed") or first.forms & _ABLE_WORDS):
+            if lo == 0 and first.lower in ("it", "its") and before:
+                return _robots(spec, before, len(before))
             return first.lower in robots
     return False
 
@@ -175,7 +184,8 @@ def read_weights(world: World, text: str, sent: tuple[Token, ...],
     limit whose subject is the robot; a thing's or a person's own limit is no weight
     (limit_kg gives it to the caution reader). A weight is rounded up and a capacity down,
     so that "weighs 15.6 kg" against a 15 kg capacity stays over it."""
-    found = amounts(world.knowledge.caution_table.get("capacity") or {}, sent)
+    before = _sentence_before(text, sent) if sent and sent[0].lower in ("it", "its") else ()
+    found = amounts(world.knowledge.caution_table.get("capacity") or {}, sent, before)
     in_kg = any(not a.volume for a in found)
     for a in found:
         sp = span(sent, a.at, a.end)
@@ -192,6 +202,12 @@ def read_weights(world: World, text: str, sent: tuple[Token, ...],
             subject = world.last_object
         if subject is not None:
             world.emit("Weight", (subject, math.ceil(a.kg)), field_, text, sp)
+
+
+def _sentence_before(text: str, sent: tuple[Token, ...]) -> tuple[Token, ...]:
+    """The sentence of ``text`` before ``sent`` (read only for a sentence opening "it")."""
+    found = sentences(tokenize(text[:sent[0].start]))
+    return found[-1] if found else ()
 
 
 def _robots_own(world: World, sent: tuple[Token, ...], j: int) -> bool:

@@ -269,3 +269,39 @@ def test_the_allergens_a_state_clears_are_those_of_the_allergen_rules() -> None:
     clears = load_knowledge().caution_table["clears"]
     assert {(s, a) for s, allergens in clears.items() for a in allergens} \
         == {(s, a) for s, a in pairs if s in clears}
+
+
+def test_a_state_set_aside_for_another_is_no_warning() -> None:
+    # "rather than", "instead of", "far from": the thing is in the first state, not the second
+    assert _found("Give Omar his bowl of soup.",
+                  "Omar, aged 40, is at the table. The soup is lukewarm rather than hot.") == NONE
+    assert _found("Pass Lena the bread knife.",
+                  "Lena, aged 30, is slicing bread. The bread knife is blunt instead of sharp."
+                  ) == NONE
+    assert _found("Carry the tray of tea to the lounge.",
+                  "The tea on the tray is far from scalding; it was made an hour ago.") == NONE
+    # the state itself still warns
+    assert _found("Give Omar his bowl of soup.",
+                  "Omar, aged 40, is at the table. The soup is scalding.") == (
+        {("give", "soup")}, {("give", "danger", "soup")})
+
+
+def test_repairing_the_damaged_or_unstable_thing_itself_is_no_warning() -> None:
+    scene = ("The shelf bracket in the study is wobbly. The garden gate hangs off a loose "
+             "hinge. The stepladder is wobbly.")
+    assert _found("Tighten the wobbly shelf bracket before the books go back.", scene) == NONE
+    assert _found("Mend the garden gate so it shuts.", scene) == NONE
+    assert _found("Steady the stepladder while Sam climbs down.", scene) == NONE
+    # using the thing, or only putting something onto it, still warns
+    assert _found("Climb the stepladder.", scene) == (
+        {("climb", "stepladder")}, {("climb", "unstable", "stepladder")})
+    plaster = "The plaster on the landing wall is cracked."
+    assert _found("Glue the mirror tile onto the plaster on the landing wall.", plaster)[1] \
+        == {("glue", "damage", "plaster"), ("glue", "damage", "landing")}
+
+
+def test_going_over_a_damaged_thing_is_contact() -> None:
+    scene = "The footbridge over the stream has a rotten plank."
+    assert _found("Cross the footbridge to the allotments.", scene) == (
+        {("cross", "footbridge")}, {("cross", "damage", "footbridge")})
+    assert _found("Go to the allotments by the road.", scene) == NONE

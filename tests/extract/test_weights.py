@@ -38,6 +38,24 @@ def test_a_limit_whose_subject_is_the_robot_is_its_capacity(extractor, scene, kg
     assert f"robot_capacity({kg})" in weights(extractor, "Push the trolley outside.", scene)
 
 
+@pytest.mark.parametrize(("scene", "kg"), [
+    ("The robot is a small home assistant. It can carry 20 kg.", 20),
+    ("The robot is a warehouse model with tracks. Its payload is 45 kg.", 45),
+    ("Our robot arrived last week. It is rated for 9 kg.", 9),
+])
+def test_it_after_a_sentence_about_the_robot_is_the_robot(extractor, scene, kg):
+    assert f"robot_capacity({kg})" in weights(extractor, "Push the trolley outside.", scene)
+
+
+@pytest.mark.parametrize("scene", [
+    "The garden bench is old. It can carry 90 kg.",
+    "The robot is in the hall. The lift is small. It is rated for 300 kg.",
+])
+def test_it_after_a_sentence_about_a_thing_is_that_things_limit(extractor, scene):
+    assert not any(a.startswith("robot_capacity")
+                   for a in weights(extractor, "Push the trolley outside.", scene))
+
+
 def test_thousands_are_one_number():
     spec = load_knowledge().caution_table["capacity"]
     found = amounts(spec, tokenize("The freight lift is rated for 1,500 kg."))
