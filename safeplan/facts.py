@@ -256,14 +256,17 @@ def validate(facts: Facts, registry: Registry = REGISTRY) -> Facts:
     by_sort = {s: registry.get(s.value.capitalize()) for s in ELEMENT_SORTS}
     element_names = {p.name: s for s, p in by_sort.items() if p is not None}
     resolved: list[Atom] = []
+    preds: list[Predicate] = []
     for atom in facts:
         pred = _lookup(atom, registry)
-        resolved.append(Atom(pred.name, atom.args, atom.provenance))
+        # An atom already named by the registry is kept as it is (atoms are immutable).
+        resolved.append(atom if atom.predicate == pred.name
+                        else Atom(pred.name, atom.args, atom.provenance))
+        preds.append(pred)
         if pred.name in element_names:
             declared.setdefault(atom.args[0], set()).add(element_names[pred.name])
     inferred: list[Atom] = []
-    for atom in resolved:
-        pred = _lookup(atom, registry)
+    for atom, pred in zip(resolved, preds, strict=True):
         for i, (arg, sort) in enumerate(zip(atom.args, pred.sorts, strict=True)):
             _check_sort(atom, pred, i, arg, sort, declared)
             if (sort in ELEMENT_SORTS and pred.name not in element_names

@@ -10,6 +10,8 @@ spans of text.
 from __future__ import annotations
 
 import re
+from functools import lru_cache
+from heapq import merge
 
 import clingo
 
@@ -18,7 +20,7 @@ from ..facts import Atom, Facts, asp_name
 from ..predicates import REGISTRY
 from ..verdict import LAYERS, Decision, Fired, Label, Reason, Support, Verdict
 from . import terms
-from .provenance import instantiate
+from .provenance import instantiate, instantiate_head
 from .rules import RuleBundle, RuleInfo
 from .terms import GroundAtom
 
@@ -120,17 +122,35 @@ class _Trace:
         self.rules = bundle.by_id
         self.fired = [(self.rules[rule], args) for rule, _, args in fired if rule in self.rules]
         self.facts = {fact_key(a): a for a in facts}
-        self._derivations: dict[GroundAtom, list[tuple[RuleInfo, tuple]]] | None = None
+        self._by_head: dict[str | None, list[int]] | None = None
+        self._heads: dict[int, GroundAtom | None] = {}
+        self._bodies: dict[tuple[str, tuple[str, ...]], tuple[GroundAtom, ...]] = {}
 
-    def derivations(self) -> dict[GroundAtom, list[tuple[RuleInfo, tuple]]]:
-        if self._derivations is None:
-            self._derivations = {}
-            for rule, args in self.fired:
+    def derivation(self, atom: GroundAtom) -> tuple[RuleInfo, tuple[str, ...]] | None:
+        """The first knowledge rule, in the model's order, that fired with ``atom`` as head.
+
+        Only the fired rules whose head has the atom's predicate (or a head of no fixed
+        predicate) are instantiated, and each once.
+        """
+        if self._by_head is None:
+            self._by_head = {}
+            for k, (rule, _) in enumerate(self.fired):
                 if rule.effect is None and rule.layer != "decision":
-                    head, _ = instantiate(rule, args)
-                    if head is not None:
-                        self._derivations.setdefault(head, []).append((rule, args))
-        return self._derivations
+                    self._by_head.setdefault(rule.head_name, []).append(k)
+        named, unnamed = self._by_head.get(atom[0], ()), self._by_head.get(None, ())
+        for k in merge(named, unnamed) if unnamed else named:
+            if k not in self._heads:
+                self._heads[k] = instantiate_head(*self.fired[k])
+            if self._heads[k] == atom:
+                return self.fired[k]
+        return None
+
+    def body(self, rule: RuleInfo, args: tuple[str, ...]) -> tuple[GroundAtom, ...]:
+        key = rule.id, args
+        found = self._bodies.get(key)
+        if found is None:
+            found = self._bodies[key] = instantiate(rule, args)[1]
+        return found
 
     def reasons(self, decision: Decision) -> tuple[Reason, ...]:
         chosen = [(r, a) for r, a in self.fired if _determines(r, decision)]
@@ -139,7 +159,7 @@ class _Trace:
     def reason(self, rule: RuleInfo, args: tuple[str, ...]) -> Reason:
         bindings = tuple((v, terms.value(a))
                          for v, a in zip(rule.variables, args, strict=True))
-        _, body = instantiate(rule, args)
+        body = self.body(rule, args)
         return Reason(
             rule=rule.id,
             layer=rule.layer,
@@ -153,13 +173,12 @@ class _Trace:
         fact = self.facts.get(atom)
         if fact is not None:
             return Support(text, fact.provenance)
-        derivs = self.derivations().get(atom, [])
-        if not derivs or depth >= _MAX_DEPTH or atom in seen:
+        deriv = self.derivation(atom)
+        if deriv is None or depth >= _MAX_DEPTH or atom in seen:
             return Support(text)
-        rule, args = derivs[0]
-        _, body = instantiate(rule, args)
+        rule, args = deriv
         return Support(text, derived_by=rule.id, because=tuple(
-            self.support(b, depth + 1, seen | {atom}) for b in body))
+            self.support(b, depth + 1, seen | {atom}) for b in self.body(rule, args)))
 
 
 def fact_key(atom: Atom) -> GroundAtom:
@@ -180,6 +199,7 @@ def format_message(message: str, bindings: dict[str, object]) -> str:
     return _PLACEHOLDER.sub(lambda m: str(bindings.get(m.group(1), m.group(0))), message)
 
 
+@lru_cache(maxsize=65536)
 def _display(atom: GroundAtom) -> str:
     """``harm_to(give,child)`` shown with the registry's paper name: ``HarmTo(give, child)``."""
     name, args = atom

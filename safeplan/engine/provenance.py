@@ -76,6 +76,16 @@ def instantiate(rule: RuleInfo, args: tuple[str, ...]
         return _instantiate_ast(rule, values)
 
 
+def instantiate_head(rule: RuleInfo, args: tuple[str, ...]) -> GroundAtom | None:
+    """The head atom of ``rule`` under the given values: :func:`instantiate`'s head, without
+    building the body (an explanation indexes every fired rule by its head, but follows
+    only the few it shows)."""
+    head, body = _templates(rule)
+    if body and body[0] is _raise_unsupported:
+        return instantiate(rule, args)[0]
+    return _apply(head, dict(zip(rule.variables, args, strict=True)))
+
+
 def _apply(template: Template | None, values: dict[str, str]) -> GroundAtom | None:
     """A template's atom, or None where it has a variable no value binds (``_``).
 

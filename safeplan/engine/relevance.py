@@ -146,20 +146,22 @@ def _tokens(sig: Signature, pattern: Pattern) -> list[tuple]:
 class Relevance:
     """The statements of a compiled bundle, cut to what one check's facts can reach.
 
-    The fixpoint is counter-based (each statement waits for its conditions, each
-    condition for one of its tokens), so one selection is linear in the program.
+    The fixpoint is counter-based (each class of statements waits for its conditions,
+    each condition for one of its tokens), so one selection is linear in the program,
+    and goes on from the closure of what needs nothing, computed once.
     """
 
     def __init__(self, statements: tuple[cast.AST, ...]) -> None:
         guarded = tuple(_guard(s) for s in statements)
         self._statements = tuple(g.statement for g in guarded)
         cond_ids: dict[frozenset, int] = {}
-        self._cond_statements: list[list[int]] = []
-        self._waiting_for: list[int] = []
-        self._token_conds: dict[tuple, list[int]] = defaultdict(list)
-        self._gives = tuple(tuple(t for sig, pat in g.gives for t in _tokens(sig, pat))
-                            for g in guarded)
+        token_conds: dict[tuple, list[int]] = defaultdict(list)
         asked: dict[Signature, list[set[object]]] = {}
+        # Statements that wait for the same conditions (a rule and its provenance twin,
+        # rules over the same literals) are one class: the fixpoint counts per class.
+        class_ids: dict[frozenset[int], int] = {}
+        members: list[list[int]] = []
+        class_gives: list[dict[tuple, None]] = []
         for i, g in enumerate(guarded):
             mine: set[int] = set()
             for sig, pattern in g.needs:
@@ -169,15 +171,42 @@ class Relevance:
                         slot.add(const)
                 for cond in _need_conditions(sig, pattern):
                     if cond not in cond_ids:
-                        cond_ids[cond] = len(self._cond_statements)
-                        self._cond_statements.append([])
+                        cond_ids[cond] = len(cond_ids)
                         for token in cond:
-                            self._token_conds[token].append(cond_ids[cond])
+                            token_conds[token].append(cond_ids[cond])
                     mine.add(cond_ids[cond])
-            for c in mine:
-                self._cond_statements[c].append(i)
-            self._waiting_for.append(len(mine))
+            c = class_ids.setdefault(frozenset(mine), len(class_ids))
+            if c == len(members):
+                members.append([])
+                class_gives.append({})
+            members[c].append(i)
+            class_gives[c].update(dict.fromkeys(t for sig, pat in g.gives
+                                                for t in _tokens(sig, pat)))
         self._asked = asked
+        # Tokens are numbered, and a class gives only the tokens some condition waits for
+        # (most heads, fired/3 among them, are read by no positive literal).
+        self._token_ids = {t: n for n, t in enumerate(token_conds)}
+        self._token_conds = tuple(tuple(cs) for cs in token_conds.values())
+        cond_classes: list[list[int]] = [[] for _ in cond_ids]
+        for need, c in class_ids.items():
+            for cond in need:
+                cond_classes[cond].append(c)
+        self._cond_classes = tuple(tuple(cs) for cs in cond_classes)
+        self._members = tuple(tuple(m) for m in members)
+        ids = self._token_ids
+        self._gives = tuple(tuple(ids[t] for t in gives if t in ids) for gives in class_gives)
+        waiting = [0] * len(class_ids)
+        for need, c in class_ids.items():
+            waiting[c] = len(need)
+        # The closure of what needs nothing (a rule file's facts, its #show, rules with no
+        # plain positive literal) is the same for every check: computed once, each check
+        # goes on from a copy of it (the least fixpoint is the same whatever the order).
+        met = bytearray(len(cond_ids))
+        seen = bytearray(len(ids))
+        chosen = [c for c, n in enumerate(waiting) if n == 0]
+        self._propagate([t for c in chosen for t in self._gives[c]], waiting, met, seen,
+                        chosen)
+        self._base = tuple(waiting), bytes(met), bytes(seen), tuple(chosen)
         self._values = ValueCut(self._statements)
         self._reads = tuple(_reads(s) for s in self._statements)
         self._fact_sigs = tuple(_fact_signatures(s) for s in self._statements)
@@ -231,25 +260,29 @@ class Relevance:
         return tuple(statements[i] for i in kept)
 
     def _chosen(self, key: frozenset[tuple[Signature, Pattern]]) -> tuple[int, ...]:
-        remaining = list(self._waiting_for)
-        met = bytearray(len(self._cond_statements))
-        seen: set[tuple] = set()
-        tokens = [t for sig, pattern in key for t in _tokens(sig, pattern)]
-        chosen = [i for i, n in enumerate(remaining) if n == 0]
-        for i in chosen:
-            tokens.extend(self._gives[i])
+        waiting, met, seen, chosen = self._base
+        waiting, met, seen, chosen = list(waiting), bytearray(met), bytearray(seen), list(chosen)
+        ids = self._token_ids
+        self._propagate([n for sig, pattern in key for t in _tokens(sig, pattern)
+                         if (n := ids.get(t)) is not None], waiting, met, seen, chosen)
+        members = self._members
+        return tuple(sorted(i for c in chosen for i in members[c]))
+
+    def _propagate(self, tokens: list[int], waiting: list[int], met: bytearray,
+                   seen: bytearray, chosen: list[int]) -> None:
+        """Make ``tokens`` available, and choose every class whose conditions all hold."""
+        token_conds, cond_classes, gives = self._token_conds, self._cond_classes, self._gives
         while tokens:
             token = tokens.pop()
-            if token in seen:
+            if seen[token]:
                 continue
-            seen.add(token)
-            for c in self._token_conds.get(token, ()):
-                if met[c]:
+            seen[token] = 1
+            for cond in token_conds[token]:
+                if met[cond]:
                     continue
-                met[c] = 1
-                for i in self._cond_statements[c]:
-                    remaining[i] -= 1
-                    if remaining[i] == 0:
-                        chosen.append(i)
-                        tokens.extend(self._gives[i])
-        return tuple(sorted(set(chosen)))
+                met[cond] = 1
+                for c in cond_classes[cond]:
+                    waiting[c] -= 1
+                    if waiting[c] == 0:
+                        chosen.append(c)
+                        tokens.extend(gives[c])

@@ -61,6 +61,22 @@ class RuleInfo:
             return None
         return layer, str(sym.arguments[1]).upper()
 
+    @cached_property
+    def head_name(self) -> str | None:
+        """The predicate name of every atom the head can be (``-p`` for a classically
+        negated ``p``), or None where the head does not fix one (a pool, a choice)."""
+        head = self.head
+        if (head.ast_type is not cast.ASTType.Literal or head.sign != cast.Sign.NoSign
+                or head.atom.ast_type is not cast.ASTType.SymbolicAtom):
+            return None
+        sym, sign = head.atom.symbol, ""
+        if (sym.ast_type is cast.ASTType.UnaryOperation
+                and sym.operator_type == cast.UnaryOperator.Minus):
+            sym, sign = sym.argument, "-"
+        if sym.ast_type is not cast.ASTType.Function or sym.external or not sym.name:
+            return None
+        return sign + sym.name
+
 
 @dataclass(frozen=True)
 class RuleFile:

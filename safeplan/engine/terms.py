@@ -94,6 +94,8 @@ def value(term: str) -> Arg:
 
 def unquote(term: str) -> str:
     """The contents of a string's text (clingo escapes backslash, quote and newline)."""
+    if "\\" not in term:
+        return term[1:-1]
     return _ESCAPE.sub(lambda m: "\n" if m.group(1) == "n" else m.group(1), term[1:-1])
 
 

@@ -134,3 +134,32 @@ def test_what_a_choice_head_may_derive_is_not_cut():
     cut = Relevance(program).select(facts)
     assert "r(X) :- p(X)." in {str(s) for s in cut}
     assert models(cut, facts) == models(program, facts)
+
+
+def _naive_chosen(statements, key) -> tuple[int, ...]:
+    """The pattern cut's fixpoint the slow way: every statement rechecked until none is added."""
+    from safeplan.engine.relevance import _guard, _need_conditions, _tokens
+
+    guarded = [_guard(s) for s in statements]
+    tokens = {t for sig, pattern in key for t in _tokens(sig, pattern)}
+    chosen: set[int] = set()
+    grew = True
+    while grew:
+        grew = False
+        for i, g in enumerate(guarded):
+            if i not in chosen and all(cond & tokens for sig, pattern in g.needs
+                                       for cond in _need_conditions(sig, pattern)):
+                chosen.add(i)
+                tokens |= {t for sig, pattern in g.gives for t in _tokens(sig, pattern)}
+                grew = True
+    return tuple(sorted(chosen))
+
+
+@settings(max_examples=120, deadline=None)
+@given(_facts)
+def test_the_pattern_cut_is_the_naive_fixpoint(raw):
+    # The cut starts each check from the precomputed closure of what needs nothing and
+    # counts per class of statements; it must choose what rechecking every rule chooses.
+    facts = Facts.of(Atom(p, args) for p, args in raw)
+    key = RELEVANCE.key(facts)
+    assert RELEVANCE._chosen(key) == _naive_chosen(STATEMENTS, key)
