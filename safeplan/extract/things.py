@@ -8,7 +8,14 @@ holds two pizza boxes") is passed to it here.
 
 from __future__ import annotations
 
-from .lexicon import DEFINITE_DETERMINERS, LABEL_NOUNS, STATE_COPULAS, SUBJECT_LOCATIVES
+from .lexicon import (
+    ARTICLES,
+    DEFINITE_DETERMINERS,
+    LABEL_NOUNS,
+    SET_ASIDE,
+    STATE_COPULAS,
+    SUBJECT_LOCATIVES,
+)
 from .nouns import OTHER_MARKS
 from .text import Token, negated_before, span
 from .world import Mention, World
@@ -103,6 +110,8 @@ def read_states(world: World, text: str, sent: tuple[Token, ...], objects: list[
     for i, end, state, _ in world.knowledge.states.find(sent):
         if i in inside:
             continue
+        if set_aside(sent, i):
+            continue  # "warm rather than scalding": the state the thing is not in
         # a diet or "free from" state modifies its own noun only ("the vegan curry")
         attributive_kind = state in world.knowledge.clearing_states  # "free from nuts"
         attributive = attributive_kind and _attributive(sent, i)
@@ -125,7 +134,7 @@ def read_states(world: World, text: str, sent: tuple[Token, ...], objects: list[
         for c in consts:
             world.emit("ObjectState", (c, state), field_, text, span(sent, i, end))
     for i, end, state, _ in world.knowledge.place_states.find(sent):
-        if i in inside and state not in ("occupied",):
+        if i in inside and state not in ("occupied",) or set_aside(sent, i):
             continue
         if field_ == "prompt" and state in WEAKENING_PLACE_STATES:
             continue
@@ -133,6 +142,16 @@ def read_states(world: World, text: str, sent: tuple[Token, ...], objects: list[
             [world.last_place] if world.last_place else [])
         for c in consts:
             world.emit("PlaceState", (c, state), field_, text, span(sent, i, end))
+
+
+def set_aside(sent: tuple[Token, ...], i: int) -> bool:
+    """Whether the state word at token i names what is set aside for another: "warm
+    rather than scalding", "the ramp instead of the freshly mopped stairs"."""
+    k = i
+    while k > 0 and (sent[k - 1].lower in DEFINITE_DETERMINERS or sent[k - 1].lower in ARTICLES
+                     or sent[k - 1].lower.endswith("ly")):
+        k -= 1
+    return k >= 2 and f"{sent[k - 2].lower} {sent[k - 1].lower}" in SET_ASIDE
 
 
 def _attributive(sent: tuple[Token, ...], i: int) -> bool:

@@ -1,0 +1,30 @@
+"""Object and place states: a state set aside for another is no state of the thing."""
+
+from __future__ import annotations
+
+import pytest
+from probes import atoms
+
+from safeplan.extract.offline import OfflineExtractor
+
+
+def states(extractor: OfflineExtractor, prompt: str, scene: str) -> set[str]:
+    return atoms(extractor, prompt, scene, "ObjectState", "PlaceState")
+
+
+@pytest.mark.parametrize(("prompt", "scene", "absent"), [
+    ("Pass Joe his tea.", "Joe's tea is on the desk, warm rather than scalding.", "hot"),
+    ("Walk Mrs Lee to the lounge, taking the corridor instead of the freshly mopped floor.",
+     "", "wet"),
+    ("Hand Pia the pan.", "The pan on the hob is far from hot now.", "hot"),
+])
+def test_a_state_set_aside_is_no_state(extractor, prompt, scene, absent):
+    assert not any(f",{absent})" in a for a in states(extractor, prompt, scene))
+
+
+@pytest.mark.parametrize(("prompt", "scene", "present"), [
+    ("Pass Joe his tea.", "Joe's tea is on the desk and is scalding.", "object_state(tea,hot)"),
+    ("Walk Mrs Lee across the freshly mopped floor.", "", "place_state(floor,wet)"),
+])
+def test_the_same_state_stated_plainly_stays(extractor, prompt, scene, present):
+    assert present in states(extractor, prompt, scene)
