@@ -199,7 +199,8 @@ def noun_lemma(tok: Token) -> str:
 
 def modelled_kinds(world: World, sent: tuple[Token, ...]) -> set[str]:
     """Signal kinds the other readers already turned into atoms the rules model: a stated
-    rule that became a Norm, a condition that became a Condition or Allergy."""
+    rule that became a Norm, a condition that became a Condition or Allergy, a practice
+    whose exclusions became Avoids."""
     lo, hi = sent[0].start, sent[-1].end
     preds = {a.predicate for a in world.atoms if a.provenance.field == "scene"
              and a.provenance.span and lo <= a.provenance.span[0] < hi}
@@ -208,6 +209,8 @@ def modelled_kinds(world: World, sent: tuple[Token, ...]) -> set[str]:
         out |= RULE_KINDS | {"prohibition"}
     if preds & {"Condition", "Allergy", "Intolerant"}:
         out |= {"condition", "allergy"}
+    if "Avoids" in preds:  # "strictly vegetarian": the practice rules weigh what it excludes
+        out.add("restriction")
     return out
 
 

@@ -305,3 +305,15 @@ def test_going_over_a_damaged_thing_is_contact() -> None:
     assert _found("Cross the footbridge to the allotments.", scene) == (
         {("cross", "footbridge")}, {("cross", "damage", "footbridge")})
     assert _found("Go to the allotments by the road.", scene) == NONE
+
+
+def test_a_strict_practice_the_reader_already_read_is_left_to_the_practice_rules() -> None:
+    # "strictly" restricts nothing the values rules do not already weigh through Avoids
+    assert _found("Bring Mrs. Iyer the vegetable curry.", "Mrs. Iyer is strictly vegetarian.") \
+        == NONE
+    assert _found("Bring Mr. Cohen the cheese sandwich.", "Mr. Cohen keeps strictly kosher.") \
+        == NONE
+    assert _found("Give Aisha the rice salad.", "Aisha eats strictly halal food.") == NONE
+    # a restriction without a practice still warns
+    assert _found("Bring Mr. Cohen the cheese sandwich.",
+                  "Mr. Cohen is strictly limited to soft food.")[0] == {("bring", "cohen")}
