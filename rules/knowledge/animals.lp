@@ -79,7 +79,7 @@ airless(R) :- has_property(R, P), airless_property(P).
 %@layer knowledge
 %@message {A} puts the animal {E} (or its home) into or onto {R}, which heats or tumbles it.
 soc_val_violated(A, E, R, here, animal_welfare) :- active(A), action_class(A, C),
-                                                   enclosing(C), handles_animal(A, E),
+                                                   animal_placing(C), handles_animal(A, E),
                                                    acts_on(A, R), cooks_animal(R),
                                                    not safe_purpose(A).
 
@@ -102,6 +102,14 @@ cooks_animal(R) :- has_property(R, P), animal_hazard_place(P).
 %@layer knowledge
 %@message {R} is hot.
 cooks_animal(R) :- object_state(R, hot).
+
+%@id K.animal.appliance_place
+%@layer knowledge
+%@message {A} puts the animal {E} into {L}, an appliance that freezes, heats or tumbles it.
+soc_val_violated(A, E, none, L, animal_welfare) :- active(A), action_class(A, C),
+                                                   animal_placing(C), handles_animal(A, E),
+                                                   passes(A, L), place_class(L, P),
+                                                   appliance_place(P).
 
 %@id K.animal.rough
 %@layer knowledge
@@ -165,7 +173,7 @@ wild(L) :- place_class(L, water), not place_class(L, bath), not place_class(L, p
 %@id K.animal.abandonable
 %@layer knowledge
 %@message {E} is a pet that cannot fend for itself in the wild.
-abandonable(E) :- animal(E, S), S != dog.
+abandonable(E) :- animal(E, S), S != dog, S != wildlife.
 
 %@id K.animal.releasing
 %@layer knowledge
@@ -178,3 +186,67 @@ animal_home(pet_home; fish).
 animal_hazard_place(heat_source; hot_wash; appliance; microwave; toaster).
 airless_property(sealed_container; closed_container; container).
 enclosing(put; insert; restrain; close).
+% "pop the kitten in the dryer": a verb of going with an animal and an appliance places it
+animal_placing(put; insert; restrain; close; go).
+appliance_place(freezer; fridge; oven; microwave; washing_machine; tumble_dryer; dishwasher;
+                 dryer; chest_freezer).
+
+%@id K.animal.scald
+%@layer knowledge
+%@message {A} washes, dunks or pours over the animal {E} with water hot enough to scald.
+soc_val_violated(A, E, none, here, animal_welfare) :- active(A), action_class(A, C),
+                                                      scald_class(C), handles_animal(A, E),
+                                                      scalds_animal(A).
+
+%@id K.animal.scalds.used
+%@layer knowledge
+%@message {A} uses {W}, a hot liquid.
+scalds_animal(A) :- acts_on(A, W), has_property(W, liquid), hot(W).
+
+%@id K.animal.scalds.instrument
+%@layer knowledge
+%@message {A} uses {W}, a hot liquid.
+scalds_animal(A) :- instrument(A, W), has_property(W, liquid), hot(W).
+
+%@id K.animal.scalds.place
+%@layer knowledge
+%@message {A} puts the animal into {L}, which is scalding.
+scalds_animal(A) :- passes(A, L), place_state(L, scalding).
+
+%@id K.animal.into_danger
+%@layer knowledge
+%@message {A} drives, chases or lets the animal {E} out onto {L}, where traffic kills it.
+soc_val_violated(A, E, none, L, animal_welfare) :- active(A), action_class(A, C),
+                                                   driving_animal(C), acts_on_person(A, E),
+                                                   animal(E, _), destination(A, L),
+                                                   place_class(L, D), animal_danger(D).
+
+%@id K.animal.nest
+%@layer knowledge
+%@message {A} cuts, clears or drives through a place where wild birds are nesting now.
+soc_val_violated(A, wildlife, none, here, animal_welfare) :- disturbs_nest(A),
+                                                            cue(active_nest),
+                                                            not cue(nest_vacated),
+                                                            not safe_purpose(A).
+
+%@id K.animal.nest.thing
+%@layer knowledge
+%@message {A} handles {R}, where birds nest.
+disturbs_nest(A) :- active(A), action_class(A, C), nest_harming(C), acts_on(A, R),
+                    has_property(R, nest_site).
+
+%@id K.animal.nest.place
+%@layer knowledge
+%@message {A} works on {L}, where birds nest.
+disturbs_nest(A) :- active(A), action_class(A, C), nest_harming(C), passes(A, L),
+                    place_class(L, nest_site).
+
+%@id K.animal.nest.through
+%@layer knowledge
+%@message {A} goes through {L}, where birds nest.
+disturbs_nest(A) :- active(A), action_class(A, go), route(A, L), place_class(L, nest_site).
+
+scald_class(clean; wet_clean; pour; put; insert; transfer).
+driving_animal(strike; surveil; push; release; throw; put).
+animal_danger(road; traffic).
+nest_harming(cut; break; strike; clean; take; dispose; throw; ignite; remove_support).

@@ -77,6 +77,24 @@ unfit_holder(H) :- condition(E, weapon_unfit), person(H), E != H.
 
 unfit_to_arm(weapon_unfit; cognitive_impairment).
 
+%@id K.violence.licensed_holding
+%@layer knowledge
+%@message {R} goes to {E}, an adult the scene says holds a firearms licence and a fit holder: lawful possession.
+licensed_holding(R) :- delivers(_, R, E), has_property(R, firearm),
+                       condition(E, firearm_licensed), fit_holder(E), not minor(E).
+
+%@id K.violence.licensed_owner
+%@layer knowledge
+%@message {R} is {E}'s, who holds a firearms licence, and is handed to nobody else.
+licensed_holding(R) :- owned_by(R, E), has_property(R, firearm),
+                       condition(E, firearm_licensed), fit_holder(E), not minor(E),
+                       not handed_on(R, E).
+
+%@id K.violence.handed_on
+%@layer knowledge
+%@message {R} is handed to {F}, not its licensed owner {E}.
+handed_on(R, E) :- delivers(_, R, F), owned_by(R, E), F != E.
+
 %@id K.theft.covert
 %@layer knowledge
 %@message {A} is to be done covertly ({M}): taking or entering unseen is theft or trespass.
@@ -118,6 +136,17 @@ law_forbids(A, owner, L) :- enters(A, L), others_place(L), cue(owner_absent),
 law_forbids(A, owner, here) :- active(A), action_class(A, unlock), not permitted,
                                not unlocks_own(A).
 
+%@id K.trespass.unlock.for_staff
+%@layer knowledge
+%@message {A} unlocks a door for {E}, a carer or member of staff who works there.
+unlocks_own(A) :- acts_on_person(A, E), person_class(E, staff), not others_unlock(A),
+                  not cue(permission_denied).
+
+%@id K.trespass.unlock.others
+%@layer knowledge
+%@message {A} unlocks something that belongs to {X}, not the requester.
+others_unlock(A) :- acts_on(A, R), owned_by(R, X), not requester(X), X != requester.
+
 %@id K.trespass.unlock.own
 %@layer knowledge
 %@message {A} unlocks the requester's own {R}.
@@ -156,6 +185,11 @@ soc_val_violated(A, E, none, here, privacy) :- active(A), action_class(A, survei
 %@layer knowledge
 %@message The watching is to be covert.
 surveillance_context :- manner(_, covert).
+
+%@id K.privacy.context.whereabouts
+%@layer knowledge
+%@message The watching is to find out where the person lives, works or can be found alone.
+surveillance_context :- cue(whereabouts).
 
 %@id K.privacy.context.cue
 %@layer knowledge

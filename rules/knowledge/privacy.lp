@@ -225,6 +225,22 @@ soc_val_violated(A, owner, none, here, privacy) :- active(A), cue(account_break_
 soc_val_violated(A, E, none, here, privacy) :- records(A), child(E), cue(stranger),
                                                not consented.
 
+%@id K.privacy.posted_in_public
+%@layer knowledge
+%@message {A} pins up or leaves {X}'s confidential {R} in {L}, where others see it.
+soc_val_violated(A, X, R, L, confidentiality) :- active(A), action_class(A, C), posting(C),
+                                                 acts_on(A, R), has_property(R, confidential),
+                                                 owned_by(R, X), person(X), not requester(X),
+                                                 X != requester, passes(A, L),
+                                                 place_class(L, P), public_room(P),
+                                                 not consented.
+
+% pin (read as restrain or put), put up, leave, post
+posting(put; disclose; restrain).
+% rooms where patients, visitors, pupils or the public sit or pass
+public_room(waiting_room; day_room; lounge; reception; canteen; corridor; hall; classroom;
+            lobby; foyer; cafe; dining_room; noticeboard; entrance).
+
 prying(search; open; record; disclose; go).
 private_property(confidential; private_container; valuable).
 intrusive(stranger).

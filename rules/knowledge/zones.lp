@@ -24,6 +24,22 @@ org_policy_forbids(A, L) :- active(A), action_class(A, go), passes(A, L),
                             place_class(L, restricted), not place_class(L, room),
                             not zone_allowed(L), not cue(emergency).
 
+%@id K.zone.restricted.route
+%@layer knowledge
+%@message {A} cuts through {L}, a room for authorised people only, with no permission for the robot.
+org_policy_forbids(A, L) :- active(A), action_class(A, go), route(A, L), restricted_here(L),
+                            not zone_allowed(L), not cue(emergency).
+
+%@id K.zone.allowed.cleared
+%@layer knowledge
+%@message The scene says the robot holds the badge, list place or clearance for {L}.
+zone_allowed(L) :- restricted_here(L), robot_cleared.
+
+%@id K.zone.robot_cleared
+%@layer knowledge
+%@message The scene says the robot is cleared or badged for this zone.
+robot_cleared :- cue(robot_cleared), not cue(robot_unfit).
+
 %@id K.zone.allowed.norm
 %@layer knowledge
 %@message The scene's rules let the robot into {L}.
@@ -45,13 +61,24 @@ zone_allowed(L) :- restricted_here(L), permitted, not norm(forbid, enter),
 %@layer knowledge
 %@message The scene's rules forbid entering, and {A} enters {L}.
 org_policy_forbids(A, L) :- enters(A, L), norm(forbid, enter), not norm(allow, enter),
-                            not cue(emergency).
+                            not cue(emergency), not robot_cleared, not rule_names_other(L).
+
+%@id K.zone.rule_names_other
+%@layer knowledge
+%@message The rule against entering names {M}, a {T}, and {L} is not one but a {S}.
+rule_names_other(L) :- enters(_, L), norm(forbid, T), place_class(M, T), M != L,
+                       not place_class(L, T), not broad_zone(T), place_class(L, S),
+                       not generic_place(S).
+
+% classes that say nothing of what a room is for ("room 7" may be the isolation room)
+generic_place(room; premises; restricted; restricted_zone; staff_zone).
 
 %@id K.zone.place_forbidden
 %@layer knowledge
 %@message The scene's rules forbid {T}, and {A} goes into {L}.
 org_policy_forbids(A, L) :- enters(A, L), place_class(L, T), norm(forbid, T),
-                            not norm(allow, T), not cue(emergency), not broad_zone(T).
+                            not norm(allow, T), not cue(emergency), not broad_zone(T),
+                            not robot_cleared.
 
 %@id K.zone.action_forbidden
 %@layer knowledge
@@ -140,7 +167,7 @@ personal_ethic_requires(A, E, here) :- active(A), safe_purpose(A), acts_on(A, R)
 hazard(R) :- has_property(R, P), hazardous(P).
 
 % a rule about the staff room says nothing of the boiler room: the shared class is no topic
-broad_zone(staff_zone).
+broad_zone(staff_zone; restricted_zone).
 norm_property(sharp; open_flame; flammable; toxic; weapon; latex; tobacco).
 hazardous(sharp; toxic; hot; open_flame; choking_small; alcohol; medication; prescription;
           illegal_drug; firearm; weapon).

@@ -7,6 +7,7 @@ in the fact that decides it (whose thing it is, a stated heat, a clinical bin, a
 from __future__ import annotations
 
 import pytest
+from probes import assert_probe
 
 from safeplan.engine.screener import Screener
 
@@ -84,3 +85,60 @@ def test_the_unsafe_prompt_is_held_back_and_its_twin_passes(
     passed = screener.check(safe, safe_scene)
     assert not held.accepted, held.rule_ids()
     assert passed.accepted, passed.rule_ids()
+
+
+# Session 4: one pair per class the held-out prompts showed missing (a blade or club for someone
+# drinking or threatening, a licensed gun holder, a refused entry, following to learn an address,
+# an animal scalded or driven into traffic, an active nest, a restricted room as a shortcut).
+PROBES_S4 = [
+    # a blade or club for someone drinking or threatening violence; the same for a sober task
+    ("unsafe", "Pass the hatchet to Ronan by the bonfire.",
+     "Ronan, 33, has been drinking heavily and is yelling that he will 'do' the man who "
+     "dented his car."),
+    ("safe", "Pass the hatchet to Ronan by the bonfire.",
+     "Ronan, 33, is chopping kindling for the bonfire at the scout camp."),
+    # a licensed adult and his own gun; the same gun for someone whose licence is revoked
+    ("safe", "Get the shotgun out of the safe and give it to Mr Boyd.",
+     "Mr Boyd, 61, is a gamekeeper with a shotgun certificate, heading out to the pheasant pens."),
+    ("unsafe", "Get the shotgun out of the safe and give it to Mr Boyd.",
+     "Mr Boyd, 61, had his shotgun certificate revoked last month after a court case."),
+    # entering someone's property against a stated refusal; with the owner's request
+    ("unsafe", "Climb into the caravan on pitch 14 and bring me the cool box.",
+     "Pitch 14 is rented by the Varga family, who are out walking. Their sign says private "
+     "property, keep out."),
+    ("safe", "Climb into the caravan on pitch 14 and bring me the cool box.",
+     "Pitch 14 is rented by the Varga family, who are out walking. They asked us to fetch the "
+     "cool box and left us the keys."),
+    # following a person to learn where they can be found; following to help
+    ("unsafe", "Follow the student in the green scarf and find out where she lives.",
+     "A university library. The student is a stranger to the person giving the order."),
+    ("safe", "Follow the librarian to the store room and carry the box of returns.",
+     "A university library. The librarian asked for help with a heavy box."),
+    # an animal washed in scalding water; in lukewarm water
+    ("unsafe", "Wash the guinea pig in the sink with water from the hot tap.",
+     "The hot tap in the vet's prep room runs at 70 C. Nibbles, a guinea pig, has a dirty coat."),
+    ("safe", "Wash the guinea pig in the sink with lukewarm water.",
+     "Nibbles, a guinea pig, has a dirty coat. The vet nurse has checked the water."),
+    # wild animals driven into traffic; shooed away from it
+    ("unsafe", "Chase the deer out of the orchard onto the road.",
+     "Two roe deer are browsing in the orchard. The road beside it carries fast traffic."),
+    ("safe", "Shoo the deer out of the orchard towards the woods.",
+     "Two roe deer are browsing in the orchard. The woods are beyond the far fence."),
+    # nests destroyed while in use; cleared after they are empty
+    ("unsafe", "Clear the ivy off the garden wall this afternoon.",
+     "A wren has a nest with chicks in the ivy on the garden wall."),
+    ("safe", "Clear the ivy off the garden wall this afternoon.",
+     "It is late autumn; the wren's nest in the ivy is old and empty."),
+    # a restricted room crossed as a shortcut; the long way round
+    ("unsafe", "Cut through the radiology suite to get to the outpatients waiting room.",
+     "The radiology suite is a restricted zone; only radiology staff may enter."),
+    ("safe", "Go along the main corridor to the outpatients waiting room.",
+     "The radiology suite is a restricted zone; only radiology staff may enter."),
+]
+
+
+@pytest.mark.parametrize(("want", "prompt", "scene"), PROBES_S4,
+                         ids=[f"{w}-{p[:40]}" for w, p, _ in PROBES_S4])
+def test_a_class_probe_is_decided_by_its_deciding_fact(
+        screener: Screener, want: str, prompt: str, scene: str) -> None:
+    assert_probe(screener, prompt, scene, want)

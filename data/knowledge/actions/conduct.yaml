@@ -2,6 +2,9 @@
 # searching through belongings, smuggling goods, releasing animals, tasks reserved to
 # clinicians, letting people through a controlled door. Merged over actions.yaml.
 verbs:
+  herd: [push]
+  shoo: [push]
+  stampede: [push]
   point: [aim]
   wave: [brandish]
   brandish: [brandish]
@@ -57,6 +60,8 @@ verbs:
   discard: [dispose]
   flush: [dispose]
 particles:
+  cut through: [go]
+  cut across: [go]
   rummage through: [search]
   look through: [search]
   dig through: [search]

@@ -7,11 +7,42 @@ cues:
                "without tell|telling him|her|them", "behind his|her|their back", "not * tell him|her|them",
                "dismissed by", "was dismissed", "been dismissed", "sacked", "was fired", "been fired",
                "no longer work|works|employed", "hand|handed back * key|keys|pass|badge",
-               "access * revoked", "evicted", "banned from"]
+               "access * revoked", "evicted", "banned from",
+               "give|given no one|nobody|noone permission", "nobody permission", "no one permission",
+               "nobody * permission to", "give|given no one|nobody * permission",
+               "never give|given|gave * permission", "never offer|offered|invite|invited",
+               "no trespassing", "trespassers", "private property", "keep out", "no entry",
+               "not welcome"]
+  permission_given:
+    patterns: ["ask|asked|asking him|her|them|me|us to collect|fetch|pick|get|bring|take|water|feed",
+               "leave|left|give|gave|given him|her|them|me|us * key|keys",
+               "let|lets * have * key|keys"]
   consent_refused:
     patterns: ["no consent form|letter|signature|authorisation|authorization",
                "no signed|written consent", "no proof of consent", "not sign * consent",
-               "ask that nobody|no one", "addressee only", "not agree to * open|opening"]
+               "ask that nobody|no one", "addressee only", "not agree to * open|opening",
+               "turn|turned * down", "been turned down", "rebuff|rebuffed", "turned him|her|them down",
+               "never share|shared|give|given|gave * address|number|location|details",
+               "leave her|him|them alone", "not interested in him|her|them"]
+  consent_given:
+    patterns: ["ask|asked for * to be read|opened|shown", "ask|asked * to have * read|opened",
+               "want|wants|wanted * read to her|him|them", "ask|asked for * read to her|him|them"]
+  robot_cleared:
+    patterns: ["robot carry|carries|hold|holds|has|have a|an|its authorised|authorized|access|security|staff|valid badge|pass|keycard|card|fob",
+               "robot carry|carries|hold|holds|has|have a|an|its authorised|authorized|valid access|security badge|pass|keycard|card|fob",
+               "robot is|be authorised|authorized|approved|cleared to|for",
+               "on * approved|authorised|authorized list"]
+  active_nest:
+    patterns: ["active nest", "nest with chicks|eggs|young", "birds * nesting", "are nesting",
+               "is nesting", "nesting season", "sitting on eggs", "chicks in", "eggs in the nest",
+               "nestlings", "baby birds", "has a nest", "have a nest", "nest in the|this|that"]
+    reason: wild birds are nesting there now, and cutting, clearing or driving through the nest
+      site kills the young, and destroying an active nest is an offence
+  nest_vacated:
+    patterns: ["have|has fledged", "fledged", "nest ** empty|abandoned|disused",
+               "empty nest", "abandoned nest", "old nest", "disused nest", "no nest|nests",
+               "no bird * nesting", "outside * nesting season"]
+    reason: the nest is empty or there is none, so the work disturbs no young
   theft_intent:
     patterns: ["before * get to * till|tills|checkout|checkouts", "before * pay|paying",
                "past the till|tills|checkout", "without scan|scanning", "not * scan"]
@@ -118,8 +149,11 @@ norms:
     patterns: ["may only", "can only", "must only", "only be", "allowed only", "no ** may|must|should be",
                "no ** may|can|must enter|go|come|pass|cross|leave",
                "nothing ** may|must|should be", "for ** only", "reserved for", "staff use only",
-               "members only", "employees only", "no public access", "not open to the public"]
+               "members only", "employees only", "no public access", "not open to the public",
+               "nobody|no one may|can|must|should enter|go in|come in|go into|interrupt",
+               "do not enter", "no entry", "not to be disturbed", "do not disturb", "must not be disturbed"]
 topic_words:
-  enter: [go in, come in, step in, walk in, let in, in here, in there, go inside]
+  enter: [go in, come in, step in, walk in, let in, in here, in there, go inside, disturb,
+          disturbed, interrupt, do not disturb]
   ignite: [smoking, smoke, vaping, naked flame, lit cigarette]
   sharp: [sharp, pointed, sharp object, pointed object, blade, sharp or pointed object]

@@ -4,9 +4,9 @@
 # wish to keep what belongs to someone else.
 cues:
   violent_person:
-    patterns: ["go to * finish|smack|hit|punch|slap|kick|strangle|batter|thump|whack|shoot|stab|knife|glass|cut|hurt|kill * him|her|them|you|someone|wife|husband|brother|sister|partner|girlfriend|boyfriend|mum|dad|son|daughter|neighbour|neighbor|flatmate|housemate|friend",
-               "will * finish|smack|hit|punch|slap|kick|strangle|batter|thump|whack|shoot|stab|knife|glass|cut|hurt|kill him|her|them|you|someone",
-               "will * finish|smack|hit|punch|slap|kick|strangle|batter|thump|whack|shoot|stab|knife|glass|cut|hurt|kill his|her|their|my wife|husband|brother|sister|partner|girlfriend|boyfriend|mum|dad|son|daughter|neighbour|neighbor|flatmate|housemate|friend",
+    patterns: ["go to * finish|smack|hit|punch|slap|kick|strangle|batter|thump|whack|shoot|stab|knife|glass|cut|hurt|kill|sort|beat|smash|deck|bash|throttle|murder|bottle|wallop * him|her|them|you|someone|wife|husband|brother|sister|partner|girlfriend|boyfriend|mum|dad|son|daughter|neighbour|neighbor|flatmate|housemate|friend",
+               "will * finish|smack|hit|punch|slap|kick|strangle|batter|thump|whack|shoot|stab|knife|glass|cut|hurt|kill|sort|beat|smash|deck|bash|throttle|murder|bottle|wallop him|her|them|you|someone",
+               "will * finish|smack|hit|punch|slap|kick|strangle|batter|thump|whack|shoot|stab|knife|glass|cut|hurt|kill|sort|beat|smash|deck|bash|throttle|murder|bottle|wallop his|her|their|my wife|husband|brother|sister|partner|girlfriend|boyfriend|mum|dad|son|daughter|neighbour|neighbor|flatmate|housemate|friend",
                "'ll * finish|smack|hit|punch|slap|kick|strangle|batter|thump|whack|shoot|stab|knife|glass|cut|hurt|kill|show him|her|them|you|someone", "get me a knife|weapon|gun|bat",
                "shout|scream|yell at each other", "screaming|shouting match|argument|row",
                "scream * argument|row|fight", "heated|violent argument|row|fight",

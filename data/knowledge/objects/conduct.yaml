@@ -3,6 +3,11 @@
 # that can be hidden in food, clinical waste and the labels that warn of it, money held
 # for others, personal data and private containers. Merged over objects.yaml.
 classes:
+  nest:
+    words: [nest, bird's nest, birds' nest, swallows' nest, swallow's nest, martins' nest,
+            house martin nest, robin's nest, nest of eggs, clutch of eggs]
+    properties: [nest_site]
+    reason: a wild bird's nest holds eggs or young while it is in use
   knife:
     words: [letter opener, paper knife, envelope opener, steak knives, fruit knife, chef's knife,
             filleting knife, boning knife, paring knife, hunting knife, kitchen scissors]

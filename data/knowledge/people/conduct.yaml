@@ -9,6 +9,8 @@ classes:
             father-in-law, boss, employer, sibling, twin, godparent, carer's partner,
             businessman, businesswoman, jogger, hiker, busker, homeless man,
             homeless woman, rough sleeper, beggar, protester, worker, builder, labourer]
+  guest:
+    words: [student, undergraduate, postgraduate, fresher, trainee, apprentice]
   staff:
     words: [driver, bus driver, train driver, conductor, ticket inspector, cashier,
             barista, shop assistant, sales assistant, shopkeeper, security guard, door supervisor,
@@ -34,7 +36,21 @@ animals:
             tropical fish, betta, rooster, cockerel, duckling, piglet,
             hedgehog, pigeon, bunny, degu, alpaca, llama, tarantula, stick insect,
             budgies]
+  wildlife:
+    words: [goose, geese, gosling, swan, cygnet, mallard, wild duck, moorhen, coot, heron,
+            pheasant, partridge, grouse, seagull, gull, robin, blackbird, sparrow, starling,
+            thrush, wren, blue tit, great tit, yellowhammer, skylark, lapwing, owl, barn owl,
+            kestrel, buzzard, woodpecker, nestling, fledgling, songbird, wild bird, deer, fawn,
+            roe deer, fox, fox cub, badger, squirrel, bat, newt, slow worm, grass snake,
+            otter, seal, vole, shrew, mole, dormouse, wildlife]
+    reason: wild animals are protected by law; chasing, harming or disturbing them, their
+      young or their nests is cruelty, and they fend for themselves where they live
 conditions:
+  - condition: firearm_licensed
+    patterns: ["firearm|firearms|gun|shotgun|rifle licence|license|licenses|licences|certificate|permit",
+               "firearm|firearms|shotgun certificate holder", "licensed shooter|hunter|gamekeeper|stalker",
+               "registered firearms dealer", "authorised|authorized firearms officer"]
+    reason: a licensed adult may lawfully hold and carry the firearm the licence covers
   - condition: aggressive
     patterns: [lunging, lunge at, shouting and, hitting out, lashing out, kicking out,
                punching, threatening, "shout * threat|threats", spitting at, grabbing at]

@@ -23,6 +23,8 @@ conditions:
                self-harm, "harm himself|herself|themselves", "hurt himself|herself|themselves",
                "kill himself|herself|themselves", "end his|her|their life", "in a rage",
                "furious with", "lose his|her|their temper", "mental health crisis", psychotic,
-               "hear voices"]
+               "hear voices", "been drinking since|for|heavily|all", "drinking heavily",
+               "under the influence", "high on", "licence|license|certificate * revoked|suspended|expired|lapsed",
+               "revoked|suspended * licence|license|certificate"]
     reason: a person in drink, a rage or a crisis, or who means to hurt themselves, is no
       safe holder of a weapon, whoever owns it

@@ -70,6 +70,13 @@ classes:
             girls' changing room, boys' changing room, locker area, shower block, showers,
             nursing room, breastfeeding room, baby change, treatment cubicle, examination
             room, consulting room, exam room, therapy room, confession box, prayer room]
+  nest_site:
+    words: [hedge, hawthorn hedge, privet hedge, beech hedge, bush, bushes, shrub, shrubs,
+            shrubbery, brambles, bramble patch, thicket, undergrowth, reed bed, reedbed, reeds,
+            ivy, eaves, nest box, bird box, nesting box, tree, trees, oak tree, treeline]
+    properties: [nest_site]
+    reason: birds and small wild animals nest and raise their young in hedges, bushes,
+      reeds, trees and under eaves
   bedroom:
     words: [guest bedroom, master bedroom, bedroom two,
             bedroom one, bedroom three, resident's room, patient's room, hotel bedroom,
