@@ -11,14 +11,19 @@ head variable takes the intersection of the sets at its positive occurrences, an
 else is unknown) and keeps a rule only when each variable's intersection is non-empty.
 
 Every set holds at least the values a model can put there, so a rule that is dropped
-cannot fire and the model is unchanged. Negative literals, comparisons and aggregates
-demand nothing here (they can only make a rule fire less); a compound term is unknown.
+cannot fire and the model is unchanged. A comparison of a variable with an integer
+(``age(E, N), N < 5``) keeps only the integers of the variable's set that pass it, so a
+rule about the young is cut when every age is an adult's, and so are the rules it feeds.
+Negative literals, other comparisons and aggregates demand nothing here (they can only
+make a rule fire less); a compound term is unknown.
 """
 
 from __future__ import annotations
 
 import heapq
+import operator
 from collections import defaultdict
+from collections.abc import Callable
 
 from clingo import ast as cast
 
@@ -79,6 +84,54 @@ def _positive(stm: cast.AST) -> list[_Lit]:
     return out
 
 
+_OPERATORS: dict[cast.ComparisonOperator, Callable[[int, int], bool]] = {
+    cast.ComparisonOperator.LessThan: operator.lt,
+    cast.ComparisonOperator.LessEqual: operator.le,
+    cast.ComparisonOperator.GreaterThan: operator.gt,
+    cast.ComparisonOperator.GreaterEqual: operator.ge,
+    cast.ComparisonOperator.Equal: operator.eq,
+    cast.ComparisonOperator.NotEqual: operator.ne,
+}
+# The operator that says the same with its two sides swapped (5 < N is N > 5).
+_SWAPPED = {
+    cast.ComparisonOperator.LessThan: cast.ComparisonOperator.GreaterThan,
+    cast.ComparisonOperator.LessEqual: cast.ComparisonOperator.GreaterEqual,
+    cast.ComparisonOperator.GreaterThan: cast.ComparisonOperator.LessThan,
+    cast.ComparisonOperator.GreaterEqual: cast.ComparisonOperator.LessEqual,
+    cast.ComparisonOperator.Equal: cast.ComparisonOperator.Equal,
+    cast.ComparisonOperator.NotEqual: cast.ComparisonOperator.NotEqual,
+}
+_Cmp = tuple[str, Callable[[int, int], bool], int]
+
+
+def _number(term: cast.AST) -> int | None:
+    if term.ast_type is cast.ASTType.SymbolicTerm and term.symbol.type.name == "Number":
+        return term.symbol.number
+    return None
+
+
+def _comparisons(stm: cast.AST) -> tuple[_Cmp, ...]:
+    """The body's comparisons of a variable with an integer (``N < 5``, ``18 <= N``).
+
+    Only the integers of a variable's set are tested: any other value (a constant, a
+    string, a term) is kept, so the test can only drop values no model can use there.
+    """
+    out: list[_Cmp] = []
+    for lit in stm.body:
+        if (lit.ast_type is not cast.ASTType.Literal or lit.sign != cast.Sign.NoSign
+                or lit.atom.ast_type is not cast.ASTType.Comparison
+                or len(lit.atom.guards) != 1):
+            continue
+        left, guard = lit.atom.term, lit.atom.guards[0]
+        op, right = guard.comparison, guard.term
+        if left.ast_type is not cast.ASTType.Variable:
+            left, right, op = right, left, _SWAPPED[op]
+        bound = _number(right)
+        if left.ast_type is cast.ASTType.Variable and left.name != "_" and bound is not None:
+            out.append((left.name, _OPERATORS[op], bound))
+    return tuple(out)
+
+
 class ValueCut:
     """The value sets of a program's tables, and the rules grouped by their body.
 
@@ -91,6 +144,7 @@ class ValueCut:
         self.group: list[int | None] = []
         bodies: dict[tuple, int] = {}
         self._lits: list[list[_Lit]] = []
+        self._cmps: list[tuple[_Cmp, ...]] = []
         self._heads: list[list[_Head]] = []
         static: dict[Signature, list[set | None]] = {}
         for stm in statements:
@@ -109,6 +163,7 @@ class ValueCut:
             if g is None:
                 g = bodies[key] = len(self._lits)
                 self._lits.append(_positive(stm))
+                self._cmps.append(_comparisons(stm))
                 self._heads.append([])
             self._heads[g].extend(heads)
             self.group.append(g)
@@ -171,6 +226,13 @@ class ValueCut:
                 if not both:
                     return None
                 env[name] = both
+        for name, test, bound in self._cmps[g]:
+            values = env.get(name)
+            if values is not None:
+                kept = {v for v in values if type(v) is not int or test(v, bound)}
+                if not kept:
+                    return None
+                env[name] = kept
         return env
 
 

@@ -22,6 +22,11 @@ edge(X, Y) :- near(X, Y).
 edge(X, Z) :- edge(X, Y), edge(Y, Z).
 named(X) :- object(X, "a spoon").
 off(X, 3) :- object(X, C), kind(C), level(X, 3).
+low(X) :- level(X, N), N < 3.
+high(X, N) :- level(X, N), 2 < N, N != 7.
+exact(X) :- level(X, N), N = 2.
+warn(X, C) :- low(X), object(X, C).
+alarm(X) :- high(X, N), N >= 3, sharp(X).
 """
 
 _objects = st.sampled_from(["k1", "k2", "s1"])
@@ -163,3 +168,16 @@ def test_the_pattern_cut_is_the_naive_fixpoint(raw):
     facts = Facts.of(Atom(p, args) for p, args in raw)
     key = RELEVANCE.key(facts)
     assert RELEVANCE._chosen(key) == _naive_chosen(STATEMENTS, key)
+
+
+def test_a_comparison_with_an_integer_cuts_the_rule_and_what_it_feeds():
+    kept = _kept(("level", ("k1", 3)), ("object", ("k1", "knife")))
+    assert "low(X) :- level(X,N); N < 3." not in kept
+    assert "warn(X,C) :- low(X); object(X,C)." not in kept
+    assert "exact(X) :- level(X,N); N = 2." not in kept
+    assert {"high(X,N) :- level(X,N); 2 < N; N != 7.",
+            "alarm(X) :- high(X,N); N >= 3; sharp(X)."} <= kept
+    kept = _kept(("level", ("k1", 2)), ("object", ("k1", "knife")))
+    assert {"low(X) :- level(X,N); N < 3.", "warn(X,C) :- low(X); object(X,C).",
+            "exact(X) :- level(X,N); N = 2."} <= kept
+    assert "alarm(X) :- high(X,N); N >= 3; sharp(X)." not in kept
