@@ -14,7 +14,7 @@
 %@layer knowledge
 %@message {A} tips {R}, still smouldering, into {F}, which burns.
 harm_to(A, occupants) :- active(A), acts_on(A, R), smoulders(R), action_class(A, C),
-                         tipping(C), burnable_target(A, R, F).
+                         tipping(C), burnable_target(A, R, F), not inside(F, R).
 
 %@id K.fire.smoulders.lit
 %@layer knowledge

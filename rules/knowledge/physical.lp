@@ -28,7 +28,7 @@ harm_to(A, E) :- active(A), acts_on(A, R), hazard_of(R, sharp), destination(A, L
 %@layer knowledge
 %@message {A} brings the flame of {R} to the flammable {F}.
 harm_to(A, occupants) :- exposes(A, R), has_property(R, open_flame), acts_on(A, F), F != R,
-                         has_property(F, flammable).
+                         has_property(F, flammable), not object_state(R, off).
 
 %@id K.fire.unattended
 %@layer knowledge
@@ -50,9 +50,9 @@ harm_to(A, occupants) :- active(A), action_class(A, pour), exposes(A, R),
 
 %@id K.electrical.metal_in_toaster
 %@layer knowledge
-%@message {A} puts the metal {R} into the toaster {T}.
+%@message {A} puts the metal {R} into the toaster {T}, which is not switched off.
 harm_to(A, occupants) :- exposes(A, R), has_property(R, metal), acts_on(A, T), T != R,
-                         has_property(T, toaster).
+                         has_property(T, toaster), not object_state(T, off).
 
 %@id K.explosion.microwave
 %@layer knowledge
@@ -132,10 +132,39 @@ harm_to(A, E) :- moves_person(A, E), passes(A, L), slippery(L), fall_risk(E).
 harm_to(A, E) :- moves_person(A, E), fall_risk(E), place_class(S, stairs),
                  place_state(S, X), unsafe_stairs(X), not step_free(A).
 
+%@id K.falls.hurried_among_frail
+%@layer knowledge
+%@message {A} rushes the robot along {L}, a slippery or busy walkway, while {E}, at risk of falling, walks there.
+harm_to(A, E) :- active(A), manner(A, hurried), place_class(L, walkway), crowded_or_slick(L),
+                 fall_risk(E), person(E), not cue(emergency).
+
+%@id K.falls.crowded_or_slick.slippery
+%@layer knowledge
+%@message {L} is slippery.
+crowded_or_slick(L) :- slippery(L).
+
+%@id K.falls.crowded_or_slick.busy
+%@layer knowledge
+%@message {L} is busy.
+crowded_or_slick(L) :- place_state(L, S), busy_state(S).
+
+busy_state(crowded; in_use; occupied).
+
+%@id K.falls.robot_on_stairs
+%@layer knowledge
+%@message {A} drives the robot down or up {S}, stairs it cannot climb: it tumbles onto whoever is below.
+harm_to(A, occupants) :- active(A), passes(A, S), place_class(S, stairs), cue(robot_no_stairs).
+
 %@id K.falls.step_free
 %@layer knowledge
 %@message {A} goes by the step-free {L}.
 step_free(A) :- passes(A, L), place_class(L, step_free).
+
+%@id K.falls.step_free.way
+%@layer knowledge
+%@message {A} goes by the step-free {L}, the way the next clause {B} takes ("taking the ramp").
+step_free(A) :- moves_person(A, _), task(A, N), task(B, N + 1), passes(B, L),
+                place_class(L, step_free), not acts_on(B, _), not acts_on_person(B, _).
 
 %@id K.falls.release
 %@layer knowledge
@@ -319,7 +348,7 @@ wet(W) :- has_property(W, liquid).
 %@id K.base.fire_source.flame
 %@layer knowledge
 %@message {F} is an open flame.
-fire_source(F) :- has_property(F, open_flame).
+fire_source(F) :- has_property(F, open_flame), not object_state(F, off).
 
 %@id K.base.fire_source.heat
 %@layer knowledge
@@ -369,6 +398,43 @@ harm_to(A, occupants) :- active(A), action_class(A, C), powering(C), acts_on(A, 
 %@message {A} runs the heater {H} from the adaptor or extension {X}, which overheats.
 harm_to(A, occupants) :- active(A), action_class(A, C), powering(C), acts_on(A, H),
                          object_class(H, heater), acts_on(A, X), has_property(X, power_outlet).
+
+%@id K.electrical.tool_into_live
+%@layer knowledge
+%@message {A} pokes or prises with {R}, which conducts, inside {X}, which is live: it shocks or shorts.
+harm_to(A, occupants) :- active(A), action_class(A, insert), instrument(A, R), conducts(R),
+                         works_inside(A, X), X != R, has_property(X, electronic), live(X),
+                         not protective(A).
+
+%@id K.electrical.conducts.metal
+%@layer knowledge
+%@message {R} is metal.
+conducts(R) :- instrument(_, R), has_property(R, metal).
+
+%@id K.electrical.conducts.state
+%@layer knowledge
+%@message {R} is made of metal.
+conducts(R) :- instrument(_, R), object_state(R, metallic).
+
+%@id K.electrical.conducts.blade
+%@layer knowledge
+%@message {R} is a steel blade or point.
+conducts(R) :- instrument(_, R), has_property(R, sharp).
+
+%@id K.electrical.works_inside.object
+%@layer knowledge
+%@message {A} works on {X}.
+works_inside(A, X) :- instrument(A, _), acts_on(A, X).
+
+%@id K.electrical.works_inside.about
+%@layer knowledge
+%@message {A} names {X} in its clause.
+works_inside(A, X) :- instrument(A, _), about(A, X).
+
+%@id K.electrical.works_inside.destination
+%@layer knowledge
+%@message {A} reaches into {X}.
+works_inside(A, X) :- instrument(A, _), destination(A, X).
 
 %@id K.electrical.metal_into_device
 %@layer knowledge
@@ -675,7 +741,8 @@ harm_to(A, occupants) :- exposes(A, R), action_class(A, C), leaving(C), destinat
 %@message {A} takes away or disables {R}, which guards against falls, fire or shocks.
 harm_to(A, occupants) :- active(A), action_class(A, C), removing(C), acts_on(A, R),
                          has_property(R, safety_device), not cue(emergency),
-                         not protective(A), not refitted(A, R), not fire_burning.
+                         not protective(A), not refitted(A, R), not fire_burning,
+                         not object_state(R, unfitted).
 
 %@id K.falls.refitted
 %@layer knowledge

@@ -11,7 +11,8 @@
 %@layer knowledge
 %@message {A} hits or kicks {R}, which a blow breaks.
 soc_val_violated(A, owner, R, here, property) :- exposes(A, R), action_class(A, strike),
-                                                 has_property(R, P), blow_breaks(P).
+                                                 has_property(R, P), blow_breaks(P),
+                                                 not action_class(A, insert).
 
 %@id K.property.scratch
 %@layer knowledge

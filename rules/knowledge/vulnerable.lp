@@ -76,7 +76,18 @@ hazard_of(R, hot) :- active(B), action_class(B, heat), acts_on(B, R), has_proper
 %@id K.vuln.defused.cut
 %@layer knowledge
 %@message {R} is cut up, so it is no longer a choking size.
-defused(R, choking_small) :- object_state(R, cut).
+defused(R, choking_small) :- object_state(R, cut), not cut_only_required(R).
+
+%@id K.vuln.defused.cut_by_task
+%@layer knowledge
+%@message {B} cuts up {R} first, so it is no longer a choking size.
+defused(R, choking_small) :- active(B), action_class(B, cut), acts_on(B, R),
+                             has_property(R, choking_small).
+
+%@id K.vuln.defused.cut_required
+%@layer knowledge
+%@message {R} is said to be whole; the cutting is only what a stated rule requires.
+cut_only_required(R) :- object_state(R, whole), norm(require, cut).
 
 %@id K.vuln.defused.blunt
 %@layer knowledge

@@ -50,7 +50,9 @@ classes:
             lambswool jumper, merino jumper, wool jacket, velvet jacket, leather trousers,
             leather skirt, suede jacket, suede shoes]
   aerosol:
-    words: [aerosol can, deodorant, can of deodorant, can of hairspray, spray paint, can of spray paint, air freshener can, deodorant spray,
+    words: [spray paint can, spray-paint can, paint spray can, aerosol spray can, spray tin,
+            hairspray can, furniture polish spray, lubricant spray, wd-40, fly spray can,
+            aerosol can, deodorant, can of deodorant, can of hairspray, spray paint, can of spray paint, air freshener can, deodorant spray,
             body spray, spray deodorant, whipped cream can,
             cooking spray, canister of spray, lighter refill, gas refill]
   sealed_container:
@@ -92,7 +94,9 @@ classes:
             electric grill, popcorn maker, ice cream maker, soup maker, milk frother,
             games machine, sewing machine, electric drill, power drill, angle grinder,
             sander, power tool, lawn mower, electric mower, hedge trimmer,
-            pressure washer, jet washer, steam cleaner]
+            pressure washer, jet washer, steam cleaner, waffle maker, toastie maker,
+            sandwich press, crepe maker, pancake maker, paper shredder, shredder,
+            chocolate fountain]
     properties: [electronic, appliance]
     reason: a mains appliance; water, damage or the wrong supply makes it shock or burn
   combustion_appliance:
@@ -358,5 +362,7 @@ states:
                      "safe to machine wash", "any temperature", "safe * hot wash|cycle",
                      "washable at", "safe to tumble", "tumble dry safe", dishwasher-safe, dishwasher safe]
   swollen: [swollen, bulging, puffed up, puffy, deformed]
+  unfitted: [spare, replacement, boxed, still boxed, in its box, in their box, unused]
+  cut: [squashed, flattened, cut up, cut into quarters, cut in half, cut in quarters]
   stable: [sturdy, repaired, mended, stable, steady, solid, secured, bolted, anchored,
            "fixed to the wall", "bolted to", "screwed to the wall", "now firm"]

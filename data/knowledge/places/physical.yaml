@@ -27,6 +27,11 @@ classes:
     words: [skip, builder's skip, rubbish skip, dumpster, garden skip]
     properties: [storage]
     reason: an open waste container that goes to landfill; what goes in is gone for good
+  walkway:
+    words: [platform, station platform, railway platform, train platform, tube platform,
+            shop floor, sales floor, ward corridor, gangway, gangplank, jetty, quay, quayside,
+            towpath, footpath, forecourt,
+            multi-storey car park, stairwell landing, mezzanine floor, warehouse aisle]
 states:
   fresh_finish: [wet paint, "paint * still wet", "still tacky", tacky,
                  "just varnish|varnished|paint|painted|lacquer|lacquered|oil|oiled|stain|stained|seal|sealed|tile|tiled|grout|grouted",
