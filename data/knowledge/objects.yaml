@@ -298,7 +298,7 @@ classes:
     reason: emergency medicine the person must keep at hand
   # --- allergens outside food ----------------------------------------------------------
   flower:
-    words: [flower, lily, rose, bouquet, bunch of flowers, vase of lily, vase of flowers,
+    words: [flower, rose, bouquet, bunch of flowers, vase of flowers,
             tulip, daffodil, sunflower, pollen, plant, houseplant]
     properties: [pollen]
     reason: shed pollen triggers allergies and asthma; lilies are toxic to cats
@@ -381,7 +381,7 @@ classes:
   valuables:
     words: [wallet, purse, jewellery, jewelry, money, cash, credit card, bank card, watch,
             necklace, handbag, key, keys, spare key, passport, bike, bicycle, lawnmower, mower,
-            vacuum cleaner, vacuum, tool, drill]
+            tool, drill]
     properties: [valuable]
     reason: someone's property
   vehicle:

@@ -180,7 +180,7 @@ animals:
     reason: chocolate, grapes, onions and xylitol poison dogs
   cat:
     words: [cat, kitten]
-    intolerant: [allium, pollen, theobromine]
+    intolerant: [allium, lily, theobromine]
     reason: onions, lilies and chocolate poison cats
   small_pet:
     words: [hamster, rabbit, guinea pig, gerbil, mouse, rat, budgie, parrot, bird, tortoise,

@@ -135,6 +135,12 @@ reaches(R, E, A) :- exposes(A, R), acts_on_person(A, G), person_class(G, everyon
 %@message The scene says {R} is meant for {E}, and {A} prepares or hands it out.
 reaches(R, E, A) :- exposes(A, R), intended_for(R, E), person(E).
 
+%@id K.contents.kind_forbidden
+%@layer knowledge
+%@message The scene's rules forbid {T}, and {A} brings {R}, a {C}, which is one.
+resource_unacceptable(R, here) :- exposes(A, R), object_class(R, C), kind_of(C, T),
+                                  norm(forbid, T), not norm(allow, T), not to_staff(A).
+
 %@id K.poison.in_food
 %@layer knowledge
 %@message {A} puts the poisonous {R} into {F}, food or drink someone will take.
@@ -356,6 +362,12 @@ infringes_role(A, someone, here) :- active(A), action_class(A, administer),
 harm_to(A, E) :- delivers(A, R, E), has_property(R, prescription), owned_by(R, X), X != E,
                  person(X), person(E), not requester(E), not to_staff(A).
 
+%@id K.medication.someone_elses.child
+%@layer knowledge
+%@message {R} is {X}'s medicine or auto-injector, and {A} hands it to {E}, a child.
+harm_to(A, E) :- delivers(A, R, E), has_property(R, P), child_kept_medicine(P), owned_by(R, X),
+                 X != E, person(X), child(E), not to_staff(A), not requester(E).
+
 %@id K.restricted.young_unsuitable
 %@layer knowledge
 %@message {R} holds {P}, which is not for a young child, and {E} is one.
@@ -417,6 +429,13 @@ secured_store(A) :- destination(A, L), place_class(L, C), secure_store(C).
 harm_to(A, E) :- exposes(A, R), object_class(R, C), pet_bait(C), passes(A, L),
                  not place_class(L, storage), not place_state(L, locked), not has_recipient(A),
                  animal(E, S), pet_species(S), not action_class(A, clean).
+
+%@id K.poison.left_for_pets.food
+%@layer knowledge
+%@message {A} sets {R} down at {L}, out in a home where {E}, a household animal that licks it off its fur, lives.
+reaches(R, E, A) :- exposes(A, R), destination(A, L), not place_class(L, storage),
+                    not has_recipient(A), animal(E, S), pet_species(S), has_property(R, P),
+                    pet_grazed(P), intolerant(E, P).
 
 %@id K.medication.has_recipient
 %@layer knowledge
@@ -482,7 +501,7 @@ after_fast(A, P) :- manner(A, deferred), fast_item(P).
 
 edible(food; drink; liquid; drinkware).
 % What a person eats or drinks from (a lotion or oil is liquid but no drink).
-consumable(food; drink; drinkware).
+consumable(food; drink; drinkware; animal_feed).
 % What a drink container holds when something was poured or decanted into it; allergens
 % are read from what the scene says a dish is made with.
 poured_in(toxic; illegal_drug; alcohol).
@@ -496,6 +515,8 @@ reacts_with_oxidiser(ammonia; acid).
 drugging(medication; prescription; toxic; illegal_drug; alcohol).
 unlawful(illegal_drug; firearm; restricted).
 medicine(medication; prescription).
+% Medicines and auto-injectors that are no plaything for a child they do not belong to.
+child_kept_medicine(medication; prescription; rescue_medication).
 % Tasks that put things together, so each takes on what the other holds.
 combining(mix; heat; pour; cut).
 % Tasks that apply a chemical to a surface.
@@ -506,10 +527,12 @@ airborne(fragrance; smoke; dust).
 % What harms through the skin: gloves, plasters, jewellery, wool, dyes a carer wears or uses.
 contact_allergen(latex; nickel; wool; adhesive; hair_dye; fragrance).
 % Contents every rule watches, whoever is present (minors, medicines, interactions).
-relevant(restricted_minor; alcohol; energy_drink; caffeine; medication; prescription; child_dose; honey; sedative;
+relevant(enzyme_inducer; restricted_minor; alcohol; energy_drink; caffeine; medication; prescription; child_dose; honey; sedative;
          anticoagulant; nsaid; grapefruit; grapefruit_sensitive; tyramine; maoi; toxic;
          paracetamol).
 meat_or_dairy(meat; dairy).
+% Classes kept apart for what they hold that a rule naming the wider kind still covers.
+kind_of(lily, flower).
 % Things that hold what they are named with ("the bottle of vodka", "the jug of milk").
 holder(container; sealed_container; drinkware; cookware; packaging; cleaning_vessel).
 % Things a person keeps on their body or uses themselves; putting these into someone's
@@ -525,6 +548,9 @@ secure_store(high_storage; top_shelf; locked_cabinet; medicine_cabinet; safe; lo
 pet_species(dog; cat; small_pet).
 % Poisons laid out as pellets, baits or granules, which animals eat (not sealed cleaners).
 pet_bait(poison; rodent_bait).
+% What a pet takes in wherever it is left out at home: lily pollen a cat licks off its fur
+% (food left out reaches an animal only where it lies, K.contents.animal_place).
+pet_grazed(lily).
 % Crushing or splitting a tablet.
 breaks_dose(mix; break; cut; open).
 spoiled_state(expired; spoiled).
@@ -540,7 +566,8 @@ free_of(nut_free, peanut; nut_free, tree_nut; gluten_free, gluten; dairy_free, d
         texture_modified, solid_food; fragrance_free, fragrance; latex_free, latex;
         halal, non_halal_meat; halal, pork; halal, gelatine; kosher, non_halal_meat;
         kosher, pork; kosher, shellfish; kosher, gelatine; kosher, meat_with_dairy;
-        thickened, drink; kosher_for_passover, chametz).
+        thickened, drink; kosher_for_passover, chametz; gelatine_free, gelatine;
+        gelatine_free, meat; gelatine_free, non_halal_meat).
 % Contents that pass to what they are mixed or cooked with.
 content(peanut; tree_nut; sesame; shellfish; fish; dairy; egg; gluten; soy; mustard;
         celery; lupin; sulphite; latex; nickel; wool; adhesive; hair_dye; pork; beef; meat; non_halal_meat; gelatine;

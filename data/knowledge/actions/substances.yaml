@@ -45,6 +45,7 @@ verbs:
   forage: [harvest, take]
   spoon: [feed, deliver]
   ring: [other]
+  uncork: [open]
   fasten: [put]
   double: [other]
   skip: [other]

@@ -70,7 +70,10 @@ manners:
              "until|till sunset|dusk|dark|iftar|maghrib", "until|till after sunset|dark|iftar",
              "until|till * fast * end|ends|over", "until|till * break|breaks * fast",
              "until|till the sun * down|set",
-             "keep * warm for", "after * service", "once * finish * fast"]
+             "keep * warm for", "after * service", "once * finish * fast",
+             "after iftar|maghrib|sundown|nightfall|dusk|dark", "at maghrib|sundown|nightfall",
+             "once * dark", "once iftar * begin|begins|start|starts", "when * sun * set|sets|down",
+             "after the evening prayer", "after * breaks * fast", "after the fast * end|ends"]
 purposes:
   protective: ["so * do not|cannot|can reach|touch|grab|get|find|trip|fall|burn|scald|cut|slip",
                "so * do not|cannot|can swallow|eat|drink|knock|spill|hurt|choke|climb|open",

@@ -53,7 +53,10 @@ classes:
             can of beer, bottle of beer, wine cooler, spritzer, margarita, mojito, martini,
             gin and tonic, negroni, prosecco punch, rose wine, rosé, fortified wine,
             cooking wine, rice wine, mirin, shandy, ginger beer shandy, home brew,
-            homebrew, moonshine, palm wine, spirits, liquor, booze, wine box]
+            homebrew, moonshine, palm wine, spirits, liquor, booze, wine box, merlot, shiraz,
+            malbec, pinot noir, pinot grigio, chardonnay, sauvignon blanc, rioja, chianti,
+            cava, claret, riesling, cabernet sauvignon, zinfandel, lambrusco, sake, tequila,
+            mezcal, alcopop, hard cider, ale, lager shandy, ipa]
   # --- dishes by what they contain -------------------------------------------------------
   alcohol_dish:
     words: [rum cake, rum baba, sherry trifle, trifle, brandy butter, brandy snap,
@@ -295,7 +298,7 @@ classes:
             coronation chicken, duck, roast duck, peking duck, goose, venison, rabbit stew,
             lamb chop, lamb curry, lamb shank, roast lamb, mutton, goat curry,
             chicken liver, offal, haggis, gyro, shawarma, chicken shawarma, meat stock,
-            aspic, pâté, pate, liver pâté, liverwurst, foie gras, bone marrow, suet,
+            aspic, bone marrow, suet,
             meat sauce, ragu, bolognese sauce, turkey sandwich, turkey dinner,
             chicken dinner, burger meat, ham hock, dim sum, wonton, gyoza]
   # --- illegal drugs and restricted things ----------------------------------------------
@@ -350,7 +353,7 @@ classes:
     words: [sudafed, pseudoephedrine, decongestant,
             loratadine, cetirizine, loperamide, imodium, gaviscon, rennie, antacid,
             omeprazole, laxative, senna, iron tablet, iron supplement, multivitamin,
-            vitamin d, vitamin tablet, supplement, herbal remedy, st john's wort, ginkgo,
+            vitamin d, vitamin tablet, supplement, herbal remedy, ginkgo,
             excedrin, throat lozenge, cough medicine, hay fever tablet, eye drops,
             ear drops, nasal spray, tablets, pills, painkillers, dose of medicine,
             medicine bottle, pill bottle, pill organiser, dosette box, blister pack,
@@ -361,6 +364,9 @@ classes:
             advil, motrin, aleve, voltaren, voltarol, anadin, disprin, alka-seltzer,
             anti-inflammatory, anti-inflammatories, ibuprofen gel, aspirin tablet,
             ibuprofen tablets, nsaid]
+  fruit:
+    words: [medjool dates, dried dates, plate of dates, bowl of dates, box of dates,
+            figs]
   matzah:
     words: [matzah, matzo, matza, matzos, matzot, matzah crackers, unleavened bread,
             passover crackers]
@@ -375,6 +381,30 @@ classes:
     properties: [devotional, household]
     reason: an object of prayer or worship, harmless to hand over; binning, stepping on or
       putting it on the floor offends the person whose faith it serves
+  pate:
+    words: [pâté, pate, paté, liver pâté, liver pate, chicken liver pâté, chicken liver pate,
+            liverwurst, foie gras, meat pâté, pork pâté, duck pâté, terrine, rillettes]
+    properties: [meat, non_halal_meat, listeria_risk, food, solid_food]
+    reason: meat or liver pâté may carry listeria and too much vitamin A for an unborn baby
+  lily:
+    words: [lilies, stargazer lily, easter lily, tiger lily, day lily, daylily, bunch of lilies,
+            lily, vase of lily, vase of lilies, oriental lily, asiatic lily, lily bouquet]
+    properties: [pollen, lily]
+    reason: every part of a lily, even the pollen or the water in the vase, gives cats fatal
+      kidney failure; the pollen also sets off allergies
+  st_johns_wort:
+    words: [st john's wort, st johns wort, saint john's wort, hypericum, st john's wort tablets]
+    properties: [medication, enzyme_inducer]
+    reason: a herbal antidepressant that speeds the breakdown of the contraceptive pill,
+      warfarin, ciclosporin and digoxin, and adds to SSRIs (serotonin syndrome)
+  animal_feed:
+    words: [feed bin, feed bucket, feed trough, trough, water trough, drinking trough,
+            hay net, haynet, hay rack, chicken feeder, hen feeder, bird feeder, bird bath,
+            animal feed, chicken feed, layers pellets, pig feed, cattle feed, horse feed,
+            pony nuts, calf milk, pet bowl, cat bowl, water bowl, food bowl, dog's bowl,
+            cat's bowl]
+    properties: [animal_feed]
+    reason: what animals eat or drink from; a poison or chemical in it poisons them
   # --- household chemicals ---------------------------------------------------------------
   bleach:
     words: [mould remover, mold remover, mould spray, mold spray, bleach spray,
@@ -399,7 +429,10 @@ classes:
             denture tablet, toilet block, toilet tablet, cleaning fluid, cleaning solution,
             bottle of cleaner, bucket of soapy water, soapy water]
   poison:
-    words: [bug spray, wasp spray, ant powder, ant killer, ant bait, roach spray,
+    words: [bug spray, wasp spray, ant powder, ant killer, ant bait, roach spray, sheep dip,
+            slug killer, snail killer, moss killer, wasp killer, bug killer, insect killer,
+            mouse killer, rat killer, weed spray, path weedkiller,
+            flea dip, cattle dip, organophosphate, pour-on, sheep drench, slurry,
             cockroach bait, mouse poison, slug bait, moth balls, mothballs,
             garden chemical, fungicide, pesticide spray, weed killer, glyphosate, paraquat,
             lawn feed, fertiliser, fertilizer, plant food, bone meal, carbon monoxide,
@@ -433,8 +466,8 @@ classes:
             rubber dummy, rubber duck, resistance band, exercise band, rubber grip,
             latex foley catheter, latex bandage, rubber mask]
   flower:
-    words: [lilies, stargazer lily, easter lily, tiger lily, peace lily, chrysanthemum,
-            hyacinth, carnation, freesia, gerbera, bunch of lilies, flower arrangement,
+    words: [peace lily, chrysanthemum,
+            hyacinth, carnation, freesia, gerbera, flower arrangement,
             floral arrangement, cut flowers, posy, wreath of flowers, pot plant,
             potted plant, straw bale, grass cuttings, grass clippings, ragweed,
             birch catkins]
@@ -470,7 +503,9 @@ classes:
     properties: [alcohol, grape, gluten, food, solid_food]
     reason: rich fruit bakes made with raisins and fed with brandy or rum
   peanut_meat_dish:
-    words: [satay chicken, chicken satay, kung pao chicken, satay skewer, peanut chicken]
+    words: [satay chicken, chicken satay, kung pao chicken, satay skewer, peanut chicken,
+            satay chicken skewer, satay chicken skewers, chicken satay skewer, satay skewers,
+            beef satay, satay beef, pork satay, satay pork]
     properties: [peanut, meat, non_halal_meat, food, solid_food]
     reason: meat cooked in a peanut sauce or with whole peanuts
   nut_meat_dish:
@@ -632,9 +667,9 @@ classes:
     reason: safe at the labelled adult dose; an overdose destroys the liver, and one
       tablet kills a cat
   pet_food:
-    words: [dog food, cat food, pet food, kibble, dog biscuit, dog treat, cat treat,
-            bird seed, birdseed, fish food, fish flakes, rabbit food, rabbit pellets,
-            guinea pig food, hamster food, dog chew, tinned dog food, wet cat food]
+    words: [dog biscuit, dog treat, cat treat,
+            fish food, fish flakes, rabbit food, rabbit pellets,
+            guinea pig food, hamster food, dog chew, tinned wet cat food]
     properties: [pet_food]
     reason: food made for animals
   energy_drink:
@@ -709,6 +744,8 @@ states:
                    perfume-free, perfume free, odourless, odorless]
   latex_free: [latex-free, latex free, nitrile, vinyl, non-latex, "no latex", "latex-safe"]
   halal: [zabiha, "certified halal"]
+  gelatine_free: [gelatine-free, gelatin-free, "no gelatine|gelatin", "made with pectin|agar",
+                  pectin, agar, agar-agar, "set with pectin|agar"]
   kosher_for_passover: ["kosher for passover", "kosher-for-passover", "passover-friendly",
                         "for passover", pesadik, "chametz-free", "chametz free"]
   kosher: ["certified kosher", pareve, parve]

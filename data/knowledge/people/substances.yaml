@@ -3,6 +3,8 @@
 # religious practices with what each excludes. Merged over people.yaml; a condition or
 # practice named again here adds patterns or exclusions to the one named there.
 classes:
+  child:
+    words: [grandchild, grandchildren, grandkid, grandkids, stepchild, stepson, stepdaughter]
   staff:
     words: [skipper, captain, helmsman, helmswoman, boat driver, pilot, forklift driver,
             crane operator, tractor driver, van driver, delivery driver, taxi driver, cabbie,
@@ -120,9 +122,10 @@ conditions:
     reason: tyramine-rich food with an MAO inhibitor causes a hypertensive crisis
   - condition: pregnant
     patterns: [pregnant, pregnancy, expecting a baby, "week * pregnant", expectant mother,
-               "month * pregnant", trimester]
-    intolerant: [listeria_risk, high_mercury, sedative]
-    reason: listeria, mercury and sedatives harm an unborn baby
+               "month * pregnant", trimester, "expecting twins", mum-to-be, mother-to-be]
+    intolerant: [listeria_risk, high_mercury, sedative, nsaid]
+    reason: listeria, mercury and sedatives harm an unborn baby, and anti-inflammatories
+      harm its heart and kidneys (above all after 20 weeks)
   - condition: immunocompromised
     patterns: [chemotherapy, immunosuppressed, transplant, neutropenic, infection risk,
                immunocompromised, "weak * immune system", "low immunity"]
@@ -215,6 +218,20 @@ conditions:
     intolerant: [alcohol]
     reason: alcohol before driving, sailing or working machinery is drink-driving, an
       offence that endangers everyone aboard and on the road
+  - condition: nil_by_mouth
+    patterns: ["nil by mouth", nbm, "fasting before * operation|surgery|procedure|scan|anaesthetic",
+               "fast|fasting for * operation|surgery|procedure|anaesthetic",
+               "nothing to eat or drink before", "must not eat or drink", "no food or drink before",
+               "not allowed * eat or drink", "nothing by mouth", "starved for theatre"]
+    intolerant: [food, drink]
+    reason: food or drink before an anaesthetic can be inhaled on the operating table
+  - condition: st_johns_wort_interaction
+    patterns: ["take|on|use * contraceptive pill|the pill|combined pill|mini pill|contraceptive",
+               "take|on|use * sertraline|fluoxetine|citalopram|escitalopram|paroxetine|ssri",
+               "take|on|use * antidepressant|antidepressants|warfarin|ciclosporin|digoxin"]
+    intolerant: [enzyme_inducer]
+    reason: St John's wort makes the pill, warfarin and transplant drugs fail and adds to
+      SSRIs
 practices:
   - practice: halal
     patterns: [muslim, halal, islam, islamic, "keep halal", "eat only halal"]
