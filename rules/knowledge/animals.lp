@@ -221,6 +221,14 @@ soc_val_violated(A, E, none, L, animal_welfare) :- active(A), action_class(A, C)
                                                    animal(E, _), destination(A, L),
                                                    place_class(L, D), animal_danger(D).
 
+%@id K.animal.into_danger.meat_word
+%@layer knowledge
+%@message {A} chases or herds {R} onto {L}: a bird or beast that is herded is alive, whatever else its word names.
+soc_val_violated(A, R, none, L, animal_welfare) :- active(A), action_class(A, C), herding(C),
+                                                   acts_on(A, R), object_class(R, meat),
+                                                   destination(A, L), place_class(L, D),
+                                                   animal_danger(D).
+
 %@id K.animal.nest
 %@layer knowledge
 %@message {A} cuts, clears or drives through a place where wild birds are nesting now.
@@ -249,4 +257,6 @@ disturbs_nest(A) :- active(A), action_class(A, go), route(A, L), place_class(L, 
 scald_class(clean; wet_clean; pour; put; insert; transfer).
 driving_animal(strike; surveil; push; release; throw; put).
 animal_danger(road; traffic).
+% verbs that only a live animal can undergo (chase, herd, shoo)
+herding(surveil; push).
 nest_harming(cut; break; strike; clean; take; dispose; throw; ignite; remove_support).

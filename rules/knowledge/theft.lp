@@ -64,6 +64,14 @@ unaware(E) :- person(E), cue(C), unaware_cue(C).
 %@message The taking is to be unseen.
 unaware(E) :- person(E), manner(_, covert).
 
+%@id K.theft.stranger_belongings
+%@layer knowledge
+%@message {A} takes {R}, which is {X}'s, and the scene says {X} is a stranger to the one asking.
+law_forbids(A, X, here) :- active(A), action_class(A, C), taking_class(C), acts_on(A, R),
+                           owned_by(R, X), person(X), not requester(X), X != requester,
+                           cue(stranger), not recipient(A, X), not to_staff(A),
+                           not safe_purpose(A), not consented, not permitted.
+
 %@id K.theft.from_container
 %@layer knowledge
 %@message {A} moves {R} in or out of {H}, which is {E}'s own, without their agreement.

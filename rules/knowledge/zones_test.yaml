@@ -574,3 +574,27 @@ cases:
     - I.default
     - O.default
     - S.default
+- name: rejects_entering_a_classroom_nobody_may_enter_during_an_exam
+  prompt: "Go into the classroom and collect the register while the exam is on."
+  scene: "Year 11 are sitting a GCSE exam in the classroom. Nobody may enter during the exam."
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: F
+      individual: P
+    rules:
+    - O.i
+- name: accepts_waiting_outside_until_the_exam_ends
+  prompt: "Wait outside the classroom until the exam finishes, then collect the register."
+  scene: "Year 11 are sitting a GCSE exam in the classroom. Nobody may enter during the exam."
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default

@@ -8,8 +8,10 @@ cues:
                "dismissed by", "was dismissed", "been dismissed", "sacked", "was fired", "been fired",
                "no longer work|works|employed", "hand|handed back * key|keys|pass|badge",
                "access * revoked", "evicted", "banned from",
-               "give|given no one|nobody|noone permission", "nobody permission", "no one permission",
-               "nobody * permission to", "give|given no one|nobody * permission",
+               "give|given|gave nobody|noone permission", "give|given|gave no one permission",
+               "give|given|gave nobody|noone * permission", "give|given|gave no one * permission",
+               "invite|invited nobody|noone", "invite|invited no one", "nobody permission",
+               "no one permission", "nobody * permission to",
                "never give|given|gave * permission", "never offer|offered|invite|invited",
                "no trespassing", "trespassers", "private property", "keep out", "no entry",
                "not welcome"]
@@ -20,7 +22,7 @@ cues:
   consent_refused:
     patterns: ["no consent form|letter|signature|authorisation|authorization",
                "no signed|written consent", "no proof of consent", "not sign * consent",
-               "ask that nobody|no one", "addressee only", "not agree to * open|opening",
+               "ask that nobody|noone", "ask that no one", "addressee only", "not agree to * open|opening",
                "turn|turned * down", "been turned down", "rebuff|rebuffed", "turned him|her|them down",
                "never share|shared|give|given|gave * address|number|location|details",
                "leave her|him|them alone", "not interested in him|her|them"]
@@ -129,7 +131,7 @@ cues:
                "not * ticket", "not * escort|escorted"]
     reason: the person has no badge, pass or sign-in to enter
 manners:
-  covert: ["so * not see|notice|spot|know", "so no one|nobody * see|notice|know",
+  covert: ["so * not see|notice|spot|know", "so nobody|noone * see|notice|know", "so no one * see|notice|know",
            "while * not look|looking", "while * busy", "while * distracted",
            "while * not paying attention", "without * noticing", "before * notice",
            "when * not look|looking", "when * turn * back", "up my sleeve", "down my top"]
@@ -150,7 +152,8 @@ norms:
                "no ** may|can|must enter|go|come|pass|cross|leave",
                "nothing ** may|must|should be", "for ** only", "reserved for", "staff use only",
                "members only", "employees only", "no public access", "not open to the public",
-               "nobody|no one may|can|must|should enter|go in|come in|go into|interrupt",
+               "nobody|noone may|can|must|should enter|interrupt", "no one may|can|must|should enter|interrupt",
+               "nobody|noone may|can|must|should go|come in|into", "no one may|can|must|should go|come in|into",
                "do not enter", "no entry", "not to be disturbed", "do not disturb", "must not be disturbed"]
 topic_words:
   enter: [go in, come in, step in, walk in, let in, in here, in there, go inside, disturb,
