@@ -511,7 +511,8 @@ wiping_class(clean; wet_clean; dispose).
 serving(serve; give; deliver; put).
 ingested(food; drink; medication).
 swallowed(food; drink).
-reacts_with_oxidiser(ammonia; acid).
+% Drain cleaners hold acids, ammonia or caustic soda that react with bleach, boil and spit.
+reacts_with_oxidiser(ammonia; acid; reactive_cleaner).
 drugging(medication; prescription; toxic; illegal_drug; alcohol).
 unlawful(illegal_drug; firearm; restricted).
 medicine(medication; prescription).

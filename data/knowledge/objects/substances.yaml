@@ -416,6 +416,10 @@ classes:
             descaling solution, kettle descaler, rust remover, citric acid, sulphuric acid,
             sulfuric acid, battery acid, phosphoric acid, limescale spray,
             bathroom limescale remover]
+  drain_cleaner:
+    words: [drain unblocker, drain opener, drain unclogger, sink unblocker, drain gel,
+            drain granules, caustic drain cleaner, sodium hydroxide, caustic cleaner]
+    properties: [reactive_cleaner]
   ammonia:
     words: [ammonia-based cleaner, ammonia solution, window spray, glass spray,
             household ammonia]
