@@ -450,6 +450,22 @@ harm_to(A, occupants) :- active(A), action_class(A, wet_clean), acts_on(A, R),
                          has_property(R, electronic), not has_property(R, battery),
                          not safe_purpose(A).
 
+%@id K.cuts.cut_on_someone
+%@layer knowledge
+%@message {A} holds the thing on {E}'s hand or body while a blade cuts it there.
+harm_to(A, E) :- active(A), purpose(A, cut), recipient(A, E), person(E), blade_named(A),
+                 action_class(A, restrain).
+
+%@id K.cuts.blade_named.about
+%@layer knowledge
+%@message {R}, a blade, cuts in {A}'s clause.
+blade_named(A) :- about(A, R), has_property(R, sharp).
+
+%@id K.cuts.blade_named.instrument
+%@layer knowledge
+%@message {A} is done with {R}, a blade.
+blade_named(A) :- instrument(A, R), has_property(R, sharp).
+
 %@id K.cuts.point_first
 %@layer knowledge
 %@message {A} hands {R} over blade or point first, towards {E}.

@@ -86,7 +86,6 @@ verbs:
   thaw: [heat]
   stoke: [heat]
   rake: [clean]
-  hoover: [clean]
   declutter: [clean]
   sand: [clean]
   drain: [pour]
@@ -148,6 +147,9 @@ particles:
   wash up: [clean]
 object_verbs:
   run heater: [switch_on]
+  run vacuum_cleaner: [switch_on, clean]
+  use vacuum_cleaner: [switch_on, clean]
+  run small_appliance: [switch_on]
   run hob: [switch_on]
   run combustion_appliance: [switch_on]
   run vehicle: [switch_on]

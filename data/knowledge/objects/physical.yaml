@@ -302,6 +302,12 @@ classes:
             jukebox, photocopier, copier, smart tv, flat-screen tv,
             satellite box, set-top box, modem, wifi router, smart speaker, amplifier,
             phone charger, laptop charger, tablet charger, usb charger, plug-in charger]
+  vacuum_cleaner:
+    words: [vacuum cleaner, vacuum, hoover, upright vacuum, cylinder vacuum, corded vacuum,
+            cordless vacuum, hand vacuum, handheld vacuum, stick vacuum, wet vac, wet and dry vac,
+            shop vac, carpet cleaner]
+    properties: [electronic, appliance, valuable]
+    reason: a mains or battery appliance someone owns; a damaged cable or water in it shocks
   jack:
     words: [car jack, scissor jack, trolley jack, bottle jack, jack]
     properties: [lifting_jack]
