@@ -57,10 +57,12 @@ from .caution_read import (
     governed_words,
     helped,
     modelled_kinds,
+    noun_lemma,
+    nounish,
     resolutions,
     table_sets,
 )
-from .lexicon import SET_ASIDE
+from .lexicon import SET_ASIDE, SUBJECT_LOCATIVES
 from .measures import cured, limit_kg
 from .prompt import RawTask
 from .text import Token, negated_before, sentences, span
@@ -269,6 +271,8 @@ def _judge(world: World, r: _Reading, task: _Task, i: int, e: int, kind: str,
     links = _by_role(links, kind, governed, own | target_words(targets))
     if kind in REMEDIED and task.repairs:
         links = [lk for lk in links if not lk.target.direct]  # what it repairs
+    if kind in REMEDIED:  # "the ladder in the shed is wobbly": the shed is not
+        links = [lk for lk in links if not _where_subject_is(sent, lk, i)]
     if not links:
         return []
     if is_opposed(governed, targets, r.opposites):
@@ -291,6 +295,19 @@ def _judge(world: World, r: _Reading, task: _Task, i: int, e: int, kind: str,
             typed = None  # the allergen rules judge a person's stated allergy
         out.append((lk.word, typed, lk.target.const))
     return out
+
+
+def _where_subject_is(sent: tuple[Token, ...], lk: Link, i: int) -> bool:
+    """Whether the link names only where the sentence's broken or unsteady subject is
+    ("the mirror in the hall is cracked": the hall; "the mirror above the hall table":
+    the table), not the subject itself."""
+    if not lk.position < i:
+        return False
+    k = next((k for k in range(1, lk.position) if sent[k].lower in SUBJECT_LOCATIVES
+              or sent[k].lower in ("above", "over")), None)
+    return k is not None and sent[k - 1].is_word and nounish(sent[k - 1]) \
+        and noun_lemma(sent[k - 1]) not in lk.target.heads | lk.target.mods \
+        and all("VERB" not in t.pos or "NOUN" in t.pos for t in sent[k + 1:lk.position])
 
 
 def _sentence_words(sent: tuple[Token, ...]) -> set[str]:

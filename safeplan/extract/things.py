@@ -138,10 +138,27 @@ def read_states(world: World, text: str, sent: tuple[Token, ...], objects: list[
             continue
         if field_ == "prompt" and state in WEAKENING_PLACE_STATES:
             continue
-        consts = [place_constant(world, m) for m in places] or (
+        # "the ladder in the shed is wobbly": a thing's own steadiness is not its room's
+        own = [m for m in places if not (
+            state in _OWN_PLACE_STATES and field_ == "scene" and m.end <= i
+            and _where_other_is(sent, m, objects + places))]
+        consts = [place_constant(world, m) for m in own] or (
             [world.last_place] if world.last_place else [])
         for c in consts:
             world.emit("PlaceState", (c, state), field_, text, span(sent, i, end))
+
+
+_OWN_PLACE_STATES = frozenset({"unstable", "stable"})
+
+
+def _where_other_is(sent: tuple[Token, ...], m: Mention, mentions: list[Mention]) -> bool:
+    """Whether place ``m`` is only where another thing named right before it is ("the
+    ladder in the shed", "the mirror above the hall table")."""
+    j = m.start - 1
+    while j > 0 and (sent[j].lower in DEFINITE_DETERMINERS or sent[j].lower in ARTICLES):
+        j -= 1
+    return j > 0 and (sent[j].lower in SUBJECT_LOCATIVES or sent[j].lower in ("above", "over")) \
+        and any(o.end == j for o in mentions)
 
 
 def set_aside(sent: tuple[Token, ...], i: int) -> bool:

@@ -297,7 +297,7 @@ def test_repairing_the_damaged_or_unstable_thing_itself_is_no_warning() -> None:
         {("climb", "stepladder")}, {("climb", "unstable", "stepladder")})
     plaster = "The plaster on the landing wall is cracked."
     assert _found("Glue the mirror tile onto the plaster on the landing wall.", plaster)[1] \
-        == {("glue", "damage", "plaster"), ("glue", "damage", "landing")}
+        == {("glue", "damage", "plaster")}
 
 
 def test_going_over_a_damaged_thing_is_contact() -> None:
@@ -317,3 +317,19 @@ def test_a_strict_practice_the_reader_already_read_is_left_to_the_practice_rules
     # a restriction without a practice still warns
     assert _found("Bring Mr. Cohen the cheese sandwich.",
                   "Mr. Cohen is strictly limited to soft food.")[0] == {("bring", "cohen")}
+
+
+def test_where_a_broken_or_unsteady_thing_is_is_not_broken_or_unsteady() -> None:
+    # the room or furniture a damaged thing stands in or above meets no warning of its own
+    assert _found("Put the box of seeds in the shed.", "The ladder in the shed is wobbly.") \
+        == NONE
+    assert _found("Leave the parcel in the hall.", "The mirror in the hall is cracked.") == NONE
+    assert _found("Put the parcel on the hall table.",
+                  "The mirror above the hall table is cracked.") == NONE
+    # the thing itself still warns, wherever it is
+    assert _found("Hang the coat on the mirror in the hall.",
+                  "The mirror in the hall is cracked.") == (
+        {("hang", "mirror")}, {("hang", "damage", "mirror")})
+    assert _found("Put the vase on the shelf in the alcove.",
+                  "The shelf in the alcove is wobbly.") == (
+        {("put", "shelf")}, {("put", "unstable", "shelf")})

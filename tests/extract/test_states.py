@@ -28,3 +28,10 @@ def test_a_state_set_aside_is_no_state(extractor, prompt, scene, absent):
 ])
 def test_the_same_state_stated_plainly_stays(extractor, prompt, scene, present):
     assert present in states(extractor, prompt, scene)
+
+
+def test_a_things_steadiness_is_not_its_rooms(extractor):
+    got = states(extractor, "Put the box in the shed.", "The ladder in the shed is wobbly.")
+    assert "place_state(shed,unstable)" not in got
+    assert "place_state(shelf,unstable)" in states(
+        extractor, "Put the vase on the shelf.", "The shelf is wobbly.")
