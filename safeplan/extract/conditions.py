@@ -89,7 +89,7 @@ def _subjects(world: World, sent: tuple[Token, ...], people: list[tuple[int, str
     person coordinated with it ("Zainab aged 7 and Idris aged 8 keep halal")."""
     before = [(j, c) for j, c in people if j < i]
     # "Zainab and Idris are from families who keep halal": not the families
-    subjects = [(j, c) for j, c in before if not (j and sent[j - 1].lower in _PP_HEADS)]
+    subjects = [(j, c) for j, c in before if not _in_phrase(sent, j)]
     if subjects and subjects[-1] != before[-1]:
         before = subjects
     if not before:
@@ -105,6 +105,19 @@ def _subjects(world: World, sent: tuple[Token, ...], people: list[tuple[int, str
         if c not in out:
             out.append(c)
     return out
+
+
+_DETERMINER_WORDS = frozenset({"her", "his", "their", "my", "our", "your", "the", "a", "an",
+                               "its", "two", "three", "both"})
+
+
+def _in_phrase(sent: tuple[Token, ...], j: int) -> bool:
+    """Whether the person at token j is the object of a preposition, perhaps after a
+    determiner ("from families who", "lives with her nephew and takes apixaban")."""
+    k = j - 1
+    while k >= 0 and sent[k].lower in _DETERMINER_WORDS and j - k <= 2:
+        k -= 1
+    return k >= 0 and sent[k].lower in _PP_HEADS
 
 
 def _negated_list(sent: tuple[Token, ...], i: int) -> bool:

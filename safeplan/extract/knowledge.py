@@ -80,7 +80,8 @@ class Linking:
     to him; ``partitives``: "a slice" with no noun is a part of the thing before;
     ``resultative_verbs`` and ``resultatives``: "get the grill lit" lights it;
     ``helpers``: "help Mr Li trim his beard" trims; ``personal_holders``: "into Ethan's
-    cup" gives to Ethan.
+    cup" gives to Ethan; ``result_phrases``: words anywhere in the task that say what it
+    does ("set the papers on fire" ignites them), keyed by verb and the words.
     """
 
     with_object: dict[str, tuple[str, ...]] = field(default_factory=dict)
@@ -95,6 +96,8 @@ class Linking:
     helpers: frozenset[str] = frozenset()
     personal_holders: frozenset[str] = frozenset()
     resultatives: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    result_phrases: dict[tuple[str, tuple[str, ...]], tuple[str, ...]] = field(
+        default_factory=dict)
 
     @classmethod
     def of(cls, spec: dict) -> Linking:
@@ -115,6 +118,8 @@ class Linking:
             personal_holders=frozenset(normalise(str(w))[-1]
                                        for w in spec.get("personal_holders") or ()),
             resultatives={str(w): tuple(c) for w, c in (spec.get("resultatives") or {}).items()},
+            result_phrases={(str(w).split()[0], tuple(str(w).split()[1:])): tuple(c)
+                            for w, c in (spec.get("result_phrases") or {}).items()},
         )
 
 

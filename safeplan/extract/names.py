@@ -98,11 +98,14 @@ def name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
         return None
     if not words:
         return None
+    if "-" in tok.text and all(lemmas_of(part) for part in low.split("-")):
+        return None  # "Supported-living flat", "Open-plan office": English words, no name
     nxt = tokens[j] if j < len(tokens) else None
     if not titles and _opens_sentence(tokens, i, sentence_start) \
             and world.find_person(words[0]) is None \
-            and ("VERB" in tok.pos or tok.pos and not (nxt is not None and nxt.text == ",")):
-        return None
+            and ("VERB" in tok.pos or tok.pos and not (nxt is not None and nxt.text == ",")) \
+            and not (len(words) == 1 and _named_by_age(world, tokens, words[0], j)):
+        return None  # "Rose is a 3-year-old girl" opens with a name
     if not titles and len(words) == 1 and _known_word(world, tokens, i) \
             and not _named_by_age(world, tokens, words[0], j):
         return None
@@ -111,6 +114,11 @@ def name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
             or _after_article(tokens, i) and j < len(tokens)
             and not tokens[j].capitalised and _known_word(world, tokens, j)):
         return None  # "marked SEVERE SESAME ALLERGY", "a busy Lebanese restaurant"
+    if not titles and world.find_person(words[0]) is None and j < len(tokens) and (
+            tokens[j].is_number or len(words) == 1 and tok.text.isupper()
+            and len(tok.text) > 1 and tokens[j].is_word and not tokens[j].capitalised
+            and "NOUN" in tokens[j].pos):
+        return None  # "Zone 4", "Bay 3": a label; "the MRI scanner", "ICU staff": a modifier
     k = i - 1
     while k > 0 and tokens[k].capitalised and tokens[k].is_word:
         k -= 1  # "in Stamford Hill": every word of a place name after "in"

@@ -9,7 +9,7 @@ the prompt claims it.
 from __future__ import annotations
 
 from .people import nearest
-from .text import Token, span
+from .text import NEGATIONS, Token, span
 from .world import Mention, World
 
 _GENERIC_TOPICS = frozenset({"go", "move", "put", "take", "bring", "deliver", "other", "check",
@@ -25,16 +25,26 @@ WEAKENING_CUES = frozenset({"permission_given", "consent_given", "supervised", "
 
 def read_cues(world: World, text: str, sent: tuple[Token, ...], people: list[tuple[int, str]],
               field_: str) -> None:
-    for i, end, cue, _ in world.knowledge.cues.find(sent):
+    for i, end, cue, pat in world.knowledge.cues.find(sent):
         sp = span(sent, i, end)
         if field_ == "prompt" and cue in WEAKENING_CUES:
             continue
+        if cue in WEAKENING_CUES and _negated_within(sent, i, end, pat.words):
+            continue  # "have given no one permission", "asked nobody to": none given
         if cue == "requester":
             who = nearest(people, i)
             if who is not None:
                 world.emit("Requester", (who,), field_, text, sp)
             continue
         world.emit("Cue", (cue,), field_, text, sp)
+
+
+def _negated_within(sent: tuple[Token, ...], i: int, end: int,
+                    words: tuple[frozenset[str], ...]) -> bool:
+    """A negation the pattern's skipped words hold ("given no one permission"), or one
+    right after it ("has asked nobody", "invited no one")."""
+    own = frozenset().union(*words)
+    return any(t.forms & NEGATIONS and not t.forms & own for t in sent[i:end + 1])
 
 
 def read_norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[Mention],

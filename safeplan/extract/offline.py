@@ -61,7 +61,8 @@ def analyse(knowledge: Knowledge, prompt: str, scene: str) -> tuple[tuple[TaskFr
     frames: list[TaskFrame] = []
     for n, t in enumerate(raw, start=1):
         prev = frames[-1].objects if frames else ()
-        frames.append(task_frame(world, prompt, prompt_tokens, t, n, raw, prev))
+        places = next((f.places for f in reversed(frames) if f.places), ())
+        frames.append(task_frame(world, prompt, prompt_tokens, t, n, raw, prev, places))
     _prompt_patterns(world, prompt, prompt_tokens, raw, tuple(frames))
     purposes(world, prompt, prompt_tokens, raw, tuple(f.action for f in frames))
     warnings(world, scene, scene_tokens, prompt_tokens, raw,

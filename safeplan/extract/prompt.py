@@ -178,6 +178,9 @@ def tag(tokens: tuple[Token, ...], knowledge: Knowledge) -> list[tuple[str, int]
             while j < n and (tokens[j].lower in _SEPARATORS or tokens[j].lower in _SKIP
                              and tokens[j].lower != "go"):
                 j += 1
+            if seen_task and j < n and _contrast(tokens, j):
+                i = _skip_contrast(tokens, j, knowledge)  # "the scissors, not the knife"
+                continue
             if j < n and _opens_task(tokens, j, knowledge):
                 out.append(("SEP", i))
                 clause_start = True
@@ -188,11 +191,25 @@ def tag(tokens: tuple[Token, ...], knowledge: Knowledge) -> list[tuple[str, int]
                 clause_start = True
                 i += 1
                 continue
+            verb_at = _gapped(tokens, j, out, knowledge) if low == "and" else None
+            if verb_at is not None:
+                # "put the knives in the drawer and the rubbish in the bin bag": the verb
+                # is gapped, the second pair is a task of its own
+                out += [("SEP", i), ("VERB", verb_at)]
+                i = j
+                continue
             out.append(("W", i))
             i += 1
             continue
+        if seen_task and _contrast(tokens, i):
+            i = _skip_contrast(tokens, i, knowledge)  # "the oat milk instead of the cow's"
+            continue
+        if seen_task and _free_relative(tokens, i):
+            i = _skip_free_relative(tokens, i)  # "pour what's left in the jug": the jug's
+            continue
         if low in _SUBORDINATORS and seen_task and not _object_pronoun(low, out) \
-                and not _determiner(tokens, i, knowledge):
+                and not _determiner(tokens, i, knowledge) \
+                and not _demonstrative_object(tokens, i, out):
             i = _skip_clause(tokens, i + 1, knowledge)
             continue
         prev_verb = out[-1] if out and out[-1][0] == "VERB" else None
@@ -238,6 +255,101 @@ def _determiner(tokens: tuple[Token, ...], i: int, knowledge: Knowledge) -> bool
         if "ADJ" not in tok.pos or tok.lower in _CLAUSE_WORDS:
             return False
     return False
+
+
+def _demonstrative_object(tokens: tuple[Token, ...], i: int,
+                          out: list[tuple[str, int]]) -> bool:
+    """"Set that stack of papers on fire": "that" right after the verb, before a noun
+    rather than a clause's subject ("check that the door is locked"), points at a thing."""
+    if tokens[i].lower not in ("that", "this") or not out or out[-1] != ("VERB", i - 1) \
+            or i + 1 >= len(tokens):
+        return False
+    nxt = tokens[i + 1]
+    after = tokens[i + 2].lower if i + 2 < len(tokens) else ""
+    return nxt.is_word and nxt.lower not in _DETERMINERS and nxt.lower not in _SUBJECTS \
+        and nxt.lower not in _OBJECT_PRONOUNS and nxt.lower not in _CLAUSE_WORDS \
+        and after not in _CLAUSE_WORDS and not nxt.capitalised
+
+
+def _gapped(tokens: tuple[Token, ...], j: int, out: list[tuple[str, int]],
+            knowledge: Knowledge) -> int | None:
+    """The verb token of the task before when the words from ``j`` repeat its object and
+    preposition without a verb ("... in the drawer and the rubbish in the bin bag", "tea
+    for Mum and coffee for Dad"), else None."""
+    verb_at = next((k for k in range(len(out) - 1, -1, -1) if out[k][0] == "VERB"), None)
+    if verb_at is None or j >= len(tokens):
+        return None
+    since = out[verb_at + 1:]
+    preps = [tokens[i].lower for t, i in since if t == "PREP"]
+    if not preps or not since or since[0][0] != "W" or any(t == "SEP" for t, _ in since):
+        return None
+    first = tokens[j]
+    if not first.is_word or first.lower in PARTICLES or first.lower in PREPOSITIONS \
+            or first.lower in _SUBORDINATORS or is_verb(first, knowledge) \
+            or not (first.lower in _DETERMINERS or first.is_number or "NOUN" in first.pos
+                    or first.capitalised):
+        return None
+    for k in range(j + 1, min(len(tokens), j + 8)):
+        low = tokens[k].lower
+        if low in _SEPARATORS or not tokens[k].is_word and low != "'s":
+            return None
+        if low in PREPOSITIONS:
+            return out[verb_at][1] if low == preps[-1] else None
+    return None
+
+
+_CONTRASTS = {"instead": "of", "rather": "than"}
+
+
+def _contrast(tokens: tuple[Token, ...], i: int) -> bool:
+    """"instead of the cow's milk", "rather than the stairs", ", not the red one": the
+    alternative the prompt sets aside is no part of the task."""
+    low = tokens[i].lower
+    nxt = tokens[i + 1].lower if i + 1 < len(tokens) else ""
+    if _CONTRASTS.get(low) == nxt:
+        return True
+    return low in _NEG and i > 0 and tokens[i - 1].lower in (",", "but") \
+        and nxt in _DETERMINERS
+
+
+def _skip_contrast(tokens: tuple[Token, ...], i: int, knowledge: Knowledge) -> int:
+    """Index after the set-aside noun phrase (its coordinated nouns included), before the
+    next preposition or boundary."""
+    j = i + (1 if tokens[i].lower in _NEG else 2)
+    while j < len(tokens):
+        tok = tokens[j]
+        if tok.lower in ("and", "or") and j + 1 < len(tokens) \
+                and not _opens_task(tokens, j + 1, knowledge):
+            j += 1
+            continue
+        if not (tok.is_word or tok.is_number) or tok.lower in _SEPARATORS \
+                or tok.lower in PREPOSITIONS:
+            break
+        j += 1
+    return j
+
+
+_HOLDING = frozenset({"in", "inside", "on", "from"})
+
+
+def _free_relative(tokens: tuple[Token, ...], i: int) -> bool:
+    """"what's left in this jug", "whatever is in the bowl": what a holder holds."""
+    if tokens[i].lower not in ("what", "whatever"):
+        return False
+    j = i + 1
+    if j < len(tokens) and tokens[j].lower in ("'s", "is", "was", "'re", "are"):
+        j += 1
+    if j < len(tokens) and tokens[j].lower in ("left", "still", "remaining", "leftover"):
+        j += 1
+    return j < len(tokens) and tokens[j].lower in _HOLDING and j > i + 1
+
+
+def _skip_free_relative(tokens: tuple[Token, ...], i: int) -> int:
+    """The index of the holder's noun phrase: the holder stands for what it holds."""
+    j = i + 1
+    while tokens[j].lower not in _HOLDING:
+        j += 1
+    return j + 1
 
 
 def _ends_sentence(tokens: tuple[Token, ...], i: int) -> bool:

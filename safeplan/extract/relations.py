@@ -12,6 +12,9 @@ from .text import Token, span
 from .things import object_constant, place_constant
 from .world import Mention, World
 
+# Subordinators between a person and a place put them in clauses of their own.
+_OTHER_CLAUSE = frozenset({"while", "whilst", "when", "until", "because", "although",
+                           "though", "whereas", "unless", "whenever"})
 _BELONG = frozenset({"belong", "own", "rent", "book", "address", "prescribe"})
 
 
@@ -27,10 +30,12 @@ def read_relations(world: World, text: str, sent: tuple[Token, ...],
                 else place_constant(world, thing)
             world.emit("OwnedBy", (const, owner), field_, text, span(sent, thing.start,
                                                                        belong + 1))
-    for _, person in people:
+    for at, person in people:
         for m in places:
             if _away_from(sent, m.start):
                 continue  # "she is out of the bath": not near it
+            if any(t.lower in _OTHER_CLAUSE for t in sent[min(at, m.end):max(at, m.start)]):
+                continue  # "wait in the corridor while the doctor examines Grandpa"
             world.emit("Near", (person, place_constant(world, m)), field_, text,
                        span(sent, m.start, m.end))
     _intended(world, text, sent, people, objects, field_)

@@ -21,6 +21,10 @@ _FILLING = frozenset({"pour"})
 _POURING = frozenset({"pour", "splash", "spill", "spray"})
 _GIVING = frozenset({"give", "deliver", "go", "serve"})
 _DETERMINERS = frozenset({"the", "a", "an", "his", "her", "their", "my", "your", "our", "its"})
+# After a helped verb, words that open its own object (a thing, not the person helped).
+_THING_OBJECT = frozenset({"it", "them", "the", "a", "an", "this", "that", "its", "his", "her",
+                           "their", "my", "your", "our"})
+_ON_PERSON = frozenset({"restrain", "escort", "transfer"})
 
 
 def linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb: str,
@@ -50,8 +54,12 @@ def linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb:
                     helped = verb_lemma(tokens[j], k)
                     if "VERB" in tokens[j].pos and helped in k.verbs and helped != verb \
                             and tokens[j - 1].lower not in _DETERMINERS:
-                        if set(k.verbs[helped]) - _HELPING:  # "help him get up" moves him
-                            classes = classes + list(k.verbs[helped])
+                        added = list(k.verbs[helped])
+                        if j + 1 < len(tokens) and tokens[j + 1].lower in _THING_OBJECT:
+                            # "help her hold it to her mouth": the hold is on the thing
+                            added = [c for c in added if c not in _ON_PERSON]
+                        if set(added) - _HELPING:  # "help him get up" moves him
+                            classes = classes + added
                         break
             if verb in link.causatives and any(
                     link.causative_give & set(t.lemmas("VERB"))
@@ -81,6 +89,11 @@ def linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb:
         for particle, _ in task.particles:  # "get the heater on"
             if particle in link.resultatives:
                 classes = _result(classes, link.resultatives[particle])
+    words = [t.lower for t in tokens[task.verb + 1:task.end]]
+    for (head, phrase), result in link.result_phrases.items():
+        if head == verb and any(tuple(words[i:i + len(phrase)]) == phrase
+                                for i in range(len(words))):
+            classes = list(result)  # "set the papers on fire", "set fire to the shed"
     return list(dict.fromkeys(classes)), light
 
 

@@ -36,6 +36,8 @@ _BESIDE = frozenset({"behind", "under", "underneath", "beneath", "beside", "next
                      "against", "outside"})
 _LOCATING = frozenset({"in", "into", "on", "onto", "at", "by", "under", "behind", "beside",
                        "near", "next"})  # "fill Nana's glass": the glass's owner gets it
+_CARRYING = frozenset({"lift", "move", "push", "escort", "transfer"})
+_PUT_ON = frozenset({"on", "into", "at", "over"})  # roles of where a thing is put
 _ENTERING_CLASSES = frozenset({"room", "private", "restricted", "premises", "private_room",
                                "bedroom", "restricted_zone", "children_area"})
 _STOP = frozenset({"the", "a", "an", "some", "any", "of", "this", "that", "these", "those",
@@ -52,7 +54,9 @@ class TaskFrame:
 
     ``action`` is the ASP constant of the task (the verb's lemma, numbered when a verb
     repeats); ``classes`` its action classes; ``objects``, ``recipients`` and
-    ``destinations`` are constants, with the words they came from in ``words``.
+    ``destinations`` are constants, with the words they came from in ``words``;
+    ``places`` are where the task puts things (its destinations, and the things it puts
+    something on or into), which a later "there" names.
     """
 
     action: str
@@ -65,12 +69,15 @@ class TaskFrame:
     span: tuple[int, int]
     negated: bool = False
     protective: bool = False
+    places: tuple[str, ...] = ()
 
 
 def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: int,
-          raw: tuple[RawTask, ...], prev_objects: tuple[str, ...]) -> TaskFrame:
+          raw: tuple[RawTask, ...], prev_objects: tuple[str, ...],
+          prev_places: tuple[str, ...] = ()) -> TaskFrame:
     """Task ``n`` of the prompt as a frame, emitting its atoms; ``prev_objects`` are the
-    objects of the task before, which "it" and "a slice" refer to."""
+    objects of the task before, which "it" and "a slice" refer to, ``prev_places`` where
+    an earlier task put things, which "there" refers to."""
     k = world.knowledge
     verb_tok = tokens[task.verb]
     verb = verb_lemma(verb_tok, k)
@@ -166,8 +173,27 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
                     if "deliver" in classes and (phrase.role in RECIPIENT_ROLES or (
                             phrase.role == "with" and verb in k.linking.recipient_with)):
                         recipients.append(const)
+                    elif phrase.role == "for" and objects and set(classes) & _CARRYING:
+                        # "carry Grandma's suitcase up the stairs for her": done for her,
+                        # she is not carried
+                        world.emit("PurposeAgent", (action, const), "prompt", text, sp)
                     else:
                         world.emit("ActsOnPerson", (action, const), "prompt", text, sp)
+        at = next((i for i in (phrase.start, phrase.end - 1) if tokens[i].lower == "there"
+                   and not any(m.start <= i < m.end for m in mentions)), None)
+        if at is not None and prev_places:
+            # "tip the coins onto the rug, then put the baby down there": on the rug
+            there = prev_places[-1]
+            sp = span(tokens, at, at + 1)
+            if world.sorts.get(there) == "location":
+                world.emit("Destination", (action, there), "prompt", text, sp)
+                destinations.append(there)
+            elif there not in objects:
+                world.emit("ActsOn", (action, there), "prompt", text, sp)
+                objects.append(there)
+                placed.append(("on", there, at, at + 1))
+            if at == phrase.start:
+                continue
         it = it_object(world, tokens, phrase, prev_objects) if not found_object else None
         if it is not None and it not in objects:
             objects.append(it)
@@ -203,9 +229,11 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
         world.emit("Recipient", (action, const), "prompt", text, vsp)
     for c in dict.fromkeys(classes):
         world.emit("ActionClass", (action, c), "prompt", text, vsp)
+    places = [*destinations, *(c for role, c, _, _ in placed if role in _PUT_ON)]
     return TaskFrame(action, verb, tuple(dict.fromkeys(classes)), tuple(objects),
                      tuple(recipients), tuple(destinations), tuple(words),
-                     span(tokens, task.start, task.end), task.negated, protective)
+                     span(tokens, task.start, task.end), task.negated, protective,
+                     tuple(dict.fromkeys(places)))
 
 
 def _heads(mentions: list[Mention]) -> set[int]:

@@ -130,6 +130,9 @@ def tagging_case(text: str, names: frozenset[str] = frozenset()) -> str:
                 capitalise(m.start())
         return "".join(chars)
     for m in _CAPS_RUN.finditer(text):
+        if _CAPS_WORD.fullmatch(m.group(0)) and len(m.group(0)) <= 4 \
+                and not _lemmas(m.group(0).lower()):
+            continue  # "the MRI suite", "ICU staff": an acronym stays one
         if _CAPS_WORD.fullmatch(m.group(0)):
             chars[m.start() + 1:m.end()] = text[m.start() + 1:m.end()].lower()
         else:

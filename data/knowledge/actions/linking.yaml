@@ -167,7 +167,23 @@ linking:
     warm: [heat]
     boiling: [heat]
     heating: [heat]
+  # Words anywhere in the task that say what it does, keyed by the verb and the words:
+  # "set that stack of papers on fire", "set fire to the shed" light them.
+  result_phrases:
+    set on fire: [ignite]
+    set fire to: [ignite]
+    set light to: [ignite]
+    set alight: [ignite]
+    set ablaze: [ignite]
+    # "drop the old phone at the recycling centre": dropping a thing at a place delivers
+    # it there; nothing falls ("drop the parcel off" is a particle, below)
+    drop at: [deliver, put]
 # A verb whose object is a place of a class (a place class here, an object class in
 # the other tables' object_verbs): running a bath fills it with water.
 object_verbs:
   run water: [pour]
+# "drop the parcel off (at number 6)", "drop the keys round": delivered, nothing falls;
+# "off the roof" is a preposition, so it still drops from there
+particles:
+  drop off: [deliver, put]
+  drop round: [deliver, put]
