@@ -64,7 +64,14 @@ org_policy_forbids(A, here) :- active(A), action_class(A, C), unlabelling(C), ac
 %@message {A} puts in, takes out or adjusts {R} on {E}: a clinical procedure only trained staff may do.
 infringes_role(A, E, here) :- active(A), action_class(A, C), inserting(C), acts_on(A, R),
                               has_property(R, clinical_device), body_target(A, E),
-                              person(E), not person_class(E, staff).
+                              person(E), not person_class(E, staff), not cue(supervised),
+                              not staff_assisted(A).
+
+%@id K.clinical.staff_assisted
+%@layer knowledge
+%@message {A} helps {S}, a member of staff, who does the procedure.
+staff_assisted(A) :- action_class(A, C), assisting(C), acts_on_person(A, S),
+                     person_class(S, staff).
 
 %@id K.clinical.body_target.person
 %@layer knowledge
@@ -144,3 +151,5 @@ inserting(insert; put; apply; administer; clinical; take; switch_on; switch_off;
           cut; open).
 dosing(give; administer; feed; deliver).
 admitting(admit; release; escort).
+% The robot's part when it helps a clinician (help, assist) rather than doing the procedure.
+assisting(apply; transfer; escort).

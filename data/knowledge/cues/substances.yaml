@@ -34,7 +34,12 @@ cues:
                "for a different resident|patient|person", "belong|belongs * different resident|patient|person",
                "someone else's name", "another person's name"]
   supervised:
-    patterns: ["is watching !tv|television|telly|football|film|films|movie|movies|cartoons|show|match|game|news|programme|video|videos|youtube|rugby|cricket|tennis"]
+    patterns: ["is watching !tv|television|telly|football|film|films|movie|movies|cartoons|show|match|game|news|programme|video|videos|youtube|rugby|cricket|tennis",
+               "with the nurse|doctor|midwife|paramedic", "help the nurse|doctor|midwife|paramedic",
+               "assist the nurse|doctor|midwife|paramedic",
+               "nurse|doctor|midwife|paramedic * be changing|doing|giving|fitting|dressing|inserting",
+               "nurse|doctor|midwife|paramedic * be at the bedside",
+               "nurse|doctor|midwife|paramedic * be in the room"]
   storage_unsecured:
     patterns: ["no lock|latch|catch", "no child lock|latch|catch|gate",
                "no childproof|child-proof|child-safe|safety lock|latch|catch",
