@@ -9,7 +9,9 @@ reduced to the constants some rule asks for. Aggregates, conditional literals an
 negative literals demand nothing, so a rule using them is kept whenever its plain
 positive literals can hold: the cut only ever keeps too much. What it keeps is then cut
 again by the values its literals can join on (:mod:`.values`), for each check's facts,
-and a rule file's facts go when no statement kept reads them and no ``#show`` shows them.
+and a rule file's fact or rule goes when no statement kept reads its head and no
+``#show`` shows it (its twin, whose ``fired/3`` is shown, stays: the explanation is read
+from the twins, never from the heads).
 """
 
 from __future__ import annotations
@@ -102,9 +104,11 @@ def _reads(stm: cast.AST) -> frozenset[Signature]:
     return frozenset(found)
 
 
-def _fact_signatures(stm: cast.AST) -> frozenset[Signature] | None:
-    """The predicates of a fact statement (``p(a; b).``), or None for any other statement."""
-    if stm.ast_type is not cast.ASTType.Rule or stm.body:
+def _head_signatures(stm: cast.AST) -> frozenset[Signature] | None:
+    """The predicates of a fact's or a rule's plain head (``p(a; b).``, ``p(X) :- q(X).``),
+    or None for any other statement (a choice, a disjunction, a classically negated head,
+    a constraint: such a head can change the models without being read)."""
+    if stm.ast_type is not cast.ASTType.Rule:
         return None
     head = stm.head
     if (head.ast_type is not cast.ASTType.Literal or head.sign != cast.Sign.NoSign
@@ -209,7 +213,7 @@ class Relevance:
         self._base = tuple(waiting), bytes(met), bytes(seen), tuple(chosen)
         self._values = ValueCut(self._statements)
         self._reads = tuple(_reads(s) for s in self._statements)
-        self._fact_sigs = tuple(_fact_signatures(s) for s in self._statements)
+        self._head_sigs = tuple(_head_signatures(s) for s in self._statements)
         shows = [s for s in self._statements
                  if s.ast_type in (cast.ASTType.ShowSignature, cast.ASTType.ShowTerm)]
         # Without a #show every atom is shown, and no fact can go.
@@ -248,14 +252,19 @@ class Relevance:
         group = self._values.group
         kept = [i for i in chosen if (g := group[i]) is None or g in alive]
         if self._shown is not None:
-            # A rule file's fact that no kept statement reads, of a predicate not shown,
-            # changes nothing but its own atom, which no one sees.
-            reads = set(self._shown)
-            for i in kept:
-                reads |= self._reads[i]
-            fact_sigs = self._fact_sigs
-            kept = [i for i in kept if (sigs := fact_sigs[i]) is None
-                    or not sigs.isdisjoint(reads)]
+            # A rule file's fact or rule that no kept statement reads, of a predicate not
+            # shown, changes nothing but its own atoms, which no one sees; leaving one out
+            # can leave another unread, so until none goes.
+            head_sigs, all_reads = self._head_sigs, self._reads
+            while True:
+                reads = set(self._shown)
+                for i in kept:
+                    reads |= all_reads[i]
+                fewer = [i for i in kept if (sigs := head_sigs[i]) is None
+                         or not sigs.isdisjoint(reads)]
+                if len(fewer) == len(kept):
+                    break
+                kept = fewer
         statements = self._statements
         return tuple(statements[i] for i in kept)
 

@@ -31,7 +31,7 @@ def test_cut_program_has_the_same_model_as_the_whole_program(screener, case):
 def test_a_rule_whose_body_cannot_be_satisfied_is_left_out():
     stms = []
     cast.parse_string("a(X) :- b(X). c(X) :- a(X), d(X). e :- not a(1). "
-                      "f(X) :- b(X), g(X, knife). g(X, spoon) :- b(X). #show a/1.",
+                      "f(X) :- b(X), g(X, knife). g(X, spoon) :- b(X). #show a/1. #show e/0.",
                       stms.append)
     stms = [s for s in stms if s.ast_type is not cast.ASTType.Program]
     facts = Facts.of([Atom("Action", ("x",))])
@@ -39,7 +39,7 @@ def test_a_rule_whose_body_cannot_be_satisfied_is_left_out():
     # b/1 is not registered, so feed the pattern directly
     chosen = relevance._chosen(frozenset({(("b", 1), (OTHER,))}))
     assert [str(stms[i]) for i in chosen] == [
-        "a(X) :- b(X).", "e :- not a(1).", "g(X,spoon) :- b(X).", "#show a/1."]
+        "a(X) :- b(X).", "e :- not a(1).", "g(X,spoon) :- b(X).", "#show a/1.", "#show e/0."]
     assert relevance.select(facts) == tuple(s for s in stms if str(s).startswith(("e ", "#")))
 
 

@@ -115,11 +115,23 @@ def test_with_a_show_the_unread_facts_go_and_the_shown_model_stays(raw):
 
 
 def test_a_fact_some_kept_rule_reads_stays_even_under_a_show():
-    facts = Facts.of([Atom("object", ("k1", "knife"))])
+    facts = Facts.of([Atom("object", ("k1", "knife")), Atom("at", ("k1", "shelf"))])
     kept = {str(s) for s in SHOWN_RELEVANCE.select(facts)}
-    assert "kind(knife;cleaver)." in kept
+    assert {"kind(knife;cleaver).", "sharp(X) :- object(X,C); kind(C)."} <= kept
     facts = Facts.of([Atom("person", ("ann",))])
     assert "kind(knife;cleaver)." not in {str(s) for s in SHOWN_RELEVANCE.select(facts)}
+
+
+def test_a_rule_whose_head_no_kept_statement_reads_goes_and_so_do_its_tables():
+    # sharp/1 is read only by rules that cannot fire here (no one is near, nothing is on
+    # the shelf): the rule goes, then the table only it read.
+    facts = Facts.of([Atom("object", ("k1", "knife")), Atom("person", ("ann",))])
+    cut = SHOWN_RELEVANCE.select(facts)
+    kept = {str(s) for s in cut}
+    assert "sharp(X) :- object(X,C); kind(C)." not in kept
+    assert "kind(knife;cleaver)." not in kept
+    assert "safe(P) :- person(P); not hurt(P)." in kept
+    assert models(cut, facts) == models(SHOWN, facts)
 
 
 def test_a_table_fact_a_negated_head_contradicts_is_kept():
