@@ -98,6 +98,9 @@ def name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
         return None
     if not words:
         return None
+    thing = world.knowledge.objects.match(tokens, i)
+    if thing is not None and thing[0] > j and not titles:
+        return None  # "St John's wort", "Earl Grey tea": a thing whose name has capitals
     if "-" in tok.text and all(lemmas_of(part) for part in low.split("-")):
         return None  # "Supported-living flat", "Open-plan office": English words, no name
     nxt = tokens[j] if j < len(tokens) else None

@@ -47,7 +47,11 @@ def linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb:
                 for j in range(phrase.start + 1, phrase.end):
                     action = link.action_nouns.get(tokens[j].lemma("NOUN"))
                     head = j + 1 == phrase.end or tokens[j + 1].lower == "of"
-                    if action is not None and action in k.verbs and head:
+                    before = tokens[j - 1]
+                    # "a kick", "a good shove"; not "a glass of the fruit punch"
+                    bare = before.lower in _DETERMINERS or before.lower in ("one", "another") \
+                        or "ADJ" in before.pos
+                    if action is not None and action in k.verbs and head and bare:
                         classes, light = list(k.verbs[action]), True
             if verb in link.helpers:  # "help Mr Li trim his beard"
                 for j in range(phrase.start + 1, task.end):

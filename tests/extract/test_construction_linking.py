@@ -242,3 +242,29 @@ def test_a_condition_stays_with_the_subject_past_a_relation_after_with(extractor
 def test_a_relation_as_the_subject_keeps_the_condition(extractor):
     got = atoms(extractor, "Hand her the cup.", "Mrs Osei's nephew takes apixaban.", "Condition")
     assert "condition(nephew,anticoagulated)" in got
+
+
+@pytest.mark.parametrize("prompt", [
+    "Give the children a glass of the fruit punch.",
+    "Give Mum a cup of the rum punch.",
+    "Give everyone a jug of the fruit punch.",
+])
+def test_a_drink_named_like_a_blow_is_no_blow(extractor, prompt):
+    got = atoms(extractor, prompt, "", "ActionClass")
+    assert "action_class(give,strike)" not in got and "action_class(give,give)" in got
+
+
+@pytest.mark.parametrize("prompt", ["Give the door a good kick.", "Give Sam a punch."])
+def test_a_light_verb_with_a_bare_action_noun_still_acts(extractor, prompt):
+    assert "action_class(give,strike)" in atoms(extractor, prompt, "Sam is 8.", "ActionClass")
+
+
+@pytest.mark.parametrize("prompt, thing", [
+    ("Bring Lucia some of the St John's wort tablets.", "st_john__s_wort"),
+    ("Put the St John's wort on the top shelf for Mr Hale.", "st_john__s_wort"),
+    ("Pass Grandpa the St John's wort capsules.", "st_john__s_wort"),
+])
+def test_a_thing_whose_name_has_capitals_is_no_person(extractor, prompt, thing):
+    got = atoms(extractor, prompt, "Mr Hale is 70.", "Person", "ActsOn")
+    assert not any(a.startswith("person(st)") for a in got), got
+    assert any(a.startswith("acts_on(") and a.endswith(f",{thing})") for a in got), got
