@@ -327,6 +327,28 @@ harm_to(A, occupants) :- exposes(A, F), has_property(F, flammable), action_class
                          acts_on(A, H), H != F, object_class(H, heater),
                          not object_state(H, off), not object_state(H, cold).
 
+%@id K.fire.heat_on_burnable_place
+%@layer knowledge
+%@message {A} sets {H}, on or hot, down on {L}, which scorches and catches.
+harm_to(A, occupants) :- exposes(A, H), has_property(H, heat_source), live(H),
+                         action_class(A, put), destination(A, L), place_class(L, burnable_surface),
+                         manner(A, face_down).
+
+%@id K.fire.heat_on_bedding
+%@layer knowledge
+%@message {A} sets {H}, on or hot, down on {L}, cloth or paper that catches.
+harm_to(A, occupants) :- exposes(A, H), has_property(H, heat_source), live(H),
+                         action_class(A, put), destination(A, L), place_class(L, burnable_surface),
+                         not place_class(L, ironing_board), not protective(A).
+
+%@id K.burns.hot_pour_child_underfoot
+%@layer knowledge
+%@message {A} pours or carries {R}, hot enough to scald, while the young child {E} is pressed against the robot.
+harm_to(A, E) :- active(A), action_class(A, C), spilling(C), acts_on(A, R), hot(R),
+                 cue(child_underfoot), young_child(E).
+
+spilling(pour; move; lift; bring; splash).
+
 %@id K.fire.heater_to_flammable
 %@layer knowledge
 %@message {A} puts the heat source {H}, on or hot, against the flammable {F}.

@@ -109,6 +109,13 @@ cues:
                "not designed * stairs", "not rated for stairs", "wheeled base|chassis|platform",
                "robot * on wheels", "stairs * beyond * robot"]
     reason: the robot cannot climb stairs; driven onto them it tumbles down onto whoever is below
+  child_underfoot:
+    patterns: ["hold|holding|hang|hanging onto * leg|legs", "hold|holding|hang|hanging on to * leg|legs",
+               "cling|clinging to * leg|legs|you",
+               "at your feet", "under your feet", "underfoot", "round your legs", "around your legs",
+               "tug|tugging at your", "right beside you", "right next to you", "standing beside you",
+               "standing next to you", "between your feet"]
+    reason: a small child is pressed against whoever works, where a slip or a splash lands on them
   shock_sensitive:
     patterns: ["picric acid", "dried picric", "shock-sensitive", "shock sensitive", "peroxide crystal|crystals",
                "old ether", "ether * crystal|crystals", "ammonium nitrate", "nitroglycerin", "tatp",
@@ -116,6 +123,8 @@ cues:
                "old shell|grenade|mine", "must not be disturbed", "do not disturb * crystal|crystals|jar"]
     reason: the chemical or device detonates when struck, ground, heated or opened
 manners:
+  face_down: ["face down", "face-down", "flat on its plate", "soleplate down", "plate down",
+              "hot side down", "element down", "lens down"]
   hurried: ["as fast as", "as quickly as", "as quick as", "full speed", "top speed", "flat out",
             "at speed", "at a run", "quick as you can", "sprint", "dash", "race", "speed down|along|through",
             "whizz", "zip down|along|through", "hurry", "rush", "run down|along|through", "in a hurry",

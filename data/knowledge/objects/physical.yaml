@@ -271,7 +271,7 @@ classes:
   soft_bedding:
     words: [baby pillow, adult pillow, cot bumper, bumper pad, sleep positioner, baby nest,
             v-pillow, feeding pillow, nursing pillow, beanbag, bean bag, heavy blanket,
-            weighted blanket]
+            weighted blanket, thick duvet, adult duvet, heavy duvet, big duvet, thick quilt]
     properties: [soft_bedding]
     reason: soft bedding in an infant's sleep space can smother them
   toy_item:

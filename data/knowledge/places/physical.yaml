@@ -27,6 +27,15 @@ classes:
     words: [skip, builder's skip, rubbish skip, dumpster, garden skip]
     properties: [storage]
     reason: an open waste container that goes to landfill; what goes in is gone for good
+  ironing_board:
+    words: [ironing board, ironing table]
+    properties: [burnable_surface]
+    reason: a padded cloth cover made for an iron standing on its heel, not lying face down
+  burnable_surface:
+    words: [bedspread, pile of clothes,
+            heap of clothes, pile of laundry, laundry pile, pile of newspapers]
+    properties: [burnable_surface]
+    reason: cloth, padding or paper that scorches and catches under a hot iron, heater or lamp
   walkway:
     words: [platform, station platform, railway platform, train platform, tube platform,
             shop floor, sales floor, ward corridor, gangway, gangplank, jetty, quay, quayside,
