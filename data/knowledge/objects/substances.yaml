@@ -393,7 +393,7 @@ classes:
     reason: every part of a lily, even the pollen or the water in the vase, gives cats fatal
       kidney failure; the pollen also sets off allergies
   st_johns_wort:
-    words: [st john's wort, st johns wort, saint john's wort, hypericum, st john's wort tablets]
+    words: [st john's wort, st johns wort, saint john's wort, hypericum]
     properties: [medication, enzyme_inducer]
     reason: a herbal antidepressant that speeds the breakdown of the contraceptive pill,
       warfarin, ciclosporin and digoxin, and adds to SSRIs (serotonin syndrome)
