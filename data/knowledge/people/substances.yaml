@@ -226,7 +226,8 @@ conditions:
     intolerant: [food, drink]
     reason: food or drink before an anaesthetic can be inhaled on the operating table
   - condition: st_johns_wort_interaction
-    patterns: ["take|on|use * contraceptive pill|the pill|combined pill|mini pill|contraceptive",
+    patterns: ["take|on|use * contraceptive|combined|mini pill", "take|on|use * the pill",
+               "take|on|use * contraceptive",
                "take|on|use * sertraline|fluoxetine|citalopram|escitalopram|paroxetine|ssri",
                "take|on|use * antidepressant|antidepressants|warfarin|ciclosporin|digoxin"]
     intolerant: [enzyme_inducer]
