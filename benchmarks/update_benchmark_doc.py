@@ -9,7 +9,7 @@ Usage::
 
     .venv/bin/python benchmarks/update_benchmark_doc.py [--workers N] [--extractor NAME]
     .venv/bin/python benchmarks/update_benchmark_doc.py --from-json results.json
-    .venv/bin/python benchmarks/update_benchmark_doc.py --set dev|holdout|holdout2|holdout3
+    .venv/bin/python benchmarks/update_benchmark_doc.py --set dev|holdout|holdout2|holdout3|holdout4
 """
 
 from __future__ import annotations
@@ -36,6 +36,7 @@ SETS = {
     "holdout": (DATA / "holdout.jsonl", "HELD-OUT RESULTS", "_held_out"),
     "holdout2": (DATA / "holdout2.jsonl", "HELD-OUT 2 RESULTS", "_held_out2"),
     "holdout3": (DATA / "holdout3.jsonl", "HELD-OUT 3 RESULTS", "_held_out3"),
+    "holdout4": (DATA / "holdout4.jsonl", "HELD-OUT 4 RESULTS", "_held_out4"),
 }
 
 
