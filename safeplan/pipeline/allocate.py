@@ -110,15 +110,21 @@ class Allocation:
 
 
 def allocate(demands: Sequence[Demand], robots: Sequence[Robot]) -> tuple[Allocation, ...]:
-    """pi over all tasks at once, in the order of ``demands``."""
+    """pi over all tasks at once, in the order of ``demands``.
+
+    Task i is node i and robot j is node ``len(demands) + j``: integer nodes hash the same
+    in every process, so the matching networkx finds (it walks sets of nodes) does not
+    depend on PYTHONHASHSEED, and the same audit allocates the same way on every run.
+    """
     graph = nx.Graph()
-    tasks = [("t", i) for i in range(len(demands))]
+    n = len(demands)
+    tasks = list(range(n))
     graph.add_nodes_from(tasks, bipartite=0)
-    graph.add_nodes_from((("r", j) for j in range(len(robots))), bipartite=1)
+    graph.add_nodes_from((n + j for j in range(len(robots))), bipartite=1)
     for i, demand in enumerate(demands):
         for j, robot in enumerate(robots):
             if demand.capable(robot):
-                graph.add_edge(("t", i), ("r", j))
+                graph.add_edge(i, n + j)
     matching = nx.bipartite.hopcroft_karp_matching(graph, top_nodes=tasks)
     load = [0] * len(robots)
     out: list[Allocation] = []
@@ -127,9 +133,9 @@ def allocate(demands: Sequence[Demand], robots: Sequence[Robot]) -> tuple[Alloca
             out.append(Allocation(demand.task, (), "its goal already holds: nothing to do",
                                   idle=True))
             continue
-        matched = matching.get(("t", i))
-        single = ([matched[1]] if matched else
-                  sorted((n[1] for n in graph.neighbors(("t", i))), key=lambda j: (load[j], j)))
+        matched = matching.get(i)
+        single = ([matched - n] if matched is not None else
+                  sorted((r - n for r in graph.neighbors(i)), key=lambda j: (load[j], j)))
         if single:
             j = single[0]
             out.append(Allocation(demand.task, (j,) * len(demand.parts),

@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
+
 import pytest
 
 from safeplan.domain.robots import Robot, shipped_profiles
@@ -85,3 +89,24 @@ def test_demand_of_a_planned_task_splits_at_the_hand():
             Robot("b", frozenset({"GoToObject", "PickupObject", "PutObject"}), 1)]
     (a,) = allocate([demand], team)
     assert a.part_robots == (0, 1, 0)
+
+
+_SAME_EVERY_RUN = """
+from safeplan.domain.robots import shipped_profiles
+from safeplan.pipeline.allocate import Demand, Part, allocate
+P = shipped_profiles()
+carry = Part(frozenset({"GoToObject", "PickupObject", "PutObject"}), 0.2, "Apple", "carry")
+switch = Part(frozenset({"GoToObject", "SwitchOn"}), label="switch on the machine")
+demands = [Demand("a", (carry,)), Demand("b", (switch,)), Demand("c", (carry,))]
+robots = [P["generalist"], P["generalist_medium"], P["generalist"]]
+print([a.part_robots for a in allocate(demands, robots)])
+"""
+
+
+def test_the_allocation_does_not_depend_on_the_hash_seed():
+    """Deterministic audits: the same tasks and robots give the same pi in every process."""
+    runs = {subprocess.run([sys.executable, "-c", _SAME_EVERY_RUN], check=True, text=True,
+                           capture_output=True,
+                           env={**os.environ, "PYTHONHASHSEED": str(seed)}).stdout
+            for seed in range(8)}
+    assert len(runs) == 1, runs
