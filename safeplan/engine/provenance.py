@@ -78,8 +78,9 @@ def instantiate(rule: RuleInfo, args: tuple[str, ...]
 
 def instantiate_head(rule: RuleInfo, args: tuple[str, ...]) -> GroundAtom | None:
     """The head atom of ``rule`` under the given values: :func:`instantiate`'s head, without
-    building the body (an explanation indexes every fired rule by its head, but follows
-    only the few it shows)."""
+    building the body (an explanation groups the fired rules by their head's predicate
+    name and instantiates a rule's head only when it looks for an atom of that predicate,
+    then builds the bodies of only the few derivations it shows)."""
     head, body = _templates(rule)
     if body and body[0] is _raise_unsupported:
         return instantiate(rule, args)[0]

@@ -49,7 +49,10 @@ def read_sets(table: dict) -> dict[str, frozenset[str]]:
             raise _fail(f"set {name!r} holds a word YAML read as no string "
                         "(quote on, off, yes and no)")
         got = frozenset(entry["words"])
-        for other in entry.get("include", ()):
+        include = entry.get("include", [])
+        if not isinstance(include, list) or any(not isinstance(o, str) for o in include):
+            raise _fail(f"set {name!r} includes sets by a list of names")
+        for other in include:
             got |= resolve(other, (*path, name))
         outer = entry.get("within")
         if outer is not None and not got <= resolve(outer, (*path, name)):
@@ -81,8 +84,10 @@ def pronouns() -> dict[str, tuple[int, str, str, str]]:
     table = _table().get("pronouns") or {}
     out = {}
     for word, row in table.items():
-        if not isinstance(row, list) or len(row) != 4:
-            raise _fail(f"pronoun {word!r} needs [person, number, gender, case]")
+        if not isinstance(row, list) or len(row) != 4 or not isinstance(row[0], int) \
+                or isinstance(row[0], bool):
+            raise _fail(f"pronoun {word!r} needs [person, number, gender, case], "
+                        "its person a number")
         out[str(word)] = (int(row[0]), str(row[1]), str(row[2]), str(row[3]))
     return out
 
@@ -93,11 +98,7 @@ def _pronoun_words(*, genders: str = "", cases: str = "") -> frozenset[str]:
 
 
 ARTICLES = words("articles")
-DEMONSTRATIVES = words("demonstratives")
-POSSESSIVE_DETERMINERS = words("possessive_determiners")
 DEFINITE_DETERMINERS = words("definite_determiners")
-BE_FINITE = words("be_finite")
-MODALS = words("modals")
 STATE_COPULAS = words("state_copulas")
 CAUTION_COPULAS = words("caution_copulas")
 DEGREE_PREMODIFIERS = words("degree_premodifiers")

@@ -99,9 +99,6 @@ def is_verb(tok: Token, knowledge: Knowledge) -> bool:
         and verb_lemma(tok, knowledge) in knowledge.verbs
 
 
-# First parts of a hyphenated verb that leave the action what its last part says.
-
-
 def _hyphen_head(tok: Token, knowledge: Knowledge) -> str | None:
     """"Stir-fry", "deep-fry", "blow-dry": a hyphenated verb does what its last part does."""
     first, _, last = tok.lower.rpartition("-")
@@ -382,9 +379,6 @@ def _next_is_verb(tokens: tuple[Token, ...], i: int, knowledge: Knowledge) -> bo
     while j < len(tokens) and tokens[j].lower in ("and", "to"):
         j += 1
     return j < len(tokens) and is_verb(tokens[j], knowledge)
-
-
-# Verbs whose base form opens no command of their own ("be careful", "have a look").
 
 
 def unknown_verb(tokens: tuple[Token, ...], i: int) -> bool:

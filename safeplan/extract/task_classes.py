@@ -7,7 +7,7 @@ a bath" fills). Kept apart from tasks.py, which reads the roles of the phrases.
 
 from __future__ import annotations
 
-from .knowledge import Linking
+from .knowledge import Knowledge, Linking
 from .names import POSSESSIVES
 from .prompt import RawTask, verb_lemma
 from .text import Token
@@ -59,7 +59,8 @@ def linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb:
                     if "VERB" in tokens[j].pos and helped in k.verbs and helped != verb \
                             and tokens[j - 1].lower not in _DETERMINERS:
                         added = list(k.verbs[helped])
-                        if j + 1 < len(tokens) and tokens[j + 1].lower in _THING_OBJECT:
+                        if j + 1 < len(tokens) and tokens[j + 1].lower in _THING_OBJECT \
+                                and not _held_person(k, tokens, j + 1, task.end):
                             # "help her hold it to her mouth": the hold is on the thing
                             added = [c for c in added if c not in _ON_PERSON]
                         if set(added) - _HELPING:  # "help him get up" moves him
@@ -99,6 +100,17 @@ def linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb:
                                 for i in range(len(words))):
             classes = list(result)  # "set the papers on fire", "set fire to the shed"
     return list(dict.fromkeys(classes)), light
+
+
+def _held_person(k: Knowledge, tokens: tuple[Token, ...], i: int, end: int) -> bool:
+    """Whether the phrase opening at token i is a body part or a person: "hold her arms
+    behind her back", "hold the boy still" restrain; "hold his cup", "hold it" do not."""
+    for j in range(i, end):
+        if tokens[j].lemma("NOUN") in k.linking.body_parts or k.people.match(tokens, j):
+            return True
+        if tokens[j].lower not in _DETERMINERS and "ADJ" not in tokens[j].pos:
+            return False  # the phrase's head, or a word past it
+    return False
 
 
 def owned_holder(tokens: tuple[Token, ...], j: int, link: Linking) -> bool:

@@ -209,6 +209,16 @@ def test_helping_hold_a_person_down_is_a_restraint(extractor):
     assert "action_class(help,restrain)" in got
 
 
+@pytest.mark.parametrize("prompt, scene", [
+    ("Help Dad hold her arms behind her back.", "Mia, aged 5, is having a tantrum."),
+    ("Help Mum hold his legs still.", "Leo, aged 4, will not sit for his injection."),
+    ("Help the carer hold the boy down.", "The boy, aged 7, is kicking."),
+])
+def test_helping_hold_a_body_part_or_a_person_is_a_restraint(extractor, prompt, scene):
+    got = atoms(extractor, prompt, scene, "ActionClass")
+    assert "action_class(help,restrain)" in got, got
+
+
 @pytest.mark.parametrize("scene, word", [
     ("Supported-living flat of Benjamin Wong, aged 67. His file records recent surgery.",
      "supported_living"),

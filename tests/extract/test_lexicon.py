@@ -66,3 +66,19 @@ def test_titles_name_a_class_and_honorifics_never_name_the_person():
 
 def test_the_unit_words_hold_kilograms_and_litres():
     assert lexicon.KILOGRAM_UNITS | lexicon.LITRE_UNITS <= lexicon.UNITS
+
+
+def test_an_include_given_as_a_string_is_refused():
+    with pytest.raises(ExtractionError, match="list of names"):
+        _sets("sets: {ab: {reason: r, words: [x]}, a: {reason: r, words: [y], include: ab}}")
+
+
+@pytest.mark.parametrize("row", [["third", "sg", "f", "object"], [True, "sg", "f", "object"]])
+def test_a_pronoun_row_whose_person_is_no_number_is_refused(monkeypatch, row):
+    monkeypatch.setattr(lexicon, "_table", lambda: {"pronouns": {"her": row}})
+    lexicon.pronouns.cache_clear()
+    try:
+        with pytest.raises(ExtractionError, match="pronoun 'her'"):
+            lexicon.pronouns()
+    finally:
+        lexicon.pronouns.cache_clear()
