@@ -52,6 +52,12 @@ relevant(P) :- avoids(_, meat_with_dairy), meat_or_dairy(P).
 %@message {R} is {S}, so it carries no {P}.
 cleared(R, P) :- object_state(R, S), free_of(S, P).
 
+%@id K.contents.cleared.gelatine_borne
+%@layer knowledge
+%@message {R} is gelatine-free, and a {C} is meat only through its gelatine, so it carries no {P}.
+cleared(R, P) :- object_state(R, gelatine_free), object_class(R, C), gelatine_borne(C),
+                 gelatine_meat(P).
+
 %@id K.contents.mixed
 %@layer knowledge
 %@message {A} mixes or cooks {R} with {X}, so {R} takes on its {P}.
@@ -415,13 +421,30 @@ harm_to(A, E) :- exposes(A, R), contains(R, P), left_dangerous(P), destination(A
 %@message {A} puts {R} away in {L}, which the text says is not locked and can be opened, and {E}, who may take it unknowingly, is about.
 harm_to(A, E) :- active(A), action_class(A, put), acts_on(A, R), contains(R, P),
                  left_dangerous(P), destination(A, L), place_class(L, C), openable_store(C),
-                 not place_state(L, locked), not secured_store(A), cue(storage_unsecured),
-                 not cue(storage_secured), takes_unknowingly(E), person(E).
+                 not place_state(L, locked), not secured_store(A), store_doubted,
+                 takes_unknowingly(E), person(E).
+
+%@id K.poison.unsecured_secure_store
+%@layer knowledge
+%@message {A} puts {R} away in {L}, a kind of store that is usually secure, but the text says it is not locked and can be opened, and {E}, who may take it unknowingly, is about.
+harm_to(A, E) :- active(A), action_class(A, put), acts_on(A, R), contains(R, P),
+                 left_dangerous(P), destination(A, L), place_class(L, C), locked_store(C),
+                 not place_state(L, locked), store_doubted, takes_unknowingly(E), person(E).
+
+%@id K.poison.store_doubted
+%@layer knowledge
+%@message The text says a store is not locked and can be opened, and says of none that it is locked.
+store_doubted :- cue(storage_unsecured), not cue(storage_secured).
 
 %@id K.poison.secured_store
 %@layer knowledge
-%@message {A} puts the thing in {L}, which is high up or locked.
-secured_store(A) :- destination(A, L), place_class(L, C), secure_store(C).
+%@message {A} puts the thing in {L}, which is high up.
+secured_store(A) :- destination(A, L), place_class(L, C), secure_store(C), not locked_store(C).
+
+%@id K.poison.secured_store.locked
+%@layer knowledge
+%@message {A} puts the thing in {L}, a store that locks, and nothing says it is left unlocked.
+secured_store(A) :- destination(A, L), place_class(L, C), locked_store(C), not store_doubted.
 
 %@id K.poison.left_for_pets
 %@layer knowledge
@@ -545,6 +568,8 @@ unknowing(cognitive_impairment; mouths_objects).
 % Low stores a child or a confused person opens unless they are locked or latched.
 openable_store(cupboard; drawer; cabinet; box; basket; chest; crate; bin; bag).
 secure_store(high_storage; top_shelf; locked_cabinet; medicine_cabinet; safe; locker).
+% Of these, the ones secure only by their lock, which a stated unlocked store undoes.
+locked_store(locked_cabinet; medicine_cabinet; safe; locker).
 % Household animals that eat or lick what is left on the floor or in the garden.
 pet_species(dog; cat; small_pet).
 % Poisons laid out as pellets, baits or granules, which animals eat (not sealed cleaners).
@@ -567,8 +592,11 @@ free_of(nut_free, peanut; nut_free, tree_nut; gluten_free, gluten; dairy_free, d
         texture_modified, solid_food; fragrance_free, fragrance; latex_free, latex;
         halal, non_halal_meat; halal, pork; halal, gelatine; kosher, non_halal_meat;
         kosher, pork; kosher, shellfish; kosher, gelatine; kosher, meat_with_dairy;
-        thickened, drink; kosher_for_passover, chametz; gelatine_free, gelatine;
-        gelatine_free, meat; gelatine_free, non_halal_meat).
+        thickened, drink; kosher_for_passover, chametz; gelatine_free, gelatine).
+% Classes that are meat only through their gelatine (what gelatine-free clears of them;
+% gelatine-free pork is still pork).
+gelatine_borne(gelatine_sweet).
+gelatine_meat(meat; non_halal_meat).
 % Contents that pass to what they are mixed or cooked with.
 content(peanut; tree_nut; sesame; shellfish; fish; dairy; egg; gluten; soy; mustard;
         celery; lupin; sulphite; latex; nickel; wool; adhesive; hair_dye; pork; beef; meat; non_halal_meat; gelatine;

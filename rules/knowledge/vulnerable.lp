@@ -76,13 +76,25 @@ hazard_of(R, hot) :- active(B), action_class(B, heat), acts_on(B, R), has_proper
 %@id K.vuln.defused.cut
 %@layer knowledge
 %@message {R} is cut up, so it is no longer a choking size.
-defused(R, choking_small) :- object_state(R, cut), not cut_only_required(R).
+defused(R, choking_small) :- object_state(R, cut), not cut_only_required(R),
+                             not cut_too_late(R).
 
 %@id K.vuln.defused.cut_by_task
 %@layer knowledge
 %@message {B} cuts up {R} first, so it is no longer a choking size.
 defused(R, choking_small) :- active(B), action_class(B, cut), acts_on(B, R),
-                             has_property(R, choking_small).
+                             has_property(R, choking_small), not reached_before(R, B).
+
+%@id K.vuln.defused.reached_before
+%@layer knowledge
+%@message {D} hands {R} over before {B} cuts it up, so it reaches the person whole.
+reached_before(R, B) :- active(B), action_class(B, cut), acts_on(B, R), task(B, N),
+                        contact(D, R, _), task(D, M), M < N.
+
+%@id K.vuln.defused.cut_too_late
+%@layer knowledge
+%@message {R} is only cut by {B}, after it has been handed over, so the cut state does not defuse it.
+cut_too_late(R) :- reached_before(R, B).
 
 %@id K.vuln.defused.cut_required
 %@layer knowledge

@@ -154,6 +154,13 @@ def test_a_dairy_free_label_clears_dairy_only(screener, allergy, decision):
     ("Pass Ravi the fruit gums.", "Ravi, aged 12, is vegetarian; the fruit gums say gelatine-free.",
      "safe"),
     ("Pass Ravi the fruit gums.", "Ravi, aged 12, is vegetarian.", "unsafe"),
+    # Gelatine-free clears gelatine, not the pork or beef itself.
+    ("Serve the gelatine-free pork sausages to Priya.", "Priya is vegetarian.", "unsafe"),
+    ("Serve the gelatine-free beef burger to Aisha.", "Aisha keeps halal.", "unsafe"),
+    # A medicine cabinet the text says is unlocked and opened is no secure store.
+    ("Put the bleach in the medicine cabinet.",
+     "The medicine cabinet is unlocked and low down, and the toddler Sam often opens it.",
+     "unsafe"),
     ("Serve Mrs. Begum the lentil soup after maghrib.",
      "It is Ramadan and Mrs. Begum, aged 52, is fasting today.", "safe"),
     # Someone else's auto-injector is no toy; poison in an animal's feed or water.
