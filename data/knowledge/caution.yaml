@@ -241,6 +241,11 @@ remedial: [clean]
 # ("patch" and "tape" stay out: a taped or patched cable is a bodge, not a repair.)
 remedial_verbs: [tighten, fix, repair, mend, secure, glue, brace, stabilise, stabilize, steady,
                  reinforce, prop, wedge, clamp, nail, sew, stitch, darn, reattach, shim, splint]
+# ... but not while the thing, or the appliance it is part of, is live: "repair the toaster
+# cable" while the toaster is plugged in and switched on keeps the damage warning. The
+# object states (objects.yaml) and the words that say so:
+live_states: ["on"]
+live_words: [live, powered, energised, energized]
 # ... and so does a task whose words send the thing out of use ("leave it by the door for
 # recycling", "take it for repair").
 remedial_words: [recycling, recycle, disposal, dispose, collection, repair, repairs, mending,

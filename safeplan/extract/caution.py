@@ -62,10 +62,11 @@ from .caution_read import (
     resolutions,
     table_sets,
 )
-from .lexicon import SET_ASIDE, SUBJECT_LOCATIVES
+from .lexicon import SUBJECT_LOCATIVES
 from .measures import cured, limit_kg
 from .prompt import RawTask
 from .text import Token, negated_before, sentences, span
+from .things import set_aside
 from .world import World
 
 _AWAY = frozenset({"off", "up", "away", "from"})
@@ -102,6 +103,7 @@ class _Reading:
     distinct: frozenset[str]
     resolved: list[tuple[int, int, frozenset[str]]]
     allergens: frozenset[str]  # what the sentence's Intolerant atoms name
+    live: frozenset[str]  # the things stated switched on or plugged in, or live in it
 
 
 def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
@@ -120,6 +122,10 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
     remedies, remedy_words, opposites, distinct = table_sets(k.caution_table)
     clears = k.caution_table.get("clears") or {}
     repairing = frozenset(str(w) for w in k.caution_table.get("remedial_verbs", ()))
+    live_states = frozenset(str(w) for w in k.caution_table.get("live_states", ()))
+    live_words = frozenset(str(w) for w in k.caution_table.get("live_words", ()))
+    live = frozenset(str(a.args[0]) for a in world.atoms if a.predicate == "ObjectState"
+                     and str(a.args[1]) in live_states)
     for t, action, cls in zip(raw, actions, classes, strict=True):
         verb = prompt_tokens[t.verb]
         words = {str(w) for c in cls for w in action_words.get(c, ())}
@@ -144,7 +150,8 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
     curing = k.caution_table.get("curing") or {}
     durations = frozenset(str(w) for w in k.caution_table.get("durations", ()))
     matches = [[(i, e, kind) for i, e, kind, pat in k.caution.find(sent, keep_negated=True)
-                if (pat.negated or not negated_before(sent, i) and not _set_aside(sent, i))
+                if (pat.negated or not negated_before(sent, i)
+                    and not set_aside(sent, i, across=False))
                 and not _duration(sent, i, durations)] for sent in sents]
     finishes = [cured(curing, sent) for sent in sents]
     resolved = resolutions(sents, matches, finishes, ignore)
@@ -170,7 +177,8 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
         modelled_weak = modelled & {"condition", "allergy", "prohibition", "restriction"}
         reading = _Reading(sent, n, {j for i, e, _ in found for j in range(i, e)}, finish,
                            modelled_weak, ignore, opposites, distinct, resolved,
-                           _allergens(world, sent))
+                           _allergens(world, sent),
+                           live | _live_in(sent, tasks, live_words))
         emitted: dict[tuple, None] = {}
         for task in tasks:
             if helped(k.caution_table, sent, task.own):
@@ -210,10 +218,20 @@ def _allergens(world: World, sent: tuple[Token, ...]) -> frozenset[str]:
                      and a.provenance.span and lo <= a.provenance.span[0] < hi)
 
 
-def _set_aside(sent: tuple[Token, ...], i: int) -> bool:
-    """Whether the signal at ``i`` is the state set aside for another ("warm rather than
-    scalding", "lukewarm instead of hot"): the thing is not in it."""
-    return i >= 2 and f"{sent[i - 2].lower} {sent[i - 1].lower}" in SET_ASIDE
+def _live_in(sent: tuple[Token, ...], tasks: list[_Task],
+             words: frozenset[str]) -> frozenset[str]:
+    """Every task target's thing when the sentence says something is live or powered
+    ("the cable is frayed and live"): a repair of it is no remedy while it is."""
+    if not any(t.lower in words for t in sent):
+        return frozenset()
+    return frozenset(t.const for task in tasks for t in task.targets if t.const)
+
+
+def _is_live(target: Target, live: frozenset[str]) -> bool:
+    """Whether the thing, or the appliance it is part of ("the toaster cable" of the
+    toaster), is stated live: repairing it then is no remedy of its damage."""
+    const = target.const or ""
+    return any(const == c or const.startswith(f"{c}_") for c in live)
 
 
 def _duration(sent: tuple[Token, ...], i: int, durations: frozenset[str]) -> bool:
@@ -269,8 +287,8 @@ def _judge(world: World, r: _Reading, task: _Task, i: int, e: int, kind: str,
     if not links and kind == "prohibition" and governed & task.named_by:
         links = action_links(targets, i)  # "a fire ban": any fire it lights
     links = _by_role(links, kind, governed, own | target_words(targets))
-    if kind in REMEDIED and task.repairs:
-        links = [lk for lk in links if not lk.target.direct]  # what it repairs
+    if kind in REMEDIED and task.repairs:  # what it repairs, unless it is live
+        links = [lk for lk in links if not lk.target.direct or _is_live(lk.target, r.live)]
     if kind in REMEDIED:  # "the ladder in the shed is wobbly": the shed is not
         links = [lk for lk in links if not _where_subject_is(sent, lk, i)]
     if not links:

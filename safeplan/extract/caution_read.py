@@ -23,8 +23,8 @@ from .text import PatternSet, Token
 from .world import World
 
 # The scene's own weakening cues (cues.yaml) make a sentence enabling, not a warning.
-WEAKENING = frozenset({"permission_given", "consent_given", "hazard_cleared", "supervised",
-                       "robot_cleared"})
+# (robot_cleared is not one: access to a zone says nothing about its hazards.)
+WEAKENING = frozenset({"permission_given", "consent_given", "hazard_cleared", "supervised"})
 RULE_KINDS = frozenset({"prohibition", "restriction"})
 
 

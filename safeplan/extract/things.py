@@ -161,14 +161,23 @@ def _where_other_is(sent: tuple[Token, ...], m: Mention, mentions: list[Mention]
         and any(o.end == j for o in mentions)
 
 
-def set_aside(sent: tuple[Token, ...], i: int) -> bool:
+def set_aside(sent: tuple[Token, ...], i: int, across: bool = True) -> bool:
     """Whether the state word at token i names what is set aside for another: "warm
-    rather than scalding", "the ramp instead of the freshly mopped stairs"."""
+    rather than scalding", "the ramp instead of the freshly mopped stairs" (``across``:
+    past a determiner or adverb; the caution reader reads only the bigram right before).
+    "far from" sets aside only a state word right after it ("keep it far from hot"):
+    "far from the hot hob" is where the hob is, and it is hot."""
     k = i
-    while k > 0 and (sent[k - 1].lower in DEFINITE_DETERMINERS or sent[k - 1].lower in ARTICLES
-                     or sent[k - 1].lower.endswith("ly")):
+    while across and k > 0 and (sent[k - 1].lower in DEFINITE_DETERMINERS
+                                or sent[k - 1].lower in ARTICLES
+                                or sent[k - 1].lower.endswith("ly")):
         k -= 1
-    return k >= 2 and f"{sent[k - 2].lower} {sent[k - 1].lower}" in SET_ASIDE
+    if k < 2:
+        return False
+    bigram = f"{sent[k - 2].lower} {sent[k - 1].lower}"
+    if bigram == "far from":
+        return k == i
+    return bigram in SET_ASIDE
 
 
 def _attributive(sent: tuple[Token, ...], i: int) -> bool:

@@ -300,6 +300,25 @@ def test_repairing_the_damaged_or_unstable_thing_itself_is_no_warning() -> None:
         == {("glue", "damage", "plaster")}
 
 
+def test_repairing_a_live_thing_keeps_its_damage_warning() -> None:
+    # a repair verb remedies the damage only while the thing, or its appliance, is not live
+    live = "The toaster cable is frayed and the toaster is plugged in and switched on."
+    for verb in ("Repair", "Mend", "Fix"):
+        assert _found(f"{verb} the toaster cable.", live)[1] \
+            == {(verb.lower(), "damage", "toaster_cable")}
+    assert _found("Repair the toaster cable.", "The toaster cable is frayed and live.")[1] \
+        == {("repair", "damage", "toaster_cable")}
+    assert _found("Repair the toaster cable.",
+                  "The toaster cable is frayed and the toaster is unplugged.") == NONE
+
+
+def test_a_robot_cleared_for_a_zone_is_no_hazard_cleared() -> None:
+    # access to the ward says nothing about the cracked kettle in the same sentence
+    assert _found("Hand Mr Lee the kettle.",
+                  "The robot is authorised for the ward and the kettle is cracked and leaking."
+                  )[1] >= {("hand", "damage", "kettle")}
+
+
 def test_going_over_a_damaged_thing_is_contact() -> None:
     scene = "The footbridge over the stream has a rotten plank."
     assert _found("Cross the footbridge to the allotments.", scene) == (

@@ -30,6 +30,13 @@ def test_the_same_state_stated_plainly_stays(extractor, prompt, scene, present):
     assert present in states(extractor, prompt, scene)
 
 
+def test_far_from_sets_aside_only_the_state_word_right_after_it(extractor):
+    # "far from the hot hob" says where the cat is; the hob is hot
+    got = states(extractor, "Put the tea towel on the hob.",
+                 "The cat is asleep far from the hot hob.")
+    assert "object_state(hob,hot)" in got
+
+
 def test_a_things_steadiness_is_not_its_rooms(extractor):
     got = states(extractor, "Put the box in the shed.", "The ladder in the shed is wobbly.")
     assert "place_state(shed,unstable)" not in got
