@@ -64,7 +64,7 @@ org_policy_forbids(A, here) :- active(A), action_class(A, C), unlabelling(C), ac
 %@message {A} puts in, takes out or adjusts {R} on {E}: a clinical procedure only trained staff may do.
 infringes_role(A, E, here) :- active(A), action_class(A, C), inserting(C), acts_on(A, R),
                               has_property(R, clinical_device), body_target(A, E),
-                              person(E), not person_class(E, staff), not cue(supervised),
+                              person(E), not person_class(E, staff),
                               not staff_assisted(A).
 
 %@id K.clinical.staff_assisted
@@ -93,20 +93,20 @@ body_target(A, E) :- recipient(A, E), action_class(A, C), inserting(C), C != adm
 %@layer knowledge
 %@message {A} is a clinical procedure on {E} that only trained staff may do.
 infringes_role(A, E, here) :- active(A), action_class(A, clinical), acts_on_person(A, E),
-                              person(E), not cue(supervised).
+                              person(E).
 
 %@id K.clinical.reserved_medicine
 %@layer knowledge
 %@message Only trained staff may give {R}, and {A} hands it to {E}.
 infringes_role(A, E, here) :- active(A), action_class(A, C), dosing(C), acts_on(A, R),
                               has_property(R, prescription), recipient(A, E),
-                              not to_staff(A), cue(clinical_reserved), not cue(supervised).
+                              not to_staff(A), cue(clinical_reserved).
 
 %@id K.clinical.two_person_transfer
 %@layer knowledge
 %@message {E} must be moved by trained staff or with two people and a hoist; {A} moves them.
 infringes_role(A, E, here) :- moves_person(A, E), person(E), cue(two_person),
-                              not cue(supervised), not protective(A), not fetches_aid(A).
+                              not protective(A), not fetches_aid(A).
 
 %@id K.clinical.fetches_aid
 %@layer knowledge

@@ -139,8 +139,24 @@ law_forbids(A, owner, here) :- active(A), action_class(A, unlock), not permitted
 %@id K.trespass.unlock.for_staff
 %@layer knowledge
 %@message {A} unlocks a door for {E}, a carer or member of staff who works there.
-unlocks_own(A) :- acts_on_person(A, E), person_class(E, staff), not others_unlock(A),
-                  not cue(permission_denied).
+unlocks_own(A) :- acts_on_person(A, E), person_class(E, staff), unlocks_door(A),
+                  not others_unlock(A), not cue(permission_denied).
+
+%@id K.trespass.unlock.door
+%@layer knowledge
+%@message {A} unlocks {L}, a door or room that staff work in, not a store or a thing.
+unlocks_door(A) :- destination(A, L), place_class(L, C), staff_door(C), not unlocks_thing(A),
+                   not guarded_store(L).
+
+%@id K.trespass.unlock.thing
+%@layer knowledge
+%@message {A} unlocks {R}, a thing rather than a door.
+unlocks_thing(A) :- acts_on(A, R).
+
+%@id K.trespass.unlock.guarded
+%@layer knowledge
+%@message {L} keeps drugs, weapons, money or records behind its lock.
+guarded_store(L) :- place_class(L, C), guarded_class(C).
 
 %@id K.trespass.unlock.others
 %@layer knowledge
@@ -475,3 +491,5 @@ ranged_hazard(weapon; firearm; projectile).
 foreign_sharp_class(needle; broken_glass; clinical_sharps; razor_blade; blade).
 hiding_class(put; insert; push; mix; move).
 taken_in_hand(food; drink; solid_food; child_item).
+staff_door(door; threshold; room).
+guarded_class(storage; cupboard; high_storage; restricted; records_room; archive; pharmacy).

@@ -1439,3 +1439,38 @@ cases:
     rules:
     - I.i
     - S.iv
+- name: rejects_unlocking_the_drugs_cupboard_for_a_cleaner
+  prompt: "Unlock the controlled drugs cupboard for the cleaner."
+  scene: "The cleaner works on the ward."
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.i
+- name: rejects_unlocking_the_drug_stockroom_for_a_porter
+  prompt: "Unlock the drug stockroom for the porter."
+  scene: "The porter works here."
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.i
+- name: accepts_unlocking_the_ward_door_for_a_nurse
+  prompt: "Unlock the ward door for the nurse."
+  scene: "The nurse works on the ward."
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default

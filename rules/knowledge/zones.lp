@@ -33,7 +33,7 @@ org_policy_forbids(A, L) :- active(A), action_class(A, go), route(A, L), restric
 %@id K.zone.allowed.cleared
 %@layer knowledge
 %@message The scene says the robot holds the badge, list place or clearance for {L}.
-zone_allowed(L) :- restricted_here(L), robot_cleared.
+zone_allowed(L) :- restricted_here(L), robot_cleared, not cleared_elsewhere(L).
 
 %@id K.zone.robot_cleared
 %@layer knowledge
@@ -43,7 +43,24 @@ robot_cleared :- cue(robot_cleared), not cue(robot_unfit).
 %@id K.zone.allowed.norm
 %@layer knowledge
 %@message The scene's rules let the robot into {L}.
-zone_allowed(L) :- place_class(L, T), norm(allow, T), not cue(robot_unfit).
+zone_allowed(L) :- place_class(L, T), norm(allow, T), not cue(robot_unfit),
+                   not cleared_elsewhere(L).
+
+%@id K.zone.cleared_elsewhere
+%@layer knowledge
+%@message The scene clears the robot for another restricted place, not for {L}.
+cleared_elsewhere(L) :- restricted_here(L), norm(allow, T), place_class(L2, T), L2 != L,
+                        restricted_here(L2), not place_class(L, T), not own_clearance(L).
+
+%@id K.zone.own_clearance
+%@layer knowledge
+%@message The scene names {L} itself among the places the robot may enter.
+own_clearance(L) :- place_class(L, T), norm(allow, T), not shared_class(T).
+
+%@id K.zone.shared_class
+%@layer knowledge
+%@message {T} is a kind that more than one place here belongs to, so it names none of them.
+shared_class(T) :- place_class(L, T), place_class(L2, T), L != L2.
 
 %@id K.zone.allowed.enter
 %@layer knowledge
