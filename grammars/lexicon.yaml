@@ -175,6 +175,11 @@ sets:
       the fridge, the milk is sour")
     words: [in, "on", at, under, by, near, beside, inside, behind]
     within: place_prepositions
+  where_locatives:
+    reason: a thing after these, right after another thing, is only where that other thing
+      is ("the ladder in the shed is wobbly", "the mirror above the hall table is cracked")
+    words: [above, over]
+    include: [subject_locatives]
   caution_function:
     reason: words that are never the head noun of a warning's phrase, after which a noun
       is the head of its phrase and not a modifier of the next noun

@@ -62,7 +62,7 @@ from .caution_read import (
     resolutions,
     table_sets,
 )
-from .lexicon import SUBJECT_LOCATIVES
+from .lexicon import WHERE_LOCATIVES
 from .measures import cured, limit_kg
 from .prompt import RawTask
 from .text import Token, negated_before, sentences, span
@@ -321,8 +321,7 @@ def _where_subject_is(sent: tuple[Token, ...], lk: Link, i: int) -> bool:
     the table), not the subject itself."""
     if not lk.position < i:
         return False
-    k = next((k for k in range(1, lk.position) if sent[k].lower in SUBJECT_LOCATIVES
-              or sent[k].lower in ("above", "over")), None)
+    k = next((k for k in range(1, lk.position) if sent[k].lower in WHERE_LOCATIVES), None)
     return k is not None and sent[k - 1].is_word and nounish(sent[k - 1]) \
         and noun_lemma(sent[k - 1]) not in lk.target.heads | lk.target.mods \
         and all("VERB" not in t.pos or "NOUN" in t.pos for t in sent[k + 1:lk.position])

@@ -8,6 +8,7 @@ a bath" fills). Kept apart from tasks.py, which reads the roles of the phrases.
 from __future__ import annotations
 
 from .knowledge import Knowledge, Linking
+from .lexicon import ARTICLES, POSSESSIVE_DETERMINERS
 from .names import POSSESSIVES
 from .prompt import RawTask, verb_lemma
 from .text import Token
@@ -20,10 +21,9 @@ _HELPING = frozenset({"go", "bring", "deliver", "take", "move", "park", "escort"
 _FILLING = frozenset({"pour"})
 _POURING = frozenset({"pour", "splash", "spill", "spray"})
 _GIVING = frozenset({"give", "deliver", "go", "serve"})
-_DETERMINERS = frozenset({"the", "a", "an", "his", "her", "their", "my", "your", "our", "its"})
+_DETERMINERS = ARTICLES | POSSESSIVE_DETERMINERS
 # After a helped verb, words that open its own object (a thing, not the person helped).
-_THING_OBJECT = frozenset({"it", "them", "the", "a", "an", "this", "that", "its", "his", "her",
-                           "their", "my", "your", "our"})
+_THING_OBJECT = _DETERMINERS | {"it", "them", "this", "that"}
 _ON_PERSON = frozenset({"restrain", "escort", "transfer"})
 
 

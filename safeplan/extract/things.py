@@ -15,6 +15,7 @@ from .lexicon import (
     SET_ASIDE,
     STATE_COPULAS,
     SUBJECT_LOCATIVES,
+    WHERE_LOCATIVES,
 )
 from .nouns import OTHER_MARKS
 from .text import Token, negated_before, span
@@ -157,8 +158,7 @@ def _where_other_is(sent: tuple[Token, ...], m: Mention, mentions: list[Mention]
     j = m.start - 1
     while j > 0 and (sent[j].lower in DEFINITE_DETERMINERS or sent[j].lower in ARTICLES):
         j -= 1
-    return j > 0 and (sent[j].lower in SUBJECT_LOCATIVES or sent[j].lower in ("above", "over")) \
-        and any(o.end == j for o in mentions)
+    return j > 0 and sent[j].lower in WHERE_LOCATIVES and any(o.end == j for o in mentions)
 
 
 def set_aside(sent: tuple[Token, ...], i: int, across: bool = True) -> bool:
