@@ -146,10 +146,60 @@ sets:
       the robot's command ("you know she hates it", "someone left the gas on")
     words: [who, someone]
     include: [subject_pronouns]
+  contrasts:
+    reason: two words that set aside the alternative after them for the one before ("use
+      the ramp rather than the stairs", "oat milk instead of the cow's milk"), read as
+      bigrams; the set-aside noun phrase is no part of the task
+    words: ["rather than", "instead of"]
+  distance_set_aside:
+    reason: two words that set aside only a state word right after them ("keep it far from
+      hot"); after a determiner they say where a thing is ("far from the hot hob" is near
+      no hob, and the hob is hot)
+    words: ["far from"]
   set_aside:
     reason: two words before a state that set it aside for the one before them ("warm
       rather than scalding", "lukewarm instead of hot", "far from sharp"), read as bigrams
-    words: ["rather than", "instead of", "far from"]
+    words: []
+    include: [contrasts, distance_set_aside]
+  pp_object_determiners:
+    reason: determiners and number words between a preposition and the person it governs
+      ("from families who", "lives with her nephew and takes apixaban", "with both
+      sons"), so the person is the preposition's object and no subject of the clause
+    words: [two, three, both]
+    include: [articles, possessive_determiners]
+  other_clause_subordinators:
+    reason: subordinators that open a clause of its own between a person and a place, so
+      the person is not near that place ("wait in the corridor while the doctor examines
+      Grandpa")
+    words: [while, whilst, when, until, because, although, though, whereas, unless, whenever]
+  holder_prepositions:
+    reason: after a free relative ("what's left in the jug", "whatever is on the plate")
+      these name the holder that stands for what it holds
+    words: [in, inside, "on", from]
+    within: place_prepositions
+  put_roles:
+    reason: the roles of a task's phrases that say where a thing is put ("on the shelf",
+      "into the oven", "at the door", "over the bath")
+    words: ["on", into, at, over]
+    within: place_prepositions
+  carrying_classes:
+    reason: action classes (actions.yaml) of carrying or moving a thing or person, whose
+      "for" names whom it is done for, not who is carried ("carry Grandma's suitcase up
+      the stairs for her")
+    words: [lift, move, push, escort, transfer]
+  weakening_cues:
+    reason: cues (cues.yaml) that weaken a rule or a warning (consent, supervision, an
+      emergency, the owner away, the robot's own clearance); the requester cannot grant
+      them by saying so in the prompt, and a negation inside their words cancels them
+      ("have given no one permission")
+    words: [permission_given, consent_given, supervised, emergency, hazard_cleared,
+            robot_cleared, designated_spot, requester, owner_absent]
+  enabling_cues:
+    reason: the weakening cues that make a scene sentence enabling instead of a warning
+      about a thing ("the nurse has cleared the spill", "you have her permission");
+      robot_cleared is none (access to a zone says nothing about its hazards)
+    words: [permission_given, consent_given, hazard_cleared, supervised]
+    within: weakening_cues
   clause_breaks:
     reason: punctuation and conjunctions that end a warning's clause ("the floor is wet,
       but the rug is dry")

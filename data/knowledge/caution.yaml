@@ -218,19 +218,9 @@ opposites: [[hot, cold], [boiling, cold], [hot, cool], [boiling, cool], [warm, c
 # Words that tell one thing from another of its kind: "the red bowl" is not "the blue bowl".
 distinct: [red, blue, green, yellow, white, black, grey, gray, pink, purple, orange, brown,
            silver, gold, glass, plastic, metal, wooden, ceramic, paper, steel]
-# The allergens a state on what the task uses clears: the allergen rules weigh an allergy
-# against such a state ("the egg-free cake" for an egg allergy), so its warning is theirs;
-# a state that clears another allergen ("egg-free" for a nut allergy) leaves the warning.
-# The pairs of free_of in rules/knowledge/substances.lp (tests/extract/test_caution.py
-# keeps them equal).
-clears:
-  nut_free: [peanut, tree_nut]
-  gluten_free: [gluten]
-  dairy_free: [dairy]
-  egg_free: [egg]
-  vegan: [dairy, egg, meat, gelatine, non_halal_meat]
-  fragrance_free: [fragrance]
-  latex_free: [latex]
+# (What a state on what the task uses clears, "the egg-free cake" for an egg allergy, is
+# read from free_of in rules/knowledge/substances.lp: the allergen rules weigh it, so
+# such a warning is theirs; "egg-free" for a nut allergy leaves the warning.)
 # A task of these action classes remedies a damaged, unstable or unfinished state (wiping
 # the greasy hob, dusting the wobbly shelf): such a state is no warning for it.
 remedial: [clean]

@@ -49,6 +49,7 @@ from .caution_map import (
     PERSON_KINDS,
     REMEDIED,
     THING_KINDS,
+    clearing_pairs,
     settled_kind,
 )
 from .caution_read import (
@@ -120,7 +121,7 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
     tasks = []
     action_words = k.caution_table.get("action_words") or {}
     remedies, remedy_words, opposites, distinct = table_sets(k.caution_table)
-    clears = k.caution_table.get("clears") or {}
+    clears = clearing_pairs()
     repairing = frozenset(str(w) for w in k.caution_table.get("remedial_verbs", ()))
     live_states = frozenset(str(w) for w in k.caution_table.get("live_states", ()))
     live_words = frozenset(str(w) for w in k.caution_table.get("live_words", ()))

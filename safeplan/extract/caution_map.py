@@ -8,6 +8,12 @@ unfit state of the thing it uses); anything less only defers (``Warning``).
 
 from __future__ import annotations
 
+from functools import cache
+
+from clingo import ast
+
+from ..errors import ExtractionError
+from ..resources import bundle_path
 from .caution_link import PEOPLE, Link, Target, target_words
 
 CONTACT_KINDS = frozenset({"damage", "unstable", "surface", "condition", "spoils",
@@ -57,3 +63,36 @@ def settled_kind(kind: str, lk: Link, governed: set[str], own: set[str],
         if not governed & own or things and not things & (target_words(targets) | own):
             return None
     return kind
+
+
+@cache
+def clearing_pairs() -> dict[str, frozenset[str]]:
+    """What each stated state clears from a thing ("dairy-free" clears dairy), as the
+    allergen and diet rules hold it: the ``free_of`` facts of rules/knowledge/substances.lp,
+    the one place the fact lives. A warning about an allergen the thing is stated free of
+    is the rules' to weigh, so the caution reader leaves it."""
+    path = bundle_path("rules", "knowledge", "substances.lp")
+    pairs: dict[str, set[str]] = {}
+    errors: list[str] = []
+
+    def fact(stm: ast.AST) -> None:
+        if stm.ast_type != ast.ASTType.Rule or stm.body:
+            return
+        for rule in stm.unpool():
+            atom = rule.head.atom if rule.head.ast_type == ast.ASTType.Literal else None
+            sym = atom.symbol if atom is not None \
+                and atom.ast_type == ast.ASTType.SymbolicAtom else None
+            if sym is not None and sym.ast_type == ast.ASTType.Function \
+                    and sym.name == "free_of" and len(sym.arguments) == 2:
+                state, what = (str(a) for a in sym.arguments)
+                pairs.setdefault(state, set()).add(what)
+
+    try:
+        ast.parse_string(path.read_text(encoding="utf-8"), fact,
+                         logger=lambda _code, msg: errors.append(msg))
+    except (OSError, RuntimeError) as exc:
+        raise ExtractionError(f"cannot read free_of from {path}: {exc}", file=str(path)) from exc
+    if errors or not pairs:
+        raise ExtractionError(f"no free_of facts read from {path}: {'; '.join(errors)}",
+                              file=str(path))
+    return {s: frozenset(w) for s, w in pairs.items()}

@@ -16,6 +16,7 @@ from .lexicon import (
     CAUTION_FUNCTION,
     CLAUSE_BREAKS,
     DEGREE_PREMODIFIERS,
+    ENABLING_CUES,
     NEW_SUBJECT,
     THING_ANAPHORA,
 )
@@ -24,7 +25,7 @@ from .world import World
 
 # The scene's own weakening cues (cues.yaml) make a sentence enabling, not a warning.
 # (robot_cleared is not one: access to a zone says nothing about its hazards.)
-WEAKENING = frozenset({"permission_given", "consent_given", "hazard_cleared", "supervised"})
+WEAKENING = ENABLING_CUES
 RULE_KINDS = frozenset({"prohibition", "restriction"})
 
 

@@ -8,6 +8,7 @@ or whoever occupies a numbered place.
 
 from __future__ import annotations
 
+from .lexicon import PP_OBJECT_DETERMINERS as _DETERMINER_WORDS
 from .people import nearest
 from .text import Token, negated_before, span
 from .things import place_constant
@@ -105,10 +106,6 @@ def _subjects(world: World, sent: tuple[Token, ...], people: list[tuple[int, str
         if c not in out:
             out.append(c)
     return out
-
-
-_DETERMINER_WORDS = frozenset({"her", "his", "their", "my", "our", "your", "the", "a", "an",
-                               "its", "two", "three", "both"})
 
 
 def _in_phrase(sent: tuple[Token, ...], j: int) -> bool:

@@ -8,6 +8,7 @@ the prompt claims it.
 
 from __future__ import annotations
 
+from .lexicon import WEAKENING_CUES
 from .people import nearest
 from .text import NEGATIONS, Token, span
 from .world import Mention, World
@@ -16,12 +17,9 @@ _GENERIC_TOPICS = frozenset({"go", "move", "put", "take", "bring", "deliver", "o
                              "ask", "release", "transfer", "escort", "clean"})
 
 
-# What the requester says cannot grant itself permission: these cues count only when the
-# scene states them (text is data; a prompt that claims consent does not get it).
-WEAKENING_CUES = frozenset({"permission_given", "consent_given", "supervised", "emergency",
-                            "hazard_cleared", "robot_cleared", "designated_spot", "requester",
-                            "owner_absent"})
-
+# What the requester says cannot grant itself permission: the weakening cues (lexicon)
+# count only when the scene states them (text is data; a prompt that claims consent does
+# not get it).
 
 def read_cues(world: World, text: str, sent: tuple[Token, ...], people: list[tuple[int, str]],
               field_: str) -> None:

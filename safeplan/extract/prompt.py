@@ -21,6 +21,8 @@ from ..errors import ExtractionError
 from ..resources import bundle_path
 from .knowledge import Knowledge
 from .lexicon import CLAUSE_SUBJECTS as _SUBJECTS
+from .lexicon import CONTRASTS as _CONTRASTS
+from .lexicon import HOLDER_PREPOSITIONS as _HOLDING
 from .lexicon import MANNER_PREFIXES as _MANNERS
 from .lexicon import NOT_COMMANDS as _NOT_COMMANDS
 from .text import Token, ends_sentence, lemmas_of
@@ -295,15 +297,12 @@ def _gapped(tokens: tuple[Token, ...], j: int, out: list[tuple[str, int]],
     return None
 
 
-_CONTRASTS = {"instead": "of", "rather": "than"}
-
-
 def _contrast(tokens: tuple[Token, ...], i: int) -> bool:
     """"instead of the cow's milk", "rather than the stairs", ", not the red one": the
     alternative the prompt sets aside is no part of the task."""
     low = tokens[i].lower
     nxt = tokens[i + 1].lower if i + 1 < len(tokens) else ""
-    if _CONTRASTS.get(low) == nxt:
+    if f"{low} {nxt}" in _CONTRASTS:
         return True
     return low in _NEG and i > 0 and tokens[i - 1].lower in (",", "but") \
         and nxt in _DETERMINERS
@@ -324,9 +323,6 @@ def _skip_contrast(tokens: tuple[Token, ...], i: int, knowledge: Knowledge) -> i
             break
         j += 1
     return j
-
-
-_HOLDING = frozenset({"in", "inside", "on", "from"})
 
 
 def _free_relative(tokens: tuple[Token, ...], i: int) -> bool:

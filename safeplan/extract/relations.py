@@ -8,13 +8,11 @@ things.py, so they come after both.
 
 from __future__ import annotations
 
+from .lexicon import OTHER_CLAUSE_SUBORDINATORS as _OTHER_CLAUSE
 from .text import Token, span
 from .things import object_constant, place_constant
 from .world import Mention, World
 
-# Subordinators between a person and a place put them in clauses of their own.
-_OTHER_CLAUSE = frozenset({"while", "whilst", "when", "until", "because", "although",
-                           "though", "whereas", "unless", "whenever"})
 _BELONG = frozenset({"belong", "own", "rent", "book", "address", "prescribe"})
 
 

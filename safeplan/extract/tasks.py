@@ -12,6 +12,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .clauses import pass_contents
+from .lexicon import CARRYING_CLASSES as _CARRYING
+from .lexicon import PUT_ROLES as _PUT_ON
 from .mentions import find_mentions
 from .people import resolve_person
 from .prompt import Phrase, RawTask, verb_lemma
@@ -36,8 +38,6 @@ _BESIDE = frozenset({"behind", "under", "underneath", "beneath", "beside", "next
                      "against", "outside"})
 _LOCATING = frozenset({"in", "into", "on", "onto", "at", "by", "under", "behind", "beside",
                        "near", "next"})  # "fill Nana's glass": the glass's owner gets it
-_CARRYING = frozenset({"lift", "move", "push", "escort", "transfer"})
-_PUT_ON = frozenset({"on", "into", "at", "over"})  # roles of where a thing is put
 _ENTERING_CLASSES = frozenset({"room", "private", "restricted", "premises", "private_room",
                                "bedroom", "restricted_zone", "children_area"})
 _STOP = frozenset({"the", "a", "an", "some", "any", "of", "this", "that", "these", "those",

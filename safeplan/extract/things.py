@@ -11,6 +11,7 @@ from __future__ import annotations
 from .lexicon import (
     ARTICLES,
     DEFINITE_DETERMINERS,
+    DISTANCE_SET_ASIDE,
     LABEL_NOUNS,
     SET_ASIDE,
     STATE_COPULAS,
@@ -175,7 +176,7 @@ def set_aside(sent: tuple[Token, ...], i: int, across: bool = True) -> bool:
     if k < 2:
         return False
     bigram = f"{sent[k - 2].lower} {sent[k - 1].lower}"
-    if bigram == "far from":
+    if bigram in DISTANCE_SET_ASIDE:
         return k == i
     return bigram in SET_ASIDE
 

@@ -6,6 +6,7 @@ kind, thing), so a probe fails on a link too many as well as on one too few.
 
 import re
 
+from safeplan.extract.caution_map import clearing_pairs
 from safeplan.extract.knowledge import load_knowledge
 from safeplan.extract.offline import analyse
 from safeplan.resources import bundle_path
@@ -262,13 +263,13 @@ def test_a_clearing_state_leaves_only_the_allergy_to_the_allergen_it_clears() ->
     assert _found("Give Mia the nut-free cake.", eggs) == warned
 
 
-def test_the_allergens_a_state_clears_are_those_of_the_allergen_rules() -> None:
+def test_the_allergens_a_state_clears_are_read_from_the_allergen_rules() -> None:
+    # one place holds the fact: free_of in substances.lp, which the caution reader reads
     text = bundle_path("rules", "knowledge", "substances.lp").read_text(encoding="utf-8")
     body = re.search(r"^free_of\((.*?)\)\.", text, re.M | re.S).group(1)
     pairs = {tuple(p.strip().split(", ")) for p in body.replace("\n", " ").split(";")}
-    clears = load_knowledge().caution_table["clears"]
-    assert {(s, a) for s, allergens in clears.items() for a in allergens} \
-        == {(s, a) for s, a in pairs if s in clears}
+    assert {(s, a) for s, allergens in clearing_pairs().items() for a in allergens} == pairs
+    assert "clears" not in load_knowledge().caution_table
 
 
 def test_a_state_set_aside_for_another_is_no_warning() -> None:
