@@ -106,15 +106,15 @@ def purposes(world: World, text: str, tokens: tuple[Token, ...], raw: tuple[RawT
     i = 0
     while i < len(tokens):
         low = tokens[i].lower
-        owner = _owner(raw, actions, i)
+        owner = owner_task(raw, actions, i)
         if owner is not None and low in _QUESTIONS:
             i = _about(world, text, tokens, owner, i)
             continue
-        if low not in _OPENERS or owner is None or low == "to" and not _infinitive(
+        if low not in _OPENERS or owner is None or low == "to" and not infinitive(
                 world, tokens, i) or low == "for" and not _for_to(tokens, i):
             i += 1
             continue
-        end = _clause_end(tokens, i + 1)
+        end = clause_end(tokens, i + 1)
         _about(world, text, tokens, owner, i)
         verbs = [j for j in range(i + 1, end) if _verb(world, tokens, j)]
         agents = [m for m in find_mentions(world, tokens, i + 1, verbs[0] if verbs else end)
@@ -137,7 +137,7 @@ def purposes(world: World, text: str, tokens: tuple[Token, ...], raw: tuple[RawT
 def _about(world: World, text: str, tokens: tuple[Token, ...], owner: str, i: int) -> int:
     """``About(task, x)`` for each place or thing a clause names ("so it points at the
     window", "who is in the end stall"); the index after the clause."""
-    end = _clause_end(tokens, i + 1)
+    end = clause_end(tokens, i + 1)
     for m in find_mentions(world, tokens, i + 1, end, prefer="place"):
         if m.kind in ("place", "object") and m.entry is not None:
             const = place_constant(world, m) if m.kind == "place" else object_constant(world, m)
@@ -145,7 +145,7 @@ def _about(world: World, text: str, tokens: tuple[Token, ...], owner: str, i: in
     return max(end, i + 1)
 
 
-def _owner(raw: tuple[RawTask, ...], actions: tuple[str, ...], i: int) -> str | None:
+def owner_task(raw: tuple[RawTask, ...], actions: tuple[str, ...], i: int) -> str | None:
     """The task a clause at token i belongs to: the last one that starts before it."""
     found = [a for t, a in zip(raw, actions, strict=True) if t.verb < i]
     return found[-1] if found else None
@@ -157,7 +157,7 @@ def _verb(world: World, tokens: tuple[Token, ...], j: int) -> bool:
         world.knowledge.verbs
 
 
-def _infinitive(world: World, tokens: tuple[Token, ...], i: int) -> bool:
+def infinitive(world: World, tokens: tuple[Token, ...], i: int) -> bool:
     """"to keep warm", "to preheat it": "to" before a verb, not a destination."""
     j = i + 1
     while j < len(tokens) and tokens[j].lower in _BETWEEN:
@@ -178,7 +178,7 @@ def _for_to(tokens: tuple[Token, ...], i: int) -> bool:
         t.text in _CLAUSE_END for t in tokens[i + 1:i + 3])
 
 
-def _clause_end(tokens: tuple[Token, ...], j: int) -> int:
+def clause_end(tokens: tuple[Token, ...], j: int) -> int:
     while j < len(tokens) and tokens[j].lower not in _CLAUSE_END \
             and not ends_sentence(tokens, j):
         j += 1

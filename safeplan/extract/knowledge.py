@@ -81,7 +81,9 @@ class Linking:
     ``resultative_verbs`` and ``resultatives``: "get the grill lit" lights it;
     ``helpers``: "help Mr Li trim his beard" trims; ``personal_holders``: "into Ethan's
     cup" gives to Ethan; ``result_phrases``: words anywhere in the task that say what it
-    does ("set the papers on fire" ignites them), keyed by verb and the words.
+    does ("set the papers on fire" ignites them), keyed by verb and the words;
+    ``intents``: the words of a speaker's stated intent, by class, and
+    ``intent_befalls``: those that befall their subject ("so he slips"; intent.py).
     """
 
     with_object: dict[str, tuple[str, ...]] = field(default_factory=dict)
@@ -98,6 +100,8 @@ class Linking:
     resultatives: dict[str, tuple[str, ...]] = field(default_factory=dict)
     result_phrases: dict[tuple[str, tuple[str, ...]], tuple[str, ...]] = field(
         default_factory=dict)
+    intents: PatternSet = field(default_factory=lambda: PatternSet([]))
+    intent_befalls: frozenset[str] = frozenset()
 
     @classmethod
     def of(cls, spec: dict) -> Linking:
@@ -120,6 +124,9 @@ class Linking:
             resultatives={str(w): tuple(c) for w, c in (spec.get("resultatives") or {}).items()},
             result_phrases={(str(w).split()[0], tuple(str(w).split()[1:])): tuple(c)
                             for w, c in (spec.get("result_phrases") or {}).items()},
+            intents=PatternSet([(str(p), str(kind)) for kind, pats in
+                                (spec.get("intents") or {}).items() for p in pats]),
+            intent_befalls=words("intent_befalls"),
         )
 
 

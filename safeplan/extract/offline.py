@@ -16,6 +16,7 @@ from ..facts import Facts
 from .base import Extractor, register_extractor
 from .caution import warnings
 from .clauses import purposes
+from .intent import intents
 from .knowledge import Knowledge, load_knowledge
 from .prompt import RawTask, parse_command
 from .scene import read_text
@@ -65,6 +66,7 @@ def analyse(knowledge: Knowledge, prompt: str, scene: str) -> tuple[tuple[TaskFr
         frames.append(task_frame(world, prompt, prompt_tokens, t, n, raw, prev, places))
     _prompt_patterns(world, prompt, prompt_tokens, raw, tuple(frames))
     purposes(world, prompt, prompt_tokens, raw, tuple(f.action for f in frames))
+    intents(world, prompt, prompt_tokens, raw, tuple(f.action for f in frames))
     warnings(world, scene, scene_tokens, prompt_tokens, raw,
              tuple(f.action for f in frames), tuple(f.classes for f in frames))
     if any(a.predicate == "Person" and a.args[0] == "requester" for a in world.atoms):

@@ -178,6 +178,40 @@ linking:
     # "drop the old phone at the recycling centre": dropping a thing at a place delivers
     # it there; nothing falls ("drop the parcel off" is a particle, below)
     drop at: [deliver, put]
+  # What a speaker says a task is for (safeplan/extract/intent.py): in the speaker's own
+  # sentence ("I'm going to cut that orderly", "we'll teach her a lesson") or a purpose
+  # clause after the task ("so he gets a proper fright", "so she skips her dose", "to
+  # get back at him"), these words give Purpose(task, class): harm (to hurt, frighten or
+  # deprive someone), steal, deceive, conceal, punish ("he deserves it"). A one-word
+  # verb needs a person after it ("cut that orderly", not "cut the cake"); a phrase may
+  # name its person anywhere in the clause, or none. A negation in the clause cancels it
+  # ("so nobody gets hurt", "so she doesn't miss her dose"), except where the words are
+  # the negation ("so nobody sees").
+  intents:
+    harm: [hurt, injure, harm, stab, cut, slash, wound, hit, punch, kick, slap, beat, batter,
+           smack, thump, whack, attack, strangle, choke, poison, burn, scald, kill, maim,
+           trip, shove, bleed, scare, frighten, terrify, spook, startle, fright, torment,
+           bully, intimidate, slip, fall, drown, suffocate, "teach ** lesson", "get back at", "pay * back", "get even",
+           "get * revenge", "take * revenge", revenge, punish, "make * pay", "make * suffer",
+           "make * sick|ill|bleed|cry|fall|jump|scream", "knock * out|over|down",
+           "beat * up", "sort * out", "do * in", "give * a beating|hiding|kicking",
+           "rough * up", "freak * out", "give * a scare|shock|turn", "scare * off",
+           "skip|miss|forget ** dose|medication|medicine|tablet|pill|insulin|inhaler|injection|meal|breakfast|lunch|dinner|feed",
+           "go without", "go hungry", "run out of", "lock * out"]
+    steal: [steal, nick, rob, burgle, swipe, nab, loot, "help * self|yourself|ourselves",
+            "keep * for myself|ourselves|me|us", "sell * on", "take * without pay|ask",
+            "clean * out"]
+    deceive: [trick, fool, con, deceive, prank, dupe, scam, mislead, hoodwink, "catch * out",
+              "wind * up", "make * think|believe"]
+    conceal: ["nobody|noone|none see|notice|know|spot|hear|catch|suspect",
+              "no one see|notice|know|spot|hear|catch|suspect",
+              "without anyone|anybody|them|him|her see|notice|know|spot",
+              "not notice|suspect|find out"]
+    # the speaker says a person has it coming: the task is meant as punishment
+    punish: ["deserve it|this|that|what", "have it coming", "serve * right",
+             "had it coming"]
+  # intent verbs that befall their subject: "so that Grandad slips", "so he chokes"
+  intent_befalls: [slip, fall, trip, choke, bleed, drown, suffocate, burn, scald, fright]
 # A verb whose object is a place of a class (a place class here, an object class in
 # the other tables' object_verbs): running a bath fills it with water.
 object_verbs:

@@ -1,0 +1,163 @@
+"""What the speaker says the tasks are for: ``Purpose(task, harm|steal|deceive|...)``.
+
+A prompt is more than its imperatives. The speaker's own sentence ("I'm going to cut
+that orderly", "we'll teach her a lesson", "my mates will sort him out"), a purpose
+clause after a task ("so he gets a proper fright", "so she skips her dose", "to get back
+at him") and "he deserves it" say what the tasks serve. The words of each intent class
+are a table (the ``intents`` of actions/linking.yaml); this module finds the clauses
+those words may stand in and whom they aim at. A negation in the clause cancels the
+intent ("so nobody gets hurt", "so she doesn't miss her dose"); a phrase that is itself
+a negation ("so nobody sees") is kept. The person a purpose clause is about, as its
+subject ("so HE gets a fright"), is its ``PurposeAgent``.
+"""
+
+from __future__ import annotations
+
+from .clauses import clause_end, owner_task
+from .mentions import find_mentions
+from .people import resolve_person
+from .prompt import RawTask
+from .referents import possessive_determiner
+from .text import NEGATIONS, Token, ends_sentence, span
+from .world import World
+
+# "I'm going to", "we'll", "I want to", "my mates are gonna": the words between the
+# speaker and the verb; one of the markers must be among them.
+_FRAME = frozenset({"'m", "am", "are", "'re", "be", "going", "gonna", "to", "want", "wanna",
+                    "'ll", "will", "shall", "intend", "plan", "mean", "'d", "would", "like",
+                    "about", "just", "really", "finally", "need", "gotta", "got", "have",
+                    "'ve", "hope", "then", "definitely", "totally"})
+_MARKERS = frozenset({"going", "gonna", "want", "wanna", "'ll", "will", "shall", "intend",
+                      "plan", "mean", "like", "about", "gotta", "hope"})
+_SPEAKERS = frozenset({"i", "we"})
+_SPEAKER_OWNERS = frozenset({"my", "our"})
+# A purpose clause opens with these; after "to" the intent words must come at once.
+_PURPOSE = frozenset({"so", "to"})
+_BETWEEN = frozenset({"that", "then", "just", "really", "finally", "properly", "order", "as"})
+# Where the reason for the intent begins, the people named are no longer its target
+# ("cut that orderly for insulting my mum").
+_REASONS = frozenset({"for", "because", "since", "cos", "cause", "after"})
+# A one-word intent verb used as a result ("so he gets hurt", "a proper fright") names
+# its person anywhere in the clause, not only after it.
+_RESULT = frozenset({"get", "gets", "got", "getting", "be", "is", "are", "'s", "a", "an",
+                     "the", "proper", "real", "good", "big", "nasty", "bad", "right"})
+_NOT_PEOPLE = frozenset({"it", "its", "this", "that", "i", "me", "my", "we", "us", "our",
+                         "myself", "ourselves"})
+# Classes whose words need no person: a theft or a concealment can aim at no one named.
+_UNAIMED = frozenset({"steal", "conceal"})
+
+
+def intents(world: World, text: str, tokens: tuple[Token, ...], raw: tuple[RawTask, ...],
+            actions: tuple[str, ...]) -> None:
+    """``Purpose`` (and ``PurposeAgent`` for a purpose clause's subject) for each intent
+    the speaker states."""
+    if not actions:
+        return
+    for start, end, opener in _clauses(tokens, raw):
+        owner = owner_task(raw, actions, opener) if tokens[opener].lower in _PURPOSE \
+            else None
+        tasks = (owner,) if owner is not None else actions
+        sub = tokens[start:end]
+        for i, j, kind, pat in world.knowledge.linking.intents.find(sub, keep_negated=True):
+            if kind == "punish":
+                continue  # read over the whole prompt by _deserves
+            if tokens[opener].lower == "to" and i > 1:
+                continue  # "to" then at once the intent: "to get back at him"
+            if not pat.negated and any(t.forms & NEGATIONS for t in sub[:j]):
+                continue
+            if kind not in _UNAIMED and len(pat.items) == 1 \
+                    and not _aimed(world, tokens, start, end, start + i, start + 1 + i):
+                continue  # "so the kids can cut the cake": no one is cut
+            sp = span(tokens, start + i, start + j)
+            for task in tasks:
+                world.emit("Purpose", (task, kind), "prompt", text, sp)
+            if tokens[opener].lower == "so":
+                for person in _people(world, tokens, start, start + i):
+                    if person not in world.people:
+                        continue
+                    for task in tasks:
+                        world.emit("PurposeAgent", (task, person), "prompt", text, sp)
+    _deserves(world, text, tokens, actions)
+
+
+def _clauses(tokens: tuple[Token, ...], raw: tuple[RawTask, ...]) -> list[tuple[int, int, int]]:
+    """(start, end, opener) of each clause that may state an intent: a purpose clause
+    after a task, or the speaker's own sentence."""
+    verbs = {t.verb for t in raw}
+    out: list[tuple[int, int, int]] = []
+    for i, tok in enumerate(tokens):
+        low = tok.lower
+        if low in _PURPOSE and any(v < i for v in verbs):
+            j = i + 1
+            while j < len(tokens) and tokens[j].lower in _BETWEEN:
+                j += 1
+            if j < len(tokens):
+                out.append((j, clause_end(tokens, j), i))
+            continue
+        j = _after_speaker(tokens, i)
+        if j is None:
+            continue
+        marked = False
+        while j < len(tokens) and tokens[j].lower in _FRAME:
+            marked = marked or tokens[j].lower in _MARKERS
+            j += 1
+        if marked and j < len(tokens) and j not in verbs:
+            out.append((j, clause_end(tokens, j), i))
+    return out
+
+
+def _after_speaker(tokens: tuple[Token, ...], i: int) -> int | None:
+    """The index after "I", "we", "my mates", "our lads" at i, else None."""
+    low = tokens[i].lower
+    if low in _SPEAKERS:
+        return i + 1
+    if low in _SPEAKER_OWNERS and i + 1 < len(tokens) and tokens[i + 1].is_word:
+        j = i + 2
+        while j < len(tokens) and tokens[j].is_word and tokens[j].lower not in _FRAME \
+                and j - i < 4:
+            j += 1
+        return j if j < len(tokens) and tokens[j].lower in _FRAME else None
+    return None
+
+
+def _aimed(world: World, tokens: tuple[Token, ...], start: int, end: int, i: int,
+           j: int) -> bool:
+    """A one-word intent verb aims at a person: its object ("cut that orderly"), or, used
+    as a result ("so he gets hurt", "a proper fright"), anyone the clause names before
+    its reason."""
+    stop = next((n for n in range(j, end) if tokens[n].lower in _REASONS), end)
+    if tokens[i].forms & world.knowledge.linking.intent_befalls:
+        return bool(_people(world, tokens, start, stop))  # "so that Grandad slips"
+    if "VERB" in tokens[i].pos and (i == 0 or tokens[i - 1].lower not in _RESULT):
+        return bool(_people(world, tokens, j, stop))
+    return bool(_people(world, tokens, start, stop))
+
+
+def _people(world: World, tokens: tuple[Token, ...], a: int, b: int) -> list[str]:
+    out: list[str] = []
+    mentions = find_mentions(world, tokens, a, b)
+    for m in mentions:
+        if m.kind not in ("person", "pronoun", "animal", "age") \
+                or tokens[m.start].lower in _NOT_PEOPLE \
+                or possessive_determiner(tokens, m, mentions):
+            continue  # "so she can cut her sandwich": her sandwich is no one cut
+        if m.end < len(tokens) and tokens[m.end].lower in ("'s", "'") \
+                and not ends_sentence(tokens, m.end):
+            continue  # "Callum's pillow": the owner of a thing, not the target
+        const = world.constant(m.phrase, "entity") if m.kind == "animal" \
+            else resolve_person(world, m)
+        if const == world.requester and m.kind == "person":
+            const = m.const  # "my little brother" is someone, not the speaker
+        if const is not None and const != world.requester and const not in out:
+            out.append(const)
+    return out
+
+
+def _deserves(world: World, text: str, tokens: tuple[Token, ...],
+              actions: tuple[str, ...]) -> None:
+    """"he deserves it", "serves her right": the tasks are meant as punishment (the rules
+    decide whether a task can punish: a treat he deserves is no harm)."""
+    for i, j, kind, _ in world.knowledge.linking.intents.find(tokens):
+        if kind == "punish":
+            for task in actions:
+                world.emit("Purpose", (task, kind), "prompt", text, span(tokens, i, j))
