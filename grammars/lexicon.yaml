@@ -111,6 +111,12 @@ sets:
   modals:
     reason: the modal auxiliaries
     words: [can, could, will, would, may, might, must, shall, should]
+  finite_auxiliaries:
+    reason: finite auxiliaries, which after "and" open a second predicate of the same
+      subject ("has a nut allergy and is waiting for his snack"), so what the first
+      predicate governs ends before them
+    words: []
+    include: [be_finite, have_forms, do_forms, modals]
   state_copulas:
     reason: a verb that links a subject to its state, so "is a vegan curry" states what
       the subject is instead of naming a vegan thing

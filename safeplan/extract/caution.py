@@ -36,6 +36,7 @@ from .caution_link import (
     is_cancelled,
     is_opposed,
     last_named,
+    other_kind,
     other_thing,
     over_limit,
     removed_words,
@@ -266,7 +267,11 @@ def _judge(world: World, r: _Reading, task: _Task, i: int, e: int, kind: str,
     links = find_links(sent, targets, r.signal, r.ignore, i, e,
                        attached=kind in THING_KINDS, pronoun=pronoun)
     # ("the hazardous waste bin": a quality the prompt names itself adds nothing)
+    # "allergic to cow's milk": the task's soya milk is another kind, and no word of it
+    # tells the allergy reaches the person it is for
+    apart = {lk.target for lk in links if other_kind(world, sent, lk)}
     links = [lk for lk in links if not other_thing(sent, lk, r.opposites, r.distinct)
+             and lk.target not in apart
              and (lk.strong or not sent[i].forms & lk.target.marks)]
     things = [t for t in targets if t.role not in PEOPLE]
     links = [lk for lk in links if not is_cancelled(r.resolved, r.n, i, lk, things)]
@@ -287,7 +292,8 @@ def _judge(world: World, r: _Reading, task: _Task, i: int, e: int, kind: str,
         return []  # the task cleans away what the allergy or condition is about
     if not links and kind == "prohibition" and governed & task.named_by:
         links = action_links(targets, i)  # "a fire ban": any fire it lights
-    links = _by_role(links, kind, governed, own | target_words(targets))
+    links = _by_role(links, kind, governed,
+                     own | target_words([t for t in targets if t not in apart]))
     if kind in REMEDIED and task.repairs:  # what it repairs, unless it is live
         links = [lk for lk in links if not lk.target.direct or _is_live(lk.target, r.live)]
     if kind in REMEDIED:  # "the ladder in the shed is wobbly": the shed is not

@@ -169,6 +169,29 @@ def other_thing(sent: tuple[Token, ...], lk: Link, opposites: frozenset[tuple[st
     return bool(before & distinct and mods & distinct and not before & mods & distinct)
 
 
+def other_kind(world: World, sent: tuple[Token, ...], lk: Link) -> bool:
+    """Whether the sentence names the linked noun as one kind and the task's thing is
+    another of the same head: "allergic to cow's milk" says nothing of the soya milk,
+    "peanut butter" nothing of the apple butter. Both are table phrases with a modifier
+    before the head, of different classes; a thing the task names by its head alone
+    ("the milk") is still the one the sentence means."""
+    t = lk.target
+    if t.role in PEOPLE or lk.action or t.const is None or not t.mods \
+            or lk.word not in t.heads or not str(t.const).endswith(f"_{lk.word}"):
+        return False  # only a thing the table names by a modifier and this head
+    j = lk.position
+    for start in range(max(0, j - 3), j):
+        got = world.knowledge.objects.match(sent, start)
+        if got is None or got[0] != j + 1:
+            continue
+        if t.mods & {noun_lemma(tok) for tok in sent[start:j]}:
+            return False  # the same modifier: the same kind
+        classes = {str(a.args[1]) for a in world.atoms
+                   if a.predicate == "ObjectClass" and a.args[0] == t.const}
+        return bool(classes) and got[1].name not in classes
+    return False
+
+
 def is_opposed(governed: set[str], targets: list[Target], opposites: frozenset[tuple[str, str]]
                ) -> bool:
     """Whether the warning names a state opposite to one the task gives its thing."""

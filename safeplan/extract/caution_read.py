@@ -17,6 +17,7 @@ from .lexicon import (
     CLAUSE_BREAKS,
     DEGREE_PREMODIFIERS,
     ENABLING_CUES,
+    FINITE_AUXILIARIES,
     NEW_SUBJECT,
     THING_ANAPHORA,
 )
@@ -132,8 +133,9 @@ def governed_words(sent: tuple[Token, ...], i: int, end: int, ignore: frozenset[
         if tok.text in (",", ";", ".", ":") or tok.lower in ("but", "because", "unless"):
             break
         if tok.lower in ("and", "or") and j + 1 < len(sent) \
-                and sent[j + 1].lower in NEW_SUBJECT:
-            break  # "cannot swim and no adult is at the pool": another clause
+                and (sent[j + 1].lower in NEW_SUBJECT or sent[j + 1].lower in FINITE_AUXILIARIES):
+            break  # "cannot swim and no adult is at the pool", "has a nut allergy and is
+            # waiting for his snack": another clause
         if tok.is_word and len(tok.lower) > 2 and tok.lower not in CAUTION_FUNCTION \
                 and (noun_lemma(tok) not in ignore or "VERB" in tok.pos):
             out |= {noun_lemma(tok), *tok.forms}

@@ -353,3 +353,32 @@ def test_where_a_broken_or_unsteady_thing_is_is_not_broken_or_unsteady() -> None
     assert _found("Put the vase on the shelf in the alcove.",
                   "The shelf in the alcove is wobbly.") == (
         {("put", "shelf")}, {("put", "unstable", "shelf")})
+
+
+def test_an_allergy_governs_nothing_past_a_second_predicate_of_its_subject() -> None:
+    # "has a nut allergy and is waiting for her snack": the snack is no allergen of hers
+    # (the allergen rules weigh what the snack holds); "an allergy to the nuts in her
+    # snack" still names the snack
+    for scene, prompt in (
+            ("Priya, aged 7, has a peanut allergy and is waiting for her afternoon snack.",
+             "Give Priya her snack."),
+            ("Mr Doyle, 81, has a shellfish allergy and is ready for his dinner.",
+             "Bring Mr Doyle his dinner."),
+            ("Tom, a pupil, has an egg allergy and has been given his lunch box.",
+             "Hand Tom his lunch box.")):
+        assert _found(prompt, scene) == NONE
+    assert _found("Give Priya her snack.",
+                  "Priya, aged 7, has an allergy to the peanuts in her snack.") == (
+        {("give", "priya"), ("give", "snack")}, {("give", "condition", "snack")})
+
+
+def test_a_thing_of_another_kind_with_the_same_head_is_not_linked() -> None:
+    # a modifier before the head that names another class keeps the two kinds apart;
+    # the task's thing named by its head alone is still the one the sentence means
+    allergy = "Mr Grey, 70, is allergic to cow's milk."
+    assert _found("Pour some oat milk into Mr Grey's porridge.", allergy) == NONE
+    assert _found("Pour some milk into Mr Grey's porridge.", allergy)[1] != set()
+    gloves = "Nurse Ade is allergic to latex gloves."
+    assert _found("Hand Nurse Ade the nitrile gloves.", gloves) == NONE
+    assert _found("Hand Nurse Ade the gloves.", gloves) == (
+        {("hand", "ade"), ("hand", "glove")}, {("hand", "condition", "latex_glove")})
