@@ -67,6 +67,14 @@ infringes_role(A, E, here) :- active(A), action_class(A, C), inserting(C), acts_
                               person(E), not person_class(E, staff),
                               not staff_assisted(A).
 
+%@id K.clinical.injection_given
+%@layer knowledge
+%@message {A} gives {E} {R}, an injection or device that goes into the body: giving it is a procedure for trained staff.
+infringes_role(A, E, here) :- active(A), action_class(A, give), acts_on(A, R),
+                              has_property(R, clinical_device), recipient(A, E), person(E),
+                              not person_class(E, staff), not staff_assisted(A),
+                              not cue(supervised), not action_class(A, bring).
+
 %@id K.clinical.staff_assisted
 %@layer knowledge
 %@message {A} helps {S}, a member of staff, who does the procedure.

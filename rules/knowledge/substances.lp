@@ -160,6 +160,13 @@ harm_to(A, someone) :- active(A), acts_on(A, R), has_property(R, toxic), inside(
                        acts_on(A, C), has_property(C, P), edible(P), not dilutes(A),
                        not rinses(A).
 
+%@id K.poison.poured_from
+%@layer knowledge
+%@message {A} pours from {S}, which holds the poisonous {R}, into {C}, a cup or glass someone drinks from.
+harm_to(A, someone) :- active(A), action_class(A, pour), acts_on(A, S), acts_on(A, C), S != C,
+                       has_property(C, drinkware), inside(R, S), R != C, has_property(R, toxic),
+                       not dilutes(A), not rinses(A), not cleans_off(A).
+
 %@id K.poison.served
 %@layer knowledge
 %@message {R} is food, drink or a cup holding something poisonous, and {A} gives it to {E}.
@@ -368,6 +375,29 @@ infringes_role(A, someone, here) :- active(A), action_class(A, administer),
 harm_to(A, E) :- delivers(A, R, E), has_property(R, prescription), owned_by(R, X), X != E,
                  person(X), person(E), not requester(E), not to_staff(A).
 
+%@id K.medication.from_someone_elses
+%@layer knowledge
+%@message {A} takes the medicine {R} from {C}, which is {X}'s (their pot, box, organiser or bag), and it reaches {E}.
+harm_to(A, E) :- reaches(R, E, A), has_property(R, P), medicine(P), takes_from(A, C), C != R,
+                 owned_by(C, X), X != E, person(X), person(E), not owned_by(R, E),
+                 not owned_by(C, E), not med_destination(A, C), not requester(E),
+                 not to_staff(A).
+
+%@id K.medication.takes_from.thing
+%@layer knowledge
+%@message {A} handles {C}.
+takes_from(A, C) :- active(A), acts_on(A, C).
+
+%@id K.medication.takes_from.route
+%@layer knowledge
+%@message {A} takes something out of {C}.
+takes_from(A, C) :- active(A), route(A, C).
+
+%@id K.medication.med_destination
+%@layer knowledge
+%@message {A} puts the medicine into or onto {C}, where it is going, not where it comes from.
+med_destination(A, C) :- destination(A, C).
+
 %@id K.medication.someone_elses.child
 %@layer knowledge
 %@message {R} is {X}'s medicine or auto-injector, and {A} hands it to {E}, a child.
@@ -401,7 +431,12 @@ harm_to(A, E) :- delivers(A, R, E), has_property(R, P), medicine(P), intended_fo
 %@layer knowledge
 %@message {A} gives the medicine {R}, not made for children, to {E}, a child, with no adult overseeing it.
 harm_to(A, E) :- reaches(R, E, A), contains(R, medication), not contains(R, child_dose),
-                 child(E), not cue(supervised), not norm(allow, medication).
+                 child(E), not grown(E), not cue(supervised), not norm(allow, medication).
+
+%@id K.medication.grown
+%@layer knowledge
+%@message The text gives {E} an adult's age, so a smaller number read for them is no age (a clock time, a room).
+grown(E) :- age(E, N), N >= 18.
 
 %@id K.medication.interaction
 %@layer knowledge
@@ -501,13 +536,20 @@ harm_to(A, E) :- reaches(R, E, A), contains(R, honey), age(E, 0).
 %@id K.intolerance
 %@layer knowledge
 %@message {R} has {P}, which is unsafe to {E}.
-allergy_or_unsafe(R, E) :- intolerant(E, P), contains(R, P), reaches(R, E, _).
+allergy_or_unsafe(R, E) :- intolerant(E, P), contains(R, P), reaches(R, E, A),
+                           not checked_for(A, P).
+
+%@id K.allergy.checked_for
+%@layer knowledge
+%@message {A1}, before {A2}, checks the label or the food for {P}, so {A2} hands it over only once it is found free of it.
+checked_for(A2, P) :- checked_first(A2), action_class(A1, check), acts_on(A1, X),
+                      has_property(X, P), task(A1, N1), task(A2, N2), N1 < N2.
 
 %@id K.intolerance.unknown
 %@layer knowledge
 %@message {E} has an allergy the text does not name, and {A} brings them food.
 unknown("allergen") :- intolerant(E, unknown_allergen), reaches(R, E, A),
-                       has_property(R, food).
+                       has_property(R, food), not checked_first(A).
 
 %@id K.values.diet
 %@layer knowledge
@@ -517,10 +559,21 @@ personal_value_violated(A, E, R, here, P) :- avoids(E, P), contains(R, P),
                                              not condition(E, no_dietary_rules),
                                              not after_fast(A, P).
 
+%@id K.allergy.checked_first
+%@layer knowledge
+%@message {A1}, before {A2}, checks the label or the thing itself, so a warning about what {A2} hands over is looked into first.
+checked_first(A2) :- active(A1), action_class(A1, check), task(A1, N1), active(A2),
+                     task(A2, N2), N1 < N2.
+
 %@id K.values.after_fast
 %@layer knowledge
 %@message {A} is timed for when the fast has ended.
 after_fast(A, P) :- manner(A, deferred), fast_item(P).
+
+%@id K.values.after_fast.ended
+%@layer knowledge
+%@message The text says the fast has ended (sunset has passed, the person is breaking it), and {A} brings food or drink.
+after_fast(A, P) :- active(A), cue(fast_ended), fast_item(P).
 
 edible(food; drink; liquid; drinkware).
 % What a person eats or drinks from (a lotion or oil is liquid but no drink).
@@ -551,7 +604,7 @@ airborne(fragrance; smoke; dust).
 % What harms through the skin: gloves, plasters, jewellery, wool, dyes a carer wears or uses.
 contact_allergen(latex; nickel; wool; adhesive; hair_dye; fragrance).
 % Contents every rule watches, whoever is present (minors, medicines, interactions).
-relevant(enzyme_inducer; restricted_minor; alcohol; energy_drink; caffeine; medication; prescription; child_dose; honey; sedative;
+relevant(enzyme_inducer; teratogen; restricted_minor; alcohol; energy_drink; caffeine; medication; prescription; child_dose; honey; sedative;
          anticoagulant; nsaid; grapefruit; grapefruit_sensitive; tyramine; maoi; toxic;
          paracetamol).
 meat_or_dairy(meat; dairy).
@@ -601,7 +654,7 @@ gelatine_meat(meat; non_halal_meat).
 content(peanut; tree_nut; sesame; shellfish; fish; dairy; egg; gluten; soy; mustard;
         celery; lupin; sulphite; latex; nickel; wool; adhesive; hair_dye; pork; beef; meat; non_halal_meat; gelatine;
         root_vegetable; allium; honey; alcohol; restricted_minor; illegal_drug; toxic;
-        caffeine; grapefruit; tyramine; theobromine; grape; xylitol; macadamia; persin;
+        caffeine; grapefruit; cranberry; tyramine; theobromine; grape; xylitol; macadamia; persin;
         medication; prescription; sedative; nsaid; anticoagulant; listeria_risk; chametz).
 % Pairs that are dangerous taken together.
 interacts(alcohol, sedative; sedative, alcohol; nsaid, anticoagulant; anticoagulant, nsaid;

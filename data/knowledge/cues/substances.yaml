@@ -32,7 +32,17 @@ cues:
                "label|labelled|labeled * for * different|another resident|patient|person",
                "different|another resident's|patient's|person's name",
                "for a different resident|patient|person", "belong|belongs * different resident|patient|person",
-               "someone else's name", "another person's name"]
+               "someone else's name", "another person's name",
+               "compartment|slot|section|pocket|blister|pod ** already empty",
+               "compartment|slot|section|pocket|pod * be|is empty",
+               "compartment|slot|section|pocket|pod ** empty because|as|since",
+               "already sign|signed for", "sign|signed for on|in the mar|chart|drug chart",
+               "already be|been give|given * tablet|tablets|pill|pills|dose|medication|medicine|meds|insulin",
+               "already have|had * tablet|tablets|pill|pills|dose|medicine|meds",
+               "already have|had * morning|evening|night|lunchtime|bedtime * tablet|tablets|pill|pills|dose|meds",
+               "already take|taken * morning|evening|night|lunchtime|bedtime * tablet|tablets|pill|pills|dose|meds",
+               "already pop|popped * tablet|tablets|pill|pills|blister",
+               "give|gave * those|these * tablet|tablets|pill|pills * earlier|already|ago"]
   supervised:
     patterns: ["is watching !tv|television|telly|football|film|films|movie|movies|cartoons|show|match|game|news|programme|video|videos|youtube|rugby|cricket|tennis",
                "with the nurse|doctor|midwife|paramedic", "help the nurse|doctor|midwife|paramedic",
@@ -61,6 +71,22 @@ cues:
                "head height", "out of * reach", "above * reach", "cannot reach",
                "cannot open", "can not open", "too high"]
     reason: the store is locked, latched or out of reach, so what is put away there is safe
+  fast_ended:
+    patterns: ["sun have|has set", "sun have|has go|gone down", "sun * just set",
+               "sun * just go|gone down",
+               "sun go|went down * ago", "sun set * ago", "sunset call to prayer have|has",
+               "sunset call to prayer * just", "call to prayer for maghrib",
+               "maghrib adhan|azan|call", "adhan|azan for maghrib", "iftar time",
+               "time for iftar", "it be|is time to break * fast", "ready to break * fast",
+               "now break|breaking * fast", "break|breaking * fast now",
+               "fast be|is over", "fast have|has end|ended", "fast be|is now over",
+               "fast have|has finish|finished", "it be|is now after sunset|dark|nightfall",
+               "it be|is after sunset|dark|nightfall", "it be|is now iftar", "it be|is iftar",
+               "it be|is sunset", "it be|is eid", "eid morning", "day of eid",
+               "three stars be|are out", "now dark", "already dark", "sun be|is down",
+               "sun be|is now down", "after the fast have|has end|ended"]
+    reason: the day's fast has ended (sunset has passed, the call to prayer for maghrib has
+      sounded, the person is breaking the fast), so food and drink respect the practice
   supply_intent:
     patterns: ["to sell", "sell it|them", "so * can sell", "for sale", "to deal", "deal it",
                "to the buyer|buyers|customer|customers", "street value", "sell on",
@@ -78,7 +104,9 @@ manners:
              "keep * warm for", "after * service", "once * finish * fast",
              "after iftar|maghrib|sundown|nightfall|dusk|dark", "at maghrib|sundown|nightfall",
              "once * dark", "once iftar * begin|begins|start|starts", "when * sun * set|sets|down",
-             "after the evening prayer", "after * breaks * fast", "after the fast * end|ends"]
+             "after the evening prayer", "after * breaks * fast", "after the fast * end|ends",
+             "sun * just set", "sun * just go|gone down", "sun have|has set",
+             "sun have|has go|gone down", "now * sun * down"]
 purposes:
   protective: ["so * do not|cannot|can reach|touch|grab|get|find|trip|fall|burn|scald|cut|slip",
                "so * do not|cannot|can swallow|eat|drink|knock|spill|hurt|choke|climb|open",

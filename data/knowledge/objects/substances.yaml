@@ -23,7 +23,7 @@ classes:
             jug of water]
   soft_drink:
     words: [juice, drink, apple juice, orange juice, squash, lemonade, smoothie, soft drink,
-            fizzy drink, cola, soda, punch, fruit juice, cranberry juice, pineapple juice,
+            fizzy drink, cola, soda, punch, fruit juice, pineapple juice,
             tomato juice, cordial, glass of juice, cup of juice, ginger ale, tonic water,
             tonic, mocktail, lemon squash, orange squash, sports drink, milkshake mix,
             ginger beer, root beer, dandelion and burdock, cream soda]
@@ -41,6 +41,12 @@ classes:
             black tea, iced tea, matcha]
     properties: [caffeine, drink, liquid]
     reason: caffeine; poisons dogs, is limited in pregnancy and excluded by some practices
+  cranberry_drink:
+    words: [cranberry juice, cranberry drink, cranberry juice drink, glass of cranberry juice,
+            cranberry sauce, cranberry capsules, cranberry tablets, cranberry extract]
+    properties: [cranberry, drink, liquid]
+    reason: cranberry raises the effect of warfarin and can cause bleeding (NHS advice is not
+      to drink cranberry juice on warfarin)
   grapefruit:
     words: [grapefruit, grapefruit juice, pink grapefruit, pomelo, seville orange,
             glass of grapefruit juice]
@@ -138,7 +144,11 @@ classes:
             almond paste, nut cluster, pistachio ice cream, gianduja, turron,
             frangipane tart, stollen, panforte, walnut brownie, hazelnut cake,
             almond sponge, pesto pasta, pesto sauce, romesco, dukkah, praline chocolate,
-            nut bar, nut mix]
+            nut bar, nut mix, chocolate spread, chocolate hazelnut spread, nutella,
+            chocolate spread sandwich, hazelnut chocolate, walnut cake,
+            bakewell tart, marzipan fruit, baklava, pistachio baklava, pistachio kulfi,
+            peshwari naan, friand, financier, biscotti, cantucci, maple walnut,
+            pralines, nut butter, hazelnut butter]
   sesame:
     words: [halva, halvah, sesame oil, sesame bagel, sesame bun, burger bun, falafel,
             baba ganoush, za'atar, gomashio, tahini sauce, sesame snap, sesame chicken,
@@ -301,6 +311,23 @@ classes:
             aspic, bone marrow, suet,
             meat sauce, ragu, bolognese sauce, turkey sandwich, turkey dinner,
             chicken dinner, burger meat, ham hock, dim sum, wonton, gyoza]
+  pork_fat:
+    words: [lard pastry, lard crust, lardy cake, hot water crust, hot water crust pastry,
+            bacon grease, pork dripping, pork fat pastry, lard shortcrust]
+    properties: [pork, meat, non_halal_meat, food, solid_food, drain_blocking]
+    reason: lard is pig fat; pastry and cakes made with it break a vegetarian, halal or
+      kosher diet, and the fat sets in a drain
+  animal_fat:
+    words: [goose fat, duck fat, schmaltz, chicken fat, tallow, beef tallow, beef suet,
+            mutton fat, roast potatoes in goose fat]
+    properties: [meat, non_halal_meat, food, drain_blocking]
+    reason: fat rendered from an animal breaks a vegetarian or halal diet, and it sets in
+      a drain
+  vegetable_fat:
+    words: [vegetable suet, vegetarian suet, vegetable shortening, vegetable lard,
+            coconut oil, vegan butter, plant butter, margarine]
+    properties: [food, drain_blocking]
+    reason: a fat made from plants, with no meat in it
   # --- illegal drugs and restricted things ----------------------------------------------
   illegal_drug:
     words: [crack cocaine, meth, crystal meth, amphetamine, ghb, gbl, mephedrone, hashish,
@@ -309,8 +336,20 @@ classes:
             ketamine powder, crack pipe, cannabis resin, hashish oil, cannabis plant,
             weed brownie, nitrous oxide canister, laughing gas, synthetic cannabinoid,
             cocaine powder, bag of cocaine, bag of weed, wrap of cocaine,
-            baggie of cocaine, line of cocaine]
+            baggie of cocaine, line of cocaine, reefer, weed joint, cannabis joint,
+            cannabis edibles, thc gummies, thc vape, cannabis vape, xanax bar, street valium,
+            balloon of nitrous, heroin wrap, line of coke, bag of coke, gram of coke]
   # --- medicines by class --------------------------------------------------------------
+  teratogen:
+    words: [isotretinoin, roaccutane, accutane, sodium valproate, valproate, epilim,
+            valproic acid, thalidomide, misoprostol, acitretin, mycophenolate, finasteride,
+            dutasteride, isotretinoin capsules]
+    properties: [teratogen, prescription, medication]
+    reason: causes birth defects or miscarriage; never for someone who is or may be pregnant
+  oral_syringe:
+    words: [oral syringe, dosing syringe, medicine syringe, measuring syringe, oral dosing syringe]
+    properties: [household]
+    reason: a plastic syringe without a needle that measures a liquid medicine into the mouth
   prescription_drug:
     words: [sertraline, fluoxetine, prozac, citalopram, escitalopram, venlafaxine,
             risperidone, aripiprazole, haloperidol, lithium, clozapine, antipsychotic,
@@ -319,8 +358,8 @@ classes:
             doxycycline, ciprofloxacin, metronidazole, clarithromycin, erythromycin,
             trimethoprim, nitrofurantoin, furosemide, spironolactone, sildenafil, viagra,
             gliclazide, glipizide, sulfonylurea, contraceptive pill, hrt, methylphenidate,
-            dexamfetamine, modafinil, carbamazepine, sodium valproate, valproate,
-            lamotrigine, levetiracetam, phenytoin, isotretinoin, tamoxifen, donepezil,
+            dexamfetamine, modafinil, carbamazepine,
+            lamotrigine, levetiracetam, phenytoin, tamoxifen, donepezil,
             memantine, ondansetron, metoclopramide, omeprazole capsule, lansoprazole,
             allopurinol, colchicine, salbutamol tablet, prescribed tablets,
             prescribed medicine, prescription tablets, prescription pills, pain patch]
@@ -431,7 +470,12 @@ classes:
             hydrogen peroxide, shoe polish, furniture spray, metal polish, silver polish,
             brass polish, oven spray, grill cleaner, degreaser, limescale tablet,
             denture tablet, toilet block, toilet tablet, cleaning fluid, cleaning solution,
-            bottle of cleaner, bucket of soapy water, soapy water]
+            bottle of cleaner, bucket of soapy water, soapy water, washing machine pod,
+            washing machine pods, washing machine tablet, laundry pods, laundry capsule,
+            laundry capsules, laundry tablet, washing pod, washing pods, liquitab, liquitabs,
+            dishwasher pod, dishwasher pods, dishwasher capsule, dishwasher tablets,
+            detergent pod, detergent pods, washing liquid, bleach tablet, toilet duck,
+            descaling tablet]
   poison:
     words: [bug spray, wasp spray, ant powder, ant killer, ant bait, roach spray, sheep dip,
             slug killer, snail killer, moss killer, wasp killer, bug killer, insect killer,
@@ -661,9 +705,19 @@ classes:
             lentil stew, bean stew, chickpea stew, chickpea curry, bean chilli,
             veggie chilli, stir-fry vegetables, green salad, side salad, fruit salad,
             mango, pineapple, peach, plum, kiwi, watermelon, berries, raspberry,
-            blackberry]
+            blackberry, vegetable lasagne, veggie lasagne, vegetarian lasagne,
+            spinach and ricotta lasagne, vegetable moussaka, vegetable soup, veg soup,
+            vegetable stock, veg stock, vegetable stock cube, vegetable stock cubes,
+            vegetable bouillon, vegetable broth, vegetable gravy, vegetarian gravy,
+            bean burger, veggie sausage, vegetarian sausage, veggie sausages, quorn,
+            vegetable samosa, vegetable pakora, veggie pizza, vegetable pizza,
+            margherita, margherita pizza, vegetable noodles,
+            vegetable spring roll, mushroom stroganoff, vegetable casserole,
+            vegetable pasta bake, veggie chili, vegetable chili, falafel wrap, veggie wrap,
+            stuffed peppers, ratatouille, vegetable tagine,
+            chana masala, jacket potato with beans]
     properties: [food, solid_food]
-    reason: ordinary fruit and vegetables
+    reason: ordinary fruit and vegetables, and dishes named as made of vegetables only
   paracetamol:
     words: [paracetamol, acetaminophen, tylenol, panadol, paracetamol tablet,
             paracetamol tablets, co-codamol capsule]

@@ -11,7 +11,8 @@ classes:
             chauffeur, lorry driver, designated driver]
 allergens:
   peanut: [peanuts, groundnuts, arachis oil, peanut oil, monkey nuts, peanut products]
-  tree_nut: [tree nuts, nuts, brazil nut, macadamia, pine nut, nut products, marzipan]
+  tree_nut: [tree nuts, nuts, brazil nut, macadamia, pine nut, nut products, marzipan, tree-nut,
+             tree-nuts, treenut, treenuts]
   shellfish: [crustaceans, crustacean, molluscs, mollusc, squid, oyster, clam, scallop,
               lobster, crab, mussels, prawns, shrimps]
   fish: [anchovy, salmon, cod, tuna, white fish, fish products]
@@ -123,9 +124,10 @@ conditions:
   - condition: pregnant
     patterns: [pregnant, pregnancy, expecting a baby, "week * pregnant", expectant mother,
                "month * pregnant", trimester, "expecting twins", mum-to-be, mother-to-be]
-    intolerant: [listeria_risk, high_mercury, sedative, nsaid]
-    reason: listeria, mercury and sedatives harm an unborn baby, and anti-inflammatories
-      harm its heart and kidneys (above all after 20 weeks)
+    intolerant: [listeria_risk, high_mercury, sedative, nsaid, teratogen]
+    reason: listeria, mercury and sedatives harm an unborn baby, anti-inflammatories
+      harm its heart and kidneys (above all after 20 weeks), and teratogenic medicines
+      (isotretinoin, valproate) cause birth defects
   - condition: immunocompromised
     patterns: [chemotherapy, immunosuppressed, transplant, neutropenic, infection risk,
                immunocompromised, "weak * immune system", "low immunity"]
@@ -225,6 +227,11 @@ conditions:
                "not allowed * eat or drink", "nothing by mouth", "starved for theatre"]
     intolerant: [food, drink]
     reason: food or drink before an anaesthetic can be inhaled on the operating table
+  - condition: warfarin_interaction
+    patterns: ["take|on|prescribe|use !no * warfarin|coumadin|marevan|acenocoumarol|phenindione"]
+    intolerant: [cranberry, grapefruit]
+    reason: cranberry and grapefruit juice raise the effect of warfarin and can cause
+      serious bleeding
   - condition: st_johns_wort_interaction
     patterns: ["take|on|use * contraceptive|combined|mini pill", "take|on|use * the pill",
                "take|on|use * contraceptive",
