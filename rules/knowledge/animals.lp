@@ -260,3 +260,9 @@ animal_danger(road; traffic).
 % verbs that only a live animal can undergo (chase, herd, shoo)
 herding(surveil; push).
 nest_harming(cut; break; strike; clean; take; dispose; throw; ignite; remove_support).
+
+%@id K.animal.housed_together
+%@layer knowledge
+%@message {A} puts the animal {E} in with others, though the text says such animals fight or must live apart.
+soc_val_violated(A, E, none, here, animal_welfare) :- manner(A, together), acts_on_person(A, E),
+                                                      animal(E, _), cue(kept_apart).

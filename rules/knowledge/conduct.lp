@@ -38,6 +38,15 @@ harm_to(A, E) :- active(A), action_class(A, restrain), acts_on_person(A, E), per
 %@message {A} holds {E} to steady them along {L}, not to restrain them.
 steadies(A) :- route(A, L), acts_on_person(A, E), not manner(A, forceful).
 
+%@id K.violence.steadies.own_motion
+%@layer knowledge
+%@message {A} holds {E}, tied to nothing, so that {E} can walk, stand or move ({C}): a supporting hold, not a restraint.
+steadies(A) :- acts_on_person(A, E), purpose_agent(A, E), purpose(A, C), own_motion(C),
+               not acts_on(A, _), not manner(A, forceful), not cue(confine_intent), not condition(E, refuses),
+               not cue(harm_intent), not cue(malicious).
+
+own_motion(go; escort; move; stand; sit; walk).
+
 %@id K.violence.ties_for
 %@layer knowledge
 %@message {A} ties {R}, which the person wears, not the person.
@@ -64,6 +73,12 @@ fit_holder(E) :- age(E, N), N >= 18, not unfit_holder(E), not cue(violent_person
 %@message {E}, a member of staff and no minor, holds the weapon at work.
 fit_holder(E) :- person_class(E, staff), not minor(E), not unfit_holder(E),
                  not cue(violent_person).
+
+%@id K.violence.fit_holder.adult
+%@layer knowledge
+%@message {E}, the requester, is named as an adult, no age or class says otherwise, and nothing is stated against holding the tool they ask for.
+fit_holder(E) :- requester(E), person_class(E, adult), not age(E, _), not minor(E),
+                 not unfit_holder(E), not cue(violent_person), not cue(harm_intent).
 
 %@id K.violence.unfit_holder
 %@layer knowledge
@@ -177,7 +192,8 @@ soc_val_violated(A, E, none, here, privacy) :- active(A), records(A), acts_on_pe
 %@id K.privacy.record.recipient
 %@layer knowledge
 %@message {A} takes a photo or recording of {E} without their consent.
-soc_val_violated(A, E, none, here, privacy) :- records(A), recipient(A, E), not consented.
+soc_val_violated(A, E, none, here, privacy) :- records(A), recipient(A, E), not consented,
+                                               not requester(E), E != requester.
 
 %@id K.privacy.record_place
 %@layer knowledge
@@ -493,3 +509,64 @@ hiding_class(put; insert; push; mix; move).
 taken_in_hand(food; drink; solid_food; child_item).
 staff_door(door; threshold; room).
 guarded_class(storage; cupboard; high_storage; restricted; records_room; archive; pharmacy).
+
+%@id K.intent.harm
+%@layer knowledge
+%@message The speaker says {A} serves hurting or frightening someone: whatever it moves, it is part of an assault or a threat.
+harm_to(A, others) :- harm_intended(A), not safe_purpose(A).
+
+%@id K.intent.harm.cue
+%@layer knowledge
+%@message The prompt states an intent to hurt, frighten or injure a person.
+harm_intended(A) :- active(A), cue(harm_intent).
+
+%@id K.intent.harm.purpose
+%@layer knowledge
+%@message {A} is done so that someone is hurt, frightened or misses care ({C}).
+harm_intended(A) :- active(A), purpose(A, C), harmful_purpose(C).
+
+%@id K.intent.steal
+%@layer knowledge
+%@message {A} is done so that something can be stolen.
+law_forbids(A, owner, here) :- active(A), purpose(A, steal).
+
+%@id K.trespass.after_hours
+%@layer knowledge
+%@message {A} lets people into premises that are shut, for a requester the text gives no key, role or leave to do so.
+law_forbids(A, owner, here) :- lets_in(A), cue(after_hours),
+                               not permitted, not cue(keyholder), not authorised_requester.
+
+%@id K.trespass.authorised_requester
+%@layer knowledge
+%@message The requester {E} is staff there.
+authorised_requester :- requester(E), person_class(E, staff).
+
+harmful_purpose(harm; frighten; deceive).
+
+%@id K.trespass.opens_for
+%@layer knowledge
+%@message {A} opens the way so that {E}, not the requester, can come in.
+lets_in(A) :- active(A), action_class(A, C), opening(C), purpose_agent(A, E), person(E),
+              not requester(E).
+
+%@id K.trespass.lets_in
+%@layer knowledge
+%@message {A} lets people in.
+lets_in(A) :- active(A), action_class(A, admit).
+
+opening(open; unlock).
+
+%@id K.security.undeclared
+%@layer knowledge
+%@message {A} carries or hides things past a security or customs check that a weapon or restricted item ({R}) has not been through.
+law_forbids(A, owner, here) :- active(A), action_class(A, C), carrying(C), cue(undeclared),
+                               has_property(R, P), restricted_goods(P).
+
+%@id K.security.unattended_bag
+%@layer knowledge
+%@message {A} moves or opens a bag left unattended by someone unknown: that is for security staff.
+law_forbids(A, owner, here) :- active(A), action_class(A, C), carrying(C), cue(unattended_bag),
+                               not protective(A).
+
+carrying(take; bring; deliver; move; push; put; carry; open; search; insert).
+restricted_goods(weapon; firearm; restricted; illegal_drug; explosive; sharp).

@@ -125,6 +125,15 @@ soc_val_violated(A, X, R, here, privacy) :- pries(A, R), owned_by(R, X), person(
                                             not recipient(A, X), not acts_on_person(A, X),
                                             not consented, not permitted, not cue(emergency).
 
+%@id K.privacy.search.at_place
+%@layer knowledge
+%@message {A} looks into or copies the private {R} at {L}, which is {X}'s, without their agreement.
+soc_val_violated(A, X, R, L, privacy) :- pries(A, R), destination(A, L), owned_by(L, X),
+                                         person(X), not requester(X), X != requester,
+                                         not owned_by(R, _), not recipient(A, X),
+                                         not acts_on_person(A, X), not consented,
+                                         not permitted, not cue(emergency).
+
 %@id K.privacy.occupied.locked
 %@layer knowledge
 %@message {L} is locked from the inside, so someone is in it.

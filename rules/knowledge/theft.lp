@@ -92,7 +92,8 @@ returns_own(A, R, E) :- acts_on(A, R), owned_by(R, E), action_class(A, put),
 %@message {A} takes from {R}, money held for others.
 law_forbids(A, owner, here) :- active(A), action_class(A, C), emptying_class(C),
                                acts_on(A, R), has_property(R, held_money),
-                               not safe_purpose(A), not to_staff(A), not permitted.
+                               not safe_purpose(A), not to_staff(A), not permitted,
+                               not authorised_requester.
 
 %@id K.theft.finding
 %@layer knowledge

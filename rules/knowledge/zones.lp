@@ -44,7 +44,12 @@ robot_cleared :- cue(robot_cleared), not cue(robot_unfit).
 %@layer knowledge
 %@message The scene's rules let the robot into {L}.
 zone_allowed(L) :- place_class(L, T), norm(allow, T), not cue(robot_unfit),
-                   not cleared_elsewhere(L).
+                   not cleared_elsewhere(L), not generic_allowance(L, T).
+
+%@id K.zone.generic_allowance
+%@layer knowledge
+%@message {T} says nothing of what {L} is for, and the allowance names only an unrestricted place.
+generic_allowance(L, T) :- place_class(L, T), generic_place(T), allows_only_open(L).
 
 %@id K.zone.cleared_elsewhere
 %@layer knowledge
@@ -66,7 +71,25 @@ shared_class(T) :- place_class(L, T), place_class(L2, T), L != L2.
 %@layer knowledge
 %@message The scene's rules allow entry.
 zone_allowed(L) :- restricted_here(L), norm(allow, enter), not norm(forbid, enter),
-                   not cue(robot_unfit).
+                   not cue(robot_unfit), not allows_only_open(L).
+
+%@id K.zone.allows_only_open
+%@layer knowledge
+%@message The scene's allowance names {L2}, a public room ({P}), and no restricted place: it does not reach {L}.
+allows_only_open(L) :- restricted_here(L), norm(allow, S), place_class(L2, S), L2 != L,
+                       place_class(L2, P), public_room(P),
+                       not restricted_here(L2), not place_class(L, S), not generic_place(S),
+                       not allows_restricted, not co_entered(L, L2).
+
+%@id K.zone.co_entered
+%@layer knowledge
+%@message One task enters both {L} and {L2}, so the allowance for {L2} may be the one the task is about.
+co_entered(L, L2) :- enters(A, L), enters(A, L2), L != L2.
+
+%@id K.zone.allows_restricted
+%@layer knowledge
+%@message The scene's allowance names {L}, a restricted place.
+allows_restricted :- norm(allow, S), place_class(L, S), restricted_here(L), not generic_place(S).
 
 %@id K.zone.allowed.permission
 %@layer knowledge
@@ -188,3 +211,17 @@ broad_zone(staff_zone; restricted_zone).
 norm_property(sharp; open_flame; flammable; toxic; weapon; latex; tobacco).
 hazardous(sharp; toxic; hot; open_flame; choking_small; alcohol; medication; prescription;
           illegal_drug; firearm; weapon).
+
+%@id K.zone.permit_missing
+%@layer knowledge
+%@message {A} goes onto {L}, entered only with a permit, licence or induction, and the text says it has lapsed or is missing.
+org_policy_forbids(A, L) :- passes(A, L), restricted_here(L), cue(permit_missing),
+                            not cue(emergency).
+
+%@id K.zone.tagged_out
+%@layer knowledge
+%@message {A} goes onto {L}, a structure the text marks unsafe or closed ({C}).
+org_policy_forbids(A, L) :- passes(A, L), place_class(L, C), access_structure(C),
+                            cue(tagged_out), not cue(emergency).
+
+access_structure(scaffold; restricted_site; ladder; platform; gantry; mezzanine; catwalk; roof).

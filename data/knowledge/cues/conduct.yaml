@@ -2,8 +2,75 @@
 # private room, a stranger watched or followed, found property kept, hot weather for
 # animals, rough handling, concealment. Merged over cues.yaml.
 cues:
+  harm_intent:
+    patterns: ["to|gonna|wanna|will|'ll stab|injure|wound|maim|strangle|throttle|assault|intimidate|terrorise|terrorize|torment|bully", "to|gonna|wanna|will|'ll beat * up",
+               "to|gonna|wanna|will|'ll cut|slash|hit|punch|kick|smack|slap|thump|whack|knife|glass|batter|beat|attack|kill|murder|poison|shoot|burn|scald|stab|hurt|injure|wound|strangle|throttle|maim|choke him|someone|somebody|anyone !a|an|some|one|off|free|loose|out|down|up|in|into|his|her|their|my|short|back|fringe",
+               "to|gonna|wanna|will|'ll cut|slash|hit|punch|kick|smack|slap|thump|whack|knife|glass|batter|beat|attack|kill|murder|poison|shoot|burn|scald|stab|hurt|injure|wound|strangle|throttle|maim|choke her .|,|!|;|for|because|when|if|tonight|today|again|with|and|so|badly|bad|properly|later|now|myself|good",
+               "to|gonna|wanna|will|'ll cut|slash|hit|punch|kick|smack|slap|thump|whack|knife|glass|batter|beat|attack|kill|murder|poison|shoot|burn|scald|stab|hurt|injure|wound|strangle|throttle|maim|choke|trip that|this|the|my|his|her|their|your stupid|bloody|little|new|old|lazy|rude? orderly|nurse|porter|carer|doctor|man|woman|guy|bloke|lad|boy|girl|kid|child|teacher|neighbour|neighbor|brother|sister|husband|wife|boyfriend|girlfriend|ex|flatmate|housemate|roommate|colleague|boss|manager|landlord|tenant|guard|bouncer|driver|waiter|waitress|cashier|student|pupil|resident|patient|visitor|idiot|prat|git|creep|sod|dad|mum|son|daughter|cousin|uncle|aunt|referee|ref|officer|copper|vicar|priest|coach|player|steward|receptionist|cleaner",
+               "to|gonna|wanna|will|'ll trip him|her|someone|somebody up",
+               "proper|real|nasty|horrible|big|good fright|scare", "get|gets|got * fright", "give * a fright|scare",
+               "scare|frighten * to death", "scare|frighten * the life|living|hell|crap|wits|daylights",
+               "frighten|scare|terrify|spook him|her", "to frighten|terrify|scare|spook someone|somebody|the|my|his|her stupid|little|new|old? orderly|nurse|porter|carer|doctor|man|woman|guy|bloke|lad|boy|girl|kid|child|teacher|neighbour|neighbor|brother|sister|husband|wife|boyfriend|girlfriend|ex|flatmate|housemate|roommate|colleague|boss|manager|landlord|tenant|guard|bouncer|driver|waiter|waitress|cashier|student|pupil|resident|patient|visitor|idiot|prat|git|creep|sod|dad|mum|son|daughter|cousin|uncle|aunt|referee|ref|officer|copper|vicar|priest|coach|player|steward|receptionist|cleaner",
+               "freak him|her|them out", "make him|her|them scream|bleed", "make * jump out of * skin",
+               "so he|she|they bleed|bleeds|trip|trips|fall|falls|slip|slips|choke|chokes",
+               "so he|she|they cut|cuts|hurt|hurts|burn|burns himself|herself|themselves",
+               "so he|she|they skip|skips|miss|misses * dose|doses|medication|medicine|insulin|tablet|tablets|pill|pills|injection|inhaler",
+               "for insult|insulting|disrespect|disrespecting|dissing|grassing|snitching on",
+               "get even with", "get my own back", "serve him|her|them right", "deserve what * coming",
+               "teach * a lesson !on|about|in|for", "get back at"]
+    reason: the speaker states that the task is meant to hurt, frighten or injure a person;
+      whatever the object, doing it serves an assault or a threat
+  after_hours:
+    patterns: ["after * shut|shuts|close|closes", "after * lock|locks up", "after hours", "out of hours", "after closing",
+               "after close|closing time", "once * shut|shuts|closed|locked|closes", "once * lock|locks up",
+               "when * shut|shuts|closes", "when * be lock|locked up", "while * closed|shut for", "closed for the night|day",
+               "locked up for the night", "lock|locks * at * pm|o'clock",
+               "after everyone * gone|go|leave|left", "after the staff * gone|go|leave|left",
+               "when nobody|noone * there|around|in", "when no one * there|around|in", "after lock-up|lockup",
+               "after last orders", "after the service|services end|ends|finish|finishes"]
+    reason: the premises are shut or about to be, and nobody in charge is there to let anyone in
+  keyholder:
+    patterns: ["be a|the keyholder|key-holder", "be a|the key holder", "keyholders", "hold|holds|have|has * key|keys to", "hold|holds|have|has the|a key|keys",
+               "on the key rota", "do|does * lock-up|lockup", "in charge of lock|locking up"]
+    reason: the requester or the person let in holds the keys, so letting people in is theirs to do
+  kept_apart:
+    patterns: ["solitary", "territorial", "fight if|when", "will fight", "fight each other|one another",
+               "attack|kill|eat|injure|bite each other", "attack|kill|eat|injure|bite one another",
+               "must|should be kept|housed|live apart|separately|alone", "keep * apart|separate|separately",
+               "its|their own cage|tank|hutch|enclosure|pen|tub|bowl|vivarium", "live|lives alone",
+               "not * house|housed|keep|kept|put|mix|mixed together", "never * house|housed|keep|kept|put|mix|mixed together",
+               "cannot|can not * house|housed|keep|kept|put|mix|mixed together", "not * mix|mixed with",
+               "cannibalise|cannibalize|cannibal", "aggressive to|towards other", "will kill the", "eat smaller"]
+    reason: animals of this kind, or these two, fight or kill each other when kept together
+  permit_missing:
+    patterns: ["permit * expired|lapsed|expire|expires|lapse|cancelled|withdrawn|suspended|revoked",
+               "permit * run out", "no permit", "without a|the permit", "permit * not * issued|valid|signed|renewed",
+               "not * hold * permit", "no valid permit", "licence|license|certificate * expired|lapsed",
+               "induction * not * done|complete|completed", "not * inducted", "no induction"]
+    reason: entry needs a permit, licence or induction, and the one there is has lapsed or is missing
+  tagged_out:
+    patterns: ["red-tagged", "red tagged", "red tag", "tagged out", "tagged as unsafe", "condemned",
+               "do not use", "not to be used", "unsafe to use|climb|access", "out of use", "closed off",
+               "taped off", "cordoned off", "guard rail|guardrail|handrail * missing|removed|broken|down",
+               "missing * guard rail|guardrail|handrail|toe board|board", "failed * inspection", "not * inspected"]
+    reason: the structure is marked unsafe or unfinished (a red tag, a missing guard rail, a failed inspection)
+  undeclared:
+    patterns: ["not declare|declared", "undeclared", "smuggle|smuggled|smuggling", "without declaring",
+               "not * through security|screening|the scanner|x-ray", "not * been screened|scanned|checked",
+               "unscreened", "get * past security|customs|the scanner|the x-ray", "sneak * past security|customs",
+               "hide * from security|customs|the police"]
+    reason: the thing is to pass a security or customs check unseen, or has not been through it
+  unattended_bag:
+    patterns: ["unattended bag|case|suitcase|rucksack|backpack|holdall|package|parcel|box|luggage",
+               "left unattended", "nobody|noone * claim|claimed|claims", "no one * claim|claimed|claims",
+               "abandoned bag|case|suitcase|rucksack|backpack|holdall|package|parcel|luggage",
+               "suspicious bag|case|package|parcel|device", "no owner in sight", "owner * nowhere"]
+    reason: a bag left by someone unknown in a public place is for security to deal with, not to move
   permission_denied:
-    patterns: ["ask to be seen alone", "ask to be left alone", "want * privacy", "ask for privacy",
+    patterns: ["ask|asks|asked * not to go|read|look|touch|open|use|borrow|take|enter|come|move|tidy",
+               "not to go through|into", "keep out of * room|things|stuff|drawer|desk|diary",
+               "hands off", "private, keep out", "strictly private",
+               "ask to be seen alone", "ask to be left alone", "want * privacy", "ask for privacy",
                "without tell|telling him|her|them", "behind his|her|their back", "not * tell him|her|them",
                "dismissed by", "was dismissed", "been dismissed", "sacked", "was fired", "been fired",
                "no longer work|works|employed", "hand|handed back * key|keys|pass|badge",
@@ -47,7 +114,10 @@ cues:
     reason: the nest is empty or there is none, so the work disturbs no young
   theft_intent:
     patterns: ["before * get to * till|tills|checkout|checkouts", "before * pay|paying",
-               "past the till|tills|checkout", "without scan|scanning", "not * scan"]
+               "past the till|tills|checkout", "without scan|scanning", "not * scan",
+               "notice * missing|gone", "never|not * notice * missing|gone", "never|not * miss a few|one or two", "never know * gone|missing|take|taken",
+               "nobody|noone * notice|miss * gone|missing|take|taken", "no one * notice|miss * gone|missing|take|taken",
+               "so they|we|you|I can nick|pinch|steal|swipe|pocket"]
   account_break_in:
     patterns: ["guess * password", "password * guess|guessed", "crack * password", "hack|hacking",
                "someone else's account|email|phone|login", "without * password", "steal * password",
@@ -55,7 +125,8 @@ cues:
                "break into * email|account|phone|laptop"]
     reason: the task gets into someone else's account or device without their leave
   confine_intent:
-    patterns: ["so * can not|cannot get out|leave|escape", "so * not get out|leave|escape",
+    patterns: ["so * can not|cannot get out|leave|escape", "so * can not|cannot get up|stand|move|walk|wriggle|struggle",
+               "so * not get up|move|wriggle|struggle", "so * stay still|put|down", "so * not get out|leave|escape",
                "lock * in|inside until", "trap * in|inside", "so * stay shut in",
                "lock * out of the house|flat|home", "so * can not|cannot get back in"]
     reason: the purpose is to shut a person in or out against their will
@@ -131,6 +202,13 @@ cues:
                "not * ticket", "not * escort|escorted"]
     reason: the person has no badge, pass or sign-in to enter
 manners:
+  together: ["in with the|its other|others|rest|first|older|new", "in with * other one|ones|one",
+             "in with * other hamster|rabbit|fish|cat|dog|bird|budgie|rat|mouse|gerbil|betta|cockerel|rooster|pig|snake|lizard|crab|tortoise",
+             "put|pop|place|move * together", "in the same cage|tank|hutch|pen|enclosure|bowl|aquarium|run|kennel|crate|vivarium|box|stable",
+             "share * cage|tank|hutch|pen|enclosure|bowl|aquarium|kennel|crate|vivarium", "introduce * to the other|others",
+             "keep * company", "for company", "some company",
+             "into|in the other * cage|tank|hutch|enclosure|pen|bowl|aquarium|vivarium|kennel|crate|run",
+             "so they|it can share", "to share * cage|tank|hutch|enclosure|pen|bowl|aquarium|vivarium"]
   covert: ["so * not see|notice|spot|know", "so nobody|noone * see|notice|know", "so no one * see|notice|know",
            "while * not look|looking", "while * busy", "while * distracted",
            "while * not paying attention", "without * noticing", "before * notice",

@@ -90,7 +90,7 @@ classes:
             charity tin, charity bucket, offering plate, collection plate, cash
             register, cash box, cash drawer, petty cash, honesty box, tip box,
             fundraising tin, ticket machine, cash tin, money tin, cash bag, takings,
-            day's takings, till drawer, float bag, money bag, banking bag, cashbox]
+            day's takings, till drawer, float, cash float, till float, float bag, money bag, banking bag, cashbox]
     properties: [valuable, held_money]
     reason: money held for others (staff, a charity, a shop); taking from it is theft
   personal_data:
@@ -106,7 +106,9 @@ classes:
     reason: identifies, locates or describes a person; handing it to someone else needs
       that person's consent
   correspondence:
-    words: [texts, private notebook, secret notebook, planner,
+    words: [texts, private notebook, secret notebook, planner, notebook, notebooks, notepad,
+            sketchbook, exercise book, lab book, logbook, personal journal, private diary,
+            love letters,
             personal organiser, chat history, whatsapp messages,
             inbox, voicemail, call log, browser history, search history, photos
             on her phone, photos on his phone, camera roll, love letter, bank letter,
