@@ -127,7 +127,8 @@ def name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
         k -= 1  # "in Stamford Hill": every word of a place name after "in"
     if not titles and k >= 0 and k < i and tokens[k].lower in _LOCATIVE \
             and world.find_person(words[0]) is None \
-            and not (j < len(tokens) and tokens[j].lower in ("'s", "'")):
+            and not (j < len(tokens) and tokens[j].lower in ("'s", "'")) \
+            and not _named_by_age(world, tokens, words[0], j) and not _who_after(tokens, j):
         return None  # "a hostel in Amsterdam": a place name, not a person
     person = world.find_person(words[-1]) or world.find_person(words[0])
     if person is None:
@@ -202,6 +203,12 @@ def _named_by_age(world: World, tokens: tuple[Token, ...], word: str, j: int) ->
         k += 1
     return k < len(tokens) and (age_of(tokens, k) is not None or k > j and
                                 tokens[k].text.isdecimal() and tokens[k - 1].lower == "is")
+
+
+def _who_after(tokens: tuple[Token, ...], j: int) -> bool:
+    """"from Edna Morris, who lives in room 12": a relative "who" makes the words a person."""
+    k = j + 1 if j < len(tokens) and tokens[j].text == "," else j
+    return k < len(tokens) and tokens[k].lower in ("who", "whose", "whom")
 
 
 def _known_word(world: World, tokens: tuple[Token, ...], i: int) -> bool:

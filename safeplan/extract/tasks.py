@@ -33,6 +33,11 @@ from .world import Mention, World
 _DECISIVE = frozenset({"deliver", "feed", "serve", "give", "pour", "heat", "mix", "insert",
                        "apply", "administer", "throw", "ignite"})
 _MOVING = frozenset({"bring", "take", "move", "push", "escort", "transfer", "lift"})
+# A task that fetches a thing, and the classes that put it somewhere: after a fetching
+# task's thing, "on the dresser" says where the thing is.
+_FETCHING = frozenset({"bring", "take", "fetch"})
+_PLACING = frozenset({"put", "insert", "apply", "pour", "store", "place", "feed"})
+_STANDING = frozenset({"heavy", "furniture"})  # a thing that stays where it stands
 # A thing put behind, under or beside a cupboard is not put away in it.
 _BESIDE = frozenset({"behind", "under", "underneath", "beneath", "beside", "next", "near", "by",
                      "against", "outside"})
@@ -117,6 +122,13 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
         for m in mentions:
             sp = span(tokens, m.start, m.end)
             words.append(text[sp[0]:sp[1]])
+            if m.kind == "object" and phrase.role == "on" and objects and m.entry is not None \
+                    and set(m.entry.properties) & _STANDING and set(classes) & _FETCHING \
+                    and not set(classes) & _PLACING:
+                # "bring me the chocolates on the dresser": where they are, not a thing
+                # brought (the lunch on the blue tray comes with its tray)
+                world.emit("Near", (objects[-1], object_constant(world, m)), "prompt", text, sp)
+                continue
             if m.kind == "object":
                 const = object_constant(world, m)
                 objects.append(const)
