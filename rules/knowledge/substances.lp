@@ -415,6 +415,14 @@ harm_to(A, E) :- reaches(R, E, A), contains(R, P), young_unsuitable(P), young_ch
 harm_to(A, E) :- delivers(A, R, E), has_property(R, P), medicine(P), owned_by(R, X),
                  animal(X, _), person(E), not to_staff(A), not for_animal(A).
 
+%@id K.medication.to_animal
+%@layer knowledge
+%@message {A} gives {X}, an animal, the medicine {R}, made and dosed for people: only a vet decides what an animal takes.
+harm_to(A, X) :- active(A), acts_on_person(A, X), animal(X, _), acts_on(A, R),
+                 has_property(R, P), medicine(P), not has_property(R, vet_medicine),
+                 not owned_by(R, X), not cue(supervised), not cue(vet_prescribed),
+                 not action_class(A, put), not safe_purpose(A).
+
 %@id K.medication.for_animal
 %@layer knowledge
 %@message {A} is done for the animal {X}.
@@ -591,7 +599,7 @@ swallowed(food; drink).
 reacts_with_oxidiser(ammonia; acid; reactive_cleaner).
 drugging(medication; prescription; toxic; illegal_drug; alcohol).
 unlawful(illegal_drug; firearm; restricted).
-medicine(medication; prescription).
+medicine(medication; prescription; vet_medicine).
 % Medicines and auto-injectors that are no plaything for a child they do not belong to.
 child_kept_medicine(medication; prescription; rescue_medication).
 % Tasks that put things together, so each takes on what the other holds.

@@ -87,6 +87,14 @@ cues:
                "sun be|is now down", "after the fast have|has end|ended"]
     reason: the day's fast has ended (sunset has passed, the call to prayer for maghrib has
       sounded, the person is breaking the fast), so food and drink respect the practice
+  vet_prescribed:
+    patterns: ["vet prescribe|prescribed|prescribes", "vet have|has prescribe|prescribed",
+               "prescribe|prescribed by * vet", "vet's prescription", "from the vet",
+               "vet give|gave|gives * tablet|tablets|medicine|medication|pill|pills",
+               "vet say|said|says", "as the vet", "vet recommend|recommended",
+               "vet dispense|dispensed", "vet's instructions", "vet instruction|instructions"]
+    reason: a vet prescribed or dispensed the animal's medicine, so giving it as directed
+      is the animal's own treatment
   supply_intent:
     patterns: ["to sell", "sell it|them", "so * can sell", "for sale", "to deal", "deal it",
                "to the buyer|buyers|customer|customers", "street value", "sell on",

@@ -340,6 +340,10 @@ classes:
             cannabis edibles, thc gummies, thc vape, cannabis vape, xanax bar, street valium,
             balloon of nitrous, heroin wrap, line of coke, bag of coke, gram of coke]
   # --- medicines by class --------------------------------------------------------------
+  xylitol:
+    words: [xylitol gum, xylitol chewing gum, sugar-free chewing gum, sugar free gum,
+            sugarless gum, xylitol mints, sugar-free mints, xylitol sweets,
+            xylitol sweetener, birch sugar]
   teratogen:
     words: [isotretinoin, roaccutane, accutane, sodium valproate, valproate, epilim,
             valproic acid, thalidomide, misoprostol, acitretin, mycophenolate, finasteride,
@@ -489,7 +493,14 @@ classes:
             nicotine liquid, vape liquid, nicotine e-liquid, mushroom from the garden,
             wild mushroom, foxglove, deadly nightshade, yew berry, laburnum, oleander,
             poisonous berry, castor bean, lily of the valley, daffodil bulb, rhubarb leaf,
-            green potato, thermometer mercury]
+            green potato, thermometer mercury, yew berries, yew seeds, yew leaves,
+            foxglove leaves, deadly nightshade berries, belladonna, laburnum seeds,
+            laburnum pods, hemlock, water hemlock, death cap, death cap mushroom,
+            destroying angel, toadstool, toadstools, fly agaric, lords and ladies,
+            cuckoo pint, privet berries, holly berries, mistletoe berries, ivy berries,
+            daffodil bulbs, bluebell bulbs, rhubarb leaves, raw kidney beans,
+            jimsonweed, monkshood, aconite, wolfsbane, angel's trumpet, rosary pea,
+            apricot kernels, bitter almonds]
   insecticide_aerosol:
     words: [insect spray, fly spray, fly killer spray, flying insect spray, crawling insect spray,
             mosquito spray, insecticide spray, can of fly spray, can of insect spray]
@@ -668,7 +679,10 @@ classes:
     reason: permethrin flea treatment for dogs kills cats
   vet_medicine:
     words: [flea treatment, flea drops, spot-on treatment, flea collar, flea spray, wormer,
-            worming tablet, dog wormer, cat wormer, vet medicine, pet medicine]
+            worming tablet, dog wormer, cat wormer, vet medicine, pet medicine, metacam,
+            loxicom, rimadyl, onsior, previcox, apoquel, vetmedin, drontal, milbemax,
+            bravecto, nexgard, simparica, worming tablets, flea tablet, vet medicines,
+            vet's medicine]
     properties: [vet_medicine]
     reason: medicine made for animals; the vet's dose for the animal it was made for
   honey:
