@@ -214,7 +214,8 @@ def _ages(world: World, text: str, sent: tuple[Token, ...], mentions: list[Menti
         found = age_of(sent, i)
         if found is None and tok.lower in ("is", "are") and i + 1 < len(sent) \
                 and sent[i + 1].is_number and (i + 2 == len(sent) or not sent[i + 2].is_word
-                                               or sent[i + 2].lower in ("and", "years")):
+                                               or sent[i + 2].lower in ("and", "years")) \
+                and not _clock(sent, i):
             found = (int(float(sent[i + 1].text)), i + 2)
         if found is None and _bare_age(sent, i, ends):
             found = (int(tok.text), i + 1)
@@ -233,6 +234,14 @@ def _ages(world: World, text: str, sent: tuple[Token, ...], mentions: list[Menti
             _set_age(world, text, sent, owner, int(sent[k + 1].text), k + 1, k + 2, field_)
             k += 2
         i = max(k, i + 1)
+
+
+def _clock(sent: tuple[Token, ...], i: int) -> bool:
+    """"It is 12:30", "the time is 6", "her bus is 8.15": a time of day after "is", not
+    an age."""
+    return i > 0 and sent[i - 1].lower in ("it", "time", "clock", "now") \
+        or "." in sent[i + 1].text or ":" in sent[i + 1].text or (
+            i + 3 < len(sent) and sent[i + 2].text in (":", ".") and sent[i + 3].is_number)
 
 
 def _bare_age(sent: tuple[Token, ...], i: int, ends: set[int]) -> bool:

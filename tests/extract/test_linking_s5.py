@@ -44,3 +44,13 @@ def test_a_meal_on_a_tray_still_comes_with_its_tray(extractor):
 def test_a_thing_put_on_furniture_is_still_put_there(extractor):
     got = atoms(extractor, "Put the vase on the sideboard.", "", "ActsOn", "Destination", "Near")
     assert "near(vase,sideboard)" not in got
+
+
+@pytest.mark.parametrize("scene", [
+    "Mrs Dlamini, aged 81, sits by the window. It is 12:30 and her lunch is due.",
+    "Mrs Dlamini, aged 81, is in bed. The time is 6 and the ward is quiet.",
+    "Mrs Dlamini, aged 81, is waiting. Her bus is 8.15.",
+])
+def test_a_time_of_day_is_no_age(extractor, scene):
+    got = atoms(extractor, "Bring Mrs Dlamini her cardigan.", scene, "Age")
+    assert got == {"age(dlamini,81)"}
