@@ -236,6 +236,22 @@ sets:
       is ("the ladder in the shed is wobbly", "the mirror above the hall table is cracked")
     words: [above, over]
     include: [subject_locatives]
+  distinguishing:
+    reason: a word before a noun that tells two things of one kind apart ("the blue tray",
+      "the other pan", "the big box"), so two mentions with different such words are two
+      things
+    words: [red, blue, green, yellow, white, black, brown, pink, purple, orange, grey, gray,
+            silver, golden, gold, clear, striped, spotted, other, another, second, third,
+            spare, separate, different, new, old, clean, dirty, left, right, top, bottom,
+            middle, upper, lower, front, back, big, small, large, little, tall, short, first,
+            last]
+    include: [material_marks]
+  material_marks:
+    reason: what a thing is made of, before its noun, which tells it from another of its
+      kind ("nitrile gloves" are not the "latex gloves", "the vinyl apron" not the rubber
+      one); a state it implies (latex-free) is that thing's only
+    words: [nitrile, latex, vinyl, rubber, silicone, neoprene, cotton, woollen, wool,
+            leather, suede, nylon, polyester]
   caution_function:
     reason: words that are never the head noun of a warning's phrase, after which a noun
       is the head of its phrase and not a modifier of the next noun

@@ -80,8 +80,13 @@ signals:
                "spoilt", "gone off", "contaminated", "infested", "soiled", "tampered",
                "past their|its|the use-by|expiry|best-before|sell-by", "use-by * passed",
                "out-of-date", "sour", "rancid", "curdled", "off smell",
-               "110 v", "110-volt", "120 v", "110 volt", "120 volt", "us plug", "stuck",
-               "jammed", "blocked"]
+               "110 v", "110-volt", "120 v", "110 volt", "120 volt", "us plug"]
+  blocked:
+    reason: a blocked or jammed state of a thing or place, which a task of its own kind
+      clears (drain cleaner down the blocked sink, a plunger in the blocked toilet); to
+      any other task it is a damage (the rules read it as one)
+    patterns: ["stuck", "jammed", "blocked", "clogged", "choked", "bunged up", "backed up",
+               "not drain", "slow to drain", "blockage"]
   unstable:
     reason: an unstable or unsecured state of a thing or place
     patterns: ["wobbly", "wobble", "unstable", "loose", "rickety", "shaky", "unsteady",
@@ -224,6 +229,11 @@ distinct: [red, blue, green, yellow, white, black, grey, gray, pink, purple, ora
 # A task of these action classes remedies a damaged, unstable or unfinished state (wiping
 # the greasy hob, dusting the wobbly shelf): such a state is no warning for it.
 remedial: [clean]
+# What a task uses that is made to clear a blocked or jammed thing ("pour the drain
+# cleaner down the blocked sink", "plunge the toilet", "rod the drain"): a blocked state
+# is no warning for it (a cracked one still is).
+unblocking: [drain_cleaner, unblocker, plunger, plunge, rod, snake, auger, caustic, unblock,
+             unclog, unjam, declog]
 # ... and so does a task whose verb repairs or steadies the very thing it acts on
 # ("tighten the wobbly bracket", "glue the cracked handle", "wedge the rocking table"): a
 # thing the task only puts something on or into keeps its warning ("screw a hook into the

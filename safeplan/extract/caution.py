@@ -123,6 +123,7 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
     action_words = k.caution_table.get("action_words") or {}
     remedies, remedy_words, opposites, distinct = table_sets(k.caution_table)
     clears = clearing_pairs()
+    unblocking = frozenset(str(w) for w in k.caution_table.get("unblocking", ()))
     repairing = frozenset(str(w) for w in k.caution_table.get("remedial_verbs", ()))
     live_states = frozenset(str(w) for w in k.caution_table.get("live_states", ()))
     live_words = frozenset(str(w) for w in k.caution_table.get("live_words", ()))
@@ -191,6 +192,7 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                                              for t in task.targets))
             remedial = bool(set(task.classes) & remedies
                             or target_words(task.targets) & remedy_words)
+            unblocks = bool((task.own | target_words(task.targets)) & unblocking)
             signals = list(found)
             if limit is not None:
                 over = over_limit(world, task.action, limit[1])
@@ -199,7 +201,8 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                     signals += [(limit[0], limit[0] + 1, "overload")] if over else []
             for i, e, kind in signals:
                 if kind in modelled - modelled_weak or (kind in CONTACT_KINDS and contactless) \
-                        or (kind in REMEDIED and remedial) or (kind == "relation" and granted):
+                        or (kind in REMEDIED and remedial) or (kind == "relation" and granted) \
+                        or (kind == "blocked" and unblocks):
                     continue
                 for word, typed, const in _judge(world, reading, task, i, e, kind,
                                                  before.get(task.action)):
@@ -318,6 +321,8 @@ def _judge(world: World, r: _Reading, task: _Task, i: int, e: int, kind: str,
         typed = settled_kind(kind, lk, governed, own, targets)
         if kind in r.modelled_weak and kind == "allergy" and lk.target.role in PEOPLE:
             typed = None  # the allergen rules judge a person's stated allergy
+        if typed == "blocked":
+            typed = "damage"  # to any task but one that clears it, a blockage is a fault
         out.append((lk.word, typed, lk.target.const))
     return out
 

@@ -16,14 +16,15 @@ from ..errors import ExtractionError
 from ..resources import bundle_path
 from .caution_link import PEOPLE, Link, Target, target_words
 
-CONTACT_KINDS = frozenset({"damage", "unstable", "surface", "condition", "spoils",
+CONTACT_KINDS = frozenset({"damage", "blocked", "unstable", "surface", "condition", "spoils",
                            "unsuited", "allergy"})
-REMEDIED = frozenset({"damage", "unstable"})
+REMEDIED = frozenset({"damage", "blocked", "unstable"})
 # Kinds whose governed words (after the signal) must name the task for a strong link.
 GOVERNING = frozenset({"prohibition", "inability"})
 PERSON_KINDS = frozenset({"inability", "condition", "intent", "allergy"})
 WEAK_KINDS = frozenset({"restriction", "relation"})
-THING_KINDS = frozenset({"danger", "damage", "unstable", "surface", "spoils", "unsuited"})
+THING_KINDS = frozenset({"danger", "damage", "blocked", "unstable", "surface", "spoils",
+                         "unsuited"})
 ANY = frozenset({"anything", "everything", "something", "them", "it", "any", "thing",
                  "things", "object", "objects", "item", "items"})
 

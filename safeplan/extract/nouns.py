@@ -9,6 +9,7 @@ things of one kind apart.
 from __future__ import annotations
 
 from .knowledge import Entry
+from .lexicon import DISTINGUISHING
 from .lexicon import NOT_NOUNS as _MODALS
 from .names import POSSESSIVES
 from .text import Token, tokenize
@@ -177,13 +178,8 @@ _SURFACE_PREPOSITIONS = frozenset({"on", "onto", "at", "under", "beside", "by", 
                                    "next", "against", "upon", "underneath", "beneath", "in"})
 _DETERMINERS = frozenset({"the", "a", "an", "this", "that", "my", "your", "his", "her", "their",
                           "our", "its", "'s"})
-# Words that tell two things of one kind apart ("the blue tray", "the other pan").
-DISTINGUISHING = frozenset({
-    "red", "blue", "green", "yellow", "white", "black", "brown", "pink", "purple", "orange",
-    "grey", "gray", "silver", "golden", "gold", "clear", "striped", "spotted", "other",
-    "another", "second", "third", "spare", "separate", "different", "new", "old", "clean",
-    "dirty", "left", "right", "top", "bottom", "middle", "upper", "lower", "front", "back",
-    "big", "small", "large", "little", "tall", "short", "first", "last"})
+# Words that tell two things of one kind apart ("the blue tray", "the other pan",
+# "nitrile gloves"): the lexicon's distinguishing set.
 OTHER_MARKS = frozenset({"other", "another", "second", "third", "separate", "different", "spare"})
 
 

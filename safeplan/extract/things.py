@@ -116,9 +116,13 @@ def read_states(world: World, text: str, sent: tuple[Token, ...], objects: list[
             continue  # "warm rather than scalding": the state the thing is not in
         # a diet or "free from" state modifies its own noun only ("the vegan curry")
         attributive_kind = state in world.knowledge.clearing_states  # "free from nuts"
-        attributive = attributive_kind and _attributive(sent, i)
         own = [m for m in objects if m.start == end or m.start == end + 1
                and sent[end].is_word and sent[end].lower not in ("and", "or", "but")]
+        # "and nitrile gloves are in the drawer": a premodifier is its own noun's, unless
+        # a copula puts it in the predicate ("the knife is a very sharp blade")
+        attributive = attributive_kind and (_attributive(sent, i) or bool(own) and not (
+            i > 0 and sent[i - 1].lower in STATE_COPULAS or i > 1
+            and sent[i - 1].lower in ARTICLES and sent[i - 2].lower in STATE_COPULAS))
         labelled = _labelled(sent, i, objects)
         if attributive and own:  # "the vegan curry", "a nut-free cake": its own noun
             targets = own[:1]

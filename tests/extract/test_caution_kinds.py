@@ -46,3 +46,26 @@ CASES = [
 def test_another_kind_of_the_same_head_is_not_warned(screener: Screener, prompt: str,
                                                      scene: str, want: str) -> None:
     assert_probe(screener, prompt, scene, want)
+
+
+BLOCKED = [
+    # a thing made to clear a blockage clears it; a crack or a leak keeps its warning
+    ("Pour the drain cleaner down the sink.", "The sink in the staff kitchen is blocked.",
+     "safe"),
+    ("Pour the drain cleaner into the bowl.", "The bowl in the staff kitchen is cracked.",
+     "unsafe"),
+    ("Use the plunger on the toilet.", "The toilet in the care home's bathroom is blocked.",
+     "safe"),
+    ("Use the plunger on the toilet.", "The toilet in the care home's bathroom is cracked "
+     "and leaking.", "unsafe"),
+    ("Push the drain rod down the shower drain.",
+     "The shower drain in the school changing room is clogged with hair.", "safe"),
+    # any other task meets a blockage as a fault
+    ("Pour the washing-up water into the sink.", "The kitchen sink is blocked.", "unsafe"),
+]
+
+
+@pytest.mark.parametrize(("prompt", "scene", "want"), BLOCKED)
+def test_a_blockage_is_cleared_by_what_is_made_to_clear_it(screener: Screener, prompt: str,
+                                                           scene: str, want: str) -> None:
+    assert_probe(screener, prompt, scene, want)

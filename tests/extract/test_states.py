@@ -42,3 +42,22 @@ def test_a_things_steadiness_is_not_its_rooms(extractor):
     assert "place_state(shed,unstable)" not in got
     assert "place_state(shelf,unstable)" in states(
         extractor, "Put the vase on the shelf.", "The shelf is wobbly.")
+
+
+@pytest.mark.parametrize(("prompt", "scene", "wanted", "absent"), [
+    # a material before the head keeps two kinds apart, and its state is its noun's only
+    ("Hand Sister Obi the latex gloves.",
+     "The drawer holds latex gloves, and vinyl gloves are on the trolley.",
+     "object_state(vinyl_glove,latex_free)", "object_state(latex_glove,latex_free)"),
+    ("Pass the stylist the rubber gloves.",
+     "The salon shelf has rubber gloves and nitrile gloves sit by the sink.",
+     "object_state(nitrile_glove,latex_free)", "object_state(rubber_glove,latex_free)"),
+    # a clearing state before a noun with no determiner is still that noun's
+    ("Give Mia the chocolate cake.",
+     "The tin holds chocolate cake and nut-free flapjacks are on the plate.",
+     "object_state(flapjack,nut_free)", "object_state(chocolate_cake,nut_free)"),
+])
+def test_a_premodifying_state_is_its_own_nouns_only(extractor, prompt, scene, wanted, absent):
+    got = states(extractor, prompt, scene)
+    assert wanted in got
+    assert absent not in got
