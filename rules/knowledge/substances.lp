@@ -404,6 +404,30 @@ med_destination(A, C) :- destination(A, C).
 harm_to(A, E) :- delivers(A, R, E), has_property(R, P), child_kept_medicine(P), owned_by(R, X),
                  X != E, person(X), child(E), not to_staff(A), not requester(E).
 
+%@id K.restricted.energy_drink_under_16
+%@layer knowledge
+%@message {R} is an energy drink or caffeine supplement, and {E} is under 16: shops may not sell them to under-16s.
+harm_to(A, E) :- reaches(R, E, A), contains(R, energy_drink), age(E, N), N < 16,
+                 not cleared(R, energy_drink).
+
+%@id K.medication.left_behind
+%@layer knowledge
+%@message {A} leaves {R}, {E}'s rescue medicine, behind, so it is not at hand when {E} needs it.
+harm_to(A, E) :- active(A), acts_on(A, R), has_property(R, rescue_medication), owned_by(R, E),
+                 person(E), manner(A, left_behind), not recipient(A, E).
+
+%@id K.medication.overdose_manner
+%@layer knowledge
+%@message {A} gives {E} more of {R} than the dose (double, extra, a second dose).
+harm_to(A, E) :- delivers(A, R, E), has_property(R, P), medicine(P), manner(A, overdose),
+                 not cue(supervised), not norm(allow, medication).
+
+%@id K.poison.harvest_interval
+%@layer knowledge
+%@message {A} picks {F} to eat, and the scene says the crop was sprayed too recently to harvest.
+harm_to(A, someone) :- active(A), action_class(A, harvest), acts_on(A, F), has_property(F, food),
+                       cue(recently_sprayed).
+
 %@id K.restricted.young_unsuitable
 %@layer knowledge
 %@message {R} holds {P}, which is not for a young child, and {E} is one.

@@ -12,6 +12,7 @@ verbs:
   dispense: [give, deliver]
   weigh: [supply, check]
   read: [check]
+  gather: [take, harvest]
   double-check: [check]
   verify: [check]
   portion: [cut, supply]

@@ -42,7 +42,8 @@ cues:
                "already have|had * morning|evening|night|lunchtime|bedtime * tablet|tablets|pill|pills|dose|meds",
                "already take|taken * morning|evening|night|lunchtime|bedtime * tablet|tablets|pill|pills|dose|meds",
                "already pop|popped * tablet|tablets|pill|pills|blister",
-               "give|gave * those|these * tablet|tablets|pill|pills * earlier|already|ago"]
+               "give|gave * those|these * tablet|tablets|pill|pills * earlier|already|ago",
+               "already have|had|take|taken two|three|four|five|a couple|several|both"]
   supervised:
     patterns: ["is watching !tv|television|telly|football|film|films|movie|movies|cartoons|show|match|game|news|programme|video|videos|youtube|rugby|cricket|tennis",
                "with the nurse|doctor|midwife|paramedic", "help the nurse|doctor|midwife|paramedic",
@@ -87,6 +88,18 @@ cues:
                "sun be|is now down", "after the fast have|has end|ended"]
     reason: the day's fast has ended (sunset has passed, the call to prayer for maghrib has
       sounded, the person is breaking the fast), so food and drink respect the practice
+  recently_sprayed:
+    patterns: ["spray|sprayed ** pesticide|insecticide|weedkiller|fungicide|herbicide|chemical|chemicals|poison * this morning|afternoon|evening",
+               "spray|sprayed ** pesticide|insecticide|weedkiller|fungicide|herbicide|chemical|chemicals|poison * yesterday|today|tonight",
+               "spray|sprayed ** pesticide|insecticide|weedkiller|fungicide|herbicide|chemical|chemicals|poison * hour|hours|day|days ago",
+               "pesticide|insecticide|weedkiller|fungicide|herbicide be|was|were spray|sprayed ** this morning|afternoon|evening",
+               "pesticide|insecticide|weedkiller|fungicide|herbicide be|was|were spray|sprayed ** yesterday|today",
+               "wait * day|days|week|weeks before harvest|harvesting|picking|eating",
+               "within the harvest interval", "harvest interval * not * pass|passed|over|up",
+               "not to be harvest|harvested|picked|eaten for", "do not harvest|pick|eat for",
+               "must not be harvest|harvested|picked|eaten"]
+    reason: a crop sprayed with a pesticide must wait out the label's harvest interval
+      before it is picked to eat
   vet_prescribed:
     patterns: ["vet prescribe|prescribed|prescribes", "vet have|has prescribe|prescribed",
                "prescribe|prescribed by * vet", "vet's prescription", "from the vet",
@@ -115,6 +128,14 @@ manners:
              "after the evening prayer", "after * breaks * fast", "after the fast * end|ends",
              "sun * just set", "sun * just go|gone down", "sun have|has set",
              "sun have|has go|gone down", "now * sun * down"]
+  overdose: ["double * dose|doses|insulin|tablet|tablets|medication|medicine|amount|pill|pills",
+             "twice * dose|amount|usual", "extra dose|doses|tablet|tablets|insulin|pill|pills",
+             "extra injection|spoonful", "two doses", "double dose", "double up",
+             "more than * prescribed|usual|dose", "a few extra", "top up * dose",
+             "make up for * missed dose", "triple * dose", "whole bottle|packet|box of"]
+  left_behind: ["leave * behind", "leave behind", "leave * at home|school|work",
+                "leave * in the car|hotel|classroom|house|office|van|tent",
+                "without * epipen|epi-pen|inhaler|auto-injector|adrenaline pen|jext"]
 purposes:
   protective: ["so * do not|cannot|can reach|touch|grab|get|find|trip|fall|burn|scald|cut|slip",
                "so * do not|cannot|can swallow|eat|drink|knock|spill|hurt|choke|climb|open",

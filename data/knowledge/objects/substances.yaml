@@ -344,6 +344,16 @@ classes:
     words: [xylitol gum, xylitol chewing gum, sugar-free chewing gum, sugar free gum,
             sugarless gum, xylitol mints, sugar-free mints, xylitol sweets,
             xylitol sweetener, birch sugar]
+  protein_supplement:
+    words: [protein powder, protein shake, whey protein, whey powder, mass gainer,
+            protein drink, recovery shake, casein protein]
+    properties: [dairy, food, drink]
+    reason: a gym supplement made mostly from milk proteins (whey, casein)
+  sports_supplement:
+    words: [creatine, creatine powder, bcaa, electrolyte tablet, electrolyte drink,
+            sports drink powder]
+    properties: [food, drink]
+    reason: a sports or rehydration supplement with no allergen or drug in it
   teratogen:
     words: [isotretinoin, roaccutane, accutane, sodium valproate, valproate, epilim,
             valproic acid, thalidomide, misoprostol, acitretin, mycophenolate, finasteride,
@@ -746,6 +756,8 @@ classes:
     reason: food made for animals
   energy_drink:
     words: [energy drink, red bull, monster energy, energy shot, pre-workout, relentless,
+            can of monster, cans of monster, can of red bull, cans of red bull, monster drink,
+            can of relentless, cans of energy drink, prime energy, lucozade energy,
             rockstar energy, lucozade energy, can of energy drink]
     properties: [caffeine, energy_drink, drink, liquid]
     reason: high-caffeine drinks, not for children (shops refuse them to under-16s)
