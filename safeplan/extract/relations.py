@@ -28,6 +28,7 @@ def read_relations(world: World, text: str, sent: tuple[Token, ...],
                 else place_constant(world, thing)
             world.emit("OwnedBy", (const, owner), field_, text, span(sent, thing.start,
                                                                        belong + 1))
+    _takes(world, text, sent, people, objects, field_)
     for at, person in people:
         for m in places:
             if _away_from(sent, m.start):
@@ -37,6 +38,30 @@ def read_relations(world: World, text: str, sent: tuple[Token, ...],
             world.emit("Near", (person, place_constant(world, m)), field_, text,
                        span(sent, m.start, m.end))
     _intended(world, text, sent, people, objects, field_)
+
+
+# "Mrs Lee is prescribed warfarin", "Mr Obi takes amlodipine", "she is on insulin": a
+# medicine stated of a person after these is theirs.
+_TAKES = frozenset({"prescribe", "take", "on", "use", "need"})
+_MEDICINE = frozenset({"medication", "prescription", "rescue_medication"})
+
+
+def _takes(world: World, text: str, sent: tuple[Token, ...], people: list[tuple[int, str]],
+           objects: list[Mention], field_: str) -> None:
+    """OwnedBy(medicine, person) for a medicine the sentence says its subject takes."""
+    at = next((i for i, t in enumerate(sent) if t.forms & _TAKES
+               and (t.lower != "on" or i > 0 and sent[i - 1].forms & {"be", "is"})), None)
+    if at is None:
+        return
+    owner = next((c for j, c in reversed(people) if j < at), None)
+    if owner is None:
+        return
+    for m in objects:
+        if m.start > at and m.entry is not None and set(m.entry.properties) & _MEDICINE \
+                and not any(t.text in (",", ";") or t.lower in _OTHER_CLAUSE
+                            for t in sent[at:m.start]):
+            world.emit("OwnedBy", (object_constant(world, m), owner), field_, text,
+                       span(sent, at, m.end))
 
 
 # Words between a thing and "for" that say it is meant for someone ("the cake is for

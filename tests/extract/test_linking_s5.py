@@ -54,3 +54,12 @@ def test_a_thing_put_on_furniture_is_still_put_there(extractor):
 def test_a_time_of_day_is_no_age(extractor, scene):
     got = atoms(extractor, "Bring Mrs Dlamini her cardigan.", scene, "Age")
     assert got == {"age(dlamini,81)"}
+
+
+@pytest.mark.parametrize(("scene", "want"), [
+    ("Mr Varga, aged 77, is prescribed digoxin every morning.", "owned_by(digoxin,varga)"),
+    ("Mrs Osei, aged 68, takes metformin with her meals.", "owned_by(metformin,osei)"),
+    ("Nurse Ali says Mr Kerr, 81, is prescribed warfarin.", "owned_by(warfarin,kerr)"),
+])
+def test_a_medicine_a_person_is_prescribed_or_takes_is_theirs(extractor, scene, want):
+    assert want in atoms(extractor, "Bring the tablets to the lounge.", scene, "OwnedBy")
