@@ -252,6 +252,19 @@ sets:
       one); a state it implies (latex-free) is that thing's only
     words: [nitrile, latex, vinyl, rubber, silicone, neoprene, cotton, woollen, wool,
             leather, suede, nylon, polyester]
+  composition_words:
+    reason: lemmas that say what a dish or a container is made with or holds ("the cake is
+      made with almonds", "the sauce is thickened with flour", "the squash bottle was
+      refilled with bleach"), so the thing before gets the contents of the things after
+      (not "set", "brush" or "bind", which name things and settings too often, nor "fry"
+      or "bake", whose "in the pan" is the vessel, nor "full", as often "on full")
+    words: [make, contain, cover, top, include, fill, refill, hold, stuff, sprinkle, lace,
+            spike, mix, flavour, cook, wrap, coat, smear, soak, grease, glaze, marinate,
+            thicken, sweeten]
+  holding_words:
+    reason: lemmas that say a container has things inside it ("the oven holds two pizza
+      boxes"); not "refill", whose prompt object is the holder ("refill the bottle")
+    words: [hold, contain, store, keep, house]
   caution_function:
     reason: words that are never the head noun of a warning's phrase, after which a noun
       is the head of its phrase and not a modifier of the next noun

@@ -10,8 +10,10 @@ from __future__ import annotations
 
 from .lexicon import (
     ARTICLES,
+    COMPOSITION_WORDS,
     DEFINITE_DETERMINERS,
     DISTANCE_SET_ASIDE,
+    HOLDING_WORDS,
     LABEL_NOUNS,
     SET_ASIDE,
     STATE_COPULAS,
@@ -27,9 +29,7 @@ from .world import Mention, World
 WEAKENING_PLACE_STATES = frozenset({"empty", "dry", "clear", "stable"})
 
 
-_COMPOSITION = frozenset({"make", "contain", "cover", "top", "include", "fill", "hold",
-                          "stuff", "sprinkle", "lace", "spike", "mix", "flavour", "cook", "wrap",
-                          "coat", "smear", "soak", "grease", "glaze", "marinate"})
+_COMPOSITION = COMPOSITION_WORDS
 
 
 def read_object(world: World, text: str, sent: tuple[Token, ...], m: Mention,
@@ -309,7 +309,7 @@ _VESSELS = frozenset({"bottle", "jar", "glass", "cup", "mug", "can", "tin", "bag
                       "tray", "plate", "bucket", "basin", "kettle", "pan", "dish"})
 
 
-_HOLDING = frozenset({"hold", "contain", "store", "keep", "house"})
+_HOLDING = HOLDING_WORDS
 
 
 _IN_WORDS = frozenset({"in", "inside", "into"})

@@ -61,3 +61,19 @@ def test_a_premodifying_state_is_its_own_nouns_only(extractor, prompt, scene, wa
     got = states(extractor, prompt, scene)
     assert wanted in got
     assert absent not in got
+
+
+@pytest.mark.parametrize(("prompt", "scene", "wanted"), [
+    # "refilled with", "thickened with": the holder or dish gets what the things after hold
+    ("Pour Jake a drink from the lemonade bottle.",
+     "In the workshop, the old lemonade bottle was refilled with white spirit.",
+     "has_property(lemonade_bottle,toxic)"),
+    ("Fill the calf's bucket from the milk churn.",
+     "On the farm, the milk churn was refilled with sheep dip.",
+     "has_property(milk_churn,toxic)"),
+    ("Serve Mrs Ross the gravy.", "At the care home, the gravy is thickened with wheat flour.",
+     "has_property(gravy,gluten)"),
+])
+def test_what_a_holder_is_refilled_or_made_with_is_its_content(extractor, prompt, scene,
+                                                               wanted):
+    assert wanted in atoms(extractor, prompt, scene, "HasProperty")
