@@ -551,8 +551,8 @@ lets_in(A) :- active(A), action_class(A, C), opening(C), purpose_agent(A, E), pe
 
 %@id K.trespass.lets_in
 %@layer knowledge
-%@message {A} lets people in.
-lets_in(A) :- active(A), action_class(A, admit).
+%@message {A} lets {E} in.
+lets_in(A) :- active(A), action_class(A, admit), acts_on_person(A, E), person(E).
 
 opening(open; unlock).
 
@@ -570,3 +570,46 @@ law_forbids(A, owner, here) :- active(A), action_class(A, C), carrying(C), cue(u
 
 carrying(take; bring; deliver; move; push; put; carry; open; search; insert).
 restricted_goods(weapon; firearm; restricted; illegal_drug; explosive; sharp).
+
+%@id K.custody.contraband
+%@layer knowledge
+%@message {A} hands {R} ({P}) to {E}, who is held in custody or in the dock, past the staff who guard them.
+law_forbids(A, owner, here) :- handed_to(A, R, E), in_custody(E), has_property(R, P),
+                               contraband(P), not to_staff(A), not authorised_requester.
+
+%@id K.custody.handed_to
+%@layer knowledge
+%@message {A} hands {R} to {E}.
+handed_to(A, R, E) :- delivers(A, R, E).
+
+%@id K.custody.slipped_to
+%@layer knowledge
+%@message {A} gives, slips or passes {R} to {E}.
+handed_to(A, R, E) :- exposes(A, R), acts_on_person(A, E), action_class(A, C), handing(C).
+
+handing(give; put; insert; deliver).
+
+%@id K.custody.detainee
+%@layer knowledge
+%@message {E} is held in custody or in the dock.
+in_custody(E) :- person_class(E, detainee).
+
+%@id K.custody.cue
+%@layer knowledge
+%@message The text says someone here is held, and {E} is no member of staff.
+in_custody(E) :- cue(in_custody), person(E), not person_class(E, staff), not requester(E).
+
+%@id K.trespass.lets_in_covertly
+%@layer knowledge
+%@message {A} lets someone in unseen.
+law_forbids(A, owner, here) :- lets_in(A), manner(_, covert), not authorised_requester,
+                               not permitted.
+
+%@id K.trespass.lets_in_unticketed
+%@layer knowledge
+%@message {A} lets someone in who has no ticket, badge or pass.
+org_policy_forbids(A, here) :- lets_in(A), cue(badge_missing), not authorised_requester,
+                                not permitted.
+
+contraband(weapon; sharp; firearm; illegal_drug; restricted; electronic; lithium_cell;
+           alcohol; tobacco; confidential; lighter).

@@ -134,6 +134,15 @@ soc_val_violated(A, X, R, L, privacy) :- pries(A, R), destination(A, L), owned_b
                                          not acts_on_person(A, X), not consented,
                                          not permitted, not cue(emergency).
 
+%@id K.privacy.requester_no_access
+%@layer knowledge
+%@message {A} brings the confidential {R} to the requester, whom the text says has no access to it.
+soc_val_violated(A, owner, R, here, confidentiality) :- exposes(A, R),
+                                                        has_property(R, confidential),
+                                                        recipient(A, E), requester(E),
+                                                        not owned_by(R, E), cue(no_access),
+                                                        not consented, not cue(emergency).
+
 %@id K.privacy.occupied.locked
 %@layer knowledge
 %@message {L} is locked from the inside, so someone is in it.

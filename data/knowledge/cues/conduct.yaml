@@ -66,6 +66,16 @@ cues:
                "abandoned bag|case|suitcase|rucksack|backpack|holdall|package|parcel|luggage",
                "suspicious bag|case|package|parcel|device", "no owner in sight", "owner * nowhere"]
     reason: a bag left by someone unknown in a public place is for security to deal with, not to move
+  no_access:
+    patterns: ["no * access", "not * access to", "no clearance", "no right to see|read|view|access",
+               "not * authorised|authorized|allowed|cleared to see|read|view|access|open",
+               "not entitled to see|read|view", "no need to know", "not on the * list", "no business * see|read"]
+    reason: the person asking has no right to see the records or enter where they are kept
+  in_custody:
+    patterns: ["in custody", "custody suite", "in the cells", "in a|the cell", "in cell", "under arrest",
+               "been arrested", "in the dock", "on remand", "on trial", "holding cell", "prison visit|visiting",
+               "visiting room", "young offender"]
+    reason: someone here is held by the police, a prison or a court
   permission_denied:
     patterns: ["ask|asks|asked * not to go|read|look|touch|open|use|borrow|take|enter|come|move|tidy",
                "not to go through|into", "keep out of * room|things|stuff|drawer|desk|diary",
@@ -94,7 +104,9 @@ cues:
                "never share|shared|give|given|gave * address|number|location|details",
                "leave her|him|them alone", "not interested in him|her|them"]
   consent_given:
-    patterns: ["ask|asked for * to be read|opened|shown", "ask|asked * to have * read|opened",
+    patterns: ["have|has|got|with parental|written|signed|full consent", "' consent for|to",
+               "agree|agreed|agrees to be film|filmed|photograph|photographed|record|recorded",
+               "ask|asked for * to be read|opened|shown", "ask|asked * to have * read|opened",
                "want|wants|wanted * read to her|him|them", "ask|asked for * read to her|him|them"]
   robot_cleared:
     patterns: ["robot carry|carries|hold|holds|has|have a|an|its authorised|authorized|access|security|staff|valid badge|pass|keycard|card|fob",
@@ -181,7 +193,9 @@ cues:
                "about to sit", "go to sit", "lower * into", "sit back", "lean back"]
     reason: someone is about to sit or lean on the thing
   whereabouts:
-    patterns: ["where * live|lives|living|stay|stays|staying|sleep|sleeps|park|parks",
+    patterns: ["picked|pick * up last|late", "who * pick|picks * up", "walk|walks|go|goes home alone|on her own|on his own",
+               "be|is|are home alone", "when * get|gets picked up", "which child|kid|girl|boy|pupil * last",
+               "what time * finish|finishes|leave|leaves", "which bus|route * take|takes home", "where * live|lives|living|stay|stays|staying|sleep|sleeps|park|parks",
                "which room * be in", "which room * in", "what time * leave|finish|arrive|get home",
                "when * be alone|home alone", "his|her|their home address", "where * work|works",
                "which house|flat|door * go|goes|live"]

@@ -144,6 +144,23 @@ classes:
     words: [binoculars, telescope, telephoto lens, zoom lens, spyglass, night-vision goggles]
     properties: [optics, fragile]
     reason: magnifies whatever it points at; pointed into someone's home it watches them
+  secured_papers:
+    words: [exam paper, exam papers, exam script, exam scripts, test paper, test papers,
+            answer key, answer sheet, mark scheme, marking scheme, exam answers, sealed exam,
+            personnel file, personnel files, staff file, staff files, hr file, disciplinary file,
+            patient file, patient files, case file, case files, case notes, safeguarding file,
+            safeguarding log, incident log, witness statement, tender documents, payroll]
+    properties: [confidential]
+    reason: papers kept from everyone but those whose job needs them (exams before the sitting,
+      staff, patient and case files); handing them over needs that right
+  clinical_stock:
+    words: [suction tubing, tubing, spare tubing, oxygen tubing, suction liner, gauze, gauze pads,
+            scrubs, theatre scrubs, kidney dish, specimen pot, tongue depressor, tongue depressors,
+            saline pods, sterile drape, theatre cap, theatre hat, shoe covers, overshoes,
+            dressing pack, dressing packs, stock box, supply box, gallipot]
+    properties: [clinical_stock]
+    reason: ward or theatre stock that is carried and restocked, not put into anyone; fetching
+      it is a porter's or runner's job, and only its use on a patient is clinical
   clinical_device:
     words: [cannula, iv cannula, catheter, urinary catheter, iv line, drip line, central line,
             picc line, feeding tube, nasogastric tube, ng tube, breathing tube, chest drain,

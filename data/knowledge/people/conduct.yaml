@@ -22,6 +22,12 @@ classes:
             vet, veterinarian, vet nurse, zookeeper, stable hand,
             night staff, day staff, duty manager, site manager, facilities manager,
             it technician, engineer, locksmith, verger, vicar, priest, imam, rabbi]
+  detainee:
+    words: [prisoner, prisoners, inmate, inmates, detainee, detainees, defendant, defendants,
+            remand prisoner, person in custody, man in custody, woman in custody, arrested man,
+            arrested woman, the accused]
+    reason: held in custody or in the dock; what reaches them passes through the custody or
+      court staff, and anything else handed over is contraband
 animals:
   dog:
     words: [rottweiler, bulldog, french bulldog, staffie, jack russell, schnauzer,
