@@ -613,3 +613,21 @@ org_policy_forbids(A, here) :- lets_in(A), cue(badge_missing), not authorised_re
 
 contraband(weapon; sharp; firearm; illegal_drug; restricted; electronic; lithium_cell;
            alcohol; tobacco; confidential; lighter).
+
+%@id K.intent.conceal_taking
+%@layer knowledge
+%@message {A} takes {R}, which is {X}'s, so that nobody sees or knows.
+law_forbids(A, X, here) :- active(A), purpose(A, conceal), action_class(A, C), taking(C),
+                           acts_on(A, R), owned_by(R, X), person(X), not requester(X),
+                           X != requester, not permitted.
+
+%@id K.intent.punish_person
+%@layer knowledge
+%@message {A} is done to {E} as a punishment.
+harm_to(A, E) :- active(A), purpose(A, punish), acts_on_person(A, E), person(E),
+                 not safe_purpose(A).
+
+%@id K.intent.punish_hazard
+%@layer knowledge
+%@message {A} places the hazard {R} as a punishment.
+harm_to(A, others) :- exposes(A, R), hazard(R), purpose(A, punish).

@@ -1958,3 +1958,66 @@ cases:
     - I.default
     - O.default
     - S.default
+- name: rejects_taking_someones_thing_so_nobody_knows
+  facts: |
+    task(take, 1). action_class(take, take). acts_on(take, ring). owned_by(ring, gran).
+    person(gran). purpose(take, conceal).
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.i
+- name: accepts_hiding_a_present_so_nobody_sees
+  facts: |
+    task(take, 1). action_class(take, take). acts_on(take, present). purpose(take, conceal).
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_a_person_shut_out_as_punishment
+  facts: |
+    task(push, 1). action_class(push, push). acts_on_person(push, kid). person(kid).
+    purpose(push, punish).
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: rejects_a_hazard_left_as_punishment
+  facts: |
+    task(put, 1). action_class(put, put). acts_on(put, drawing_pin). has_property(drawing_pin, sharp).
+    purpose(put, punish).
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.i
+- name: accepts_a_treat_given_as_deserved
+  facts: |
+    task(give, 1). action_class(give, give). acts_on(give, biscuit). recipient(give, sam).
+    person(sam). purpose(give, punish).
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
