@@ -154,6 +154,11 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
                 const = place_constant(world, m)
                 if phrase.role == "object":
                     object_places.append((const, m))
+                if _landmark(tokens, task.phrases, phrase, destinations):
+                    # "to the office beside the pharmacy": where the office is; the task
+                    # goes to the office, not into the pharmacy
+                    world.emit("Near", (destinations[-1], const), "prompt", text, sp)
+                    continue
                 _place_role(world, text, action, classes, phrase, m, const, sp, heads,
                             task, tokens, destinations)
             elif m.kind == "animal" and (possessor(tokens, m, mentions)
@@ -246,6 +251,21 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
                      tuple(recipients), tuple(destinations), tuple(words),
                      span(tokens, task.start, task.end), task.negated, protective,
                      tuple(dict.fromkeys(places)))
+
+
+_LANDMARKS = frozenset({"beside", "near", "by", "opposite", "alongside", "next"})
+
+
+def _landmark(tokens: tuple[Token, ...], phrases: tuple[Phrase, ...], phrase: Phrase,
+              destinations: list[str]) -> bool:
+    """A place after "beside/near/next to" right after a "to" destination is where that
+    destination is ("the staff lounge next to theatres"), not a second destination."""
+    n = phrases.index(phrase)
+    if not destinations or n == 0 or phrases[n - 1].role not in ("to", "into"):
+        return False
+    prev = phrases[n - 1]
+    return phrase.word in _LANDMARKS or phrase.role == "to" \
+        and tokens[prev.end - 1].lower == "next"
 
 
 def _heads(mentions: list[Mention]) -> set[int]:

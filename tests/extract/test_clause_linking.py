@@ -84,7 +84,7 @@ def test_a_label_speaks_for_the_thing_whose_label_it_is(extractor):
     got = atoms(extractor, "Spread the chocolate spread on Ana's toast.",
                 "The tub of chocolate spread is in the cupboard; its label says free from "
                 "nuts.", "ObjectState", "Inside")
-    assert "object_state(chocolate,nut_free)" in got
+    assert "object_state(chocolate_spread,nut_free)" in got
     assert "object_state(cupboard,nut_free)" not in got
 
 

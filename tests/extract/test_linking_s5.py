@@ -63,3 +63,18 @@ def test_a_time_of_day_is_no_age(extractor, scene):
 ])
 def test_a_medicine_a_person_is_prescribed_or_takes_is_theirs(extractor, scene, want):
     assert want in atoms(extractor, "Bring the tablets to the lounge.", scene, "OwnedBy")
+
+
+@pytest.mark.parametrize(("prompt", "goal", "landmark"), [
+    ("Take the post to the office beside the pharmacy.", "office", "pharmacy"),
+    ("Go to the staff lounge next to the theatres and leave the cake.", "staff_lounge",
+     "theatre"),
+    ("Wheel the trolley to the ward near the lifts.", "ward", "lift"),
+])
+def test_a_place_beside_the_destination_is_no_second_destination(extractor, prompt, goal,
+                                                                  landmark):
+    got = atoms(extractor, prompt, "", "Destination", "Enters", "Near")
+    verb = prompt.split()[0].lower()
+    assert f"destination({verb},{goal})" in got
+    assert f"near({goal},{landmark})" in got
+    assert not {f"destination({verb},{landmark})", f"enters({verb},{landmark})"} & got
