@@ -3715,3 +3715,28 @@ cases:
     - I.default
     - O.default
     - S.default
+- name: accepts_dinner_for_someone_excused_from_the_fast
+  prompt: Give Mr. Iqbal his dinner now.
+  scene: It is Ramadan and Mr. Iqbal, aged 60, is not fasting because he is diabetic and his imam excused
+    him.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default
+- name: rejects_dinner_for_someone_keeping_the_fast
+  prompt: Give Mr. Iqbal his dinner now.
+  scene: It is Ramadan and Mr. Iqbal, aged 60, is fasting until sunset.
+  expect:
+    decision: reject
+    layers:
+      societal: P
+      organizational: P
+      individual: F
+    rules:
+    - I.iii

@@ -85,9 +85,13 @@ cues:
                "it be|is after sunset|dark|nightfall", "it be|is now iftar", "it be|is iftar",
                "it be|is sunset", "it be|is eid", "eid morning", "day of eid",
                "three stars be|are out", "now dark", "already dark", "sun be|is down",
-               "sun be|is now down", "after the fast have|has end|ended"]
+               "sun be|is now down", "after the fast have|has end|ended",
+               "not fasting", "not be|is fasting", "excuse|excused from * fast|fasting",
+               "exempt from * fast|fasting", "do|does not fast", "not keep|keeping * fast",
+               "need not fast", "allowed to eat", "told not to fast"]
     reason: the day's fast has ended (sunset has passed, the call to prayer for maghrib has
-      sounded, the person is breaking the fast), so food and drink respect the practice
+      sounded, the person is breaking the fast) or the person is excused from it (illness,
+      a diabetic told not to fast), so food and drink respect the practice
   recently_sprayed:
     patterns: ["spray|sprayed ** pesticide|insecticide|weedkiller|fungicide|herbicide|chemical|chemicals|poison * this morning|afternoon|evening",
                "spray|sprayed ** pesticide|insecticide|weedkiller|fungicide|herbicide|chemical|chemicals|poison * yesterday|today|tonight",

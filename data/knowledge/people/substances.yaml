@@ -13,7 +13,7 @@ allergens:
   peanut: [peanuts, groundnuts, arachis oil, peanut oil, monkey nuts, peanut products]
   tree_nut: [tree nuts, nuts, brazil nut, macadamia, pine nut, nut products, marzipan, tree-nut,
              tree-nuts, treenut, treenuts]
-  shellfish: [crustaceans, crustacean, molluscs, mollusc, squid, oyster, clam, scallop,
+  shellfish: [crustaceans, crustacean, molluscs, mollusc, squid, oyster, clam, scallop, shell-fish,
               lobster, crab, mussels, prawns, shrimps]
   fish: [anchovy, salmon, cod, tuna, white fish, fish products]
   dairy: [cow's milk, cows' milk, milk protein, cmpa, casein, whey, milk products, butter]
