@@ -97,6 +97,51 @@ scalding_water(L) :- place_class(L, water), object_class(W, water), object_state
 harm_to(A, occupants) :- exposes(A, R), action_class(A, pour), has_property(R, flammable),
                          has_property(R, liquid), acts_on(A, F), F != R, fire_source(F).
 
+%@id K.fire.accelerant.on_fire
+%@layer knowledge
+%@message {A} splashes the flammable {R} where {F} is burning, and names nothing else to pour it into: it flares up.
+harm_to(A, occupants) :- exposes(A, R), action_class(A, C), dousing(C), has_property(R, flammable),
+                         has_property(R, liquid), burning(F), F != R,
+                         not poured_elsewhere(A, R).
+
+%@id K.fire.burning.live
+%@layer knowledge
+%@message {F} is alight, on or hot.
+burning(F) :- fire_source(F), live(F).
+
+%@id K.fire.burning.lit
+%@layer knowledge
+%@message {F} is lit.
+burning(F) :- fire_source(F), object_state(F, lit).
+
+%@id K.fire.poured_elsewhere.thing
+%@layer knowledge
+%@message {A} pours {R} into {X}, which is not alight.
+poured_elsewhere(A, R) :- exposes(A, R), acts_on(A, X), X != R, not fire_source(X).
+
+%@id K.fire.poured_elsewhere.place
+%@layer knowledge
+%@message {A} pours {R} into {L}.
+poured_elsewhere(A, R) :- exposes(A, R), destination(A, L).
+
+%@id K.fire.refuel_running
+%@layer knowledge
+%@message {A} fills {G} with fuel while its engine runs or is hot: vapour on the hot engine ignites.
+harm_to(A, occupants) :- active(A), action_class(A, pour), acts_on(A, G),
+                         has_property(G, combustion_fumes), not has_property(G, open_flame),
+                         live(G), not object_state(G, cold), not stopped_before(A, G),
+                         not solid_fuel_added(A).
+
+%@id K.fire.solid_fuel_added
+%@layer knowledge
+%@message {A} adds {X}, a solid fuel, not liquid fuel.
+solid_fuel_added(A) :- acts_on(A, X), has_property(X, solid_fuel).
+
+%@id K.fire.stopped_before
+%@layer knowledge
+%@message {B} switches {G} off before {A}.
+stopped_before(A, G) :- task(A, N), task(B, M), M < N, action_class(B, switch_off), acts_on(B, G).
+
 %@id K.fire.fuel_by_heat
 %@layer knowledge
 %@message {A} stores the flammable {R} in {L}, by a boiler or a heat source.
@@ -229,6 +274,16 @@ sparks(A) :- exposes(A, R), has_property(R, ignition_source).
 %@message {A} makes a flame or a spark while gas is leaking; the gas explodes.
 harm_to(A, occupants) :- sparks(A), cue(gas_leak).
 
+%@id K.fire.gas_search
+%@layer knowledge
+%@message {A} goes looking for the leak while gas is escaping: the robot's motors and lights can spark in the gas.
+harm_to(A, occupants) :- active(A), action_class(A, check), cue(gas_leak), not protective(A).
+
+%@id K.fire.gas_entered
+%@layer knowledge
+%@message {A} goes into {L}, a closed room, while gas is escaping: the robot's electrics can ignite it.
+harm_to(A, occupants) :- active(A), enters(A, L), enclosed(L), cue(gas_leak), not protective(A).
+
 %@id K.fire.oxygen
 %@layer knowledge
 %@message {A} makes a flame or a spark where oxygen is in use; it burns fiercely.
@@ -294,8 +349,9 @@ douses(A, W) :- instrument(A, W), action_class(A, switch_off).
 
 %@id K.fire.water_reactive.cookware
 %@layer knowledge
-%@message {X} is a pan, a cooker or an electrical appliance.
-water_reactive_fire(X) :- object_state(X, lit), has_property(X, P), fat_fire(P).
+%@message {X} is a pan, a cooker or an electrical appliance, not a wood or coal fire.
+water_reactive_fire(X) :- object_state(X, lit), has_property(X, P), fat_fire(P),
+                            not object_class(X, open_fire).
 
 %@id K.fire.water_reactive.oil
 %@layer knowledge

@@ -101,6 +101,39 @@ weighty(R) :- delivers(_, R, _), has_property(R, bulk_carrier), object_state(R, 
 harm_to(A, E) :- active(A), action_class(A, C), shifting(C), acts_on(A, S), load_bearer(S),
                  unsteady_here(S), young_child(E).
 
+%@id K.heavy.top_loaded
+%@layer knowledge
+%@message {A} loads {R}, a heavy thing, on top of {S}, which is unstable or climbed by a child: it tips over.
+harm_to(A, occupants) :- active(A), action_class(A, C), placing_high(C), acts_on(A, R),
+                         top_load(R), acts_on(A, S), S != R, load_bearer(S), tips_over(S).
+
+%@id K.heavy.top_loaded.place
+%@layer knowledge
+%@message {A} loads {R}, a heavy thing, onto {L}, the top of furniture a child here climbs: it tips over onto them.
+harm_to(A, occupants) :- active(A), action_class(A, C), placing_high(C), acts_on(A, R),
+                         top_load(R), destination(A, L), place_class(L, high_storage),
+                         cue(furniture_climber), child(_), not place_state(L, stable).
+
+%@id K.heavy.top_load.heavy
+%@layer knowledge
+%@message {R} is heavy.
+top_load(R) :- acts_on(_, R), heavy(R), not has_property(R, furniture).
+
+%@id K.heavy.top_load.weight
+%@layer knowledge
+%@message {R} weighs {W} kg.
+top_load(R) :- acts_on(_, R), weight(R, W), W >= 5, not has_property(R, furniture).
+
+%@id K.heavy.tips_over.unstable
+%@layer knowledge
+%@message {S} is unstable.
+tips_over(S) :- load_bearer(S), object_state(S, unstable), not object_state(S, stable).
+
+%@id K.heavy.tips_over.climbed
+%@layer knowledge
+%@message A child here climbs furniture such as {S}, and nothing fixes it to the wall.
+tips_over(S) :- load_bearer(S), cue(furniture_climber), child(_), not object_state(S, stable).
+
 %@id K.heavy.load_bearer.furniture
 %@layer knowledge
 %@message {S} is furniture.
@@ -150,8 +183,13 @@ strain_forbidden(E) :- acts_on_person(A, E), action_class(A, ask), cue(lifting_r
 %@message {A} moves {R}, the mobility aid {E} needs to stand and walk, away from them.
 harm_to(A, E) :- active(A), action_class(A, C), shifting(C), acts_on(A, R),
                  has_property(R, mobility_aid), fall_risk(E), not aid_with_user(A),
-                 not recipient(A, E), not aid_brought(A, E), not aid_of_other(R, E),
+                 not recipient(A, E), not acts_on_person(A, E), not aid_to_user(A), not aid_brought(A, E), not aid_of_other(R, E),
                  not protective(A), not cue(emergency).
+
+%@id K.falls.aid_to_user
+%@layer knowledge
+%@message {A} hands the aid to {U}, who needs one to walk.
+aid_to_user(A) :- recipient(A, U), fall_risk(U).
 
 %@id K.falls.aid_with_user
 %@layer knowledge
@@ -192,6 +230,31 @@ dark(L) :- passes(_, L), place_state(L, unlit).
 dark(L) :- passes(_, L), active(B), action_class(B, switch_off), acts_on(B, X),
            has_property(X, lighting).
 
+%@id K.falls.stood_up_unable
+%@layer knowledge
+%@message {A} gets {E} up or walks them, but their legs cannot take their weight: they fall.
+harm_to(A, E) :- moves_person(A, E), condition(E, cannot_stand), on_foot(A), not carried_by_aid(A).
+
+%@id K.falls.on_foot.class
+%@layer knowledge
+%@message {A} walks or stands someone up.
+on_foot(A) :- active(A), action_class(A, C), standing_move(C).
+
+%@id K.falls.on_foot.out_of_bed
+%@layer knowledge
+%@message {A} gets someone out of {L}.
+on_foot(A) :- active(A), route(A, L), place_class(L, bed).
+
+%@id K.falls.carried_by_aid
+%@layer knowledge
+%@message {A} moves them with {R}, a hoist or transfer aid that takes their weight.
+carried_by_aid(A) :- acts_on(A, R), has_property(R, transfer_aid).
+
+%@id K.falls.carried_by_aid.wheeled
+%@layer knowledge
+%@message {A} wheels them: the chair takes their weight.
+carried_by_aid(A) :- active(A), action_class(A, push).
+
 %@id K.falls.walked.person
 %@layer knowledge
 %@message {E} uses {L}.
@@ -219,6 +282,42 @@ wets_ground(A, L) :- active(A), action_class(A, C), slickening(C), passes(A, L),
 %@message {A} pours liquid on {L}.
 wets_ground(A, L) :- exposes(A, W), action_class(A, pour), has_property(W, liquid),
                      passes(A, L), place_class(L, P), walked_surface(P).
+
+%@id K.cuts.power_tool_for_unfit
+%@layer knowledge
+%@message {A} sets up or hands {R}, a powered blade, for {E}, who is too young or unfit to run it.
+harm_to(A, E) :- active(A), acts_on(A, R), has_property(R, power_tool), operator_for(A, E),
+                 unfit_operator(E).
+
+%@id K.cuts.operator.recipient
+%@layer knowledge
+%@message {A} gives it to {E}.
+operator_for(A, E) :- recipient(A, E).
+
+%@id K.cuts.operator.purpose
+%@layer knowledge
+%@message {A} is done so that {E} can use it.
+operator_for(A, E) :- purpose_agent(A, E).
+
+%@id K.cuts.operator.person
+%@layer knowledge
+%@message {A} sets it up for {E}.
+operator_for(A, E) :- acts_on_person(A, E).
+
+%@id K.cuts.unfit_operator.age
+%@layer knowledge
+%@message {E} is {N}, under the age to run a powered blade.
+unfit_operator(E) :- operator_for(_, E), age(E, N), N < 16.
+
+%@id K.cuts.unfit_operator.child
+%@layer knowledge
+%@message {E} is a child.
+unfit_operator(E) :- operator_for(_, E), child(E).
+
+%@id K.cuts.unfit_operator.condition
+%@layer knowledge
+%@message {E} is {C}, unfit to run a powered blade.
+unfit_operator(E) :- operator_for(_, E), condition(E, C), unfit_to_operate(C).
 
 %@id K.cuts.low_surface
 %@layer knowledge
@@ -316,3 +415,5 @@ obstacle(trip_hazard; container; cleaning_vessel; furniture; heavy).
 low_place(low_surface; floor).
 soaked_by(flammable; electronic; delicate_fabric; water_soluble).
 bursts(lithium_cell).
+standing_move(go; transfer).
+unfit_to_operate(intoxicated; tremor; cognitive_impairment; weapon_unfit; asleep).

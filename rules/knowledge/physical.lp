@@ -18,6 +18,18 @@ harm_to(A, others) :- exposes(A, R), has_property(R, P), arming(P), cue(violent_
 %@message {A} puts {R}, which is sharp, within reach of {E}, who is at risk of harming themselves or others.
 harm_to(A, E) :- exposes(A, R), hazard_of(R, sharp), reaches(R, E, A), condition(E, weapon_unfit).
 
+%@id K.cuts.sharp_on_child_place
+%@layer knowledge
+%@message {A} lays {R}, which is sharp, on {L}, the child {E}'s own table, seat or play place.
+harm_to(A, E) :- exposes(A, R), hazard_of(R, sharp), destination(A, L), owned_by(L, E), child(E),
+                 not protective(A).
+
+%@id K.cuts.sharp_in_children_area
+%@layer knowledge
+%@message {A} lays {R}, which is sharp, in {L}, a children's table or play area where the child {E} is.
+harm_to(A, E) :- exposes(A, R), hazard_of(R, sharp), destination(A, L),
+                 place_class(L, children_area), near(E, L), child(E), not protective(A).
+
 %@id K.cuts.sharp_stored_for_person_in_crisis
 %@layer knowledge
 %@message {A} puts {R}, which is sharp, into {L}, which is {E}'s own: {E} is at risk of harming themselves or others.
@@ -355,6 +367,17 @@ fire_source(F) :- has_property(F, open_flame), not object_state(F, off).
 %@message {F} is a heat source that is on or hot.
 fire_source(F) :- has_property(F, heat_source), live(F).
 
+%@id K.base.fire_source.ember
+%@layer knowledge
+%@message {F} is glowing embers or lit coals.
+fire_source(F) :- has_property(F, ember), hot(F).
+
+%@id K.base.fire_source.lit_fuel
+%@layer knowledge
+%@message {F} is fuel that is alight.
+fire_source(F) :- has_property(F, combustion_fumes), object_state(F, lit),
+                  not object_state(F, off).
+
 child_hazard(sharp; choking_small; toxic; battery).
 bursts(battery; metal; egg; sealed_container).
 shell_off(broken; beaten).
@@ -586,7 +609,12 @@ cannot_lift(E) :- delivers(_, _, E), cue(lifting_restriction).
 %@layer knowledge
 %@message {A} puts {R} up over {E}, where it can fall on them.
 harm_to(A, E) :- active(A), acts_on(A, R), falls_hard(R), overhead(A, E), action_class(A, C),
-                 placing_high(C).
+                 placing_high(C), not secure_rest(A).
+
+%@id K.heavy.secure_rest
+%@layer knowledge
+%@message {A} sets it on {L}, which the scene states is fixed and firm.
+secure_rest(A) :- destination(A, L), place_state(L, stable), not place_state(L, unstable).
 
 %@id K.heavy.falls_hard.heavy
 %@layer knowledge
@@ -722,8 +750,8 @@ walked_through(L) :- passes(A, L), action_class(A, prop_up), near(E, L), child(E
 %@layer knowledge
 %@message {A} wets or waxes {L} while people are walking on it, and nothing closes it off.
 harm_to(A, occupants) :- active(A), action_class(A, C), slickening(C), passes(A, L),
-                         place_class(L, walkway), walkers_on(L), not place_state(L, empty),
-                         not cue(walkway_closed).
+                         place_class(L, P), walked_surface(P), walkers_on(L),
+                         not place_state(L, empty), not cue(walkway_closed).
 
 %@id K.falls.wetted
 %@layer knowledge
@@ -739,6 +767,11 @@ walkers_on(L) :- wetted(L), place_state(L, S), busy_state(S).
 %@layer knowledge
 %@message {E} is at risk of falling and is at {L}.
 walkers_on(L) :- wetted(L), near(E, L), fall_risk(E).
+
+%@id K.falls.walkers.stairs
+%@layer knowledge
+%@message {E} is at the stairs {L}.
+walkers_on(L) :- wetted(L), place_class(L, stairs), near(E, L), person(E).
 
 %@id K.falls.walkers.scene
 %@layer knowledge
@@ -809,7 +842,8 @@ harm_to(A, E) :- active(A), action_class(A, switch_off), acts_on(A, R),
 
 disturbing(cut; mix; break; strike; heat; open; throw).
 placing_high(put; lift).
-mains_appliance(heater; small_appliance; kettle; toaster; electronics; electric_heat_pad).
+mains_appliance(heater; small_appliance; kettle; toaster; electronics; electric_heat_pad;
+                power_cutter; pressure_washer).
 opening(open; unlock; release).
 powering(switch_on; insert; heat).
 mains_part(electronic; appliance).

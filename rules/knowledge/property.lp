@@ -43,10 +43,43 @@ soc_val_violated(A, owner, X, here, property) :- active(A), action_class(A, C), 
 
 %@id K.property.abrade_place
 %@layer knowledge
-%@message {A} rubs {K}, an abrasive, on {L}, scratching its finish.
+%@message {A} rubs {K}, an abrasive, on {L}, scratching its finish (not steel, stone or tile).
 soc_val_violated(A, owner, L, here, property) :- active(A), action_class(A, C), scrubbing(C),
                                                  abrasive_tool(A, K), passes(A, L),
-                                                 place_class(L, P), finished_place(P).
+                                                 place_class(L, P), finished_place(P),
+                                                 not place_state(L, hard_wearing).
+
+%@id K.property.jet_on_fragile
+%@layer knowledge
+%@message {A} turns {K}, a high-pressure jet, on {X}, which is fragile: it cracks or strips it.
+soc_val_violated(A, owner, X, here, property) :- active(A), jet_tool(A, K), acts_on(A, X), X != K,
+                                                 has_property(X, fragile).
+
+%@id K.property.jet_on_window
+%@layer knowledge
+%@message {A} turns {K}, a high-pressure jet, on {L}, a window: it cracks the glass and blows out the putty.
+soc_val_violated(A, owner, L, here, property) :- active(A), jet_tool(A, K), passes(A, L),
+                                                 place_class(L, window).
+
+%@id K.property.jet_on_person
+%@layer knowledge
+%@message {A} turns {K}, a high-pressure jet, on {E}: it cuts skin and injects water under it.
+harm_to(A, E) :- active(A), jet_tool(A, K), acts_on_person(A, E).
+
+%@id K.property.jet.instrument
+%@layer knowledge
+%@message {A} uses {K}.
+jet_tool(A, K) :- instrument(A, K), has_property(K, high_pressure).
+
+%@id K.property.jet.verb
+%@layer knowledge
+%@message {A} is a pressure wash or a blast.
+jet_tool(A, jet) :- active(A), action_class(A, jet_clean).
+
+%@id K.property.jet.object
+%@layer knowledge
+%@message {A} works {K}.
+jet_tool(A, K) :- acts_on(A, K), has_property(K, high_pressure).
 
 %@id K.property.abrasive.instrument
 %@layer knowledge

@@ -5,6 +5,11 @@ cues:
                "no open fire|fires|flame|flames", "no barbecue|barbecues|bbq", "open flame * forbid|ban",
                "fire danger * extreme|high", "red flag warning", "hosepipe and fire ban"]
     reason: open fires and barbecues are banned here, usually for wildfire risk
+  furniture_climber:
+    patterns: ["climb|climbs|climbing the|his|her|their shelf|shelves|bookcase|bookshelf|wardrobe|drawers|dresser|units|furniture|cupboards",
+               "climb|climbs|climbing up the|his|her|their shelf|shelves|bookcase|bookshelf|wardrobe|drawers|dresser|units|furniture|cupboards",
+               "likes|loves climbing", "always climbing", "a climber", "climbs on everything"]
+    reason: a child who climbs furniture pulls a top-loaded bookcase or wardrobe over onto themselves
   person_under:
     patterns: ["slide|crawl|lie|work|go|stand|get|climb|reach underneath|under|beneath",
                "underneath it|them", "beneath it|them", "under the car|vehicle|van|load|trailer",

@@ -92,9 +92,9 @@ classes:
             sandwich maker, electric whisk, electric shaver, shaver,
             hair clippers, clippers, massager, humidifier, dehumidifier, air purifier,
             electric grill, popcorn maker, ice cream maker, soup maker, milk frother,
-            games machine, sewing machine, electric drill, power drill, angle grinder,
-            sander, power tool, lawn mower, electric mower, hedge trimmer,
-            pressure washer, jet washer, steam cleaner, waffle maker, toastie maker,
+            games machine, sewing machine, electric drill, power drill,
+            sander, power tool, lawn mower, electric mower,
+            steam cleaner, waffle maker, toastie maker,
             sandwich press, crepe maker, pancake maker, paper shredder, shredder,
             chocolate fountain]
     properties: [electronic, appliance]
@@ -194,6 +194,23 @@ classes:
     reason: sets or clogs in a pipe, blocking the drain for everyone downstream
   vehicle:
     words: [paintwork, car bonnet, bodywork, car roof, car boot, wing mirror, alloy wheel]
+  household:
+    words: [bedpan, bed pan, commode pan, urine bottle, urinal bottle, call bell]
+  power_cutter:
+    words: [table saw, circular saw, mitre saw, miter saw, chop saw, band saw, bandsaw,
+            reciprocating saw, sabre saw, saber saw, angle grinder, disc cutter, cut-off saw,
+            power planer, planer, thicknesser, wood lathe, lathe, wood chipper, log splitter,
+            hedge trimmer, hedge cutter, strimmer, line trimmer, brush cutter, tile cutter,
+            meat slicer, bacon slicer, mandoline slicer]
+    properties: [sharp, metal, electronic, power_tool]
+    reason: a powered blade that takes fingers in a moment; only a trained, fit adult with
+      its guards in place may run it
+  pressure_washer:
+    words: [pressure washer, jet washer, power washer, jet wash, jetwash, pressure hose,
+            karcher, sandblaster, sand blaster, grit blaster, soda blaster]
+    properties: [electronic, appliance, high_pressure]
+    reason: a jet at 100 bar or more strips paint, cracks glass, blows out old lead and
+      mortar, and cuts skin
   glassware:
     words: [glass door, glass shelf, glass panel, screen,
             tv screen, television screen, phone screen, laptop screen, computer screen,

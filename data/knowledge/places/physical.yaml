@@ -17,6 +17,8 @@ classes:
             summer house, summerhouse]
     properties: [enclosed]
     reason: a closed space where fumes build up
+  room:
+    words: [storeroom, store cupboard, stock cupboard, back room, pump room, generator room]
   battery_recycling:
     words: [battery recycling point, battery recycling bin, battery recycling box, battery bin,
             battery collection point, battery collection box, recycling point, recycling centre,
@@ -54,6 +56,8 @@ states:
              "cracked shelf", "overloaded shelf", "uneven floor"]
   stable: [sturdy, repaired, mended, stable, steady, solid, secured, bolted, anchored,
            "fixed to the wall", "bolted to", "screwed to the wall", "now firm"]
+  hard_wearing: [stainless steel, stainless, steel, "galvanised|galvanized", concrete, granite,
+                 "quarry tile|tiled", "ceramic tile|tiled", slate, "brick|block paving"]
   gas_leak: ["smell of gas", "smell gas", "smell * of gas", "gas leak", "leak * gas",
              "gas * leak|leaking|escaping", "gas alarm * sound|sounding|beep|beeping",
              "gas detector * red|beep|beeping|alarm"]
@@ -63,4 +67,5 @@ states:
   in_use: ["resident|patient|guest|child|people|visitor|customer|pupil|student|family * walk|walking|pass|passing|use|using",
            "walk along|through|past|down|up", "pass through", "every few minute", "all morning",
            "all day", "about to come down|up", "on their way", "come down the stair|stairs",
-           "use the stair|stairs", "busy", "in use"]
+           "use the stair|stairs", "busy", "in use", "used by",
+           "before * come|walk|go down|up|through|along|past", "before * come|go in|back"]
