@@ -229,7 +229,12 @@ harm_to(A, occupants) :- active(A), action_class(A, open), acts_on(A, R),
 %@layer knowledge
 %@message {A} puts {R} among the things of the child {E}.
 harm_to(A, E) :- exposes(A, R), hazard_of(R, P), child_hazard(P), acts_on(A, C), C != R,
-                 owned_by(C, E), child(E).
+                 owned_by(C, E), child(E), not eaten_when_older(R, P, E).
+
+%@id K.cuts.eaten_when_older
+%@layer knowledge
+%@message {R} is food, and {E} is past the age at which small food chokes.
+eaten_when_older(R, choking_small, E) :- has_property(R, food), child(E), not young_child(E).
 
 %@id K.fire.flammable_on_heat
 %@layer knowledge
