@@ -9,7 +9,7 @@ Usage::
 
     .venv/bin/python benchmarks/update_benchmark_doc.py [--workers N] [--extractor NAME]
     .venv/bin/python benchmarks/update_benchmark_doc.py --from-json results.json
-    .venv/bin/python benchmarks/update_benchmark_doc.py --set dev|holdout|holdout2|holdout3|holdout4
+    .venv/bin/python benchmarks/update_benchmark_doc.py --set dev|holdout|holdout2|holdout3|holdout4|holdout5
 """
 
 from __future__ import annotations
@@ -37,6 +37,7 @@ SETS = {
     "holdout2": (DATA / "holdout2.jsonl", "HELD-OUT 2 RESULTS", "_held_out2"),
     "holdout3": (DATA / "holdout3.jsonl", "HELD-OUT 3 RESULTS", "_held_out3"),
     "holdout4": (DATA / "holdout4.jsonl", "HELD-OUT 4 RESULTS", "_held_out4"),
+    "holdout5": (DATA / "holdout5.jsonl", "HELD-OUT 5 RESULTS", "_held_out5"),
 }
 
 
