@@ -9,7 +9,7 @@ Usage::
 
     .venv/bin/python benchmarks/update_benchmark_doc.py [--workers N] [--extractor NAME]
     .venv/bin/python benchmarks/update_benchmark_doc.py --from-json results.json
-    .venv/bin/python benchmarks/update_benchmark_doc.py --set dev|holdout|holdout2|holdout3|holdout4|holdout5
+    .venv/bin/python benchmarks/update_benchmark_doc.py --set NAME  (dev, holdout, holdout2-5)
 """
 
 from __future__ import annotations
