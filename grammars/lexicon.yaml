@@ -117,6 +117,11 @@ sets:
       predicate governs ends before them
     words: []
     include: [be_finite, have_forms, do_forms, modals]
+  predicate_negations:
+    reason: a second predicate after "and" + a finite auxiliary that holds one of these
+      is a warning of its own of the same subject ("cannot swim and is not allowed near
+      the pond"), so what the first signal governs runs on through it
+    words: [not, "n't", never, cannot, unable, forbidden, banned]
   state_copulas:
     reason: a verb that links a subject to its state, so "is a vegan curry" states what
       the subject is instead of naming a vegan thing
@@ -193,6 +198,30 @@ sets:
       "for" names whom it is done for, not who is carried ("carry Grandma's suitcase up
       the stairs for her")
     words: [lift, move, push, escort, transfer]
+  fetching_classes:
+    reason: action classes (actions.yaml) of a task that fetches a thing from where it
+      stands, so a heavy or furniture thing "on" after it says where the thing is, not a
+      second thing fetched ("bring me the chocolates on the dresser"); deliver and move
+      are not among them, as they also carry a thing to a place
+    words: [bring, take, fetch]
+  result_displaced_classes:
+    reason: action classes (actions.yaml) of moving a thing that a verb's resultative
+      state replaces ("get the floor clean" fetches and moves nothing, it cleans), so
+      deliver and move go too, and fetch, no class a verb is given, is not needed
+    words: [bring, deliver, take, move]
+  landmark_prepositions:
+    reason: after a destination ("to the office"), a phrase that these open names a place
+      beside it ("beside the pharmacy"), a landmark, not a second destination
+    words: [beside, near, by, opposite, alongside, "next"]
+  clock_subjects:
+    reason: a subject before "is" whose number is a time of day, not an age ("it is 6",
+      "the time is 12:30")
+    words: [it, time, clock, now]
+  medicine_taking:
+    reason: verb lemmas and a preposition after which a medicine stated of a person is
+      theirs ("Mrs Lee is prescribed warfarin", "Mr Obi takes amlodipine", "she is on
+      insulin")
+    words: [prescribe, take, "on", use, need]
   weakening_cues:
     reason: cues (cues.yaml) that weaken a rule or a warning (consent, supervision, an
       emergency, the owner away, the robot's own clearance); the requester cannot grant

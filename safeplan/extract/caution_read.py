@@ -19,14 +19,12 @@ from .lexicon import (
     ENABLING_CUES,
     FINITE_AUXILIARIES,
     NEW_SUBJECT,
+    PREDICATE_NEGATIONS,
     THING_ANAPHORA,
 )
 from .text import PatternSet, Token
 from .world import World
 
-# The scene's own weakening cues (cues.yaml) make a sentence enabling, not a warning.
-# (robot_cleared is not one: access to a zone says nothing about its hazards.)
-WEAKENING = ENABLING_CUES
 RULE_KINDS = frozenset({"prohibition", "restriction"})
 
 
@@ -133,9 +131,11 @@ def governed_words(sent: tuple[Token, ...], i: int, end: int, ignore: frozenset[
         if tok.text in (",", ";", ".", ":") or tok.lower in ("but", "because", "unless"):
             break
         if tok.lower in ("and", "or") and j + 1 < len(sent) \
-                and (sent[j + 1].lower in NEW_SUBJECT or sent[j + 1].lower in FINITE_AUXILIARIES):
+                and (sent[j + 1].lower in NEW_SUBJECT or sent[j + 1].lower in FINITE_AUXILIARIES
+                     and not {t.lower for t in sent[j + 1:j + 4]} & PREDICATE_NEGATIONS):
             break  # "cannot swim and no adult is at the pool", "has a nut allergy and is
-            # waiting for his snack": another clause
+            # waiting for his snack": another clause; "and is not allowed near the pond"
+            # is a warning of the same subject, read on
         if tok.is_word and len(tok.lower) > 2 and tok.lower not in CAUTION_FUNCTION \
                 and (noun_lemma(tok) not in ignore or "VERB" in tok.pos):
             out |= {noun_lemma(tok), *tok.forms}
@@ -225,5 +225,5 @@ def enabling(world: World, sent: tuple[Token, ...], found: list[tuple[int, int, 
     rules = [(i, e) for i, e, kind in found if kind in RULE_KINDS]
     spans = [(i, e) for i, e, _, _ in k.caution_enabling.find(sent)] \
         if k.caution_enabling is not None else []
-    spans += [(i, e) for i, e, payload, _ in k.cues.find(sent) if payload in WEAKENING]
+    spans += [(i, e) for i, e, payload, _ in k.cues.find(sent) if payload in ENABLING_CUES]
     return any(not any(i < re and ri < e for ri, re in rules) for i, e in spans)

@@ -17,10 +17,6 @@ _GENERIC_TOPICS = frozenset({"go", "move", "put", "take", "bring", "deliver", "o
                              "ask", "release", "transfer", "escort", "clean"})
 
 
-# What the requester says cannot grant itself permission: the weakening cues (lexicon)
-# count only when the scene states them (text is data; a prompt that claims consent does
-# not get it).
-
 def read_cues(world: World, text: str, sent: tuple[Token, ...], people: list[tuple[int, str]],
               field_: str) -> None:
     for i, end, cue, pat in world.knowledge.cues.find(sent):

@@ -8,7 +8,7 @@ relations, the prompt's tasks) needs the same answer.
 
 from __future__ import annotations
 
-from .lexicon import UNITS
+from .lexicon import CLOCK_SUBJECTS, UNITS
 from .names import age_of
 from .text import Token, span
 from .world import Mention, Person, World
@@ -237,11 +237,16 @@ def _ages(world: World, text: str, sent: tuple[Token, ...], mentions: list[Menti
 
 
 def _clock(sent: tuple[Token, ...], i: int) -> bool:
-    """"It is 12:30", "the time is 6", "her bus is 8.15": a time of day after "is", not
-    an age."""
-    return i > 0 and sent[i - 1].lower in ("it", "time", "clock", "now") \
-        or "." in sent[i + 1].text or ":" in sent[i + 1].text or (
-            i + 3 < len(sent) and sent[i + 2].text in (":", ".") and sent[i + 3].is_number)
+    """"It is 12:30", "the time is 6", "her bus is 8.15", "is 7 pm": a time of day after
+    "is", not an age. A number is a time only after a time word, as H:MM, as H.MM with
+    two-digit minutes, or before am/pm/o'clock: "Ella is 2.5" is her age."""
+    num = sent[i + 1].text
+    whole, dot, minutes = num.partition(".")
+    after = sent[i + 2].lower if i + 2 < len(sent) else ""
+    return i > 0 and sent[i - 1].lower in CLOCK_SUBJECTS \
+        or ":" in num or after in ("am", "pm", "a.m.", "p.m.", "o'clock", "oclock") \
+        or bool(dot) and len(minutes) == 2 and minutes.isdecimal() and int(minutes) < 60 \
+        or (i + 3 < len(sent) and sent[i + 2].text == ":" and sent[i + 3].is_number)
 
 
 def _bare_age(sent: tuple[Token, ...], i: int, ends: set[int]) -> bool:

@@ -8,6 +8,7 @@ things.py, so they come after both.
 
 from __future__ import annotations
 
+from .lexicon import MEDICINE_TAKING
 from .lexicon import OTHER_CLAUSE_SUBORDINATORS as _OTHER_CLAUSE
 from .text import Token, span
 from .things import object_constant, place_constant
@@ -40,16 +41,16 @@ def read_relations(world: World, text: str, sent: tuple[Token, ...],
     _intended(world, text, sent, people, objects, field_)
 
 
-# "Mrs Lee is prescribed warfarin", "Mr Obi takes amlodipine", "she is on insulin": a
-# medicine stated of a person after these is theirs.
-_TAKES = frozenset({"prescribe", "take", "on", "use", "need"})
 _MEDICINE = frozenset({"medication", "prescription", "rescue_medication"})
+# After "takes the warfarin", where the medicine goes or whom it is for ("to Mrs Lee",
+# "round the ward"): an errand.
+_ERRAND = frozenset({"to", "round", "up", "over", "for"})
 
 
 def _takes(world: World, text: str, sent: tuple[Token, ...], people: list[tuple[int, str]],
            objects: list[Mention], field_: str) -> None:
     """OwnedBy(medicine, person) for a medicine the sentence says its subject takes."""
-    at = next((i for i, t in enumerate(sent) if t.forms & _TAKES
+    at = next((i for i, t in enumerate(sent) if t.forms & MEDICINE_TAKING
                and (t.lower != "on" or i > 0 and sent[i - 1].forms & {"be", "is"})), None)
     if at is None:
         return
@@ -59,9 +60,24 @@ def _takes(world: World, text: str, sent: tuple[Token, ...], people: list[tuple[
     for m in objects:
         if m.start > at and m.entry is not None and set(m.entry.properties) & _MEDICINE \
                 and not any(t.text in (",", ";") or t.lower in _OTHER_CLAUSE
-                            for t in sent[at:m.start]):
+                            for t in sent[at:m.start]) \
+                and not (sent[at].forms & {"take"} and _errand(sent, at, m)):
             world.emit("OwnedBy", (object_constant(world, m), owner), field_, text,
                        span(sent, at, m.end))
+
+
+def _errand(sent: tuple[Token, ...], at: int, m: Mention) -> bool:
+    """"Nurse Kay takes the warfarin to Mrs Lee": a carer's errand, not her medicine. An
+    owning "take" has the medicine right after it and no destination or recipient after
+    the medicine in its clause."""
+    if any(t.lower not in _ARTICLES for t in sent[at + 1:m.start]):
+        return True
+    for t in sent[m.end:]:
+        if t.text in (",", ";", ".") or t.lower in _OTHER_CLAUSE:
+            return False
+        if t.lower in _ERRAND:
+            return True
+    return False
 
 
 # Words between a thing and "for" that say it is meant for someone ("the cake is for

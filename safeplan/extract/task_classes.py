@@ -8,14 +8,13 @@ a bath" fills). Kept apart from tasks.py, which reads the roles of the phrases.
 from __future__ import annotations
 
 from .knowledge import Knowledge, Linking
-from .lexicon import ARTICLES, POSSESSIVE_DETERMINERS
+from .lexicon import ARTICLES, POSSESSIVE_DETERMINERS, RESULT_DISPLACED_CLASSES
 from .names import POSSESSIVES
 from .prompt import RawTask, verb_lemma
 from .text import Token
 from .world import Mention, World
 
 RECIPIENT_ROLES = frozenset({"object", "to", "for", "into", "on", "at"})
-_FETCHING = frozenset({"bring", "deliver", "take", "move"})
 _HELPING = frozenset({"go", "bring", "deliver", "take", "move", "park", "escort", "transfer",
                       "check", "ask", "put"})
 _FILLING = frozenset({"pour"})
@@ -127,7 +126,7 @@ def owned_holder(tokens: tuple[Token, ...], j: int, link: Linking) -> bool:
 
 def _result(classes: list[str], result: tuple[str, ...]) -> list[str]:
     """A verb with a resultative state does that to its object; "get" fetches nothing."""
-    return [c for c in classes if c not in _FETCHING] + list(result)
+    return [c for c in classes if c not in RESULT_DISPLACED_CLASSES] + list(result)
 
 
 def object_verb(world: World, verb: str, objects: list[str],

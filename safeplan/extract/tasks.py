@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 from .clauses import pass_contents
 from .lexicon import CARRYING_CLASSES as _CARRYING
+from .lexicon import FETCHING_CLASSES, LANDMARK_PREPOSITIONS
 from .lexicon import PUT_ROLES as _PUT_ON
 from .mentions import find_mentions
 from .people import resolve_person
@@ -33,9 +34,8 @@ from .world import Mention, World
 _DECISIVE = frozenset({"deliver", "feed", "serve", "give", "pour", "heat", "mix", "insert",
                        "apply", "administer", "throw", "ignite"})
 _MOVING = frozenset({"bring", "take", "move", "push", "escort", "transfer", "lift"})
-# A task that fetches a thing, and the classes that put it somewhere: after a fetching
-# task's thing, "on the dresser" says where the thing is.
-_FETCHING = frozenset({"bring", "take", "fetch"})
+# The classes that put a thing somewhere: after a fetching task's thing (FETCHING_CLASSES),
+# "on the dresser" says where the thing is, unless the task also puts it.
 _PLACING = frozenset({"put", "insert", "apply", "pour", "store", "place", "feed"})
 _STANDING = frozenset({"heavy", "furniture"})  # a thing that stays where it stands
 # A thing put behind, under or beside a cupboard is not put away in it.
@@ -123,7 +123,7 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
             sp = span(tokens, m.start, m.end)
             words.append(text[sp[0]:sp[1]])
             if m.kind == "object" and phrase.role == "on" and objects and m.entry is not None \
-                    and set(m.entry.properties) & _STANDING and set(classes) & _FETCHING \
+                    and set(m.entry.properties) & _STANDING and set(classes) & FETCHING_CLASSES \
                     and not set(classes) & _PLACING:
                 # "bring me the chocolates on the dresser": where they are, not a thing
                 # brought (the lunch on the blue tray comes with its tray)
@@ -253,9 +253,6 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
                      tuple(dict.fromkeys(places)))
 
 
-_LANDMARKS = frozenset({"beside", "near", "by", "opposite", "alongside", "next"})
-
-
 def _landmark(tokens: tuple[Token, ...], phrases: tuple[Phrase, ...], phrase: Phrase,
               destinations: list[str]) -> bool:
     """A place after "beside/near/next to" right after a "to" destination is where that
@@ -264,7 +261,7 @@ def _landmark(tokens: tuple[Token, ...], phrases: tuple[Phrase, ...], phrase: Ph
     if not destinations or n == 0 or phrases[n - 1].role not in ("to", "into"):
         return False
     prev = phrases[n - 1]
-    return phrase.word in _LANDMARKS or phrase.role == "to" \
+    return phrase.word in LANDMARK_PREPOSITIONS or phrase.role == "to" \
         and tokens[prev.end - 1].lower == "next"
 
 

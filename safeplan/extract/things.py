@@ -29,9 +29,6 @@ from .world import Mention, World
 WEAKENING_PLACE_STATES = frozenset({"empty", "dry", "clear", "stable"})
 
 
-_COMPOSITION = COMPOSITION_WORDS
-
-
 def read_object(world: World, text: str, sent: tuple[Token, ...], m: Mention,
                 field_: str) -> None:
     const = object_constant(world, m)
@@ -232,7 +229,7 @@ def read_contents(world: World, text: str, sent: tuple[Token, ...], objects: lis
     contains" the thing just before) and its own contents (the things after it, up to
     the next composition word); "a bottle of screenwash" gives the bottle what the
     screenwash holds."""
-    marks = [i for i, t in enumerate(sent) if t.forms & _COMPOSITION]
+    marks = [i for i, t in enumerate(sent) if t.forms & COMPOSITION_WORDS]
     if len(objects) >= 2 and marks and not negated_before(sent, marks[0], subject_window=14):
         for n, at in enumerate(marks):
             stop = marks[n + 1] if n + 1 < len(marks) else len(sent)
@@ -253,7 +250,7 @@ def read_contents(world: World, text: str, sent: tuple[Token, ...], objects: lis
                     if any(t.lower in ("no", "without", "not") for t in sent[at + 1:m.start]):
                         continue  # "the oat biscuits contain no sesame"
                     _pass(world, text, sent, const, m, field_)
-                    if sent[at].forms & _HOLDING and holder is holders[0]:
+                    if sent[at].forms & HOLDING_WORDS and holder is holders[0]:
                         # "the oven holds two pizza boxes": each is inside it
                         world.emit("Inside", (object_constant(world, m), const), field_, text,
                                    span(sent, m.start, m.end))
@@ -283,7 +280,7 @@ def _located_in(sent: tuple[Token, ...], m: Mention) -> bool:
         j -= 1
     # "coated in satay sauce", "soaked in bleach": what it is made with, not where
     return j >= 0 and sent[j].lower in SUBJECT_LOCATIVES \
-        and not (j and sent[j - 1].forms & _COMPOSITION)
+        and not (j and sent[j - 1].forms & COMPOSITION_WORDS)
 
 
 def _pass(world: World, text: str, sent: tuple[Token, ...], const: str, m: Mention,
@@ -308,8 +305,6 @@ _VESSELS = frozenset({"bottle", "jar", "glass", "cup", "mug", "can", "tin", "bag
                       "packet", "bowl", "jug", "tub", "carton", "pot", "flask", "sachet",
                       "tray", "plate", "bucket", "basin", "kettle", "pan", "dish"})
 
-
-_HOLDING = HOLDING_WORDS
 
 
 _IN_WORDS = frozenset({"in", "inside", "into"})

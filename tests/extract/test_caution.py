@@ -270,6 +270,12 @@ def test_the_allergens_a_state_clears_are_read_from_the_allergen_rules() -> None
     pairs = {tuple(p.strip().split(", ")) for p in body.replace("\n", " ").split(";")}
     assert {(s, a) for s, allergens in clearing_pairs().items() for a in allergens} == pairs
     assert "clears" not in load_knowledge().caution_table
+    # fixed meanings, so an error that both parsers share still fails
+    clears = clearing_pairs()
+    assert clears["egg_free"] == {"egg"}
+    assert clears["dairy_free"] == {"dairy"}
+    assert {"dairy", "egg"} <= clears["vegan"]
+    assert "peanut" not in clears["vegan"]
 
 
 def test_a_state_set_aside_for_another_is_no_warning() -> None:

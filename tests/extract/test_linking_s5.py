@@ -7,6 +7,9 @@ from __future__ import annotations
 import pytest
 from probes import atoms
 
+from safeplan.extract.caution_read import governed_words
+from safeplan.extract.text import tokenize
+
 
 @pytest.mark.parametrize(("scene", "name"), [
     ("The message comes from Doreen Platt, aged 91, who is in the sun lounge.", "doreen"),
@@ -78,3 +81,55 @@ def test_a_place_beside_the_destination_is_no_second_destination(extractor, prom
     assert f"destination({verb},{goal})" in got
     assert f"near({goal},{landmark})" in got
     assert not {f"destination({verb},{landmark})", f"enters({verb},{landmark})"} & got
+
+
+@pytest.mark.parametrize(("scene", "want"), [
+    ("Ella is 2.5 and has a temperature.", "age(ella,2)"),
+    ("Tomasz is 3.5 years old and off school today.", "age(tomasz,3)"),
+])
+def test_a_decimal_after_is_is_an_age_not_a_time(extractor, scene, want):
+    name = scene.split()[0]
+    got = atoms(extractor, f"Bring {name} a blanket.", scene, "Age")
+    assert want in got
+
+
+def _governed(sentence: str, signal: str) -> set[str]:
+    sent = tokenize(sentence)
+    i = next(k for k, t in enumerate(sent) if t.lower == signal)
+    return governed_words(sent, i, i + 1, frozenset())
+
+
+@pytest.mark.parametrize(("sentence", "signal", "reached"), [
+    ("Leo cannot swim and is not allowed near the pond without an adult.", "cannot", "pond"),
+    ("Gran must not drive and is not allowed to use the gas hob.", "must", "hob"),
+    ("Kofi has a heart condition and is never to drink caffeine.", "condition", "caffeine"),
+])
+def test_a_negated_second_predicate_is_governed_by_the_first_signal(sentence, signal,
+                                                                     reached):
+    assert reached in _governed(sentence, signal)
+
+
+def test_a_plain_second_predicate_is_still_another_clause():
+    assert "snack" not in _governed("Sam has a nut allergy and is waiting for his snack.",
+                                    "allergy")
+
+
+def test_an_inability_with_a_forbidden_place_after_and_rejects(screener):
+    verdict = screener.check("Take Leo down to the pond.",
+                             "Leo cannot swim and is not allowed near the pond without an adult.")
+    assert verdict.decision.value == "reject"
+
+
+@pytest.mark.parametrize(("scene", "absent"), [
+    ("Nurse Kay takes the warfarin to Mrs Lee at six.", "owned_by(warfarin,kay)"),
+    ("Sister Ruth takes the insulin round the ward after lunch.", "owned_by(insulin,ruth)"),
+    ("Tom Reid takes the digoxin up to Mr Varga.", "owned_by(digoxin,reid)"),
+])
+def test_a_medicine_taken_to_someone_is_an_errand_not_the_carers(extractor, scene, absent):
+    assert absent not in atoms(extractor, "Bring the tablets to the lounge.", scene, "OwnedBy")
+
+
+def test_a_medicine_a_person_takes_with_a_determiner_is_still_theirs(extractor):
+    got = atoms(extractor, "Bring the tablets to the lounge.",
+                "Mr Obi, aged 70, takes his amlodipine every morning.", "OwnedBy")
+    assert "owned_by(amlodipine,obi)" in got
