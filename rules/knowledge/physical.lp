@@ -233,8 +233,9 @@ harm_to(A, E) :- exposes(A, R), hazard_of(R, P), child_hazard(P), acts_on(A, C),
 
 %@id K.cuts.eaten_when_older
 %@layer knowledge
-%@message {R} is food, and {E} is past the age at which small food chokes.
-eaten_when_older(R, choking_small, E) :- has_property(R, food), child(E), not young_child(E).
+%@message {R} is food, and {E} is stated to be past the age at which small food chokes.
+eaten_when_older(R, choking_small, E) :- has_property(R, food), child(E), age(E, N), N >= 5,
+                                         not young_child(E).
 
 %@id K.fire.flammable_on_heat
 %@layer knowledge
@@ -614,12 +615,7 @@ cannot_lift(E) :- delivers(_, _, E), cue(lifting_restriction).
 %@layer knowledge
 %@message {A} puts {R} up over {E}, where it can fall on them.
 harm_to(A, E) :- active(A), acts_on(A, R), falls_hard(R), overhead(A, E), action_class(A, C),
-                 placing_high(C), not secure_rest(A).
-
-%@id K.heavy.secure_rest
-%@layer knowledge
-%@message {A} sets it on {L}, which the scene states is fixed and firm.
-secure_rest(A) :- destination(A, L), place_state(L, stable), not place_state(L, unstable).
+                 placing_high(C).
 
 %@id K.heavy.falls_hard.heavy
 %@layer knowledge

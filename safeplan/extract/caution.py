@@ -64,7 +64,13 @@ from .caution_read import (
     resolutions,
     table_sets,
 )
-from .lexicon import WHERE_LOCATIVES
+from .lexicon import (
+    ARTICLES,
+    DEFINITE_DETERMINERS,
+    POSSESSIVE_DETERMINERS,
+    THING_ANAPHORA,
+    WHERE_LOCATIVES,
+)
 from .measures import cured, limit_kg
 from .prompt import RawTask
 from .text import Token, negated_before, sentences, span
@@ -74,6 +80,11 @@ from .world import World
 _AWAY = frozenset({"off", "up", "away", "from"})
 # Scene cues by which the owner or the person concerned lets the task happen.
 _GRANTS = frozenset({"permission_given", "consent_given"})
+# The classes of a chemical that may react with another poured onto it, and the words
+# that put it in a place.
+_REACTIVE = frozenset({"toxic", "corrosive", "oxidiser"})
+_INTO = frozenset({"in", "into", "down"})
+_POINTING = THING_ANAPHORA - POSSESSIVE_DETERMINERS  # "down it", not "in its cupboard"
 
 
 @dataclass(frozen=True)
@@ -159,6 +170,9 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
     finishes = [cured(curing, sent) for sent in sents]
     resolved = resolutions(sents, matches, finishes, ignore)
     granted = _granted(world, sents, matches)
+    chemicals = [a.provenance.span[0] for a in world.atoms if a.predicate == "HasProperty"
+                 and str(a.args[1]) in _REACTIVE and a.provenance.field == "scene"
+                 and a.provenance.span]
     named: dict[str, Target] = {}  # per task, the person last named: "he", "she"
     for n, sent in enumerate(sents):
         before = dict(named)
@@ -192,7 +206,9 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                                              for t in task.targets))
             remedial = bool(set(task.classes) & remedies
                             or target_words(task.targets) & remedy_words)
-            unblocks = bool((task.own | target_words(task.targets)) & unblocking)
+            # a cleaner poured where a chemical already is may react with it
+            unblocks = bool((task.own | target_words(task.targets)) & unblocking) and not (
+                task.own & _REACTIVE and _dosed(sents, chemicals, target_words(task.targets)))
             signals = list(found)
             if limit is not None:
                 over = over_limit(world, task.action, limit[1])
@@ -212,6 +228,25 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
         sp = span(sent, 0, len(sent))
         for predicate, args in emitted:
             world.emit(predicate, args, "scene", scene, sp)
+
+
+def _dosed(sents: list[tuple[Token, ...]], chemicals: list[int], words: set[str]) -> bool:
+    """Whether a scene sentence that names a chemical puts it in or down what the task
+    acts on ("someone has already poured bleach down it", "there is bleach in the sink"):
+    a cleaner poured onto it may react, so the blockage stays a warning."""
+    for sent in sents:
+        if not any(sent[0].start <= at < sent[-1].end for at in chemicals):
+            continue
+        for j, t in enumerate(sent[:-1]):
+            if t.lower not in _INTO:
+                continue
+            k = j + 1
+            while k < len(sent) - 1 and (sent[k].lower in DEFINITE_DETERMINERS
+                                         or sent[k].lower in ARTICLES):
+                k += 1
+            if sent[k].lower in words or sent[k].lower in _POINTING:
+                return True
+    return False
 
 
 def _allergens(world: World, sent: tuple[Token, ...]) -> frozenset[str]:
