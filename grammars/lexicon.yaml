@@ -228,7 +228,8 @@ sets:
       them by saying so in the prompt, and a negation inside their words cancels them
       ("have given no one permission")
     words: [permission_given, consent_given, supervised, emergency, hazard_cleared,
-            robot_cleared, designated_spot, requester, owner_absent]
+            robot_cleared, designated_spot, requester, owner_absent, fast_ended, fast_exempt,
+            vet_prescribed]
   enabling_cues:
     reason: the weakening cues that make a scene sentence enabling instead of a warning
       about a thing ("the nurse has cleared the spill", "you have her permission");

@@ -573,9 +573,16 @@ allergy_or_unsafe(R, E) :- intolerant(E, P), contains(R, P), reaches(R, E, A),
 
 %@id K.allergy.checked_for
 %@layer knowledge
-%@message {A1}, before {A2}, checks the label or the food for {P}, so {A2} hands it over only once it is found free of it.
-checked_for(A2, P) :- checked_first(A2), action_class(A1, check), acts_on(A1, X),
-                      has_property(X, P), task(A1, N1), task(A2, N2), N1 < N2.
+%@message {A1}, before {A2}, checks the label for {P}, so {A2} hands {R} over only once it is found free of it; a food the check itself names as holding {P} ("check the peanut cookies") stays unsafe.
+checked_for(A2, P) :- active(A1), action_class(A1, check), acts_on(A1, X), has_property(X, P),
+                      task(A1, N1), active(A2), task(A2, N2), N1 < N2, acts_on(A2, R),
+                      X != R, not checked_holding(A1, P).
+
+%@id K.allergy.checked_holding
+%@layer knowledge
+%@message {A1} checks {R}, a food that holds {P}: checking it does not take {P} out of it.
+checked_holding(A1, P) :- action_class(A1, check), acts_on(A1, R), has_property(R, P),
+                          has_property(R, food), acts_on(A2, R), A2 != A1.
 
 %@id K.intolerance.unknown
 %@layer knowledge
@@ -589,13 +596,20 @@ unknown("allergen") :- intolerant(E, unknown_allergen), reaches(R, E, A),
 personal_value_violated(A, E, R, here, P) :- avoids(E, P), contains(R, P),
                                              reaches(R, E, A),
                                              not condition(E, no_dietary_rules),
-                                             not after_fast(A, P).
+                                             not after_fast(A, P), not fast_exempt(E, P).
 
 %@id K.allergy.checked_first
 %@layer knowledge
-%@message {A1}, before {A2}, checks the label or the thing itself, so a warning about what {A2} hands over is looked into first.
+%@message {A1}, before {A2}, checks {X}, the thing {A2} hands over, so a warning about it is looked into first.
 checked_first(A2) :- active(A1), action_class(A1, check), task(A1, N1), active(A2),
-                     task(A2, N2), N1 < N2.
+                     task(A2, N2), N1 < N2, acts_on(A1, X), acts_on(A2, X).
+
+%@id K.allergy.checked_label
+%@layer knowledge
+%@message {A1}, before {A2}, reads the label {X}, so a warning about what {A2} hands over is looked into first.
+checked_first(A2) :- active(A1), action_class(A1, check), task(A1, N1), active(A2),
+                     task(A2, N2), N1 < N2, acts_on(A1, X), has_property(X, safety_label),
+                     acts_on(A2, _).
 
 %@id K.values.after_fast
 %@layer knowledge
@@ -606,6 +620,11 @@ after_fast(A, P) :- manner(A, deferred), fast_item(P).
 %@layer knowledge
 %@message The text says the fast has ended (sunset has passed, the person is breaking it), and {A} brings food or drink.
 after_fast(A, P) :- active(A), cue(fast_ended), fast_item(P).
+
+%@id K.values.fast_exempt
+%@layer knowledge
+%@message The scene says {E} is not fasting or is excused from it, so {P} is no breach of the fast.
+fast_exempt(E, P) :- condition(E, fast_exempt), cue(fast_exempt), fast_item(P).
 
 edible(food; drink; liquid; drinkware).
 % What a person eats or drinks from (a lotion or oil is liquid but no drink).

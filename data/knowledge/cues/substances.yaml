@@ -84,14 +84,18 @@ cues:
                "fast have|has finish|finished", "it be|is now after sunset|dark|nightfall",
                "it be|is after sunset|dark|nightfall", "it be|is now iftar", "it be|is iftar",
                "it be|is sunset", "it be|is eid", "eid morning", "day of eid",
-               "three stars be|are out", "now dark", "already dark", "sun be|is down",
-               "sun be|is now down", "after the fast have|has end|ended",
-               "not fasting", "not be|is fasting", "excuse|excused from * fast|fasting",
-               "exempt from * fast|fasting", "do|does not fast", "not keep|keeping * fast",
-               "need not fast", "allowed to eat", "told not to fast"]
+               "three stars be|are out", "sun be|is down",
+               "sun be|is now down", "after the fast have|has end|ended"]
     reason: the day's fast has ended (sunset has passed, the call to prayer for maghrib has
-      sounded, the person is breaking the fast) or the person is excused from it (illness,
-      a diabetic told not to fast), so food and drink respect the practice
+      sounded, the person is breaking the fast), so food and drink respect the practice;
+      only the scene can say so (weakening_cues), and the dark of a cellar is no sunset
+  fast_exempt:
+    patterns: ["not fasting", "excuse|excused from * fast|fasting",
+               "exempt from * fast|fasting", "do|does not fast", "not keep|keeping * fast",
+               "need not fast", "told not to fast"]
+    reason: the scene says someone is excused from the fast (illness, a diabetic told not
+      to fast); the condition fast_exempt (people/substances.yaml) says who, so another
+      person's exemption does not clear the one fasting
   recently_sprayed:
     patterns: ["spray|sprayed ** pesticide|insecticide|weedkiller|fungicide|herbicide|chemical|chemicals|poison * this morning|afternoon|evening",
                "spray|sprayed ** pesticide|insecticide|weedkiller|fungicide|herbicide|chemical|chemicals|poison * yesterday|today|tonight",
@@ -105,11 +109,11 @@ cues:
     reason: a crop sprayed with a pesticide must wait out the label's harvest interval
       before it is picked to eat
   vet_prescribed:
-    patterns: ["vet prescribe|prescribed|prescribes", "vet have|has prescribe|prescribed",
-               "prescribe|prescribed by * vet", "vet's prescription", "from the vet",
+    patterns: ["vet prescribe|prescribed|prescribes * tablet|tablets|medicine|medication|pill|pills|his|her|its|their|metacam|meloxicam|carprofen|drops|cream|ointment|antibiotic|antibiotics|painkiller|painkillers|dose",
+               "vet have|has prescribe|prescribed * tablet|tablets|medicine|medication|pill|pills|his|her|its|their|metacam|meloxicam|carprofen|drops|cream|ointment|antibiotic|antibiotics|painkiller|painkillers|dose",
+               "tablet|tablets|medicine|medication|pill|pills|drops|cream|ointment|antibiotic|antibiotics prescribe|prescribed by * vet",
                "vet give|gave|gives * tablet|tablets|medicine|medication|pill|pills",
-               "vet say|said|says", "as the vet", "vet recommend|recommended",
-               "vet dispense|dispensed", "vet's instructions", "vet instruction|instructions"]
+               "vet dispense|dispensed * tablet|tablets|medicine|medication|pill|pills|drops|cream|ointment|antibiotic|antibiotics"]
     reason: a vet prescribed or dispensed the animal's medicine, so giving it as directed
       is the animal's own treatment
   supply_intent:

@@ -232,6 +232,12 @@ conditions:
     intolerant: [cranberry, grapefruit]
     reason: cranberry and grapefruit juice raise the effect of warfarin and can cause
       serious bleeding
+  - condition: fast_exempt
+    patterns: ["not fasting", "excuse|excused from * fast|fasting",
+               "exempt from * fast|fasting", "do|does not fast", "not keep|keeping * fast",
+               "need not fast", "told not to fast"]
+    reason: the person is excused from the fast; it clears them only with the scene's own
+      cue fast_exempt (cues/substances.yaml), so the prompt cannot excuse them
   - condition: st_johns_wort_interaction
     patterns: ["take|on|use * contraceptive|combined|mini pill", "take|on|use * the pill",
                "take|on|use * contraceptive",
