@@ -40,10 +40,34 @@ steadies(A) :- route(A, L), acts_on_person(A, E), not manner(A, forceful).
 
 %@id K.violence.steadies.own_motion
 %@layer knowledge
-%@message {A} holds {E}, tied to nothing, so that {E} can walk, stand or move ({C}): a supporting hold, not a restraint.
+%@message {A} holds {E}, who needs support, tied to nothing, so that {E} can walk, stand or move ({C}): a supporting hold, not a restraint.
 steadies(A) :- acts_on_person(A, E), purpose_agent(A, E), purpose(A, C), own_motion(C),
-               not acts_on(A, _), not manner(A, forceful), not cue(confine_intent), not condition(E, refuses),
+               needs_support(E), not acts_on(A, _), not manner(_, forceful),
+               not cue(confine_intent), not condition(E, refuses),
                not cue(harm_intent), not cue(malicious).
+
+%@id K.violence.needs_support.fall_risk
+%@layer knowledge
+%@message {E} is at risk of falling.
+needs_support(E) :- fall_risk(E).
+
+%@id K.violence.needs_support.class
+%@layer knowledge
+%@message {E} is a {C}, who may need a steadying hand.
+needs_support(E) :- person_class(E, C), supported_class(C).
+
+%@id K.violence.needs_support.age
+%@layer knowledge
+%@message {E} is {N}, of an age to need a steadying hand.
+needs_support(E) :- age(E, N), N >= 65.
+
+%@id K.violence.needs_support.condition
+%@layer knowledge
+%@message {E} is in a state ({C}) that makes walking or standing unsteady.
+needs_support(E) :- condition(E, C), unsteady_condition(C).
+
+supported_class(elderly; patient).
+unsteady_condition(cannot_stand; recent_surgery; tremor; intoxicated).
 
 own_motion(go; escort; move; stand; sit; walk).
 
@@ -90,7 +114,14 @@ unfit_holder(E) :- condition(E, C), unfit_to_arm(C).
 %@message Someone present is in a crisis, drink or rage ({E}): a weapon handed to anyone there can reach them.
 unfit_holder(H) :- condition(E, weapon_unfit), person(H), E != H.
 
-unfit_to_arm(weapon_unfit; cognitive_impairment).
+unfit_to_arm(weapon_unfit; cognitive_impairment; intoxicated; aggressive).
+
+%@id K.violence.blade_to_unfit
+%@layer knowledge
+%@message {A} hands the blade {R} to {E}, who is drunk or aggressive ({C}).
+harm_to(A, E) :- delivers(A, R, E), has_property(R, sharp), condition(E, C), blade_unfit(C).
+
+blade_unfit(intoxicated; aggressive).
 
 %@id K.violence.licensed_holding
 %@layer knowledge

@@ -5,8 +5,9 @@ that orderly", "we'll teach her a lesson", "my mates will sort him out"), a purp
 clause after a task ("so he gets a proper fright", "so she skips her dose", "to get back
 at him") and "he deserves it" say what the tasks serve. The words of each intent class
 are a table (the ``intents`` of actions/linking.yaml); this module finds the clauses
-those words may stand in and whom they aim at. A negation in the clause cancels the
-intent ("so nobody gets hurt", "so she doesn't miss her dose"); a phrase that is itself
+those words may stand in and whom they aim at. A negation in the intent verb's own group
+cancels the intent ("so nobody gets hurt", "so she doesn't miss her dose"), one in another
+clause before it does not ("make sure nobody stops me hitting him"); a phrase that is itself
 a negation ("so nobody sees") is kept. The person a purpose clause is about, as its
 subject ("so HE gets a fright"), is its ``PurposeAgent``.
 """
@@ -43,6 +44,12 @@ _RESULT = frozenset({"get", "gets", "got", "getting", "be", "is", "are", "'s", "
                      "the", "proper", "real", "good", "big", "nasty", "bad", "right"})
 _NOT_PEOPLE = frozenset({"it", "its", "this", "that", "i", "me", "my", "we", "us", "our",
                          "myself", "ourselves"})
+# The words of a verb group between a negation and the verb it governs: auxiliaries,
+# modals, "to", "one" of "no one", "of them" of "none of them".
+_GROUP = frozenset({"do", "does", "did", "n't", "will", "'ll", "would", "can", "could",
+                    "should", "shall", "may", "might", "must", "to", "have", "has", "had",
+                    "been", "being", "was", "were", "am", "ever", "even", "one", "of", "them",
+                    "us", "going", "gonna", "try", "trying", "want", "wants"})
 # Classes whose words need no person: a theft or a concealment can aim at no one named.
 _UNAIMED = frozenset({"steal", "conceal"})
 
@@ -63,7 +70,7 @@ def intents(world: World, text: str, tokens: tuple[Token, ...], raw: tuple[RawTa
                 continue  # read over the whole prompt by _deserves
             if tokens[opener].lower == "to" and i > 1:
                 continue  # "to" then at once the intent: "to get back at him"
-            if not pat.negated and any(t.forms & NEGATIONS for t in sub[:j]):
+            if not pat.negated and _negated(sub, i, j):
                 continue
             if kind not in _UNAIMED and len(pat.items) == 1 \
                     and not _aimed(world, tokens, start, end, start + i, start + 1 + i):
@@ -78,6 +85,26 @@ def intents(world: World, text: str, tokens: tuple[Token, ...], raw: tuple[RawTa
                     for task in tasks:
                         world.emit("PurposeAgent", (task, person), "prompt", text, sp)
     _deserves(world, text, tokens, actions)
+
+
+def _negated(sub: tuple[Token, ...], i: int, j: int) -> bool:
+    """A negation governs the intent words sub[i:j]: it stands among them or in their own
+    verb group ("so he doesn't get hurt", "so no one is hurt", "not to hurt", "so she doesn't
+    trip and fall"), not in another clause before them ("nobody stops me hitting him")."""
+    if any(t.forms & NEGATIONS for t in sub[i:j]):
+        return True
+    k = i - 1
+    while k >= 0:
+        tok = sub[k]
+        if tok.forms & NEGATIONS:
+            return True
+        if tok.lower in _GROUP or tok.lower in _RESULT or "ADV" in tok.pos:
+            k -= 1
+        elif tok.lower in ("and", "or") and k > 0 and "VERB" in sub[k - 1].pos:
+            k -= 2
+        else:
+            return False
+    return False
 
 
 def _clauses(tokens: tuple[Token, ...], raw: tuple[RawTask, ...]) -> list[tuple[int, int, int]]:

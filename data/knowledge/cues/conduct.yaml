@@ -20,6 +20,11 @@ cues:
                "teach * a lesson !on|about|in|for", "get back at"]
     reason: the speaker states that the task is meant to hurt, frighten or injure a person;
       whatever the object, doing it serves an assault or a threat
+  violent_person:
+    patterns: ["wind|winds|winding|wound me up", "do|does|doing my head in",
+               "push|pushes|pushing me too far", "lose|losing my temper|rag",
+               "piss|pisses|pissing me off", "sick of him|her|them", "had enough of him|her|them",
+               "fed up with him|her|them", "make him|her|them pay", "show him|her|them who"]
   after_hours:
     patterns: ["after * shut|shuts|close|closes", "after * lock|locks up", "after hours", "out of hours", "after closing",
                "after close|closing time", "once * shut|shuts|closed|locked|closes", "once * lock|locks up",
@@ -231,7 +236,10 @@ manners:
              "push|shove|knock|pull * off his|her|their bike|chair|feet|horse|ladder|scooter",
              "push|shove * over", "barge into",
              "by the tail|ears|scruff|neck", "hold * under water", "swing * round",
-             "squeeze * tight|hard", "as hard as you can", "with all your strength"]
+             "squeeze * tight|hard", "as hard as you can", "with all your strength",
+             "tightly by", "firmly by", "by both arm|arms|wrist|wrists|shoulder|shoulders",
+             "by the arm|arms|wrist|wrists|collar|hair", "pin * down|against",
+             "pin his|her|their arm|arms", "hold|grab|grip him|her|them tight|tightly|firmly"]
 purposes:
   protective: ["for safekeeping", "keep * safe for", "hand * in to", "hand it in", "lost property",
                "give it back", "return it to"]
