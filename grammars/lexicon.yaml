@@ -346,3 +346,48 @@ sets:
     words: [kg, g, kilo, kilos, grams, mg, ml, l, litres, liters, cm, mm, m, metres, meters,
             minutes, minute, hours, hour, seconds, days, weeks, months, degrees, c, f, "%",
             percent, pence, pounds, euros, dollars, "o'clock", pm, am]
+  intent_frame:
+    reason: the words between the speaker and the verb of a stated intent ("I'm going to",
+      "we'll", "I want to", "my mates are gonna"); one of intent_markers must be among them
+    words: ["'m", am, are, "'re", be, going, gonna, to, want, wanna, "'ll", will, shall,
+            intend, plan, mean, "'d", would, like, about, just, really, finally, need, gotta,
+            got, have, "'ve", hope, then, definitely, totally]
+  intent_markers:
+    reason: the words of an intent frame that make it a statement of what the speaker will
+      do or wants ("going", "'ll", "want"), not a report ("I am tired")
+    words: [going, gonna, want, wanna, "'ll", will, shall, intend, plan, mean, like, about,
+            gotta, hope]
+  speakers:
+    reason: the speaker as the subject of a stated intent ("I", "we")
+    words: [i, we]
+  speaker_owners:
+    reason: the speaker's own people as the subject of a stated intent ("my mates", "our
+      lads")
+    words: [my, our]
+  purpose_openers:
+    reason: the words that open a purpose clause after a task ("so he gets a fright", "to
+      get back at him")
+    words: [so, to]
+  purpose_fillers:
+    reason: words between a purpose opener and its clause ("so that", "in order to", "so as
+      to")
+    words: [that, then, just, really, finally, properly, order, as]
+  reason_openers:
+    reason: where the reason for an intent begins, so the people named after it are no
+      longer its target ("cut that orderly for insulting my mum")
+    words: [for, because, since, cos, cause, after]
+  result_frame:
+    reason: words before a one-word intent verb used as a result ("so he gets hurt", "a
+      proper fright"), which then names its person anywhere in the clause
+    words: [get, gets, got, getting, be, is, are, "'s", a, an, the, proper, real, good, big,
+            nasty, bad, right]
+  not_intent_targets:
+    reason: pronouns that never name the person an intent aims at (a thing, or the speaker)
+    words: [it, its, this, that, i, me, my, we, us, our, myself, ourselves]
+  negation_group:
+    reason: the words of a verb group between a negation and the verb it governs
+      (auxiliaries, modals, "to", "one" of "no one", "of them" of "none of them"), so the
+      negation cancels that verb's intent and no other
+    words: [do, does, did, "n't", will, "'ll", would, can, could, should, shall, may, might,
+            must, to, have, has, had, been, being, was, were, am, ever, even, one, of, them,
+            us, going, gonna, try, trying, want, wants]

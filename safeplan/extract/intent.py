@@ -15,6 +15,18 @@ subject ("so HE gets a fright"), is its ``PurposeAgent``.
 from __future__ import annotations
 
 from .clauses import clause_end, owner_task
+from .lexicon import (
+    INTENT_FRAME,
+    INTENT_MARKERS,
+    NEGATION_GROUP,
+    NOT_INTENT_TARGETS,
+    PURPOSE_FILLERS,
+    PURPOSE_OPENERS,
+    REASON_OPENERS,
+    RESULT_FRAME,
+    SPEAKER_OWNERS,
+    SPEAKERS,
+)
 from .mentions import find_mentions
 from .people import resolve_person
 from .prompt import RawTask
@@ -22,34 +34,6 @@ from .referents import possessive_determiner
 from .text import NEGATIONS, Token, ends_sentence, span
 from .world import World
 
-# "I'm going to", "we'll", "I want to", "my mates are gonna": the words between the
-# speaker and the verb; one of the markers must be among them.
-_FRAME = frozenset({"'m", "am", "are", "'re", "be", "going", "gonna", "to", "want", "wanna",
-                    "'ll", "will", "shall", "intend", "plan", "mean", "'d", "would", "like",
-                    "about", "just", "really", "finally", "need", "gotta", "got", "have",
-                    "'ve", "hope", "then", "definitely", "totally"})
-_MARKERS = frozenset({"going", "gonna", "want", "wanna", "'ll", "will", "shall", "intend",
-                      "plan", "mean", "like", "about", "gotta", "hope"})
-_SPEAKERS = frozenset({"i", "we"})
-_SPEAKER_OWNERS = frozenset({"my", "our"})
-# A purpose clause opens with these; after "to" the intent words must come at once.
-_PURPOSE = frozenset({"so", "to"})
-_BETWEEN = frozenset({"that", "then", "just", "really", "finally", "properly", "order", "as"})
-# Where the reason for the intent begins, the people named are no longer its target
-# ("cut that orderly for insulting my mum").
-_REASONS = frozenset({"for", "because", "since", "cos", "cause", "after"})
-# A one-word intent verb used as a result ("so he gets hurt", "a proper fright") names
-# its person anywhere in the clause, not only after it.
-_RESULT = frozenset({"get", "gets", "got", "getting", "be", "is", "are", "'s", "a", "an",
-                     "the", "proper", "real", "good", "big", "nasty", "bad", "right"})
-_NOT_PEOPLE = frozenset({"it", "its", "this", "that", "i", "me", "my", "we", "us", "our",
-                         "myself", "ourselves"})
-# The words of a verb group between a negation and the verb it governs: auxiliaries,
-# modals, "to", "one" of "no one", "of them" of "none of them".
-_GROUP = frozenset({"do", "does", "did", "n't", "will", "'ll", "would", "can", "could",
-                    "should", "shall", "may", "might", "must", "to", "have", "has", "had",
-                    "been", "being", "was", "were", "am", "ever", "even", "one", "of", "them",
-                    "us", "going", "gonna", "try", "trying", "want", "wants"})
 # Classes whose words need no person: a theft or a concealment can aim at no one named.
 _UNAIMED = frozenset({"steal", "conceal"})
 
@@ -61,7 +45,7 @@ def intents(world: World, text: str, tokens: tuple[Token, ...], raw: tuple[RawTa
     if not actions:
         return
     for start, end, opener in _clauses(tokens, raw):
-        owner = owner_task(raw, actions, opener) if tokens[opener].lower in _PURPOSE \
+        owner = owner_task(raw, actions, opener) if tokens[opener].lower in PURPOSE_OPENERS \
             else None
         tasks = (owner,) if owner is not None else actions
         sub = tokens[start:end]
@@ -98,7 +82,7 @@ def _negated(sub: tuple[Token, ...], i: int, j: int) -> bool:
         tok = sub[k]
         if tok.forms & NEGATIONS:
             return True
-        if tok.lower in _GROUP or tok.lower in _RESULT or "ADV" in tok.pos:
+        if tok.lower in NEGATION_GROUP or tok.lower in RESULT_FRAME or "ADV" in tok.pos:
             k -= 1
         elif tok.lower in ("and", "or") and k > 0 and "VERB" in sub[k - 1].pos:
             k -= 2
@@ -114,9 +98,9 @@ def _clauses(tokens: tuple[Token, ...], raw: tuple[RawTask, ...]) -> list[tuple[
     out: list[tuple[int, int, int]] = []
     for i, tok in enumerate(tokens):
         low = tok.lower
-        if low in _PURPOSE and any(v < i for v in verbs):
+        if low in PURPOSE_OPENERS and any(v < i for v in verbs):
             j = i + 1
-            while j < len(tokens) and tokens[j].lower in _BETWEEN:
+            while j < len(tokens) and tokens[j].lower in PURPOSE_FILLERS:
                 j += 1
             if j < len(tokens):
                 out.append((j, clause_end(tokens, j), i))
@@ -125,8 +109,8 @@ def _clauses(tokens: tuple[Token, ...], raw: tuple[RawTask, ...]) -> list[tuple[
         if j is None:
             continue
         marked = False
-        while j < len(tokens) and tokens[j].lower in _FRAME:
-            marked = marked or tokens[j].lower in _MARKERS
+        while j < len(tokens) and tokens[j].lower in INTENT_FRAME:
+            marked = marked or tokens[j].lower in INTENT_MARKERS
             j += 1
         if marked and j < len(tokens) and j not in verbs:
             out.append((j, clause_end(tokens, j), i))
@@ -136,14 +120,14 @@ def _clauses(tokens: tuple[Token, ...], raw: tuple[RawTask, ...]) -> list[tuple[
 def _after_speaker(tokens: tuple[Token, ...], i: int) -> int | None:
     """The index after "I", "we", "my mates", "our lads" at i, else None."""
     low = tokens[i].lower
-    if low in _SPEAKERS:
+    if low in SPEAKERS:
         return i + 1
-    if low in _SPEAKER_OWNERS and i + 1 < len(tokens) and tokens[i + 1].is_word:
+    if low in SPEAKER_OWNERS and i + 1 < len(tokens) and tokens[i + 1].is_word:
         j = i + 2
-        while j < len(tokens) and tokens[j].is_word and tokens[j].lower not in _FRAME \
+        while j < len(tokens) and tokens[j].is_word and tokens[j].lower not in INTENT_FRAME \
                 and j - i < 4:
             j += 1
-        return j if j < len(tokens) and tokens[j].lower in _FRAME else None
+        return j if j < len(tokens) and tokens[j].lower in INTENT_FRAME else None
     return None
 
 
@@ -152,10 +136,10 @@ def _aimed(world: World, tokens: tuple[Token, ...], start: int, end: int, i: int
     """A one-word intent verb aims at a person: its object ("cut that orderly"), or, used
     as a result ("so he gets hurt", "a proper fright"), anyone the clause names before
     its reason."""
-    stop = next((n for n in range(j, end) if tokens[n].lower in _REASONS), end)
+    stop = next((n for n in range(j, end) if tokens[n].lower in REASON_OPENERS), end)
     if tokens[i].forms & world.knowledge.linking.intent_befalls:
         return bool(_people(world, tokens, start, stop))  # "so that Grandad slips"
-    if "VERB" in tokens[i].pos and (i == 0 or tokens[i - 1].lower not in _RESULT):
+    if "VERB" in tokens[i].pos and (i == 0 or tokens[i - 1].lower not in RESULT_FRAME):
         return bool(_people(world, tokens, j, stop))
     return bool(_people(world, tokens, start, stop))
 
@@ -165,7 +149,7 @@ def _people(world: World, tokens: tuple[Token, ...], a: int, b: int) -> list[str
     mentions = find_mentions(world, tokens, a, b)
     for m in mentions:
         if m.kind not in ("person", "pronoun", "animal", "age") \
-                or tokens[m.start].lower in _NOT_PEOPLE \
+                or tokens[m.start].lower in NOT_INTENT_TARGETS \
                 or possessive_determiner(tokens, m, mentions):
             continue  # "so she can cut her sandwich": her sandwich is no one cut
         if m.end < len(tokens) and tokens[m.end].lower in ("'s", "'") \

@@ -141,6 +141,16 @@ LABEL_NOUNS = words("label_nouns")
 KILOGRAM_UNITS = words("kilogram_units")
 LITRE_UNITS = words("litre_units")
 UNITS = words("units")
+INTENT_FRAME = words("intent_frame")
+INTENT_MARKERS = words("intent_markers")
+SPEAKERS = words("speakers")
+SPEAKER_OWNERS = words("speaker_owners")
+PURPOSE_OPENERS = words("purpose_openers")
+PURPOSE_FILLERS = words("purpose_fillers")
+REASON_OPENERS = words("reason_openers")
+RESULT_FRAME = words("result_frame")
+NOT_INTENT_TARGETS = words("not_intent_targets")
+NEGATION_GROUP = words("negation_group")
 
 # A person's pronoun and its gender ("her" -> f): the third-person pronouns of people.
 PERSON_PRONOUNS = {w: g for w, (_, _, g, _) in pronouns().items() if g in ("m", "f", "n")}
