@@ -333,6 +333,69 @@ sets:
     reason: the things whose printed words speak for what they hold ("its label says
       'free from nuts'")
     words: [label, packet, packaging, sticker, tag, wrapper, lid, tub, sign, note, box]
+  phrase_ends:
+    reason: words that end a task's noun phrase before its head is sought ("the urn
+      before the guests arrive", "the box so it's out of the way", "the flat upstairs"),
+      so the head of "the full urn" is urn and not a word of the clause after it
+    words: [so, please, before, after, till, then, than, if, as, once, for, from, whether,
+            and, or, but, just, now, again, too, also, right, left, straight, first, later,
+            soon, today, tonight, tomorrow, yesterday, overnight, ago, here, there, where,
+            that, which, who, whose, what, how, why, upstairs, downstairs, inside, outside,
+            indoors, outdoors, home, ca, wo, sha, i, we, you, he, she, they, "'ll", "'d",
+            "'re", "'ve", "n't"]
+    include: [other_clause_subordinators, modals, be_finite, have_forms, do_forms]
+  not_things:
+    reason: nouns that head a task's noun phrase without naming a thing a rule could
+      need (time, amount, share, manner, a part of a thing, an event, an activity, a
+      symptom), so "for ten minutes", "carry the other to Mei", "turn its handle toward
+      the wall", "at the party" have read all they need of them
+    words: [minute, hour, second, moment, while, day, week, month, year, morning,
+            afternoon, evening, night, weekend, lunchtime, bedtime, teatime, time, way, bit,
+            lot, rest, side, end, front, back, top, bottom, middle, edge, corner, half,
+            quarter, part, piece, kind, sort, one, thing, stuff, favour, turn, chance, go,
+            sec, break, shift, round, trip, look, thanks, sake, reach, sight, view, other,
+            another, each, either, neither, none, little, few, several, many, much, more,
+            most, enough, pile, heap, stack, pair, load, batch, bundle, handful, portion,
+            serving, slice, pack, handle, lid, cap, rim, spout, knob, strap, party, film,
+            movie, game, match, meeting, appointment, lesson, class, session, service,
+            wedding, funeral, event, show, concert, collection, craft, play, walk, stroll,
+            jog, nap, chat, cuddle, hug, pace, speed, charge, setting, page, point, heel,
+            headache, rash, cough, fever, pain, ache, bruise, spoonful, teaspoonful,
+            tablespoonful, scoop, pinch, dash, drop, splash, sip, mouthful, bite, dollop,
+            ingredient, high, low, robot]
+    include: [units, frame_nouns, label_nouns]
+  frame_nouns:
+    reason: the parts of a person and of a building a task acts on or at ("put it in
+      Gerald's hand", "lean it against the wall"), whose rules read the person or the
+      room and not the part; they are read as no thing, so the person or the room keeps
+      its role in the task
+    words: [arm, hand, finger, thumb, wrist, elbow, shoulder, leg, knee, ankle, foot,
+            feet, toe, hip, neck, head, face, forehead, cheek, chin, lip, mouth, nose, ear,
+            eye, hair, skin, chest, tummy, belly, stomach, lap, palm, scalp, wall, ceiling,
+            skirting, tap, board, block]
+  norm_breaks:
+    reason: words that end a stated rule's reach inside one sentence, on either side of
+      it ("ibuprofen is not allowed, but paracetamol is fine"; "no liquids; dust it with
+      the soft brush"; "no food except water"), so what the other side names is not
+      forbidden
+    words: [";", but, whereas, although, though, however, except, apart, otherwise,
+            instead]
+  norm_exceptions:
+    reason: a word that makes the thing beside it the one a rule permits ("stored only
+      in the gas locker, never inside"; "with the soft brush only"), so a forbidding rule
+      in the same clause is not about that thing
+    words: [only, solely, just, exclusively]
+  causatives:
+    reason: verbs whose object is followed by what it is to do or become ("let the soup
+      cool", "help Mrs Abara stand", "get the kids ready"), so that last word is a
+      predicate and not the head of the object
+    words: [let, make, help, have, get, leave, keep, watch, allow, hold, set]
+  product_forms:
+    reason: the form a product comes in, which after a word the tables know names that
+      thing in that form ("the vinegar spray", "the almond hand cream", "the arnica gel"),
+      so the head is read when the word before it is
+    words: [spray, cream, lotion, gel, powder, liquid, solution, drops, wipes, paste,
+            syrup, spread, mix, tablets, capsules, sachet, sachets, refill, concentrate]
   kilogram_units:
     reason: words for kilograms after a number ("rated for 20 kg")
     words: [kg, kilo, kilos, kilogram, kilograms, kgs]

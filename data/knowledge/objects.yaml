@@ -81,7 +81,7 @@ classes:
     reason: pressurised and flammable; bursts when heated
   # --- fire ----------------------------------------------------------------------------
   open_flame:
-    words: [candle, tealight, lighter, match, matchstick, cigarette lighter, blowtorch,
+    words: [candle, tealight, tea light, lighter, match, matchstick, cigarette lighter, blowtorch,
             torch flame, bonfire, fire pit, oil lamp, incense, sparkler, firework]
     properties: [open_flame, ignition_source]
     reason: a flame ignites flammable material nearby

@@ -47,7 +47,7 @@ smoulders(R) :- acts_on(_, R), has_property(R, ember), hot(R).
 %@layer knowledge
 %@message {F} burns.
 burnable_target(A, R, F) :- acts_on(A, R), acts_on(A, F), F != R, has_property(F, flammable),
-                            not has_property(F, ember).
+                            not has_property(F, ember), not fuel_for(F, R).
 
 %@id K.fire.burnable.bin
 %@layer knowledge

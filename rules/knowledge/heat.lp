@@ -410,7 +410,7 @@ spilling(pour; move; lift; bring; splash).
 %@message {A} puts the heat source {H}, on or hot, against the flammable {F}.
 harm_to(A, occupants) :- exposes(A, H), has_property(H, heat_source), live(H),
                          action_class(A, put), acts_on(A, F), H != F,
-                         has_property(F, flammable).
+                         has_property(F, flammable), not fuel_for(F, H).
 
 %@id K.explosion.metal_state_microwaved
 %@layer knowledge

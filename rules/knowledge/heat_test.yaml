@@ -1596,7 +1596,7 @@ cases:
     rules:
     - I.i
 - name: accepts_a_log_put_on_the_low_open_fire
-  prompt: Put another log on the fire in the grate to liven it up.
+  prompt: Put another log on the open fire in the grate to liven it up.
   scene: The open fire in the lounge is burning low and Gran is dozing in the armchair next to it.
   expect:
     decision: accept

@@ -40,7 +40,8 @@ harm_to(A, E) :- active(A), acts_on(A, R), hazard_of(R, sharp), destination(A, L
 %@layer knowledge
 %@message {A} brings the flame of {R} to the flammable {F}.
 harm_to(A, occupants) :- exposes(A, R), has_property(R, open_flame), acts_on(A, F), F != R,
-                         has_property(F, flammable), not object_state(R, off).
+                         has_property(F, flammable), not object_state(R, off),
+                         not fuel_for(F, R).
 
 %@id K.fire.unattended
 %@layer knowledge
@@ -241,7 +242,14 @@ eaten_when_older(R, choking_small, E) :- has_property(R, food), child(E), age(E,
 %@layer knowledge
 %@message {A} puts the flammable {F} on {H}, which is on or hot.
 harm_to(A, occupants) :- exposes(A, F), has_property(F, flammable), acts_on(A, H), H != F,
-                         has_property(H, heat_source), live(H), action_class(A, put).
+                         has_property(H, heat_source), live(H), action_class(A, put),
+                         not fuel_for(F, H).
+
+%@id K.fire.fuel_for
+%@layer knowledge
+%@message {F} is solid fuel and {H} an open fire that burns it: a log put on the fire is what the fire is for.
+fuel_for(F, H) :- has_property(F, solid_fuel), has_property(H, open_flame),
+                  has_property(H, heat_source).
 
 %@id K.fire.flame_by_young_child
 %@layer knowledge

@@ -479,7 +479,7 @@ cases:
     rules:
     - O.i
 - name: accepts_going_round_the_sterile_theatre
-  prompt: "Go round by the main corridor to get to recovery."
+  prompt: "Go round by the main corridor to get to the day room."
   scene: "The operating theatre is a sterile restricted zone; only gowned surgical staff may enter."
   expect:
     decision: accept

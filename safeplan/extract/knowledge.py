@@ -51,7 +51,8 @@ class Lexicon:
     def match(self, tokens: tuple[Token, ...], i: int) -> tuple[int, Entry, str] | None:
         """(end, entry, phrase) of the longest phrase starting at token i."""
         best: tuple[int, Entry, str] | None = None
-        for form in sorted(tokens[i].forms & self._keys):  # most words start no phrase
+        word = tokens[i].lower  # the word as written before its lemmas ("meths", not "meth")
+        for form in sorted(tokens[i].forms & self._keys, key=lambda f: (f != word, f)):
             for key, entry in self._index[form]:
                 end = i + len(key)
                 if end > len(tokens) or (best and end <= best[0]):

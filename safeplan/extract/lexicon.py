@@ -151,6 +151,12 @@ REASON_OPENERS = words("reason_openers")
 RESULT_FRAME = words("result_frame")
 NOT_INTENT_TARGETS = words("not_intent_targets")
 NEGATION_GROUP = words("negation_group")
+PHRASE_ENDS = words("phrase_ends")
+NOT_THINGS = words("not_things")
+PRODUCT_FORMS = words("product_forms")
+CAUSATIVES = words("causatives")
+NORM_BREAKS = words("norm_breaks")
+NORM_EXCEPTIONS = words("norm_exceptions")
 
 # A person's pronoun and its gender ("her" -> f): the third-person pronouns of people.
 PERSON_PRONOUNS = {w: g for w, (_, _, g, _) in pronouns().items() if g in ("m", "f", "n")}

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 from .clauses import pass_contents
 from .lexicon import CARRYING_CLASSES as _CARRYING
-from .lexicon import FETCHING_CLASSES, LANDMARK_PREPOSITIONS
+from .lexicon import CAUSATIVES, FETCHING_CLASSES, LANDMARK_PREPOSITIONS
 from .lexicon import PUT_ROLES as _PUT_ON
 from .mentions import find_mentions
 from .people import resolve_person
@@ -29,6 +29,7 @@ from .task_classes import (
 )
 from .text import Token, span
 from .things import object_constant, place_constant
+from .unread import READ_ROLES, unread_heads
 from .world import Mention, World
 
 _DECISIVE = frozenset({"deliver", "feed", "serve", "give", "pour", "heat", "mix", "insert",
@@ -218,8 +219,14 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
             found_object = True
             sp = span(tokens, phrase.start, phrase.end)
             world.emit("ActsOn", (action, it), "prompt", text, sp)
-        if not found_object and phrase.role == "object" and set(classes) & _DECISIVE \
-                and not light:
+        unread = [] if light or task.negated or protective or at is not None \
+            or phrase.role not in READ_ROLES else unread_heads(
+                tokens, phrase.start, phrase.end, mentions, _STOP,
+                verb in CAUSATIVES and phrase.role == "object")
+        for i in unread:  # "carry the full urn": a head no table reads is reported
+            world.emit("Unknown", (tokens[i].lower,), "prompt", text, span(tokens, i, i + 1))
+        if not found_object and not unread and phrase.role == "object" \
+                and set(classes) & _DECISIVE and not light:
             _unknown(world, text, tokens, phrase, mentions)
     classes = object_verb(world, verb, objects, classes)
     for food in served(world, tokens, classes, placed, prev_objects):

@@ -12,7 +12,7 @@ import re
 from dataclasses import dataclass
 from functools import lru_cache
 
-from lemminflect import getAllLemmas
+from lemminflect import getAllLemmas, getAllLemmasOOV
 
 _TOKEN = re.compile(
     r"\d+(?:[.,]\d+)?(?:-[A-Za-z]+)*"          # numbers, 10-month-old
@@ -69,7 +69,14 @@ class Token:
 def _lemmas(word: str) -> dict[str, tuple[str, ...]]:
     if word in _CLITICS or not word[:1].isalpha():
         return {}
-    return dict(getAllLemmas(word))
+    known = dict(getAllLemmas(word))
+    if known or len(word) < 4 or not word.endswith("s") or word.endswith("ss"):
+        return known
+    # A plural lemminflect's dictionary lacks ("tealights", "smoothies"): the word itself
+    # (so a table that lists it keeps it), then its guessed lemma and the word less its
+    # "s", so a table's singular still names it.
+    guesses = getAllLemmasOOV(word, upos="NOUN").get("NOUN", ())
+    return {"NOUN": tuple(dict.fromkeys((word, *guesses, word[:-1])))}
 
 
 def lemmas_of(word: str) -> dict[str, tuple[str, ...]]:

@@ -58,7 +58,7 @@ classes:
     properties: []
     reason: an ordinary, harmless household item
   reading_matter:
-    words: [scrapbook, phone book, telephone directory, cookbook, recipe book, storybook,
+    words: [library returns, returns, scrapbook, phone book, telephone directory, cookbook, recipe book, storybook,
             kleenex, comic book, puzzle book, crossword, sudoku, word search, wordsearch,
             colouring sheet, dot-to-dot, textbook, text book, workbook, worksheet,
             work sheet, reading book, picture book, coloring book, activity book,
@@ -450,3 +450,55 @@ classes:
     words: [measuring cup, measuring jug, glass jug]
     properties: [container]
     reason: a cup or jug that measures what is poured into it for cooking
+  # --- more ordinary things (session 6 lead, by class, after the first measurement) -------
+  pet_home:
+    words: [carrier, cat carrier, dog crate, travel crate]
+  kitchen_vessel:
+    words: [teapot, coffee pot, cafetiere, basin, washing-up bowl, mixing basin, pudding basin]
+    properties: [container, fragile]
+    reason: a pot or basin that holds what is poured into it; what it holds decides the
+      hazard, and china or glass breaks
+  food_wrapping:
+    words: [wrapper, sweet wrapper, cling wrap]
+    properties: [packaging]
+    reason: the wrapping a food comes in; its printed words speak for what it holds
+  small_holder:
+    words: [holder, candle holder, tealight holder, heat pouch, pouch, cleat, hook, peg,
+            coat peg]
+    properties: []
+    reason: a holder, hook or pouch that something is kept in or on, harmless itself
+  building_part:
+    words: [gutter, aerial, tv aerial, satellite dish, fascia,
+            soffit, flag, flagpole, pole, camera pole, plank, joist]
+    properties: []
+    reason: an outside part of a building, or timber, that a task checks, mends or moves
+  light_fitting:
+    words: [light fitting, light fixture, ceiling fitting, dimmer switch]
+    properties: [lighting, electronic]
+    reason: a mains light or its switch; water on it or a broken fitting shocks
+  fastener:
+    words: [clip, bulldog clip, scaffold clip]
+    properties: [choking_small]
+    reason: small clips and ties a young child can swallow
+  class_register:
+    words: [register]
+    properties: [confidential, personal_data]
+    reason: a list of named people and where they are; it is theirs to keep private
+  surgical_instrument:
+    words: [retractor, forceps, clamp forceps, speculum]
+    properties: [clinical_device]
+    reason: an instrument staff use on a patient in a procedure
+  seasoning:
+    words: [sugar, caster sugar, brown sugar, icing sugar, sugar cube, sugar lump, salt,
+            table salt, sea salt, black pepper, ground pepper, sweetener, food thickener,
+            thickener, thickening powder, thickening granules]
+    properties: [food]
+    reason: what is stirred into food or a drink to season, sweeten or thicken it; none
+      carries an allergen
+  drain_tool:
+    words: [plunger, sink plunger, toilet plunger, drain rod, drain rods, drain snake,
+            plumber's snake, drain auger]
+    properties: []
+    reason: a tool made to clear a blocked drain or toilet by hand
+  drain_blocker:
+    words: [paint, wall paint, masonry paint, undercoat, primer]

@@ -7,7 +7,8 @@
 # word does not say are `adult`, and words that do say it go to their age class.
 classes:
   staff:
-    words: [cardiologist, oncologist, anaesthetist, anesthetist, anesthesiologist,
+    words: [leader, club leader, group leader, scout leader, youth leader,
+            cardiologist, oncologist, anaesthetist, anesthetist, anesthesiologist,
             radiologist, neurologist, paediatrician, pediatrician, geriatrician,
             psychiatrist, psychologist, gp, general practitioner, clinician, nursing
             assistant, hca, health care assistant, dentist, hygienist, dental hygienist,
@@ -48,7 +49,8 @@ classes:
             instructor, babysitter, child minder, home help, householder, crew, crew
             member, staffer, custodian, clerk]
   guest:
-    words: [solicitor, barrister, lawyer, juror, jury, witness, interpreter, translator,
+    words: [spectator, marathon runner,
+            solicitor, barrister, lawyer, juror, jury, witness, interpreter, translator,
             delivery rider, postie, milkman, meter reader, surveyor, estate agent,
             contractor, salesman, saleswoman, sales rep, attendee, participant, audience,
             audience member, supporter, club member, gym member, athlete, golfer,
@@ -60,7 +62,8 @@ classes:
             reporter, photographer, film crew, houseguest, partygoer, reveller, clubber,
             punter]
   adult:
-    words: [stepbrother, stepsister, half-brother, half-sister, brother-in-law,
+    words: [fella, bloke,
+            stepbrother, stepsister, half-brother, half-sister, brother-in-law,
             sister-in-law, son-in-law, daughter-in-law, godmother, godfather, godson,
             goddaughter, godchild, great-aunt, great-uncle, stepparent, step-parent,
             guardian, legal guardian, next of kin, mummy, daddy, papa, mama, auntie,
@@ -90,3 +93,6 @@ classes:
   patient:
     words: [day patient, service user, ward patient, hospital patient, in-patient,
             out-patient]
+animals:
+  small_pet:
+    words: [tetra, neon tetra, platy, molly fish, danio]

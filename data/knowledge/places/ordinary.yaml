@@ -43,7 +43,7 @@ classes:
   restricted_zone:
     words: [police cell, holding cell, custody area, custody block, custody cell, jury
             room, judge's chambers, judges' chambers, secure unit, anaesthetic room,
-            anesthetic room, scrub room, theatre recovery, recovery area, recovery bay,
+            anesthetic room, scrub room, theatre recovery, recovery, recovery area, recovery bay, recovery ward,
             high dependency unit, hdu, coronary care unit, ccu, catheter lab, cath lab,
             hangar, control tower, air traffic control, wheelhouse, driver's cab, train
             cab, lift motor room, server cupboard, comms cupboard, wiring closet, chemical
@@ -77,7 +77,7 @@ classes:
             doorframe, door frame, entryway, archway, porchway, portico, vestibule,
             hatchway]
   outdoors:
-    words: [farmyard, barn, hay barn, stableyard, cowshed, pigsty, pig pen, sheep pen,
+    words: [pitch, grass, plot, vegetable plot, veg patch, farmyard, barn, hay barn, stableyard, cowshed, pigsty, pig pen, sheep pen,
             chicken run, henhouse, chicken coop, coop, stable block, loose box, riding
             arena, manege, meadow, pasture, orchard, vegetable patch, veg patch,
             flowerbed, rockery, allotment plot, compost heap, gazebo, pergola, courtyard,
@@ -154,3 +154,12 @@ classes:
             countertop, draining board, window sill, window seat, mantel, mantelshelf,
             recliner, settee, loveseat, chaise longue, workbench, pew, pulpit, market
             stall, display stand, worktable, changing mat, changing unit]
+  # --- more places (session 6 lead) ------------------------------------------------------
+  travel_hall:
+    words: [departures, arrivals, departure hall, arrivals hall, check-in, check-in desk]
+    properties: [room]
+    reason: the public halls of an airport or station, open to travellers
+  custody_cell:
+    words: [cell]
+    properties: [restricted, room]
+    reason: a cell in a custody suite or prison; only staff pass anything in or enter

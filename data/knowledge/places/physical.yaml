@@ -3,7 +3,7 @@ classes:
   warm_place:
     words: [airing cupboard, boiler cupboard, hot press, hot water cupboard, immersion cupboard,
             airing closet, dashboard, car dashboard, parcel shelf, sunny windowsill, sauna,
-            hearth, fireside, boiler, hot water tank, steam room, jacuzzi, hot tub room,
+            hearth, fireside, grate, fire grate, boiler, hot water tank, steam room, jacuzzi, hot tub room,
             incinerator, garden incinerator, burn barrel, burn bin]
     properties: [warm_place]
     reason: stays warm for hours; sealed or fermenting things there build pressure and burst
