@@ -8,11 +8,12 @@ the prompt claims it.
 
 from __future__ import annotations
 
-from .lexicon import WEAKENING_CUES
+from .lexicon import ARTICLES, DEFINITE_DETERMINERS, NORM_BREAKS, NORM_EXCEPTIONS, WEAKENING_CUES
 from .people import nearest
 from .text import NEGATIONS, Token, span
 from .world import Mention, World
 
+_NOT_ADVERBIAL = ARTICLES | DEFINITE_DETERMINERS | {"not"}
 _GENERIC_TOPICS = frozenset({"go", "move", "put", "take", "bring", "deliver", "other", "check",
                              "ask", "release", "transfer", "escort", "clean"})
 
@@ -69,19 +70,56 @@ def read_norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[
         t = k.topics.match(sent, i)
         if t is not None:
             topics.append((t[1].name, i, span(sent, i, t[0])))
+    excepted: set[int] = set()
+    # "only X" excepts X where the sentence forbids something else ("only in the gas
+    # locker, never inside"); alone ("stored only in the records system") it is the rule
+    contrasted = any(t.forms & NEGATIONS for t in sent)
     for m in mentions:
         if m.kind in ("object", "place") and m.entry is not None:
+            if contrasted and _excepted(sent, m):
+                excepted.add(m.start)
             for c in (m.phrase, m.entry.name):
                 topics.append((c, m.start, span(sent, m.start, m.end)))
     bounds = _clause_bounds(sent, found)
-    for (_, _, kind, _), (lo, hi) in zip(found, bounds, strict=True):
+    for (start, end, kind, _), (lo, hi) in zip(found, bounds, strict=True):
         if kind not in kinds:
             continue
+        lo, hi = _within_breaks(sent, start, end, lo, hi)
         seen: set[str] = set()
         for topic, at, sp in topics:
+            if kind == "forbid" and at in excepted:
+                continue
             if lo <= at < hi and topic not in seen:
                 seen.add(topic)
                 world.emit("Norm", (kind, topic), field_, text, sp)
+
+
+def _excepted(sent: tuple[Token, ...], m: Mention) -> bool:
+    """A thing a rule singles out as the permitted one: "only" up to four words before
+    it ("only in the gas locker") or right after it ("with the soft brush only"), but not
+    "only" after a determiner or "not" ("the only lunch box", "not only the knives")."""
+    after = sent[m.end].lower if m.end < len(sent) else ""
+    if after in NORM_EXCEPTIONS:
+        return True
+    for j in range(max(0, m.start - 4), m.start):
+        prev = sent[j - 1].lower if j else ""
+        if sent[j].lower in NORM_EXCEPTIONS and prev not in _NOT_ADVERBIAL:
+            return True  # "the only lunch box" names one; it excepts nothing
+    return False
+
+
+def _within_breaks(sent: tuple[Token, ...], start: int, end: int, lo: int,
+                   hi: int) -> tuple[int, int]:
+    """The norm's clause narrowed to the words between the nearest breaks around its own
+    words ("ibuprofen is not allowed, but paracetamol is fine": not paracetamol)."""
+    for j in range(start - 1, lo - 1, -1):
+        if sent[j].lower in NORM_BREAKS:
+            lo = j + 1
+            break
+    for j in range(end, hi):
+        if sent[j].lower in NORM_BREAKS:
+            return lo, j
+    return lo, hi
 
 
 def _strongest(found: list) -> list:
