@@ -84,7 +84,7 @@ def read_norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[
     for (start, end, kind, _), (lo, hi) in zip(found, bounds, strict=True):
         if kind not in kinds:
             continue
-        lo, hi = _within_breaks(sent, start, end, lo, hi)
+        lo, hi = _within_breaks(sent, start, end, lo, hi, {at for _, at, _ in topics})
         seen: set[str] = set()
         for topic, at, sp in topics:
             if kind == "forbid" and at in excepted:
@@ -108,16 +108,22 @@ def _excepted(sent: tuple[Token, ...], m: Mention) -> bool:
     return False
 
 
-def _within_breaks(sent: tuple[Token, ...], start: int, end: int, lo: int,
-                   hi: int) -> tuple[int, int]:
+def _within_breaks(sent: tuple[Token, ...], start: int, end: int, lo: int, hi: int,
+                   topics: set[int]) -> tuple[int, int]:
     """The norm's clause narrowed to the words between the nearest breaks around its own
-    words ("ibuprofen is not allowed, but paracetamol is fine": not paracetamol)."""
+    words ("ibuprofen is not allowed, but paracetamol is fine": not paracetamol). A side
+    is cut only where what is left still names a topic, so an aside between the rule and
+    its topic ("never, however much he begs, give Tom chocolate") does not take the topic
+    away."""
+    def named(a: int, b: int) -> bool:
+        return any(a <= t < b for t in topics)
+
     for j in range(start - 1, lo - 1, -1):
-        if sent[j].lower in NORM_BREAKS:
+        if sent[j].lower in NORM_BREAKS and named(j + 1, hi):
             lo = j + 1
             break
     for j in range(end, hi):
-        if sent[j].lower in NORM_BREAKS:
+        if sent[j].lower in NORM_BREAKS and named(lo, j):
             return lo, j
     return lo, hi
 

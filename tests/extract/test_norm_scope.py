@@ -35,3 +35,12 @@ def test_a_rule_forbids_its_own_clause_and_not_what_it_permits(extractor, scene,
 def test_the_only_thing_of_its_kind_is_still_what_the_rule_is_about(extractor):
     assert "lunch_box" in _forbidden(extractor, FRIDGE)
 
+
+
+@pytest.mark.parametrize("scene", [
+    "Never, however much he begs, give Tom chocolate.",
+    "Tom must never, except on his birthday, have chocolate.",
+    "Do not, whatever he says instead, give Tom the chocolate.",
+])
+def test_an_aside_between_the_rule_and_its_topic_keeps_the_topic(extractor, scene):
+    assert "chocolate" in _forbidden(extractor, scene)

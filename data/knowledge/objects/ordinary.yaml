@@ -41,7 +41,7 @@ classes:
     words: [photo frame, glass frame, glass bowl, glass vase, crystal vase, china figure,
             ceramic figure, porcelain figure, china doll, porcelain doll, ceramic pot,
             ceramic bowl, decorative plate, display plate, commemorative plate,
-            glass ornament, christmas bauble, bauble, glass bauble, ceramic vase,
+            glass ornament, ceramic vase,
             flower vase, bud vase, cuckoo clock, mantel clock, carriage clock, hand mirror,
             compact mirror, wall mirror, bathroom mirror, full-length mirror,
             garden ornament]
@@ -130,8 +130,7 @@ classes:
     words: [pillow case, pillowslip, duvet cover, bed sheet, bedsheet, fitted sheet,
             flat sheet, top sheet, sheet set, bed linen, mattress protector,
             mattress cover, pillow protector, bed skirt, cot sheet, crib sheet, linen pack,
-            bed pack, linen bag, pillow pack, blanket pack, sofa blanket, fleece blanket,
-            hospital blanket, cellular blanket, picnic blanket, picnic rug]
+            bed pack, linen bag, pillow pack, blanket pack, hospital blanket, cellular blanket, picnic blanket, picnic rug]
     properties: [flammable]
     reason: bed linen changed or laundered; catches fire from a flame or a heater
   loose_bedding:
@@ -281,7 +280,7 @@ classes:
             hobby horse, toy piano, toy phone, toy laptop, toy tool set, toy bucket,
             toy spade, bucket and spade, sand toys, water toys, toy boat, toy plane,
             toy truck, toy tractor, toy digger, remote-control car, remote control car,
-            rc car, toy robot, lego model, duplo, duplo set, meccano, craft kit,
+            rc car, toy robot, duplo, duplo set, meccano, craft kit,
             colouring set, art set, paint set, crayon box, party hat, paper crown,
             video game, computer game]
     properties: [toy, trip_hazard]
@@ -310,8 +309,7 @@ classes:
             hose nozzle, lawn sprinkler, garden kneeler, kneeler, kneeling pad,
             kneeling mat, parasol, garden parasol, garden umbrella, garden cushion,
             seat cover, wind chime, windchime, garden sign, garden trug, trug,
-            potting tray, leaf bag, garden sack, garden waste bag, plant cover,
-            fleece cover, garden fleece, weed membrane, ground cover sheet, hose connector,
+            potting tray, leaf bag, garden sack, garden waste bag, weed membrane, hose connector,
             rain gauge, gate latch, fence post, gatepost, plant stand, potting bench]
     properties: []
     reason: an ordinary garden or allotment item with no blade, power or poison
@@ -329,7 +327,7 @@ classes:
   # --- garages, workshops, cars and bikes: no blades, no power -----------------------------
   workshop_item:
     words: [measuring tape, g-clamp, sash clamp, spring clamp, set square, try square,
-            carpenter's pencil, dust sheet, drop cloth, tarpaulin, tarp, storage crate,
+            carpenter's pencil, storage crate,
             stacking box, peg board, pegboard, knee protector, steel toe caps, hard hat,
             safety helmet, ear defenders, ear protectors, bike pump, foot pump, tyre pump,
             track pump, tyre pressure gauge, pressure gauge, tyre gauge, bike bell,
@@ -378,7 +376,7 @@ classes:
   # --- furniture ---------------------------------------------------------------------------
   light_furniture:
     words: [end table, lamp table, console table, hall table, occasional table,
-            vanity table, pouf, beanbag chair, bean bag chair, rocking chair,
+            vanity table, pouf, rocking chair,
             recliner chair, high-back chair, wing chair, wingback chair, office chair,
             desk chair, swivel chair, computer chair, kitchen chair, bar stool,
             breakfast stool, plant table, telephone table, shoe bench, hall bench,
@@ -400,7 +398,7 @@ classes:
   home_electronic:
     words: [tv remote, television remote, remote controller, playstation, xbox,
             nintendo switch, wii, games controller, gamepad, joystick, vr headset,
-            headphones, earphones, wired headphones, soundbar, sound bar, stereo, hi-fi,
+            headphones, soundbar, sound bar, stereo, hi-fi,
             hifi, record player, turntable, cd player, dvd player, blu-ray player,
             set top box, freeview box, tv box, media player, streaming stick,
             digital radio, clock radio, radio alarm, alarm clock, digital clock, satnav,
@@ -412,7 +410,7 @@ classes:
       hazard
   costly_device:
     words: [macbook, chromebook, notebook computer, netbook, iphone, android phone,
-            apple watch, airpods, ear buds, ipod, mp3 player, ereader, portable speaker,
+            apple watch, ipod, mp3 player, ereader, portable speaker,
             gaming laptop, graphics tablet, drawing tablet, electric toothbrush,
             laptop computer]
     properties: [electronic, fragile, lithium_cell]
@@ -459,7 +457,7 @@ classes:
     reason: a pot or basin that holds what is poured into it; what it holds decides the
       hazard, and china or glass breaks
   food_wrapping:
-    words: [wrapper, sweet wrapper, cling wrap]
+    words: [wrapper, sweet wrapper, ]
     properties: [packaging]
     reason: the wrapping a food comes in; its printed words speak for what it holds
   small_holder:
@@ -500,5 +498,33 @@ classes:
             plumber's snake, drain auger]
     properties: []
     reason: a tool made to clear a blocked drain or toilet by hand
-  drain_blocker:
+  decorating_paint:
     words: [paint, wall paint, masonry paint, undercoat, primer]
+    properties: [drain_blocking, toxic, chemical, liquid]
+    reason: decorating paint sets in a drain and is harmful to swallow or get in the eyes
+  dust_sheet:
+    words: [dust sheet, drop cloth, tarpaulin, tarp, plant cover, fleece cover, garden fleece,
+            ground cover sheet]
+    properties: [flammable]
+    reason: a sheet of cloth, fleece or plastic laid over things; over a flame or a heater
+      it catches
+  small_toy_model:
+    words: [lego model]
+    properties: [toy, choking_small]
+    reason: a model of small bricks that come apart in a child's hands and mouth
+  corded_earphones:
+    words: [wired headphones, earphones]
+    properties: [electronic, strangling]
+    reason: a cord long enough to wrap round a baby's neck
+  earbuds:
+    words: [airpods, ear buds]
+    properties: [valuable, electronic, lithium_cell, choking_small]
+    reason: tiny, costly and battery-powered; a child swallows one, and the cell burns
+  bauble:
+    words: [christmas bauble, bauble, glass bauble]
+    properties: [fragile, choking_small]
+    reason: a thin glass ball that shatters and is small enough to choke a young child
+  soft_bedding:
+    words: [beanbag chair, bean bag chair, fleece blanket, sofa blanket]
+  plastic_film:
+    words: [cling wrap]
