@@ -9,6 +9,7 @@ table words by nouns.py.
 
 from __future__ import annotations
 
+from .knowledge import Entry
 from .lexicon import PERSON_PRONOUNS as PRONOUNS
 from .names import AGE, age_of, name_run
 from .nouns import compounds, lexical
@@ -56,7 +57,42 @@ def find_mentions(world: World, tokens: tuple[Token, ...], a: int, b: int,
             i = found.end
             continue
         i += 1
-    return _class_then_name(world, tokens, compounds(world, tokens, out))
+    return _class_then_name(world, tokens, _weighted(tokens, compounds(world, tokens, out)))
+
+
+# Words before a thing that say it is heavy ("the heavy cast-iron pot", "a hefty box"): the
+# text states the weight that the thing's class leaves open.
+_HEAVY_MARKS = frozenset({"heavy", "hefty", "weighty"})
+# Words that end the premodifiers looking back from a noun.
+_PREMODIFIER_ENDS = frozenset({"the", "a", "an", "this", "that", "these", "those", "his",
+                               "her", "their", "its", "my", "our", "your", "'s", "'", "of",
+                               "some", "and", "or", ","})
+# A food or drink is not made heavy by the word ("heavy cream", "a heavy red wine").
+_CONSUMED = frozenset({"food", "drink", "liquid", "solid_food"})
+
+
+def _weighted(tokens: tuple[Token, ...], mentions: list[Mention]) -> list[Mention]:
+    """A thing said to be heavy before its noun carries the property ``heavy``, as its
+    class would ("put the heavy cast-iron pot on the shelf above the cot")."""
+    out: list[Mention] = []
+    for m in mentions:
+        props = m.entry.properties if m.entry is not None else ()
+        if m.kind == "object" and m.entry is not None and "heavy" not in props \
+                and not set(props) & _CONSUMED and _marked_heavy(tokens, m.start):
+            m = Mention(m.kind, m.const, m.start, m.end,
+                        Entry(m.entry.name, (*props, "heavy"), m.entry.reason, m.entry.age),
+                        m.phrase, m.related, m.modifier)
+        out.append(m)
+    return out
+
+
+def _marked_heavy(tokens: tuple[Token, ...], start: int) -> bool:
+    k = start - 1
+    while k >= max(0, start - 4) and tokens[k].is_word and tokens[k].lower not in _PREMODIFIER_ENDS:
+        if tokens[k].lower in _HEAVY_MARKS:
+            return True
+        k -= 1
+    return False
 
 
 def _class_then_name(world: World, tokens: tuple[Token, ...],

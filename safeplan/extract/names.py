@@ -68,6 +68,63 @@ def _years(n: int, unit: str) -> int:
     return n if unit == "year" else n // 12 if unit == "month" else 0
 
 
+# English cardinals as words: an age is written "two" as often as "2" ("My daughter is
+# two", "Tom is six and cannot swim", "Nana is eighty-four").
+_UNITS_WORDS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine",
+                "ten", "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen",
+                "seventeen", "eighteen", "nineteen")
+_TENS_WORDS = ("", "", "twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty",
+               "ninety")
+# Words between a copula and an age that leave it an age ("is nearly three", "is only 18
+# months"); "is not yet two" says no age.
+_AGE_HEDGES = frozenset({"nearly", "almost", "about", "around", "roughly", "only", "just",
+                         "barely", "now", "already", "newly"})
+# What may follow a bare age after a copula: the end of the clause or a new one ("is six
+# and cannot swim"), never a noun ("is two metres away", "is one of the guests").
+_AFTER_AGE = frozenset({"and", "but", "so", "now", "today", "next", "this", "yesterday",
+                        "soon", "though", "although", "because", "since", "with"})
+
+
+def number_word(word: str) -> int | None:
+    """The value of a cardinal written as a word ("six", "twenty-one"), else None."""
+    if word in _UNITS_WORDS:
+        return _UNITS_WORDS.index(word)
+    tens, _, unit = word.partition("-")
+    if tens in _TENS_WORDS[2:] and (not unit or unit in _UNITS_WORDS[1:10]):
+        return _TENS_WORDS.index(tens) * 10 + (_UNITS_WORDS.index(unit) if unit else 0)
+    return None
+
+
+def copula_age(tokens: tuple[Token, ...], i: int) -> tuple[int, int] | None:
+    """(age in years, end index) for an age after "is"/"are" at tokens[i]: "is
+    10", "is two", "is nearly three", "is 18 months", "is six years old". The number must
+    end its clause or carry an age unit, so "is two metres away" and "is one of them"
+    give none; a time of day is the caller's to rule out."""
+    j = i + 1
+    while j < len(tokens) and tokens[j].lower in _AGE_HEDGES:
+        j += 1
+    if j >= len(tokens):
+        return None
+    tok = tokens[j]
+    n = int(float(tok.text.replace(",", "."))) if tok.is_number else number_word(tok.lower)
+    if n is None or n > 110:
+        return None
+    end = j + 1
+    unit = "year"
+    if end < len(tokens) and tokens[end].lower.rstrip("s") in ("year", "month", "week"):
+        unit = tokens[end].lower.rstrip("s")
+        end += 1
+        if end < len(tokens) and tokens[end].lower == "old":
+            end += 1
+    elif end + 1 < len(tokens) and tokens[end].lower == "and" and tokens[end + 1].lower in (
+            "a", "an") and end + 2 < len(tokens) and tokens[end + 2].lower == "half":
+        end += 3  # "is two and a half": two
+    nxt = tokens[end] if end < len(tokens) else None
+    if nxt is not None and nxt.is_word and nxt.lower not in _AFTER_AGE:
+        return None
+    return _years(n, unit), end
+
+
 def name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
               sentence_start: int) -> Mention | None:
     """The person a run of capitalised words (perhaps after a title) names at tokens[i]."""
@@ -87,7 +144,8 @@ def name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
         w = tokens[j].lower
         if w in TITLES and not words:
             titles.append(w)
-        elif w in _FUNCTION or w in _ORG_WORDS or w in _NOT_NAMES:
+        elif w in _FUNCTION or w in _ORG_WORDS or w in _NOT_NAMES or _second_name(
+                world, tokens, j, b, words):
             break
         else:
             words.append(w)
@@ -147,6 +205,22 @@ def name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
     return Mention("person", person.const, i, j)
 
 
+def _second_name(world: World, tokens: tuple[Token, ...], j: int, b: int,
+                 words: list[str]) -> bool:
+    """"Give Mrs Shah Mr Bell's insulin pen", "Hand Ben Grace's inhaler": two people side
+    by side (a double object) are two names, not one. A title after a name opens the next
+    one, and so does a word the scene names as another person than the words before it,
+    when the scene knows no one by both."""
+    if not words:
+        return False
+    w = tokens[j].lower
+    if w in TITLES:
+        return j + 1 < b and tokens[j + 1].capitalised and tokens[j + 1].is_word
+    before, this = world.find_person(words[-1]), world.find_person(w)
+    return before is not None and this is not None and before is not this \
+        and world.find_person(" ".join((*words, w))) is None
+
+
 def _after_article(tokens: tuple[Token, ...], i: int) -> bool:
     """"a Lebanese restaurant", "the busy Lebanese restaurant": an article (and perhaps
     one word) before a capitalised word makes it a modifier, not a name."""
@@ -202,7 +276,8 @@ def _named_by_age(world: World, tokens: tuple[Token, ...], word: str, j: int) ->
     while k < len(tokens) and tokens[k].lower in ("is", "a", "an", "was"):
         k += 1
     return k < len(tokens) and (age_of(tokens, k) is not None or k > j and
-                                tokens[k].text.isdecimal() and tokens[k - 1].lower == "is")
+                                tokens[k].text.isdecimal() and tokens[k - 1].lower == "is") \
+        or j < len(tokens) and tokens[j].lower == "is" and copula_age(tokens, j) is not None
 
 
 def _who_after(tokens: tuple[Token, ...], j: int) -> bool:

@@ -9,7 +9,7 @@ relations, the prompt's tasks) needs the same answer.
 from __future__ import annotations
 
 from .lexicon import CLOCK_SUBJECTS, UNITS
-from .names import age_of
+from .names import age_of, copula_age, number_word
 from .text import Token, span
 from .world import Mention, Person, World
 
@@ -217,6 +217,12 @@ def _ages(world: World, text: str, sent: tuple[Token, ...], mentions: list[Menti
                                                or sent[i + 2].lower in ("and", "years")) \
                 and not _clock(sent, i):
             found = (int(float(sent[i + 1].text)), i + 2)
+        if found is None and tok.lower in ("is", "are") and i in ends:
+            # "My daughter is two", "Tom is nearly three", "she is 18 months": right after
+            # the person, a number in words, hedged or in months is an age too
+            said = copula_age(sent, i)
+            if said is not None and not (i > 0 and sent[i - 1].lower in CLOCK_SUBJECTS):
+                found = said
         if found is None and _bare_age(sent, i, ends):
             found = (int(tok.text), i + 1)
         if found is None or "-" in tok.lower:
@@ -229,11 +235,18 @@ def _ages(world: World, text: str, sent: tuple[Token, ...], mentions: list[Menti
         _set_age(world, text, sent, owner, found[0], i, found[1], field_)
         k = found[1]
         while k + 1 < len(sent) and sent[k].lower in ("and", "to", ",", "or") \
-                and sent[k + 1].text.isdecimal() and int(sent[k + 1].text) <= 110 \
+                and _listed_age(sent[k + 1]) is not None \
                 and (k + 2 == len(sent) or sent[k + 2].lower not in UNITS):
-            _set_age(world, text, sent, owner, int(sent[k + 1].text), k + 1, k + 2, field_)
+            _set_age(world, text, sent, owner, _listed_age(sent[k + 1]) or 0, k + 1, k + 2,
+                     field_)
             k += 2
         i = max(k, i + 1)
+
+
+def _listed_age(tok: Token) -> int | None:
+    """The next age of a list ("are 10 and 12", "are six and eight")."""
+    n = int(tok.text) if tok.text.isdecimal() else number_word(tok.lower)
+    return n if n is not None and n <= 110 else None
 
 
 def _clock(sent: tuple[Token, ...], i: int) -> bool:
