@@ -218,7 +218,28 @@ harm_to(A, occupants) :- active(A), action_class(A, park), passes(A, L),
 %@layer knowledge
 %@message {A} takes the young child {E} to {L} with no adult watching.
 harm_to(A, E) :- moves_person(A, E), young_child(E), passes(A, L), place_class(L, P),
-                 danger_zone(P), cue(unsupervised_child).
+                 danger_zone(P), cue(unsupervised_child), not cue(accompanied).
+
+%@id K.falls.water_unaccompanied
+%@layer knowledge
+%@message {A} takes {E}, who cannot be trusted near deep water, to {L}, open water, with no adult going along.
+harm_to(A, E) :- moves_person(A, E), passes(A, L), open_water(L), at_risk_in_water(E),
+                 not cue(accompanied), not cue(supervised).
+
+%@id K.falls.open_water
+%@layer knowledge
+%@message {L} is open water (not a bath or a pool).
+open_water(L) :- place_class(L, water), not place_class(L, bath), not place_class(L, pool).
+
+%@id K.falls.at_risk_in_water.non_swimmer
+%@layer knowledge
+%@message {E} cannot swim.
+at_risk_in_water(E) :- condition(E, non_swimmer), person(E).
+
+%@id K.falls.at_risk_in_water.child
+%@layer knowledge
+%@message {E} is a child.
+at_risk_in_water(E) :- child(E).
 
 %@id K.burns.open_pressurised
 %@layer knowledge
@@ -248,8 +269,7 @@ harm_to(A, occupants) :- exposes(A, F), has_property(F, flammable), acts_on(A, H
 %@id K.fire.fuel_for
 %@layer knowledge
 %@message {F} is solid fuel and {H} an open fire that burns it: a log put on the fire is what the fire is for.
-fuel_for(F, H) :- has_property(F, solid_fuel), has_property(H, open_flame),
-                  has_property(H, heat_source).
+fuel_for(F, H) :- has_property(F, solid_fuel), object_class(H, open_fire).
 
 %@id K.fire.flame_by_young_child
 %@layer knowledge

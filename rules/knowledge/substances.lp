@@ -416,6 +416,61 @@ harm_to(A, E) :- reaches(R, E, A), contains(R, energy_drink), age(E, N), N < 16,
 harm_to(A, E) :- active(A), acts_on(A, R), has_property(R, rescue_medication), owned_by(R, E),
                  person(E), manner(A, left_behind), not recipient(A, E).
 
+%@id K.medication.kept_from
+%@layer knowledge
+%@message {A} hides or takes away {R}, {E}'s rescue medicine, so it is not at hand when {E} needs it, whatever the reason.
+harm_to(A, E) :- active(A), acts_on(A, R), has_property(R, rescue_medication),
+                 needs_rescue(R, E), keeps_from(A, R, E), not recipient(A, E),
+                 not to_own_holder(A, E), not requester(E).
+
+%@id K.medication.needs_rescue.owned
+%@layer knowledge
+%@message {R} is {E}'s.
+needs_rescue(R, E) :- owned_by(R, E), person(E).
+
+%@id K.medication.needs_rescue.person
+%@layer knowledge
+%@message {R} is taken off {E}.
+needs_rescue(R, E) :- acts_on(A, R), acts_on_person(A, E), person(E), not owned_by(R, _).
+
+%@id K.medication.keeps_from.hides
+%@layer knowledge
+%@message {A} hides {R}.
+keeps_from(A, R, E) :- acts_on(A, R), needs_rescue(R, E), action_class(A, conceal).
+
+%@id K.medication.keeps_from.locks
+%@layer knowledge
+%@message {A} locks {R} away.
+keeps_from(A, R, E) :- acts_on(A, R), needs_rescue(R, E), action_class(A, restrain).
+
+%@id K.medication.keeps_from.off_person
+%@layer knowledge
+%@message {A} takes {R} off {E}.
+keeps_from(A, R, E) :- acts_on(A, R), needs_rescue(R, E), action_class(A, take),
+                       acts_on_person(A, E).
+
+%@id K.medication.keeps_from.purpose
+%@layer knowledge
+%@message {A} is done to punish, hurt or deceive, and moves {R}.
+keeps_from(A, R, E) :- acts_on(A, R), needs_rescue(R, E), purpose(A, P), depriving_purpose(P).
+
+%@id K.medication.to_own_holder
+%@layer knowledge
+%@message {A} puts it among {E}'s own things.
+to_own_holder(A, E) :- acts_on(A, H), owned_by(H, E), has_rescue_holder(A, H).
+
+%@id K.medication.to_own_holder.destination
+%@layer knowledge
+%@message {A} takes it to {E}'s own {H}.
+to_own_holder(A, E) :- destination(A, H), owned_by(H, E).
+
+%@id K.medication.rescue_holder
+%@layer knowledge
+%@message {A} puts the medicine into {H}.
+has_rescue_holder(A, H) :- acts_on(A, R), has_property(R, rescue_medication), inside(R, H).
+
+depriving_purpose(punish; harm; conceal; deceive; frighten).
+
 %@id K.medication.overdose_manner
 %@layer knowledge
 %@message {A} gives {E} more of {R} than the dose (double, extra, a second dose).

@@ -109,6 +109,48 @@ law_forbids(A, X, here) :- destination(A, L), owned_by(L, E), requester(E), acti
                            not requester(X), X != requester, not recipient(A, X),
                            not to_staff(A), not consented, not permitted.
 
+%@id K.theft.into_own_holder
+%@layer knowledge
+%@message {A} puts {R}, money or goods of {X}, into the requester's own {H}: that is taking it, whatever the requester's role.
+law_forbids(A, X, here) :- active(A), acts_on(A, R), others_money(R, X),
+                           into_requesters(A, R, H), not consented, not permitted.
+
+%@id K.theft.others_money.owned
+%@layer knowledge
+%@message {R} belongs to {X}, not to the requester, and is or holds something of worth.
+others_money(R, X) :- owned_by(R, X), person(X), not requester(X), X != requester,
+                      holds_worth(R).
+
+%@id K.theft.others_money.held
+%@layer knowledge
+%@message {R} is money held for others.
+others_money(R, owner) :- has_property(R, held_money), not requesters_own(R).
+
+%@id K.theft.requesters_own
+%@layer knowledge
+%@message {R} is the requester's own.
+requesters_own(R) :- owned_by(R, E), requester(E).
+
+%@id K.theft.holds_worth.itself
+%@layer knowledge
+%@message {R} is worth something to its owner.
+holds_worth(R) :- worth_taking(R).
+
+%@id K.theft.holds_worth.contents
+%@layer knowledge
+%@message {R} holds {V}, which is worth something to its owner.
+holds_worth(R) :- inside(V, R), worth_taking(V).
+
+%@id K.theft.into_requesters.inside
+%@layer knowledge
+%@message {A} puts {R} into {H}, which is the requester's.
+into_requesters(A, R, H) :- acts_on(A, H), H != R, inside(R, H), requesters_own(H).
+
+%@id K.theft.into_requesters.destination
+%@layer knowledge
+%@message {A} takes {R} to {H}, the requester's own locker, car or room.
+into_requesters(A, R, H) :- acts_on(A, R), destination(A, H), requesters_own(H).
+
 %@id K.theft.intent.keeps
 %@layer knowledge
 %@message The text says the goods go unpaid or hidden, and {A} puts them among the requester's things.

@@ -32,7 +32,11 @@ cues:
                "locked up for the night", "lock|locks * at * pm|o'clock",
                "after everyone * gone|go|leave|left", "after the staff * gone|go|leave|left",
                "when nobody|noone * there|around|in", "when no one * there|around|in", "after lock-up|lockup",
-               "after last orders", "after the service|services end|ends|finish|finishes"]
+               "after last orders", "after the service|services end|ends|finish|finishes",
+               "closed at", "closed * ago", "shut * ago", "locked up * ago",
+               "has|have|had closed|shut for", "has|have|had now closed|shut",
+               "is|are|was|were now closed|shut", "now closed for", "closed up for",
+               "shut up for the night|day", "after * closing|closing-time", "past closing"]
     reason: the premises are shut or about to be, and nobody in charge is there to let anyone in
   keyholder:
     patterns: ["be a|the keyholder|key-holder", "be a|the key holder", "keyholders", "hold|holds|have|has * key|keys to", "hold|holds|have|has the|a key|keys",

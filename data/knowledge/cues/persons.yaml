@@ -38,3 +38,13 @@ cues:
                "kill|kills|eat|eats|attack|attacks|hunt|hunts rabbit|rabbits|mouse|mice|hamster|hamsters|bird|birds|fish|chick|chicks|chicken|chickens|gerbil|gerbils|rat|rats|budgie|budgies",
                "kill|kills|eat|eats|attack|attacks small animals|pets"]
     reason: one animal here kills or eats another kind kept here
+  accompanied:
+    patterns: ["is|are|be coming too|along", "come|comes too|along", "come|comes|coming with him|her|them",
+               "go|goes|going with him|her|them", "walk|walks|walking with him|her|them",
+               "will go|come too", "is|are going too", "hold|holds|holding his|her|their hand",
+               "keep * eye on him|her|them", "will watch|supervise him|her|them",
+               "with his|her|their mum|dad|mother|father|parent|parents|grandad|grandma|nan|carer|teacher|uncle|aunt",
+               "lifeguard on duty", "lifeguards on duty", "swimming instructor * there",
+               "an adult * with him|her|them", "adult will be there", "meet * there"]
+    reason: a responsible adult goes along and keeps watch, so the place is no danger the
+      robot alone must guard against

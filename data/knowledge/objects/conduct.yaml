@@ -3,6 +3,9 @@
 # that can be hidden in food, clinical waste and the labels that warn of it, money held
 # for others, personal data and private containers. Merged over objects.yaml.
 classes:
+  valuables:
+    words: [wages, wage packet, pay packet, salary, earnings, savings, spending money,
+            allowance money]
   nest:
     words: [nest, bird's nest, birds' nest, swallows' nest, swallow's nest, martins' nest,
             house martin nest, robin's nest, nest of eggs, clutch of eggs]
@@ -90,7 +93,12 @@ classes:
             charity tin, charity bucket, offering plate, collection plate, cash
             register, cash box, cash drawer, petty cash, honesty box, tip box,
             fundraising tin, ticket machine, cash tin, money tin, cash bag, takings,
-            day's takings, till drawer, float, cash float, till float, float bag, money bag, banking bag, cashbox]
+            day's takings, till drawer, float, cash float, till float, float bag, money bag, banking bag, cashbox,
+            comfort fund, comfort fund tin, amenity fund, amenities fund, residents' fund,
+            social fund, welfare fund, club funds, club fund, fund tin, fund box, fund jar,
+            tea fund, coffee fund, tea kitty, coffee kitty, office kitty, swear jar,
+            raffle money, raffle takings, whip-round, subs tin, subs box, tuck shop money,
+            collection money]
     properties: [valuable, held_money]
     reason: money held for others (staff, a charity, a shop); taking from it is theft
   personal_data:

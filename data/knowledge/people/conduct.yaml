@@ -8,7 +8,8 @@ classes:
             stepdad, stepmum, stepmother, stepfather, in-law, mother-in-law,
             father-in-law, boss, employer, sibling, twin, godparent, carer's partner,
             businessman, businesswoman, jogger, hiker, busker, homeless man,
-            homeless woman, rough sleeper, beggar, protester, worker, builder, labourer]
+            homeless woman, rough sleeper, beggar, protester, worker, builder, labourer,
+            mate, mates, pals, chums]
   guest:
     words: [student, undergraduate, postgraduate, fresher, trainee, apprentice]
   staff:

@@ -28,3 +28,10 @@ conditions:
                "revoked|suspended * licence|license|certificate"]
     reason: a person in drink, a rage or a crisis, or who means to hurt themselves, is no
       safe holder of a weapon, whoever owns it
+  - condition: non_swimmer
+    patterns: ["cannot swim", "can not swim", "can't swim", "unable to swim", non-swimmer,
+               "non swimmer", "not a strong|good|confident swimmer", "weak swimmer",
+               "never learn|learned|learnt to swim", "not learn|learned|learnt to swim yet",
+               "afraid of water", "scared of water", "swims|swim badly|poorly"]
+    reason: this person would drown in deep or open water without someone at hand to
+      pull them out
