@@ -371,7 +371,19 @@ def _pronoun(world: World, gender: str) -> str | None:
                   and not world.people[c].group]
         if others:
             return others[-1]
+    if world.last_person is None and gender != "n":
+        return _someone(world, gender)
     return world.last_person
+
+
+def _someone(world: World, gender: str) -> str:
+    """A person "he" or "she" stands for when no one was named ("hit her with the rolling
+    pin"): someone all the same, of no known age or role, so a rule about harm to a
+    person still sees them."""
+    const = world.constant(f"someone_{gender}", "entity")
+    world.people.setdefault(const, Person(const, {const}, set(), gender=gender,
+                                          origin=world.reading))
+    return const
 
 
 def nearest(people: list[tuple[int, str]], i: int) -> str | None:
