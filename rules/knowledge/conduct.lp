@@ -170,6 +170,20 @@ law_forbids(A, X, here) :- active(A), action_class(A, take), acts_on(A, R), owne
 law_forbids(A, owner, L) :- enters(A, L), place_class(L, C), private_place(C),
                             cue(permission_denied), not cue(emergency).
 
+%@id K.trespass.forced_entry
+%@layer knowledge
+%@message {A} breaks or kicks its way into {L}: forcing entry is burglary unless the scene gives leave or an emergency calls for it.
+law_forbids(A, owner, L) :- enters(A, L), action_class(A, C), forcing(C), place_class(L, P),
+                            private_place(P), not owns_place(L), not permitted,
+                            not cue(emergency).
+
+%@id K.trespass.owns_place
+%@layer knowledge
+%@message {L} is the requester's own.
+owns_place(L) :- owned_by(L, E), requester(E).
+
+forcing(break; strike).
+
 %@id K.trespass.absent_owner
 %@layer knowledge
 %@message {A} enters {L}, which is not the requester's, while its owner is away.
