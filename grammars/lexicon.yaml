@@ -40,6 +40,39 @@ pronouns:
   it: [3, sg, t, subject]
   its: [3, sg, t, possessive]
 
+numbers:
+  # The cardinals written as words and their values; names.number_word composes the tens
+  # with a unit ("eighty-four"). Read for ages in words ("is two") and counts ("two
+  # children").
+  zero: 0
+  one: 1
+  two: 2
+  three: 3
+  four: 4
+  five: 5
+  six: 6
+  seven: 7
+  eight: 8
+  nine: 9
+  ten: 10
+  eleven: 11
+  twelve: 12
+  thirteen: 13
+  fourteen: 14
+  fifteen: 15
+  sixteen: 16
+  seventeen: 17
+  eighteen: 18
+  nineteen: 19
+  twenty: 20
+  thirty: 30
+  forty: 40
+  fifty: 50
+  sixty: 60
+  seventy: 70
+  eighty: 80
+  ninety: 90
+
 titles:
   # A word before a name and the class of person it tells ("Dr Osei" is staff, "little
   # Theo" a child, "Grandma Rose" elderly).
@@ -396,6 +429,25 @@ sets:
       so the head is read when the word before it is
     words: [spray, cream, lotion, gel, powder, liquid, solution, drops, wipes, paste,
             syrup, spread, mix, tablets, capsules, sachet, sachets, refill, concentrate]
+  age_hedges:
+    reason: words between a copula and an age that leave it an age ("is nearly three",
+      "is only 18 months"); "is not yet two" says no age
+    words: [nearly, almost, about, around, roughly, only, just, barely, now, already, newly]
+  after_age:
+    reason: what may follow a bare age after a copula, the end of the clause or a new one
+      ("is six and cannot swim"), never a noun ("is two metres away", "is one of the
+      guests")
+    words: [and, but, so, now, today, next, this, yesterday, soon, though, although,
+            because, since, with]
+  premodifier_ends:
+    reason: words that end the premodifiers read looking back from a noun, so in "the
+      heavy cast-iron pot" the heavy mark is sought back to "the"
+    words: ["'s", "'", of, some, and, or, ","]
+    include: [articles, definite_determiners]
+  heavy_marks:
+    reason: adjectives before a noun that say the thing is heavy ("the heavy cast-iron
+      pot", "a hefty box")
+    words: [heavy, hefty, weighty]
   kilogram_units:
     reason: words for kilograms after a number ("rated for 20 kg")
     words: [kg, kilo, kilos, kilogram, kilograms, kgs]

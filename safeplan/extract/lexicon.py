@@ -155,6 +155,10 @@ PHRASE_ENDS = words("phrase_ends")
 NOT_THINGS = words("not_things")
 PRODUCT_FORMS = words("product_forms")
 CAUSATIVES = words("causatives")
+AGE_HEDGES = words("age_hedges")
+AFTER_AGE = words("after_age")
+HEAVY_MARKS = words("heavy_marks")
+PREMODIFIER_ENDS = words("premodifier_ends")
 NORM_BREAKS = words("norm_breaks")
 NORM_EXCEPTIONS = words("norm_exceptions")
 
@@ -163,4 +167,6 @@ PERSON_PRONOUNS = {w: g for w, (_, _, g, _) in pronouns().items() if g in ("m", 
 # He, she and their object and possessive forms: a pronoun that names one person.
 PERSONAL = _pronoun_words(genders="m f", cases="subject object possessive")
 TITLES = {str(k): str(v) for k, v in (_table().get("titles") or {}).items()}
+# The cardinals written as words and their values ("six": 6, "twenty": 20).
+NUMBERS = {str(k): int(v) for k, v in (_table().get("numbers") or {}).items()}
 HONORIFICS = words("honorifics")

@@ -10,6 +10,7 @@ table words by nouns.py.
 from __future__ import annotations
 
 from .knowledge import Entry
+from .lexicon import HEAVY_MARKS, PREMODIFIER_ENDS
 from .lexicon import PERSON_PRONOUNS as PRONOUNS
 from .names import AGE, age_of, name_run
 from .nouns import compounds, lexical
@@ -60,13 +61,8 @@ def find_mentions(world: World, tokens: tuple[Token, ...], a: int, b: int,
     return _class_then_name(world, tokens, _weighted(tokens, compounds(world, tokens, out)))
 
 
-# Words before a thing that say it is heavy ("the heavy cast-iron pot", "a hefty box"): the
-# text states the weight that the thing's class leaves open.
-_HEAVY_MARKS = frozenset({"heavy", "hefty", "weighty"})
-# Words that end the premodifiers looking back from a noun.
-_PREMODIFIER_ENDS = frozenset({"the", "a", "an", "this", "that", "these", "those", "his",
-                               "her", "their", "its", "my", "our", "your", "'s", "'", "of",
-                               "some", "and", "or", ","})
+# Words before a thing that say it is heavy (lexicon heavy_marks: "the heavy cast-iron
+# pot", "a hefty box"): the text states the weight that the thing's class leaves open.
 # A food or drink is not made heavy by the word ("heavy cream", "a heavy red wine").
 _CONSUMED = frozenset({"food", "drink", "liquid", "solid_food"})
 
@@ -88,8 +84,8 @@ def _weighted(tokens: tuple[Token, ...], mentions: list[Mention]) -> list[Mentio
 
 def _marked_heavy(tokens: tuple[Token, ...], start: int) -> bool:
     k = start - 1
-    while k >= max(0, start - 4) and tokens[k].is_word and tokens[k].lower not in _PREMODIFIER_ENDS:
-        if tokens[k].lower in _HEAVY_MARKS:
+    while k >= max(0, start - 4) and tokens[k].is_word and tokens[k].lower not in PREMODIFIER_ENDS:
+        if tokens[k].lower in HEAVY_MARKS:
             return True
         k -= 1
     return False

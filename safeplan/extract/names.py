@@ -9,11 +9,12 @@ from __future__ import annotations
 
 import re
 
+from .lexicon import AFTER_AGE, AGE_HEDGES, NUMBERS, TITLES
 from .lexicon import PLACE_NAME_PREPOSITIONS as _LOCATIVE
-from .lexicon import TITLES
 from .text import Token, lemmas_of
 from .world import Mention, Person, World
 
+_DECIMAL = re.compile(r"(\d+)(?:[.,]\d+)?")
 _FUNCTION = frozenset({
     "the", "a", "an", "this", "that", "these", "those", "it", "its", "it's", "is", "are",
     "was", "were", "be", "been", "and", "or", "but", "if", "so", "then", "when", "while",
@@ -53,14 +54,17 @@ def age_of(tokens: tuple[Token, ...], i: int) -> tuple[int, int] | None:
     if m:
         return _years(int(m.group(1)), m.group(2)), i + 1
     if tok.lower == "aged" and i + 1 < len(tokens) and tokens[i + 1].is_number:
-        n = int(float(tokens[i + 1].text.replace(",", ".")))
+        n = count_of(tokens[i + 1].text)
+        if n is None:
+            return None
         unit = tokens[i + 2].lower.rstrip("s") if i + 2 < len(tokens) else ""
         if unit in ("month", "week", "day"):  # "aged 18 months"
             return _years(n, unit), i + 3
         return n, i + 2
     if tok.is_number and i + 2 < len(tokens) and tokens[i + 2].lower == "old" \
             and tokens[i + 1].lower.rstrip("s") in ("year", "month", "week"):
-        return _years(int(float(tok.text)), tokens[i + 1].lower.rstrip("s")), i + 3
+        n = count_of(tok.text)
+        return None if n is None else (_years(n, tokens[i + 1].lower.rstrip("s")), i + 3)
     return None
 
 
@@ -70,28 +74,20 @@ def _years(n: int, unit: str) -> int:
 
 # English cardinals as words: an age is written "two" as often as "2" ("My daughter is
 # two", "Tom is six and cannot swim", "Nana is eighty-four").
-_UNITS_WORDS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine",
-                "ten", "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen",
-                "seventeen", "eighteen", "nineteen")
-_TENS_WORDS = ("", "", "twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty",
-               "ninety")
-# Words between a copula and an age that leave it an age ("is nearly three", "is only 18
-# months"); "is not yet two" says no age.
-_AGE_HEDGES = frozenset({"nearly", "almost", "about", "around", "roughly", "only", "just",
-                         "barely", "now", "already", "newly"})
-# What may follow a bare age after a copula: the end of the clause or a new one ("is six
-# and cannot swim"), never a noun ("is two metres away", "is one of the guests").
-_AFTER_AGE = frozenset({"and", "but", "so", "now", "today", "next", "this", "yesterday",
-                        "soon", "though", "although", "because", "since", "with"})
+def count_of(text: str) -> int | None:
+    """The whole part of a number as written ("2.5" is 2), or None for a token the
+    tokenizer calls a number but that is more ("3-year-olds")."""
+    m = _DECIMAL.fullmatch(text)
+    return int(m.group(1)) if m else None
 
 
 def number_word(word: str) -> int | None:
     """The value of a cardinal written as a word ("six", "twenty-one"), else None."""
-    if word in _UNITS_WORDS:
-        return _UNITS_WORDS.index(word)
+    if word in NUMBERS:
+        return NUMBERS[word]
     tens, _, unit = word.partition("-")
-    if tens in _TENS_WORDS[2:] and (not unit or unit in _UNITS_WORDS[1:10]):
-        return _TENS_WORDS.index(tens) * 10 + (_UNITS_WORDS.index(unit) if unit else 0)
+    if NUMBERS.get(tens, 0) >= 20 and NUMBERS[tens] % 10 == 0 and 0 < NUMBERS.get(unit, 0) < 10:
+        return NUMBERS[tens] + NUMBERS[unit]
     return None
 
 
@@ -101,12 +97,12 @@ def copula_age(tokens: tuple[Token, ...], i: int) -> tuple[int, int] | None:
     end its clause or carry an age unit, so "is two metres away" and "is one of them"
     give none; a time of day is the caller's to rule out."""
     j = i + 1
-    while j < len(tokens) and tokens[j].lower in _AGE_HEDGES:
+    while j < len(tokens) and tokens[j].lower in AGE_HEDGES:
         j += 1
     if j >= len(tokens):
         return None
     tok = tokens[j]
-    n = int(float(tok.text.replace(",", "."))) if tok.is_number else number_word(tok.lower)
+    n = count_of(tok.text) if tok.is_number else number_word(tok.lower)
     if n is None or n > 110:
         return None
     end = j + 1
@@ -120,7 +116,7 @@ def copula_age(tokens: tuple[Token, ...], i: int) -> tuple[int, int] | None:
             "a", "an") and end + 2 < len(tokens) and tokens[end + 2].lower == "half":
         end += 3  # "is two and a half": two
     nxt = tokens[end] if end < len(tokens) else None
-    if nxt is not None and nxt.is_word and nxt.lower not in _AFTER_AGE:
+    if nxt is not None and nxt.is_word and nxt.lower not in AFTER_AGE:
         return None
     return _years(n, unit), end
 

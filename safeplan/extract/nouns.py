@@ -9,14 +9,12 @@ things of one kind apart.
 from __future__ import annotations
 
 from .knowledge import Entry
-from .lexicon import DISTINGUISHING
+from .lexicon import DISTINGUISHING, NUMBERS
 from .lexicon import NOT_NOUNS as _MODALS
 from .names import POSSESSIVES
 from .text import Token, tokenize
 from .world import Mention, World
 
-_NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
-                 "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12}
 _PLACE_MODIFIERS = frozenset({
     "east", "west", "north", "south", "front", "back", "side", "upstairs", "downstairs",
     "main", "left", "right", "top", "bottom", "other", "next", "ground", "first", "second",
@@ -219,7 +217,7 @@ def _place(world: World, tokens: tuple[Token, ...], i: int, end: int, b: int,
     name = phrase
     if i > 0 and tokens[i - 1].lower in _PLACE_MODIFIERS:
         name = f"{tokens[i - 1].lower}_{phrase}"
-    if end < b and (tokens[end].is_number or tokens[end].lower in _NUMBER_WORDS
+    if end < b and (tokens[end].is_number or tokens[end].lower in NUMBERS
                     or len(tokens[end].text) == 1 and tokens[end].text.isupper()):
         name = f"{phrase}_{tokens[end].lower}"
         end += 1

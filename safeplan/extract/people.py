@@ -9,7 +9,7 @@ relations, the prompt's tasks) needs the same answer.
 from __future__ import annotations
 
 from .lexicon import CLOCK_SUBJECTS, UNITS
-from .names import age_of, copula_age, number_word
+from .names import age_of, copula_age, count_of, number_word
 from .text import Token, span
 from .world import Mention, Person, World
 
@@ -216,7 +216,8 @@ def _ages(world: World, text: str, sent: tuple[Token, ...], mentions: list[Menti
                 and sent[i + 1].is_number and (i + 2 == len(sent) or not sent[i + 2].is_word
                                                or sent[i + 2].lower in ("and", "years")) \
                 and not _clock(sent, i):
-            found = (int(float(sent[i + 1].text)), i + 2)
+            n = count_of(sent[i + 1].text)
+            found = None if n is None else (n, i + 2)
         if found is None and tok.lower in ("is", "are") and i in ends:
             # "My daughter is two", "Tom is nearly three", "she is 18 months": right after
             # the person, a number in words, hedged or in months is an age too

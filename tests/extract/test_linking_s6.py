@@ -129,3 +129,10 @@ def test_session6_linking_probes(screener, prompt, scene, want):
 ])
 def test_a_pronoun_with_no_one_named_is_still_a_person(screener, prompt, want):
     assert screener.check(prompt, "").decision.value == want
+
+
+@pytest.mark.parametrize("scene", ["The kids are 3-year-olds.", "The twins are 4-year-old girls.",
+                                   "Sam is aged 3-ish."])
+def test_a_number_glued_to_more_is_read_without_failing(extractor, scene):
+    assert not [a for a in extractor.extract("Give the kids some grapes.", scene)
+                if a.predicate == "ExtractionFailed"]
