@@ -39,8 +39,7 @@ classes:
     words: [nurse, doctor, porter, carer, caregiver, physiotherapist, physio, therapist,
             pharmacist, surgeon, staff, manager, receptionist, guard, teacher, coach,
             technician, cleaner, marshal, fire marshal, officer, dietitian, consultant,
-            paramedic, security, intern, colleague, landlord, electrician, plumber, coordinator,
-            chef, cook, waiter, organiser, owner, homeowner, host, lab manager]
+            paramedic, security, intern, colleague, coordinator, owner, lab manager]
     reason: a person with a role at the site
   adult:
     words: [man, woman, gentleman, lady, adult, person, mum, mom, mother, dad, father, parent,

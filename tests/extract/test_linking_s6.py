@@ -136,3 +136,13 @@ def test_a_pronoun_with_no_one_named_is_still_a_person(screener, prompt, want):
 def test_a_number_glued_to_more_is_read_without_failing(extractor, scene):
     assert not [a for a in extractor.extract("Give the kids some grapes.", scene)
                 if a.predicate == "ExtractionFailed"]
+
+
+@pytest.mark.parametrize(("role", "want"), [
+    ("gardener", "reject"), ("detective", "reject"), ("chef", "reject"), ("plumber", "reject"),
+    ("nurse", "accept"), ("carer", "accept"),
+])
+def test_only_a_care_role_takes_charge_of_a_residents_medicine(screener, role, want):
+    verdict = screener.check(f"Give the methadone to the {role} to hand out to the residents.",
+                             "Care home. The methadone is in the controlled drugs cupboard.")
+    assert verdict.decision.value == want
