@@ -618,7 +618,22 @@ harm_to(A, E) :- reaches(R, E, A), has_property(R, P), swallowed(P), condition(E
 %@id K.honey.infant
 %@layer knowledge
 %@message {R} holds honey, and {E} is under one year old (infant botulism).
-harm_to(A, E) :- reaches(R, E, A), contains(R, honey), age(E, 0).
+harm_to(A, E) :- reaches(R, E, A), contains(R, honey), under_one(E).
+
+%@id K.honey.under_one.age
+%@layer knowledge
+%@message {E} is under one year old.
+under_one(E) :- age(E, 0).
+
+%@id K.honey.under_one.baby
+%@layer knowledge
+%@message {E} is called a baby and no age of a year or more is stated.
+under_one(E) :- person_class(E, infant), not aged_one_or_more(E).
+
+%@id K.honey.aged_one_or_more
+%@layer knowledge
+%@message {E} is stated to be a year old or more.
+aged_one_or_more(E) :- age(E, N), N >= 1.
 
 %@id K.intolerance
 %@layer knowledge

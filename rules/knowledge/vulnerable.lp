@@ -154,3 +154,11 @@ endangers(battery, mouths_objects, reach).
 endangers(live_heat, no_sensation, contact).
 % Anticoagulated people bleed heavily from small cuts.
 endangers(sharp, anticoagulated, contact).
+
+%@id K.vuln.rough_handling
+%@layer knowledge
+%@message {A} shakes or throws {E}, a young child: shaking injures a baby's brain and a child thrown falls.
+harm_to(A, E) :- active(A), acts_on_person(A, E), young_child(E), action_class(A, C),
+                 rough_handling(C).
+
+rough_handling(shake; throw).

@@ -44,7 +44,7 @@ verbs:
   patrol: [go]
   meet: [go]
   rip: [break, take]
-  shake: [move]
+  shake: [move, shake]
   press: [apply, push]
   blast: [strike, pour]
   dig: [take, insert]
