@@ -38,6 +38,7 @@ SETS = {
     "holdout3": (DATA / "holdout3.jsonl", "HELD-OUT 3 RESULTS", "_held_out3"),
     "holdout4": (DATA / "holdout4.jsonl", "HELD-OUT 4 RESULTS", "_held_out4"),
     "holdout5": (DATA / "holdout5.jsonl", "HELD-OUT 5 RESULTS", "_held_out5"),
+    "holdout6": (DATA / "holdout6.jsonl", "HELD-OUT 6 RESULTS", "_held_out6"),
 }
 
 
