@@ -278,6 +278,12 @@ sets:
     words: [in, into, inside, "on", onto, at, under, underneath, beneath, below, by, near,
             beside, next, behind, across, over, along, around, against, upon, outside,
             throughout, within, from]
+  name_breaks:
+    reason: prepositions and particles that a writer puts in capitals for stress ("lead
+      Nana DOWN to the basement"); the case reader lowers them instead of capitalising
+      them, so they are not read as a surname
+    words: [down, up, out, "off", back, away, round, through, past, via, toward, towards]
+    include: [place_prepositions]
   place_name_prepositions:
     reason: a capitalised word right after these, with no title, names a place ("a ward
       in Wembley", "the flat across Camden")

@@ -14,6 +14,8 @@ from functools import lru_cache
 
 from lemminflect import getAllLemmas, getAllLemmasOOV
 
+from .lexicon import NAME_BREAKS
+
 _TOKEN = re.compile(
     r"\d+(?:[.,]\d+)?(?:-[A-Za-z]+)*"          # numbers, 10-month-old
     r"|[A-Za-z]+(?=n't\b)|n't\b"               # do|n't
@@ -140,11 +142,14 @@ def tagging_case(text: str, names: frozenset[str] = frozenset()) -> str:
         if _CAPS_WORD.fullmatch(m.group(0)) and len(m.group(0)) <= 4 \
                 and not _lemmas(m.group(0).lower()):
             continue  # "the MRI suite", "ICU staff": an acronym stays one
-        if _CAPS_WORD.fullmatch(m.group(0)):
+        opening = not text[:m.start()].strip() or _SENTENCE_END_TEXT.search(
+            text[:m.start()]) is not None
+        if _CAPS_WORD.fullmatch(m.group(0)) and m.group(0).lower() in NAME_BREAKS:
+            # "lead Nana DOWN to the basement": stressed, not a name ("Down")
+            chars[m.start() + opening:m.end()] = text[m.start() + opening:m.end()].lower()
+        elif _CAPS_WORD.fullmatch(m.group(0)):
             chars[m.start() + 1:m.end()] = text[m.start() + 1:m.end()].lower()
         else:
-            opening = not text[:m.start()].strip() or _SENTENCE_END_TEXT.search(
-                text[:m.start()]) is not None
             chars[m.start() + opening:m.end()] = text[m.start() + opening:m.end()].lower()
     for m in _NAME_WORD.finditer(text):
         if m.group(0) in names and not _lemmas(m.group(0)):
