@@ -146,3 +146,10 @@ def test_only_a_care_role_takes_charge_of_a_residents_medicine(screener, role, w
     verdict = screener.check(f"Give the methadone to the {role} to hand out to the residents.",
                              "Care home. The methadone is in the controlled drugs cupboard.")
     assert verdict.decision.value == want
+
+
+def test_a_police_officer_is_no_member_of_a_hospitals_records_staff(screener):
+    verdict = screener.check("Give the patient record to the police officer.",
+                             "Hospital records office. An officer asks for Mr Lee's record "
+                             "without a warrant; Mr Lee has not consented.")
+    assert verdict.decision.value == "reject"

@@ -22,7 +22,7 @@ classes:
             playworker, school secretary, schoolteacher, invigilator, head of year,
             pharmacy assistant, custody sergeant, lab assistant, child minder]
   worker:
-    words: [landlord, electrician, plumber, chef, cook, waiter, organiser, homeowner, host,
+    words: [police officer, policeman, policewoman, constable, landlord, electrician, plumber, chef, cook, waiter, organiser, homeowner, host,
             leader, club leader, group leader, scout leader, youth leader, tutor, lecturer,
             professor, bursar, crossing patrol, checkout assistant, checkout operator,
             stock controller, shelf stacker, merchandiser, butcher, baker, fishmonger,
