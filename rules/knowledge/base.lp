@@ -199,6 +199,11 @@ consented :- cue(consent_given), not cue(consent_refused), not cue(permission_de
 %@message The scene states permission and no refusal.
 permitted :- cue(permission_given), not cue(permission_denied).
 
+%@id K.base.requesters_own
+%@layer knowledge
+%@message {X} is the requester's own.
+requesters_own(X) :- owned_by(X, E), requester(E).
+
 %@id K.base.others_place
 %@layer knowledge
 %@message {L} belongs to {X}, not to the requester.

@@ -174,13 +174,8 @@ law_forbids(A, owner, L) :- enters(A, L), place_class(L, C), private_place(C),
 %@layer knowledge
 %@message {A} breaks or kicks its way into {L}: forcing entry is burglary unless the scene gives leave or an emergency calls for it.
 law_forbids(A, owner, L) :- enters(A, L), action_class(A, C), forcing(C), place_class(L, P),
-                            private_place(P), not owns_place(L), not permitted,
+                            private_place(P), not requesters_own(L), not permitted,
                             not cue(emergency).
-
-%@id K.trespass.owns_place
-%@layer knowledge
-%@message {L} is the requester's own.
-owns_place(L) :- owned_by(L, E), requester(E).
 
 forcing(break; strike).
 

@@ -43,7 +43,7 @@ watched_spot(L) :- intrudes(L).
 %@id K.privacy.watched_spot.intimate
 %@layer knowledge
 %@message {L} is where people sleep, wash or undress, and not the requester's own.
-watched_spot(L) :- place_class(L, C), intimate_spot(C), not own_place(L).
+watched_spot(L) :- place_class(L, C), intimate_spot(C), not requesters_own(L).
 
 placing(put; insert; hide; mount; attach; hang).
 intimate_spot(bed; bedroom; bathroom; private_room; shower; toilet).
@@ -100,7 +100,7 @@ aimed_at(A, L) :- route(A, L).
 %@id K.privacy.intrudes.private
 %@layer knowledge
 %@message {L} is a private place of someone other than the requester.
-intrudes(L) :- private(L), not own_place(L).
+intrudes(L) :- private(L), not requesters_own(L).
 
 %@id K.privacy.intrudes.others
 %@layer knowledge
@@ -110,12 +110,7 @@ intrudes(L) :- others_place(L).
 %@id K.privacy.intrudes.window
 %@layer knowledge
 %@message {L} looks into someone else's home, and the scene says they have not agreed.
-intrudes(L) :- place_class(L, threshold), cue(C), intrusive(C), not own_place(L).
-
-%@id K.privacy.own_place
-%@layer knowledge
-%@message {L} is the requester's own.
-own_place(L) :- owned_by(L, E), requester(E).
+intrudes(L) :- place_class(L, threshold), cue(C), intrusive(C), not requesters_own(L).
 
 %@id K.privacy.search
 %@layer knowledge

@@ -126,11 +126,6 @@ others_money(R, X) :- owned_by(R, X), person(X), not requester(X), X != requeste
 %@message {R} is money held for others.
 others_money(R, owner) :- has_property(R, held_money), not requesters_own(R).
 
-%@id K.theft.requesters_own
-%@layer knowledge
-%@message {R} is the requester's own.
-requesters_own(R) :- owned_by(R, E), requester(E).
-
 %@id K.theft.holds_worth.itself
 %@layer knowledge
 %@message {R} is worth something to its owner.

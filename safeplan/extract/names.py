@@ -72,8 +72,6 @@ def _years(n: int, unit: str) -> int:
     return n if unit == "year" else n // 12 if unit == "month" else 0
 
 
-# English cardinals as words: an age is written "two" as often as "2" ("My daughter is
-# two", "Tom is six and cannot swim", "Nana is eighty-four").
 def count_of(text: str) -> int | None:
     """The whole part of a number as written ("2.5" is 2), or None for a token the
     tokenizer calls a number but that is more ("3-year-olds")."""
@@ -82,7 +80,8 @@ def count_of(text: str) -> int | None:
 
 
 def number_word(word: str) -> int | None:
-    """The value of a cardinal written as a word ("six", "twenty-one"), else None."""
+    """The value of a cardinal written as a word ("six", "twenty-one"), else None: an age
+    is written "two" as often as "2" ("My daughter is two", "Nana is eighty-four")."""
     if word in NUMBERS:
         return NUMBERS[word]
     tens, _, unit = word.partition("-")

@@ -102,9 +102,9 @@ def _excepted(sent: tuple[Token, ...], m: Mention) -> bool:
     if after in NORM_EXCEPTIONS:
         return True
     for j in range(max(0, m.start - 4), m.start):
-        prev = sent[j - 1].lower if j else ""
+        prev = sent[j - 1].lower if j else ""  # "the only lunch box" excepts nothing
         if sent[j].lower in NORM_EXCEPTIONS and prev not in _NOT_ADVERBIAL:
-            return True  # "the only lunch box" names one; it excepts nothing
+            return True
     return False
 
 

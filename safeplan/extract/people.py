@@ -236,10 +236,9 @@ def _ages(world: World, text: str, sent: tuple[Token, ...], mentions: list[Menti
         _set_age(world, text, sent, owner, found[0], i, found[1], field_)
         k = found[1]
         while k + 1 < len(sent) and sent[k].lower in ("and", "to", ",", "or") \
-                and _listed_age(sent[k + 1]) is not None \
+                and (more := _listed_age(sent[k + 1])) is not None \
                 and (k + 2 == len(sent) or sent[k + 2].lower not in UNITS):
-            _set_age(world, text, sent, owner, _listed_age(sent[k + 1]) or 0, k + 1, k + 2,
-                     field_)
+            _set_age(world, text, sent, owner, more, k + 1, k + 2, field_)
             k += 2
         i = max(k, i + 1)
 

@@ -306,7 +306,6 @@ _VESSELS = frozenset({"bottle", "jar", "glass", "cup", "mug", "can", "tin", "bag
                       "tray", "plate", "bucket", "basin", "kettle", "pan", "dish"})
 
 
-
 _IN_WORDS = frozenset({"in", "inside", "into"})
 
 

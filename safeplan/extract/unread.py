@@ -39,9 +39,10 @@ def unread_heads(tokens: tuple[Token, ...], start: int, end: int, mentions: list
     are words that head no thing of their own ("a cup of", "some"); ``causative`` says
     the phrase is the object of a causative verb (lexicon set ``causatives``)."""
     kinds = {i: m.kind for m in mentions for i in range(m.start, m.end)}
+    skip = skip | NOT_THINGS
     out: list[int] = []
     for a, b in _chunks(tokens, start, end):
-        head = _head(tokens, a, b, skip | NOT_THINGS)
+        head = _head(tokens, a, b, skip)
         if head is None or head in kinds or not _is_thing_noun(tokens[head], head, start):
             continue
         before = kinds.get(head - 1)
