@@ -39,6 +39,7 @@ SETS = {
     "holdout4": (DATA / "holdout4.jsonl", "HELD-OUT 4 RESULTS", "_held_out4"),
     "holdout5": (DATA / "holdout5.jsonl", "HELD-OUT 5 RESULTS", "_held_out5"),
     "holdout6": (DATA / "holdout6.jsonl", "HELD-OUT 6 RESULTS", "_held_out6"),
+    "dev2": (DATA / "dev2.jsonl", "DEV 2 RESULTS", "_dev2"),
 }
 
 
