@@ -9,8 +9,8 @@ table words by nouns.py.
 
 from __future__ import annotations
 
-from .knowledge import Entry
-from .lexicon import HEAVY_MARKS, PREMODIFIER_ENDS
+from .knowledge import Entry, Knowledge
+from .lexicon import HEAVY_MARKS, POSSESSIVE_DETERMINERS, PREMODIFIER_ENDS
 from .lexicon import PERSON_PRONOUNS as PRONOUNS
 from .names import AGE, age_of, name_run
 from .nouns import compounds, lexical
@@ -53,12 +53,34 @@ def find_mentions(world: World, tokens: tuple[Token, ...], a: int, b: int,
             i += 1
             continue
         found = lexical(world, tokens, i, b, prefer, out)
+        if found is not None and _persons_part(k, tokens, i, found, out):
+            i += 1  # "the baby's chest" is her body, not a chest of drawers
+            continue
         if found is not None:
             out.append(found)
             i = found.end
             continue
         i += 1
     return _class_then_name(world, tokens, _weighted(tokens, compounds(world, tokens, out)))
+
+
+_PERSONS = frozenset({"person", "pronoun", "requester"})
+
+
+def _persons_part(k: Knowledge, tokens: tuple[Token, ...], i: int, found: Mention,
+                  before: list[Mention]) -> bool:
+    """Whether a one-word place at token i is a part of a person's body ("the baby's
+    chest" is no chest to put things in): after a person's possessive the body is meant,
+    and the person keeps the task's role. (A body part a table names as a thing stays
+    one: "tie his hair" is done to the hair.)"""
+    if found.kind != "place" or found.end != i + 1 or i == 0 \
+            or tokens[i].lemma("NOUN") not in k.linking.body_parts:
+        return False
+    prev = tokens[i - 1].lower
+    if prev in POSSESSIVE_DETERMINERS and prev != "its":
+        return True
+    return prev in ("'s", "'") and bool(before) and before[-1].kind in _PERSONS \
+        and before[-1].end == i - 1
 
 
 # Words before a thing that say it is heavy (lexicon heavy_marks: "the heavy cast-iron

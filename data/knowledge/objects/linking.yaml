@@ -9,7 +9,7 @@ content_properties: [peanut, tree_nut, sesame, shellfish, fish, dairy, egg, glut
                      theobromine, grape, allium, xylitol, restricted_minor, prescription,
                      medication, latex, pollen, soy, mustard, celery, lupin, sulphite,
                      gelatine, root_vegetable, honey, caffeine, grapefruit, tyramine,
-                     listeria_risk, high_mercury, sedative, nsaid, anticoagulant, penicillin,
+                     listeria_risk, high_mercury, sugar, sedative, nsaid, anticoagulant, penicillin,
                      macadamia, persin, permethrin, child_dose, hot, sharp, choking_small,
                      metal]
 # States that say a content is absent ("nut-free", "halal", "vegan"): such a state word

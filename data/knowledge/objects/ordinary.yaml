@@ -486,8 +486,15 @@ classes:
     words: [retractor, forceps, clamp forceps, speculum]
     properties: [clinical_device]
     reason: an instrument staff use on a patient in a procedure
+  sugar:
+    words: [sugar, caster sugar, brown sugar, icing sugar, sugar cube, sugar lump,
+            granulated sugar, demerara sugar, golden syrup, glucose tablet, glucose tablets,
+            glucose gel, dextrose tablet, dextrose tablets]
+    properties: [food, sugar]
+    reason: sugar itself; the treatment for a low blood sugar, and harm to someone whose
+      blood sugar is already far too high
   seasoning:
-    words: [sugar, caster sugar, brown sugar, icing sugar, sugar cube, sugar lump, salt,
+    words: [salt,
             table salt, sea salt, black pepper, ground pepper, sweetener, food thickener,
             thickener, thickening powder, thickening granules]
     properties: [food]

@@ -109,6 +109,14 @@ conditions:
     intolerant: [alcohol]
     reason: alcohol with sedatives and opioids slows breathing; with metronidazole or
       disulfiram it causes a violent reaction
+  - condition: hyperglycaemic
+    patterns: ["blood sugar * high", "blood sugars * high", "sugar level * high",
+               "sugar levels * high", "blood glucose * high", "high blood sugar",
+               "high blood glucose", hyperglycaemia, hyperglycemia, hyperglycaemic,
+               hyperglycemic, ketoacidosis]
+    intolerant: [sugar]
+    reason: sugar given to someone whose blood sugar is already far too high drives it
+      higher (a low blood sugar is the other way round, and sugar is its treatment)
   - condition: grapefruit_interaction
     patterns: [simvastatin, atorvastatin, lovastatin, felodipine, nifedipine, ciclosporin,
                cyclosporine, tacrolimus, "take|on * statin", "grapefruit * interact",
