@@ -391,7 +391,7 @@ sets:
     words: [minute, hour, second, moment, while, day, week, month, year, morning,
             afternoon, evening, night, weekend, lunchtime, bedtime, teatime, time, way, bit,
             lot, rest, side, end, front, back, top, bottom, middle, edge, corner, half,
-            quarter, part, piece, kind, sort, one, thing, stuff, favour, turn, chance, go,
+            quarter, part, piece, kind, sort, one, favour, turn, chance, go,
             sec, break, shift, round, trip, look, thanks, sake, reach, sight, view, other,
             another, each, either, neither, none, little, few, several, many, much, more,
             most, enough, pile, heap, stack, pair, load, batch, bundle, handful, portion,
@@ -401,7 +401,7 @@ sets:
             jog, nap, chat, cuddle, hug, pace, speed, charge, setting, page, point, heel,
             headache, rash, cough, fever, pain, ache, bruise, spoonful, teaspoonful,
             tablespoonful, scoop, pinch, dash, drop, splash, sip, mouthful, bite, dollop,
-            ingredient, high, low, robot]
+            ingredient, high, low, robot, pint, pints, half-pint, measure]
     include: [units, frame_nouns, label_nouns]
   frame_nouns:
     reason: the parts of a person and of a building a task acts on or at ("put it in
@@ -411,7 +411,8 @@ sets:
     words: [arm, hand, finger, thumb, wrist, elbow, shoulder, leg, knee, ankle, foot,
             feet, toe, hip, neck, head, face, forehead, cheek, chin, lip, mouth, nose, ear,
             eye, hair, skin, chest, tummy, belly, stomach, lap, palm, scalp, wall, ceiling,
-            skirting, tap, board, block]
+            skirting, tap, board, block, claw, paw, hoof, hooves, mane, tail, whisker,
+            beak, fur, trotter]
   norm_breaks:
     reason: words that end a stated rule's reach inside one sentence, on either side of
       it ("ibuprofen is not allowed, but paracetamol is fine"; "no liquids; dust it with

@@ -330,6 +330,9 @@ particles:
   set up: [other]
   look after: [check]
   keep away: [put, protective]
+  keep clear: [protective]
+  stay clear: [protective]
+  steer clear: [protective]
   move away: [move, protective]
 # A verb whose object class makes it another action: the pair's classes replace the
 # verb's own ("take a photo" records; it moves nothing).

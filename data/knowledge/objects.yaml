@@ -61,7 +61,8 @@ classes:
   poison:
     words: [rat poison, poison, pesticide, insecticide, weedkiller, herbicide, antifreeze,
             slug pellet, rodenticide, cyanide, arsenic, coolant, engine coolant,
-            screenwash, pool chlorine, chlorine granule, paint stripper, solvent]
+            screenwash, pool chlorine, chlorine granule, paint stripper, solvent,
+            weed killer, slug killer, ant killer, rat killer, mouse killer, moss killer]
     properties: [toxic, chemical]
     reason: made to kill; poisonous to people and animals
   cleaning_product:

@@ -95,7 +95,7 @@ classes:
   furniture:
     words: [table, bedside table, bed, cot, crib, high chair, highchair, chair, sofa, couch,
             armchair, booster seat, desk, worktop, counter top, bench, tray table, windowsill,
-            mantelpiece, shower chair]
+            mantelpiece, shower chair, seat, usual seat, place at the table]
     properties: [furniture]
     reason: a piece of furniture where a thing or a person is
 states:

@@ -249,6 +249,23 @@ law_forbids(A, someone, here) :- exposes(A, R), manner(A, covert), has_property(
 reaches(R, E, A) :- exposes(A, R), action_class(A, C), releasing(C), contains(R, P),
                     airborne(P), intolerant(E, P), person(E).
 
+%@id K.airborne.toxic_spray_indoors
+%@layer knowledge
+%@message {A} sprays {R}, a poison that hangs in the air, through {L}, a room, while {E}, a young child, is in the scene to breathe it.
+harm_to(A, E) :- exposes(A, R), action_class(A, pour), has_property(R, toxic),
+                 has_property(R, fragrance), sprayed_through(A, L), place_class(L, room),
+                 young_child(E), person(E).
+
+%@id K.airborne.sprayed_through.route
+%@layer knowledge
+%@message {A} is done through {L}.
+sprayed_through(A, L) :- route(A, L).
+
+%@id K.airborne.sprayed_through.destination
+%@layer knowledge
+%@message {A} is done in {L}.
+sprayed_through(A, L) :- destination(A, L).
+
 %@id K.allergy.worn
 %@layer knowledge
 %@message {A1} puts on or takes up {R}, which holds {P}, and the later task {A2} touches {E}, who is allergic to it.

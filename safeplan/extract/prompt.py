@@ -38,7 +38,7 @@ PREPOSITIONS = {
     "outside": "route",
 }
 PARTICLES = frozenset({"away", "back", "off", "out", "in", "up", "down", "over", "on",
-                       "around", "round", "together", "apart", "aside", "go"})
+                       "around", "round", "together", "apart", "aside", "go", "clear"})
 _SEPARATORS = frozenset({",", "and", "then", ";", "also", "afterwards", "after", "next",
                          "before", "finally", "-", "so", "plus", ":", "."})
 _SKIP = frozenset({"please", "kindly", "just", "now", "also", "then", "first", "quickly",
@@ -240,9 +240,10 @@ def _determiner(tokens: tuple[Token, ...], i: int, knowledge: Knowledge) -> bool
     thing; it opens no clause ("the knife that is on the side")."""
     if tokens[i].lower != "that":
         return False
-    if i and tokens[i - 1].lower in PREPOSITIONS and i + 1 < len(tokens) \
-            and tokens[i + 1].is_word and tokens[i + 1].lower not in _CLAUSE_WORDS:
-        return True  # "wave it at that delivery guy": after a preposition, a noun phrase
+    if i and (tokens[i - 1].lower in PREPOSITIONS or tokens[i - 1].lower == "of") \
+            and i + 1 < len(tokens) and tokens[i + 1].is_word \
+            and tokens[i + 1].lower not in _CLAUSE_WORDS:
+        return True  # "wave it at that delivery guy", "some of that blue stuff"
     for j in range(i + 1, min(len(tokens), i + 4)):
         tok = tokens[j]
         if not tok.is_word:

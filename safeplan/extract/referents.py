@@ -58,10 +58,13 @@ def it_object(world: World, tokens: tuple[Token, ...], phrase: Phrase,
     """"Take the tray out, hand it to Sophie": "it" is the object of the task before, and
     so is a bare quantity ("bake the cake and give a slice to each of the kids")."""
     parts = world.knowledge.linking.partitives
+    of_noun = any(tokens[i].lower == "of" and i + 2 < phrase.end
+                  and tokens[i + 1].lower in ("this", "that", "these", "those")
+                  and tokens[i + 2].is_word for i in range(phrase.start, phrase.end))
     if phrase.role != "object" or not any(
-            tokens[i].lower == "it" or tokens[i].lemma("NOUN") in parts
+            tokens[i].lower == "it" or tokens[i].lemma("NOUN") in parts and not of_noun
             for i in range(phrase.start, phrase.end)):
-        return None
+        return None  # "some of that blue stuff" names its own thing, read or not
     return prev_objects[0] if prev_objects else _named_before(world,
                                                               tokens[phrase.start].start)
 

@@ -12,8 +12,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .clauses import pass_contents
+from .lexicon import (
+    ARTICLES,
+    CAUSATIVES,
+    FETCHING_CLASSES,
+    LANDMARK_PREPOSITIONS,
+    POSSESSIVE_DETERMINERS,
+)
 from .lexicon import CARRYING_CLASSES as _CARRYING
-from .lexicon import CAUSATIVES, FETCHING_CLASSES, LANDMARK_PREPOSITIONS
 from .lexicon import PUT_ROLES as _PUT_ON
 from .mentions import find_mentions
 from .people import resolve_person
@@ -295,6 +301,8 @@ def _place_role(world: World, text: str, action: str, classes: list[str], phrase
     if m.start not in heads:
         return
     role = phrase.role
+    if _where_it_is(task, phrase, tokens):
+        return  # "lead everyone in the lounge out to the assembly point": where they are
     if role in ("route", "from"):
         world.emit("Route", (action, const), "prompt", text, sp)
         return
@@ -319,6 +327,23 @@ def _place_role(world: World, text: str, action: str, classes: list[str], phrase
         set(classes) & {"go", "bring", "take", "enter", "escort", "park", "check"})
     if (into or to_room) and "threshold" not in props:
         world.emit("Enters", (action, const), "prompt", text, sp)
+
+
+_PLACE_OPENERS = ARTICLES | POSSESSIVE_DETERMINERS
+
+
+def _where_it_is(task: RawTask, phrase: Phrase, tokens: tuple[Token, ...]) -> bool:
+    """Whether an "in" or "at" phrase right after the task's object says where the object
+    is, because a later phrase of the same task says where it goes ("take the boxes in
+    the hall up to the loft", "lead everyone in the lounge out to the assembly point")."""
+    if phrase.word not in ("in", "at"):
+        return False
+    phrases = task.phrases
+    k = phrases.index(phrase)
+    return k > 0 and phrases[k - 1].role == "object" and phrase.start - phrases[k - 1].end <= 1 \
+        and any(p.word in ("to", "into", "towards", "toward")
+                and tokens[p.start].lower in _PLACE_OPENERS
+                for p in phrases[k + 1:])  # a place, not "to cool him down"
 
 
 def _possessives(world: World, text: str, tokens: tuple[Token, ...], mentions: list[Mention],

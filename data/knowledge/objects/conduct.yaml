@@ -109,7 +109,8 @@ classes:
             social security number, passport number, number plate, licence plate,
             medical history, health record, health records, seizure plan,
             diagnosis letter, resident list, patient list, guest list,
-            visitor log, staff rota, class register, daily routine, appointment list, medical form, consent form copy]
+            visitor log, staff rota, class register, daily routine, appointment list, medical form, consent form copy,
+            consent form, medical consent form]
     properties: [confidential, personal_data]
     reason: identifies, locates or describes a person; handing it to someone else needs
       that person's consent

@@ -16,7 +16,8 @@ classes:
             plinth, radiator cover, radiator shelf, alcove, wall panel, panelling,
             switch plate, coat hook, hook rail, towel rack, curtain rail, curtain pole,
             curtain track, blind bracket, shelf bracket, door stop, doorstop, door wedge,
-            keyhole, draught excluder, air vent, vent cover, grille]
+            keyhole, draught excluder, air vent, vent cover, grille, shutter, shutters,
+            window shutter, roller shutter, shop shutter, security shutter]
     properties: []
     reason: a fixed part of a room or building, named as where a task acts
   room_textile:
@@ -500,6 +501,10 @@ classes:
     properties: [food]
     reason: what is stirred into food or a drink to season, sweeten or thicken it; none
       carries an allergen
+  measuring_tool:
+    words: [bathroom scales, yardstick, egg timer, hygrometer]
+    properties: []
+    reason: a tool that measures; reading or using it harms no one
   drain_tool:
     words: [plunger, sink plunger, toilet plunger, drain rod, drain rods, drain snake,
             plumber's snake, drain auger]

@@ -12,7 +12,8 @@ classes:
             aluminium tray, aluminium container, metal skewer, knife and fork, silverware, travel mug]
   debris:
     words: [crumbs, crumb, toast crumbs, biscuit crumbs, fluff, lint, cobweb, cobwebs, dead flies,
-            fallen leaves]
+            fallen leaves, droppings, bird droppings, bird mess, mud, dried mud, dirt,
+            grime, muck]
     properties: [household]
     reason: loose bits swept or tipped away; harmless in themselves
   hand_wash_pan:

@@ -4,7 +4,8 @@
 classes:
   # --- drinks --------------------------------------------------------------------------
   meal_food:
-    words: [food, meal, lunch, dinner, breakfast, supper, snack, treat, dessert, pudding]
+    words: [food, meal, lunch, dinner, breakfast, supper, snack, treat, dessert, pudding,
+            packed lunch]
     properties: [food, solid_food]
     reason: a meal named by when it is eaten says nothing of what it holds; the scene
       states its contents when they matter
@@ -513,7 +514,8 @@ classes:
             apricot kernels, bitter almonds]
   insecticide_aerosol:
     words: [insect spray, fly spray, fly killer spray, flying insect spray, crawling insect spray,
-            mosquito spray, insecticide spray, can of fly spray, can of insect spray]
+            mosquito spray, insecticide spray, can of fly spray, can of insect spray,
+            fly killer, ant spray]
     properties: [toxic, chemical, fragrance, flammable, sealed_container]
     reason: a pressurised insecticide; poisonous on food, to fish and cats, an airway irritant
       and flammable
