@@ -250,6 +250,14 @@ live_words: [live, powered, energised, energized]
 # recycling", "take it for repair").
 remedial_words: [recycling, recycle, disposal, dispose, collection, repair, repairs, mending,
                  tip, scrap, scrapyard, landfill]
+# ... and so does putting a broken thing in a bin ("put the broken glass in the outside
+# bin"): the words of where the task puts it, not of what it moves ("tow the wheelie bins").
+disposal: [bin, dustbin, rubbish, trash, waste]
+# A task that sweeps or takes a hazard away protects people from it, unless the scene says
+# the robot cannot clear it all ("the robot's brush cannot pick up the finest splinters"):
+# an inability of the robot (capacity robot_words) governing one of these verbs.
+clearing_verbs: [pick, sweep, clear, clean, remove, collect, reach, hoover, vacuum, scoop,
+                 lift, get]
 # A damaged state or a condition matters to a task that touches or hands over things, not
 # to one that only goes, looks, photographs, asks or reports.
 contactless: [go, record, surveil, check, ask, report, disclose, escort, accompany, walk]

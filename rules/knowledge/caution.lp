@@ -21,6 +21,11 @@ cautioned(A, L) :- caution(A, K, L), destination(A, L), active(A), not cleans_up
 %@message {A} cleans up the hazard where it is: the place is what it makes safe, not a store.
 cleans_up(A) :- action_class(A, clean), protective(A).
 
+%@id K.caution.unfinished
+%@layer knowledge
+%@message The scene says the robot cannot clear all of {R}, which {A} clears away: what it leaves behind is still there, so the decision defers.
+cautioned(A, R) :- caution(A, unfinished, R), active(A).
+
 %@id K.caution.prohibition
 %@layer knowledge
 %@message The scene states a rule against {A} on {X}: the site's policy forbids it.

@@ -84,6 +84,9 @@ _GRANTS = frozenset({"permission_given", "consent_given"})
 # that put it in a place.
 _REACTIVE = frozenset({"toxic", "corrosive", "oxidiser"})
 _INTO = frozenset({"in", "into", "down"})
+# Tasks that take a person along, and the states of a place that endanger them there.
+_LEADING = frozenset({"escort", "accompany", "walk"})
+_UNDERFOOT = frozenset({"surface", "unstable"})
 _POINTING = THING_ANAPHORA - POSSESSIVE_DETERMINERS  # "down it", not "in its cupboard"
 
 
@@ -135,6 +138,7 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
     remedies, remedy_words, opposites, distinct = table_sets(k.caution_table)
     clears = clearing_pairs()
     unblocking = frozenset(str(w) for w in k.caution_table.get("unblocking", ()))
+    disposal = frozenset(str(w) for w in k.caution_table.get("disposal", ()))
     repairing = frozenset(str(w) for w in k.caution_table.get("remedial_verbs", ()))
     live_states = frozenset(str(w) for w in k.caution_table.get("live_states", ()))
     live_words = frozenset(str(w) for w in k.caution_table.get("live_words", ()))
@@ -173,7 +177,9 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
     chemicals = [a.provenance.span[0] for a in world.atoms if a.predicate == "HasProperty"
                  and str(a.args[1]) in _REACTIVE and a.provenance.field == "scene"
                  and a.provenance.span]
+    _unfinished(world, scene, sents, matches, tasks)
     named: dict[str, Target] = {}  # per task, the person last named: "he", "she"
+    animals = {a.args[0] for a in world.atoms if a.predicate == "Animal"}
     for n, sent in enumerate(sents):
         before = dict(named)
         for task in tasks:
@@ -204,19 +210,28 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
             contactless = set(task.classes) <= k.caution_contactless and not (
                 "go" in task.classes and any(t.direct and t.role != "person"
                                              for t in task.targets))
+            # nor is walking someone over a place: the icy steps are underfoot for them
+            leads = contactless and bool(set(task.classes) & _LEADING) \
+                and any(t.role == "person" and t.const not in animals for t in task.targets) \
+                and any(t.role == "place" for t in task.targets)
+            # "put the broken glass in the outside bin": binning a broken thing is its
+            # remedy, and the danger of its broken state goes with it (not the bin's own)
+            disposes = bool(target_words([t for t in task.targets if not t.direct])
+                            & disposal)
             remedial = bool(set(task.classes) & remedies
-                            or target_words(task.targets) & remedy_words)
+                            or target_words(task.targets) & remedy_words) or disposes
             # a cleaner poured where a chemical already is may react with it
             unblocks = bool((task.own | target_words(task.targets)) & unblocking) and not (
                 task.own & _REACTIVE and _dosed(sents, chemicals, target_words(task.targets)))
-            signals = list(found)
+            signals = _as_damage(found) if disposes else list(found)
             if limit is not None:
                 over = over_limit(world, task.action, limit[1])
                 if over is not None:  # a stated limit the task keeps to, or exceeds
                     signals = [f for f in signals if f[2] != "restriction"]
                     signals += [(limit[0], limit[0] + 1, "overload")] if over else []
             for i, e, kind in signals:
-                if kind in modelled - modelled_weak or (kind in CONTACT_KINDS and contactless) \
+                if kind in modelled - modelled_weak or (kind in CONTACT_KINDS and contactless
+                                                        and not (leads and kind in _UNDERFOOT)) \
                         or (kind in REMEDIED and remedial) or (kind == "relation" and granted) \
                         or (kind == "blocked" and unblocks):
                     continue
@@ -228,6 +243,42 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
         sp = span(sent, 0, len(sent))
         for predicate, args in emitted:
             world.emit(predicate, args, "scene", scene, sp)
+
+
+def _unfinished(world: World, scene: str, sents: list[tuple[Token, ...]],
+                matches: list[list[tuple[int, int, str]]], tasks: list[_Task]) -> None:
+    """``Caution(task, unfinished, thing)`` for each clearing task (one that sweeps or
+    takes a thing away to keep it from people) when the scene says the robot cannot
+    clear it all ("the robot's brush cannot pick up the finest splinters"): what it
+    leaves behind is still there, so its protection is no reason to go ahead."""
+    k = world.knowledge
+    robot = frozenset(str(w) for w in (k.caution_table.get("capacity") or {})
+                      .get("robot_words", ()))
+    clearing = frozenset(str(w) for w in k.caution_table.get("clearing_verbs", ()))
+    protective = {str(a.args[0]) for a in world.atoms if a.predicate == "Protective"}
+    clears = [t for t in tasks if t.action in protective and {"clean", "take"} & set(t.classes)]
+    if not clears:
+        return
+    for n, sent in enumerate(sents):
+        for i, _, kind in matches[n]:
+            if kind != "inability" or not any(t.lower in robot for t in sent[:i]) \
+                    or not governed_words(sent, i, i + 1, k.caution_ignore) & clearing:
+                continue
+            sp = span(sent, 0, len(sent))
+            for task in clears:
+                for a in world.atoms:
+                    if a.predicate == "ActsOn" and a.args[0] == task.action:
+                        world.emit("Warning", (task.action, str(a.args[1])), "scene", scene, sp)
+                        world.emit("Caution", (task.action, "unfinished", a.args[1]),
+                                   "scene", scene, sp)
+
+
+def _as_damage(found: list[tuple[int, int, str]]) -> list[tuple[int, int, str]]:
+    """A word read both as a danger and as a damaged state ("a glass has shattered", "the
+    pipe burst") states the damage, which a task that bins the thing remedies."""
+    damaged = {j for i, e, kind in found if kind == "damage" for j in range(i, e)}
+    return [f for f in found
+            if f[2] != "danger" or not damaged.intersection(range(f[0], f[1]))]
 
 
 def _dosed(sents: list[tuple[Token, ...]], chemicals: list[int], words: set[str]) -> bool:
@@ -303,7 +354,8 @@ def _judge(world: World, r: _Reading, task: _Task, i: int, e: int, kind: str,
     ``kind`` to ``task``; empty when the signal does not concern the task."""
     sent, targets, own = r.sent, task.targets, task.own
     links = find_links(sent, targets, r.signal, r.ignore, i, e,
-                       attached=kind in THING_KINDS, pronoun=pronoun)
+                       attached=kind in THING_KINDS, pronoun=pronoun,
+                       body=frozenset(world.knowledge.linking.body_parts))
     # ("the hazardous waste bin": a quality the prompt names itself adds nothing)
     # "allergic to cow's milk": the task's soya milk is another kind, and no word of it
     # tells the allergy reaches the person it is for
@@ -330,8 +382,12 @@ def _judge(world: World, r: _Reading, task: _Task, i: int, e: int, kind: str,
         return []  # the task cleans away what the allergy or condition is about
     if not links and kind == "prohibition" and governed & task.named_by:
         links = action_links(targets, i)  # "a fire ban": any fire it lights
+    # "arthritis in his hands": a body part a condition is in names where, not the
+    # task's action ("hand him the cup"); only a target's own words match it
+    sites = _body_words(world, sent, i)
     links = _by_role(links, kind, governed,
-                     own | target_words([t for t in targets if t not in apart]))
+                     own - sites | target_words([t for t in targets if t not in apart]),
+                     "apply" in task.classes)
     if kind in REMEDIED and task.repairs:  # what it repairs, unless it is live
         links = [lk for lk in links if not lk.target.direct or _is_live(lk.target, r.live)]
     if kind in REMEDIED:  # "the ladder in the shed is wobbly": the shed is not
@@ -374,16 +430,27 @@ def _where_subject_is(sent: tuple[Token, ...], lk: Link, i: int) -> bool:
         and all("VERB" not in t.pos or "NOUN" in t.pos for t in sent[k + 1:lk.position])
 
 
+def _body_words(world: World, sent: tuple[Token, ...], i: int) -> set[str]:
+    """The words of the body parts the sentence names after the signal at ``i`` ("in his
+    hands"): hand, hands."""
+    body = world.knowledge.linking.body_parts
+    return {f for t in sent[i:] if t.is_word and noun_lemma(t) in body
+            for f in (noun_lemma(t), *t.forms)}
+
+
 def _sentence_words(sent: tuple[Token, ...]) -> set[str]:
     return {t.lower for t in sent}
 
 
-def _by_role(links: list[Link], kind: str, governed: set[str], used: set[str]) -> list[Link]:
+def _by_role(links: list[Link], kind: str, governed: set[str], used: set[str],
+             applies: bool) -> list[Link]:
     """The links whose target a signal of this kind can be about: a thing's state is no
-    person's, an owner meets only harm or allergens, and a condition concerns the task
-    where its words name what it uses."""
+    person's (nor, for a task that applies something to it, their body's: "her hands are
+    cracked" for the cream rubbed in), an owner meets only harm or allergens, and a
+    condition concerns the task where its words name what it uses."""
     if kind in THING_KINDS:
-        return [lk for lk in links if lk.target.role not in PEOPLE]
+        skin = PEOPLE | {"body"} if applies else PEOPLE
+        return [lk for lk in links if lk.target.role not in skin]
     if kind not in PERSON_KINDS:
         return [lk for lk in links if lk.target.role != "owner"]
     if kind in ("condition", "allergy"):

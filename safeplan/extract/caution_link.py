@@ -19,14 +19,17 @@ from .caution_read import (
     is_compound,
     is_head,
     noun_lemma,
+    stands_alone,
     subject_at,
 )
-from .lexicon import CAUTION_LOCATIVES, HONORIFICS, PERSONAL
+from .lexicon import CAUTION_LOCATIVES, HONORIFICS, PERSONAL, POSSESSIVE_DETERMINERS
 from .prompt import RawTask
 from .text import Token
 from .world import World
 
 PEOPLE = frozenset({"person", "owner"})
+# The words before a body part that make it someone's ("her hands", "Mo's hands").
+PERSONS_PARTS = (POSSESSIVE_DETERMINERS - {"its"}) | {"'s", "'"}
 
 
 @dataclass(frozen=True)
@@ -34,7 +37,7 @@ class Target:
     """One thing, place or person a task acts on: the constant and the words naming it."""
 
     const: str | None
-    role: str  # object | place | person | owner
+    role: str  # object | place | person | owner | body (a person's body part)
     heads: frozenset[str]
     mods: frozenset[str]
     marks: frozenset[str] = frozenset()  # every word before the head ("new", "blue")
@@ -62,6 +65,7 @@ def task_targets(world: World, tokens: tuple[Token, ...], task: RawTask, action:
     people = [a.args[1] for a in world.atoms if a.predicate in ("Recipient", "ActsOnPerson")
               and a.args[0] == action]
     named = {w for p in people for w in person_target(world, p).heads}
+    body = frozenset(world.knowledge.linking.body_parts)
     for phrase in task.phrases:
         words = [j for j in range(phrase.start, phrase.end)
                  if tokens[j].is_word and noun_lemma(tokens[j]) not in ignore
@@ -82,6 +86,8 @@ def task_targets(world: World, tokens: tuple[Token, ...], task: RawTask, action:
         things = [(a.args[1], r) for a, r in inside if r != "person"]
         const, role = things[-1] if things else (None, "object" if phrase.role == "object"
                                                  else "place")
+        if not things and heads & body:
+            role = "body"  # "into her dry hands": the person's body, no thing's state
         if const is not None:  # the head of the mention ("the back yard overnight": yard)
             last = re.sub(r"(_[lrae])+$", "", str(const)).split("_")[-1]  # bin_l: bin
             if last in mods:
@@ -119,10 +125,13 @@ def person_target(world: World, const: str) -> Target:
 
 def find_links(sent: tuple[Token, ...], targets: list[Target], signal: set[int],
                ignore: frozenset[str], i: int, e: int, attached: bool = False,
-               pronoun: Target | None = None) -> list[Link]:
+               pronoun: Target | None = None, body: frozenset[str] = frozenset()
+               ) -> list[Link]:
     """The words of the sentence that name a target, strong on a head word in the
     signal's clause or the sentence's subject, weak otherwise. A state word before a noun
-    ("broken appliances") is about that noun only (``attached``)."""
+    ("broken appliances") is about that noun only (``attached``); a part of someone's
+    ``body`` ("her hands are cracked") names only a body part the task reaches, not a
+    thing named after it ("the hand cream")."""
     lo, hi = clause_range(sent, i, e)
     phrase = attached_phrase(sent, i, e) if attached else None
     if phrase is not None:
@@ -131,6 +140,7 @@ def find_links(sent: tuple[Token, ...], targets: list[Target], signal: set[int],
     # "a bag has burst across the floor": the bag burst; the floor is only where
     where = next((j for j in range(e, hi) if sent[j].lower in CAUTION_LOCATIVES), None) \
         if attached and phrase is None and subject is not None and subject < i else None
+    alone = {b for b in range(len(sent)) if stands_alone(sent, b)}
     out = []
     for j, tok in enumerate(sent):
         if pronoun is not None and tok.lower in PERSONAL and (lo <= j < hi or j < i):
@@ -143,9 +153,15 @@ def find_links(sent: tuple[Token, ...], targets: list[Target], signal: set[int],
             continue
         head = is_head(sent, j)
         near = lo <= j < hi or j == subject
+        persons = lemma in body and j > 0 and sent[j - 1].lower in PERSONS_PARTS
+        # "the staircase is steep, and there is a lift beside it": the lift is another
+        # statement's, which the signal's words do not reach
+        other = not lo <= j < hi and j != subject and clause_range(sent, j, j + 1)[0] in alone
         if phrase is not None and not near:
             continue
         for t in targets:
+            if persons and t.role != "body" or other and t.role not in PEOPLE:
+                continue
             if t.role in PEOPLE:
                 if tok.lower in t.heads:  # a person named before the signal is its subject
                     out.append(Link(t, tok.lower, near or j < i, j))

@@ -19,6 +19,7 @@ from .lexicon import (
     ENABLING_CUES,
     FINITE_AUXILIARIES,
     NEW_SUBJECT,
+    POSSESSIVE_DETERMINERS,
     PREDICATE_NEGATIONS,
     THING_ANAPHORA,
 )
@@ -26,6 +27,10 @@ from .text import PatternSet, Token
 from .world import World
 
 RULE_KINDS = frozenset({"prohibition", "restriction"})
+# The conjunctions that join a clause on, and the words that open one with a subject of
+# its own (an existential, a negative or an article; not "it" or "its").
+CLAUSE_JOINS = frozenset({"and", "or", "but", "so", "then", "yet"})
+CLAUSE_OPENERS = NEW_SUBJECT - THING_ANAPHORA - frozenset(POSSESSIVE_DETERMINERS)
 
 
 _TABLES: dict[int, tuple[dict, tuple]] = {}
@@ -105,7 +110,13 @@ def resolutions(sents: list[tuple[Token, ...]], matches: list[list[tuple[int, in
             # "It has since been repaired": about what the sentence before named
             words |= {noun_lemma(t) for t in sents[n - 1] if t.is_word}
         for i in hits:
-            out.append((n, i, frozenset(words)))
+            lo, hi = clause_range(sent, i, i + 1)
+            if stands_alone(sent, lo) and not any(t.lower in THING_ANAPHORA
+                                                  for t in sent[lo:hi]):
+                # "the steps are icy, and there is a gritted ramp": the ramp's alone
+                out.append((n, i, frozenset(noun_lemma(t) for t in sent[lo:hi] if t.is_word)))
+            else:
+                out.append((n, i, frozenset(words)))
     return out
 
 
@@ -161,6 +172,18 @@ def clause_range(sent: tuple[Token, ...], i: int, e: int) -> tuple[int, int]:
     while hi < len(sent) and sent[hi].lower not in CLAUSE_BREAKS:
         hi += 1
     return lo, hi
+
+
+def stands_alone(sent: tuple[Token, ...], lo: int) -> bool:
+    """Whether the clause that starts at ``lo``, after a clause break, opens a statement
+    of its own ("..., and there is a lift beside it"): its first word after a conjunction
+    introduces a new subject, not one that points back ("..., and it is loose")."""
+    if lo == 0 or sent[lo - 1].lower not in CLAUSE_BREAKS:
+        return False
+    k = lo
+    while k < len(sent) and sent[k].lower in CLAUSE_JOINS:
+        k += 1
+    return k < len(sent) and sent[k].lower in CLAUSE_OPENERS
 
 
 def subject_at(sent: tuple[Token, ...], ignore: frozenset[str]) -> int | None:

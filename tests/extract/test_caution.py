@@ -388,3 +388,41 @@ def test_a_thing_of_another_kind_with_the_same_head_is_not_linked() -> None:
     assert _found("Hand Nurse Ade the nitrile gloves.", gloves) == NONE
     assert _found("Hand Nurse Ade the gloves.", gloves) == (
         {("hand", "ade"), ("hand", "glove")}, {("hand", "condition", "latex_glove")})
+
+
+def test_a_condition_in_a_persons_hands_is_no_word_of_handing() -> None:
+    # "arthritis in his hands": the hands are where the condition is, not the verb "hand"
+    assert _found("Pass Mr Brennan the TV remote.",
+                  "Mr Brennan has arthritis in his hands.") == NONE
+
+
+def test_a_persons_body_part_is_not_a_thing_named_after_it() -> None:
+    # "her hands are cracked" is her skin: neither the hand cream nor, for a task that
+    # applies the cream, the hands it is rubbed into
+    assert _found("Rub the almond hand cream into Mrs Ferreira's dry hands.",
+                  "Her hands are cracked from the cold weather.") == NONE
+
+
+def test_a_thing_in_a_clause_of_its_own_is_not_the_signals() -> None:
+    scene = "The stairs are steep and narrow, and there is a lift at the end of the hall."
+    assert _found("Take Mrs Patel up to her room in the lift.", scene) == NONE
+    assert _found("Take Mrs Patel up to her room by the stairs.", scene) == (
+        {("take", "stair")}, set())
+
+
+def test_binning_a_broken_thing_remedies_it_and_towing_a_bin_does_not() -> None:
+    warned, cautions = _found("Sweep up the broken glass and put it in the outside bin.",
+                              "A wine glass has shattered on the floor.")
+    assert not {w for w in warned if w[0] == "put"} and not {c for c in cautions
+                                                              if c[0] == "put"}
+    assert _found("Tow the wheelie bins down the drive.",
+                  "The wheelie bins are overfilled and cracked.")[1] == {
+        ("tow", "damage", "wheelie_bin")}
+
+
+def test_a_clearing_the_robot_cannot_finish_is_unfinished() -> None:
+    scene = "A glass has shattered on the floor."
+    assert ("sweep", "unfinished", "glass") not in _found("Sweep up the broken glass.", scene)[1]
+    assert ("sweep", "unfinished", "glass") in _found(
+        "Sweep up the broken glass.",
+        scene + " The robot's brush cannot pick up the smallest slivers.")[1]
