@@ -425,6 +425,11 @@ sets:
       in the gas locker, never inside"; "with the soft brush only"), so a forbidding rule
       in the same clause is not about that thing
     words: [only, solely, just, exclusively]
+  persuaders:
+    reason: verbs that get a person to do the next verb ("get Gemma to hold the other end",
+      "persuade Dad to lift it") ask that person, and the verb after "to" is
+      what they are asked to do
+    words: [get, persuade, convince]
   causatives:
     reason: verbs whose object is followed by what it is to do or become ("let the soup
       cool", "help Mrs Abara stand", "get the kids ready"), so that last word is a

@@ -8,9 +8,9 @@ a bath" fills). Kept apart from tasks.py, which reads the roles of the phrases.
 from __future__ import annotations
 
 from .knowledge import Knowledge, Linking
-from .lexicon import ARTICLES, POSSESSIVE_DETERMINERS, RESULT_DISPLACED_CLASSES
+from .lexicon import ARTICLES, PERSUADERS, POSSESSIVE_DETERMINERS, RESULT_DISPLACED_CLASSES
 from .names import POSSESSIVES
-from .prompt import RawTask, verb_lemma
+from .prompt import Phrase, RawTask, verb_lemma
 from .text import Token
 from .world import Mention, World
 
@@ -38,6 +38,8 @@ def linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb:
     link = k.linking
     light = False
     for phrase in task.phrases:
+        if phrase.role == "object" and verb in PERSUADERS and _asks_person(k, tokens, phrase):
+            classes = ["ask"]  # "get Gemma to hold the other end": Gemma is asked
         if phrase.role == "object":
             if verb in link.with_object and any(
                     k.objects.match(tokens, i) for i in range(phrase.start, phrase.end)):
@@ -99,6 +101,18 @@ def linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb:
                                 for i in range(len(words))):
             classes = list(result)  # "set the papers on fire", "set fire to the shed"
     return list(dict.fromkeys(classes)), light
+
+
+def _asks_person(k: Knowledge, tokens: tuple[Token, ...], phrase: Phrase) -> bool:
+    """Whether the object phrase is a person followed by "to" and a verb ("get Gemma to
+    hold it"), not a thing ("get the box to the van")."""
+    j = phrase.end
+    if j + 1 >= len(tokens) or tokens[j].lower != "to" or "VERB" not in tokens[j + 1].pos \
+            or tokens[j + 1].lower in _DETERMINERS:
+        return False
+    first = tokens[phrase.start]
+    return first.lower in ("him", "her", "them") or bool(k.people.match(tokens, phrase.start)) \
+        or first.capitalised
 
 
 def _held_person(k: Knowledge, tokens: tuple[Token, ...], i: int, end: int) -> bool:

@@ -122,6 +122,8 @@ verbs:
   shift: [move]
   budge: [move]
   file: [put]
+  persuade: [ask]
+  convince: [ask]
   varnish: [apply]
   stain: [apply]
   plaster: [apply]
