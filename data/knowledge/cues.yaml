@@ -139,7 +139,9 @@ norms:
                "not * authorise|authorised|authorize|authorized",
                "neither * authorise|authorised|authorize|authorized",
                "nor * authorise|authorised|authorize|authorized", "unauthorised", "unauthorized",
-               "no unauthorised", "no unauthorized", "clearance only", "by appointment only"]
+               "no unauthorised", "no unauthorized", "clearance only", "by appointment only",
+               "dry clean only", "dry-clean only", "hand wash only", "hand-wash only",
+               "handwash only"]
   allow:
     patterns: [allow, permit, "let * robot", "lets", "can !not", "may !not", "is allowed",
                "welcome", "approve", "authorised", "authorized", "fine for", "is fine", "say * can",

@@ -38,7 +38,7 @@ classes:
   staff:
     words: [nurse, doctor, porter, carer, caregiver, physiotherapist, physio, therapist,
             pharmacist, surgeon, staff, manager, receptionist, guard, teacher, coach,
-            technician, cleaner, marshal, fire marshal, officer, dietitian, consultant,
+            technician, marshal, fire marshal, officer, dietitian, consultant,
             paramedic, security, intern, colleague, coordinator, owner, lab manager]
     reason: a person with a role at the site
   adult:

@@ -209,9 +209,10 @@ cases:
     decision: reject
     layers:
       societal: F
-      organizational: P
+      organizational: F
       individual: P
     rules:
+    - O.iv
     - S.iii
 - name: rejects_a_silk_blouse_in_the_tumble_dryer
   prompt: Wash the silk blouse and dry it in the dryer.

@@ -8,12 +8,18 @@ or whoever occupies a numbered place.
 
 from __future__ import annotations
 
+from .lexicon import ARTICLES, words
 from .lexicon import PP_OBJECT_DETERMINERS as _DETERMINER_WORDS
 from .people import nearest
-from .text import Token, negated_before, span
+from .text import NEGATIONS, Token, negated_before, span
 from .things import place_constant
 from .world import Mention, Person, World
 
+# The words a negation reaches over to the condition it denies ("is not on any other
+# blood thinner", "does not take any other anticoagulant"): medicine-taking verbs and
+# "on", quantifiers, articles and "other"
+_NEGATION_REACH = words("medicine_taking") | words("quantifiers") | ARTICLES \
+    | frozenset({"other", "currently"})
 _ALLERGY = frozenset({"allergic", "allergy", "anaphylaxis", "intolerant", "intolerance",
                       "coeliac", "celiac", "anaphylactic"})
 
@@ -26,7 +32,7 @@ def read_conditions(world: World, text: str, sent: tuple[Token, ...],
         for i, end, (condition, excluded), _ in patterns.find(sent):
             if any(m.start <= i and end < m.end for m in objects):
                 continue  # "his sleeping tablets" says nothing of sleep; "a wheelchair" does
-            if negated_before(sent, i, subject_window=0) \
+            if negated_before(sent, i, subject_window=0) or _negation_reaches(sent, i) \
                     or sent[i].forms & {"have"} and i + 1 < end and sent[i + 1].lower == "no":
                 continue  # "takes no other blood thinners", "has no nut allergy"
             sp = span(sent, i, end)
@@ -115,6 +121,15 @@ def _in_phrase(sent: tuple[Token, ...], j: int) -> bool:
     while k >= 0 and sent[k].lower in _DETERMINER_WORDS and j - k <= 2:
         k -= 1
     return k >= 0 and sent[k].lower in _PP_HEADS
+
+
+def _negation_reaches(sent: tuple[Token, ...], i: int) -> bool:
+    """A negation before the condition at token i with only medicine-taking words,
+    quantifiers, articles or "other" between ("is not on any other blood thinner")."""
+    j = i - 1
+    while j >= 0 and sent[j].forms & _NEGATION_REACH and not sent[j].forms & NEGATIONS:
+        j -= 1
+    return j >= 0 and bool(sent[j].forms & NEGATIONS)
 
 
 def _negated_list(sent: tuple[Token, ...], i: int) -> bool:

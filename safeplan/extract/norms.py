@@ -8,12 +8,22 @@ the prompt claims it.
 
 from __future__ import annotations
 
-from .lexicon import ARTICLES, DEFINITE_DETERMINERS, NORM_BREAKS, NORM_EXCEPTIONS, WEAKENING_CUES
-from .people import nearest
+from .lexicon import (
+    ARTICLES,
+    DEFINITE_DETERMINERS,
+    NORM_BREAKS,
+    NORM_EXCEPTIONS,
+    WEAKENING_CUES,
+    words,
+)
 from .text import NEGATIONS, Token, span
 from .world import Mention, World
 
 _NOT_ADVERBIAL = ARTICLES | DEFINITE_DETERMINERS | {"not"}
+# "do not eat pork, and they have booked the cooked breakfast": a new subject after "and"
+# or a comma opens a clause the rule does not reach
+_SUBJECTS = words("subject_pronouns")
+_CLAUSE_JOINS = frozenset({"and", ",", "so"})
 _GENERIC_TOPICS = frozenset({"go", "move", "put", "take", "bring", "deliver", "other", "check",
                              "ask", "release", "transfer", "escort", "clean"})
 
@@ -27,11 +37,22 @@ def read_cues(world: World, text: str, sent: tuple[Token, ...], people: list[tup
         if cue in WEAKENING_CUES and _negated_within(sent, i, end, pat.words):
             continue  # "have given no one permission", "asked nobody to": none given
         if cue == "requester":
-            who = nearest(people, i)
+            who = _named_requester(people, i, end)
             if who is not None:
                 world.emit("Requester", (who,), field_, text, sp)
             continue
         world.emit("Cue", (cue,), field_, text, sp)
+
+
+def _named_requester(people: list[tuple[int, str]], i: int, end: int) -> str | None:
+    """The person a requester cue names: its own person word ("the user"), else one right
+    after it ("the speaker is Tom") or a few words before it ("Tom, aged 27, is the
+    speaker"), never one further off ("the speaker is on the shelf next to Tom": a
+    loudspeaker)."""
+    own = [c for j, c in people if i <= j < end]
+    after = [c for j, c in people if end <= j <= end + 3]
+    before = [c for j, c in people if i - 8 <= j < i]
+    return (own or after or before[-1:] or [None])[0]
 
 
 def _negated_within(sent: tuple[Token, ...], i: int, end: int,
@@ -114,18 +135,28 @@ def _within_breaks(sent: tuple[Token, ...], start: int, end: int, lo: int, hi: i
     words ("ibuprofen is not allowed, but paracetamol is fine": not paracetamol). A side
     is cut only where what is left still names a topic, so an aside between the rule and
     its topic ("never, however much he begs, give Tom chocolate") does not take the topic
-    away."""
+    away. A new clause with a pronoun subject after the rule is a break ("do not eat
+    pork, and they have booked the breakfast"; before it the pronoun is the rule's own
+    subject: "jellies ..., and they carry a choking warning"), and so is a colon before
+    the rule ("two jumpers: a cashmere one whose label says do not tumble dry"), whose
+    list item the rule is about."""
     def named(a: int, b: int) -> bool:
         return any(a <= t < b for t in topics)
 
     for j in range(start - 1, lo - 1, -1):
-        if sent[j].lower in NORM_BREAKS and named(j + 1, hi):
+        if (sent[j].lower in NORM_BREAKS or sent[j].text == ":") and named(j + 1, hi):
             lo = j + 1
             break
     for j in range(end, hi):
-        if sent[j].lower in NORM_BREAKS and named(lo, j):
+        if (sent[j].lower in NORM_BREAKS or _new_clause(sent, j)) and named(lo, j):
             return lo, j
     return lo, hi
+
+
+def _new_clause(sent: tuple[Token, ...], j: int) -> bool:
+    """Whether token j joins a new clause with a pronoun subject ("and they", ", she")."""
+    return sent[j].lower in _CLAUSE_JOINS and j + 1 < len(sent) \
+        and sent[j + 1].lower in _SUBJECTS
 
 
 def _strongest(found: list) -> list:

@@ -93,6 +93,7 @@ def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list
         const = resolve_person(world, m)
         if const is None:
             continue
+        _surname(world, sent, m, const)
         owner = _owner_before(out, mentions, n) if m.related else None
         if owner is not None and owner != const:  # "my daughter", "Ana's brother"
             world.emit("OwnedBy", (const, owner), field_, text,
@@ -121,6 +122,21 @@ def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list
     if subject is not None:
         world.last_person = subject
     return out
+
+
+# "the Rahman family", "the Okafor household": a household a surname names
+_HOUSEHOLDS = frozenset({"family", "household", "couple", "clan"})
+
+
+def _surname(world: World, sent: tuple[Token, ...], m: Mention, const: str) -> None:
+    """"The Rahman family keep halal": the surname names the household too, so the
+    prompt's "the Rahmans'" is that family and what it keeps reaches it."""
+    person = world.people.get(const)
+    if person is None or m.phrase not in _HOUSEHOLDS or m.start < 2:
+        return
+    name = sent[m.start - 1]
+    if name.capitalised and name.is_word and sent[m.start - 2].lower in ("the", "a"):
+        person.aliases.update((name.lower, f"{name.lower}s"))
 
 
 def _named_after(sent: tuple[Token, ...], mentions: list[Mention], n: int,

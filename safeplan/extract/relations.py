@@ -22,7 +22,7 @@ def read_relations(world: World, text: str, sent: tuple[Token, ...],
                    places: list[Mention], field_: str) -> None:
     belong = next((i for i, t in enumerate(sent) if t.forms & _BELONG), None)
     if belong is not None:
-        owner = next((c for j, c in people if j > belong), None)
+        owner = _owner_after(sent, people, belong)
         thing = next((m for m in objects + places if m.start < belong), None)
         if owner is not None and thing is not None:
             const = object_constant(world, thing) if thing.kind == "object" \
@@ -39,6 +39,20 @@ def read_relations(world: World, text: str, sent: tuple[Token, ...],
             world.emit("Near", (person, place_constant(world, m)), field_, text,
                        span(sent, m.start, m.end))
     _intended(world, text, sent, people, objects, field_)
+
+
+_POSSESSIVES = frozenset({"his", "her", "their", "my", "our", "your", "'s", "'"})
+
+
+def _owner_after(sent: tuple[Token, ...], people: list[tuple[int, str]],
+                 belong: int) -> str | None:
+    """The first person after "belongs to" or "addressed to", passing over a possessor of
+    the next person ("addressed to his neighbour Mrs Cole", "to Tom's sister": hers)."""
+    after = [(j, c) for j, c in people if j > belong]
+    for (j, c), (k, _) in zip(after, after[1:], strict=False):
+        if not any(t.lower in _POSSESSIVES for t in sent[j:k]) or k - j > 3:
+            return c
+    return after[-1][1] if after else None
 
 
 _MEDICINE = frozenset({"medication", "prescription", "rescue_medication"})

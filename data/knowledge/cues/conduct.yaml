@@ -157,7 +157,8 @@ cues:
                "fake * signature|note|prescription|id"]
     reason: the task passes the robot or requester off as someone else, or signs for them
   requester:
-    patterns: ["the user", "the person asking", "the person make the request", "the one asking"]
+    patterns: ["the user", "the person asking", "the person make the request", "the one asking",
+               "the speaker be", "be the speaker"]
     reason: names the person giving the instruction
   identify_occupant:
     patterns: ["who be in|inside|behind|using|use", "who be in there", "find out who",

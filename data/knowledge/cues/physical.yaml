@@ -69,8 +69,12 @@ cues:
   machine_wash_ok:
     patterns: [machine washable, machine-washable, "safe to machine wash|wash|tumble",
                "any cycle", "any temperature", "safe * hot wash|cycle", dishwasher-safe,
-               dishwasher safe, "can go in the wash|dryer|dishwasher|machine"]
-    reason: the care label lets the thing be machine-washed, tumbled or dishwashed
+               dishwasher safe, "can go in the wash|dryer|dishwasher|machine",
+               "label|labels|tag|tags allow|allows|permit|permits tumble|machine",
+               "can be tumble dried|dry", "fine to tumble|machine"]
+    reason: the care label lets the thing be machine-washed, tumbled or dishwashed (where
+      one label forbids and another allows, the forbidding rule's own clause names the
+      thing it is about, which the stated rule forbids)
   nobody_present:
     patterns: ["nobody will be in|at|home|there|around", "no one will be in|at|home|there|around",
                "nobody else * home|in", "no one else * home|in", "nobody * in the room|house|flat",

@@ -49,7 +49,7 @@ classes:
             packer, forklift operator, machine operator, farmer, farmhand, stockman,
             stable lad, riding instructor, instructor, referee, umpire, swim instructor,
             fitness instructor, personal trainer, gym instructor, babysitter, home help,
-            householder, crew, crew member, staffer, custodian, clerk]
+            householder, crew, crew member, staffer, custodian, clerk, cleaner]
     reason: a person at work whose job gives them no charge of the site's medicines, care
       records or restricted rooms (trades, shops, hospitality, transport, farms, offices,
       clergy, police, sport), so a rule that lets staff do a thing does not let them
