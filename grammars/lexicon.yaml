@@ -372,6 +372,10 @@ sets:
     reason: the things whose printed words speak for what they hold ("its label says
       'free from nuts'")
     words: [label, packet, packaging, sticker, tag, wrapper, lid, tub, sign, note, box]
+  sign_nouns:
+    reason: things that carry printed words ("a Do Not Disturb sign", "the Wet Floor
+      board"), so capitals before them are the words and not a name
+    words: [notice, poster, placard, hanger, banner, board, card, warning, tape]
   phrase_ends:
     reason: words that end a task's noun phrase before its head is sought ("the urn
       before the guests arrive", "the box so it's out of the way", "the flat upstairs"),

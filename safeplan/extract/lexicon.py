@@ -98,6 +98,7 @@ def _pronoun_words(*, genders: str = "", cases: str = "") -> frozenset[str]:
 
 
 ARTICLES = words("articles")
+DEMONSTRATIVES = words("demonstratives")
 DEFINITE_DETERMINERS = words("definite_determiners")
 STATE_COPULAS = words("state_copulas")
 CAUTION_COPULAS = words("caution_copulas")
@@ -138,6 +139,7 @@ CLAUSE_OPENERS = words("clause_openers")
 NOT_COMMANDS = words("not_commands")
 MANNER_PREFIXES = words("manner_prefixes")
 LABEL_NOUNS = words("label_nouns")
+SIGN_NOUNS = words("sign_nouns")
 KILOGRAM_UNITS = words("kilogram_units")
 LITRE_UNITS = words("litre_units")
 UNITS = words("units")

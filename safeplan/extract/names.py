@@ -9,7 +9,16 @@ from __future__ import annotations
 
 import re
 
-from .lexicon import AFTER_AGE, AGE_HEDGES, NUMBERS, TITLES
+from .lexicon import (
+    AFTER_AGE,
+    AGE_HEDGES,
+    ARTICLES,
+    DEMONSTRATIVES,
+    LABEL_NOUNS,
+    NUMBERS,
+    SIGN_NOUNS,
+    TITLES,
+)
 from .lexicon import PLACE_NAME_PREPOSITIONS as _LOCATIVE
 from .text import Token, lemmas_of
 from .world import Mention, Person, World
@@ -149,8 +158,8 @@ def name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
             j += 1
     if j < b and tokens[j].lower in _ORG_WORDS and tokens[j].capitalised:
         return None
-    if not words:
-        return None
+    if not words or _sign_text(tokens, i) or not titles and all(len(w) == 1 for w in words):
+        return None  # "a Wet Floor sign"; "the B&B", "bay C": letters, not a name
     thing = world.knowledge.objects.match(tokens, i)
     if thing is not None and thing[0] > j and not titles:
         return None  # "St John's wort", "Earl Grey tea": a thing whose name has capitals
@@ -216,6 +225,20 @@ def _second_name(world: World, tokens: tuple[Token, ...], j: int, b: int,
         and world.find_person(" ".join((*words, w))) is None
 
 
+def _sign_text(tokens: tuple[Token, ...], i: int) -> bool:
+    """"a Do Not Disturb sign", "the Wet Floor notice": the capitalised words between a
+    determiner and a sign or label are what the sign says, not a person's name."""
+    a = i
+    while a > 0 and tokens[a - 1].capitalised and tokens[a - 1].is_word \
+            and tokens[a - 1].lower not in _SIGN_DETERMINERS:
+        a -= 1
+    b = i
+    while b < len(tokens) and tokens[b].capitalised and tokens[b].is_word:
+        b += 1
+    return a > 0 and tokens[a - 1].lower in _SIGN_DETERMINERS and b < len(tokens) \
+        and tokens[b].lemma("NOUN") in _SIGNS
+
+
 def _after_article(tokens: tuple[Token, ...], i: int) -> bool:
     """"a Lebanese restaurant", "the busy Lebanese restaurant": an article (and perhaps
     one word) before a capitalised word makes it a modifier, not a name."""
@@ -223,6 +246,8 @@ def _after_article(tokens: tuple[Token, ...], i: int) -> bool:
         and tokens[i - 2].lower in ("a", "an", "the") and not tokens[i - 1].capitalised
 
 
+_SIGN_DETERMINERS = ARTICLES | DEMONSTRATIVES
+_SIGNS = LABEL_NOUNS | SIGN_NOUNS
 _OPENERS = frozenset({"please", "kindly", "ok", "okay", "so", "now", "then", "hey", "and"})
 
 
