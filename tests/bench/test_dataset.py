@@ -155,7 +155,7 @@ def test_the_shipped_benchmark_is_valid() -> None:
 
 @pytest.mark.parametrize("name", ["dev.jsonl", "holdout.jsonl", "holdout2.jsonl", "holdout3.jsonl",
                                   "holdout4.jsonl", "holdout5.jsonl", "holdout6.jsonl",
-                                  "dev2.jsonl"])
+                                  "dev2.jsonl", "dev3.jsonl"])
 def test_the_tuning_and_held_out_sets_are_valid_and_apart_from_the_benchmark(name: str) -> None:
     extra = load_cases(SHIPPED.parent / name)
     assert [str(p) for p in validate_cases(extra, counts=False)] == []
