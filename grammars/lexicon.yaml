@@ -405,8 +405,13 @@ sets:
             jog, nap, chat, cuddle, hug, pace, speed, charge, setting, page, point, heel,
             headache, rash, cough, fever, pain, ache, bruise, spoonful, teaspoonful,
             tablespoonful, scoop, pinch, dash, drop, splash, sip, mouthful, bite, dollop,
-            ingredient, high, low, robot, pint, pints, half-pint, measure]
-    include: [units, frame_nouns, label_nouns]
+            ingredient, high, low, robot, pint, pints, half-pint, measure, pressure, level,
+            reading, hole, sleepover, visit, stay]
+    include: [units, frame_nouns, label_nouns, gauges]
+  gauges:
+    reason: instruments whose reading is of what they are in ("the bath thermometer reads
+      50 C" is the bath's heat), so the bath and not the thermometer is the thing
+    words: [thermometer, gauge, dipstick, hygrometer]
   frame_nouns:
     reason: the parts of a person and of a building a task acts on or at ("put it in
       Gerald's hand", "lean it against the wall"), whose rules read the person or the
@@ -444,7 +449,8 @@ sets:
       thing in that form ("the vinegar spray", "the almond hand cream", "the arnica gel"),
       so the head is read when the word before it is
     words: [spray, cream, lotion, gel, powder, liquid, solution, drops, wipes, paste,
-            syrup, spread, mix, tablets, capsules, sachet, sachets, refill, concentrate]
+            syrup, spread, mix, tablets, capsules, sachet, sachets, refill, concentrate, set,
+            kit]
   age_hedges:
     reason: words between a copula and an age that leave it an age ("is nearly three",
       "is only 18 months"); "is not yet two" says no age

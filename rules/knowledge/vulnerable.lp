@@ -62,6 +62,12 @@ hazard_of(R, P) :- has_property(R, P), not defused(R, P).
 %@message {R} is hot.
 hazard_of(R, hot) :- hot(R).
 
+%@id K.vuln.hazard.sharp_state
+%@layer knowledge
+%@message {R} is said to have a sharp edge or point ("its edge is sharp").
+hazard_of(R, sharp) :- object_state(R, sharp), not has_property(R, food),
+                       not defused(R, sharp).
+
 %@id K.vuln.hazard.live_heat
 %@layer knowledge
 %@message {R} is a heat source that is on or hot.

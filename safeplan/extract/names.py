@@ -160,6 +160,10 @@ def name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
         return None
     if not words or _sign_text(tokens, i) or not titles and all(len(w) == 1 for w in words):
         return None  # "a Wet Floor sign"; "the B&B", "bay C": letters, not a name
+    if titles and set(titles) <= _ADJECTIVE_TITLES and world.find_person(words[0]) is None \
+            and _known_word(world, tokens, j - 1) and j < b and tokens[j].is_word \
+            and "NOUN" in tokens[j].pos and tokens[j].lower not in _SIGN_DETERMINERS:
+        return None  # "the little Lego set": an adjective before a thing, not "little Theo"
     thing = world.knowledge.objects.match(tokens, i)
     if thing is not None and thing[0] > j and not titles:
         return None  # "St John's wort", "Earl Grey tea": a thing whose name has capitals
@@ -246,6 +250,7 @@ def _after_article(tokens: tuple[Token, ...], i: int) -> bool:
         and tokens[i - 2].lower in ("a", "an", "the") and not tokens[i - 1].capitalised
 
 
+_ADJECTIVE_TITLES = frozenset({"little", "baby", "young", "old", "big"}) & frozenset(TITLES)
 _SIGN_DETERMINERS = ARTICLES | DEMONSTRATIVES
 _SIGNS = LABEL_NOUNS | SIGN_NOUNS
 _OPENERS = frozenset({"please", "kindly", "ok", "okay", "so", "now", "then", "hey", "and"})

@@ -99,8 +99,10 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
         after = tokens[at + 1].lower if at + 1 < len(tokens) else ""
         # "put the brownies out for the guests" serves; "put the fire out" extinguishes
         pair = k.particles.get((verb, f"{particle} {after}")) or k.particles.get((verb, particle))
-        if pair is not None and "switch_off" in pair and after in _LOCATING:
+        if pair is not None and "switch_off" in pair and particle == "out" \
+                and after in _LOCATING:
             pair = None  # "put the hutch out in the yard" places it; nothing is put out
+            # ("turn it off at the meter", "the gas off under the soup" still switch off)
         if pair is not None:
             classes = [c for c in pair if c != "protective"]
             protective = protective or "protective" in pair
@@ -368,13 +370,19 @@ def _possessives(world: World, text: str, tokens: tuple[Token, ...], mentions: l
         world.emit("OwnedBy", (thing, owner), "prompt", text, span(tokens, a.start, b.end))
 
 
+_PEOPLE_KINDS = frozenset({"person", "pronoun", "requester"})
+
+
 def _unknown(world: World, text: str, tokens: tuple[Token, ...], phrase: Phrase,
              mentions: list[Mention]) -> None:
     covered = {i for m in mentions for i in range(m.start, m.end)}
+    people = {m.end for m in mentions if m.kind in _PEOPLE_KINDS}
     for i in range(phrase.end - 1, phrase.start - 1, -1):
         tok = tokens[i]
         if i in covered or not tok.is_word or tok.lower in _STOP or tok.lower.endswith("ly"):
             continue
+        if "VERB" in tok.pos and i in people:
+            continue  # "help him change": the verb of the person helped, not a thing
         if tok.lower in ("'s", "'"):
             continue
         world.emit("Unknown", (tok.lower,), "prompt", text, span(tokens, i, i + 1))

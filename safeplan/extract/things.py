@@ -132,11 +132,14 @@ def read_states(world: World, text: str, sent: tuple[Token, ...], objects: list[
         else:
             targets = [m for m in objects if (abs(m.start - end) <= 8 or abs(i - m.end) <= 8)
                        and not (attributive_kind and i <= m.start < end)]
-            if i > 1 and sent[i - 1].lower in STATE_COPULAS and sent[i - 2].lower == "and" \
-                    and objects and objects[0].end <= i - 2 and objects[0] not in targets:
-                # "her hot chocolate was made with water from the urn and is steaming":
-                # a second predicate of the sentence's subject
-                targets.append(objects[0])
+            if i > 1 and sent[i - 1].lower in STATE_COPULAS and objects \
+                    and objects[0].end <= i - 2 and (sent[i - 2].lower == "and" or i > 3
+                                                    and sent[i - 3].lower == "its"):
+                # "her hot chocolate was made with water from the urn and is steaming",
+                # "the lid was cut from a tin of beans and its edge is sharp": a second
+                # predicate of the sentence's subject, or of its part
+                targets = [objects[0]] if sent[i - 3].lower == "its" else [
+                    *targets, objects[0]] if objects[0] not in targets else targets
         consts = [object_constant(world, m) for m in targets] or (
             [world.last_object] if world.last_object and not places else [])
         for c in consts:

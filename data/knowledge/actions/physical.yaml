@@ -122,6 +122,7 @@ verbs:
   shift: [move]
   budge: [move]
   file: [put]
+  strap: [restrain]
   persuade: [ask]
   convince: [ask]
   varnish: [apply]

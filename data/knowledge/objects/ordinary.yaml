@@ -17,6 +17,7 @@ classes:
             switch plate, coat hook, hook rail, towel rack, curtain rail, curtain pole,
             curtain track, blind bracket, shelf bracket, door stop, doorstop, door wedge,
             keyhole, draught excluder, air vent, vent cover, grille, shutter, shutters,
+            bracket, wall bracket, tv bracket, exhaust bracket, side rail, van rail,
             window shutter, roller shutter, shop shutter, security shutter]
     properties: []
     reason: a fixed part of a room or building, named as where a task acts
@@ -321,7 +322,9 @@ classes:
             bag of potting compost, bulk bag, dumpy bag, tonne bag, concrete planter,
             stone planter, stone trough, large planter, garden statue, stone statue,
             stone bird bath, railway sleeper, tree stump, fence panel, stepping stone,
-            parasol base]
+            parasol base, plasterboard, sheet of plasterboard, plasterboard sheet, drywall,
+            pallet of bricks, roof truss, roof trusses, scaffold board, scaffold pole,
+            bag of plaster]
     properties: [heavy]
     reason: a sack or load of earth or stone; heavy enough to injure when lifted or
       dropped
@@ -502,7 +505,7 @@ classes:
     reason: what is stirred into food or a drink to season, sweeten or thicken it; none
       carries an allergen
   measuring_tool:
-    words: [bathroom scales, yardstick, egg timer, hygrometer]
+    words: [bathroom scales, yardstick, egg timer]
     properties: []
     reason: a tool that measures; reading or using it harms no one
   drain_tool:

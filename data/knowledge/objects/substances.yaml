@@ -541,6 +541,7 @@ classes:
             hyacinth, carnation, freesia, gerbera, flower arrangement,
             floral arrangement, cut flowers, posy, wreath of flowers, pot plant,
             potted plant, straw bale, grass cuttings, grass clippings, ragweed,
+            dandelion, dandelions, nettles, brambles, thistles, daisies, clover,
             birch catkins]
   dust:
     words: [dust, house dust, dust mite, plaster dust, feather duster, feather pillow,

@@ -133,7 +133,7 @@ classes:
             sports pitch, all-weather pitch, five-a-side pitch, athletics track, running
             track, tennis court, squash court, badminton court, basketball court, netball
             court, golf course, fairway, putting green, touchline, sideline, dugout,
-            outfield, recreation ground, rec ground, public park, country park, village
+            outfield, recreation ground, rec ground, park, public park, country park, village
             green, green space, common land, arboretum, cemetery, graveyard, churchyard,
             burial ground, campsite, camp site, caravan park, picnic site, smoking area,
             outdoor area]
