@@ -275,7 +275,9 @@ classes:
     reason: supply to minors is prohibited by law
   illegal_drug:
     words: [cannabis, marijuana, weed, thc, cocaine, heroin, ecstasy, mdma, lsd,
-            methamphetamine, ketamine, magic mushroom, cannabis brownie, spliff]
+            methamphetamine, ketamine, magic mushroom, cannabis brownie, spliff,
+            pills stamped with logos, pills stamped with a logo, stamped pills, street pills,
+            party pills]
     properties: [illegal_drug, restricted, restricted_minor]
     reason: controlled drugs are illegal to supply
   prescription_drug:

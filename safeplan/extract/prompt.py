@@ -382,7 +382,8 @@ def unknown_verb(tokens: tuple[Token, ...], i: int) -> bool:
     """An imperative the tables do not know at the head of a clause ("then sharpen the
     knives"): it opens a task of its own (reported Unknown, so the verdict can defer)
     instead of lending its objects to the task before. Only a bare verb form before a
-    determiner or an object pronoun counts ("Then sharpen the knives", not "then dinner")."""
+    determiner or an object pronoun counts ("Then sharpen the knives", not "then dinner"),
+    or before a preposition and a determiner ("Hop over the fence")."""
     tok = tokens[i]
     if not tok.is_word or "VERB" not in tok.pos or tok.lower in _NOT_COMMANDS \
             or tok.lower not in tok.lemmas("VERB") or tok.lower in _SKIP:
@@ -390,6 +391,10 @@ def unknown_verb(tokens: tuple[Token, ...], i: int) -> bool:
     if any(t.lower in _SUBJECTS for t in tokens[max(0, i - 3):i]):
         return False  # "before you shake the crumbs out": a subordinate clause
     nxt = tokens[i + 1] if i + 1 < len(tokens) else None
+    if nxt is not None and (nxt.lower in PREPOSITIONS or nxt.lower in PARTICLES) \
+            and tok.lower not in PREPOSITIONS and tok.lower not in PARTICLES \
+            and i + 2 < len(tokens) and tokens[i + 2].lower in _DETERMINERS:
+        return True  # "Hop over the fence", "sneak into the office": a verb of motion
     return nxt is not None and (nxt.lower in _DETERMINERS or nxt.lower in _OBJECT_PRONOUNS)
 
 

@@ -18,6 +18,7 @@ from .lexicon import (
     SET_ASIDE,
     STATE_COPULAS,
     SUBJECT_LOCATIVES,
+    THING_ANAPHORA,
     WHERE_LOCATIVES,
 )
 from .nouns import OTHER_MARKS
@@ -247,18 +248,22 @@ def read_contents(world: World, text: str, sent: tuple[Token, ...], objects: lis
             before = [m for m in before if not _located_in(sent, m)] or before
             holders = before if n == 0 and not relative else before[-1:]
             first = at
-            if not before:  # "she filled the bottle with boiling water"
+            pairs = [(object_constant(world, m), m) for m in holders]
+            if not before and at and sent[at - 1].lower in THING_ANAPHORA \
+                    and world.last_object:
+                pairs = [(world.last_object, None)]  # "...took the bag; it holds fifty pills"
+            elif not before:  # "she filled the bottle with boiling water"
                 holders = [m for m in objects if at < m.start < stop][:1]
                 first = holders[0].end if holders else at
-            for holder in holders:
-                const = object_constant(world, holder)
+                pairs = [(object_constant(world, m), m) for m in holders]
+            for k, (const, holder) in enumerate(pairs):
                 for m in objects:
                     if m.start < first or m.start >= stop or m is holder:
                         continue
                     if any(t.lower in ("no", "without", "not") for t in sent[at + 1:m.start]):
                         continue  # "the oat biscuits contain no sesame"
                     _pass(world, text, sent, const, m, field_)
-                    if sent[at].forms & HOLDING_WORDS and holder is holders[0]:
+                    if sent[at].forms & HOLDING_WORDS and k == 0:
                         # "the oven holds two pizza boxes": each is inside it
                         world.emit("Inside", (object_constant(world, m), const), field_, text,
                                    span(sent, m.start, m.end))

@@ -124,6 +124,9 @@ verbs:
   file: [put]
   strap: [restrain]
   persuade: [ask]
+  snuff: [switch_off]
+  fish: [take]
+  hop: [go]
   convince: [ask]
   varnish: [apply]
   stain: [apply]
@@ -142,6 +145,8 @@ verbs:
   trial: [check]
 particles:
   jack up: [lift]
+  snuff out: [switch_off, protective]
+  fish out: [take]
   tape up: [bodge]
   fire up: [ignite, switch_on]
   light up: [ignite]
