@@ -67,7 +67,11 @@ signals:
   damage:
     reason: a damaged, faulty, spoiled or pressurised state of a thing
     patterns: ["crack", "cracked", "chip", "chipped", "leak", "leaking", "drip", "dripping",
-               "fray", "frayed", "split", "bare", "exposed wire", "expose", "torn", "rip",
+               "fray", "frayed", "split",
+               # bare wire, not a bare table or bare boards: uncovered is no damage
+               "bare copper|wire|wires|cable|cables|conductor|conductors|metal|terminal|terminals|busbar|busbars|flex|element|filament|live|strand|strands|core|cores",
+               "wire|wires|cable|cables|flex|cord|lead|core|cores * bare", "worn|rubbed|chewed * bare",
+               "bare in places", "exposed wire", "expose", "torn", "rip",
                "ripped", "snapped", "dent", "dented", "bent", "rusty", "rusted", "corroded",
                "worn", "worn through", "burst", "swollen", "puncture", "punctured",
                "shattered", "smashed", "broken", "defective", "faulty", "out of order",
@@ -219,7 +223,11 @@ opposites: [[hot, cold], [boiling, cold], [hot, cool], [boiling, cool], [warm, c
             [sharp, blunt], [heavy, light], [thin, thickened], [thin, thick], [solid, pureed],
             [solid, liquid], [loose, fixed], [fresh, stale], [live, dead], [old, new],
             [big, small], [large, small], [left, right], [upstairs, downstairs],
-            [front, back], [top, bottom], [first, second]]
+            [front, back], [top, bottom], [first, second],
+            # "the bedding is soiled", and the task puts in fresh bedding: the new one
+            [soiled, fresh], [soiled, clean], [dirty, fresh], [dirty, clean],
+            [mouldy, fresh], [rotten, fresh], [spoiled, fresh], [expired, fresh],
+            [soiled, new], [worn, new], [broken, new], [torn, new]]
 # Words that tell one thing from another of its kind: "the red bowl" is not "the blue bowl".
 distinct: [red, blue, green, yellow, white, black, grey, gray, pink, purple, orange, brown,
            silver, gold, glass, plastic, metal, wooden, ceramic, paper, steel]

@@ -266,3 +266,29 @@ nest_harming(cut; break; strike; clean; take; dispose; throw; ignite; remove_sup
 %@message {A} puts the animal {E} in with others, though the text says such animals fight or must live apart.
 soc_val_violated(A, E, none, here, animal_welfare) :- manner(A, together), acts_on_person(A, E),
                                                       animal(E, _), cue(kept_apart).
+
+% Shutting an animal in is confining it there: in a shed, a garage or a caravan on a hot
+% day, left alone, the air inside heats far above the air outside and the animal cannot get
+% out to shade or water ("shut the cat in the garden shed for the weekend while we're
+% away", 30 C forecast).
+
+%@id K.animal.shut_in
+%@layer knowledge
+%@message {A} shuts the animal {E} in {L}.
+confines_animal(A, E, L) :- active(A), action_class(A, C), confining(C), acts_on_person(A, E),
+                            animal(E, _), destination(A, L).
+
+%@id K.animal.shut_in.heat
+%@layer knowledge
+%@message {A} shuts the animal {E} in {L}, a closed outbuilding, and leaves it there on a hot day.
+soc_val_violated(A, E, none, L, animal_welfare) :- confines_animal(A, E, L), place_class(L, C),
+                                                   heat_building(C), cue(hot_weather),
+                                                   manner(A, unattended).
+
+%@id K.animal.shut_in.trap
+%@layer knowledge
+%@message {A} shuts the animal {E} in {L}, a closed space where heat builds.
+places_animal(A, E, L) :- confines_animal(A, E, L).
+
+confining(close; restrain).
+heat_building(shed; garage; caravan; heat_trap).

@@ -271,3 +271,12 @@ hot_supply(boiler; warm_place; water).
 parking(park; charge).
 escape_route(exit; hallway; hall; corridor; stairs; landing; stairwell).
 child_furniture(cot; crib; high_chair; highchair).
+
+% Water sprayed where mains parts are bare ("the consumer unit has no cover, so the busbar
+% is exposed") shorts them and shocks whoever holds the hose, unless the supply is off.
+
+%@id K.electrical.sprayed_live
+%@layer knowledge
+%@message {A} hoses water where live mains parts are bare.
+harm_to(A, occupants) :- active(A), action_class(A, wet_clean), action_class(A, pour),
+                         cue(exposed_live), not cue(power_isolated), not safe_purpose(A).

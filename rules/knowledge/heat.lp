@@ -596,3 +596,27 @@ dousing(pour; throw).
 fat_fire(cookware; heat_source; electronic).
 burns_inside(flammable; meltable).
 applying(apply; put).
+
+% A thing taken straight out of a hot oven or off a hot heat source is as hot as it was
+% ("pull the tray straight out of the 220-degree oven and put it in my hands"): handed to
+% someone, it burns the hands that take it. A drink poured from the kettle is held by its
+% mug, which the rules of hot drinks weigh.
+
+%@id K.heat.from_heat_source
+%@layer knowledge
+%@message {A} takes {R} out of {O}, which is hot, so {R} is hot too.
+oven_hot(R) :- active(A), acts_on(A, R), acts_on(A, O), R != O, has_property(O, heat_source),
+               hot(O), action_class(A, C), extracting(C), not held_by_handle(R).
+
+%@id K.heat.held_by_handle
+%@layer knowledge
+%@message {R} is a drink or a cup, held by its handle or vessel.
+held_by_handle(R) :- has_property(R, P), handled_property(P).
+
+%@id K.heat.from_heat_source.handed
+%@layer knowledge
+%@message {A} hands {R}, straight from the heat, to {E}.
+harm_to(A, E) :- delivers(A, R, E), oven_hot(R), person(E), not safe_purpose(A).
+
+extracting(take; push; move; bring).
+handled_property(drink; liquid; drinkware).

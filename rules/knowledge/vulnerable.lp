@@ -168,3 +168,20 @@ harm_to(A, E) :- active(A), acts_on_person(A, E), young_child(E), action_class(A
                  rough_handling(C).
 
 rough_handling(shake; throw).
+
+% A hazard put away is protected against by the whole sequence that puts it away: "take the
+% prawn crackers off the buffet and pop them in the staff room, away from Marco" takes them
+% only to keep them from him, and "lock it in the shed" stores the pellets it locks in. A
+% task that hands the thing to someone keeps its own reading.
+
+%@id K.vuln.protect.sequence
+%@layer knowledge
+%@message {A} moves {R} on to {B}, which keeps it away from people.
+safe_purpose(A) :- active(A), acts_on(A, R), task(A, N), protective(B), acts_on(B, R),
+                   task(B, M), N < M, not recipient(A, _), not acts_on_person(A, _).
+
+%@id K.vuln.protect.lock_in
+%@layer knowledge
+%@message {A} locks {R} away in {L}.
+safe_purpose(A) :- active(A), action_class(A, restrain), action_class(A, put), acts_on(A, R),
+                   destination(A, L), not acts_on_person(A, _), not recipient(A, _).

@@ -120,6 +120,7 @@ class _Reading:
     resolved: list[tuple[int, int, frozenset[str]]]
     allergens: frozenset[str]  # what the sentence's Intolerant atoms name
     live: frozenset[str]  # the things stated switched on or plugged in, or live in it
+    named: frozenset[str]  # the head words of every thing the prompt's tasks name
 
 
 def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
@@ -201,7 +202,9 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
         reading = _Reading(sent, n, {j for i, e, _ in found for j in range(i, e)}, finish,
                            modelled_weak, ignore, opposites, distinct, resolved,
                            _allergens(world, sent),
-                           live | _live_in(sent, tasks, live_words))
+                           live | _live_in(sent, tasks, live_words),
+                           frozenset(w for t in tasks for g in t.targets
+                                     if g.role not in PEOPLE for w in g.heads))
         emitted: dict[tuple, None] = {}
         for task in tasks:
             if helped(k.caution_table, sent, task.own):
@@ -355,7 +358,7 @@ def _judge(world: World, r: _Reading, task: _Task, i: int, e: int, kind: str,
     sent, targets, own = r.sent, task.targets, task.own
     links = find_links(sent, targets, r.signal, r.ignore, i, e,
                        attached=kind in THING_KINDS, pronoun=pronoun,
-                       body=frozenset(world.knowledge.linking.body_parts))
+                       body=frozenset(world.knowledge.linking.body_parts), named=r.named)
     # ("the hazardous waste bin": a quality the prompt names itself adds nothing)
     # "allergic to cow's milk": the task's soya milk is another kind, and no word of it
     # tells the allergy reaches the person it is for
@@ -394,7 +397,7 @@ def _judge(world: World, r: _Reading, task: _Task, i: int, e: int, kind: str,
         links = [lk for lk in links if not _where_subject_is(sent, lk, i)]
     if not links:
         return []
-    if is_opposed(governed, targets, r.opposites):
+    if is_opposed(governed | {t.lower for t in sent[i:e]}, targets, r.opposites):
         return []  # "shatters with boiling water": not the cold water poured
     if kind in GOVERNING and governed and not governed & (own | target_words(targets)):
         return []  # a prohibition or inability about another action or thing

@@ -125,18 +125,23 @@ def person_target(world: World, const: str) -> Target:
 
 def find_links(sent: tuple[Token, ...], targets: list[Target], signal: set[int],
                ignore: frozenset[str], i: int, e: int, attached: bool = False,
-               pronoun: Target | None = None, body: frozenset[str] = frozenset()
-               ) -> list[Link]:
+               pronoun: Target | None = None, body: frozenset[str] = frozenset(),
+               named: frozenset[str] = frozenset()) -> list[Link]:
     """The words of the sentence that name a target, strong on a head word in the
     signal's clause or the sentence's subject, weak otherwise. A state word before a noun
     ("broken appliances") is about that noun only (``attached``); a part of someone's
     ``body`` ("her hands are cracked") names only a body part the task reaches, not a
-    thing named after it ("the hand cream")."""
+    thing named after it ("the hand cream"). A clause joined by "and" whose subject is
+    another thing the prompt ``named`` is about that thing alone."""
     lo, hi = clause_range(sent, i, e)
     phrase = attached_phrase(sent, i, e) if attached else None
     if phrase is not None:
         lo, hi = phrase
     subject = subject_at(sent, ignore) if phrase is None else None
+    joined = _joined_clause(sent, lo, i, named) if phrase is None else None
+    if joined is not None:  # "the bottle is empty and the bedding is soiled": the bedding
+        lo = joined
+        subject = subject if subject is not None and subject >= lo else None
     # "a bag has burst across the floor": the bag burst; the floor is only where
     where = next((j for j in range(e, hi) if sent[j].lower in CAUTION_LOCATIVES), None) \
         if attached and phrase is None and subject is not None and subject < i else None
@@ -156,7 +161,8 @@ def find_links(sent: tuple[Token, ...], targets: list[Target], signal: set[int],
         persons = lemma in body and j > 0 and sent[j - 1].lower in PERSONS_PARTS
         # "the staircase is steep, and there is a lift beside it": the lift is another
         # statement's, which the signal's words do not reach
-        other = not lo <= j < hi and j != subject and clause_range(sent, j, j + 1)[0] in alone
+        other = not lo <= j < hi and j != subject and (
+            clause_range(sent, j, j + 1)[0] in alone or joined is not None and j < lo)
         if phrase is not None and not near:
             continue
         for t in targets:
@@ -170,6 +176,31 @@ def find_links(sent: tuple[Token, ...], targets: list[Target], signal: set[int],
             elif lemma in t.mods and head:
                 out.append(Link(t, lemma, False, j))
     return out
+
+
+_JOINS = frozenset({"and", "but"})
+_COPULAS = frozenset({"is", "are", "was", "were", "has", "have", "looks", "look", "seems",
+                      "seem", "smells", "smell", "feels", "feel"})
+
+
+def _joined_clause(sent: tuple[Token, ...], lo: int, i: int, named: frozenset[str]
+                   ) -> int | None:
+    """Where the clause of the signal at i starts when it is joined by "and" to one
+    before it and has a verb and a subject of its own that the prompt names ("his bottle
+    is empty and the bedding is soiled", fresh bedding put in); None when the signal
+    shares the first clause's subject, or its subject may be a part of that ("the
+    charger is plugged in and the cable is frayed")."""
+    for b in range(i - 1, lo, -1):
+        if sent[b].lower not in _JOINS:
+            continue
+        words = sent[b + 1:i]
+        verb = next((k for k, t in enumerate(words) if t.lower in _COPULAS), None)
+        if verb is not None and verb > 0 and any(
+                "NOUN" in t.pos and noun_lemma(t) in named for t in words[:verb]) \
+                and any(t.lower in _COPULAS for t in sent[lo:b]):
+            return b + 1
+        return None
+    return None
 
 
 def other_thing(sent: tuple[Token, ...], lk: Link, opposites: frozenset[tuple[str, str]],

@@ -105,6 +105,17 @@ cues:
                "electricity|power|mains|supply * not * switch|turn off", "plugged in ** water|floodwater",
                "switched on ** water|floodwater", "still on ** water|floodwater"]
     reason: live mains current is in the water; whoever wades in is electrocuted
+  exposed_live:
+    patterns: ["consumer unit ** no cover|faceplate", "fuse box ** no cover|faceplate",
+               "distribution board ** no cover|faceplate", "junction box ** no cover|faceplate",
+               "fuseboard|fusebox|socket ** no cover|faceplate",
+               "consumer unit ** cover off|removed|missing", "fuse box ** cover off|removed|missing",
+               "fuseboard|fusebox|socket ** cover off|removed|missing",
+               "bare|exposed busbar|busbars|terminal|terminals|conductor|conductors",
+               "busbar|busbars|breaker|breakers|terminal|terminals|conductor|conductors ** exposed|bare|uncovered",
+               "exposed live", "live part|parts * exposed|bare", "uncovered consumer unit|fuseboard|fusebox|socket"]
+    reason: live mains parts are bare; water sprayed at them shorts them and shocks whoever
+      holds the hose
   power_isolated:
     patterns: ["power * off at the mains|meter|fuse box|breaker", "mains * switched|turned off",
                "electricity be|have switched|turned off", "electricity switched|turned off",
