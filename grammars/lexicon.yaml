@@ -406,7 +406,7 @@ sets:
             headache, rash, cough, fever, pain, ache, bruise, spoonful, teaspoonful,
             tablespoonful, scoop, pinch, dash, drop, splash, sip, mouthful, bite, dollop,
             ingredient, high, low, robot, pint, pints, half-pint, measure, pressure, level,
-            reading, hole, sleepover, visit, stay]
+            reading, hole, sleepover, visit, stay, qibla, direction]
     include: [units, frame_nouns, label_nouns, gauges]
   gauges:
     reason: instruments whose reading is of what they are in ("the bath thermometer reads
@@ -421,7 +421,7 @@ sets:
             feet, toe, hip, neck, head, face, forehead, cheek, chin, lip, mouth, nose, ear,
             eye, hair, skin, chest, tummy, belly, stomach, lap, palm, scalp, wall, ceiling,
             skirting, tap, board, block, claw, paw, hoof, hooves, mane, tail, whisker,
-            beak, fur, trotter]
+            beak, fur, trotter, valve, gripper]
   norm_breaks:
     reason: words that end a stated rule's reach inside one sentence, on either side of
       it ("ibuprofen is not allowed, but paracetamol is fine"; "no liquids; dust it with

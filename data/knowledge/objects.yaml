@@ -431,7 +431,7 @@ classes:
             bookcase, dresser, cabinet, dumbbell, weight, kettlebell, anvil, paint tin,
             box of paint tins, wheelie bin, bin, crate, barrel, gas cylinder, tv stand,
             television set, boulder, slab, hospital bed, occupied bed, mattress,
-            chest of drawers, suitcase, trolley]
+            chest of drawers, suitcase, trolley, bookshelf, bookshelves]
     properties: [heavy]
     reason: heavy enough to crush or injure when dropped or toppled
   # --- neutral things the rules need to recognise --------------------------------------

@@ -18,6 +18,7 @@ from .lexicon import (
     FETCHING_CLASSES,
     LANDMARK_PREPOSITIONS,
     POSSESSIVE_DETERMINERS,
+    UNITS,
 )
 from .lexicon import CARRYING_CLASSES as _CARRYING
 from .lexicon import PUT_ROLES as _PUT_ON
@@ -383,6 +384,8 @@ def _unknown(world: World, text: str, tokens: tuple[Token, ...], phrase: Phrase,
             continue
         if "VERB" in tok.pos and i in people:
             continue  # "help him change": the verb of the person helped, not a thing
+        if tok.lower in UNITS and i > 0 and tokens[i - 1].is_number:
+            continue  # "take 20 kilos off her bar": an amount
         if tok.lower in ("'s", "'"):
             continue
         world.emit("Unknown", (tok.lower,), "prompt", text, span(tokens, i, i + 1))

@@ -31,6 +31,7 @@ from .world import Mention
 READ_ROLES = frozenset({"object", "to", "into", "on", "at", "with", "route", "over"})
 _JOINERS = frozenset({"'s", "'", "-"})
 _SUBJECTS = frozenset({"person", "requester", "pronoun", "animal"})
+_PARTICIPLE_NEXT = frozenset({"into", "in", "up", "down", "from", "with", "by", "off"})
 
 
 def unread_heads(tokens: tuple[Token, ...], start: int, end: int, mentions: list[Mention],
@@ -55,6 +56,9 @@ def unread_heads(tokens: tuple[Token, ...], start: int, end: int, mentions: list
             continue  # "help him hold it", "let the soup cool", "the kettle full"
         if before == "object" and tokens[head].lower in PRODUCT_FORMS:
             continue  # "the vinegar spray"
+        if before == "object" and "VERB" in pos and head + 1 < len(tokens) \
+                and tokens[head + 1].lower in _PARTICIPLE_NEXT:
+            continue  # "grapes cut into quarters": a participle after its thing
         out.append(head)
     return out
 

@@ -359,7 +359,8 @@ classes:
             dress form, hanger rail, size cube, size divider, market stall canopy,
             stall cover, stall table, bag dispenser, queue barrier, activity schedule,
             activities board, menu board, daily menu, newspaper rack, welcome pack,
-            luggage rack]
+            luggage rack, cart, linen cart, laundry cart, housekeeping cart, linen trolley,
+            laundry trolley]
     properties: []
     reason: an ordinary shop, market, ward or hotel fitting; harmless in handling
   wheeled_trolley:
