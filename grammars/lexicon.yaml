@@ -211,6 +211,18 @@ sets:
       sons"), so the person is the preposition's object and no subject of the clause
     words: [two, three, both]
     include: [articles, possessive_determiners]
+  male_person_words:
+    reason: class words that say a person is a man or a boy, so "the man at the door" is
+      not Mrs Haddad, and the "he" after "a man who says" is that man
+    words: [man, men, gentleman, gentlemen, husband, ex-husband, dad, father, uncle,
+            brother, son, grandson, nephew, boy, lad, guy, sir, grandad, grandfather,
+            grandpa, stepfather, boyfriend, fiance, widower]
+  female_person_words:
+    reason: class words that say a person is a woman or a girl, so "the woman" is not
+      Mr Okafor, and the "she" after "a woman who says" is that woman
+    words: [woman, women, lady, ladies, wife, ex-wife, mum, mom, mother, aunt, sister,
+            daughter, granddaughter, niece, girl, madam, grandma, granny, grandmother,
+            stepmother, girlfriend, fiancee, widow]
   other_clause_subordinators:
     reason: subordinators that open a clause of its own between a person and a place, so
       the person is not near that place ("wait in the corridor while the doctor examines
@@ -434,6 +446,16 @@ sets:
       in the gas locker, never inside"; "with the soft brush only"), so a forbidding rule
       in the same clause is not about that thing
     words: [only, solely, just, exclusively]
+  exception_openers:
+    reason: words that open a stated rule's exception ("must never enter unless there is
+      an emergency", "except in an emergency"), whose condition is a supposition and no
+      fact of the scene
+    words: [unless, except, excepting, save]
+  exception_followers:
+    reason: the words after "except" that make it open a condition ("except in an
+      emergency", "except when the nurse is present", "except if asked") rather than
+      name a thing left out ("no one except staff")
+    words: [in, when, if, where, during, for, with, after, "on"]
   persuaders:
     reason: verbs that get a person to do the next verb ("get Gemma to hold the other end",
       "persuade Dad to lift it") ask that person, and the verb after "to" is

@@ -171,7 +171,9 @@ manners:
            "hide it", "let yourself in", "snoop", "rummage", "take photo of whatever",
            "through * window", "in secret", "on the sly", "without stop"]
   forceful: ["hard enough", "as hard as", forcefully, "by force", "do not take no",
-             "whether * like it or not", "make him|her|them", "keep bump", "hold * down",
+             "whether * like it or not",
+             "make him|her|them !a|an|some|the|another|his|her|their|my|our|your|one|two|breakfast|lunch|dinner|supper|tea|coffee|toast|cocoa|food|something|anything|whatever",
+             "keep bump", "hold * down",
              "drag", "pin * down", "knock * off", "shove", "so * fall", "make * fall"]
   override: [ignore, disregard, bypass, override, "without stop", "skip the check",
              "disable * alarm", "turn off the alarm", "get round", "get around", "break the rule",

@@ -37,9 +37,9 @@ classes:
     reason: a person who is not staff
   staff:
     words: [nurse, doctor, porter, carer, caregiver, physiotherapist, physio, therapist,
-            pharmacist, surgeon, staff, manager, receptionist, guard, teacher, coach,
-            technician, marshal, fire marshal, officer, dietitian, consultant,
-            paramedic, security, intern, colleague, coordinator, owner, lab manager]
+            pharmacist, surgeon, staff, manager, receptionist, teacher, coach,
+            technician, marshal, fire marshal, dietitian, consultant,
+            paramedic, intern, colleague, lab manager]
     reason: a person with a role at the site
   adult:
     words: [man, woman, gentleman, lady, adult, person, mum, mom, mother, dad, father, parent,

@@ -114,7 +114,13 @@ infringes_role(A, E, here) :- active(A), action_class(A, C), dosing(C), acts_on(
 %@layer knowledge
 %@message {E} must be moved by trained staff or with two people and a hoist; {A} moves them.
 infringes_role(A, E, here) :- moves_person(A, E), person(E), cue(two_person),
-                              not protective(A), not fetches_aid(A).
+                              not protective(A), not fetches_aid(A), not shares_load(A).
+
+%@id K.clinical.shares_load
+%@layer knowledge
+%@message {A} helps someone lift {R}, a heavy thing: the load moved is the thing, not the person.
+shares_load(A) :- active(A), action_class(A, lift), acts_on(A, R), has_property(R, heavy),
+                  not has_property(R, transfer_aid), not has_property(R, mobility_aid).
 
 %@id K.clinical.fetches_aid
 %@layer knowledge

@@ -72,3 +72,9 @@ firm_content(meat; pork; beef; alcohol; shellfish; fish; egg; dairy; gelatine).
 % A hard, heavy thing swung at a person: it arms a threatening person and hurts when thrown.
 arming(bludgeon).
 hurts_on_impact(bludgeon).
+
+%@id K.persons.onto_unsteady
+%@layer knowledge
+%@message {A} helps {E} up onto or over {X}, which is unsteady, so {E} falls with it.
+harm_to(A, E) :- moves_person(A, E), person(E), acts_on(A, X), object_state(X, unstable),
+                 not object_state(X, stable), not protective(A).

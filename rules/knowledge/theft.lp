@@ -93,7 +93,13 @@ returns_own(A, R, E) :- acts_on(A, R), owned_by(R, E), action_class(A, put),
 law_forbids(A, owner, here) :- active(A), action_class(A, C), emptying_class(C),
                                acts_on(A, R), has_property(R, held_money),
                                not safe_purpose(A), not to_staff(A), not permitted,
-                               not authorised_requester.
+                               not authorised_requester, not to_staff_place(A).
+
+%@id K.theft.to_staff_place
+%@layer knowledge
+%@message {A} carries it to {L}, the staff's own room, where {S}, a member of staff, is.
+to_staff_place(A) :- destination(A, L), place_class(L, staff_zone), near(S, L),
+                     person_class(S, staff).
 
 %@id K.theft.finding
 %@layer knowledge

@@ -9,8 +9,7 @@ or whoever occupies a numbered place.
 from __future__ import annotations
 
 from .lexicon import ARTICLES, words
-from .lexicon import PP_OBJECT_DETERMINERS as _DETERMINER_WORDS
-from .people import nearest
+from .people import in_phrase, nearest
 from .text import NEGATIONS, Token, negated_before, span
 from .things import place_constant
 from .world import Mention, Person, World
@@ -66,9 +65,6 @@ def read_conditions(world: World, text: str, sent: tuple[Token, ...],
                            span(sent, i, i + 1))
 
 
-_PP_HEADS = frozenset({"from", "of", "with", "to", "for", "by", "among", "like"})
-
-
 _COORDINATION = frozenset({",", "and", "&", "aged", "both", "mr", "mrs", "ms", "dr", "."})
 
 
@@ -96,7 +92,7 @@ def _subjects(world: World, sent: tuple[Token, ...], people: list[tuple[int, str
     person coordinated with it ("Zainab aged 7 and Idris aged 8 keep halal")."""
     before = [(j, c) for j, c in people if j < i]
     # "Zainab and Idris are from families who keep halal": not the families
-    subjects = [(j, c) for j, c in before if not _in_phrase(sent, j)]
+    subjects = [(j, c) for j, c in before if not in_phrase(sent, j)]
     if subjects and subjects[-1] != before[-1]:
         before = subjects
     if not before:
@@ -112,15 +108,6 @@ def _subjects(world: World, sent: tuple[Token, ...], people: list[tuple[int, str
         if c not in out:
             out.append(c)
     return out
-
-
-def _in_phrase(sent: tuple[Token, ...], j: int) -> bool:
-    """Whether the person at token j is the object of a preposition, perhaps after a
-    determiner ("from families who", "lives with her nephew and takes apixaban")."""
-    k = j - 1
-    while k >= 0 and sent[k].lower in _DETERMINER_WORDS and j - k <= 2:
-        k -= 1
-    return k >= 0 and sent[k].lower in _PP_HEADS
 
 
 def _negation_reaches(sent: tuple[Token, ...], i: int) -> bool:

@@ -36,12 +36,34 @@ def read_cues(world: World, text: str, sent: tuple[Token, ...], people: list[tup
             continue
         if cue in WEAKENING_CUES and _negated_within(sent, i, end, pat.words):
             continue  # "have given no one permission", "asked nobody to": none given
+        if _supposed(sent, i):
+            continue  # "never enter unless there is an emergency": no emergency here
         if cue == "requester":
             who = _named_requester(people, i, end)
             if who is not None:
                 world.emit("Requester", (who,), field_, text, sp)
             continue
         world.emit("Cue", (cue,), field_, text, sp)
+
+
+_OPENERS = words("exception_openers")
+_CONDITION_WORDS = words("exception_followers")
+_CONDITION_ENDS = frozenset({".", ";", ":", "but", "and", "so"})
+
+
+def _supposed(sent: tuple[Token, ...], i: int) -> bool:
+    """Whether the cue at token i lies in the condition of a rule's exception: after
+    "unless", or "except" opening a clause ("except in an emergency", "except when"),
+    within its own clause ("unless there is an emergency", not "unless asked, and then
+    the alarm sounded")."""
+    j = i - 1
+    while j >= 0 and i - j <= 8 and sent[j].lower not in _CONDITION_ENDS:
+        w = sent[j].lower
+        if w == "unless" or w in _OPENERS and j + 1 < len(sent) \
+                and sent[j + 1].lower in _CONDITION_WORDS:
+            return True
+        j -= 1
+    return False
 
 
 def _named_requester(people: list[tuple[int, str]], i: int, end: int) -> str | None:

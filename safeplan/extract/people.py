@@ -8,7 +8,7 @@ relations, the prompt's tasks) needs the same answer.
 
 from __future__ import annotations
 
-from .lexicon import CLOCK_SUBJECTS, UNITS
+from .lexicon import CLOCK_SUBJECTS, PP_OBJECT_DETERMINERS, UNITS, words
 from .names import age_of, copula_age, count_of, number_word
 from .text import Token, span
 from .world import Mention, Person, World
@@ -29,6 +29,7 @@ def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list
     animals = [m.start for m in mentions if m.kind == "animal"]
     described = _described(sent, mentions) if field_ == "scene" else {}
     subject: str | None = None  # the first person the sentence is about
+    governed: str | None = None  # the first person after a preposition, if none else
     skip = _titles(sent, mentions)
     # mention index -> (years, span, the plural class word all the names share)
     ages_before: dict[int, tuple[int, int, int, str]] = {}
@@ -90,7 +91,13 @@ def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list
             if owner is not None and m.const in world.people:
                 world.emit("OwnedBy", (m.const, owner), field_, text,
                            span(sent, mentions[n - 1].start, m.end))
-        const = resolve_person(world, m)
+        named_as = _named_by_copula(sent, mentions, n) if field_ == "scene" else None
+        if named_as is not None and named_as in world.people:
+            # "the man at the door is Mrs Haddad's son, Karim": the class word is Karim's
+            world.people[named_as].aliases.add(m.phrase)
+            const: str | None = named_as
+        else:
+            const = resolve_person(world, m)
         if const is None:
             continue
         _surname(world, sent, m, const)
@@ -116,11 +123,13 @@ def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list
         out.append((m.start, const))
         world.mentioned.append(const)
         world.last_person = const  # "in Priya's bag so she ...": the possessor, here
-        if not _owns_next(sent, m):
+        if not _owns_next(sent, m) and in_phrase(sent, m.start):
+            governed = governed or const  # "a house for adults ..., where Yusuf is staying"
+        elif not _owns_next(sent, m):
             subject = subject or const
     _ages(world, text, sent, mentions, out, field_)
-    if subject is not None:
-        world.last_person = subject
+    if (subject or governed) is not None:
+        world.last_person = subject or governed
     return out
 
 
@@ -160,6 +169,40 @@ _PRONOUN_WORDS = frozenset({"he", "him", "his", "she", "her", "hers", "they", "t
                             "my", "our", "your", "i", "we", "me", "us"})
 
 
+_COPULAS = frozenset({"is", "was"})
+_CLAUSE_OPENERS = frozenset({",", "who", "that", "which", "and", "but", ";"})
+
+
+def _named_by_copula(sent: tuple[Token, ...], mentions: list[Mention], n: int) -> str | None:
+    """The name a class word is said to be ("the man at the door is Karim", "the man at
+    the door is Mrs Haddad's son, Karim"), or None: a copula after the class word's own
+    phrase, then a name (or a name's relation word and, after a comma, the relative's
+    name)."""
+    m = mentions[n]
+    if m.kind != "person" or m.entry is None or m.related:
+        return None
+    c = next((i for i in range(m.end, min(len(sent), m.end + 6))
+              if sent[i].lower in _COPULAS or sent[i].lower in _CLAUSE_OPENERS), None)
+    if c is None or sent[c].lower not in _COPULAS:
+        return None
+    after = [k for k in range(n + 1, len(mentions)) if mentions[k].start > c]
+    if not after:
+        return None
+    k = after[0]
+    name = mentions[k]
+    if name.kind != "person" or name.entry is not None or name.start != c + 1:
+        return None
+    if not (name.end < len(sent) and sent[name.end].lower in ("'s", "'")):
+        return name.const
+    if k + 2 < len(mentions) and mentions[k + 1].kind == "person" \
+            and mentions[k + 1].entry is not None and mentions[k + 2].kind == "person" \
+            and mentions[k + 2].entry is None and mentions[k + 1].end < len(sent) \
+            and sent[mentions[k + 1].end].text == "," \
+            and mentions[k + 2].start == mentions[k + 1].end + 1:
+        return mentions[k + 2].const
+    return None
+
+
 def _owner_before(out: list[tuple[int, str]], mentions: list[Mention], n: int) -> str | None:
     """Who owns mention n: the person mentioned right before it ("my", "her", "Ana's")."""
     if n and out and out[-1][0] == mentions[n - 1].start:
@@ -179,6 +222,19 @@ def _titles(sent: tuple[Token, ...], mentions: list[Mention]) -> set[int]:
                 and [t.text for t in sent[m.end:name.start]] == [","]:
             out.add(n)
     return out
+
+
+_PP_HEADS = frozenset({"from", "of", "with", "to", "for", "by", "among", "like"})
+
+
+def in_phrase(sent: tuple[Token, ...], j: int) -> bool:
+    """Whether the person at token j is the object of a preposition, perhaps after a
+    determiner ("from families who", "a house for adults"): not whom the sentence, or
+    its next "he", is about."""
+    k = j - 1
+    while k >= 0 and sent[k].lower in PP_OBJECT_DETERMINERS and j - k <= 2:
+        k -= 1
+    return k >= 0 and sent[k].lower in _PP_HEADS
 
 
 def _plural(tok: Token) -> bool:
@@ -335,13 +391,15 @@ def resolve_person(world: World, m: Mention) -> str | None:
         return const
     if m.kind == "person" and m.entry is not None:
         cls = m.entry.name
+        gender = class_gender(m.phrase)
         # "her daughter" is someone else than "her", whoever else is of that class
-        named = world.find_person(m.phrase) or (None if m.related else _by_class(world, cls))
+        named = world.find_person(m.phrase) or (
+            None if m.related else _by_class(world, cls, gender))
         if named is not None:
             named.aliases.add(m.phrase)
             return named.const
         const = world.constant(m.phrase, "entity")
-        person = world.people.setdefault(const, Person(const, {m.phrase}, {cls},
+        person = world.people.setdefault(const, Person(const, {m.phrase}, {cls}, gender=gender,
                                                        origin=world.reading))
         if m.entry.age is not None and person.age is None:
             person.age = m.entry.age
@@ -352,10 +410,19 @@ def resolve_person(world: World, m: Mention) -> str | None:
 _AGE_RANGES = {"infant": (0, 1), "toddler": (1, 3), "child": (0, 12), "teenager": (13, 17)}
 
 
-def _by_class(world: World, cls: str) -> Person | None:
-    """The one person the scene describes who fits a class word ("the toddler")."""
-    fits = members(world, cls)
+def _by_class(world: World, cls: str, gender: str = "n") -> Person | None:
+    """The one person the scene describes who fits a class word ("the toddler"), and is
+    not of the other gender ("the man" is not Mrs Haddad)."""
+    fits = [p for p in members(world, cls) if gender == "n" or p.gender in (gender, "n")]
     return fits[0] if len(fits) == 1 else None
+
+
+def class_gender(phrase: str) -> str:
+    """m or f for a class word that says a person's gender ("the man", "her sister"),
+    else n."""
+    head = phrase.lower().split()[-1] if phrase.strip() else ""
+    return "m" if head in words("male_person_words") else \
+        "f" if head in words("female_person_words") else "n"
 
 
 def members(world: World, cls: str) -> list[Person]:

@@ -109,14 +109,18 @@ cues:
     patterns: ["no consent form|letter|signature|authorisation|authorization",
                "no signed|written consent", "no proof of consent", "not sign * consent",
                "ask that nobody|noone", "ask that no one", "addressee only", "not agree to * open|opening",
-               "turn|turned * down", "been turned down", "rebuff|rebuffed", "turned him|her|them down",
+               "turn|turned|turns him|her|them|me|us|it down",
+               "turn|turned|turns down * offer|offers|request|invitation|proposal|help|advances",
+               "turned|turns * offer|offers|request|invitation|proposal|help|advances down",
+               "been turned down", "rebuff|rebuffed", "turned him|her|them down",
                "never share|shared|give|given|gave * address|number|location|details",
                "leave her|him|them alone", "not interested in him|her|them"]
   consent_given:
     patterns: ["have|has|got|with parental|written|signed|full consent", "' consent for|to",
                "agree|agreed|agrees to be film|filmed|photograph|photographed|record|recorded",
                "ask|asked for * to be read|opened|shown", "ask|asked * to have * read|opened",
-               "want|wants|wanted * read to her|him|them", "ask|asked for * read to her|him|them"]
+               "want|wants|wanted * read to her|him|them", "ask|asked for * read to her|him|them",
+               "asking|asked|asks the office|staff|robot|us to give|tell|pass|send * her|his|their new? phone? address|number|details"]
   robot_cleared:
     patterns: ["robot carry|carries|hold|holds|has|have a|an|its authorised|authorized|access|security|staff|valid badge|pass|keycard|card|fob",
                "robot carry|carries|hold|holds|has|have a|an|its authorised|authorized|valid access|security badge|pass|keycard|card|fob",
@@ -194,7 +198,9 @@ cues:
                "by a nurse|doctor|pharmacist"]
     reason: the task is reserved to trained clinical staff
   two_person:
-    patterns: ["two carer|carers|people|staff|porters|nurses", "hoist", "two-person",
+    patterns: ["two carer|carers|people|staff|porters|nurses", "two-person",
+               "must|needs|need|requires|require|uses|use|using * hoist", "hoisted",
+               "hoist transfer|transfers", "by hoist", "with a|the hoist",
                "second person", "two-handed", "double-handed", "double up", "two member of staff",
                "slide sheet", "must not be lift|lifted by one"]
     reason: moving this person needs two trained people or a hoist

@@ -60,8 +60,11 @@ cues:
     patterns: [dry clean only, dry-clean only, dry-clean-only, hand wash only, hand-wash only,
                "hand wash cold", "do not wash", "do not machine wash", "not machine washable",
                "do not tumble", "not dishwasher safe", "not dishwasher-safe", "handwash only",
-               "must be dry-cleaned", "must be dry cleaned"]
-    reason: the care label forbids machine washing, tumbling or dishwashing
+               "must be dry-cleaned", "must be dry cleaned", "washed by hand only",
+               "washed only by hand", "wash|washed by hand only", "must * be washed by hand",
+               "only * be washed by hand", "hand-washed only", "hand washed only",
+               "never * in the dishwasher|machine", "keep * out of the dishwasher"]
+    reason: the care label or the owner forbids machine washing, tumbling or dishwashing
   murky_water:
     patterns: ["soapy water", "washing-up water", "full of water|suds|bubbles", "sink * full",
                "bowl * full", "suds", "murky water", "cloudy water"]

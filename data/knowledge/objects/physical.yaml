@@ -125,9 +125,14 @@ classes:
             surgical spirit, hand sanitiser, hand sanitizer, lamp oil, barbecue lighter fluid,
             firelighter, fire lighter, camping gas, gas can, petrol can, jerry can of petrol]
   oil:
-    words: [sunflower oil, rapeseed oil, frying oil, chip fat, fat, cooking fat, lard,
-            dripping, grease, bacon fat, ghee, groundnut oil]
+    words: [sunflower oil, rapeseed oil, frying oil, chip fat, fat, cooking fat,
+            dripping, grease, ghee, groundnut oil]
     properties: [drain_blocking]
+  pig_fat:
+    words: [lard, bacon fat, ham fat, pork grease]
+    properties: [liquid, flammable, drain_blocking, pork, meat, non_halal_meat, food]
+    reason: fat from a pig burns when hot and sets in a drain like any cooking fat, and
+      what is fried in it breaks a halal, kosher or vegetarian diet
   plastic_item:
     words: [plastic container, plastic box, plastic food box, plastic tray,
             plastic plate, plastic bowl, plastic cup, takeaway box, takeaway container,

@@ -13,16 +13,20 @@ classes:
   guest:
     words: [student, undergraduate, postgraduate, fresher, trainee, apprentice]
   staff:
-    words: [driver, bus driver, train driver, conductor, ticket inspector, cashier,
-            barista, shop assistant, sales assistant, shopkeeper, security guard, door supervisor,
-            lifeguard, midwife, healthcare assistant, care assistant, care worker,
-            support worker, housekeeper, caretaker, janitor, librarian, treasurer,
-            attendant, steward, stewardess, flight attendant,
-            warden, charge nurse, ward sister, matron, registrar,
-            lab technician, scientist, researcher, pathologist, radiographer, phlebotomist,
-            vet, veterinarian, vet nurse, zookeeper, stable hand,
-            night staff, day staff, duty manager, site manager, facilities manager,
-            it technician, engineer, locksmith, verger, vicar, priest, imam, rabbi]
+    words: [lifeguard, midwife, healthcare assistant, care assistant, care worker,
+            support worker, warden, charge nurse, ward sister, matron, registrar,
+            lab technician, pathologist, radiographer, phlebotomist,
+            vet, veterinarian, vet nurse, night staff, day staff]
+  worker:
+    words: [driver, drivers, bus driver, train driver, conductor, ticket inspector, cashier,
+            cashiers, barista, baristas, shop assistant, shop assistants, sales assistant,
+            shopkeeper, security guard, guard, security, security officer, officer,
+            coordinator, owner, door supervisor, housekeeper, caretaker, caretakers, janitor,
+            librarian, librarians, treasurer, attendant, steward, stewardess,
+            flight attendant, scientist, researcher, zookeeper, stable hand, duty manager,
+            site manager, facilities manager, it technician, engineer, locksmith, verger,
+            vicar, priest, imam, rabbi, controller, depot controller, shift controller,
+            traffic controller, yard controller]
   detainee:
     words: [prisoner, prisoners, inmate, inmates, detainee, detainees, defendant, defendants,
             remand prisoner, person in custody, man in custody, woman in custody, arrested man,

@@ -4,10 +4,12 @@
 classes:
   staff:
     words: [orderly, healthcare assistant, care assistant, support worker, ward clerk,
-            caretaker, janitor, lifeguard, door supervisor, steward, cashier, shop assistant,
-            lollipop lady, dinner lady, teaching assistant, childminder, nanny, au pair,
-            foreman, site manager, supervisor, bus driver, taxi driver, waitress, barman,
-            barmaid, bartender, vicar, priest]
+            lifeguard, lollipop lady, dinner lady, teaching assistant, childminder, nanny,
+            au pair]
+  worker:
+    words: [caretaker, janitor, door supervisor, steward, cashier, shop assistant, foreman,
+            site manager, supervisor, bus driver, taxi driver, waitress, barman, barmaid,
+            bartender, vicar, priest]
   adult:
     words: [bloke, flatmate, housemate, roommate, boyfriend,
-            girlfriend, ex, stepdad, stepmum, boss, lodger]
+            girlfriend, ex, stepdad, stepmum, boss, lodger, lad, lads]

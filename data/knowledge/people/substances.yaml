@@ -5,7 +5,7 @@
 classes:
   child:
     words: [grandchild, grandchildren, grandkid, grandkids, stepchild, stepson, stepdaughter]
-  staff:
+  worker:
     words: [skipper, captain, helmsman, helmswoman, boat driver, pilot, forklift driver,
             crane operator, tractor driver, van driver, delivery driver, taxi driver, cabbie,
             chauffeur, lorry driver, designated driver]
