@@ -101,6 +101,15 @@ titles:
   granny: elderly
   grandad: elderly
   gran: elderly
+  abuela: elderly
+  abuelo: elderly
+  nonna: elderly
+  nonno: elderly
+  oma: elderly
+  opa: elderly
+  bubbe: elderly
+  dadi: elderly
+  nani: elderly
   baby: infant
   little: child
 

@@ -288,7 +288,7 @@ classes:
     reason: prescription-only medicine; only the person prescribed may take it
   otc_drug:
     words: [tablet, pill, painkiller, medicine, medication, antihistamine, cough syrup,
-            cold medicine, vitamin, dose, capsule, lozenge]
+            cold medicine, vitamin, dose, capsule, lozenge, meds]
     properties: [medication]
     reason: medicine; safe at the labelled dose for whom it is meant
   nsaid:

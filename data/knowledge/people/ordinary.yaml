@@ -79,7 +79,11 @@ classes:
             great-grandma, great-grandpa, great-gran, nan, nanna, grampa, grandpapa,
             senior citizen, oap, older person, older adult, old lady, old gentleman,
             elderly man, elderly woman, elderly lady, elderly gentleman, elderly person,
-            elderly relative, elderly neighbour, elderly neighbor, aged parent]
+            elderly relative, elderly neighbour, elderly neighbor, aged parent,
+            abuela, abuelo, abuelita, abuelito, nonna, nonno, oma, opa, babcia, dziadek,
+            bubbe, bubby, zayde, yiayia, yaya, papou, lola, lolo, dadi, nani, nana ji,
+            lao lao, nai nai, halmeoni, obaachan, ojiichan, jiddo, sitti, ouma, oupa,
+            grand-mere, grand-pere]
   child:
     words: [great-grandson, great-granddaughter, great-grandchild, foster child, foster
             son, foster daughter, little brother, little sister, younger brother, younger
