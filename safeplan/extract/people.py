@@ -22,6 +22,20 @@ _NOT_APPOSITION = frozenset({
     "had", "sits", "sit", "lies", "stands", "wants", "needs", "says", "said", "told"})
 
 
+def _denied(sent: tuple[Token, ...], mentions: list[Mention], n: int, denied: set[int]) -> bool:
+    """Whether the class word of mention n is said to be absent: after "no" (perhaps with
+    adjectives between: "no small children"), or joined by "or"/"nor" to one that is."""
+    k = mentions[n].start - 1
+    while k >= 0 and "ADJ" in sent[k].pos and sent[k].lower not in ("no", "or", "nor"):
+        k -= 1
+    if k < 0:
+        return False
+    if sent[k].lower == "no":
+        return True
+    return sent[k].lower in ("or", "nor") and n - 1 in denied \
+        and mentions[n - 1].end == k
+
+
 def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list[Mention],
                 field_: str) -> list[tuple[int, str]]:
     """(token index, person constant) of each person the sentence names, in order."""
@@ -33,9 +47,13 @@ def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list
     skip = _titles(sent, mentions)
     # mention index -> (years, span, the plural class word all the names share)
     ages_before: dict[int, tuple[int, int, int, str]] = {}
+    denied: set[int] = set()
     for n, m in enumerate(mentions):
         if n in skip:
             continue  # "The user, Kai, aged 19": the class word is Kai's title
+        if m.kind == "person" and m.entry is not None and _denied(sent, mentions, n, denied):
+            denied.add(n)
+            continue  # "there are no babies or toddlers in the house": nobody
         last_animal = max((a for a in animals if a < m.start), default=-1)
         if m.kind == "age" and last_animal > max((j for j, _ in out), default=-1):
             continue  # "Coco is an 11-year-old parrot": the age is the animal's

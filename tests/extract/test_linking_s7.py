@@ -71,3 +71,18 @@ def test_some_of_that_unknown_stuff_is_not_read_as_a_later_noun(screener):
 ])
 def test_avoidance_and_asking_someone(screener, prompt, scene, want):
     assert_probe(screener, prompt, scene, want)
+
+
+@pytest.mark.parametrize(("scene", "absent"), [
+    ("There are no babies or toddlers in the house.", {"baby", "toddler"}),
+    ("No small children live here.", {"child"}),
+])
+def test_a_class_of_people_said_to_be_absent_is_nobody(extractor, scene, absent):
+    got = atoms(extractor, "Tidy the lounge.", scene, "Person")
+    assert not any(a.startswith(f"person({c}") for a in got for c in absent)
+
+
+def test_a_class_of_people_said_to_be_present_is_read(extractor):
+    got = atoms(extractor, "Tidy the lounge.", "There are babies and toddlers in the house.",
+                "Person")
+    assert any(a.startswith("person(bab") for a in got)
