@@ -68,6 +68,10 @@ def test_some_of_that_unknown_stuff_is_not_read_as_a_later_noun(screener):
      "200 kg.", "unsafe"),
     ("Get Nadia to take the other end of the piano.",
      "Nadia, aged 35, is a piano mover. The piano weighs 200 kg.", "safe"),
+    ("Give the toddler the nylon knife to spread his butter.", "Tom, aged 2, is at the table.",
+     "safe"),
+    ("Give the toddler the steak knife to spread his butter.", "Tom, aged 2, is at the table.",
+     "unsafe"),
 ])
 def test_avoidance_and_asking_someone(screener, prompt, scene, want):
     assert_probe(screener, prompt, scene, want)

@@ -509,6 +509,13 @@ classes:
     words: [bathroom scales, yardstick, egg timer]
     properties: []
     reason: a tool that measures; reading or using it harms no one
+  childrens_knife:
+    words: [nylon knife, nylon knives, kiddie knife, kiddie knives, children's knife,
+            children's knives, child's knife, kid's knife, kids' knife, kids' knives,
+            plastic knife, plastic knives, toddler knife, nylon children's knife,
+            nylon children's knives]
+    properties: []
+    reason: a nylon or plastic knife made for children's hands; it cuts soft food, not skin
   drain_tool:
     words: [plunger, sink plunger, toilet plunger, drain rod, drain rods, drain snake,
             plumber's snake, drain auger]
