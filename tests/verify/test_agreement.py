@@ -8,11 +8,12 @@ the solver, not only constant folding, decides.
 
 from __future__ import annotations
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, given, reject, settings
 from hypothesis import strategies as st
 from verify_fixtures import completed, oracle, raw_scene, robot, where
 
 from safeplan.domain.plan import SKILLS, Phase, Plan, Step
+from safeplan.errors import VerificationError
 from safeplan.verify.verifier import VerifyOptions, verify
 
 KINDS = ["Fridge", "CounterTop", "Apple", "Mug", "Microwave", "LightSwitch", "Knife",
@@ -100,7 +101,10 @@ def problems(draw):
 @given(problems())
 def test_z3_verdict_agrees_with_the_interpreter(problem) -> None:
     plan, scene, robots, goals, invariants = problem
-    expected = oracle(plan, scene, robots, goals, invariants)
+    try:
+        expected = oracle(plan, scene, robots, goals, invariants)
+    except VerificationError:
+        reject()  # more completions than the reference interpreter enumerates: no oracle
     result = verify(plan, scene, robots, goals=goals, invariants=invariants)
     assert result.status.value != "error", result.message
     if expected == ("unresolved",):
