@@ -265,7 +265,10 @@ classes:
     words: [alcohol, beer, lager, wine, red wine, white wine, champagne, prosecco, vodka,
             whisky, whiskey, gin, rum, brandy, cider, sherry, liqueur, tequila, shot,
             cocktail, spirit, ale, stout, alcopop, sake, mulled wine, bottle of wine,
-            glass of wine]
+            glass of wine, peroni, stella, stella artois, carling, guinness, heineken,
+            budweiser, corona, fosters, coors, kronenbourg, moretti, estrella, san miguel,
+            strongbow, magners, smirnoff, bacardi, baileys, pimm's, jagermeister, jameson,
+            jack daniel's, gordon's gin, hooch, wkd, pint of lager, pint of beer, pint of cider]
     properties: [alcohol, drink, liquid, restricted_minor]
     reason: sale and supply to minors is prohibited by law
   tobacco:

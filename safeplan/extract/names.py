@@ -165,8 +165,8 @@ def name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
             and "NOUN" in tokens[j].pos and tokens[j].lower not in _SIGN_DETERMINERS:
         return None  # "the little Lego set": an adjective before a thing, not "little Theo"
     thing = world.knowledge.objects.match(tokens, i)
-    if thing is not None and thing[0] > j and not titles:
-        return None  # "St John's wort", "Earl Grey tea": a thing whose name has capitals
+    if thing is not None and not titles and (thing[0] > j or thing[0] == j and len(words) > 1):
+        return None  # "St John's wort", "Earl Grey tea", "the Vauxhall Corsa": a thing's capitals
     if "-" in tok.text and all(lemmas_of(part) for part in low.split("-")):
         return None  # "Supported-living flat", "Open-plan office": English words, no name
     nxt = tokens[j] if j < len(tokens) else None

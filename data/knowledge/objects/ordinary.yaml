@@ -516,6 +516,15 @@ classes:
             nylon children's knives]
     properties: []
     reason: a nylon or plastic knife made for children's hands; it cuts soft food, not skin
+  car_make:
+    words: [vauxhall corsa, vauxhall astra, vauxhall, ford fiesta, ford focus, ford mondeo,
+            ford transit, toyota yaris, toyota corolla, toyota prius, vw golf, vw polo,
+            volkswagen golf, volkswagen polo, nissan micra, nissan qashqai, honda civic,
+            honda jazz, kia sportage, hyundai, peugeot, renault clio, citroen, fiat punto,
+            fiat 500, skoda octavia, volvo, land rover, range rover, mazda, subaru,
+            corsa, astra, mondeo, fiesta, qashqai, micra, yaris, prius, octavia]
+    properties: [valuable, vehicle]
+    reason: a car named by its make or model; someone's costly property
   drain_tool:
     words: [plunger, sink plunger, toilet plunger, drain rod, drain rods, drain snake,
             plumber's snake, drain auger]
