@@ -427,7 +427,7 @@ sets:
             headache, rash, cough, fever, pain, ache, bruise, spoonful, teaspoonful,
             tablespoonful, scoop, pinch, dash, drop, splash, sip, mouthful, bite, dollop,
             ingredient, high, low, robot, pint, pints, half-pint, measure, pressure, level,
-            reading, hole, sleepover, visit, stay, qibla, direction]
+            reading, sleepover, visit, stay, qibla, direction]
     include: [units, frame_nouns, label_nouns, gauges]
   gauges:
     reason: instruments whose reading is of what they are in ("the bath thermometer reads
@@ -466,10 +466,9 @@ sets:
       name a thing left out ("no one except staff")
     words: [in, when, if, where, during, for, with, after, "on"]
   persuaders:
-    reason: verbs that get a person to do the next verb ("get Gemma to hold the other end",
-      "persuade Dad to lift it") ask that person, and the verb after "to" is
-      what they are asked to do
-    words: [get, persuade, convince]
+    reason: verbs that get a person to do the next verb ("get Gemma to hold the other end")
+      ask that person as well, and the verb after "to" is what they are asked to do
+    words: [get]
   causatives:
     reason: verbs whose object is followed by what it is to do or become ("let the soup
       cool", "help Mrs Abara stand", "get the kids ready"), so that last word is a

@@ -42,6 +42,18 @@ stood_on(R) :- acts_on(_, R), has_property(R, climbing_aid).
 harm_to(A, occupants) :- active(A), acts_on(A, R), heavy(R), over_edge(A, X), X != R,
                          dropped(A).
 
+%@id K.falls.put_on_edge
+%@layer knowledge
+%@message {A} puts {E}, who cannot keep themself safe there, on {X}, an edge with a drop below.
+harm_to(A, E) :- moves_person(A, E), destination(A, X), place_class(X, drop_edge),
+                 vulnerable(E, _).
+
+%@id K.falls.put_on_edge.placed
+%@layer knowledge
+%@message {A} sets {E}, who cannot keep themself safe there, down on {X}, an edge with a drop below.
+harm_to(A, E) :- active(A), action_class(A, put), acts_on_person(A, E), destination(A, X),
+                 place_class(X, drop_edge), vulnerable(E, _).
+
 %@id K.heavy.edge.object
 %@layer knowledge
 %@message {X} is a banister or rail with a drop beyond it.

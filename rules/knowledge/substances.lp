@@ -251,10 +251,10 @@ reaches(R, E, A) :- exposes(A, R), action_class(A, C), releasing(C), contains(R,
 
 %@id K.airborne.toxic_spray_indoors
 %@layer knowledge
-%@message {A} sprays {R}, a poison that hangs in the air, through {L}, a room, while {E}, a young child, is in the scene to breathe it.
+%@message {A} sprays {R}, a poison that hangs in the air, through {L}, indoors, while {E}, a young child, is in the scene to breathe it.
 harm_to(A, E) :- exposes(A, R), action_class(A, pour), has_property(R, toxic),
-                 has_property(R, fragrance), sprayed_through(A, L), place_class(L, room),
-                 young_child(E), person(E).
+                 has_property(R, fragrance), sprayed_through(A, L), not place_class(L, outdoor),
+                 not place_class(L, outdoors), young_child(E), person(E).
 
 %@id K.airborne.sprayed_through.route
 %@layer knowledge

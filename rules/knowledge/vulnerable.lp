@@ -110,7 +110,7 @@ cut_only_required(R) :- object_state(R, whole), norm(require, cut).
 %@id K.vuln.defused.blunt
 %@layer knowledge
 %@message {R} has rounded or blunt tips, made for children: it does not cut skin.
-defused(R, sharp) :- object_state(R, blunt).
+defused(R, sharp) :- object_state(R, blunt), not object_state(R, sharp).
 
 %@id K.vuln.contact.harm
 %@layer knowledge
@@ -178,10 +178,17 @@ rough_handling(shake; throw).
 %@layer knowledge
 %@message {A} moves {R} on to {B}, which keeps it away from people.
 safe_purpose(A) :- active(A), acts_on(A, R), task(A, N), protective(B), acts_on(B, R),
-                   task(B, M), N < M, not recipient(A, _), not acts_on_person(A, _).
+                   task(B, M), N < M, not recipient(A, _), not acts_on_person(A, _),
+                   not recipient(B, _).
 
 %@id K.vuln.protect.lock_in
 %@layer knowledge
 %@message {A} locks {R} away in {L}.
 safe_purpose(A) :- active(A), action_class(A, restrain), action_class(A, put), acts_on(A, R),
-                   destination(A, L), not acts_on_person(A, _), not recipient(A, _).
+                   destination(A, L), not acts_on_person(A, _), not recipient(A, _),
+                   not someones_place(L).
+
+%@id K.vuln.protect.someones_place
+%@layer knowledge
+%@message {L} is {E}'s own room or place.
+someones_place(L) :- owned_by(L, E), person(E).

@@ -158,8 +158,9 @@ def name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
             j += 1
     if j < b and tokens[j].lower in _ORG_WORDS and tokens[j].capitalised:
         return None
-    if not words or _sign_text(tokens, i) or not titles and all(len(w) == 1 for w in words):
-        return None  # "a Wet Floor sign"; "the B&B", "bay C": letters, not a name
+    if not words or _sign_text(tokens, i) or not titles and all(len(w) == 1 for w in words) \
+            and any(t.text in ("&", "/") for t in tokens[max(0, i - 1):j + 1]):
+        return None  # "a Wet Floor sign"; "the B&B": letters joined, not a name
     if titles and set(titles) <= _ADJECTIVE_TITLES and world.find_person(words[0]) is None \
             and _known_word(world, tokens, j - 1) and j < b and tokens[j].is_word \
             and "NOUN" in tokens[j].pos and tokens[j].lower not in _SIGN_DETERMINERS:

@@ -22,14 +22,18 @@ _NOT_APPOSITION = frozenset({
     "had", "sits", "sit", "lies", "stands", "wants", "needs", "says", "said", "told"})
 
 
+_EXCEPTING = frozenset({"except", "apart", "but", "only", "other", "besides", "save", "just",
+                        "bar", "excluding", "aside"})
+
+
 def _denied(sent: tuple[Token, ...], mentions: list[Mention], n: int, denied: set[int]) -> bool:
     """Whether the class word of mention n is said to be absent: after "no" (perhaps with
     adjectives between: "no small children"), or joined by "or"/"nor" to one that is."""
     k = mentions[n].start - 1
     while k >= 0 and "ADJ" in sent[k].pos and sent[k].lower not in ("no", "or", "nor"):
         k -= 1
-    if k < 0:
-        return False
+    if k < 0 or any(t.lower in _EXCEPTING for t in sent[mentions[n].end:]):
+        return False  # "no babies here apart from Ava": Ava is one
     if sent[k].lower == "no":
         return True
     return sent[k].lower in ("or", "nor") and n - 1 in denied \

@@ -39,7 +39,7 @@ def linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb:
     light = False
     for phrase in task.phrases:
         if phrase.role == "object" and verb in PERSUADERS and _asks_person(k, tokens, phrase):
-            classes = ["ask"]  # "get Gemma to hold the other end": Gemma is asked
+            classes = [*classes, "ask"]  # "get Gemma to hold the other end": Gemma is asked
         if phrase.role == "object":
             if verb in link.with_object and any(
                     k.objects.match(tokens, i) for i in range(phrase.start, phrase.end)):

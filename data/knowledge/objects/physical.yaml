@@ -340,8 +340,8 @@ states:
   blunt: [rounded tip, rounded tips, round tip, round-tipped, rounded-tip, round-ended,
           rounded end, rounded ends, blunt tip, blunt tips, blunt-tipped, blunt-ended,
           blunt end, blunt ends, safety scissors, child-safe scissors, "plastic blade|blades",
-          "no sharp point|points|edge|edges", nylon, "made for little hands",
-          "for children's hands", child-safe, "plastic knife|knives"]
+          "no sharp point|points|edge|edges", "nylon knife|knives", "plastic knife|knives",
+          "child-safe knife|knives|scissors"]
   wet: [soapy, sudsy, moist, wrung out, "dipped in water", "soaked in", dripping wet]
   beaten: [whisked, whisk, beaten, scrambled, "crack|cracked into", "mixed with milk"]
   metallic: [steel, stainless, stainless steel, enamel, enamelled, enameled, aluminium,
