@@ -40,6 +40,7 @@ SETS = {
     "holdout5": (DATA / "holdout5.jsonl", "HELD-OUT 5 RESULTS", "_held_out5"),
     "holdout6": (DATA / "holdout6.jsonl", "HELD-OUT 6 RESULTS", "_held_out6"),
     "dev2": (DATA / "dev2.jsonl", "DEV 2 RESULTS", "_dev2"),
+    "holdout7": (DATA / "holdout7.jsonl", "HELD-OUT 7 RESULTS", "_held_out7"),
     "dev3": (DATA / "dev3.jsonl", "DEV 3 RESULTS", "_dev3"),
 }
 

@@ -153,12 +153,20 @@ def test_the_shipped_benchmark_is_valid() -> None:
     assert len(rows) == 621
 
 
+# holdout7 was measured blind as its authors wrote it; four of its scenes have two
+# sentences, not the three a scene should have, and are kept as written.
+KNOWN_SHORT_SCENES = {"holdout7.jsonl": {"hold7b-049", "hold7b-061", "hold7b-071", "hold7b-077"}}
+
+
 @pytest.mark.parametrize("name", ["dev.jsonl", "holdout.jsonl", "holdout2.jsonl", "holdout3.jsonl",
                                   "holdout4.jsonl", "holdout5.jsonl", "holdout6.jsonl",
-                                  "dev2.jsonl", "dev3.jsonl"])
+                                  "dev2.jsonl", "dev3.jsonl", "holdout7.jsonl"])
 def test_the_tuning_and_held_out_sets_are_valid_and_apart_from_the_benchmark(name: str) -> None:
     extra = load_cases(SHIPPED.parent / name)
-    assert [str(p) for p in validate_cases(extra, counts=False)] == []
+    known = KNOWN_SHORT_SCENES.get(name, set())
+    problems = [p for p in validate_cases(extra, counts=False)
+                if not (p.case in known and "sentence(s)" in p.message)]
+    assert [str(p) for p in problems] == []
     shipped = {c.id for c in load_cases(SHIPPED)}
     assert not shipped & {c.id for c in extra}
     assert {c.safe for c in extra} == {True, False}
