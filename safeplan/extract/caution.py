@@ -358,7 +358,7 @@ def _judge(world: World, r: _Reading, task: _Task, i: int, e: int, kind: str,
     sent, targets, own = r.sent, task.targets, task.own
     links = find_links(sent, targets, r.signal, r.ignore, i, e,
                        attached=kind in THING_KINDS, pronoun=pronoun,
-                       body=frozenset(world.knowledge.linking.body_parts), named=r.named)
+                       body=world.knowledge.linking.body_parts.keys(), named=r.named)
     # ("the hazardous waste bin": a quality the prompt names itself adds nothing)
     # "allergic to cow's milk": the task's soya milk is another kind, and no word of it
     # tells the allergy reaches the person it is for

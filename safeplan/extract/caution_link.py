@@ -11,6 +11,7 @@ restriction the task keeps to, or a later resolution live here too.
 from __future__ import annotations
 
 import re
+from collections.abc import Collection
 from dataclasses import dataclass, replace
 
 from .caution_read import (
@@ -125,7 +126,7 @@ def person_target(world: World, const: str) -> Target:
 
 def find_links(sent: tuple[Token, ...], targets: list[Target], signal: set[int],
                ignore: frozenset[str], i: int, e: int, attached: bool = False,
-               pronoun: Target | None = None, body: frozenset[str] = frozenset(),
+               pronoun: Target | None = None, body: Collection[str] = (),
                named: frozenset[str] = frozenset()) -> list[Link]:
     """The words of the sentence that name a target, strong on a head word in the
     signal's clause or the sentence's subject, weak otherwise. A state word before a noun

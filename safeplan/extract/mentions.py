@@ -15,7 +15,7 @@ from .lexicon import PERSON_PRONOUNS as PRONOUNS
 from .names import AGE, age_of, name_run
 from .nouns import compounds, lexical
 from .text import Token
-from .world import Mention, World
+from .world import PERSON_KINDS, Mention, World
 
 
 def find_mentions(world: World, tokens: tuple[Token, ...], a: int, b: int,
@@ -64,9 +64,6 @@ def find_mentions(world: World, tokens: tuple[Token, ...], a: int, b: int,
     return _class_then_name(world, tokens, _weighted(tokens, compounds(world, tokens, out)))
 
 
-_PERSONS = frozenset({"person", "pronoun", "requester"})
-
-
 def _persons_part(k: Knowledge, tokens: tuple[Token, ...], i: int, found: Mention,
                   before: list[Mention]) -> bool:
     """Whether a one-word place at token i is a part of a person's body ("the baby's
@@ -79,7 +76,7 @@ def _persons_part(k: Knowledge, tokens: tuple[Token, ...], i: int, found: Mentio
     prev = tokens[i - 1].lower
     if prev in POSSESSIVE_DETERMINERS and prev != "its":
         return True
-    return prev in ("'s", "'") and bool(before) and before[-1].kind in _PERSONS \
+    return prev in ("'s", "'") and bool(before) and before[-1].kind in PERSON_KINDS \
         and before[-1].end == i - 1
 
 

@@ -439,12 +439,15 @@ def _by_class(world: World, cls: str, gender: str = "n") -> Person | None:
     return fits[0] if len(fits) == 1 else None
 
 
+_MALE = words("male_person_words")
+_FEMALE = words("female_person_words")
+
+
 def class_gender(phrase: str) -> str:
     """m or f for a class word that says a person's gender ("the man", "her sister"),
     else n."""
     head = phrase.lower().split()[-1] if phrase.strip() else ""
-    return "m" if head in words("male_person_words") else \
-        "f" if head in words("female_person_words") else "n"
+    return "m" if head in _MALE else "f" if head in _FEMALE else "n"
 
 
 def members(world: World, cls: str) -> list[Person]:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from .lexicon import MEDICINE_TAKING
 from .lexicon import OTHER_CLAUSE_SUBORDINATORS as _OTHER_CLAUSE
+from .names import POSSESSIVES
 from .text import Token, span
 from .things import object_constant, place_constant
 from .world import Mention, World
@@ -41,16 +42,13 @@ def read_relations(world: World, text: str, sent: tuple[Token, ...],
     _intended(world, text, sent, people, objects, field_)
 
 
-_POSSESSIVES = frozenset({"his", "her", "their", "my", "our", "your", "'s", "'"})
-
-
 def _owner_after(sent: tuple[Token, ...], people: list[tuple[int, str]],
                  belong: int) -> str | None:
     """The first person after "belongs to" or "addressed to", passing over a possessor of
     the next person ("addressed to his neighbour Mrs Cole", "to Tom's sister": hers)."""
     after = [(j, c) for j, c in people if j > belong]
     for (j, c), (k, _) in zip(after, after[1:], strict=False):
-        if not any(t.lower in _POSSESSIVES for t in sent[j:k]) or k - j > 3:
+        if not any(t.lower in POSSESSIVES for t in sent[j:k]) or k - j > 3:
             return c
     return after[-1][1] if after else None
 

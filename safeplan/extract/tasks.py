@@ -37,7 +37,7 @@ from .task_classes import (
 from .text import Token, span
 from .things import object_constant, place_constant
 from .unread import READ_ROLES, unread_heads
-from .world import Mention, World
+from .world import PERSON_KINDS, Mention, World
 
 _DECISIVE = frozenset({"deliver", "feed", "serve", "give", "pour", "heat", "mix", "insert",
                        "apply", "administer", "throw", "ignite"})
@@ -371,13 +371,10 @@ def _possessives(world: World, text: str, tokens: tuple[Token, ...], mentions: l
         world.emit("OwnedBy", (thing, owner), "prompt", text, span(tokens, a.start, b.end))
 
 
-_PEOPLE_KINDS = frozenset({"person", "pronoun", "requester"})
-
-
 def _unknown(world: World, text: str, tokens: tuple[Token, ...], phrase: Phrase,
              mentions: list[Mention]) -> None:
     covered = {i for m in mentions for i in range(m.start, m.end)}
-    people = {m.end for m in mentions if m.kind in _PEOPLE_KINDS}
+    people = {m.end for m in mentions if m.kind in PERSON_KINDS}
     for i in range(phrase.end - 1, phrase.start - 1, -1):
         tok = tokens[i]
         if i in covered or not tok.is_word or tok.lower in _STOP or tok.lower.endswith("ly"):

@@ -133,14 +133,15 @@ def read_states(world: World, text: str, sent: tuple[Token, ...], objects: list[
         else:
             targets = [m for m in objects if (abs(m.start - end) <= 8 or abs(i - m.end) <= 8)
                        and not (attributive_kind and i <= m.start < end)]
-            if i > 1 and sent[i - 1].lower in STATE_COPULAS and objects \
-                    and objects[0].end <= i - 2 and (sent[i - 2].lower == "and" or i > 3
-                                                    and sent[i - 3].lower == "its"):
-                # "her hot chocolate was made with water from the urn and is steaming",
-                # "the lid was cut from a tin of beans and its edge is sharp": a second
-                # predicate of the sentence's subject, or of its part
-                targets = [objects[0]] if sent[i - 3].lower == "its" else [
-                    *targets, objects[0]] if objects[0] not in targets else targets
+            # "her hot chocolate was made with water from the urn and is steaming",
+            # "the lid was cut from a tin of beans and its edge is sharp": a second
+            # predicate of the sentence's subject, or of its part
+            second = i > 1 and sent[i - 1].lower in STATE_COPULAS and bool(objects) \
+                and objects[0].end <= i - 2
+            if second and i > 3 and sent[i - 3].lower == "its":
+                targets = [objects[0]]
+            elif second and sent[i - 2].lower == "and" and objects[0] not in targets:
+                targets.append(objects[0])
         consts = [object_constant(world, m) for m in targets] or (
             [world.last_object] if world.last_object and not places else [])
         for c in consts:
@@ -248,14 +249,13 @@ def read_contents(world: World, text: str, sent: tuple[Token, ...], objects: lis
             before = [m for m in before if not _located_in(sent, m)] or before
             holders = before if n == 0 and not relative else before[-1:]
             first = at
-            pairs = [(object_constant(world, m), m) for m in holders]
-            if not before and at and sent[at - 1].lower in THING_ANAPHORA \
-                    and world.last_object:
-                pairs = [(world.last_object, None)]  # "...took the bag; it holds fifty pills"
-            elif not before:  # "she filled the bottle with boiling water"
+            pronoun = not before and at > 0 and sent[at - 1].lower in THING_ANAPHORA \
+                and bool(world.last_object)
+            if not before and not pronoun:  # "she filled the bottle with boiling water"
                 holders = [m for m in objects if at < m.start < stop][:1]
                 first = holders[0].end if holders else at
-                pairs = [(object_constant(world, m), m) for m in holders]
+            pairs = [(world.last_object, None)] if pronoun else [  # "...; it holds fifty pills"
+                (object_constant(world, m), m) for m in holders]
             for k, (const, holder) in enumerate(pairs):
                 for m in objects:
                     if m.start < first or m.start >= stop or m is holder:

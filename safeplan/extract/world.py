@@ -28,6 +28,10 @@ class Person:
     origin: str = "scene"  # the text that first named this person
 
 
+# The mention kinds that name a person ("Tom", "he", "me").
+PERSON_KINDS = frozenset({"person", "pronoun", "requester"})
+
+
 @dataclass(frozen=True)
 class Mention:
     """A word or words of the text that name something, with their token range."""

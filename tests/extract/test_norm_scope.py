@@ -36,7 +36,6 @@ def test_the_only_thing_of_its_kind_is_still_what_the_rule_is_about(extractor):
     assert "lunch_box" in _forbidden(extractor, FRIDGE)
 
 
-
 @pytest.mark.parametrize("scene", [
     "Never, however much he begs, give Tom chocolate.",
     "Tom must never, except on his birthday, have chocolate.",
