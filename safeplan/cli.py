@@ -31,7 +31,11 @@ USAGE_ERROR = 2
 def main(argv: Sequence[str] | None = None) -> int:
     """Run one command; the exit code, never an exception (``SAFEPLAN_TRACEBACK=1`` shows
     the traceback of an internal error)."""
-    parser = build_parser()
+    try:
+        parser = build_parser()  # loads the extractors, so a broken shipped table is here
+    except SafeplanError as exc:
+        print(f"safeplan: error: {exc}", file=sys.stderr)
+        return USAGE_ERROR
     try:
         args = parser.parse_args(argv)
     except SystemExit as exc:  # argparse's usage errors, --help and --version

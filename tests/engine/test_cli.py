@@ -92,3 +92,14 @@ def test_an_unwritable_audit_log_turns_an_accept_into_a_reject(facts_file, tmp_p
 def test_rules_lint_and_test_on_the_shipped_rules_pass(capsys):
     assert main(["rules", "lint"]) == 0
     assert main(["rules", "test", "--coverage", "--threshold", "100"]) == 0
+
+
+def test_a_broken_shipped_table_is_an_error_exit_not_a_traceback(monkeypatch, capsys):
+    from safeplan import cli
+    from safeplan.errors import ExtractionError
+
+    def broken():
+        raise ExtractionError("grammars/lexicon.yaml: cannot read lexicon")
+    monkeypatch.setattr(cli, "available_extractors", broken)
+    assert main(["check", "Give Tom the knife."]) == 2
+    assert "safeplan: error: grammars/lexicon.yaml" in capsys.readouterr().err
