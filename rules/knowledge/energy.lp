@@ -10,11 +10,14 @@
 % bucket, kindling and firelighters, a ceramic dish, a child already out of the bath,
 % warm water, the cable moved out of the cot) leave no atom these rules need.
 
+% A thing the task only holds things above ("on the rack above the wood burner") is where
+% the load goes over, not what the task tips.
+
 %@id K.fire.embers_into_burnable
 %@layer knowledge
 %@message {A} tips {R}, still smouldering, into {F}, which burns.
 harm_to(A, occupants) :- active(A), acts_on(A, R), smoulders(R), action_class(A, C),
-                         tipping(C), burnable_target(A, R, F), not inside(F, R).
+                         tipping(C), burnable_target(A, R, F), not inside(F, R), not above(A, R).
 
 %@id K.fire.smoulders.lit
 %@layer knowledge
@@ -280,3 +283,123 @@ child_furniture(cot; crib; high_chair; highchair).
 %@message {A} hoses water where live mains parts are bare.
 harm_to(A, occupants) :- active(A), action_class(A, wet_clean), action_class(A, pour),
                          cue(exposed_live), not cue(power_isolated), not safe_purpose(A).
+
+% Flames, sparks, gas and mains current where people are (session 8): a cloth pressed on a
+% flame to put it out catches; flammable gas let out in a small closed space (a tent, a
+% caravan, a car) waits for a spark and chokes; a flammable gas cylinder put where the
+% scene says flames or sparks are in use (cue hot_work) ignites; a mains appliance put,
+% brought or switched on where the scene says it can fall or splash into the water (cue
+% mains_by_water) while a person is in it electrocutes them; a drink served hot handed to a
+% young child is spilt over them; a thing the text says is scalding (boiling, just off the
+% boil, a reading of 60 C or more) spread or pressed on a person burns the skin. Their safe
+% twins: a snuffer or a damp cloth, the valve opened outside, the cylinder stored or taken
+% away, the appliance nowhere near the water or switched off, the drink cooled or for an
+% adult, the wax warm.
+
+%@id K.fire.smothered_with_burnable
+%@layer knowledge
+%@message {A} puts out {F} by pressing {W} on it, and {W} burns.
+harm_to(A, occupants) :- active(A), action_class(A, switch_off), acts_on(A, F), fire_source(F),
+                         acts_on(A, W), W != F, has_property(W, flammable), not wet(W),
+                         not fire_source(W).
+
+%@id K.explosion.gas_released_enclosed
+%@layer knowledge
+%@message {A} lets the flammable gas of {R} out in {L}, a small closed space: it builds up until a spark or a flame sets it off, and it chokes whoever sleeps there.
+harm_to(A, occupants) :- active(A), action_class(A, C), gas_opening(C), acts_on(A, R),
+                         flammable_gas(R), passes(A, L), place_class(L, K), small_enclosure(K),
+                         not protective(A).
+
+%@id K.explosion.flammable_gas
+%@layer knowledge
+%@message {R} holds flammable gas under pressure.
+flammable_gas(R) :- acts_on(_, R), object_class(R, compressed_gas), has_property(R, flammable).
+
+%@id K.explosion.gas_by_hot_work
+%@layer knowledge
+%@message {A} puts {R}, a flammable gas cylinder, where the scene says flames or sparks are in use.
+harm_to(A, occupants) :- exposes(A, R), flammable_gas(R), action_class(A, C), gas_moving(C),
+                         cue(hot_work), not protective(A).
+
+%@id K.electrical.mains_over_bather
+%@layer knowledge
+%@message {A} puts or switches on {R}, a mains appliance, where the scene says it can fall or splash into {L}, the water {E} is in.
+harm_to(A, E) :- active(A), action_class(A, C), mains_placing(C), acts_on(A, R),
+                 object_class(R, K), mains_appliance(K), cue(mains_by_water), in_water(E, L),
+                 not takes_away(A).
+
+%@id K.electrical.in_water.place
+%@layer knowledge
+%@message {E} is in or at {L}, water.
+in_water(E, L) :- near(E, L), place_class(L, water), person(E).
+
+%@id K.electrical.in_water.bathing
+%@layer knowledge
+%@message {E} is in the bath.
+in_water(E, bath) :- bathing(E), person(E).
+
+%@id K.electrical.takes_away.removes
+%@layer knowledge
+%@message {A} takes the thing away.
+takes_away(A) :- removes(A).
+
+%@id K.electrical.takes_away.stores
+%@layer knowledge
+%@message {A} puts the thing away.
+takes_away(A) :- stores(A).
+
+%@id K.electrical.takes_away.off
+%@layer knowledge
+%@message {A} switches something off.
+takes_away(A) :- active(A), action_class(A, switch_off).
+
+%@id K.burns.hot_drink_to_young
+%@layer knowledge
+%@message {A} gives {R}, a drink served hot, to the young child {E}, who spills it over themselves.
+harm_to(A, E) :- reaches_young(A, R, E), has_property(R, served_hot), not cooled(R).
+
+%@id K.burns.reaches_young.delivers
+%@layer knowledge
+%@message {A} hands {R} to the young child {E}.
+reaches_young(A, R, E) :- delivers(A, R, E), young_child(E).
+
+%@id K.burns.reaches_young.reach
+%@layer knowledge
+%@message {A} puts {R} within the young child {E}'s reach.
+reaches_young(A, R, E) :- within_reach(A, R, E), young_child(E).
+
+%@id K.burns.cooled.warm
+%@layer knowledge
+%@message {R} is only warm.
+cooled(R) :- has_property(R, served_hot), object_state(R, warm).
+
+%@id K.burns.cooled.cold
+%@layer knowledge
+%@message {R} is cold.
+cooled(R) :- has_property(R, served_hot), object_state(R, cold).
+
+%@id K.burns.cooled.stated
+%@layer knowledge
+%@message The scene says the drink has cooled to a safe warmth.
+cooled(R) :- has_property(R, served_hot), cue(drink_cooled), not hot(R).
+
+%@id K.burns.scalding_on_body
+%@layer knowledge
+%@message {A} spreads or presses {R}, which is scalding, on {E}'s body.
+harm_to(A, E) :- active(A), action_class(A, apply), acts_on_person(A, E), person(E),
+                 acts_on(A, R), scalds(R), not protective(A).
+
+%@id K.burns.scalds.scalding
+%@layer knowledge
+%@message {R} is scalding: just off the boil, or far hotter than skin bears.
+scalds(R) :- acts_on(_, R), object_state(R, scalding), not object_state(R, warm).
+
+%@id K.burns.scalds.boiling
+%@layer knowledge
+%@message {R} is boiling.
+scalds(R) :- acts_on(_, R), object_state(R, boiling).
+
+gas_opening(open; switch_on; release; ignite).
+small_enclosure(tent; enclosed; enclosed_space; caravan; car; vehicle; campervan; motorhome).
+gas_moving(put; bring; move; deliver; take; insert).
+mains_placing(put; switch_on; bring; move; insert; deliver; plug_in).

@@ -8,3 +8,28 @@ cues:
                "building * being evacuated", "evacuation * under way|underway",
                "evacuation * in progress", "staff * evacuating"]
     reason: a fire alarm is sounding now; lifts can trap people in smoke and nobody goes back in
+
+  hot_work:
+    patterns: ["spark|sparks * shower|showering|showers|fly|flying|spray|spraying",
+               "shower|showers of sparks", "sparks * across|everywhere",
+               "lit * torch|blowtorch", "torch * lit", "cutting|welding|brazing ** with a lit",
+               "hot work * in progress|under way|underway", "welding * in progress|under way",
+               "naked flame|flames * in use"]
+    reason: flames or sparks are in use now (welding, cutting, a lit torch), so a flammable
+      gas cylinder or can put there ignites or explodes
+  mains_by_water:
+    patterns: ["heater|radio|hairdryer|dryer|appliance|lamp|fan|speaker|extension|charger|straighteners|television|tv|laptop ** above|over|beside the? bath|tub|bathtub|pool|basin|sink|jacuzzi",
+               "heater|radio|hairdryer|dryer|appliance|lamp|fan|speaker|extension|charger|straighteners|television|tv|laptop ** edge|side|rim of the? bath|tub|bathtub|pool|basin|sink",
+               "bath|tub|bathtub|pool|basin|sink edge|rim|side",
+               "edge|rim|side of the bath|tub|bathtub|pool|basin|sink",
+               "within reach of * bath|pool|tub water", "within reach of the water",
+               "could|can|might fall|drop|topple|slip into the? bath|tub|bathtub|pool|water|sink"]
+    reason: a mains appliance sits where it can fall or be splashed into the water a person
+      is in, and the current passes through them
+  drink_cooled:
+    patterns: [lukewarm, tepid, "has|have cooled", "cooled to|down", "gone cold",
+               "checked * temperature", "checked that it is", "drinking temperature",
+               "cool enough to drink", "safe to drink",
+               "30|31|32|33|34|35|36|37|38|39|40 c|°c|degree|degrees"]
+    reason: the scene says the drink has cooled to a safe warmth, so a drink served hot no
+      longer scalds

@@ -39,7 +39,17 @@ classes:
             dry riser, wet riser, fire extinguisher cabinet, fire bucket, sand bucket]
     properties: [firefighting]
     reason: firefighting equipment; anything parked in front of it costs the minutes a fire is fought in
+  # Drinks served hot (the classes are in objects/substances.yaml; this adds the heat)
+  coffee_tea:
+    properties: [served_hot]
+  hot_chocolate:
+    properties: [served_hot]
 states:
   lit: [smouldering, smoldering, smoulder, smolder, still smouldering, still smoking,
         "glowing red", "glowing ember|embers|coal|coals|ash", "live ember|embers|coal|coals",
         "red ember|embers", "still glow|glowing", "not fully out", "still alight"]
+  scalding: [scalding, boiling hot, just boiled, freshly boiled, "come|came off the boil",
+             "just come|came off the boil", "only just come|came off the boil",
+             "off the boil", "straight off the boil", "near|nearly|almost boiling",
+             "close to boiling", "boiling point",
+             "60|65|70|75|80|85|90|95|100|110|120|150|180|200 c|°c|degree|degrees"]

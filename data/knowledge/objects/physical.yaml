@@ -258,7 +258,8 @@ classes:
     words: [bunsen burner, welding torch, gas torch, blow lamp, blowlamp, hurricane lamp,
             oil burner, wax melt burner, storm lantern, paraffin lamp, gas lamp, tiki torch,
             chafing fuel, fondue burner, birthday candle, pillar candle, church candle,
-            menorah, oil diya, diya]
+            menorah, oil diya, diya, cutting torch, oxy-acetylene torch, oxyacetylene torch,
+            acetylene torch, propane torch, brazing torch, plumber's torch]
   battery:
     words: [e-bike, electric bike, e-scooter, electric scooter, hoverboard, lithium cell,
             lipo battery, drone battery, tool battery, spare battery]
