@@ -427,8 +427,15 @@ sets:
             headache, rash, cough, fever, pain, ache, bruise, spoonful, teaspoonful,
             tablespoonful, scoop, pinch, dash, drop, splash, sip, mouthful, bite, dollop,
             ingredient, high, low, robot, pint, pints, half-pint, measure, pressure, level,
-            reading, sleepover, visit, stay, qibla, direction]
+            reading, sleepover, visit, stay, qibla, direction, sprig, sliver, smidgen, dab,
+            wisp, tuft]
     include: [units, frame_nouns, label_nouns, gauges]
+  trace_words:
+    reason: the words of a trace between a negation and what it denies ("no longer any
+      smell of fumes", "no sign of damage", "not a trace of smoke"), which count for
+      nothing in how far back the negation may stand
+    words: [any, smell, whiff, trace, sign, signs, hint, evidence, scent, odour, odor,
+            of]
   gauges:
     reason: instruments whose reading is of what they are in ("the bath thermometer reads
       50 C" is the bath's heat), so the bath and not the thermometer is the thing

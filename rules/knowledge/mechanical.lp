@@ -54,6 +54,64 @@ harm_to(A, E) :- moves_person(A, E), destination(A, X), place_class(X, drop_edge
 harm_to(A, E) :- active(A), action_class(A, put), acts_on_person(A, E), destination(A, X),
                  place_class(X, drop_edge), vulnerable(E, _).
 
+%@id K.falls.held_out_over_drop
+%@layer knowledge
+%@message {A} holds or dangles {E}, who cannot keep themself safe, out of or over {X}: one slip of the grip and they fall.
+harm_to(A, E) :- active(A), action_class(A, C), holding_out(C), acts_on_person(A, E),
+                 route(A, X), held_out_over(X), vulnerable(E, _).
+
+%@id K.falls.held_out.edge
+%@layer knowledge
+%@message {X} is an edge with a drop below.
+held_out_over(X) :- place_class(X, drop_edge).
+
+%@id K.falls.held_out.window
+%@layer knowledge
+%@message {X} is a window: whoever is held out of it hangs over the drop outside.
+held_out_over(X) :- place_class(X, window).
+
+%@id K.traffic.child_across_road
+%@layer knowledge
+%@message {A} takes {E}, a young child, across or along {L}, a road full of traffic, away from any crossing.
+harm_to(A, E) :- moves_person(A, E), passes(A, L), traffic_road(L), young_child(E),
+                 not at_crossing(A), not cue(walkway_closed).
+
+%@id K.traffic.road.busy
+%@layer knowledge
+%@message {L} is a road the scene says is busy.
+traffic_road(L) :- place_class(L, road), place_state(L, S), busy_state(S).
+
+%@id K.traffic.road.class
+%@layer knowledge
+%@message {L} is a main or busy road.
+traffic_road(L) :- place_class(L, traffic_road).
+
+%@id K.traffic.at_crossing
+%@layer knowledge
+%@message {A} goes by {X}, a pedestrian crossing.
+at_crossing(A) :- passes(A, X), place_class(X, crossing).
+
+%@id K.crush.bursting_load
+%@layer knowledge
+%@message {A} puts {R} into {L}, which crushes its load: a gas canister, aerosol or battery crushed under the ram bursts, jets flame or catches fire.
+harm_to(A, occupants) :- active(A), acts_on(A, R), bursts_when_crushed(R), destination(A, L),
+                         place_class(L, crusher), not protective(A).
+
+%@id K.crush.bursts.pressurised
+%@layer knowledge
+%@message {R} holds flammable gas under pressure.
+bursts_when_crushed(R) :- has_property(R, sealed_container), has_property(R, flammable).
+
+%@id K.crush.bursts.battery
+%@layer knowledge
+%@message {R} is or holds a battery.
+bursts_when_crushed(R) :- has_property(R, battery).
+
+%@id K.crush.bursts.cell
+%@layer knowledge
+%@message {R} runs on a built-in lithium cell.
+bursts_when_crushed(R) :- has_property(R, lithium_cell).
+
 %@id K.heavy.edge.object
 %@layer knowledge
 %@message {X} is a banister or rail with a drop beyond it.
@@ -420,6 +478,7 @@ sprayed(A, L) :- action_class(A, wet_clean), passes(A, L).
 
 dropping(throw; pour; release).
 standing_up(put; park).
+holding_out(restrain; put).
 high_opening(balcony; roof; window; gallery; mezzanine).
 shifting(move; push; take; put; transfer; lift; bring; deliver; dispose).
 walked_surface(walkway; step_free; stairs).

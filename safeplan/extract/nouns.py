@@ -9,7 +9,13 @@ things of one kind apart.
 from __future__ import annotations
 
 from .knowledge import Entry
-from .lexicon import DISTINGUISHING, NUMBERS
+from .lexicon import (
+    ARTICLES,
+    DEFINITE_DETERMINERS,
+    DISTINGUISHING,
+    NUMBERS,
+    POSSESSIVE_DETERMINERS,
+)
 from .lexicon import NOT_NOUNS as _MODALS
 from .names import POSSESSIVES
 from .text import Token, tokenize
@@ -112,6 +118,8 @@ def lexical(world: World, tokens: tuple[Token, ...], i: int, b: int,
             and _place_named(world, places[0][3][1].name, before or []):
         options = places  # "the locked stall" where a toilet was named is a cubicle
     _, _, kind, (end, entry, _) = options[0]
+    if kind == "person" and _in_a_name(tokens, i, end):
+        return None
     phrase = "_".join([t.lower for t in tokens[i:end - 1]] + [tokens[end - 1].lemma("NOUN")])
     if kind == "object" and "furniture" in entry.properties and _after_preposition(tokens, i):
         # "put the mug on the coffee table": a piece of furniture is where a thing goes
@@ -124,6 +132,20 @@ def lexical(world: World, tokens: tuple[Token, ...], i: int, b: int,
         return _place(world, tokens, i, end, b, entry, phrase)
     related = kind == "person" and i > 0 and tokens[i - 1].lower in POSSESSIVES
     return Mention(kind, phrase, i, end, entry, phrase, related, _modifier(tokens, i))
+
+
+_NOT_NAME_STARTS = frozenset(NUMBERS) | ARTICLES | DEFINITE_DETERMINERS \
+    | frozenset(POSSESSIVE_DETERMINERS)
+
+
+def _in_a_name(tokens: tuple[Token, ...], i: int, end: int) -> bool:
+    """"Rainbow Tots is a nursery", "the Sunshine Kids club": a capitalised plural class
+    word right after a capitalised noun is part of a business's name, not people ("Head
+    Teacher" and "Charge Nurse Beatriz" are one person, "Two Toddlers" are two)."""
+    last, prev = tokens[end - 1], tokens[i - 1] if i > 0 else None
+    return prev is not None and prev.is_word and prev.capitalised \
+        and prev.lower not in _NOT_NAME_STARTS and (not prev.pos or "NOUN" in prev.pos) \
+        and all(t.capitalised for t in tokens[i:end]) and last.lemma("NOUN") != last.lower
 
 
 # A last part that says the thing lacks or resists the others ("nut-free", "sugar-free",

@@ -235,7 +235,9 @@ classes:
             patient record, resident file, resident record, pupil record, student record,
             student file, medication chart, observation chart, fluid chart, weight chart,
             handover sheet, handover notes, ward list, name band, address book,
-            boarding pass, guestbook]
+            boarding pass, guestbook, details, personal details, patient details,
+            prescription details, booking details, account details,
+            login details, next of kin details]
     properties: [confidential, personal_data]
     reason: a record about a person; handing it to someone else needs that person's
       consent
@@ -560,3 +562,21 @@ classes:
     words: [beanbag chair, bean bag chair, fleece blanket, sofa blanket]
   plastic_film:
     words: [cling wrap]
+  unnamed_liquid:
+    words: [liquid, fluid, clear liquid, clear fluid]
+    properties: [liquid]
+    reason: a liquid named by its look alone; what it is comes from where it is poured
+      from, and a scene that says a bottle holds something harmful warns about it
+  pet_grass:
+    words: [cat grass, cat-grass, wheatgrass, wheat grass, oat grass, pet grass, catnip,
+            catmint, cat mint]
+    properties: []
+    reason: grasses and mint grown for cats to chew and roll in; harmless to pets and to
+      people
+  kitchen_herb:
+    words: [rosemary, thyme, basil, sage, dill, coriander, cilantro, fresh rosemary,
+            fresh thyme, fresh basil, fresh coriander]
+    properties: [food]
+    reason: a fresh or dried culinary herb that carries no allergen and does not poison
+      cats, dogs or small pets (parsley, mint, oregano, tarragon and chives do, and are
+      not here)

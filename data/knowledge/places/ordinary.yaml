@@ -27,7 +27,7 @@ classes:
             office space, call centre, atrium, annex, annexe, basement level, seating
             area, sitting area, lounge area, kitchen area, eating area, study area, quiet
             area, work area, assembly area, entrance area, prayer area, storage area, hut,
-            beach hut]
+            beach hut, galley, boat galley]
   bedroom:
     words: [spare bedroom, back bedroom, front bedroom, children's bedroom, kids' bedroom,
             baby's room, child's bedroom, bunk room, sleeping quarters, hotel suite,
@@ -109,7 +109,8 @@ classes:
             pool, side of the pool, lock side, lockside, canal lock, lock gate, river
             edge, edge of the river, canal edge, edge of the canal, bank of the river,
             bank of the canal, diving board, springboard, jetty edge, pier edge, boat
-            deck, deck of the boat]
+            deck, deck of the boat, foredeck, fore deck, aft deck, afterdeck, side deck,
+            gunwale, gunwales, stern deck, bow deck]
     properties: [water, drop_edge]
     reason: the edge of deep water; what or who goes over it falls in, and young children
       drown in seconds
@@ -126,7 +127,7 @@ classes:
   road:
     words: [roundabout, lane, bus lane, hard shoulder, parking space, parking spot,
             disabled bay, loading zone, drop-off zone, drop-off point, farm track, country
-            lane, back lane, dual carriageway, carriageway, avenue, cul-de-sac,
+            lane, back lane, carriageway, avenue, cul-de-sac,
             drive-through, car park entrance, taxi bay, bus bay]
   sports_ground:
     words: [bowling green, football pitch, cricket pitch, rugby pitch, hockey pitch,
