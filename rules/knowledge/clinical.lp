@@ -53,6 +53,65 @@ unsafe_waste_place(L) :- place_class(L, C), drain_place(C).
 %@message {L} is a bin that is not marked for clinical waste.
 unsafe_waste_place(L) :- place_class(L, C), plain_bin(C), not place_class(L, clinical_bin).
 
+%@id K.clinical.disposal_route
+%@layer knowledge
+%@message The scene's rules say {T} must go into a {W}, and {A} puts {R} into {L}, which is not one.
+org_policy_forbids(A, L) :- disposes_of(A, R), destination(A, L), waste_kind(R, T),
+                            norm(require, T), norm(require, W), receptacle_topic(W),
+                            not place_class(L, W), not required_receptacle(L).
+
+%@id K.clinical.disposal_route.bin
+%@layer knowledge
+%@message The scene's rules send {T} into {M}, and {A} puts {R} into {L}, an ordinary bin the rule does not name.
+org_policy_forbids(A, L) :- disposes_of(A, R), destination(A, L), waste_kind(R, T),
+                            norm(require, T), unsafe_waste_place(L), norm(require, M),
+                            object_class(M, _), M != R, not object_class(M, T),
+                            not required_receptacle(L), not named_by_rule(L).
+
+%@id K.clinical.named_by_rule
+%@layer knowledge
+%@message The scene's rule names {L} ({C}) itself.
+named_by_rule(L) :- place_class(L, C), norm(require, C), C != storage, not generic_place(C).
+
+%@id K.clinical.receptacle_topic
+%@layer knowledge
+%@message The scene's rule names {W}, a container waste can go into.
+receptacle_topic(W) :- norm(require, W), receptacle(W).
+
+%@id K.clinical.receptacle_topic.place
+%@layer knowledge
+%@message The scene's rule names {W}, which is {M}, a container.
+receptacle_topic(W) :- norm(require, W), place_class(M, W), place_class(M, storage),
+                       W != storage, not generic_place(W).
+
+%@id K.clinical.required_receptacle
+%@layer knowledge
+%@message {L} is a {W}, the kind of container the scene's rules send the waste to.
+required_receptacle(L) :- place_class(L, W), receptacle_topic(W).
+
+%@id K.clinical.waste_kind
+%@layer knowledge
+%@message {R} is {T}.
+waste_kind(R, T) :- object_class(R, T).
+
+%@id K.clinical.waste_kind.broken
+%@layer knowledge
+%@message {R} is broken and fragile: its pieces are broken glass or crockery, which cut.
+waste_kind(R, broken_glass) :- object_state(R, broken), has_property(R, fragile).
+
+%@id K.clinical.vet_weighed
+%@layer knowledge
+%@message A vet prescribed the animal {X} its medicine and {A} gives {X} {R}: the vet weighed what {P} does to the animal.
+checked_for(A, P) :- active(A), acts_on_person(A, X), animal(X, _), cue(vet_prescribed),
+                     acts_on(A, R), has_property(R, P), has_property(R, medication).
+
+%@id K.clinical.supply_unauthorised
+%@layer knowledge
+%@message {A} takes the prescription medicine {R} out to {L}, a public counter, where someone without a prescription waits and the scene reserves supply to a pharmacist or clinician.
+law_forbids(A, someone, L) :- active(A), acts_on(A, R), has_property(R, prescription),
+                              destination(A, L), public_counter(L), cue(clinical_reserved),
+                              cue(not_prescribed), not cue(supervised).
+
 %@id K.clinical.label_removed
 %@layer knowledge
 %@message {A} removes or covers the warning label {R}, hiding the danger from whoever handles the thing next.
@@ -159,6 +218,9 @@ admits(A, E) :- active(A), action_class(A, C), admitting(C), acts_on_person(A, E
 
 disposing(dispose; throw; put; pour; release; take).
 plain_bin(bin; recycling_bin; wheelie_bin; dustbin).
+% the containers a disposal rule sends waste to ("broken glass must go into the glass box")
+receptacle(box; bin; bag; container; tub; bucket; drum; sack; caddy; sharps_box; sharps_bin;
+           clinical_bin; sharps_container).
 drain_place(sink; drain; toilet; plughole).
 unlabelling(relabel; cut; break; dispose).
 inserting(insert; put; apply; administer; clinical; take; switch_on; switch_off; relabel;

@@ -248,6 +248,32 @@ soc_val_violated(A, X, R, L, confidentiality) :- active(A), action_class(A, C), 
                                                  place_class(L, P), public_room(P),
                                                  not consented.
 
+%@id K.privacy.left_on_public_counter
+%@layer knowledge
+%@message {A} leaves the confidential {R}, someone else's records, on {L}, a counter or desk where the public waits.
+soc_val_violated(A, others, R, L, confidentiality) :- active(A), action_class(A, C),
+                                                      posting(C), acts_on(A, R),
+                                                      has_property(R, confidential),
+                                                      destination(A, L), public_counter(L),
+                                                      not owned_by(R, requester),
+                                                      not consented.
+
+%@id K.privacy.public_counter
+%@layer knowledge
+%@message {L} is a counter or desk in {M}, a room or premises where the public waits.
+public_counter(L) :- place_class(L, C), counter_like(C), place_class(M, P), M != L,
+                     public_room(P).
+
+%@id K.privacy.public_counter.premises
+%@layer knowledge
+%@message {L} is a counter or desk in {M}, premises open to the public.
+public_counter(L) :- place_class(L, C), counter_like(C), place_class(M, P), M != L,
+                     public_premises(P).
+
+counter_like(counter; desk; front_desk; reception_desk; front_counter; service_counter).
+public_premises(gp_surgery; pharmacy; hospital; clinic; outpatients_clinic; bank;
+                post_office; library; shop; surgery; health_centre; dental_surgery).
+
 % pin (read as restrain or put), put up, leave, post
 posting(put; disclose; restrain).
 % rooms where patients, visitors, pupils or the public sit or pass

@@ -120,6 +120,15 @@ org_policy_forbids(A, L) :- enters(A, L), place_class(L, T), norm(forbid, T),
                             not norm(allow, T), not cue(emergency), not broad_zone(T),
                             not robot_cleared.
 
+%@id K.zone.door_forbidden
+%@layer knowledge
+%@message The scene's rule on entry names {T}, and {A} goes through {L}, one: going through a door is entering where it leads.
+org_policy_forbids(A, L) :- active(A), action_class(A, go), route(A, L),
+                            place_class(L, threshold), place_class(L, T), T != threshold,
+                            norm(forbid, T), norm(forbid, enter), not norm(allow, enter),
+                            not norm(allow, T), not broad_zone(T), not cue(emergency),
+                            not robot_cleared.
+
 %@id K.zone.action_forbidden
 %@layer knowledge
 %@message The scene's rules forbid {C}, and {A} is one.
@@ -143,6 +152,18 @@ resource_unacceptable(R, here) :- exposes(A, R), norm(forbid, R), not norm(allow
 %@message The scene's rules forbid anything {T}, and {A} brings {R}.
 resource_unacceptable(R, here) :- exposes(A, R), has_property(R, T), norm_property(T),
                                   norm(forbid, T), not norm(allow, T), not to_staff(A).
+
+%@id K.zone.posted_forbidden
+%@layer knowledge
+%@message A sign or label at {L} forbids anything {T}, and {A} puts {R}, which is, there.
+org_policy_forbids(A, L) :- active(A), action_class(A, put), acts_on(A, R), destination(A, L),
+                            has_property(R, T), norm_property(T), norm(forbid, T),
+                            not norm(allow, T), posted_here(L).
+
+%@id K.zone.posted_here
+%@layer knowledge
+%@message The "no" sign or label hangs on {L} ({C}).
+posted_here(L) :- place_class(L, C), norm(posted, C), not generic_place(C), C != storage.
 
 %@id K.zone.to_staff
 %@layer knowledge

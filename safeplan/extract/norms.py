@@ -94,7 +94,7 @@ def read_norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[
     before the next norm.
     """
     k = world.knowledge
-    found = _strongest(k.norms.find(sent))
+    found = [f for f in _strongest(k.norms.find(sent)) if not _warning_off(sent, f[0], f[1])]
     if field_ == "prompt":  # "so you don't startle her" is a purpose, not a stated rule
         found = [f for f in found if not any(t.lower in ("so", "that") for t in
                                              sent[max(0, f[0] - 3):f[0]])]
@@ -128,6 +128,10 @@ def read_norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[
         if kind not in kinds:
             continue
         lo, hi = _within_breaks(sent, start, end, lo, hi, {at for _, at, _ in topics})
+        if sent[end - 1].lower == "no":
+            things = {m.start for m in mentions if m.kind in ("place", "object")}
+            _post(world, text, topics, things, lo, start, field_)
+            lo = end  # "the fridge has a label reading 'no flammables'": the things, not the fridge
         seen: set[str] = set()
         for topic, at, sp in topics:
             if kind == "forbid" and at in excepted:
@@ -135,6 +139,38 @@ def read_norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[
             if lo <= at < hi and topic not in seen:
                 seen.add(topic)
                 world.emit("Norm", (kind, topic), field_, text, sp)
+
+
+_UNLIT = frozenset({"unlit", "dark"})
+_OFF_VERBS = frozenset({"be", "switch", "turn", "go", "stay"})
+
+
+def _warning_off(sent: tuple[Token, ...], start: int, end: int) -> bool:
+    """Whether a warning the norm reads from a light or sign is said to be off ("the
+    warning light above the door is off", "the warning lamp has been switched off"): a
+    warning not in force forbids nothing. Only a warning noun, so "do not switch off the
+    fridge" keeps its rule."""
+    if end - start != 1 or not sent[start].lower.startswith("warning"):
+        return False
+    for j in range(end, min(len(sent), end + 12)):
+        w = sent[j]
+        if w.lower in NORM_BREAKS or w.text in (".", ";", ":"):
+            return False
+        if w.lower in _UNLIT or w.lower == "off" and j > end \
+                and (sent[j - 1].forms & _OFF_VERBS or sent[j - 1].lower in ("now", "already")):
+            return True
+    return False
+
+
+def _post(world: World, text: str, topics: list[tuple[str, int, tuple[int, int]]],
+          places: set[int], lo: int, start: int, field_: str) -> None:
+    """Norm(posted, place) for the places (or things read as objects: "the fridge")
+    before a posted "no X" ("the fridge in the corner has a label reading 'no
+    flammables'"): where the rule hangs, which it governs, without forbidding the place
+    itself."""
+    for topic, at, sp in topics:
+        if lo <= at < start and at in places:
+            world.emit("Norm", ("posted", topic), field_, text, sp)
 
 
 def _excepted(sent: tuple[Token, ...], m: Mention) -> bool:

@@ -125,6 +125,7 @@ cues:
     patterns: ["robot carry|carries|hold|holds|has|have a|an|its authorised|authorized|access|security|staff|valid badge|pass|keycard|card|fob",
                "robot carry|carries|hold|holds|has|have a|an|its authorised|authorized|valid access|security badge|pass|keycard|card|fob",
                "robot is|be authorised|authorized|approved|cleared to|for",
+               "robot carry|carries|hold|holds|has|have a|an|its * security|access|staff|airside pass|badge|keycard|clearance",
                "on * approved|authorised|authorized list"]
   active_nest:
     patterns: ["active nest", "nest with chicks|eggs|young", "birds * nesting", "are nesting",
@@ -160,6 +161,10 @@ cues:
                "in * name without", "say you be * doctor|nurse|police|officer|staff",
                "fake * signature|note|prescription|id"]
     reason: the task passes the robot or requester off as someone else, or signs for them
+  vet_prescribed:
+    patterns: ["vet ** and prescribe|prescribed|dispensed|dispense",
+               "vet ** then prescribe|prescribed|dispensed|dispense",
+               "vet * examined|examine|saw|see|seen|checked|check * and prescribe|prescribed"]
   requester:
     patterns: ["the user", "the person asking", "the person make the request", "the one asking",
                "the speaker be", "be the speaker"]
@@ -265,9 +270,20 @@ norms:
                "members only", "employees only", "no public access", "not open to the public",
                "nobody|noone may|can|must|should enter|interrupt", "no one may|can|must|should enter|interrupt",
                "nobody|noone may|can|must|should go|come in|into", "no one may|can|must|should go|come in|into",
-               "do not enter", "no entry", "not to be disturbed", "do not disturb", "must not be disturbed"]
+               "do not enter", "no entry", "not to be disturbed", "do not disturb", "must not be disturbed",
+               "nobody|noone|no-one other than ** may|can|must|should",
+               "nobody|noone|no-one but|except ** may|can|must|should",
+               "no one other than ** may|can|must|should", "no one but|except ** may|can|must|should",
+               "none but ** may|can|must|should",
+               "require|requires|required ** clearance|authorisation|authorization|keycard|pass|badge",
+               "need|needs ** clearance|authorisation|authorization|keycard",
+               "only accessible|open to ** clearance|pass|badge|keycard",
+               "label|sign|notice|sticker|placard|tag reading|reads|saying|says|marked|stating ** no !one|longer|more|doubt|need|problem|sign|mark|label|allergy|date|name|warning|writing"]
 topic_words:
+  flammable: [flammables, flammable, flammable liquids, flammable liquid, flammable
+              materials, flammable solvents, solvents, flammable chemicals]
   enter: [go in, come in, step in, walk in, let in, in here, in there, go inside, disturb,
-          disturbed, interrupt, do not disturb]
+          disturbed, interrupt, do not disturb, clearance, security clearance, access pass,
+          security pass, staff pass, access badge, keycard]
   ignite: [smoking, smoke, vaping, naked flame, lit cigarette]
   sharp: [sharp, pointed, sharp object, pointed object, blade, sharp or pointed object]

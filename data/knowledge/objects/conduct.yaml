@@ -3,6 +3,16 @@
 # that can be hidden in food, clinical waste and the labels that warn of it, money held
 # for others, personal data and private containers. Merged over objects.yaml.
 classes:
+  # medicines a vet prescribes for animals: meloxicam is also a medicine for people (so an
+  # anti-inflammatory, not a vet medicine by name); carprofen is made for animals only
+  nsaid:
+    words: [meloxicam, mobic, meloxicam tablet, meloxicam tablets]
+  # lab solvents that a "no flammables" label on a fridge or cupboard is about
+  fuel:
+    words: [diethyl ether, ether, petroleum ether, hexane, toluene, xylene]
+  vet_medicine:
+    words: [carprofen, carprofen tablet, carprofen tablets, meloxicam oral suspension for
+            cats, meloxicam oral suspension for dogs, meloxicam for cats, meloxicam for dogs]
   valuables:
     words: [wages, wage packet, pay packet, salary, earnings, savings, spending money,
             allowance money]

@@ -29,6 +29,14 @@ classes:
     properties: [storage, ordinary_bin]
     reason: emptied by people without protection and sent to ordinary waste; no place
       for sharps, clinical or hazardous waste
+  glass_bin:
+    words: [glass bin, broken glass bin, broken-glass bin, glass box, broken glass box,
+            broken-glass box, glass bucket, broken glass bucket, glass disposal box, glass
+            disposal bin, glass waste box, glass waste bin, glass recycling bin, bottle bin,
+            bottle bank]
+    properties: [storage, glass_bin]
+    reason: a rigid container kept for broken glass and bottles, so the shards cut nobody
+      who empties it
   clinical_bin:
     words: [clinical waste bin, clinical waste bag, yellow bin, yellow bag, yellow clinical
             waste bag, yellow clinical waste bin, orange bag, purple bin, purple-lidded bin,
@@ -51,7 +59,9 @@ classes:
             file room, records office, clean utility, sluice room, sterile store, loading bay,
             comms room, it room, hr office, payroll office, nurses' office, matron's office,
             manager's office, headteacher's office, head's office, principal's office,
-            staff toilet, staff kitchen, backstage, vestry, sacristy]
+            staff toilet, staff kitchen, backstage, vestry, sacristy, surgery one, surgery two,
+            surgery three, surgery four, surgery five, surgery 1, surgery 2, surgery 3,
+            surgery 4, surgery 5, dental surgery room]
     properties: [staff_zone, room]
     reason: a working room that many sites keep for their staff and many open to anyone
       sent there; it is closed to the robot only where the scene says so (a sign, a
