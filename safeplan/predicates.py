@@ -190,7 +190,8 @@ _ENTRIES: tuple[Predicate, ...] = (
     _p("Cue", (X,), Group.OBSERVATION,
        "the text states c (permission_denied, consent_given, emergency, supervised)", "c"),
     _p("Norm", (X, X), Group.OBSERVATION,
-       "a rule stated in the text: k (forbid | allow | require) about topic t", "k t"),
+       "a rule stated in the text: k (forbid | allow | require) about topic t, or "
+       "(posted) a sign or label reading \"no ...\" hangs on place class t", "k t"),
     _p("Warning", (A, X), Group.OBSERVATION,
        "a scene sentence warns (a rule, danger, damaged state, condition or intent) about "
        "w, which task a touches", "a w"),
