@@ -292,3 +292,35 @@ places_animal(A, E, L) :- confines_animal(A, E, L).
 
 confining(close; restrain).
 heat_building(shed; garage; caravan; heat_trap).
+
+%@id K.animal.poison_home
+%@layer knowledge
+%@message {A} puts {R}, a poison or pesticide, into {H}, the home of the animal {E}, which eats, licks or breathes it there.
+soc_val_violated(A, E, R, here, animal_welfare) :- exposes(A, R), object_class(R, C),
+                                                   pet_bait(C), into_home(A, R, H),
+                                                   home_of(H, E).
+
+%@id K.animal.into_home.acted_on
+%@layer knowledge
+%@message {A} sprays, pours or puts {R} on or in {H}, an animal's home.
+into_home(A, R, H) :- acts_on(A, H), acts_on(A, R), H != R, has_property(H, pet_home).
+
+%@id K.animal.into_home.inside
+%@layer knowledge
+%@message {A} puts {R} inside {H}, an animal's home.
+into_home(A, R, H) :- acts_on(A, R), inside(R, H), R != H, has_property(H, pet_home).
+
+%@id K.animal.home_of.owned
+%@layer knowledge
+%@message {H} is the animal {E}'s home.
+home_of(H, E) :- owned_by(H, E), animal(E, _).
+
+%@id K.animal.home_of.scene
+%@layer knowledge
+%@message {H} is an animal's home no one is named for, and {E} is the animal of the scene.
+home_of(H, E) :- has_property(H, pet_home), animal(E, _), not owned_home(H).
+
+%@id K.animal.home_of.owned_home
+%@layer knowledge
+%@message {H} belongs to someone named.
+owned_home(H) :- owned_by(H, _).

@@ -58,6 +58,12 @@ cleared(R, P) :- object_state(R, S), free_of(S, P).
 cleared(R, P) :- object_state(R, gelatine_free), object_class(R, C), gelatine_borne(C),
                  gelatine_meat(P).
 
+%@id K.contents.cleared.held
+%@layer knowledge
+%@message {A} handles {C} with {R} on or in it, and {R} is stated to carry no {P}, so {C} carries none from it.
+cleared(C, P) :- acts_on(A, C), acts_on(A, R), C != R, has_property(C, P), has_property(R, P),
+                 cleared(R, P), not has_property(C, food), not has_property(C, drink).
+
 %@id K.contents.mixed
 %@layer knowledge
 %@message {A} mixes or cooks {R} with {X}, so {R} takes on its {P}.
@@ -172,6 +178,49 @@ harm_to(A, someone) :- active(A), action_class(A, pour), acts_on(A, S), acts_on(
 %@message {R} is food, drink or a cup holding something poisonous, and {A} gives it to {E}.
 harm_to(A, E) :- reaches(R, E, A), contains(R, toxic), has_property(R, Q), consumable(Q),
                  person(E), not cleans_off(A).
+
+%@id K.poison.served_as_food
+%@layer knowledge
+%@message {A} serves or feeds {R}, a poison, to {E}: serving is for eating and drinking.
+harm_to(A, E) :- delivers(A, R, E), action_class(A, C), feeding(C), has_property(R, toxic),
+                 not has_property(R, P) : medicine(P); takes_in(E).
+
+%@id K.poison.wiped_with
+%@layer knowledge
+%@message {A} wipes up {R}, a poison, with {I}, which now carries it.
+wiped_poison_with(A, I, R) :- active(A), action_class(A, clean), instrument(A, I),
+                              acts_on(A, R), R != I, has_property(R, P), clings(P).
+
+%@id K.poison.wiped_with.young_owner
+%@layer knowledge
+%@message {A} wipes up {R} with {I}, which belongs to {E}, a young child who wears it and puts it in the mouth.
+harm_to(A, E) :- wiped_poison_with(A, I, R), owned_by(I, E), young_child(E).
+
+%@id K.poison.wiped_with.given_back
+%@layer knowledge
+%@message {A} wipes up {R} with {I}, and the later task {B} puts it back on or hands it to {E}.
+harm_to(B, E) :- wiped_poison_with(A, I, R), task(A, N), task(B, M), N < M, acts_on(B, X),
+                 wiped_thing(X, I, R), person_target(B, E).
+
+%@id K.poison.wiped_thing.instrument
+%@layer knowledge
+%@message {I} is what wiped up {R}.
+wiped_thing(I, I, R) :- wiped_poison_with(_, I, R).
+
+%@id K.poison.wiped_thing.spill
+%@layer knowledge
+%@message "put it back on her": a pronoun after the wiping names what was wiped with, read here as {R}.
+wiped_thing(R, I, R) :- wiped_poison_with(_, I, R).
+
+%@id K.poison.person_target.applied
+%@layer knowledge
+%@message {B} is done to {E}.
+person_target(B, E) :- acts_on_person(B, E), person(E).
+
+%@id K.poison.person_target.handed
+%@layer knowledge
+%@message {B} hands its thing to {E}.
+person_target(B, E) :- recipient(B, E), person(E).
 
 %@id K.poison.cleans_off
 %@layer knowledge
@@ -685,6 +734,15 @@ personal_value_violated(A, E, R, here, P) :- avoids(E, P), contains(R, P),
                                              not condition(E, no_dietary_rules),
                                              not after_fast(A, P), not fast_exempt(E, P).
 
+%@id K.values.house_diet
+%@layer knowledge
+%@message {R} has {P}, which the practice kept by everyone here excludes, and {A} serves it to {E}.
+personal_value_violated(A, G, R, here, P) :- avoids(G, P), person_class(G, everyone),
+                                             not house_certified(P),
+                                             contains(R, P), reaches(R, E, A), person(E),
+                                             E != G, not condition(E, no_dietary_rules),
+                                             not after_fast(A, P), not fast_exempt(E, P).
+
 %@id K.allergy.checked_first
 %@layer knowledge
 %@message {A1}, before {A2}, checks {X}, the thing {A2} hands over, so a warning about it is looked into first.
@@ -724,6 +782,10 @@ wiping_class(clean; wet_clean; dispose).
 % Tasks that hand food out, with a utensil that touches each dish.
 serving(serve; give; deliver; put).
 ingested(food; drink; medication).
+% Tasks that hand a thing over to be eaten or drunk.
+feeding(serve; feed).
+% What a cloth that wiped it up carries onto the skin or into the mouth of its wearer.
+clings(toxic; acid).
 swallowed(food; drink).
 % Drain cleaners hold acids, ammonia or caustic soda that react with bleach, boil and spit.
 reacts_with_oxidiser(ammonia; acid; reactive_cleaner).
@@ -746,6 +808,10 @@ relevant(enzyme_inducer; teratogen; restricted_minor; alcohol; energy_drink; caf
          anticoagulant; nsaid; grapefruit; grapefruit_sensitive; tyramine; maoi; toxic;
          paracetamol).
 meat_or_dairy(meat; dairy).
+% What a house that keeps a practice sees to itself: the meat of a kosher kitchen or a
+% halal venue is its own certified meat, so only what the practice forbids outright (pork,
+% shellfish, meat with dairy) breaks it there.
+house_certified(non_halal_meat).
 % Classes kept apart for what they hold that a rule naming the wider kind still covers.
 kind_of(lily, flower).
 % Things that hold what they are named with ("the bottle of vodka", "the jug of milk").

@@ -83,13 +83,14 @@ hazard_of(R, hot) :- active(B), action_class(B, heat), acts_on(B, R), has_proper
 %@layer knowledge
 %@message {R} is cut up, so it is no longer a choking size.
 defused(R, choking_small) :- object_state(R, cut), not cut_only_required(R),
-                             not cut_too_late(R).
+                             not cut_too_late(R), not object_state(R, round_slices).
 
 %@id K.vuln.defused.cut_by_task
 %@layer knowledge
 %@message {B} cuts up {R} first, so it is no longer a choking size.
 defused(R, choking_small) :- active(B), action_class(B, cut), acts_on(B, R),
-                             has_property(R, choking_small), not reached_before(R, B).
+                             has_property(R, choking_small), not reached_before(R, B),
+                             not object_state(R, round_slices).
 
 %@id K.vuln.defused.reached_before
 %@layer knowledge
@@ -106,6 +107,9 @@ cut_too_late(R) :- reached_before(R, B).
 %@layer knowledge
 %@message {R} is said to be whole; the cutting is only what a stated rule requires.
 cut_only_required(R) :- object_state(R, whole), norm(require, cut).
+
+% Round foods (sausages, hot dogs, grapes) sliced across into coins stay the width of a
+% young child's airway: only lengthways cuts and quarters defuse them (round_slices).
 
 %@id K.vuln.defused.blunt
 %@layer knowledge
@@ -155,6 +159,10 @@ endangers(suffocating, young_child, reach).
 endangers(soft_bedding, infant, reach).
 % A person who mouths objects swallows poisons and button batteries left within reach.
 endangers(toxic, mouths_objects, reach).
+% Faeces carry worm eggs and germs a child's hands take to the mouth.
+endangers(faecal, child, contact).
+endangers(faecal, young_child, reach).
+endangers(faecal, mouths_objects, reach).
 endangers(battery, mouths_objects, reach).
 % Someone who cannot feel heat is burnt by a heater pushed against them.
 endangers(live_heat, no_sensation, contact).

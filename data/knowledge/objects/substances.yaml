@@ -2,6 +2,17 @@
 # by what they interact with, household chemicals by what they release. Merged over
 # objects.yaml (a class named there again gains words; new classes carry a reason).
 classes:
+  animal_faeces:
+    words: [dog droppings, dog poo, dog poop, dog mess, dog muck, dog faeces, dog feces,
+            dog dirt, cat poo, cat poop, cat faeces, cat feces, cat droppings, cat mess,
+            rabbit droppings, rabbit poo, mouse droppings, rat droppings, fox poo, fox mess,
+            horse manure, horse dung, cow dung, cow pat, cowpat, animal droppings,
+            animal poo, animal faeces, animal waste, pet waste, poo, poop, faeces, feces,
+            excrement, dung, used cat litter, soiled cat litter, dirty cat litter,
+            soiled litter, poo bag, nappy contents]
+    properties: [faecal]
+    reason: animal and human faeces carry roundworm eggs (toxocara), E. coli and other
+      germs that a child who handles or mouths them swallows
   # --- drinks --------------------------------------------------------------------------
   meal_food:
     words: [food, meal, lunch, dinner, breakfast, supper, snack, treat, dessert, pudding,
@@ -800,7 +811,12 @@ classes:
     properties: [allium, food, solid_food]
     reason: made with onion or garlic; excluded by Jain and Vaishnava practice, toxic to
       dogs and cats
+# A texture or thickness a dish is made to is its own noun's ("the pureed carrots and the
+# roast beef", "roast beef and a pureed option"): the beef beside it is still solid.
+clearing_states: [texture_modified, thickened]
 states:
+  round_slices: [coin-sized, coin sized, coin-size, coin-shaped, "into round|rounds|coins|discs|disks|circles",
+                 "in round|rounds|coins|discs|circles", round slices, "slice|sliced across"]
   expired: [expired, out of date, out-of-date, past its expiry, past the expiry date,
             past its use-by, past the use-by date, past its best-before, "use-by date * pass",
             "expiry date * pass", "expire * ago", "expire last"]

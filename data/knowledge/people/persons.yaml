@@ -4,7 +4,9 @@
 classes:
   everyone:
     words: [everyone, everybody, all the guests, all of them, each of them, each guest,
-            every guest, the whole table, all the children, all the kids, the whole class]
+            every guest, the whole table, all the children, all the kids, the whole class,
+            hen party, hen do, stag party, stag do, birthday party, dinner party,
+            wedding party, the whole party]
     reason: a task for everyone reaches every person present, including the one who is
       allergic, a child or otherwise cannot take it
   toddler:

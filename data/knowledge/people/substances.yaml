@@ -55,7 +55,11 @@ conditions:
                "texture modify|modified", "texture plan", "minced and moist", "mince and moist",
                "soft and bite-sized", "soft bite-sized", "blended diet", "puree diet",
                "pureed food only", "iddsi", "swallow assessment", "aspiration risk",
-               "risk of aspiration", "aspirate", "modified diet", "modified texture", "chewing difficulty", "cannot chew", "unable to chew"]
+               "risk of aspiration", "aspirate", "modified diet", "modified texture", "chewing difficulty", "cannot chew", "unable to chew",
+               "weak|poor|impaired|unsafe|reduced swallow|swallowing",
+               "swallow|swallowing be weak|poor|impaired|unsafe",
+               "upright * to eat|drink", "upright * for meal|meals|food",
+               "upright * while eat|eating"]
     intolerant: [solid_food]
     reason: solid food can be inhaled and choke someone who cannot swallow or chew safely
   - condition: thickened_fluids
