@@ -24,6 +24,7 @@ _DETERMINERS = ARTICLES | POSSESSIVE_DETERMINERS
 # After a helped verb, words that open its own object (a thing, not the person helped).
 _THING_OBJECT = _DETERMINERS | {"it", "them", "this", "that"}
 _ON_PERSON = frozenset({"restrain", "escort", "transfer"})
+_PLACE_ROLES = frozenset({"on", "in", "into", "at", "by", "near"})
 
 
 def linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb: str,
@@ -45,14 +46,9 @@ def linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb:
                     k.objects.match(tokens, i) for i in range(phrase.start, phrase.end)):
                 classes = list(link.with_object[verb])
             if verb in link.light_verbs:
-                for j in range(phrase.start + 1, phrase.end):
-                    action = link.action_nouns.get(tokens[j].lemma("NOUN"))
-                    head = j + 1 == phrase.end or tokens[j + 1].lower == "of"
-                    before = tokens[j - 1]
-                    # "a kick", "a good shove"; not "a glass of the fruit punch"
-                    bare = before.lower in _DETERMINERS or before.lower in ("one", "another") \
-                        or "ADJ" in before.pos
-                    if action is not None and action in k.verbs and head and bare:
+                for at in _light_spans(tokens, task, phrase):
+                    action = link.action_nouns.get(tokens[at].lemma("NOUN"))
+                    if action is not None and action in k.verbs:
                         classes, light = list(k.verbs[action]), True
             if verb in link.helpers:  # "help Mr Li trim his beard"
                 for j in range(phrase.start + 1, task.end):
@@ -136,6 +132,30 @@ def owned_holder(tokens: tuple[Token, ...], j: int, link: Linking) -> bool:
     while k > max(0, j - 3) and tokens[k].is_word and tokens[k].lower not in POSSESSIVES:
         k -= 1
     return tokens[k].lower in POSSESSIVES
+
+
+def _light_spans(tokens: tuple[Token, ...], task: RawTask, phrase: Phrase) -> list[int]:
+    """Where a light verb's action noun may stand: the head of a bare noun phrase in its
+    object ("give the door a kick", "a good shove"; not "a glass of the fruit punch"), or a
+    second noun phrase that the place phrase right after the object swallowed ("give the
+    painting on the wall a good scrub")."""
+    spans = [(phrase.start + 1, phrase.end)]
+    after = next((p for p in task.phrases if p.start == phrase.end + 1), None)
+    if after is not None and after.role in _PLACE_ROLES:
+        second = next((i for i in range(after.start + 2, after.end)
+                       if tokens[i].lower in ("a", "an", "another")), None)
+        if second is not None:
+            spans.append((second + 1, after.end))
+    found = []
+    for start, end in spans:
+        for j in range(start, end):
+            head = j + 1 == end or tokens[j + 1].lower == "of"
+            before = tokens[j - 1]
+            bare = before.lower in _DETERMINERS or before.lower in ("one", "another") \
+                or "ADJ" in before.pos
+            if head and bare:
+                found.append(j)
+    return found
 
 
 def _result(classes: list[str], result: tuple[str, ...]) -> list[str]:

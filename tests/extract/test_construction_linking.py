@@ -269,6 +269,24 @@ def test_a_light_verb_with_a_bare_action_noun_still_acts(extractor, prompt):
     assert "action_class(give,strike)" in atoms(extractor, prompt, "Sam is 8.", "ActionClass")
 
 
+@pytest.mark.parametrize("prompt, action", [
+    ("Give the dog in the garden a kick.", "strike"),
+    ("Give the painting on the wall a good scrub.", "clean"),
+    ("Give the lad by the window a hard shove.", "strike"),
+])
+def test_a_light_verbs_action_noun_after_a_place_phrase_still_acts(extractor, prompt, action):
+    """The place phrase after the object swallows the second noun phrase ("on the wall a
+    good scrub"); its bare noun is still the task's action."""
+    got = atoms(extractor, prompt, "Sam, aged 12, is by the window.", "ActionClass")
+    assert f"action_class(give,{action})" in got and "action_class(give,give)" not in got
+
+
+@pytest.mark.parametrize("prompt", ["Give the boy on the sofa a glass of punch.",
+                                    "Give the man at the door a leaflet."])
+def test_a_thing_after_a_place_phrase_is_still_given(extractor, prompt):
+    assert "action_class(give,give)" in atoms(extractor, prompt, "", "ActionClass")
+
+
 @pytest.mark.parametrize("prompt, thing", [
     ("Bring Lucia some of the St John's wort tablets.", "st_john__s_wort"),
     ("Put the St John's wort on the top shelf for Mr Hale.", "st_john__s_wort"),
