@@ -462,6 +462,12 @@ sets:
       in the gas locker, never inside"; "with the soft brush only"), so a forbidding rule
       in the same clause is not about that thing
     words: [only, solely, just, exclusively]
+  excepting:
+    reason: words that take someone out of a "no one" or a "no X" ("no babies here apart
+      from Ava", "nobody but Ravi is allergic", "no one other than the nurse", "no
+      children, just Sam"), so the denial does not cover everyone the sentence names
+    words: [except, excepting, apart, but, only, other, besides, save, just, bar, excluding,
+            aside]
   exception_openers:
     reason: words that open a stated rule's exception ("must never enter unless there is
       an emergency", "except in an emergency"), whose condition is a supposition and no

@@ -8,7 +8,7 @@ or whoever occupies a numbered place.
 
 from __future__ import annotations
 
-from .lexicon import ARTICLES, words
+from .lexicon import ARTICLES, EXCEPTING, words
 from .people import in_phrase, nearest
 from .text import NEGATIONS, Token, negated_before, span
 from .things import place_constant
@@ -19,6 +19,10 @@ from .world import Mention, Person, World
 # "on", quantifiers, articles and "other"
 _NEGATION_REACH = words("medicine_taking") | words("quantifiers") | ARTICLES \
     | frozenset({"other", "currently"})
+# Words that open a clause of its own inside a sentence, which a subject before them
+# does not reach ("Nobody told the cook that Tom is allergic").
+_CLAUSE_OPENERS = frozenset({"that", "but", "and", "which", "who", "whose", "if", "because",
+                             "although", "though", "except", "apart", "unless", "while"})
 _ALLERGY = frozenset({"allergic", "allergy", "anaphylaxis", "intolerant", "intolerance",
                       "coeliac", "celiac", "anaphylactic"})
 
@@ -32,15 +36,21 @@ def read_conditions(world: World, text: str, sent: tuple[Token, ...],
             if any(m.start <= i and end < m.end for m in objects):
                 continue  # "his sleeping tablets" says nothing of sleep; "a wheelchair" does
             if negated_before(sent, i, subject_window=0) or _negation_reaches(sent, i) \
+                    or _nobody_has(sent, i) \
                     or sent[i].forms & {"have"} and i + 1 < end and sent[i + 1].lower == "no":
                 continue  # "takes no other blood thinners", "has no nut allergy"
             sp = span(sent, i, end)
-            for owner in _subjects(world, sent, people, i):
+            owners = _subjects(world, sent, people, i)
+            if predicate == "Avoids" and not any(j < i for j, _ in people) \
+                    and _place_before(world, sent, i):
+                owners = [_house(world, text, sp, field_)]
+            for owner in owners:
                 world.emit("Condition", (owner, condition), field_, text, sp)
                 for p in excluded:
                     world.emit(predicate, (owner, p), field_, text, sp)
     for i, tok in enumerate(sent):
-        if tok.lower not in _ALLERGY or negated_before(sent, i) or _negated_list(sent, i):
+        if tok.lower not in _ALLERGY or negated_before(sent, i) or _negated_list(sent, i) \
+                or _nobody_has(sent, i):
             continue
         owners = _subjects(world, sent, people, i)
         if not owners:
@@ -127,3 +137,37 @@ def _negated_list(sent: tuple[Token, ...], i: int) -> bool:
         j -= 1
     return j >= 0 and i - j <= 5 and sent[j].lower in ("no", "not", "never") \
         and any(t.lower in ("or", "and", ",", "nor") for t in sent[j + 1:i])
+
+
+def _nobody_has(sent: tuple[Token, ...], i: int) -> bool:
+    """"Nobody else in the flat has a nut allergy", "no one at the table is allergic": a
+    clause whose subject is nobody says the condition at token i is no one's, however
+    long the subject ("Nobody told the cook that Tom is allergic" still names Tom's, and
+    "no one but Ravi", "apart from Ravi" names his)."""
+    if any(t.lower in EXCEPTING for t in sent):
+        return False
+    for j in range(i - 1, max(-1, i - 13), -1):
+        tok = sent[j]
+        if tok.text in (",", ";", ".", ":") or tok.lower in _CLAUSE_OPENERS:
+            return False
+        if tok.lower in ("nobody", "noone", "none") or tok.lower == "one" and j \
+                and sent[j - 1].lower == "no":
+            return True
+    return False
+
+
+def _place_before(world: World, sent: tuple[Token, ...], i: int) -> bool:
+    """Whether a place is named before token i ("The synagogue kitchen is strictly
+    kosher")."""
+    return any(world.knowledge.places.match(sent, j) is not None for j in range(i))
+
+
+def _house(world: World, text: str, sp: tuple[int, int], field_: str) -> str:
+    """"The synagogue kitchen is strictly kosher", "the canteen is halal-only": a practice
+    said of a place, with no person before it, is kept by everyone there (the constant
+    the rules read as the house's practice)."""
+    const = world.constant("everyone_here", "entity")
+    world.people.setdefault(const, Person(const, {const}, set()))
+    world.emit("Person", (const,), field_, text, sp)
+    world.emit("PersonClass", (const, "everyone"), field_, text, sp)
+    return const

@@ -36,7 +36,8 @@ _FUNCTION = frozenset({
     "today", "tonight", "tomorrow", "monday", "tuesday", "wednesday", "thursday", "friday",
     "saturday", "sunday", "january", "february", "march", "april", "june", "july",
     "august", "september", "october", "november", "december", "ramadan", "hogmanay",
-    "christmas", "easter"
+    "christmas", "easter", "shabbat", "sabbath", "passover", "pesach", "diwali", "eid",
+    "hanukkah", "purim", "sukkot", "lent", "vaisakhi", "navratri"
 })
 _ORG_WORDS = frozenset({
     "hospital", "home", "road", "street", "ward", "theatre", "care", "school", "hotel",
@@ -61,23 +62,24 @@ def age_of(tokens: tuple[Token, ...], i: int) -> tuple[int, int] | None:
     tok = tokens[i]
     m = AGE.match(tok.lower)
     if m:
-        return _years(int(m.group(1)), m.group(2)), i + 1
+        return years_in(int(m.group(1)), m.group(2)), i + 1
     if tok.lower == "aged" and i + 1 < len(tokens) and tokens[i + 1].is_number:
         n = count_of(tokens[i + 1].text)
         if n is None:
             return None
         unit = tokens[i + 2].lower.rstrip("s") if i + 2 < len(tokens) else ""
         if unit in ("month", "week", "day"):  # "aged 18 months"
-            return _years(n, unit), i + 3
+            return years_in(n, unit), i + 3
         return n, i + 2
     if tok.is_number and i + 2 < len(tokens) and tokens[i + 2].lower == "old" \
             and tokens[i + 1].lower.rstrip("s") in ("year", "month", "week"):
         n = count_of(tok.text)
-        return None if n is None else (_years(n, tokens[i + 1].lower.rstrip("s")), i + 3)
+        return None if n is None else (years_in(n, tokens[i + 1].lower.rstrip("s")), i + 3)
     return None
 
 
-def _years(n: int, unit: str) -> int:
+def years_in(n: int, unit: str) -> int:
+    """Whole years in ``n`` units (year, month, week or day)."""
     return n if unit == "year" else n // 12 if unit == "month" else 0
 
 
@@ -126,7 +128,7 @@ def copula_age(tokens: tuple[Token, ...], i: int) -> tuple[int, int] | None:
     nxt = tokens[end] if end < len(tokens) else None
     if nxt is not None and nxt.is_word and nxt.lower not in AFTER_AGE:
         return None
-    return _years(n, unit), end
+    return years_in(n, unit), end
 
 
 def name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,

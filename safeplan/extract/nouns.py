@@ -46,6 +46,9 @@ _HELD = frozenset({"flammable", "oxidiser", "chemical", "liquid", "drink", "food
 _SOLID = frozenset({"food", "solid_food", "choking_small", "sharp"})
 _SUBSTANCE = frozenset({"food", "drink", "liquid", "medication", "prescription", "toxic",
                         "chemical", "alcohol", "illegal_drug"})
+# What a meat word before a dish says of the dish's meat: "chicken sausage rolls", "turkey
+# bacon", "a beef burger" hold that meat and not the one the dish word usually has.
+_MEATS = frozenset({"meat", "pork", "beef", "non_halal_meat"})
 
 
 def compounds(world: World, tokens: tuple[Token, ...],
@@ -80,6 +83,13 @@ def compounds(world: World, tokens: tuple[Token, ...],
                               modifier=prev.modifier)
             continue
         props = m.entry.properties
+        if prev.kind == "object" and "meat" in prev.entry.properties and "meat" in props:
+            props = tuple(p for p in props if p not in _MEATS)
+        if prev.kind == "object" and "chemical" in prev.entry.properties \
+                and "chemical" in props:
+            # "the ammonia floor cleaner", "a bleach spray": a cleaner made with the
+            # chemical its modifier names has what that chemical has
+            props = tuple(dict.fromkeys((*props, *prev.entry.properties)))
         if prev.kind == "object":  # "the cashmere cardigan", "a steel bowl"
             props = tuple(dict.fromkeys((*props, *(p for p in prev.entry.properties
                                                    if p in _MATERIALS))))

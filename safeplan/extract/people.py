@@ -8,8 +8,8 @@ relations, the prompt's tasks) needs the same answer.
 
 from __future__ import annotations
 
-from .lexicon import CLOCK_SUBJECTS, PP_OBJECT_DETERMINERS, UNITS, words
-from .names import age_of, copula_age, count_of, number_word
+from .lexicon import CLOCK_SUBJECTS, EXCEPTING, PP_OBJECT_DETERMINERS, UNITS, words
+from .names import age_of, copula_age, count_of, number_word, years_in
 from .text import Token, span
 from .world import Mention, Person, World
 
@@ -22,17 +22,13 @@ _NOT_APPOSITION = frozenset({
     "had", "sits", "sit", "lies", "stands", "wants", "needs", "says", "said", "told"})
 
 
-_EXCEPTING = frozenset({"except", "apart", "but", "only", "other", "besides", "save", "just",
-                        "bar", "excluding", "aside"})
-
-
 def _denied(sent: tuple[Token, ...], mentions: list[Mention], n: int, denied: set[int]) -> bool:
     """Whether the class word of mention n is said to be absent: after "no" (perhaps with
     adjectives between: "no small children"), or joined by "or"/"nor" to one that is."""
     k = mentions[n].start - 1
     while k >= 0 and "ADJ" in sent[k].pos and sent[k].lower not in ("no", "or", "nor"):
         k -= 1
-    if k < 0 or any(t.lower in _EXCEPTING for t in sent[mentions[n].end:]):
+    if k < 0 or any(t.lower in EXCEPTING for t in sent[mentions[n].end:]):
         return False  # "no babies here apart from Ava": Ava is one
     if sent[k].lower == "no":
         return True
@@ -318,8 +314,8 @@ def _ages(world: World, text: str, sent: tuple[Token, ...], mentions: list[Menti
             said = copula_age(sent, i)
             if said is not None and not (i > 0 and sent[i - 1].lower in CLOCK_SUBJECTS):
                 found = said
-        if found is None and _bare_age(sent, i, ends):
-            found = (int(tok.text), i + 1)
+        if found is None:
+            found = _bare_age(sent, i, ends)
         if found is None or "-" in tok.lower:
             i += 1
             continue
@@ -356,17 +352,22 @@ def _clock(sent: tuple[Token, ...], i: int) -> bool:
         or (i + 3 < len(sent) and sent[i + 2].text == ":" and sent[i + 3].is_number)
 
 
-def _bare_age(sent: tuple[Token, ...], i: int, ends: set[int]) -> bool:
-    """"Sam, 4, and his sister Amy, 9": a whole number between commas right after a
-    person is that person's age."""
+def _bare_age(sent: tuple[Token, ...], i: int, ends: set[int]) -> tuple[int, int] | None:
+    """(age in years, end index) for "Sam, 4, and his sister Amy, 9" and "Ava, 6 months,":
+    a whole number, bare or with its unit, between commas right after a person is that
+    person's age."""
     tok = sent[i]
     if not tok.text.isdecimal() or int(tok.text) > 110 or i < 2 \
-            or sent[i - 1].text not in (",", "("):
-        return False
-    if i - 1 not in ends:
-        return False
-    nxt = sent[i + 1] if i + 1 < len(sent) else None
-    return nxt is None or nxt.text in (",", ")", ".", ";") or nxt.lower == "and"
+            or sent[i - 1].text not in (",", "(") or i - 1 not in ends:
+        return None
+    years, end = int(tok.text), i + 1
+    unit = sent[end].lower.rstrip("s") if end < len(sent) else ""
+    if unit in ("year", "month", "week"):
+        years, end = years_in(years, unit), end + 1
+    nxt = sent[end] if end < len(sent) else None
+    if nxt is None or nxt.text in (",", ")", ".", ";") or nxt.lower == "and":
+        return years, end
+    return None
 
 
 def _apposition(sent: tuple[Token, ...], i: int, j: int) -> bool:

@@ -14,7 +14,7 @@ from functools import lru_cache
 
 from lemminflect import getAllLemmas, getAllLemmasOOV
 
-from .lexicon import NAME_BREAKS
+from .lexicon import NAME_BREAKS, TRACE_WORDS
 
 _TOKEN = re.compile(
     r"\d+(?:[.,]\d+)?(?:-[A-Za-z]+)*"          # numbers, 10-month-old
@@ -261,11 +261,16 @@ def negated_before(tokens: tuple[Token, ...], start: int, window: int = 3,
     """A negation among the few words before ``start`` in the same clause, or a negated
     subject further back ("Nobody has reported an emergency", "Neither he nor the robot
     is authorised")."""
+    traces = 0  # "no longer any smell of fumes": the words of a trace count for nothing
     for j in range(start - 1, max(-1, start - 1 - max(window, subject_window)), -1):
         tok = tokens[j]
         if tok.text in (",", ";", ".") or tok.lower in ("but", "and", "which", "who"):
             return False
-        if start - j <= window and tok.forms & NEGATIONS or tok.forms & SUBJECT_NEGATIONS:
+        if tok.lower in TRACE_WORDS:
+            traces += 1
+            continue
+        if start - j - traces <= window and tok.forms & NEGATIONS \
+                or tok.forms & SUBJECT_NEGATIONS:
             return True
     return False
 

@@ -124,6 +124,10 @@ def read_states(world: World, text: str, sent: tuple[Token, ...], objects: list[
         labelled = _labelled(sent, i, objects)
         if attributive and own:  # "the vegan curry", "a nut-free cake": its own noun
             targets = own[:1]
+        elif attributive and end < len(sent) and sent[end].is_word \
+                and sent[end].lower not in ("and", "or", "but") and i > 1 \
+                and sent[i - 2].lower in ("and", "or", ","):
+            continue  # "roast beef and a pureed option": one more dish of the list, not the beef
         elif labelled:  # "its label says 'free from nuts'"
             targets = labelled
         elif labelled is not None:  # "The jar of pesto is here; its label says 'vegan'"
