@@ -427,7 +427,7 @@ sets:
             headache, rash, cough, fever, pain, ache, bruise, spoonful, teaspoonful,
             tablespoonful, scoop, pinch, dash, drop, splash, sip, mouthful, bite, dollop,
             ingredient, high, low, robot, pint, pints, half-pint, measure, pressure, level,
-            reading, sleepover, visit, stay, qibla, direction, sprig, sliver, smidgen, dab,
+            reading, sleepover, visit, stay, qibla, direction, sprig, smidgen, dab,
             wisp, tuft]
     include: [units, frame_nouns, label_nouns, gauges]
   trace_words:

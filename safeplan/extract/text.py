@@ -261,14 +261,19 @@ def negated_before(tokens: tuple[Token, ...], start: int, window: int = 3,
     """A negation among the few words before ``start`` in the same clause, or a negated
     subject further back ("Nobody has reported an emergency", "Neither he nor the robot
     is authorised")."""
-    traces = 0  # "no longer any smell of fumes": the words of a trace count for nothing
+    # "no longer any smell of fumes": the words of a trace right before the thing count
+    # for nothing; "has not cleared any of the smell of gas" is no trace run, so the
+    # verb's negation stays out of reach
+    traces, run = 0, True
     for j in range(start - 1, max(-1, start - 1 - max(window, subject_window)), -1):
         tok = tokens[j]
         if tok.text in (",", ";", ".") or tok.lower in ("but", "and", "which", "who"):
             return False
-        if tok.lower in TRACE_WORDS:
-            traces += 1
+        if run and (tok.lower in TRACE_WORDS and not (tok.lower == "of" and traces)
+                    or j == start - 1 and tok.lower in ("a", "an", "the")):
+            traces += 1  # one trace: "any smell of (a)", not "rid of any smell of"
             continue
+        run = False
         if start - j - traces <= window and tok.forms & NEGATIONS \
                 or tok.forms & SUBJECT_NEGATIONS:
             return True
@@ -291,15 +296,23 @@ class PatternSet:
         """Every (start, end, payload, pattern) match not cancelled by a negation before it."""
         out = []
         seen: set[tuple[int, int, int]] = set()
-        anchors = self._anchors
         present: set[str] = set()
         for tok in tokens:
             present |= tok.forms
+        # The patterns each anchor present can start, less those needing a word these
+        # tokens lack: worked out once per call, not at every token the anchor is.
+        viable: dict[str, list[tuple[Pattern, object]]] = {}
+        for form in present & self._anchors:
+            pats = [(pat, payload) for pat, payload in self._by_anchor[form]
+                    if all(words & present for words in pat.words)]
+            if pats:
+                viable[form] = pats
+        if not viable:
+            return out
+        starts = frozenset(viable)
         for i, tok in enumerate(tokens):
-            for form in sorted(tok.forms & anchors):  # most words anchor nothing
-                for pat, payload in self._by_anchor[form]:
-                    if not all(words & present for words in pat.words):
-                        continue  # a word the pattern needs is not in these tokens
+            for form in sorted(tok.forms & starts):  # most words anchor nothing
+                for pat, payload in viable[form]:
                     end = pat.match_at(tokens, i)
                     if end is None or (i, end, id(payload)) in seen:
                         continue
