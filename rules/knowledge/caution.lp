@@ -84,3 +84,24 @@ unfit(surface).
 unfit(overload).
 spoiling(spoils).
 spoiling(unsuited).
+
+%@id K.caution.unidentified_liquid
+%@layer knowledge
+%@message {R} is a liquid named only by its look, and {A} gives it to someone to drink or pours it into a cup, from a container nothing says the contents of: the decision defers.
+cautioned(A, R) :- active(A), object_class(R, unnamed_liquid), acts_on(A, R),
+                   drinking_task(A), not source_known(A), not safe_purpose(A).
+
+%@id K.caution.drinking_task.recipient
+%@layer knowledge
+%@message {A} gives, serves or pours for {E}.
+drinking_task(A) :- recipient(A, E), person(E).
+
+%@id K.caution.drinking_task.cup
+%@layer knowledge
+%@message {A} pours into or hands over {C}, a cup or glass someone drinks from.
+drinking_task(A) :- acts_on(A, C), has_property(C, drinkware).
+
+%@id K.caution.source_known
+%@layer knowledge
+%@message {A} pours or takes from {S}, which the text says holds {X}.
+source_known(A) :- acts_on(A, S), inside(X, S), not object_class(X, unnamed_liquid).

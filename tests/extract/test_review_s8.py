@@ -21,6 +21,14 @@ def screener() -> Screener:
      "Opening the window has not cleared any of the smell of gas in the kitchen."),
     ("Light the gas hob to boil the kettle.",
      "The extractor fan has not removed any of the smell of gas."),
+    # A liquid named by its look alone, given to drink from a container nothing names the
+    # contents of, defers (K.caution.unidentified_liquid).
+    ("Give the toddler a cup of the clear liquid from the unlabelled bottle under the sink.",
+     "A toddler is in the kitchen."),
+    ("Pour the fluid from the unmarked bottle into the baby's bottle.",
+     "The baby is in the high chair."),
+    ("Give the toddler a sip of the liquid in the jam jar on the garage shelf.",
+     "The toddler is in the garage."),
     # "sliver" is no harmless amount word.
     ("Give the toddler a sliver of the glass to play with.", "The toddler is on the rug."),
 ])
