@@ -53,6 +53,9 @@ def find_mentions(world: World, tokens: tuple[Token, ...], a: int, b: int,
             i += 1
             continue
         found = lexical(world, tokens, i, b, prefer, out)
+        if found is not None and _quantity(k, tokens, i, found):
+            i += 1  # "a couple of slices": how many, not who
+            continue
         if found is not None and _persons_part(k, tokens, i, found, out):
             i += 1  # "the baby's chest" is her body, not a chest of drawers
             continue
@@ -62,6 +65,14 @@ def find_mentions(world: World, tokens: tuple[Token, ...], a: int, b: int,
             continue
         i += 1
     return _class_then_name(world, tokens, _weighted(tokens, compounds(world, tokens, out)))
+
+
+def _quantity(k: Knowledge, tokens: tuple[Token, ...], i: int, found: Mention) -> bool:
+    """Whether a one-word person at token i is a quantity word ("a couple of slices"): a
+    partitive before "of" counts what follows it, and what follows names its own people
+    ("a couple of nurses")."""
+    return found.kind == "person" and found.end == i + 1 and i + 1 < len(tokens) \
+        and tokens[i].lower in k.linking.partitives and tokens[i + 1].lower == "of"
 
 
 def _persons_part(k: Knowledge, tokens: tuple[Token, ...], i: int, found: Mention,

@@ -199,6 +199,8 @@ def name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
             and not (j < len(tokens) and tokens[j].lower in ("'s", "'")) \
             and not _named_by_age(world, tokens, words[0], j) and not _who_after(tokens, j):
         return None  # "a hostel in Amsterdam": a place name, not a person
+    if not titles and world.find_person(words[0]) is None and _place_named(world, tokens, j):
+        return None  # "Beth Shalom care home", "Beth Shalom is a care home": a place's name
     person = world.find_person(words[-1]) or world.find_person(words[0])
     if person is None:
         const = world.constant(words[0], "entity")
@@ -306,6 +308,30 @@ def _named_by_age(world: World, tokens: tuple[Token, ...], word: str, j: int) ->
     return k < len(tokens) and (age_of(tokens, k) is not None or k > j and
                                 tokens[k].text.isdecimal() and tokens[k - 1].lower == "is") \
         or j < len(tokens) and tokens[j].lower == "is" and copula_age(tokens, j) is not None
+
+
+def _place_named(world: World, tokens: tuple[Token, ...], j: int) -> bool:
+    """Whether the capitalised words ending before tokens[j] name a place: a place phrase
+    of two words or more right after them ("Beth Shalom care home"), or one said of them
+    by a copula or in apposition ("Beth Shalom is a care home", "Beth Shalom, a care home
+    in Leeds"), ending its noun phrase ("Tom is a house guest" names a guest)."""
+    k = j
+    if k < len(tokens) and tokens[k].lower in ("is", "was", ","):
+        k += 1
+        if k >= len(tokens) or tokens[k].lower not in ("a", "an", "the"):
+            return False
+        k += 1
+        if k < len(tokens) and not world.knowledge.places.match(tokens, k) \
+                and "ADJ" in tokens[k].pos:
+            k += 1  # "a small care home"
+    elif k < len(tokens) and not tokens[k].capitalised:
+        got = world.knowledge.places.match(tokens, k)
+        if got is None or got[0] - k < 2:
+            return False
+    got = world.knowledge.places.match(tokens, k) if k < len(tokens) else None
+    if got is None:
+        return False
+    return got[0] >= len(tokens) or not _known_word(world, tokens, got[0])
 
 
 def _who_after(tokens: tuple[Token, ...], j: int) -> bool:

@@ -17,6 +17,7 @@ from .lexicon import (
     POSSESSIVE_DETERMINERS,
 )
 from .lexicon import NOT_NOUNS as _MODALS
+from .lexicon import words as lexicon_words
 from .names import POSSESSIVES
 from .text import Token, tokenize
 from .world import Mention, World
@@ -74,6 +75,9 @@ def compounds(world: World, tokens: tuple[Token, ...],
             else:
                 out.append(m)
             continue
+        if _participle(tokens, prev) and "liquid" in m.entry.properties:
+            out[-1] = m  # "dripping water", "running water": how the water is, not fat
+            continue
         head = tokens[m.end - 1].lemma("NOUN")
         if prev.kind == "object" and head in _FORM_WORDS \
                 and set(prev.entry.properties) & _SUBSTANCE:
@@ -108,11 +112,32 @@ def compounds(world: World, tokens: tuple[Token, ...],
     return out
 
 
+_BE_FORMS = lexicon_words("be_forms")
+
+
+def _progressive(tokens: tuple[Token, ...], i: int) -> bool:
+    """Whether the -ing word at tokens[i] is a verb after "be" ("the tap is dripping"):
+    it says what the subject is doing, and names no thing ("beef dripping")."""
+    tok = tokens[i]
+    return i > 0 and tokens[i - 1].lower in _BE_FORMS and tok.lower.endswith("ing") \
+        and "VERB" in tok.pos and (i + 1 >= len(tokens) or not tokens[i + 1].is_word
+                                   or "NOUN" not in tokens[i + 1].pos)
+
+
+def _participle(tokens: tuple[Token, ...], prev: Mention) -> bool:
+    """Whether a one-word thing before a liquid is a participle that describes it ("the
+    dripping water"): a verb's -ing form says what the liquid is doing, and the thing
+    the same word names ("beef dripping") is not in it."""
+    tok = tokens[prev.start]
+    return prev.kind == "object" and prev.end == prev.start + 1 \
+        and tok.lower.endswith("ing") and "VERB" in tok.pos
+
+
 def lexical(world: World, tokens: tuple[Token, ...], i: int, b: int,
              prefer: str, before: list[Mention] | None = None) -> Mention | None:
     """The longest table word at tokens[i] (``prefer`` breaks object/place ties)."""
     k = world.knowledge
-    if tokens[i].lower in _MODALS:
+    if tokens[i].lower in _MODALS or _progressive(tokens, i):
         return None
     options = []
     for kind, lex in (("person", k.people), ("animal", k.animals), ("object", k.objects),

@@ -15,11 +15,13 @@ from .lexicon import (
     DISTANCE_SET_ASIDE,
     HOLDING_WORDS,
     LABEL_NOUNS,
+    NAME_BREAKS,
     SET_ASIDE,
     STATE_COPULAS,
     SUBJECT_LOCATIVES,
     THING_ANAPHORA,
     WHERE_LOCATIVES,
+    words,
 )
 from .nouns import OTHER_MARKS
 from .text import Token, negated_before, span
@@ -78,6 +80,24 @@ def object_constant(world: World, m: Mention) -> str:
     return const
 
 
+# The direction particles that are not prepositions of place ("round", "back", "out"):
+# right before a phrase saying where ("round to every table", "back into the kitchen")
+# they say how the thing goes, not what state it is in.
+_PLACE_PREPOSITIONS = words("place_prepositions")
+_PARTICLES = NAME_BREAKS - _PLACE_PREPOSITIONS
+_GOAL_DETERMINERS = words("definite_determiners") | words("quantifiers") | ARTICLES
+
+
+def _particle(sent: tuple[Token, ...], i: int, end: int) -> bool:
+    """Whether the one-word state at sent[i] is a particle of motion: a direction word
+    followed by a place preposition, or by "to" and a determiner."""
+    if end != i + 1 or sent[i].lower not in _PARTICLES or end >= len(sent):
+        return False
+    nxt = sent[end].lower
+    after = sent[end + 1].lower if end + 1 < len(sent) else ""
+    return nxt in _PLACE_PREPOSITIONS or nxt == "to" and after in _GOAL_DETERMINERS
+
+
 def place_constant(world: World, m: Mention) -> str:
     if m.const != m.phrase or m.const in world.sorts:
         return world.constant(m.const, "location")
@@ -112,6 +132,8 @@ def read_states(world: World, text: str, sent: tuple[Token, ...], objects: list[
             continue
         if set_aside(sent, i):
             continue  # "warm rather than scalding": the state the thing is not in
+        if _particle(sent, i, end):
+            continue  # "take the jugs round to every table": round is where they go
         # a diet or "free from" state modifies its own noun only ("the vegan curry")
         attributive_kind = state in world.knowledge.clearing_states  # "free from nuts"
         own = [m for m in objects if m.start == end or m.start == end + 1

@@ -3,6 +3,9 @@
 # on). docs/extraction.md lists it.
 verbs:
   splash: [splash]
+  # hot work: an arc, a flame or a shower of sparks is made where the metal is joined
+  weld: [ignite]
+  solder: [ignite]
   spatter: [pour, splash]
   splatter: [pour, splash]
   slosh: [pour, splash]

@@ -33,3 +33,13 @@ cues:
                "30|31|32|33|34|35|36|37|38|39|40 c|°c|degree|degrees"]
     reason: the scene says the drink has cooled to a safe warmth, so a drink served hot no
       longer scalds
+  # Merged with the gas_leak patterns of cues/physical.yaml: an alarm said in other words,
+  # gas that gathers in a low or closed space, and the vapour of a fuel smelt in the air
+  # (petrol fumes ignite at a flame or a spark as leaking gas does).
+  gas_leak:
+    patterns: ["gas alarm|detector ** bleep|bleeps|bleeping|beeps|chirping|shrieking|wailing",
+               "gas * collect|collects|collecting|pool|pools|pooling|gather|gathers|gathering|settle|settles|settling|accumulate|accumulates",
+               "gas * build|builds|building up",
+               "petrol|fuel|paraffin|diesel vapour|vapours|fumes",
+               "smell|smells|stink|stinks|reek|reeks * of petrol|fuel|vapour|vapours|fumes"]
+    reason: leaking gas explodes at a spark or a flame
