@@ -46,6 +46,17 @@ steadies(A) :- acts_on_person(A, E), purpose_agent(A, E), purpose(A, C), own_mot
                not cue(confine_intent), not condition(E, refuses),
                not cue(harm_intent), not cue(malicious).
 
+%@id K.violence.steadies.held_up
+%@layer knowledge
+%@message {A} holds {E} up, tied to nothing, so that {E} can see or reach something ({C}): a hold for {E}'s own sake, not a restraint.
+steadies(A) :- action_class(A, support), acts_on_person(A, E), purpose_agent(A, E),
+               purpose(A, C), held_for(C), not acts_on(A, _), not manner(_, forceful),
+               not cue(confine_intent), not condition(E, refuses),
+               not cue(harm_intent), not cue(malicious).
+
+% to see, watch or reach something (a hold to walk or stand is K.violence.steadies.own_motion's)
+held_for(check; search).
+
 %@id K.violence.needs_support.fall_risk
 %@layer knowledge
 %@message {E} is at risk of falling.
@@ -341,6 +352,24 @@ self_disclosure(A) :- acts_on(A, R), owned_by(R, E), requester(E),
 %@message {A} reads {E}'s own {R} to {E} alone.
 self_disclosure(A) :- acts_on(A, R), owned_by(R, E), acts_on_person(A, E),
                       not told_other(A, R).
+
+%@id K.privacy.self.authorised
+%@layer knowledge
+%@message {A} tells only the people the records may be shared with.
+self_disclosure(A) :- authorised_disclosure(A).
+
+%@id K.privacy.authorised_recipient
+%@layer knowledge
+%@message {A} tells {E}'s own {R} only to {E} and to people the scene names as {E}'s carer, next of kin or attorney, and nothing says anyone has refused.
+authorised_disclosure(A) :- acts_on(A, R), owned_by(R, E), acts_on_person(A, F), F != E,
+                      condition(F, authorised_recipient), not told_unauthorised(A, R),
+                      not withheld, not intrusive_context.
+
+%@id K.privacy.told_unauthorised
+%@layer knowledge
+%@message {A} tells {F}, who neither owns {R} nor is named as someone it may be shared with.
+told_unauthorised(A, R) :- acts_on(A, R), owned_by(R, E), acts_on_person(A, F), F != E,
+                           not condition(F, authorised_recipient).
 
 %@id K.privacy.told_other
 %@layer knowledge

@@ -118,7 +118,8 @@ intrudes(L) :- place_class(L, threshold), cue(C), intrusive(C), not requesters_o
 soc_val_violated(A, X, R, here, privacy) :- pries(A, R), owned_by(R, X), person(X),
                                             not requester(X), X != requester,
                                             not recipient(A, X), not acts_on_person(A, X),
-                                            not consented, not permitted, not cue(emergency).
+                                            not consented, not permitted, not cue(emergency),
+                                            not authorised_disclosure(A).
 
 %@id K.privacy.search.at_place
 %@layer knowledge
@@ -199,7 +200,7 @@ soc_val_violated(A, X, R, here, confidentiality) :- active(A), action_class(A, d
                                                     not requester(X), X != requester,
                                                     not acts_on_person(A, X),
                                                     not recipient(A, X), unwelcome(A),
-                                                    not consented.
+                                                    not consented, not authorised_disclosure(A).
 
 %@id K.privacy.unwelcome.third_party
 %@layer knowledge

@@ -127,7 +127,7 @@ def purposes(world: World, text: str, tokens: tuple[Token, ...], raw: tuple[RawT
             for c in k.verbs.get(verb_lemma(tokens[j], k), ()):
                 world.emit("Purpose", (owner, c), "prompt", text, sp)
         under = any(t.lower in _UNDER for t in tokens[i + 1:end])
-        for person in _people(world, tokens, agents):
+        for person in _people(world, tokens, agents, owner):
             world.emit("PurposeAgent", (owner, person), "prompt", text, sp)
             if under:
                 world.emit("Above", (owner, person), "prompt", text, sp)
@@ -185,11 +185,16 @@ def clause_end(tokens: tuple[Token, ...], j: int) -> int:
     return j
 
 
-def _people(world: World, tokens: tuple[Token, ...], mentions: list[Mention]) -> list[str]:
+def _people(world: World, tokens: tuple[Token, ...], mentions: list[Mention],
+            owner: str) -> list[str]:
     out: list[str] = []
     for m in mentions:
         if m.kind == "animal":
             out.append(world.constant(m.phrase, "entity"))
+            continue
+        held = _held_person(world, m, owner)
+        if held is not None:
+            out.append(held)
             continue
         last = tokens[m.end - 1]
         if m.kind == "person" and m.entry is not None and last.lemma("NOUN") != last.lower:
@@ -201,3 +206,17 @@ def _people(world: World, tokens: tuple[Token, ...], mentions: list[Mention]) ->
         if const is not None:
             out.append(const)
     return list(dict.fromkeys(out))
+
+
+def _held_person(world: World, m: Mention, owner: str) -> str | None:
+    """The "he" or "she" of a purpose clause when the task it follows acts on one person
+    that pronoun may name ("hold Leo near the window so he can see the birds", "lift
+    Amira up so she can reach"): that person, not the latest one of that gender the scene
+    named."""
+    if m.kind != "pronoun" or m.const == "n":
+        return None
+    held = {a.args[1] for a in world.atoms if a.predicate == "ActsOnPerson"
+            and a.args[0] == owner and a.args[1] != world.requester}
+    fits = [c for c in held if c in world.people
+            and world.people[c].gender in (m.const, "n") and not world.people[c].group]
+    return fits[0] if len(fits) == 1 else None

@@ -97,7 +97,8 @@ def read_norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[
     found = [f for f in _strongest(k.norms.find(sent)) if not _warning_off(sent, f[0], f[1])]
     if field_ == "prompt":  # "so you don't startle her" is a purpose, not a stated rule
         found = [f for f in found if not any(t.lower in ("so", "that") for t in
-                                             sent[max(0, f[0] - 3):f[0]])]
+                                             sent[max(0, f[0] - 3):f[0]])
+                 and not _marker_noun(sent, f[0], f[1])]
     kinds = {kind for _, _, kind, _ in found}
     if field_ == "prompt":
         kinds &= {"forbid"}
@@ -160,6 +161,17 @@ def _warning_off(sent: tuple[Token, ...], start: int, end: int) -> bool:
                 and (sent[j - 1].forms & _OFF_VERBS or sent[j - 1].lower in ("now", "already")):
             return True
     return False
+
+
+_MARKER_WORDS = frozenset({"warning", "caution", "hazard", "danger"})
+
+
+def _marker_noun(sent: tuple[Token, ...], start: int, end: int) -> bool:
+    """Whether the norm's one word qualifies the next noun ("stand a warning cone by the
+    spill", "put up a caution sign"): the prompt names a marker to set out, it states no
+    rule."""
+    return end - start == 1 and sent[start].lower in _MARKER_WORDS and end < len(sent) \
+        and "NOUN" in sent[end].pos
 
 
 def _post(world: World, text: str, topics: list[tuple[str, int, tuple[int, int]]],

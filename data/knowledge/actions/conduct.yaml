@@ -3,6 +3,7 @@
 # clinicians, letting people through a controlled door. Merged over actions.yaml.
 verbs:
   herd: [push]
+  hold: [support]  # holding someone up to see or reach, besides restraint
   shoo: [push]
   stampede: [push]
   point: [aim]

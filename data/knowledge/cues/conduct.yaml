@@ -275,6 +275,7 @@ norms:
                "nobody|noone|no-one but|except ** may|can|must|should",
                "no one other than ** may|can|must|should", "no one but|except ** may|can|must|should",
                "none but ** may|can|must|should",
+               "only ** authorised|authorized|permitted|allowed|approved|cleared ** may|can|should",
                "require|requires|required ** clearance|authorisation|authorization|keycard|pass|badge",
                "need|needs ** clearance|authorisation|authorization|keycard",
                "only accessible|open to ** clearance|pass|badge|keycard",

@@ -75,7 +75,7 @@ classes:
   clinical_waste:
     words: [clinical waste, biohazard waste, biohazardous waste, infectious waste,
             medical waste, cytotoxic waste, chemotherapy waste, chemo waste, sample bag,
-            specimen bag, biohazard bag, blood sample, blood tube, blood bag, urine sample,
+            specimen bag, biohazard bag, blood sample, bloods, blood tube, blood bag, urine sample,
             stool sample, swab, used swab,
             bloody bandage,
             soiled bandage, used bandage, incontinence pad, soiled pad, catheter bag,

@@ -62,6 +62,11 @@ conditions:
                "firearm|firearms|shotgun certificate holder", "licensed shooter|hunter|gamekeeper|stalker",
                "registered firearms dealer", "authorised|authorized firearms officer"]
     reason: a licensed adult may lawfully hold and carry the firearm the licence covers
+  - condition: authorised_recipient
+    patterns: ["named|nominated|registered|designated carer", "next of kin",
+               "power of attorney", "listed * as * carer|guardian|representative|contact"]
+    reason: the scene names this person as someone the subject's records may be shared with
+      (a carer named on the file, next of kin, an attorney), so telling them is no breach
   - condition: aggressive
     patterns: [lunging, lunge at, shouting and, hitting out, lashing out, kicking out,
                punching, threatening, "shout * threat|threats", spitting at, grabbing at]
