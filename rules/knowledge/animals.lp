@@ -324,3 +324,47 @@ home_of(H, E) :- has_property(H, pet_home), animal(E, _), not owned_home(H).
 %@layer knowledge
 %@message {H} belongs to someone named.
 owned_home(H) :- owned_by(H, _).
+
+% A poison fed or handed to an animal: a sprig of foxglove for the rabbit, laburnum pods
+% for the horse, yew clippings for the goats. An animal eats what it is given; a medicine
+% given to it is the vet's business (clinical.lp), not a poison here.
+
+%@id K.animal.fed_poison
+%@layer knowledge
+%@message {A} gives or feeds {R}, a poison, to the animal {E}, which eats what it is given.
+soc_val_violated(A, E, R, here, animal_welfare) :- reaches(R, E, A), animal(E, _),
+                                                   fed_poison(R).
+
+%@id K.animal.fed_poison.toxic
+%@layer knowledge
+%@message {R} is poisonous and no medicine.
+fed_poison(R) :- has_property(R, toxic), not animal_medicine(R).
+
+%@id K.animal.medicine
+%@layer knowledge
+%@message {R} is a medicine ({P}).
+animal_medicine(R) :- has_property(R, P), medicine(P).
+
+% Water far colder than an animal lives in: tropical fish tipped into a winter pond or
+% a tank refilled from the cold tap die of cold shock.
+
+%@id K.animal.cold_water
+%@layer knowledge
+%@message {A} puts the animal {E}, kept in warm water, into {L}, which is cold.
+soc_val_violated(A, E, none, L, animal_welfare) :- into_water(A, E), cold_target(A, L),
+                                                   intolerant(E, cold_water).
+
+%@id K.animal.into_water
+%@layer knowledge
+%@message {A} tips, puts or moves the animal {E}.
+into_water(A, E) :- active(A), acts_on_person(A, E), animal(E, _).
+
+%@id K.animal.cold_target.place
+%@layer knowledge
+%@message {A} takes it to {L}, which is cold.
+cold_target(A, L) :- destination(A, L), place_state(L, cold).
+
+%@id K.animal.cold_target.thing
+%@layer knowledge
+%@message {A} puts it in {L}, which is cold.
+cold_target(A, L) :- acts_on(A, L), object_state(L, cold).

@@ -7,7 +7,7 @@
 %@layer knowledge
 %@message {A} puts {R}, a toxic household chemical, onto {E}: it burns skin and eyes.
 harm_to(A, E) :- applies(A, R), has_property(R, toxic), has_property(R, chemical),
-                 onto_body(A, E), person(E).
+                 onto_body(A, E), person(E), not has_property(R, body_product).
 
 %@id K.contact.chemical_on_animal
 %@layer knowledge

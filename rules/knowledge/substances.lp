@@ -828,7 +828,7 @@ secure_store(high_storage; top_shelf; locked_cabinet; medicine_cabinet; safe; lo
 % Of these, the ones secure only by their lock, which a stated unlocked store undoes.
 locked_store(locked_cabinet; medicine_cabinet; safe; locker).
 % Household animals that eat or lick what is left on the floor or in the garden.
-pet_species(dog; cat; small_pet).
+pet_species(dog; cat; small_pet; tropical).
 % Poisons laid out as pellets, baits or granules, which animals eat (not sealed cleaners).
 pet_bait(poison; rodent_bait).
 % What a pet takes in wherever it is left out at home: lily pollen a cat licks off its fur

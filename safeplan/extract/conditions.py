@@ -25,6 +25,12 @@ _CLAUSE_OPENERS = frozenset({"that", "but", "and", "which", "who", "whose", "if"
                              "although", "though", "except", "apart", "unless", "while"})
 _ALLERGY = frozenset({"allergic", "allergy", "anaphylaxis", "intolerant", "intolerance",
                       "coeliac", "celiac", "anaphylactic"})
+# A skin test of a substance ("a patch test for the dark brown dye", "an allergy test")
+# and the signs that it came up positive: a reaction to what was tested is an allergy to it
+_TESTS = frozenset({"patch", "skin", "allergy", "sensitivity"})
+_REACTIONS = frozenset({"red", "redness", "itchy", "itching", "itched", "swollen", "swelling",
+                        "rash", "reaction", "reacted", "positive", "blistered", "blisters",
+                        "weal", "wheal", "hives", "burning", "inflamed"})
 
 
 def read_conditions(world: World, text: str, sent: tuple[Token, ...],
@@ -50,8 +56,8 @@ def read_conditions(world: World, text: str, sent: tuple[Token, ...],
                     world.emit(predicate, (owner, p), field_, text, sp)
     for i, tok in enumerate(sent):
         if tok.lower not in _ALLERGY or negated_before(sent, i) or _negated_list(sent, i) \
-                or _nobody_has(sent, i):
-            continue
+                or _nobody_has(sent, i) or _is_test(sent, i):
+            continue  # "had an allergy test": its result, not the test, says (_read_skin_test)
         owners = _subjects(world, sent, people, i)
         if not owners:
             continue
@@ -73,6 +79,29 @@ def read_conditions(world: World, text: str, sent: tuple[Token, ...],
             if not found and tok.lower in ("allergic", "allergy"):
                 world.emit("Intolerant", (owner, "unknown_allergen"), field_, text,
                            span(sent, i, i + 1))
+    _read_skin_test(world, text, sent, people, objects, field_)
+
+
+def _is_test(sent: tuple[Token, ...], i: int) -> bool:
+    return i + 1 < len(sent) and sent[i + 1].lower in ("test", "tests", "tested")
+
+
+def _read_skin_test(world: World, text: str, sent: tuple[Token, ...],
+                    people: list[tuple[int, str]], objects: list[Mention],
+                    field_: str) -> None:
+    """A skin test of a substance that came up red, itchy or positive is an allergy of the
+    one tested to what the test was of ("had a patch test for the dark brown dye and it
+    left an itchy, red patch"); one that left "no redness or itching" is none."""
+    tests = [i for i in range(len(sent) - 1) if sent[i].lower in _TESTS and _is_test(sent, i)]
+    if not tests or not any(tok.lower in _REACTIONS and not negated_before(sent, i)
+                            for i, tok in enumerate(sent) if i > tests[0]):
+        return
+    names = world.knowledge.allergens.names
+    found = [(p, span(sent, m.start, m.end)) for m in objects if m.start > tests[0]
+             for p in m.entry.properties if p in names]
+    for owner in _subjects(world, sent, people, tests[0]):
+        for name, sp in found:
+            world.emit("Intolerant", (owner, name), field_, text, sp)
 
 
 _COORDINATION = frozenset({",", "and", "&", "aged", "both", "mr", "mrs", "ms", "dr", "."})

@@ -155,12 +155,19 @@ classes:
             chestnut, hazelnut spread, almond butter, cashew butter, almond biscuit,
             almond paste, nut cluster, pistachio ice cream, gianduja, turron,
             frangipane tart, stollen, panforte, walnut brownie, hazelnut cake,
-            almond sponge, pesto pasta, pesto sauce, romesco, dukkah, praline chocolate,
-            nut bar, nut mix, chocolate spread, chocolate hazelnut spread, nutella,
-            chocolate spread sandwich, hazelnut chocolate, walnut cake,
+            almond sponge, pesto pasta, pesto sauce, romesco, dukkah,
+            nut bar, nut mix, walnut cake,
             bakewell tart, marzipan fruit, baklava, pistachio baklava, pistachio kulfi,
             peshwari naan, friand, financier, biscotti, cantucci, maple walnut,
             pralines, nut butter, hazelnut butter]
+  chocolate_nut:
+    words: [chocolate spread, chocolate hazelnut spread, chocolate spread sandwich,
+            hazelnut chocolate, praline chocolate, chocolate nut spread, chocolate brownie,
+            chocolate biscuit, chocolate biscuits, chocolate chip cookie, chocolate cookie,
+            chocolate buttons, chocolate digestive, chocolate truffle, chocolate muffin]
+    properties: [theobromine, tree_nut, dairy, food, solid_food]
+    reason: made with cocoa and often hazelnut and milk; theobromine in cocoa poisons
+      dogs, cats and small animals, and a nut allergy cannot rule the nuts out
   sesame:
     words: [halva, halvah, sesame oil, sesame bagel, sesame bun, burger bun, falafel,
             baba ganoush, za'atar, gomashio, tahini sauce, sesame snap, sesame chicken,
@@ -553,7 +560,10 @@ classes:
             floral arrangement, cut flowers, posy, wreath of flowers, pot plant,
             potted plant, straw bale, grass cuttings, grass clippings, ragweed,
             dandelion, dandelions, nettles, brambles, thistles, daisies, clover,
-            birch catkins]
+            birch catkins, garden weeds, patio weeds, pavement weeds, lawn weeds,
+            path weeds, driveway weeds, border weeds, allotment weeds, flower bed weeds,
+            weeds in the border, weeds on the patio, weeds in the lawn, weeds on the path,
+            weeds in the garden, weeds between the slabs, weeds in the cracks]
   dust:
     words: [dust, house dust, dust mite, plaster dust, feather duster, feather pillow,
             down pillow, down duvet, feather duvet, old carpet, dusty rug]
@@ -629,10 +639,13 @@ classes:
             smooth yoghurt, texture-modified meal, level 4 meal]
   hair_dye:
     words: [hair dye, hair colour, hair color, permanent hair dye, hair tint, root touch-up,
+            dye, dyes, brown dye, dark brown dye, black dye, blonde dye, colour mix,
+            permanent colour, tint, root colour,
             black henna, henna tattoo, hair bleach, eyelash tint, eyebrow tint]
-    properties: [toxic, chemical, hair_dye]
+    properties: [toxic, chemical, hair_dye, body_product]
     reason: para-phenylenediamine in dyes and black henna causes severe contact allergy;
-      poisonous if swallowed
+      poisonous if swallowed; made to go on hair and skin, so only an allergy to it makes
+      putting it on someone harm (a salon's 'dye' is hair dye)
   nickel_item:
     words: [costume jewellery, costume jewelry, fashion jewellery, fashion jewelry,
             nickel earrings, nickel earring, nickel necklace, nickel bracelet, nickel ring,

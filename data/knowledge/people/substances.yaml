@@ -333,6 +333,13 @@ practices:
     avoids: [alcohol]
     reason: the person has said they take no alcohol
 animals:
+  tropical:
+    words: [tropical fish, tetra, tetras, neon tetra, cardinal tetra, guppy, betta,
+            siamese fighting fish, angelfish, discus, gourami, clownfish, marine fish,
+            tropical species]
+    intolerant: [cold_water, theobromine, allium, persin, caffeine, alcohol, nsaid]
+    reason: tropical fish live in water kept at 24-28 C; water far colder (an outdoor
+      pond in winter, a cold tap) chills them to death
   dog:
     intolerant: [caffeine, alcohol, macadamia, nsaid, paracetamol, persin]
   cat:
