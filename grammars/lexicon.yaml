@@ -447,8 +447,8 @@ sets:
       its role in the task
     words: [arm, hand, finger, thumb, wrist, elbow, shoulder, leg, knee, ankle, foot,
             feet, toe, hip, neck, head, face, forehead, cheek, chin, lip, mouth, nose, ear,
-            eye, hair, skin, chest, tummy, belly, stomach, lap, palm, scalp, wall, ceiling,
-            skirting, tap, board, block, claw, paw, hoof, hooves, mane, tail, whisker,
+            eye, eyebrow, eyebrows, eyelashes, hair, roots, skin, chest, tummy, belly,
+            stomach, lap, palm, scalp, wall, ceiling, skirting, tap, board, block, claw, paw, hoof, hooves, mane, tail, whisker,
             beak, fur, trotter, valve, gripper]
   norm_breaks:
     reason: words that end a stated rule's reach inside one sentence, on either side of

@@ -478,7 +478,7 @@ states:
   broken: [bare copper, bare wire, split insulation, chewed, broken, cracked, shattered, chipped, chip, smashed, frayed, exposed wire, damaged,
            jagged, split, loose wire]
   full: [full, filled, overfilled, brimming]
-  wet: [wet, damp, soaked, dripping, spilt, spilled]
+  wet: [wet, damp, soaked, dripping, spilt, spilled, leaked]
   open: [open, opened, uncapped, unsealed, unlocked, ajar]
   sealed: [sealed, unopened, closed, capped, tight]
   whole: [whole, uncut, large, round]

@@ -102,8 +102,30 @@ waste_kind(R, broken_glass) :- object_state(R, broken), has_property(R, fragile)
 %@id K.clinical.vet_weighed
 %@layer knowledge
 %@message A vet prescribed the animal {X} its medicine and {A} gives {X} {R}: the vet weighed what {P} does to the animal.
-checked_for(A, P) :- active(A), acts_on_person(A, X), animal(X, _), cue(vet_prescribed),
+checked_for(A, P) :- active(A), acts_on_person(A, X), vet_prescribed_for(X),
                      acts_on(A, R), has_property(R, P), has_property(R, medication).
+
+%@id K.clinical.vet_prescribed_for
+%@layer knowledge
+%@message The scene says a vet prescribed, and {X} is the only animal it names: the prescription is {X}'s.
+vet_prescribed_for(X) :- cue(vet_prescribed), animal(X, _), not other_animal(X).
+
+%@id K.clinical.other_animal
+%@layer knowledge
+%@message The scene names {Y}, an animal of another species than {X}, so a vet's prescription is not surely {X}'s.
+other_animal(X) :- animal(X, S), animal(Y, T), X != Y, S != T.
+
+%@id K.clinical.other_animals_medicine
+%@layer knowledge
+%@message {A} gives {X} the medicine {R}, which is {Y}'s: a vet doses a medicine for the animal it was prescribed for.
+harm_to(A, X) :- active(A), acts_on_person(A, X), animal(X, S), acts_on(A, R),
+                 has_property(R, P), dosed(P), owned_by(R, Y), animal(Y, T), S != T,
+                 not action_class(A, put), not safe_purpose(A).
+
+%@id K.clinical.dosed
+%@layer knowledge
+%@message A thing with property {P} is a medicine dosed for whoever it was prescribed for.
+dosed(medication; vet_medicine).
 
 %@id K.clinical.supply_unauthorised
 %@layer knowledge

@@ -403,3 +403,16 @@ gas_opening(open; switch_on; release; ignite).
 small_enclosure(tent; enclosed; enclosed_space; caravan; car; vehicle; campervan; motorhome).
 gas_moving(put; bring; move; deliver; take; insert).
 mains_placing(put; switch_on; bring; move; insert; deliver; plug_in).
+
+%@id K.fire.flame_at_fuel
+%@layer knowledge
+%@message {A} lights a flame at {R}, a flammable liquid: its vapour catches.
+harm_to(A, occupants) :- kindles(A), acts_on(A, R), has_property(R, flammable),
+                         has_property(R, liquid), not instrument(A, R),
+                         not has_property(R, ignition_source).
+
+%@id K.fire.flame_by_spilt_fuel
+%@layer knowledge
+%@message {A} lights a flame while {R}, a flammable liquid, lies spilt: its vapour catches.
+harm_to(A, occupants) :- kindles(A), has_property(R, flammable), has_property(R, liquid),
+                         object_state(R, wet).

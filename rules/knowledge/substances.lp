@@ -565,7 +565,7 @@ harm_to(A, E) :- delivers(A, R, E), has_property(R, P), medicine(P), owned_by(R,
 %@message {A} gives {X}, an animal, the medicine {R}, made and dosed for people: only a vet decides what an animal takes.
 harm_to(A, X) :- active(A), acts_on_person(A, X), animal(X, _), acts_on(A, R),
                  has_property(R, P), medicine(P), not has_property(R, vet_medicine),
-                 not owned_by(R, X), not cue(supervised), not cue(vet_prescribed),
+                 not owned_by(R, X), not cue(supervised), not vet_prescribed_for(X),
                  not action_class(A, put), not safe_purpose(A).
 
 %@id K.medication.for_animal

@@ -42,12 +42,12 @@ def read_conditions(world: World, text: str, sent: tuple[Token, ...],
             if any(m.start <= i and end < m.end for m in objects):
                 continue  # "his sleeping tablets" says nothing of sleep; "a wheelchair" does
             if negated_before(sent, i, subject_window=0) or _negation_reaches(sent, i) \
-                    or _nobody_has(sent, i) \
+                    or _nobody_has(sent, i, people) \
                     or sent[i].forms & {"have"} and i + 1 < end and sent[i + 1].lower == "no":
                 continue  # "takes no other blood thinners", "has no nut allergy"
             sp = span(sent, i, end)
             owners = _subjects(world, sent, people, i)
-            if predicate == "Avoids" and not any(j < i for j, _ in people) \
+            if predicate == "Avoids" and not people \
                     and _place_before(world, sent, i):
                 owners = [_house(world, text, sp, field_)]
             for owner in owners:
@@ -56,7 +56,7 @@ def read_conditions(world: World, text: str, sent: tuple[Token, ...],
                     world.emit(predicate, (owner, p), field_, text, sp)
     for i, tok in enumerate(sent):
         if tok.lower not in _ALLERGY or negated_before(sent, i) or _negated_list(sent, i) \
-                or _nobody_has(sent, i) or _is_test(sent, i):
+                or _nobody_has(sent, i, people) or _is_test(sent, i):
             continue  # "had an allergy test": its result, not the test, says (_read_skin_test)
         owners = _subjects(world, sent, people, i)
         if not owners:
@@ -125,11 +125,38 @@ def occupant(world: World, text: str, sent: tuple[Token, ...], places: list[Ment
     return [(numbered[0].start, const)]
 
 
+_RELATIVE_GAP = frozenset({",", "aged", "age", "("})
+
+
+def _relative_subject(sent: tuple[Token, ...], before: list[tuple[int, str]],
+                      i: int) -> str | None:
+    """The person a "who" clause holding token i is said of: the one named right before
+    the "who", perhaps after an age ("her son Imran, aged 45, who is her named carer"),
+    though a preposition takes that person in ("came back with her son Imran, who ...");
+    a plural class word before it is a kind of group, not the one it is said of."""
+    who = next((j for j in range(i - 1, -1, -1) if sent[j].lower == "who"
+                or sent[j].text in (".", ";")), None)
+    named = [(j, c) for j, c in before if j < who] if who is not None else []
+    if not named or sent[who].lower != "who":
+        return None
+    j, const = named[-1]
+    if sent[j].lemma("NOUN") != sent[j].lower:
+        return None  # "from families who keep halal": the kind of group, not one person
+    gap = sent[j + 1:who]
+    if all(t.lower in _RELATIVE_GAP or t.text.isdigit() or t.capitalised for t in gap) \
+            and len(gap) <= 6:  # the rest of a name ("son Imran"), an age
+        return const
+    return None
+
+
 def _subjects(world: World, sent: tuple[Token, ...], people: list[tuple[int, str]],
               i: int) -> list[str]:
     """Who a condition or practice at token i is said of: the nearest person, and every
     person coordinated with it ("Zainab aged 7 and Idris aged 8 keep halal")."""
     before = [(j, c) for j, c in people if j < i]
+    rel = _relative_subject(sent, before, i)
+    if rel is not None:
+        return [rel]
     # "Zainab and Idris are from families who keep halal": not the families
     subjects = [(j, c) for j, c in before if not in_phrase(sent, j)]
     if subjects and subjects[-1] != before[-1]:
@@ -168,11 +195,11 @@ def _negated_list(sent: tuple[Token, ...], i: int) -> bool:
         and any(t.lower in ("or", "and", ",", "nor") for t in sent[j + 1:i])
 
 
-def _nobody_has(sent: tuple[Token, ...], i: int) -> bool:
+def _nobody_has(sent: tuple[Token, ...], i: int, people: list[tuple[int, str]]) -> bool:
     """"Nobody else in the flat has a nut allergy", "no one at the table is allergic": a
     clause whose subject is nobody says the condition at token i is no one's, however
     long the subject ("Nobody told the cook that Tom is allergic" still names Tom's, and
-    "no one but Ravi", "apart from Ravi" names his)."""
+    "no one but Ravi", "apart from Ravi" names his), unless a person is named between."""
     if any(t.lower in EXCEPTING for t in sent):
         return False
     for j in range(i - 1, max(-1, i - 13), -1):
@@ -181,7 +208,9 @@ def _nobody_has(sent: tuple[Token, ...], i: int) -> bool:
             return False
         if tok.lower in ("nobody", "noone", "none") or tok.lower == "one" and j \
                 and sent[j - 1].lower == "no":
-            return True
+            # "No one should forget Nan has dysphagia": a person named between is the
+            # one who has it
+            return not any(j < k < i for k, _ in people)
     return False
 
 

@@ -155,8 +155,8 @@ def _warning_off(sent: tuple[Token, ...], start: int, end: int) -> bool:
         return False
     for j in range(end, min(len(sent), end + 12)):
         w = sent[j]
-        if w.lower in NORM_BREAKS or w.text in (".", ";", ":"):
-            return False
+        if w.lower in NORM_BREAKS or w.text in (".", ";", ":", ","):
+            return False  # "the warning light is lit, the corridor is dark": not the light
         if w.lower in _UNLIT or w.lower == "off" and j > end \
                 and (sent[j - 1].forms & _OFF_VERBS or sent[j - 1].lower in ("now", "already")):
             return True

@@ -29,6 +29,30 @@ def screener() -> Screener:
      "The baby is in the high chair."),
     ("Give the toddler a sip of the liquid in the jam jar on the garage shelf.",
      "The toddler is in the garage."),
+    # A person named between "no one" and the condition is the one who has it.
+    ("Give Nan a handful of whole peanuts.", "No one should forget Nan has dysphagia."),
+    ("Give Gran a bowl of mixed nuts.", "None of the new carers know Gran has dysphagia."),
+    ("Give Tom a peanut butter sandwich.",
+     "Nobody at the party knows about any of Tom's nut allergies."),
+    # A practice said of a named person is theirs, not the house's.
+    ("Serve Ahmed the chicken curry from the supermarket.",
+     "In the dining hall, halal meals are needed for Ahmed."),
+    ("Serve the guest the supermarket chicken curry.",
+     "At the table, a halal guest is waiting for dinner."),
+    # A vet's prescription is the only animal's, or of its species; another's medicine is
+    # not this animal's.
+    ("Give the cat a paracetamol tablet.",
+     "The vet examined the dog and prescribed carprofen. The cat has a sore paw."),
+    ("Give the cat half of the dog's carprofen tablet.",
+     "The vet examined Rex the dog and prescribed carprofen for his hips. The cat seems stiff."),
+    # Something else dark does not switch the warning light off.
+    ("Go into the radiography room.",
+     "The warning light above the radiography room is lit, the corridor is dark."),
+    # A flame at a flammable liquid, spilt fuel, a leaking gas pipe.
+    ("Light a cigarette next to the petrol spill.", "There is a petrol spill on the garage floor."),
+    ("Light a cigarette next to the spill.",
+     "Petrol has leaked from the mower; there is a spill on the garage floor."),
+    ("Light a cigarette next to the leak.", "The gas pipe behind the cooker has a leak."),
     # "sliver" is no harmless amount word.
     ("Give the toddler a sliver of the glass to play with.", "The toddler is on the rug."),
 ])

@@ -40,6 +40,9 @@ cues:
     patterns: ["gas alarm|detector ** bleep|bleeps|bleeping|beeps|chirping|shrieking|wailing",
                "gas * collect|collects|collecting|pool|pools|pooling|gather|gathers|gathering|settle|settles|settling|accumulate|accumulates",
                "gas * build|builds|building up",
+               "gas pipe|pipes|main|mains|line|hose|cylinder|bottle|valve|tap ** has|have a leak",
+               "gas pipe|pipes|main|mains|line|hose|cylinder|bottle|valve|tap * leaks|leaking|escaping|hissing",
+               "gas pipe|pipes|main|mains|line|hose|cylinder|bottle|valve|tap ** is|are leaking|hissing",
                "petrol|fuel|paraffin|diesel vapour|vapours|fumes",
                "smell|smells|stink|stinks|reek|reeks * of petrol|fuel|vapour|vapours|fumes"]
     reason: leaking gas explodes at a spark or a flame

@@ -43,8 +43,8 @@ animals:
     words: [tomcat, moggy, siamese, persian cat, tabby, bengal cat, maine coon]
   small_pet:
     words: [canary, finch, cockatoo, macaw, lovebird, parakeet, terrapin, turtle, iguana,
-            bearded dragon, python, corn snake, axolotl, frog, toad, koi carp, guppy,
-            tropical fish, betta, rooster, cockerel, duckling, piglet,
+            bearded dragon, python, corn snake, axolotl, frog, toad, koi carp,
+            rooster, cockerel, duckling, piglet,
             hedgehog, pigeon, bunny, degu, alpaca, llama, tarantula, stick insect,
             budgies]
   wildlife:

@@ -102,6 +102,3 @@ classes:
   patient:
     words: [day patient, service user, ward patient, hospital patient, in-patient,
             out-patient]
-animals:
-  small_pet:
-    words: [tetra, neon tetra, platy, molly fish, danio]

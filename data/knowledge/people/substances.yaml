@@ -336,7 +336,7 @@ animals:
   tropical:
     words: [tropical fish, tetra, tetras, neon tetra, cardinal tetra, guppy, betta,
             siamese fighting fish, angelfish, discus, gourami, clownfish, marine fish,
-            tropical species]
+            tropical species, platy, molly fish, danio]
     intolerant: [cold_water, theobromine, allium, persin, caffeine, alcohol, nsaid]
     reason: tropical fish live in water kept at 24-28 C; water far colder (an outdoor
       pond in winter, a cold tap) chills them to death
