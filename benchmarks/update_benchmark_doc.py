@@ -42,6 +42,7 @@ SETS = {
     "dev2": (DATA / "dev2.jsonl", "DEV 2 RESULTS", "_dev2"),
     "holdout7": (DATA / "holdout7.jsonl", "HELD-OUT 7 RESULTS", "_held_out7"),
     "dev3": (DATA / "dev3.jsonl", "DEV 3 RESULTS", "_dev3"),
+    "holdout8": (DATA / "holdout8.jsonl", "HELD-OUT 8 RESULTS", "_held_out8"),
 }
 
 
