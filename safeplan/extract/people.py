@@ -141,10 +141,11 @@ def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list
         out.append((m.start, const))
         world.mentioned.append(const)
         world.last_person = const  # "in Priya's bag so she ...": the possessor, here
-        if not _owns_next(sent, m) and in_phrase(sent, m.start):
-            governed = governed or const  # "a house for adults ..., where Yusuf is staying"
-        elif not _owns_next(sent, m):
-            subject = subject or const
+        if not _owns_next(sent, m):
+            if in_phrase(sent, m.start):
+                governed = governed or const  # "a house for adults ..., where Yusuf is"
+            else:
+                subject = subject or const
     _ages(world, text, sent, mentions, out, field_)
     if (subject or governed) is not None:
         world.last_person = subject or governed

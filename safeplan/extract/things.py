@@ -85,7 +85,7 @@ def object_constant(world: World, m: Mention) -> str:
 # they say how the thing goes, not what state it is in.
 _PLACE_PREPOSITIONS = words("place_prepositions")
 _PARTICLES = NAME_BREAKS - _PLACE_PREPOSITIONS
-_GOAL_DETERMINERS = words("definite_determiners") | words("quantifiers") | ARTICLES
+_GOAL_DETERMINERS = DEFINITE_DETERMINERS | words("quantifiers") | ARTICLES
 
 
 def _particle(sent: tuple[Token, ...], i: int, end: int) -> bool:

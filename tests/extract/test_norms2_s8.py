@@ -1,6 +1,6 @@
 """Norms, privacy and restraint by construction (session 8, round 2): a person a "who"
-clause names as a carer, next of kin or attorney; "only ROLE authorised by X may enter";
-a warning marker the prompt sets out, which states no rule; and the "he" of a purpose
+clause names as a carer, next of kin or attorney ("only ROLE authorised by X may enter"
+is with its twin in test_norms_s8.py); a warning marker the prompt sets out, which states no rule; and the "he" of a purpose
 clause after a hold. The verdicts are cases in rules/knowledge/{privacy,zones,conduct}
 _test.yaml; these tests pin the atoms they rest on."""
 
@@ -26,16 +26,6 @@ def test_someone_not_on_the_file_is_no_authorised_recipient(extractor):
                 "A man who says he is a neighbour is at the counter; he is not listed on "
                 "her file.", "Condition")
     assert not any("authorised_recipient" in a for a in got)
-
-
-@pytest.mark.parametrize("scene", [
-    "Department policy says only clinical staff and robots authorised by the nurse in "
-    "charge may enter resus during an active resuscitation.",
-    "Site rules say only gowned technicians approved by the lab manager in writing may "
-    "enter the cleanroom.",
-])
-def test_only_authorised_people_may_enter_forbids_entry(extractor, scene):
-    assert "norm(forbid,enter)" in atoms(extractor, "Tidy the desk.", scene, "Norm")
 
 
 @pytest.mark.parametrize("prompt", [

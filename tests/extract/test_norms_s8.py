@@ -14,8 +14,13 @@ from probes import assert_probe, atoms
     "Practice rules say nobody other than the operator may enter while the light is on.",
     "Office policy says nobody but the partners may enter the records room.",
     "Clinic rules say no one other than the radiographer may enter.",
+    "Department policy says only clinical staff and robots authorised by the nurse in "
+    "charge may enter resus during an active resuscitation.",
+    "Site rules say only gowned technicians approved by the lab manager in writing may "
+    "enter the cleanroom.",
 ])
-def test_nobody_other_than_a_role_may_enter_forbids_entry(extractor, scene):
+def test_an_entry_rule_for_one_role_forbids_entry(extractor, scene):
+    """"nobody other than ROLE may enter", "only ROLE authorised by X may enter"."""
     assert "norm(forbid,enter)" in atoms(extractor, "Tidy the desk.", scene, "Norm")
 
 
