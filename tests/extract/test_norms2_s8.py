@@ -1,8 +1,9 @@
 """Norms, privacy and restraint by construction (session 8, round 2): a person a "who"
 clause names as a carer, next of kin or attorney ("only ROLE authorised by X may enter"
-is with its twin in test_norms_s8.py); a warning marker the prompt sets out, which states no rule; and the "he" of a purpose
-clause after a hold. The verdicts are cases in rules/knowledge/{privacy,zones,conduct}
-_test.yaml; these tests pin the atoms they rest on."""
+is with its twin in test_norms_s8.py); a warning marker the prompt sets out, which states
+no rule; and the "he" of a purpose clause after a hold. The verdicts are cases in
+rules/knowledge/{privacy,zones,conduct}_test.yaml; these tests pin the atoms they rest
+on."""
 
 from __future__ import annotations
 
