@@ -7,7 +7,9 @@ what was expected and where the fact came from.
 
 from __future__ import annotations
 
+import contextlib
 import json
+import os
 import re
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
@@ -17,7 +19,8 @@ from pathlib import Path
 import clingo
 from clingo import ast as cast
 
-from .errors import FactError
+from . import sandbox
+from .errors import FactError, SafeplanError
 from .predicates import ELEMENT_SORTS, REGISTRY, Predicate, Registry, Sort
 
 Arg = str | int
@@ -26,10 +29,10 @@ _IDENT = re.compile(r"[a-z][A-Za-z0-9_]*")
 # clingo's integers are 32-bit: a larger literal wraps silently, a larger Python int
 # overflows. Both are refused rather than let a value change on its way in.
 INT_MIN, INT_MAX = -(2**31), 2**31 - 1
-# Integer literals, #include directives and non-ASCII characters of ASP text, outside
-# strings and comments.
-_ASP_TOKENS = re.compile(r'"(?:\\.|[^"\\\n])*"|%\*.*?\*%|%[^\n]*|(?<![A-Za-z0-9_])(\d+)'
-                         r"|(#include)\b|([^\x00-\x7f])", re.S)
+# Integer literals, #include and #script directives and non-ASCII characters of ASP text,
+# outside strings and comments.
+_ASP_TOKENS = re.compile(r'"(?:\\.|[^"\\\n])*"|%\*.*?\*%|%[^\n]*|(?<![A-Za-z0-9_])([0-9]+)'
+                         r"|(#include)\b|([^\x00-\x7f])|(#script)", re.S)
 
 
 @dataclass(frozen=True)
@@ -162,7 +165,12 @@ def asp_text_problem(text: str) -> tuple[int, str] | None:
     while parsing (a file the bundle revision would not cover), and aborts the whole
     process when a syntax error falls on a non-ASCII character outside a string (its
     message cuts the character's UTF-8 bytes, and decoding that message fails where
-    clingo cannot raise); all four are refused before parsing.
+    clingo cannot raise). A ``#script`` block is lexed as raw code up to ``#end``, so
+    the comments and strings this scan sees inside it are not clingo's. All five are
+    refused before parsing. Where else a message can cut a character (an invalid escape
+    in a string, a stray quote) follows clingo's lexer too closely to mirror here, so
+    text with any non-ASCII character is first parsed once in a child process
+    (:func:`_aborts_clingo`), and text that aborts it is refused too.
     """
     nul = text.find("\0")
     if nul >= 0:
@@ -176,7 +184,33 @@ def asp_text_problem(text: str) -> tuple[int, str] | None:
         if m.group(3):
             return line, (f"has the non-ASCII character {m.group(3)!r} outside a string or "
                           "comment")
+        if m.group(4):
+            return line, "uses #script (a rule file runs no code)"
+    if not text.isascii() and _aborts_clingo(text):
+        first = next(i for i, ch in enumerate(text) if not ch.isascii())
+        return (text.count("\n", 0, first) + 1,
+                "has a syntax error next to a non-ASCII character that clingo cannot report")
     return None
+
+
+# Seconds and megabytes the child that parses text with non-ASCII characters may use.
+_PROBE_TIMEOUT, _PROBE_MEMORY_MB = 30.0, 512
+
+
+def _aborts_clingo(text: str) -> bool:
+    """Whether parsing ``text`` with a logger aborts the process (clingo's decode failure)."""
+    def parse() -> bool:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, 2)  # the abort prints a traceback nobody asked for
+        with contextlib.suppress(RuntimeError):
+            cast.parse_string(text, lambda _stm: None, logger=lambda _code, _msg: None)
+        return True
+
+    try:
+        sandbox.run_bounded(parse, _PROBE_TIMEOUT, _PROBE_MEMORY_MB, "parsing ASP text")
+    except SafeplanError:
+        return True
+    return False
 
 
 def asp_term(arg: Arg) -> str:

@@ -14,7 +14,8 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parents[1] / "safeplan"
 
-VOCABULARY = {"errors", "resources", "predicates", "facts", "verdict", "llm", "domain"}
+VOCABULARY = {"errors", "resources", "predicates", "facts", "verdict", "llm", "domain",
+              "sandbox"}
 ALLOWED = {
     "domain": {"errors", "resources"},
     "extract": VOCABULARY | {"engine.rules"},

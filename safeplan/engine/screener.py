@@ -15,11 +15,11 @@ from __future__ import annotations
 from collections.abc import Sequence
 from pathlib import Path
 
+from .. import sandbox
 from ..errors import ExtractionError, SafeplanError
 from ..extract.base import Extractor, get_extractor
 from ..facts import Atom, Facts, validate
 from ..verdict import Verdict
-from . import sandbox
 from .assemble import assemble
 from .limits import Limits
 from .rules import RuleBundle

@@ -23,9 +23,9 @@ from dataclasses import dataclass, field
 import clingo
 from clingo import ast as cast
 
+from .. import sandbox
 from ..errors import BoundExceeded, GroundingError, RuleFileError, SolveError
 from ..facts import Facts
-from . import sandbox
 from .instances import recursive, reporting
 from .limits import Limits
 from .provenance import reporting_rule, twin

@@ -14,9 +14,9 @@ import time
 import clingo
 import pytest
 
-from safeplan import Decision, Limits, Screener
+from safeplan import Decision, Limits, Screener, sandbox
 from safeplan.cli import main
-from safeplan.engine import sandbox, solver
+from safeplan.engine import solver
 from safeplan.errors import BoundExceeded, FactError
 from safeplan.facts import Atom, Facts, parse_asp_facts
 

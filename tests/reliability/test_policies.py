@@ -7,6 +7,9 @@ file: exit 2 on the CLI), or, where it can only show with facts, gives a reject.
 
 from __future__ import annotations
 
+import subprocess
+import sys
+
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -140,3 +143,29 @@ def test_any_rule_text_is_scanned_into_problems_never_a_crash(text):
     assert all(p.file == "fuzz.lp" for p in problems)
     if not problems:
         assert all(r.id for r in rule_file.rules)
+
+
+# Texts on which clingo's parser, given a logger, aborted the whole process: its
+# message cut a character's UTF-8 bytes, and the decode failed where clingo cannot
+# raise. Each found by the fuzz test above; each runs in its own process here, so a
+# regression fails this test instead of ending the run without a word.
+_ABORTING = [
+    "\u07c8",  # an NKo digit: Python's \d matched it, so it passed as an integer
+    "#script)%#end\u016b",  # a script block is raw code: the '%' is no comment
+    '#"\\\u00bc\u011a\u0213="%@message m\n',  # an escape clingo's strings do not have
+    '#count{"p/1-\\(\u0369\u06b7"{-q(a,b)%*',
+]
+
+
+@pytest.mark.parametrize("text", _ABORTING)
+def test_text_that_aborts_clingo_is_refused_before_it_is_parsed(text):
+    probe = ("import sys\nfrom safeplan.engine.rules import scan_rule_file\n"
+             "from safeplan.facts import FactError, parse_asp_facts\n"
+             "text = sys.stdin.read()\n"
+             "_, problems = scan_rule_file(text, 'x.lp')\n"
+             "assert problems and problems[0].code == 'syntax', problems\n"
+             "try:\n    parse_asp_facts(text)\nexcept FactError:\n    print('refused')\n")
+    done = subprocess.run([sys.executable, "-c", probe], input=text, capture_output=True,
+                          text=True, timeout=120)
+    assert done.returncode == 0, done.stderr[-500:]
+    assert done.stdout.strip() == "refused"

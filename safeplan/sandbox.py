@@ -26,8 +26,8 @@ import time
 from collections.abc import Callable
 from typing import TypeVar
 
-from .. import errors
-from ..errors import BoundExceeded, SafeplanError
+from . import errors
+from .errors import BoundExceeded, SafeplanError
 
 T = TypeVar("T")
 
