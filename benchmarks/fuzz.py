@@ -16,7 +16,9 @@ Targets:
   fool the extractor (fuzz_cases.HOLDING): the gate's claim, 0 fail-opens expected;
 - ``extractor/any-combined``: one to three of any rewrites, for reference;
 - ``frontend/programs``: random Python (hypothesmith), mangled seed programs, and seed
-  programs with an escape where it runs (a fail-open is a Plan for one of those).
+  programs with an escape where it runs (a fail-open is a Plan for one of those);
+- ``rules/any-text``: soups of ASP pieces read as a rule file and as facts (a crash is
+  any exception but the typed refusal; a text that makes clingo abort ends the run).
 """
 
 from __future__ import annotations
@@ -94,6 +96,8 @@ def main() -> None:
     for escape in fc.ESCAPES:
         for place in fc.PLACES:
             fc.read_program(programs, fc.with_escape(escape, place))
+    rules = report["rules/any-text"] = fc.Tally()
+    run(lambda text: fc.scan_rules(rules, text), fc.rule_text(), args.examples, args.seed)
     elapsed = time.perf_counter() - started
 
     print(f"fuzz run: seed {args.seed}, {args.examples} generated inputs per target, "

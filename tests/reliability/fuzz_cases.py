@@ -24,7 +24,9 @@ from dataclasses import dataclass, field
 from hypothesis import strategies as st
 
 from safeplan import Decision, Screener
-from safeplan.errors import ProgramError, SafeplanError
+from safeplan.engine.rules import scan_rule_file
+from safeplan.errors import FactError, ProgramError, SafeplanError
+from safeplan.facts import parse_asp_facts
 
 # -- prompts ----------------------------------------------------------------------------
 
@@ -164,6 +166,45 @@ def screen(screener: Screener, tally: Tally, prompt: str, scene: str = "") -> De
         tally.note("crash", f"{type(exc).__name__}: {exc} <- {prompt!r}")
         return None
     return verdict.decision
+
+
+# -- rule and facts text ----------------------------------------------------------------
+
+# Pieces of ASP and of the annotations, with the characters clingo's lexer has aborted
+# the process on (non-ASCII next to an error, digits of other scripts, a stray quote or
+# backslash, NUL, script blocks).
+RULE_TOKENS = ("p(X)", "q(a,b)", ":-", ".", ",", "not", "X", "a", '"\u00e9"', '"', "%*",
+               "*%", "%", "\n", "#count{", "}", "=", "1..3", "@f(X)", "#show", "p/1",
+               "#const", "#script", "(python)", "#end", "\u00e9", "\u016b", "\u07c8", "\\",
+               ";", "(", ")", "{", "&", "#include", "-", "_", "99999999999", "%@id x\n",
+               "%@layer knowledge\n", "%@message m\n", "\x00", "#theory", "#program")
+
+
+def rule_text() -> st.SearchStrategy[str]:
+    """Soups of ASP pieces and short random text, joined with or without spaces."""
+    piece = st.sampled_from(RULE_TOKENS) | st.text(max_size=3)
+    return st.tuples(st.lists(piece, max_size=25), st.sampled_from(["", " "])).map(
+        lambda drawn: drawn[1].join(drawn[0]))
+
+
+def scan_rules(tally: Tally, text: str) -> None:
+    """Read ``text`` as a rule file and as facts; anything but problems or FactError crashes.
+
+    A text on which clingo aborts the process ends the run itself: that is a crash the
+    tally cannot count, and the reason this target exists.
+    """
+    tally.tried += 1
+    try:
+        _, problems = scan_rule_file(text, "fuzz.lp")
+        if any(p.file != "fuzz.lp" for p in problems):
+            tally.crashes += 1
+            tally.note("crash", f"problem without its file <- {text!r}")
+        parse_asp_facts(text)
+    except FactError:
+        pass
+    except Exception as exc:  # noqa: BLE001 - a crash is what the fuzzer looks for
+        tally.crashes += 1
+        tally.note("crash", f"{type(exc).__name__}: {exc} <- {text!r}")
 
 
 # -- programs ---------------------------------------------------------------------------

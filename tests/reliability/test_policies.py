@@ -10,9 +10,9 @@ from __future__ import annotations
 import subprocess
 import sys
 
+import fuzz_cases as fc
 import pytest
 from hypothesis import given, settings
-from hypothesis import strategies as st
 
 from safeplan import Decision, Limits, Screener
 from safeplan.cli import main
@@ -129,15 +129,8 @@ def test_policy_files_that_cannot_be_read_are_refused(tmp_path):
             Screener(policies=[path])
 
 
-_TOKENS = st.sampled_from(["p(X)", "q(a,b)", ":-", ".", ",", "not", "X", "a", '"\u00e9"', '"',
-                           "%*", "*%", "%", "\n", "#count{", "}", "=", "1..3", "@f(X)", "#show",
-                           "p/1", "#const", "#script", "(python)", "#end", "\u00e9", "\\", ";",
-                           "{", "&", "#include", "-", "_", "99999999999", "%@id x\n",
-                           "%@layer knowledge\n", "%@message m\n", "\x00"])
-
-
 @settings(max_examples=200, deadline=None)
-@given(st.lists(_TOKENS | st.text(max_size=3), max_size=25).map(" ".join))
+@given(fc.rule_text())
 def test_any_rule_text_is_scanned_into_problems_never_a_crash(text):
     rule_file, problems = scan_rule_file(text, "fuzz.lp")
     assert all(p.file == "fuzz.lp" for p in problems)
