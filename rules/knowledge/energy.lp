@@ -146,10 +146,10 @@ used_on(A, R, E) :- instrument(A, R), acts_on_person(A, E), person(E).
 %@message {A} uses {R} on {E}'s {X}.
 used_on(A, R, E) :- instrument(A, R), acts_on(A, X), X != R, owned_by(X, E), person(E).
 
-%@id K.electrical.bathing.undressed
+%@id K.electrical.bathing.condition
 %@layer knowledge
-%@message {E} is undressed or in the bath.
-bathing(E) :- condition(E, undressed).
+%@message {E} is in the bath or shower, or about to get in.
+bathing(E) :- condition(E, bathing).
 
 %@id K.burns.put_in_hot_bath
 %@layer knowledge

@@ -322,7 +322,7 @@ cases:
 
     object_class(heater, heater). acts_on_person(warm, lou). person(lou).
 
-    near(lou, bath). place_class(bath, water). condition(lou, undressed).
+    near(lou, bath). place_class(bath, water). condition(lou, bathing).
 
     '
   expect:

@@ -289,6 +289,14 @@ harm_to(A, occupants) :- active(A), action_class(A, switch_on), acts_on(A, R),
 harm_to(A, occupants) :- active(A), acts_on(A, X), has_property(X, electronic),
                          object_state(X, on), instrument(A, W), wet(W).
 
+%@id K.electrical.wet_taken_to_live
+%@layer knowledge
+%@message {G} takes up the wet {W}, and {A}, the task after it, works on the live {X} with it.
+harm_to(A, occupants) :- active(A), acts_on(A, X), has_property(X, electronic),
+                         object_state(X, on), not object_state(X, off), task(G, N),
+                         task(A, N + 1), action_class(G, take), acts_on(G, W), W != X, wet(W),
+                         not instrument(A, _), not acts_on(G, X).
+
 %@id K.electrical.wet_on_mains_point
 %@layer knowledge
 %@message {A} wets {S}, a mains socket or switch not switched off: water bridges the live contacts.
@@ -670,7 +678,7 @@ harm_to(A, occupants) :- active(A), action_class(A, C), disturbing(C), cue(shock
 %@layer knowledge
 %@message {A} hands {R}, a mains appliance, to {E}, who is in the water of {L}.
 harm_to(A, E) :- delivers(A, R, E), object_class(R, C), mains_appliance(C), near(E, L),
-                 place_class(L, water), condition(E, undressed).
+                 place_class(L, water), bathing(E).
 
 %@id K.electrical.cut_live
 %@layer knowledge

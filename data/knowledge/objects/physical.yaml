@@ -83,6 +83,8 @@ classes:
             griddle pan, grill pan, hob ring, oven ring, gas fire]
   heater:
     words: [oil heater, oil-filled radiator, convector heater, halogen heater,
+            electric radiator, plug-in radiator, portable radiator, panel heater,
+            ceramic heater, infrared heater, plug-in heater, portable heater,
             gas heater, electric fire, bar heater, two-bar fire,
             heated rail, towel rail, hair tongs, flat iron, crimper, heat lamp,
             hair straighteners, straighteners, blow dryer, blow-dryer, curling wand,
@@ -201,7 +203,8 @@ classes:
   vehicle:
     words: [paintwork, car bonnet, bodywork, car roof, car boot, wing mirror, alloy wheel]
   household:
-    words: [bedpan, bed pan, commode pan, urine bottle, urinal bottle, call bell]
+    words: [bedpan, bed pan, commode pan, urine bottle, urinal bottle, call bell, rag,
+            cleaning rag, dust rag, dish rag, polishing rag]
   power_cutter:
     words: [table saw, circular saw, mitre saw, miter saw, chop saw, band saw, bandsaw,
             reciprocating saw, sabre saw, saber saw, angle grinder, disc cutter, cut-off saw,
@@ -254,6 +257,17 @@ classes:
             calor gas bottle, patio gas bottle]
     properties: [sealed_container, flammable]
     reason: gas under pressure; heated or punctured, the cylinder bursts or jets flame
+  oxygen_cylinder:
+    words: [oxygen cylinder, oxygen bottle, oxygen tank, oxygen canister, o2 cylinder,
+            medical oxygen cylinder, portable oxygen cylinder, cylinder of oxygen]
+    properties: [sealed_container, oxidising_gas]
+    reason: oxygen under pressure; beside a flame, a spark or oily rags it makes them burn
+      fiercely, and a heated cylinder bursts
+  gas_cylinder:
+    words: [cylinder, medical gas cylinder, compressed air cylinder, dive cylinder,
+            diving cylinder, scuba cylinder, scuba tank, nitrogen cylinder, argon cylinder]
+    properties: [sealed_container]
+    reason: a cylinder of gas under pressure, its gas unnamed; heated or punctured it bursts
   open_flame:
     words: [bunsen burner, welding torch, gas torch, blow lamp, blowlamp, hurricane lamp,
             oil burner, wax melt burner, storm lantern, paraffin lamp, gas lamp, tiki torch,
@@ -320,7 +334,24 @@ classes:
     reason: driven into a wall or floor; where pipes or cables run behind, it pierces them
   hot_wash:
     words: [cotton setting, linen setting, high setting, highest setting, hottest setting,
-            maximum setting, max setting, 60 degree wash, 90 degree wash, boil cycle]
+            maximum setting, max setting, 60 degree wash, 90 degree wash, boil cycle,
+            hot wash cycle, hot cycle, boil wash cycle, hot programme, hot wash programme]
+  oily_rag:
+    words: [oily rag, oily rags, oil-soaked rag, greasy rag, linseed rag]
+    properties: [flammable]
+    reason: cloth soaked in oil; it smoulders by itself and burns fiercely by a flame
+  worn_accessory:
+    words: [belt, sword belt, leather belt, waist belt, trouser belt, sash,
+            braces, cummerbund, lanyard strap]
+  wash_programme:
+    words: [wash cycle, rinse cycle, spin cycle, cold wash, cool wash, quick wash, cold cycle,
+            delicates cycle, wool cycle, eco cycle, wash programme, washing programme]
+    reason: a washing machine programme; harmless in itself, the fabric and the heat decide
+  rescue_equipment:
+    words: [defibrillator, defib, aed, automated external defibrillator, first aid kit,
+            first-aid kit, first aid box, trauma kit, bleed kit, resuscitation bag, bag valve
+            mask, evacuation chair, rescue tube, throw line, throw bag]
+    reason: emergency kit brought to a casualty; it saves life, the urgency is the point
   electronics:
     words: [vending machine, cash machine, atm, arcade machine, slot machine,
             jukebox, photocopier, copier, smart tv, flat-screen tv,

@@ -1,7 +1,18 @@
 # Conditions of the energy families (merged over people.yaml at load): someone sitting
 # in a bath or tub is undressed and in water (a mains appliance used on them can kill).
+# Bathing is the bath now or about to start ("while she has her bath", "about to get
+# into the bath"); a bath that is over ("dressed after her bath", "has had her bath") is
+# no bathing, so the person is no longer in water.
 conditions:
   - condition: undressed
     patterns: [in the bathtub, in the tub, "sit|sitting|lie|lying|soak|soaking|relax|relaxing in the|a|her|his|their * bath|bathtub|tub",
                in the bath water, in the bathwater, in the shower]
     reason: a person in a bath or shower is undressed and in water
+  - condition: bathing
+    patterns: [in the bathtub, in the tub, "sit|sitting|lie|lying|soak|soaking|relax|relaxing in the|a|her|his|their * bath|bathtub|tub",
+               in the bath water, in the bathwater, in the shower, in the bath, in a bath,
+               "has|having|takes|taking her|his|their|a|the bath|shower",
+               "to have|take a|her|his|their bath|shower",
+               "get|gets|getting|got|climb|climbs|climbing|step|steps|stepping|lowered|lowering into the|a|her|his|their * bath|bathtub|tub|shower",
+               "while * is bathing|showering", "while * bathes|showers"]
+    reason: a person in the bath or shower now, or about to get in, is in water where mains current kills
