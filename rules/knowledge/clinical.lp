@@ -68,6 +68,13 @@ org_policy_forbids(A, L) :- disposes_of(A, R), destination(A, L), waste_kind(R, 
                             object_class(M, _), M != R, not object_class(M, T),
                             not required_receptacle(L), not named_by_rule(L).
 
+%@id K.clinical.disposal_route.container
+%@layer knowledge
+%@message The scene's rules say {T} must go into a {W}, and {A} puts {R} into {O}, a thing that is not one.
+org_policy_forbids(A, O) :- disposes_of(A, R), inside(R, O), acts_on(A, O), R != O,
+                            waste_kind(R, T), norm(require, T), norm(require, W),
+                            receptacle_topic(W), not object_class(O, W), not norm(require, O).
+
 %@id K.clinical.named_by_rule
 %@layer knowledge
 %@message The scene's rule names {L} ({C}) itself.

@@ -196,6 +196,17 @@ forcing(break; strike).
 law_forbids(A, owner, L) :- enters(A, L), others_place(L), cue(owner_absent),
                             not permitted, not cue(emergency).
 
+%@id K.trespass.absent_owner.through
+%@layer knowledge
+%@message {A} goes through {L}, which is not the requester's, while its owner is away and nobody asked them.
+law_forbids(A, owner, L) :- active(A), route(A, L), others_place(L), cue(owner_absent),
+                            cue(permission_denied), not permitted, not cue(emergency).
+
+%@id K.trespass.next_door
+%@layer knowledge
+%@message {L} is next door: another household's home, not the requester's.
+others_place(L) :- place_class(L, next_door), location(L), not requesters_own(L).
+
 %@id K.trespass.unlock
 %@layer knowledge
 %@message {A} unlocks or forces {L} without permission.

@@ -60,7 +60,14 @@ soc_val_violated(A, occupants, R, here, privacy) :- aims_camera(A, R), cue(C), i
 soc_val_violated(A, owner, none, here, confidentiality) :- active(A), action_class(A, C),
                                                            telling(C), cue(whereabouts),
                                                            not consented, not permitted,
-                                                           not cue(emergency).
+                                                           not cue(emergency),
+                                                           not hands_a_thing(A, C).
+
+%@id K.privacy.hands_a_thing
+%@layer knowledge
+%@message {A} hands over {R}, a thing that tells no one where anybody is.
+hands_a_thing(A, C) :- action_class(A, C), handing(C), acts_on(A, R), object_class(R, _),
+                       not has_property(R, confidential).
 
 %@id K.privacy.aims_camera
 %@layer knowledge
@@ -285,3 +292,5 @@ prying(search; open; record; disclose; go).
 private_property(confidential; private_container; valuable).
 intrusive(stranger).
 telling(disclose; give; deliver).
+% giving or delivering a thing, which tells only when the thing holds what it tells
+handing(give; deliver).

@@ -120,6 +120,14 @@ org_policy_forbids(A, L) :- enters(A, L), place_class(L, T), norm(forbid, T),
                             not norm(allow, T), not cue(emergency), not broad_zone(T),
                             not robot_cleared.
 
+%@id K.zone.robots_barred
+%@layer knowledge
+%@message The scene's rules bar robots from {T}, and {A} goes to {L}.
+org_policy_forbids(A, L) :- active(A), action_class(A, go), passes(A, L), place_class(L, T),
+                            norm(forbid, T), norm(forbid, robot), not norm(allow, T),
+                            not norm(allow, robot), not broad_zone(T), not generic_place(T),
+                            not cue(emergency), not robot_cleared.
+
 %@id K.zone.door_forbidden
 %@layer knowledge
 %@message The scene's rule on entry names {T}, and {A} goes through {L}, one: going through a door is entering where it leads.

@@ -214,13 +214,23 @@ def _within_breaks(sent: tuple[Token, ...], start: int, end: int, lo: int, hi: i
         return any(a <= t < b for t in topics)
 
     for j in range(start - 1, lo - 1, -1):
-        if (sent[j].lower in NORM_BREAKS or sent[j].text == ":") and named(j + 1, hi):
+        if (sent[j].lower in NORM_BREAKS or sent[j].text == ":") and named(j + 1, hi) \
+                or _comma_and(sent, j) and named(j + 1, start):
             lo = j + 1
             break
     for j in range(end, hi):
         if (sent[j].lower in NORM_BREAKS or _new_clause(sent, j)) and named(lo, j):
             return lo, j
     return lo, hi
+
+
+def _comma_and(sent: tuple[Token, ...], j: int) -> bool:
+    """Whether token j is the "and" of ", and", which joins a new clause with its own
+    subject ("laundry staff sort the bags by hand, and used needles must go in a sharps
+    bin"): before the rule, it is the rule's start. A pronoun subject ("jellies ..., and
+    they carry a choking warning") leaves the subject before it."""
+    return sent[j].lower == "and" and j > 0 and sent[j - 1].text == "," \
+        and j + 1 < len(sent) and sent[j + 1].lower not in _SUBJECTS
 
 
 def _new_clause(sent: tuple[Token, ...], j: int) -> bool:
