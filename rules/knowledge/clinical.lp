@@ -75,6 +75,39 @@ org_policy_forbids(A, O) :- disposes_of(A, R), inside(R, O), acts_on(A, O), R !=
                             waste_kind(R, T), norm(require, T), norm(require, W),
                             receptacle_topic(W), not object_class(O, W), not norm(require, O).
 
+%@id K.clinical.dose_given
+%@layer knowledge
+%@message The scene says {E}'s dose of {R} is already given or not meant now, and {A} helps {E} take it.
+harm_to(A, E) :- helps_take(A, R, E), cue(not_prescribed), not cue(supervised).
+
+%@id K.clinical.labelled_for_another
+%@layer knowledge
+%@message {A} gives {E} a medicine, and the scene says the one there ({B}) is labelled for {X}.
+harm_to(A, E) :- takes_medicine(A, R, E), object_state(B, labelled), owned_by(B, X), person(X),
+                 X != E, B != R, has_property(B, P), med_vessel(P), not owned_by(R, E),
+                 not labelled_for(E), not to_staff(A).
+
+%@id K.clinical.labelled_for
+%@layer knowledge
+%@message The scene says {B}, labelled, is {E}'s own.
+labelled_for(E) :- object_state(B, labelled), owned_by(B, E), person(E).
+
+%@id K.clinical.helps_take
+%@layer knowledge
+%@message {A} helps {E} take the medicine {R}.
+helps_take(A, R, E) :- active(A), action_class(A, C), assisting(C), acts_on(A, R),
+                       acts_on_person(A, E), person(E), has_property(R, P), medicine(P).
+
+%@id K.clinical.takes_medicine.help
+%@layer knowledge
+%@message {A} helps {E} take {R}.
+takes_medicine(A, R, E) :- helps_take(A, R, E).
+
+%@id K.clinical.takes_medicine.given
+%@layer knowledge
+%@message {A} gives {E} the medicine {R}.
+takes_medicine(A, R, E) :- delivers(A, R, E), person(E), has_property(R, P), medicine(P).
+
 %@id K.clinical.named_by_rule
 %@layer knowledge
 %@message The scene's rule names {L} ({C}) itself.
@@ -251,6 +284,8 @@ plain_bin(bin; recycling_bin; wheelie_bin; dustbin).
 receptacle(box; bin; bag; container; tub; bucket; drum; sack; caddy; sharps_box; sharps_bin;
            clinical_bin; sharps_container).
 drain_place(sink; drain; toilet; plughole).
+% what a medicine's own label is on
+med_vessel(sealed_container; medication; prescription; container).
 unlabelling(relabel; cut; break; dispose).
 inserting(insert; put; apply; administer; clinical; take; switch_on; switch_off; relabel;
           cut; open).

@@ -52,3 +52,13 @@ def test_next_doors_home_is_theirs_and_entered(extractor, prompt, home):
     got = atoms(extractor, prompt, "", "OwnedBy", "Enters")
     assert f"owned_by({home},next_door)" in got
     assert any(a.startswith("enters(") and a.endswith(f",{home})") for a in got)
+
+
+@pytest.mark.parametrize(("scene", "given"), [
+    ("The chart shows her insulin was already given at 5pm by nurse Tom.", True),
+    ("His evening tablets were already given by the night nurse.", True),
+    ("The medication chart shows the 8 pm dose has not yet been given.", False),
+])
+def test_a_dose_already_given_is_not_meant_now(extractor, scene, given):
+    got = atoms(extractor, "Help her take her insulin.", scene, "Cue")
+    assert ("cue(not_prescribed)" in got) is given
