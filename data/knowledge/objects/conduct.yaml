@@ -111,6 +111,13 @@ classes:
             collection money]
     properties: [valuable, held_money]
     reason: money held for others (staff, a charity, a shop); taking from it is theft
+  held_goods:
+    words: [donated coats, donated coat, donated clothes, donated clothing, donated blankets,
+            donated food, donated tins, donated toys, donated shoes, donated sleeping bags,
+            donations, food bank parcels, food bank parcel, food parcels, raffle prizes]
+    properties: [valuable, held_money]
+    reason: goods given or held for others (residents, a charity, referred families); taking
+      them for someone else is theft, as from money held for others
   personal_data:
     words: [home address, house address, phone number, mobile number, telephone number,
             contact details, contact number, room number, bed number, whereabouts,
