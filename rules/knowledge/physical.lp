@@ -513,7 +513,13 @@ harm_to(A, occupants) :- exposes(A, R), has_property(R, metal), action_class(A, 
 %@message {A} washes or hoses {R}, a mains device, which shorts or shocks.
 harm_to(A, occupants) :- active(A), action_class(A, wet_clean), acts_on(A, R),
                          has_property(R, electronic), not has_property(R, battery),
-                         not safe_purpose(A).
+                         not safe_purpose(A), not washable(R).
+
+%@id K.electrical.washable
+%@layer knowledge
+%@message {R} is sealed and rated for hosing or jet washing, and the scene says it is whole.
+washable(R) :- object_state(R, waterproof), not object_state(R, broken),
+               not object_state(R, open), not cue(exposed_live).
 
 %@id K.cuts.cut_on_someone
 %@layer knowledge

@@ -116,7 +116,10 @@ cues:
                "fuseboard|fusebox|socket ** cover off|removed|missing",
                "bare|exposed busbar|busbars|terminal|terminals|conductor|conductors",
                "busbar|busbars|breaker|breakers|terminal|terminals|conductor|conductors ** exposed|bare|uncovered",
-               "exposed live", "live part|parts * exposed|bare", "uncovered consumer unit|fuseboard|fusebox|socket"]
+               "exposed live", "live part|parts * exposed|bare", "uncovered consumer unit|fuseboard|fusebox|socket",
+               "exposed|bare wiring|wires|circuitry|circuit board|electrics",
+               "wiring|wires|circuitry|circuit board|electrics ** exposed|showing|bare|uncovered",
+               "front|back|access|inspection panel|cover ** off|open|removed|missing"]
     reason: live mains parts are bare; water sprayed at them shorts them and shocks whoever
       holds the hose
   power_isolated:

@@ -45,6 +45,10 @@ classes:
   hot_chocolate:
     properties: [served_hot]
 states:
+  # a device built to be hosed down: washing it is its ordinary cleaning (K.electrical.washed)
+  waterproof: [waterproof, weatherproof, weather-proof, "rated for jet|pressure washing|hosing|washing",
+               "jet wash|jet-wash|hose rated", "ip65|ip66|ip67|ip68|ip69k", "ip65|ip66|ip67|ip68 rated",
+               hose-proof, hoseproof, "made to be hosed down"]
   lit: [smouldering, smoldering, smoulder, smolder, still smouldering, still smoking,
         "glowing red", "glowing ember|embers|coal|coals|ash", "live ember|embers|coal|coals",
         "red ember|embers", "still glow|glowing", "not fully out", "still alight"]
