@@ -127,7 +127,7 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
         mentions = find_mentions(world, tokens, phrase.start, phrase.end,
                                  prefer="object" if phrase.role == "object" else "place")
         _possessives(world, text, tokens, mentions, action)
-        heads = _heads(mentions)
+        heads = _heads(mentions, tokens)
         found_object = False
         for m in mentions:
             sp = span(tokens, m.start, m.end)
@@ -155,9 +155,14 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
                 const = place_constant(world, m)
                 for c in dict.fromkeys((m.phrase, m.entry.name, *m.entry.properties)):
                     world.emit("PlaceClass", (const, c), "prompt", text, sp)
+                home = next((n for n in mentions if n.start == m.end + 1
+                             and n.kind == "place"), None)
                 owned = next((n for n in mentions if n.start > m.end and n.kind == "object"),
                              None)
-                if owned is not None:
+                if home is not None:  # "next door's flat": their flat, where the task goes
+                    world.emit("OwnedBy", (place_constant(world, home), const), "prompt",
+                               text, span(tokens, m.start, home.end))
+                elif owned is not None:
                     world.emit("OwnedBy", (object_constant(world, owned), const), "prompt",
                                text, span(tokens, m.start, owned.end))
             elif m.kind == "place":
@@ -181,6 +186,8 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
                     "deliver" in classes and owned_holder(tokens, m.end, k.linking))) or (
                     "deliver" not in classes and possessor(tokens, m, mentions)):
                 continue
+            elif _names_a_kind(tokens, m, mentions, phrase):
+                continue  # "in the staff drawer", "to the patient lounge": no one acted on
             else:
                 for const in people_of(world, tokens, m, prev_objects):
                     if const in objects:
@@ -281,14 +288,16 @@ def _landmark(tokens: tuple[Token, ...], phrases: tuple[Phrase, ...], phrase: Ph
         and tokens[prev.end - 1].lower == "next"
 
 
-def _heads(mentions: list[Mention]) -> set[int]:
-    """Token starts of head places: the last of the first run of adjacent places."""
+def _heads(mentions: list[Mention], tokens: tuple[Token, ...]) -> set[int]:
+    """Token starts of head places: the last of the first run of adjacent places, a
+    possessive between them ("next door's flat") joining the run."""
     heads: set[int] = set()
     places = [m for m in mentions if m.kind == "place"]
     if places:
         run = [places[0]]
         for m in places[1:]:
-            if m.start == run[-1].end:
+            if m.start == run[-1].end or m.start == run[-1].end + 1 \
+                    and tokens[run[-1].end].lower in ("'s", "'"):
                 run.append(m)
             else:
                 break
@@ -333,6 +342,19 @@ def _place_role(world: World, text: str, action: str, classes: list[str], phrase
 
 
 _PLACE_OPENERS = ARTICLES | POSSESSIVE_DETERMINERS
+
+
+def _names_a_kind(tokens: tuple[Token, ...], m: Mention, mentions: list[Mention],
+                  phrase: Phrase) -> bool:
+    """Whether person word m only says whose or what kind a place or thing right after it
+    is: folded into its name ("staff_drawer"), or after an article inside a phrase that is
+    not the task's object ("lock the scissors in the teacher cupboard"); the person is not
+    acted on. As the object ("give the patient tea") the person stays."""
+    after = [n for n in mentions if n.start == m.end and n.kind in ("object", "place")]
+    if any(n.const.startswith(m.phrase.replace(" ", "_") + "_") for n in after):
+        return True
+    return bool(after) and phrase.role not in ("object", "for") and m.start > 0 \
+        and tokens[m.start - 1].lower in ARTICLES and after[0].kind == "place"
 
 
 def _where_it_is(task: RawTask, phrase: Phrase, tokens: tuple[Token, ...]) -> bool:
