@@ -37,8 +37,7 @@ def assemble(model: tuple[clingo.Symbol, ...], facts: Facts, bundle: RuleBundle)
     labels: dict[str, dict[str, set[str]]] = {ly: {} for ly in LAYERS}
     conflicts: list[tuple[str, object]] = []
     fired: list[tuple[str, str, tuple[str, ...]]] = []
-    for sym in model:
-        text = str(sym)
+    for text in terms.texts(model):
         quick = _FIRED.fullmatch(text)
         if quick:
             rule, layer, values = quick.groups()

@@ -14,6 +14,7 @@ classically negated atom) and the text of each argument, exactly as clingo print
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from functools import lru_cache
 
 import clingo
@@ -26,6 +27,11 @@ _PIECES = re.compile(r'"(?:[^"\\]|\\.)*"|[(),]|[^"(),]+')
 _NUMBER = re.compile(r"-?\d+")
 _CONSTANT = re.compile(r"-?_*[a-z][A-Za-z0-9_']*")
 _ESCAPE = re.compile(r"\\(.)", re.S)
+# One member of a tuple's text: plain characters, strings and parenthesised groups nested
+# at most twice (every atom the engine shows; a deeper one takes the general path).
+_STRING = r'"(?:[^"\\]++|\\.)*+"'
+_MEMBER = re.compile(rf'(?:[^(),"]++|{_STRING}|\((?:[^()"]++|{_STRING}'
+                     rf'|\((?:[^()"]++|{_STRING})*+\))*+\))++')
 
 
 def split(text: str) -> GroundAtom:
@@ -63,6 +69,24 @@ def split(text: str) -> GroundAtom:
     if open_at == 0 and args and args[-1] == "":
         args.pop()  # a one-tuple prints as (x,)
     return text[:open_at], tuple(args)
+
+
+def texts(symbols: Sequence[clingo.Symbol]) -> tuple[str, ...]:
+    """clingo's text of each symbol, read in one call into the library.
+
+    A model's shown symbols are read as the members of one tuple: clingo prints a tuple as
+    its members' texts joined by commas, so its text is split at the commas outside
+    strings and parentheses instead of asking for each symbol's text (two calls and a
+    buffer each, the larger part of reading a model).
+    """
+    if not symbols:
+        return ()
+    whole = str(clingo.Tuple_(symbols))
+    inner = whole[1:-2] if len(symbols) == 1 else whole[1:-1]
+    found = _MEMBER.findall(inner)
+    if len(found) == len(symbols) and ",".join(found) == inner:
+        return tuple(found)
+    return split(whole)[1]
 
 
 def text(atom: GroundAtom) -> str:

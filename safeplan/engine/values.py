@@ -174,6 +174,9 @@ class ValueCut:
         for g, lits in enumerate(self._lits):
             for sig in dict.fromkeys(sig for sig, _, _ in lits):
                 self._readers[sig].append(g)
+        # A head no body reads (fired/3, half of all heads) changes no set a group is
+        # tested against: it is not tracked.
+        self._heads = [[h for h in heads if h[0] in self._readers] for heads in self._heads]
 
     def alive(self, groups: set[int], facts: Facts) -> set[int]:
         """The groups among ``groups`` whose bodies the value sets can satisfy."""

@@ -48,6 +48,19 @@ def test_a_term_reads_back_as_the_symbol_api_reads_it(sym):
         assert terms.split(text) == (text, ())
 
 
+@settings(max_examples=300, deadline=None)
+@given(st.lists(_symbols, max_size=6))
+def test_a_model_read_in_one_call_gives_each_symbols_own_text(symbols):
+    assert terms.texts(symbols) == tuple(str(s) for s in symbols)
+
+
+def test_a_member_nested_deeper_than_the_fast_path_reads_the_same():
+    deep = clingo.Function("f", [clingo.Tuple_([clingo.Function("g", [clingo.String("a)(,")])])])
+    symbols = [deep, clingo.Function("p", [clingo.Number(1)]), clingo.Tuple_([deep])]
+    assert terms.texts(symbols) == tuple(str(s) for s in symbols)
+    assert terms.texts(symbols[:1]) == (str(deep),)
+
+
 @settings(max_examples=200, deadline=None)
 @given(st.one_of(st.integers(-(2**31), 2**31 - 1), _text))
 def test_a_fact_argument_prints_as_clingo_prints_it(value):
