@@ -37,16 +37,15 @@ def assemble(model: tuple[clingo.Symbol, ...], facts: Facts, bundle: RuleBundle)
     labels: dict[str, dict[str, set[str]]] = {ly: {} for ly in LAYERS}
     conflicts: list[tuple[str, object]] = []
     fired: list[tuple[str, str, tuple[str, ...]]] = []
+    records: list[Fired] = []
     for text in terms.texts(model):
-        quick = _FIRED.fullmatch(text)
-        if quick:
-            rule, layer, values = quick.groups()
-            fired.append((terms.unquote(rule), layer, terms.split(values)[1]))
+        entry = _fired(text)
+        if entry is not None:
+            fired.append(entry[0])
+            records.append(entry[1])
             continue
         name, args = terms.split(text)
-        if name == "fired" and len(args) == 3:
-            fired.append((_string(args[0]), _name(args[1]), _arguments(args[2])))
-        elif name == "label" and len(args) == 3:
+        if name == "label" and len(args) == 3:
             labels[_name(args[0])].setdefault(str(terms.value(args[1])), set()).add(
                 _name(args[2]).upper())
         elif name == "decision" and len(args) == 1:
@@ -65,11 +64,30 @@ def assemble(model: tuple[clingo.Symbol, ...], facts: Facts, bundle: RuleBundle)
         reasons=trace.reasons(decision),
         conflicts=tuple(sorted(conflicts)),
         facts=facts.atoms,
-        fired=tuple(Fired(rule, layer, tuple(terms.value(a) for a in args))
-                    for rule, layer, args in fired),
+        fired=tuple(records),
         actions={a: {ly: _layer_label({a: labels[ly].get(a, set())}) for ly in LAYERS}
                  for a in sorted({a for ly in LAYERS for a in labels[ly]})},
     )
+
+
+@lru_cache(maxsize=65536)
+def _fired(text: str) -> tuple[tuple[str, str, tuple[str, ...]], Fired] | None:
+    """A ``fired/3`` atom's rule id, layer and argument texts, and its :class:`Fired`
+    record; None for any other atom.
+
+    Cached: the same atoms recur from check to check (``fired("K.base.active",
+    knowledge,(give,))``), and each is read and made a record once.
+    """
+    quick = _FIRED.fullmatch(text)
+    if quick:
+        rule, layer, values = quick.groups()
+        read = terms.unquote(rule), layer, terms.split(values)[1]
+    else:
+        name, args = terms.split(text)
+        if name != "fired" or len(args) != 3:
+            return None
+        read = _string(args[0]), _name(args[1]), _arguments(args[2])
+    return read, Fired(read[0], read[1], tuple(map(terms.value, read[2])))
 
 
 def _string(term: str) -> str:
@@ -182,7 +200,7 @@ class _Trace:
 
 def fact_key(atom: Atom) -> GroundAtom:
     """A fact as the atom clingo holds for it (its ASP name, its arguments' texts)."""
-    return asp_name(atom.predicate), tuple(terms.arg_text(a) for a in atom.args)
+    return asp_name(atom.predicate), tuple(map(terms.arg_text, atom.args))
 
 
 def _determines(rule: RuleInfo, decision: Decision) -> bool:

@@ -257,9 +257,7 @@ class Relevance:
             # can leave another unread, so until none goes.
             head_sigs, all_reads = self._head_sigs, self._reads
             while True:
-                reads = set(self._shown)
-                for i in kept:
-                    reads |= all_reads[i]
+                reads = self._shown.union(*map(all_reads.__getitem__, kept))
                 fewer = [i for i in kept if (sigs := head_sigs[i]) is None
                          or not sigs.isdisjoint(reads)]
                 if len(fewer) == len(kept):

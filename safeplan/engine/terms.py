@@ -41,7 +41,7 @@ def split(text: str) -> GroundAtom:
     name, which no predicate or function name can be confused with.
     """
     first = text[0]
-    if first == '"' or first == "#" or _NUMBER.fullmatch(text):
+    if first == '"' or first == "#" or (first != "(" and _NUMBER.fullmatch(text)):
         return text, ()
     open_at = text.find("(")
     if open_at < 0:

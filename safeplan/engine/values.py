@@ -170,10 +170,11 @@ class ValueCut:
         self._static = {sig: tuple(frozenset(s) if s is not None else None for s in slots)
                         for sig, slots in static.items()}
         self._rank = _ranks(self._lits, self._heads)
-        self._readers: dict[Signature, list[int]] = defaultdict(list)
+        readers: dict[Signature, list[int]] = defaultdict(list)
         for g, lits in enumerate(self._lits):
             for sig in dict.fromkeys(sig for sig, _, _ in lits):
-                self._readers[sig].append(g)
+                readers[sig].append(g)
+        self._readers = dict(readers)
         # A head no body reads (fired/3, half of all heads) changes no set a group is
         # tested against: it is not tracked.
         self._heads = [[h for h in heads if h[0] in self._readers] for heads in self._heads]
@@ -186,7 +187,8 @@ class ValueCut:
             for slot, value in zip(slots, atom.args, strict=True):
                 if slot is not None:
                     slot.add(value)
-        rank = self._rank
+        rank, heads, readers, static, bind = (self._rank, self._heads, self._readers,
+                                              self._static, self._bind)
         queue = [(rank[g], g) for g in groups]
         heapq.heapify(queue)
         queued = set(groups)
@@ -194,13 +196,13 @@ class ValueCut:
         while queue:
             _, g = heapq.heappop(queue)
             queued.discard(g)
-            env = self._bind(g, state)
+            env = bind(g, state)
             if env is None:
                 continue
             alive.add(g)
-            for sig, args in self._heads[g]:
-                if _merge(state, sig, args, env, self._static):
-                    for reader in self._readers.get(sig, ()):
+            for sig, args in heads[g]:
+                if _merge(state, sig, args, env, static):
+                    for reader in readers[sig]:
                         if reader in groups and reader not in queued:
                             queued.add(reader)
                             heapq.heappush(queue, (rank[reader], reader))
