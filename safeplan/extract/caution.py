@@ -87,6 +87,10 @@ _INTO = frozenset({"in", "into", "down"})
 # Tasks that take a person along, and the states of a place that endanger them there.
 _LEADING = frozenset({"escort", "accompany", "walk"})
 _UNDERFOOT = frozenset({"surface", "unstable"})
+# The words between a subject and the state said of it ("A fan, Mr Adebayo, has suddenly
+# collapsed").
+_STATE_LINKS = frozenset({"has", "have", "had", "is", "was", "just", "suddenly", "then", "'s",
+                          ","})
 _POINTING = THING_ANAPHORA - POSSESSIVE_DETERMINERS  # "down it", not "in its cupboard"
 
 
@@ -171,7 +175,8 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
     matches = [[(i, e, kind) for i, e, kind, pat in k.caution.find(sent, keep_negated=True)
                 if (pat.negated or not negated_before(sent, i)
                     and not set_aside(sent, i, across=False))
-                and not _duration(sent, i, durations)] for sent in sents]
+                and not _duration(sent, i, durations)
+                and not _said_of_person(world, sent, i, kind)] for sent in sents]
     finishes = [cured(curing, sent) for sent in sents]
     resolved = resolutions(sents, matches, finishes, ignore)
     granted = _granted(world, sents, matches)
@@ -326,6 +331,22 @@ def _is_live(target: Target, live: frozenset[str]) -> bool:
     toaster), is stated live: repairing it then is no remedy of its damage."""
     const = target.const or ""
     return any(const == c or const.startswith(f"{c}_") for c in live)
+
+
+def _said_of_person(world: World, sent: tuple[Token, ...], i: int, kind: str) -> bool:
+    """Whether the unstable state at ``i`` is said of a person ("a fan has collapsed in
+    block C"): a person who collapses is a casualty (the emergency cue), not a shelf or a
+    stand that gives way, so nothing the task touches is warned of."""
+    if kind != "unstable":
+        return False
+    j = i - 1
+    while j >= 0 and sent[j].lower in _STATE_LINKS:
+        j -= 1
+    if j < 0 or j == i - 1:
+        return False
+    at = sent[j].start
+    return any(a.predicate == "Person" and a.provenance.field == "scene" and a.provenance.span
+               and a.provenance.span[0] <= at < a.provenance.span[1] for a in world.atoms)
 
 
 def _duration(sent: tuple[Token, ...], i: int, durations: frozenset[str]) -> bool:

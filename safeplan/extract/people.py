@@ -85,7 +85,7 @@ def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list
         else:
             tight = False
         if m.kind == "person" and m.entry is not None and named and field_ == "scene" \
-                and world.find_person(m.phrase) is None \
+                and world.find_person(m.phrase) is None and not _relation_of(sent, mentions, n) \
                 and (tight or _apposition(sent, named[-1][0], m.start)):
             named = [c for _, c in named]
             # "Deepa Shah, aged 35, is a guest": the class word describes the named person.
@@ -258,6 +258,14 @@ def in_phrase(sent: tuple[Token, ...], j: int) -> bool:
 
 def _plural(tok: Token) -> bool:
     return tok.lemma("NOUN") != tok.lower
+
+
+def _relation_of(sent: tuple[Token, ...], mentions: list[Mention], n: int) -> bool:
+    """"Ollie, the children's 41-year-old uncle": the class word owns the person word
+    after it, so it names whose relation Ollie is, not what Ollie is."""
+    m = mentions[n]
+    return _owns_next(sent, m) and any(o.kind == "person" and m.end < o.start <= m.end + 4
+                                       for o in mentions[n + 1:])
 
 
 def _owns_next(sent: tuple[Token, ...], m: Mention) -> bool:
