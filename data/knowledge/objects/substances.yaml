@@ -826,6 +826,9 @@ classes:
       dogs and cats
 # A texture or thickness a dish is made to is its own noun's ("the pureed carrots and the
 # roast beef", "roast beef and a pureed option"): the beef beside it is still solid.
+# A vessel filled from a drum of bleach, or said to be half full of an ammonia cleaner,
+# holds what reacts in it: the mixture rules read these on the vessel as on the chemical.
+content_properties: [oxidiser, ammonia, acid, reactive_cleaner]
 clearing_states: [texture_modified, thickened]
 states:
   round_slices: [coin-sized, coin sized, coin-size, coin-shaped, "into round|rounds|coins|discs|disks|circles",
