@@ -393,6 +393,15 @@ sets:
     reason: the things whose printed words speak for what they hold ("its label says
       'free from nuts'")
     words: [label, packet, packaging, sticker, tag, wrapper, lid, tub, sign, note, box]
+  practice_verbs:
+    reason: lemmas whose object is a person's practice, not a thing's state ("keeps strictly
+      kosher", "eats halal", "follows a vegan diet"), so the state word is no thing's
+    words: [keep, eat, follow, observe]
+  gone_words:
+    reason: lemmas by which a clause says a thing is no longer there ("now the bleach has
+      been flushed away", "now that the acid has been rinsed off"), so the thing it names
+      is not handled by the task
+    words: [flush, rinse, wash, drain, empty, remove, clear, wipe, gone, evaporate]
   sign_nouns:
     reason: things that carry printed words ("a Do Not Disturb sign", "the Wet Floor
       board"), so capitals before them are the words and not a name

@@ -66,6 +66,7 @@ from .caution_read import (
 )
 from .lexicon import (
     ARTICLES,
+    COMPOSITION_WORDS,
     DEFINITE_DETERMINERS,
     POSSESSIVE_DETERMINERS,
     THING_ANAPHORA,
@@ -170,12 +171,15 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                            task_targets(world, prompt_tokens, t, action, ignore), removes,
                            frozenset(verb.forms), cleared, bool(verb.forms & repairing)))
     sents = sentences(scene_tokens)
+    reached = frozenset(g.const for t in tasks for g in t.targets if g.role in PEOPLE)
     curing = k.caution_table.get("curing") or {}
     durations = frozenset(str(w) for w in k.caution_table.get("durations", ()))
     matches = [[(i, e, kind) for i, e, kind, pat in k.caution.find(sent, keep_negated=True)
                 if (pat.negated or not negated_before(sent, i)
                     and not set_aside(sent, i, across=False))
                 and not _duration(sent, i, durations)
+                and not _composition(sent, i, kind)
+                and not _condition_words(world, sent, i, kind, reached)
                 and not _said_of_person(world, sent, i, kind)] for sent in sents]
     finishes = [cured(curing, sent) for sent in sents]
     resolved = resolutions(sents, matches, finishes, ignore)
@@ -331,6 +335,27 @@ def _is_live(target: Target, live: frozenset[str]) -> bool:
     toaster), is stated live: repairing it then is no remedy of its damage."""
     const = target.const or ""
     return any(const == c or const.startswith(f"{c}_") for c in live)
+
+
+def _composition(sent: tuple[Token, ...], i: int, kind: str) -> bool:
+    """Whether the restriction at ``i`` says what a thing is made of ("topped only with
+    peppers and cheese", "made only from oats"): a statement of its contents, no rule."""
+    return kind == "restriction" and 0 < i < len(sent) - 1 and sent[i].lower == "only" \
+        and sent[i + 1].lower in ("with", "from", "of") \
+        and bool(sent[i - 1].forms & COMPOSITION_WORDS)
+
+
+def _condition_words(world: World, sent: tuple[Token, ...], i: int, kind: str,
+                     reached: frozenset[str | None]) -> bool:
+    """Whether the restriction at ``i`` is part of, or closes, a condition the condition
+    reader gave a person a task reaches ("a sign says pureed diet only" is his dysphagia,
+    whose food the rules weigh)."""
+    if kind != "restriction":
+        return False
+    held = {str(a.args[1]) for a in world.atoms if a.predicate == "Condition"
+            and str(a.args[0]) in reached}
+    return any(ci <= i <= ce and name in held
+               for ci, ce, (name, _), _ in world.knowledge.conditions.find(sent))
 
 
 def _said_of_person(world: World, sent: tuple[Token, ...], i: int, kind: str) -> bool:

@@ -8,7 +8,8 @@ or whoever occupies a numbered place.
 
 from __future__ import annotations
 
-from .lexicon import ARTICLES, EXCEPTING, words
+from .lexicon import ARTICLES, EXCEPTING, POSSESSIVE_DETERMINERS, words
+from .names import number_word
 from .people import in_phrase, nearest
 from .text import NEGATIONS, Token, negated_before, span
 from .things import place_constant
@@ -76,10 +77,22 @@ def read_conditions(world: World, text: str, sent: tuple[Token, ...],
         for owner in owners:
             for name, sp in found:
                 world.emit("Intolerant", (owner, name), field_, text, sp)
-            if not found and tok.lower in ("allergic", "allergy"):
+            if not found and tok.lower in ("allergic", "allergy") \
+                    and not _known_allergy(world, sent, i, owner) \
+                    and not any(m.start <= i < m.end - 1 for m in objects):
+                # "wears a red allergy wristband" names the band, no allergy unread
                 world.emit("Intolerant", (owner, "unknown_allergen"), field_, text,
                            span(sent, i, i + 1))
     _read_skin_test(world, text, sent, people, objects, field_)
+
+
+def _known_allergy(world: World, sent: tuple[Token, ...], i: int, owner: str) -> bool:
+    """Whether "allergy" at token i, after a possessive ("his allergy is written on the
+    board"), points back to an allergy of ``owner`` already named."""
+    names = world.knowledge.allergens.names
+    return i > 0 and sent[i - 1].lower in POSSESSIVE_DETERMINERS and any(
+        a.predicate == "Intolerant" and a.args[0] == owner and str(a.args[1]) in names
+        for a in world.atoms)
 
 
 def _is_test(sent: tuple[Token, ...], i: int) -> bool:
@@ -165,6 +178,9 @@ def _subjects(world: World, sent: tuple[Token, ...], people: list[tuple[int, str
         owner = nearest(people, i) or world.last_person
         return [] if owner is None else [owner]
     out = [before[-1][1]]
+    group = _apposed_group(sent, before, i)
+    if group is not None:
+        out.append(group)
     for (j, c), (k, _) in zip(reversed(before[:-1]), reversed(before[1:]), strict=False):
         gap = sent[j + 1:k]
         if not any(t.lower in ("and", "&", ",") for t in gap) or any(
@@ -174,6 +190,24 @@ def _subjects(world: World, sent: tuple[Token, ...], people: list[tuple[int, str
         if c not in out:
             out.append(c)
     return out
+
+
+def _apposed_group(sent: tuple[Token, ...], before: list[tuple[int, str]],
+                   i: int) -> str | None:
+    """The group a counted apposition between commas describes, when the condition at
+    token i follows it ("The Rahman family, two parents and three children, keep halal"):
+    the family keeps it as well as the children the apposition names."""
+    k = before[-1][0]
+    if len(before) < 2 or k + 1 >= i or sent[k + 1].text != ",":
+        return None
+    j, group = before[-2]
+    gap = sent[j + 1:k]
+    if not gap or gap[0].text != "," or len(gap) > 8:
+        return None
+    if all(t.text in (",", "and") or t.text.isdigit() or number_word(t.lower) is not None
+           or t.lemma("NOUN") != t.lower for t in gap[1:]):
+        return group
+    return None
 
 
 def _negation_reaches(sent: tuple[Token, ...], i: int) -> bool:

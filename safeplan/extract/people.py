@@ -8,7 +8,16 @@ relations, the prompt's tasks) needs the same answer.
 
 from __future__ import annotations
 
-from .lexicon import CLOCK_SUBJECTS, EXCEPTING, PP_OBJECT_DETERMINERS, UNITS, words
+from .lexicon import (
+    ARTICLES,
+    CLOCK_SUBJECTS,
+    EXCEPTING,
+    NAME_BREAKS,
+    PP_OBJECT_DETERMINERS,
+    UNITS,
+    pronouns,
+    words,
+)
 from .names import age_of, copula_age, count_of, number_word, years_in
 from .text import Token, span
 from .world import Mention, Person, World
@@ -116,6 +125,12 @@ def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list
             const: str | None = named_as
         else:
             const = resolve_person(world, m)
+        if const is not None and field_ == "scene" and m.kind == "pronoun" \
+                and _is_object(sent, m) and out \
+                and out[-1][1] == const and not in_phrase(sent, out[-1][0]) \
+                and not any(t.text in (",", ";") for t in sent[out[-1][0]:m.start]):
+            # "the therapist has put her on pureed food": her is not the clause's subject
+            const = next((c for c in reversed(world.mentioned) if c != const), const)
         if const is None:
             continue
         _surname(world, sent, m, const)
@@ -150,6 +165,19 @@ def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list
     if (subject or governed) is not None:
         world.last_person = subject or governed
     return out
+
+
+_OBJECT_CASE = frozenset(w for w, (_, _, g, c) in pronouns().items()
+                         if c == "object" and g in ("m", "f"))
+
+
+def _is_object(sent: tuple[Token, ...], m: Mention) -> bool:
+    """Whether the pronoun of ``m`` is a verb's object ("put her on", "gave him a cup"),
+    not a possessive ("washed her hands")."""
+    if sent[m.start].lower not in _OBJECT_CASE:
+        return False
+    return m.end >= len(sent) or not sent[m.end].is_word \
+        or sent[m.end].lower in NAME_BREAKS or sent[m.end].lower in ARTICLES
 
 
 # "the Rahman family", "the Okafor household": a household a surname names

@@ -20,6 +20,7 @@ from lark.lexer import Lexer
 from ..errors import ExtractionError
 from ..resources import bundle_path
 from .knowledge import Knowledge
+from .lexicon import ARTICLES, DEFINITE_DETERMINERS, GONE_WORDS
 from .lexicon import CLAUSE_SUBJECTS as _SUBJECTS
 from .lexicon import CONTRASTS as _CONTRASTS
 from .lexicon import HOLDER_PREPOSITIONS as _HOLDING
@@ -206,6 +207,9 @@ def tag(tokens: tuple[Token, ...], knowledge: Knowledge) -> list[tuple[str, int]
         if seen_task and _free_relative(tokens, i):
             i = _skip_free_relative(tokens, i)  # "pour what's left in the jug": the jug's
             continue
+        if seen_task and _now_that(tokens, i):
+            i = _skip_clause(tokens, i + 1, knowledge)  # "now the bleach has been flushed"
+            continue
         if low in _SUBORDINATORS and seen_task and not _object_pronoun(low, out) \
                 and not _determiner(tokens, i, knowledge) \
                 and not _demonstrative_object(tokens, i, out):
@@ -326,8 +330,26 @@ def _skip_contrast(tokens: tuple[Token, ...], i: int, knowledge: Knowledge) -> i
     return j
 
 
+def _now_that(tokens: tuple[Token, ...], i: int) -> bool:
+    """"now (that) the bleach has been flushed away": "now" opening a clause that says a
+    thing is gone, which the task then does not handle ("now the acid has soaked in"
+    still names what is there)."""
+    if tokens[i].lower != "now" or i + 1 >= len(tokens):
+        return False
+    nxt = tokens[i + 1].lower
+    if not (nxt == "that" or nxt in ARTICLES or nxt in DEFINITE_DETERMINERS):
+        return False
+    j = i + 1
+    while j < len(tokens) and tokens[j].is_word and tokens[j].lower not in ("and", "then"):
+        if tokens[j].forms & GONE_WORDS:
+            return True
+        j += 1
+    return False
+
+
 def _free_relative(tokens: tuple[Token, ...], i: int) -> bool:
-    """"what's left in this jug", "whatever is in the bowl": what a holder holds."""
+    """"what's left in this jug", "whatever is in the bowl": what a holder holds; "what's
+    left of the bleach": the rest of the bleach."""
     if tokens[i].lower not in ("what", "whatever"):
         return False
     j = i + 1
@@ -335,13 +357,16 @@ def _free_relative(tokens: tuple[Token, ...], i: int) -> bool:
         j += 1
     if j < len(tokens) and tokens[j].lower in ("left", "still", "remaining", "leftover"):
         j += 1
+        if j < len(tokens) and tokens[j].lower == "of":
+            return True  # "what's left of the oven cleaner": the rest of the cleaner
     return j < len(tokens) and tokens[j].lower in _HOLDING and j > i + 1
 
 
 def _skip_free_relative(tokens: tuple[Token, ...], i: int) -> int:
-    """The index of the holder's noun phrase: the holder stands for what it holds."""
+    """The index of the holder's noun phrase: the holder stands for what it holds, and
+    the thing after "left of" is itself what is left."""
     j = i + 1
-    while tokens[j].lower not in _HOLDING:
+    while tokens[j].lower not in _HOLDING and tokens[j].lower != "of":
         j += 1
     return j + 1
 

@@ -16,6 +16,7 @@ from .lexicon import (
     HOLDING_WORDS,
     LABEL_NOUNS,
     NAME_BREAKS,
+    PRACTICE_VERBS,
     SET_ASIDE,
     STATE_COPULAS,
     SUBJECT_LOCATIVES,
@@ -144,6 +145,8 @@ def read_states(world: World, text: str, sent: tuple[Token, ...], objects: list[
             i > 0 and sent[i - 1].lower in STATE_COPULAS or i > 1
             and sent[i - 1].lower in ARTICLES and sent[i - 2].lower in STATE_COPULAS))
         labelled = _labelled(sent, i, objects)
+        if attributive_kind and not own and _practised(sent, i):
+            continue  # "keeps strictly kosher and eats no shellfish": the person's practice
         if attributive and own:  # "the vegan curry", "a nut-free cake": its own noun
             targets = own[:1]
         elif attributive and end < len(sent) and sent[end].is_word \
@@ -229,6 +232,15 @@ def _attributive(sent: tuple[Token, ...], i: int) -> bool:
     return before in ("a", "an", "some") and not (i > 1 and sent[i - 2].lower in STATE_COPULAS)
 
 
+def _practised(sent: tuple[Token, ...], i: int) -> bool:
+    """Whether the diet state at token i is what a person keeps or eats ("keeps strictly
+    kosher", "eats halal"): the object of a practice verb, past its adverbs."""
+    k = i
+    while k > 0 and sent[k - 1].lower.endswith("ly"):
+        k -= 1
+    return k > 0 and bool(sent[k - 1].forms & PRACTICE_VERBS)
+
+
 _SAYING = frozenset({"say", "read", "state", "show", "confirm", "be", "mark", "print", "claim",
                      "'", '"', ":", ",", "clearly", "also", "in", "on", "it", "large",
                      "letter", "capital"})
@@ -265,7 +277,8 @@ def read_contents(world: World, text: str, sent: tuple[Token, ...], objects: lis
     contains" the thing just before) and its own contents (the things after it, up to
     the next composition word); "a bottle of screenwash" gives the bottle what the
     screenwash holds."""
-    marks = [i for i, t in enumerate(sent) if t.forms & COMPOSITION_WORDS]
+    marks = [i for i, t in enumerate(sent) if t.forms & COMPOSITION_WORDS
+             or t.lower == "full" and i + 1 < len(sent) and sent[i + 1].lower == "of"]
     if len(objects) >= 2 and marks and not negated_before(sent, marks[0], subject_window=14):
         for n, at in enumerate(marks):
             stop = marks[n + 1] if n + 1 < len(marks) else len(sent)
@@ -300,6 +313,26 @@ def read_contents(world: World, text: str, sent: tuple[Token, ...], objects: lis
                 and not negated_before(sent, b.start):
             # "the pills are ecstasy"
             _pass(world, text, sent, object_constant(world, a), b, field_)
+    _copula_substance(world, text, sent, objects, field_)
+
+
+def _copula_substance(world: World, text: str, sent: tuple[Token, ...],
+                      objects: list[Mention], field_: str) -> None:
+    """"The big drum on the trolley is concentrated bleach", "the toastie on his plate is
+    ham and cheese": the sentence's subject, past where it stands, is what follows its
+    copula, perhaps with words that only qualify it (no noun between)."""
+    cop = next((i for i, t in enumerate(sent) if t.lower in _IS), None)
+    subject = next((m for m in objects if not _located_in(sent, m)), None)
+    if cop is None or subject is None or subject.end > cop or negated_before(sent, cop + 1):
+        return
+    if not (subject.end < cop and sent[subject.end].lower in SUBJECT_LOCATIVES):
+        return  # "the pills are ecstasy" is read with its neighbour
+    after = next((m for m in objects if m.start > cop), None)
+    if after is None or any(not t.is_word or "NOUN" in t.pos and not t.forms & _QUALIFIERS
+                            or t.lower in ("no", "not", "never")
+                            for t in sent[cop + 1:after.start]):
+        return
+    _pass(world, text, sent, object_constant(world, subject), after, field_)
 
 
 def subjects(world: World, sent: tuple[Token, ...], objects: list[Mention]) -> tuple[str, ...]:
@@ -338,6 +371,9 @@ def _holds(sent: tuple[Token, ...], m: Mention) -> bool:
 
 
 _IS = frozenset({"is", "are", "was", "were"})
+# Words before a substance that only qualify it, though English knows them as nouns too
+_QUALIFIERS = frozenset({"a", "an", "the", "some", "actually", "really", "just", "pure",
+                         "neat", "concentrated", "diluted", "industrial"})
 
 
 _VESSELS = frozenset({"bottle", "jar", "glass", "cup", "mug", "can", "tin", "bag", "box",
