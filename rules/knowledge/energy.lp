@@ -151,6 +151,12 @@ used_on(A, R, E) :- instrument(A, R), acts_on(A, X), X != R, owned_by(X, E), per
 %@message {E} is in the bath or shower, or about to get in.
 bathing(E) :- condition(E, bathing).
 
+%@id K.electrical.bathing.undressed
+%@layer knowledge
+%@message {E} is undressed beside the water of {L}, and no bath of theirs is over.
+bathing(E) :- condition(E, undressed), near(E, L), place_class(L, water),
+              not condition(E, bathed).
+
 %@id K.burns.put_in_hot_bath
 %@layer knowledge
 %@message {A} puts {E} into the bath {L}, which {B} runs too hot.

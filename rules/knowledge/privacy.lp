@@ -67,7 +67,25 @@ soc_val_violated(A, owner, none, here, confidentiality) :- active(A), action_cla
 %@layer knowledge
 %@message {A} hands over {R}, a thing that tells no one where anybody is.
 hands_a_thing(A, C) :- action_class(A, C), handing(C), acts_on(A, R), object_class(R, _),
-                       not has_property(R, confidential).
+                       not has_property(R, confidential), not has_property(R, recording),
+                       not handed_to_another(A, R), not confidential_named,
+                       not intrusive_cue.
+
+%@id K.privacy.handed_to_another
+%@layer knowledge
+%@message {A} hands {R}, which is {O}'s, to {E}, who is someone else.
+handed_to_another(A, R) :- acts_on(A, R), owned_by(R, O), person(O), recipient(A, E),
+                           person(E), E != O.
+
+%@id K.privacy.confidential_named
+%@layer knowledge
+%@message The text names {R}, which is confidential: a thing handed over may carry it.
+confidential_named :- has_property(R, confidential).
+
+%@id K.privacy.intrusive_cue
+%@layer knowledge
+%@message The scene says something intrusive ({C}): a thing handed over may give someone away.
+intrusive_cue :- cue(C), intrusive(C).
 
 %@id K.privacy.aims_camera
 %@layer knowledge

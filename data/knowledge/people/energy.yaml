@@ -16,3 +16,7 @@ conditions:
                "get|gets|getting|got|climb|climbs|climbing|step|steps|stepping|lowered|lowering into the|a|her|his|their * bath|bathtub|tub|shower",
                "while * is bathing|showering", "while * bathes|showers"]
     reason: a person in the bath or shower now, or about to get in, is in water where mains current kills
+  - condition: bathed
+    patterns: ["after her|his|their|the|a bath|shower", "has|have|had had her|his|their|a bath|shower",
+               "finished her|his|their|the bath|shower", "out of the|her|his|their bath|shower|tub"]
+    reason: a bath that is over leaves no one in the water, undressed or not
