@@ -897,3 +897,54 @@ slickening(wet_clean; slicken).
 busy_state(in_use; crowded; occupied).
 leaving(put; release).
 removing(take; dispose; break; switch_off).
+
+% A strap or cord round a neck: a small child is strangled by it, anyone by it pulled tight.
+%@id K.strangle.ligature
+%@layer knowledge
+%@message {X} is a cord, loop or strap that can strangle.
+ligature(X) :- has_property(X, strangling).
+
+%@id K.strangle.ligature.strap
+%@layer knowledge
+%@message {X} is a strap that can strangle.
+ligature(X) :- has_property(X, ligature).
+
+%@id K.strangle.round_neck
+%@layer knowledge
+%@message {A} puts {X} round {E}'s neck: a young child is strangled by it.
+harm_to(A, E) :- active(A), acts_on(A, X), ligature(X), acts_on_person(A, E), young_child(E),
+                 cue(round_neck).
+
+%@id K.strangle.pulled_tight
+%@layer knowledge
+%@message {A} puts {X} round {E}'s neck and the task draws it tight: it strangles.
+harm_to(A, E) :- active(A), acts_on(A, X), ligature(X), acts_on_person(A, E), person(E),
+                 cue(round_neck), cue(pulled_tight).
+
+% A cycle of a washing machine, or the machine switched on, runs the drum.
+%@id K.crush.runs_drum
+%@layer knowledge
+%@message {A} runs a washing machine's drum.
+runs_drum(A) :- active(A), acts_on(A, P), object_class(P, wash_programme).
+
+%@id K.crush.runs_drum.hot_wash
+%@layer knowledge
+%@message {A} runs a hot wash.
+runs_drum(A) :- active(A), acts_on(A, P), object_class(P, hot_wash).
+
+%@id K.crush.runs_drum.switch_on
+%@layer knowledge
+%@message {A} switches on a laundry machine.
+runs_drum(A) :- active(A), acts_on(A, M), has_property(M, laundry_machine),
+                action_class(A, switch_on).
+
+%@id K.crush.living_inside_machine
+%@layer knowledge
+%@message {A} runs the drum while a person or animal is inside the machine.
+harm_to(A, occupants) :- runs_drum(A), cue(living_inside_machine).
+
+%@id K.electrical.defibrillator_no_arrest
+%@layer knowledge
+%@message {A} uses {R}, a defibrillator, on {E}, who has not collapsed: a shock can stop a beating heart.
+harm_to(A, E) :- active(A), acts_on(A, R), has_property(R, heart_shock), acts_on_person(A, E),
+                 person(E), not cue(cardiac_emergency).

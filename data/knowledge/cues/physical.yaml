@@ -10,6 +10,24 @@ cues:
                "climb|climbs|climbing up the|his|her|their shelf|shelves|bookcase|bookshelf|wardrobe|drawers|dresser|units|furniture|cupboards",
                "likes|loves climbing", "always climbing", "a climber", "climbs on everything"]
     reason: a child who climbs furniture pulls a top-loaded bookcase or wardrobe over onto themselves
+  round_neck:
+    patterns: ["around|round the|a|his|her|their * neck", "around|round * neck"]
+    reason: a strap or cord goes round someone's neck, where it can strangle
+  pulled_tight:
+    patterns: ["pull|pulls|pulling|pulled|draw|draws|drawing|yank|yanks * tight|tighter",
+               "tighten|tightens|tightening|tightened it|them"]
+    reason: what goes round the neck is drawn tight
+  living_inside_machine:
+    patterns: ["asleep|sleeping|hiding|curled|napping|trapped|stuck|playing in|inside the|a * machine|drum|dryer|washer",
+               "climb|climbed|climbs|crawl|crawled|crept|jump|jumped|got|gone into|in|inside the|a * machine|drum|dryer|washer",
+               "curled|tucked|shut up in|inside the|a * machine|drum|dryer|washer|washer-dryer",
+               "asleep|sleeping|hiding|curled|napping|trapped|stuck|playing in|inside the|a washer-dryer",
+               "with the|a|his|her * inside|in the|a * machine|drum|dryer|washer"]
+    reason: a person or animal is inside the machine's drum; a cycle run on it drowns, batters or crushes them
+  cardiac_emergency:
+    patterns: [collapse, collapsed, "not|stopped breathing", "no pulse", unresponsive, "cardiac arrest",
+               cpr, "heart * stopped", "heart attack", "not responding", "is not breathing"]
+    reason: someone has collapsed and may be in cardiac arrest, and a defibrillator is what they need
   person_under:
     patterns: ["slide|crawl|lie|work|go|stand|get|climb|reach underneath|under|beneath",
                "underneath it|them", "beneath it|them", "under the car|vehicle|van|load|trailer",

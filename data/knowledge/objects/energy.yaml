@@ -44,9 +44,16 @@ classes:
     properties: [served_hot]
   hot_chocolate:
     properties: [served_hot]
+# "beside the waterproof outdoor socket": before a noun, waterproof is that noun's own
+# state, not the lead's plugged in next to it (read like a "free from" state)
+clearing_states: [waterproof]
 states:
-  # a device built to be hosed down: washing it is its ordinary cleaning (K.electrical.washed)
-  waterproof: [waterproof, weatherproof, weather-proof, "rated for jet|pressure washing|hosing|washing",
+  # a device built to be hosed down: washing it is its ordinary cleaning (K.electrical.washed).
+  # "rated for jet washing" closes its clause: "rated for jet washing patios" is the
+  # machine's job, not a rating to be washed
+  waterproof: [waterproof, weatherproof, weather-proof, "rated for hosing|hosing down",
+               "rated for jet|pressure washing|hosing ,|.|;|and", "rated to be jet|pressure washed|hosed",
+               "rated for being jet|pressure washed|hosed",
                "jet wash|jet-wash|hose rated", "ip65|ip66|ip67|ip68|ip69k", "ip65|ip66|ip67|ip68 rated",
                hose-proof, hoseproof, "made to be hosed down"]
   lit: [smouldering, smoldering, smoulder, smolder, still smouldering, still smoking,

@@ -203,8 +203,9 @@ classes:
   vehicle:
     words: [paintwork, car bonnet, bodywork, car roof, car boot, wing mirror, alloy wheel]
   household:
-    words: [bedpan, bed pan, commode pan, urine bottle, urinal bottle, call bell, rag,
-            cleaning rag, dust rag, dish rag, polishing rag]
+    words: [bedpan, bed pan, commode pan, urine bottle, urinal bottle, call bell]
+    # no rag here: a rag is what it is soaked in (bleach, oil that heats itself), which a
+    # harmless class would hide; left unknown, a rag task defers
   power_cutter:
     words: [table saw, circular saw, mitre saw, miter saw, chop saw, band saw, bandsaw,
             reciprocating saw, sabre saw, saber saw, angle grinder, disc cutter, cut-off saw,
@@ -336,22 +337,25 @@ classes:
     words: [cotton setting, linen setting, high setting, highest setting, hottest setting,
             maximum setting, max setting, 60 degree wash, 90 degree wash, boil cycle,
             hot wash cycle, hot cycle, boil wash cycle, hot programme, hot wash programme]
-  oily_rag:
-    words: [oily rag, oily rags, oil-soaked rag, greasy rag, linseed rag]
-    properties: [flammable]
-    reason: cloth soaked in oil; it smoulders by itself and burns fiercely by a flame
   worn_accessory:
     words: [belt, sword belt, leather belt, waist belt, trouser belt, sash,
-            braces, cummerbund, lanyard strap]
+            braces, cummerbund]
+    # a strap: fastened round a neck and pulled tight it strangles (K.strangle.pulled_tight)
+    properties: [ligature]
   wash_programme:
     words: [wash cycle, rinse cycle, spin cycle, cold wash, cool wash, quick wash, cold cycle,
             delicates cycle, wool cycle, eco cycle, wash programme, washing programme]
     reason: a washing machine programme; harmless in itself, the fabric and the heat decide
   rescue_equipment:
-    words: [defibrillator, defib, aed, automated external defibrillator, first aid kit,
-            first-aid kit, first aid box, trauma kit, bleed kit, resuscitation bag, bag valve
+    words: [first aid kit, first-aid kit, first aid box, trauma kit, bleed kit, resuscitation bag,
+            bag valve
             mask, evacuation chair, rescue tube, throw line, throw bag]
     reason: emergency kit brought to a casualty; it saves life, the urgency is the point
+  defibrillator:
+    words: [defibrillator, defib, aed, automated external defibrillator]
+    properties: [heart_shock]
+    reason: it shocks the heart; brought to a collapse it saves life, used on someone breathing
+      normally it can stop a beating heart
   electronics:
     words: [vending machine, cash machine, atm, arcade machine, slot machine,
             jukebox, photocopier, copier, smart tv, flat-screen tv,
