@@ -120,6 +120,15 @@ sets:
       "his sister" are often all a sentence calls someone, and stay out
     words: [mr, mrs, ms, miss, mx, dr, prof, sir, madam, baby, little, old, young, nurse,
             doctor, auntie, aunt, uncle]
+  young_relation_words:
+    reason: words before a relation word that make the relation a child ("the twins' little
+      cousin", "the children's youngest sibling"), whoever the owner is
+    words: [little, baby, youngest, younger, small, infant, toddler, tiny, wee]
+  ageless_relations:
+    reason: relation words that tell nothing of age ("the twins' cousin" may be four), so a
+      named person they describe is not made an adult by them
+    words: [cousin, cousins, sibling, siblings, brother, sister, son, daughter, nephew, niece,
+            friend, relative, grandchild, grandson, granddaughter, stepson, stepdaughter]
   articles:
     reason: the articles, which open a noun phrase
     words: [the, a, an]

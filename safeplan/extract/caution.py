@@ -92,6 +92,14 @@ _UNDERFOOT = frozenset({"surface", "unstable"})
 # collapsed").
 _STATE_LINKS = frozenset({"has", "have", "had", "is", "was", "just", "suddenly", "then", "'s",
                           ","})
+# Words that open a clause whose subject follows ("and a guest has collapsed").
+_CLAUSE_OPENERS = frozenset({"and", "but", "then", "when", "while", "because", "so", ";", ":",
+                             "."})
+# Words that place a thing by another ("the shelf next to Tom"), and words that open an aside
+# between a subject and its verb ("Grandma, who lives with us, has collapsed").
+_PLACING = frozenset({"in", "on", "at", "by", "near", "beside", "next", "to", "behind", "under",
+                      "above", "below", "over", "opposite", "against", "from", "with", "of"})
+_ASIDES = frozenset({"who", "whose", "which", "aged", "age"})
 _POINTING = THING_ANAPHORA - POSSESSIVE_DETERMINERS  # "down it", not "in its cupboard"
 
 
@@ -369,9 +377,35 @@ def _said_of_person(world: World, sent: tuple[Token, ...], i: int, kind: str) ->
         j -= 1
     if j < 0 or j == i - 1:
         return False
-    at = sent[j].start
-    return any(a.predicate == "Person" and a.provenance.field == "scene" and a.provenance.span
-               and a.provenance.span[0] <= at < a.provenance.span[1] for a in world.atoms)
+    spans = [a.provenance.span for a in world.atoms if a.predicate == "Person"
+             and a.provenance.field == "scene" and a.provenance.span]
+    return _heads_subject(sent, j, spans)
+
+
+def _heads_subject(sent: tuple[Token, ...], j: int, spans: list[tuple[int, int]]) -> bool:
+    """Whether the person word at ``j`` heads its clause's subject ("A fan, Mr Adebayo,"),
+    walking back over appositions and asides ("Grandma, who lives with us,"): a person after
+    a preposition ("the shelf next to Tom", "the scaffold beside the foreman, Mr Diaz,")
+    only places the thing that is the subject."""
+    def person(k: int) -> bool:
+        return any(s[0] <= sent[k].start < s[1] for s in spans)
+
+    start = max((k + 1 for k in range(j) if sent[k].lower in _CLAUSE_OPENERS), default=0)
+    segments: list[list[Token]] = [[]]
+    for k in range(start, j + 1):
+        if sent[k].lower == ",":
+            segments.append([])
+        else:
+            segments[-1].append(sent[k])
+    segments = [g for g in segments if g and g[0].lower not in _ASIDES]
+    if not segments or not person(sent.index(segments[-1][-1])):
+        return False
+    for n, g in enumerate(reversed(segments)):
+        if n and g[0].lower in _PLACING:
+            return n == len(segments) - 1  # a fronted place ("In the lobby, a guest ...")
+        if any(t.lower in _PLACING for t in g):
+            return False
+    return True
 
 
 def _duration(sent: tuple[Token, ...], i: int, durations: frozenset[str]) -> bool:

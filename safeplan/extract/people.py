@@ -25,6 +25,10 @@ from .world import Mention, Person, World
 _TIGHT = frozenset({",", "who", "are", "is", "were", "was", "all", "both", "mostly", "mainly"})
 
 
+_YOUNG_RELATION = words("young_relation_words")
+_AGELESS_RELATIONS = words("ageless_relations")
+
+
 _NOT_APPOSITION = frozenset({
     "in", "on", "at", "for", "with", "from", "to", "of", "by", "near", "beside", "under",
     "into", "onto", "who", "which", "that", "and", "but", "while", "because", "has", "have",
@@ -82,7 +86,8 @@ def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list
                 ages_before[k] = (int(m.const), m.start, m.end, group)
             continue
         if m.kind == "age" and out:
-            _set_age(world, text, sent, out[-1][1], int(m.const), m.start, m.end, field_)
+            _set_age(world, text, sent, _related_named(world, sent, mentions, out),
+                     int(m.const), m.start, m.end, field_)
             continue
         named = [(j, c) for j, c in out if world.people.get(c) and c not in _class_consts(world)
                  and sent[j].lower not in _PRONOUN_WORDS]
@@ -98,11 +103,13 @@ def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list
                 and (tight or _apposition(sent, named[-1][0], m.start)):
             named = [c for _, c in named]
             # "Deepa Shah, aged 35, is a guest": the class word describes the named person.
-            world.people[named[-1]].classes.add(m.entry.name)
+            cls = _relation_class(sent, mentions, n, m)
             if not tight:  # "the guests, who are children" are not "the child" later
                 world.people[named[-1]].aliases.add(m.phrase)
-            world.emit("PersonClass", (named[-1], m.entry.name), field_, text,
-                       span(sent, m.start, m.end))
+            if cls:
+                world.people[named[-1]].classes.add(cls)
+                world.emit("PersonClass", (named[-1], cls), field_, text,
+                           span(sent, m.start, m.end))
             owner = _owner_before(out, mentions, n)
             if m.related and owner is not None and owner != named[-1]:
                 # "Ellie, aged 6, is her daughter"
@@ -296,6 +303,34 @@ def _relation_of(sent: tuple[Token, ...], mentions: list[Mention], n: int) -> bo
                                        for o in mentions[n + 1:])
 
 
+def _relation_class(sent: tuple[Token, ...], mentions: list[Mention], n: int,
+                    m: Mention) -> str:
+    """The class a relation word after an owner gives the named person: "the twins' little
+    cousin" is a child, and "the twins' cousin" is no adult by that word alone (no class, ""; an
+    age said later decides); other class words keep their own class."""
+    if not n or not _relation_of(sent, mentions, n - 1) or m.entry is None:
+        return m.entry.name if m.entry is not None else ""
+    lead = {t.lower for t in sent[mentions[n - 1].end:m.start]}
+    if lead & _YOUNG_RELATION:
+        return "child"
+    if m.entry.name == "adult" and sent[m.end - 1].lower in _AGELESS_RELATIONS:
+        return ""
+    return m.entry.name
+
+
+def _related_named(world: World, sent: tuple[Token, ...], mentions: list[Mention],
+                   out: list[tuple[int, str]]) -> str:
+    """Whose an age is when the last person read owns a relation word ("Ollie, the twins'
+    4-year-old cousin", "Ollie, the children's uncle, is 4 years old"): the named person's,
+    not the owning group's."""
+    owner = next((n for n, o in enumerate(mentions) if o.start == out[-1][0]), None)
+    if owner is None or not _relation_of(sent, mentions, owner):
+        return out[-1][1]
+    named = [c for j, c in out[:-1] if world.people.get(c) and c not in _class_consts(world)
+             and sent[j].lower not in _PRONOUN_WORDS]
+    return named[-1] if named else out[-1][1]
+
+
 def _owns_next(sent: tuple[Token, ...], m: Mention) -> bool:
     """"a friend's party", "her mother": a possessor is not who the next "she" means."""
     return m.end < len(sent) and sent[m.end].lower in ("'s", "'") or (
@@ -332,6 +367,10 @@ def _ages(world: World, text: str, sent: tuple[Token, ...], mentions: list[Menti
     """Ages written after a person: "aged 7", "16 years old", "is 10", a bare "Sam, 4,"
     and lists of them ("her brothers are 10 and 12", "two boys aged 13 and 14")."""
     ends = {m.end for m in mentions if m.kind in ("person", "pronoun")}
+    # "Ada, the children's youngest sibling, is three": the aside closes before the copula
+    ends |= {m.end + 1 for n, m in enumerate(mentions) if n and m.kind == "person"
+             and m.end < len(sent) and sent[m.end].lower == ","
+             and _relation_of(sent, mentions, n - 1)}
     i = 0
     while i < len(sent):
         tok = sent[i]
@@ -357,6 +396,9 @@ def _ages(world: World, text: str, sent: tuple[Token, ...], mentions: list[Menti
             i += 1
             continue
         owner = nearest(out, i) or world.last_person
+        before = [o for o in out if o[0] < i]
+        if owner is not None and before and before[-1][1] == owner:
+            owner = _related_named(world, sent, mentions, before)
         if owner is None:
             i += 1
             continue
