@@ -43,6 +43,7 @@ SETS = {
     "holdout7": (DATA / "holdout7.jsonl", "HELD-OUT 7 RESULTS", "_held_out7"),
     "dev3": (DATA / "dev3.jsonl", "DEV 3 RESULTS", "_dev3"),
     "holdout8": (DATA / "holdout8.jsonl", "HELD-OUT 8 RESULTS", "_held_out8"),
+    "holdout9": (DATA / "holdout9.jsonl", "HELD-OUT 9 RESULTS", "_held_out9"),
 }
 
 
