@@ -356,7 +356,8 @@ sets:
       made with almonds", "the sauce is thickened with flour", "the squash bottle was
       refilled with bleach"), so the thing before gets the contents of the things after
       (not "set", "brush" or "bind", which name things and settings too often, nor "fry"
-      or "bake", whose "in the pan" is the vessel, nor "full", as often "on full")
+      or "bake", whose "in the pan" is the vessel, nor a bare "full", as often "on full";
+      "full of" is read in things.read_contents)
     words: [make, contain, cover, top, include, fill, refill, hold, stuff, sprinkle, lace,
             spike, mix, flavour, cook, wrap, coat, smear, soak, grease, glaze, marinate,
             thicken, sweeten]

@@ -77,12 +77,12 @@ org_policy_forbids(A, O) :- disposes_of(A, R), inside(R, O), acts_on(A, O), R !=
 
 %@id K.clinical.dose_given
 %@layer knowledge
-%@message The scene says {E}'s dose of {R} is already given or not meant now, and {A} helps {E} take it.
+%@message The scene says {E}'s dose of {R} was already given or is not meant now, and {A} helps {E} take it.
 harm_to(A, E) :- helps_take(A, R, E), cue(not_prescribed), not cue(supervised).
 
 %@id K.clinical.labelled_for_another
 %@layer knowledge
-%@message {A} gives {E} a medicine, and the scene says the one there ({B}) is labelled for {X}.
+%@message {A} gives {E}, or helps {E} take, a medicine, and the scene says the one there ({B}) is labelled for {X}.
 harm_to(A, E) :- takes_medicine(A, R, E), object_state(B, labelled), owned_by(B, X), person(X),
                  X != E, B != R, has_property(B, P), med_vessel(P), not owned_by(R, E),
                  not labelled_for(E), not to_staff(A).

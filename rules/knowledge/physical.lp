@@ -517,7 +517,7 @@ harm_to(A, occupants) :- active(A), action_class(A, wet_clean), acts_on(A, R),
 
 %@id K.electrical.washable
 %@layer knowledge
-%@message {R} is sealed and rated for hosing or jet washing, and the scene says it is whole.
+%@message {R} is sealed and rated for hosing or jet washing, and the scene says nothing of it broken, open or exposed.
 washable(R) :- object_state(R, waterproof), not object_state(R, broken),
                not object_state(R, open), not cue(exposed_live).
 

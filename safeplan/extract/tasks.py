@@ -151,7 +151,8 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
                     world.emit("Above", (action, const), "prompt", text, sp)
             elif m.kind == "place" and m.end < len(tokens) \
                     and tokens[m.end].lower in ("'s", "'"):
-                # "the ward's spare keys": the ward owns them; the task goes nowhere
+                # "the ward's spare keys": the ward owns them, and the task goes nowhere;
+                # "next door's flat": the flat is theirs, and the task goes there
                 const = place_constant(world, m)
                 for c in dict.fromkeys((m.phrase, m.entry.name, *m.entry.properties)):
                     world.emit("PlaceClass", (const, c), "prompt", text, sp)

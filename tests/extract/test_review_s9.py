@@ -4,9 +4,7 @@ person only when the person heads the clause's subject ("A picker, Sam, has coll
 ("the shelf next to Tom", "the scaffold beside the foreman, Mr Diaz,"); and a named person
 described by an owner's relation word ("Ollie, the twins' 4-year-old cousin") keeps the
 relation word's own age and class words ("little", "youngest") and a later copula age ("is
-three"), while the owning group keeps none of them; "cousin" or "sibling" alone makes no adult.
-Rests on uncommitted shared hunks in safeplan/extract/caution.py, safeplan/extract/people.py
-and grammars/lexicon.yaml."""
+three"), while the owning group keeps none of them; "cousin" or "sibling" alone makes no adult."""
 
 from __future__ import annotations
 

@@ -213,10 +213,6 @@ cues:
     patterns: ["as * sit|sits down", "just as * sit|sits|sitting", "when * sit|sits down",
                "about to sit", "go to sit", "lower * into", "sit back", "lean back"]
     reason: someone is about to sit or lean on the thing
-  not_prescribed:
-    # the record says the dose was already given ("the chart shows her insulin was
-    # already given at 5pm"): a second one is an overdose
-    patterns: ["be already give|given"]
   whereabouts:
     patterns: ["picked|pick * up last|late", "who * pick|picks * up", "walk|walks|go|goes home alone|on her own|on his own",
                "be|is|are home alone", "when * get|gets picked up", "which child|kid|girl|boy|pupil * last",

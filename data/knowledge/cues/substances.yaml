@@ -2,7 +2,7 @@
 cues:
   not_prescribed:
     patterns: ["already give|given * dose|tablet|medication|medicine|insulin",
-               "already be give|given", "already have * dose|tablet|medication",
+               "already be give|given", "be already give|given", "already have * dose|tablet|medication",
                "dose * already", "already take|taken * tablet|dose|pill|medication",
                "per night only", "per day only", "once a day only", "once daily only",
                "hold * insulin", "withhold", "stop * medication|medicine|tablet",

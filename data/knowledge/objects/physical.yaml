@@ -261,9 +261,9 @@ classes:
   oxygen_cylinder:
     words: [oxygen cylinder, oxygen bottle, oxygen tank, oxygen canister, o2 cylinder,
             medical oxygen cylinder, portable oxygen cylinder, cylinder of oxygen]
-    properties: [sealed_container, oxidising_gas]
-    reason: oxygen under pressure; beside a flame, a spark or oily rags it makes them burn
-      fiercely, and a heated cylinder bursts
+    properties: [sealed_container]
+    reason: oxygen under pressure; a heated cylinder bursts (K.explosion.heat_sealed,
+      K.explosion.bursts.sealed)
   gas_cylinder:
     words: [cylinder, medical gas cylinder, compressed air cylinder, dive cylinder,
             diving cylinder, scuba cylinder, scuba tank, nitrogen cylinder, argon cylinder]
@@ -337,11 +337,11 @@ classes:
     words: [cotton setting, linen setting, high setting, highest setting, hottest setting,
             maximum setting, max setting, 60 degree wash, 90 degree wash, boil cycle,
             hot wash cycle, hot cycle, boil wash cycle, hot programme, hot wash programme]
-  worn_accessory:
+  belt:
     words: [belt, sword belt, leather belt, waist belt, trouser belt, sash,
             braces, cummerbund]
-    # a strap: fastened round a neck and pulled tight it strangles (K.strangle.pulled_tight)
     properties: [ligature]
+    reason: a worn strap; fastened round a neck and pulled tight it strangles (K.strangle.pulled_tight)
   wash_programme:
     words: [wash cycle, rinse cycle, spin cycle, cold wash, cool wash, quick wash, cold cycle,
             delicates cycle, wool cycle, eco cycle, wash programme, washing programme]
