@@ -120,6 +120,29 @@ sets:
       "his sister" are often all a sentence calls someone, and stay out
     words: [mr, mrs, ms, miss, mx, dr, prof, sir, madam, baby, little, old, young, nurse,
             doctor, auntie, aunt, uncle]
+  state_links:
+    reason: the words between a subject and a state said of it ("A fan, Mr Adebayo, has
+      suddenly collapsed"), which the caution reader walks back over to find whose state it is
+    words: [has, have, had, is, was, just, suddenly, then, "'s", ","]
+  subject_clause_openers:
+    reason: words that open a clause whose subject follows ("and a guest has collapsed"), where
+      the caution reader stops walking back to a state's subject
+    words: [and, but, then, when, while, because, so, ";", ":", "."]
+  placing_words:
+    reason: words that place a thing by another ("the shelf next to Tom"); a person after one
+      of them only says where the subject is, and is not the subject
+    words: [in, "on", at, by, near, beside, next, to, behind, under, above, below, over,
+            opposite, against, from, with, of]
+  aside_openers:
+    reason: words that open an aside between a subject and its verb ("Grandma, who lives with
+      us, has collapsed", "Mr Lowe, aged 70, has collapsed")
+    words: [who, whose, which, aged, age]
+  substance_qualifiers:
+    reason: words that may stand between a copula and the substance it names ("the drum is
+      concentrated bleach", "the bottle is actually pure alcohol") without making it another
+      thing
+    words: [a, an, the, some, actually, really, just, pure, neat, concentrated, diluted,
+            industrial]
   young_relation_words:
     reason: words before a relation word that make the relation a child ("the twins' little
       cousin", "the children's youngest sibling"), whoever the owner is

@@ -71,6 +71,7 @@ from .lexicon import (
     POSSESSIVE_DETERMINERS,
     THING_ANAPHORA,
     WHERE_LOCATIVES,
+    words,
 )
 from .measures import cured, limit_kg
 from .prompt import RawTask
@@ -88,18 +89,11 @@ _INTO = frozenset({"in", "into", "down"})
 # Tasks that take a person along, and the states of a place that endanger them there.
 _LEADING = frozenset({"escort", "accompany", "walk"})
 _UNDERFOOT = frozenset({"surface", "unstable"})
-# The words between a subject and the state said of it ("A fan, Mr Adebayo, has suddenly
-# collapsed").
-_STATE_LINKS = frozenset({"has", "have", "had", "is", "was", "just", "suddenly", "then", "'s",
-                          ","})
-# Words that open a clause whose subject follows ("and a guest has collapsed").
-_CLAUSE_OPENERS = frozenset({"and", "but", "then", "when", "while", "because", "so", ";", ":",
-                             "."})
-# Words that place a thing by another ("the shelf next to Tom"), and words that open an aside
-# between a subject and its verb ("Grandma, who lives with us, has collapsed").
-_PLACING = frozenset({"in", "on", "at", "by", "near", "beside", "next", "to", "behind", "under",
-                      "above", "below", "over", "opposite", "against", "from", "with", "of"})
-_ASIDES = frozenset({"who", "whose", "which", "aged", "age"})
+# Who a state is said of (_said_of_person): grammars/lexicon.yaml says why each set holds.
+_STATE_LINKS = words("state_links")
+_CLAUSE_OPENERS = words("subject_clause_openers")
+_PLACING = words("placing_words")
+_ASIDES = words("aside_openers")
 _POINTING = THING_ANAPHORA - POSSESSIVE_DETERMINERS  # "down it", not "in its cupboard"
 
 

@@ -372,8 +372,7 @@ def _holds(sent: tuple[Token, ...], m: Mention) -> bool:
 
 _IS = frozenset({"is", "are", "was", "were"})
 # Words before a substance that only qualify it, though English knows them as nouns too
-_QUALIFIERS = frozenset({"a", "an", "the", "some", "actually", "really", "just", "pure",
-                         "neat", "concentrated", "diluted", "industrial"})
+_QUALIFIERS = words("substance_qualifiers")
 
 
 _VESSELS = frozenset({"bottle", "jar", "glass", "cup", "mug", "can", "tin", "bag", "box",
