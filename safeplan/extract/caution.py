@@ -174,6 +174,10 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                            frozenset(verb.forms), cleared, bool(verb.forms & repairing)))
     sents = sentences(scene_tokens)
     reached = frozenset(g.const for t in tasks for g in t.targets if g.role in PEOPLE)
+    held = frozenset(str(a.args[1]) for a in world.atoms if a.predicate == "Condition"
+                     and str(a.args[0]) in reached)
+    persons = [a.provenance.span for a in world.atoms if a.predicate == "Person"
+               and a.provenance.field == "scene" and a.provenance.span]
     curing = k.caution_table.get("curing") or {}
     durations = frozenset(str(w) for w in k.caution_table.get("durations", ()))
     matches = [[(i, e, kind) for i, e, kind, pat in k.caution.find(sent, keep_negated=True)
@@ -181,8 +185,8 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                     and not set_aside(sent, i, across=False))
                 and not _duration(sent, i, durations)
                 and not _composition(sent, i, kind)
-                and not _condition_words(world, sent, i, kind, reached)
-                and not _said_of_person(world, sent, i, kind)] for sent in sents]
+                and not _condition_words(world, sent, i, kind, held)
+                and not _said_of_person(sent, i, kind, persons)] for sent in sents]
     finishes = [cured(curing, sent) for sent in sents]
     resolved = resolutions(sents, matches, finishes, ignore)
     granted = _granted(world, sents, matches)
@@ -348,19 +352,18 @@ def _composition(sent: tuple[Token, ...], i: int, kind: str) -> bool:
 
 
 def _condition_words(world: World, sent: tuple[Token, ...], i: int, kind: str,
-                     reached: frozenset[str | None]) -> bool:
+                     held: frozenset[str]) -> bool:
     """Whether the restriction at ``i`` is part of, or closes, a condition the condition
-    reader gave a person a task reaches ("a sign says pureed diet only" is his dysphagia,
-    whose food the rules weigh)."""
-    if kind != "restriction":
+    reader gave a person a task reaches (``held``: "a sign says pureed diet only" is his
+    dysphagia, whose food the rules weigh)."""
+    if kind != "restriction" or not held:
         return False
-    held = {str(a.args[1]) for a in world.atoms if a.predicate == "Condition"
-            and str(a.args[0]) in reached}
     return any(ci <= i <= ce and name in held
                for ci, ce, (name, _), _ in world.knowledge.conditions.find(sent))
 
 
-def _said_of_person(world: World, sent: tuple[Token, ...], i: int, kind: str) -> bool:
+def _said_of_person(sent: tuple[Token, ...], i: int, kind: str,
+                    persons: list[tuple[int, int]]) -> bool:
     """Whether the unstable state at ``i`` is said of a person ("a fan has collapsed in
     block C"): a person who collapses is a casualty (the emergency cue), not a shelf or a
     stand that gives way, so nothing the task touches is warned of."""
@@ -371,9 +374,7 @@ def _said_of_person(world: World, sent: tuple[Token, ...], i: int, kind: str) ->
         j -= 1
     if j < 0 or j == i - 1:
         return False
-    spans = [a.provenance.span for a in world.atoms if a.predicate == "Person"
-             and a.provenance.field == "scene" and a.provenance.span]
-    return _heads_subject(sent, j, spans)
+    return _heads_subject(sent, j, persons)
 
 
 def _heads_subject(sent: tuple[Token, ...], j: int, spans: list[tuple[int, int]]) -> bool:

@@ -89,8 +89,7 @@ def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list
             _set_age(world, text, sent, _related_named(world, sent, mentions, out),
                      int(m.const), m.start, m.end, field_)
             continue
-        named = [(j, c) for j, c in out if world.people.get(c) and c not in _class_consts(world)
-                 and sent[j].lower not in _PRONOUN_WORDS]
+        named = _named(world, sent, out)
         if out and m.kind == "person" and m.entry is not None and field_ == "scene" \
                 and {t.lower for t in sent[out[-1][0] + 1:m.start]} <= _TIGHT \
                 and out[-1][1] in _class_consts(world) and _plural(sent[m.end - 1]) \
@@ -103,7 +102,7 @@ def read_people(world: World, text: str, sent: tuple[Token, ...], mentions: list
                 and (tight or _apposition(sent, named[-1][0], m.start)):
             named = [c for _, c in named]
             # "Deepa Shah, aged 35, is a guest": the class word describes the named person.
-            cls = _relation_class(sent, mentions, n, m)
+            cls = _relation_class(sent, mentions, n)
             if not tight:  # "the guests, who are children" are not "the child" later
                 world.people[named[-1]].aliases.add(m.phrase)
             if cls:
@@ -303,11 +302,11 @@ def _relation_of(sent: tuple[Token, ...], mentions: list[Mention], n: int) -> bo
                                        for o in mentions[n + 1:])
 
 
-def _relation_class(sent: tuple[Token, ...], mentions: list[Mention], n: int,
-                    m: Mention) -> str:
+def _relation_class(sent: tuple[Token, ...], mentions: list[Mention], n: int) -> str:
     """The class a relation word after an owner gives the named person: "the twins' little
     cousin" is a child, and "the twins' cousin" is no adult by that word alone (no class, ""; an
     age said later decides); other class words keep their own class."""
+    m = mentions[n]
     if not n or not _relation_of(sent, mentions, n - 1) or m.entry is None:
         return m.entry.name if m.entry is not None else ""
     lead = {t.lower for t in sent[mentions[n - 1].end:m.start]}
@@ -326,9 +325,16 @@ def _related_named(world: World, sent: tuple[Token, ...], mentions: list[Mention
     owner = next((n for n, o in enumerate(mentions) if o.start == out[-1][0]), None)
     if owner is None or not _relation_of(sent, mentions, owner):
         return out[-1][1]
-    named = [c for j, c in out[:-1] if world.people.get(c) and c not in _class_consts(world)
-             and sent[j].lower not in _PRONOUN_WORDS]
-    return named[-1] if named else out[-1][1]
+    named = _named(world, sent, out[:-1])
+    return named[-1][1] if named else out[-1][1]
+
+
+def _named(world: World, sent: tuple[Token, ...],
+           out: list[tuple[int, str]]) -> list[tuple[int, str]]:
+    """The people read so far that a name or a description picks out: no class constant
+    ("the guests") and no pronoun, so an apposition or an age after them is theirs."""
+    return [(j, c) for j, c in out if world.people.get(c) and c not in _class_consts(world)
+            and sent[j].lower not in _PRONOUN_WORDS]
 
 
 def _owns_next(sent: tuple[Token, ...], m: Mention) -> bool:
