@@ -174,7 +174,7 @@ def name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
         return None  # "Supported-living flat", "Open-plan office": English words, no name
     nxt = tokens[j] if j < len(tokens) else None
     if not titles and _opens_sentence(tokens, i, sentence_start) \
-            and world.find_person(words[0]) is None \
+            and world.find_person(words[0]) is None and words[0] not in world.name_hints \
             and ("VERB" in tok.pos or tok.pos and not (nxt is not None and nxt.text == ",")) \
             and not (len(words) == 1 and _named_by_age(world, tokens, words[0], j)):
         return None  # "Rose is a 3-year-old girl" opens with a name
@@ -259,6 +259,25 @@ _ADJECTIVE_TITLES = frozenset({"little", "baby", "young", "old", "big"}) & froze
 _SIGN_DETERMINERS = ARTICLES | DEMONSTRATIVES
 _SIGNS = LABEL_NOUNS | SIGN_NOUNS
 _OPENERS = frozenset({"please", "kindly", "ok", "okay", "so", "now", "then", "hey", "and"})
+
+
+def name_hints(world: World, *texts: tuple[Token, ...]) -> frozenset[str]:
+    """The words a text writes with a capital inside a sentence, where only a name
+    explains it ("Serve Amir the curry"): such a word opening a sentence of the scene
+    ("Amir keeps halal") names the same person, though the dictionary also knows it as
+    a noun. A word after an article or a determiner, a known word of the tables, and the
+    words no name is made of give no hint."""
+    found = set()
+    for tokens in texts:
+        for i in range(1, len(tokens)):
+            tok, prev = tokens[i], tokens[i - 1]
+            opening = i == 1 or not tokens[i - 2].is_word and tokens[i - 2].text in ".!?"
+            if tok.capitalised and tok.is_word and not tok.text.isupper() and prev.is_word \
+                    and (opening or not prev.capitalised) and prev.lower not in _SIGN_DETERMINERS \
+                    and tok.lower not in _FUNCTION | _ORG_WORDS | _NOT_NAMES \
+                    and tok.lower not in TITLES and not _known_word(world, tokens, i):
+                found.add(tok.lower)
+    return frozenset(found)
 
 
 def _opens_sentence(tokens: tuple[Token, ...], i: int, sentence_start: int) -> bool:

@@ -18,6 +18,7 @@ from .caution import warnings
 from .clauses import purposes
 from .intent import intents
 from .knowledge import Knowledge, load_knowledge
+from .names import name_hints
 from .prompt import RawTask, parse_command
 from .scene import read_text
 from .tasks import TaskFrame, task_frame
@@ -51,6 +52,7 @@ def parse_tasks(prompt: str, scene: str = "") -> tuple[TaskFrame, ...]:
 def analyse(knowledge: Knowledge, prompt: str, scene: str) -> tuple[tuple[TaskFrame, ...], World]:
     world = World(knowledge)
     scene_tokens = tokenize(scene)
+    world.name_hints = name_hints(world, scene_tokens, tokenize(tagging_case(prompt)))
     read_text(world, scene, scene_tokens, "scene")
     requesters = [a.args[0] for a in world.atoms if a.predicate == "Requester"]
     if requesters:

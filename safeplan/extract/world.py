@@ -65,6 +65,7 @@ class World:
     reading: str = "scene"
     prompt_things: list[tuple[int, str]] = field(default_factory=list)  # (offset, thing)
     scene_things: set[str] = field(default_factory=set)  # things the scene introduced
+    name_hints: frozenset[str] = frozenset()  # words written as a name inside a sentence
 
     def emit(self, predicate: str, args: tuple, field_: str, text: str,
              span: tuple[int, int] | None) -> None:
