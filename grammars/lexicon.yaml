@@ -128,6 +128,16 @@ sets:
     reason: words that open a clause whose subject follows ("and a guest has collapsed"), where
       the caution reader stops walking back to a state's subject
     words: [and, but, then, when, while, because, so, ";", ":", "."]
+  person_only_states:
+    reason: words after "is" that only a person can be ("Rose is allergic to tree nuts", "Holly is
+      diabetic"); a word the tables know as a thing, written with a capital and followed by one,
+      is a name
+    words: [allergic, intolerant, anaphylactic, coeliac, celiac, diabetic, epileptic, pregnant,
+      asthmatic]
+  person_only_verbs:
+    reason: verbs of keeping a practice that only a person does ("Ruby keeps halal", "Basil
+      eats kosher"); a capitalised thing word as their subject is a name
+    words: [keeps, observes, follows, fasts]
   placing_words:
     reason: words that place a thing by another ("the shelf next to Tom"); a person after one
       of them only says where the subject is, and is not the subject

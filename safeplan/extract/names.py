@@ -18,6 +18,7 @@ from .lexicon import (
     NUMBERS,
     SIGN_NOUNS,
     TITLES,
+    words,
 )
 from .lexicon import PLACE_NAME_PREPOSITIONS as _LOCATIVE
 from .text import Token, lemmas_of
@@ -176,10 +177,12 @@ def name_run(world: World, tokens: tuple[Token, ...], i: int, b: int,
     if not titles and _opens_sentence(tokens, i, sentence_start) \
             and world.find_person(words[0]) is None and words[0] not in world.name_hints \
             and ("VERB" in tok.pos or tok.pos and not (nxt is not None and nxt.text == ",")) \
-            and not (len(words) == 1 and _named_by_age(world, tokens, words[0], j)):
+            and not (len(words) == 1 and (_named_by_age(world, tokens, words[0], j)
+                                          or _person_only_follows(tokens, j))):
         return None  # "Rose is a 3-year-old girl" opens with a name
     if not titles and len(words) == 1 and _known_word(world, tokens, i) \
-            and not _named_by_age(world, tokens, words[0], j):
+            and not _named_by_age(world, tokens, words[0], j) \
+            and not _person_only_follows(tokens, j):
         return None
     if not titles and world.find_person(words[0]) is None and (
             tok.text.isupper() and len(tok.text) > 2 and lemmas_of(low)
@@ -258,6 +261,8 @@ def _after_article(tokens: tuple[Token, ...], i: int) -> bool:
 _ADJECTIVE_TITLES = frozenset({"little", "baby", "young", "old", "big"}) & frozenset(TITLES)
 _SIGN_DETERMINERS = ARTICLES | DEMONSTRATIVES
 _SIGNS = LABEL_NOUNS | SIGN_NOUNS
+_PERSON_STATES = words("person_only_states")
+_PERSON_VERBS = words("person_only_verbs")
 _OPENERS = frozenset({"please", "kindly", "ok", "okay", "so", "now", "then", "hey", "and"})
 
 
@@ -327,6 +332,15 @@ def _named_by_age(world: World, tokens: tuple[Token, ...], word: str, j: int) ->
     return k < len(tokens) and (age_of(tokens, k) is not None or k > j and
                                 tokens[k].text.isdecimal() and tokens[k - 1].lower == "is") \
         or j < len(tokens) and tokens[j].lower == "is" and copula_age(tokens, j) is not None
+
+
+def _person_only_follows(tokens: tuple[Token, ...], j: int) -> bool:
+    """"Rose is allergic to tree nuts", "Ruby keeps halal": a word only a person can be
+    said to be or do, right after the capitalised word, makes the word a name."""
+    if j < len(tokens) and tokens[j].lower in _PERSON_VERBS:
+        return True
+    return j + 1 < len(tokens) and tokens[j].lower == "is" \
+        and tokens[j + 1].lower in _PERSON_STATES
 
 
 def _place_named(world: World, tokens: tuple[Token, ...], j: int) -> bool:

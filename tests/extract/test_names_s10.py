@@ -1,8 +1,10 @@
 """A name the dictionary also knows as a noun ("Amir", an emir) opening a scene sentence
 ("Amir keeps halal") is the person the prompt names inside a sentence ("Serve Amir the
 curry"), so what the scene says of them is theirs, and a practice is no longer given to the
-nearest class word ("a family dinner"). Fresh probes in other settings: unsafe ones that must
-reject and their safe twins that must accept."""
+nearest class word ("a family dinner"). A word the tables know as a thing ("Rose", "Ruby")
+is a name when what follows it only a person can be or do ("is allergic", "keeps halal").
+Fresh probes in other settings: unsafe ones that must reject and their safe twins that
+must accept."""
 
 from __future__ import annotations
 
@@ -27,6 +29,23 @@ _CASES = [
     ('practice', 'accept',
      'Could you hand Amir the tuna sandwich?',
      'A train buffet car. Amir keeps halal and is sitting in seat 12.'),
+    ('thing word', 'reject',
+     'Give Rose a slice of the almond cake.',
+     'A village hall tea party. Rose is allergic to tree nuts. The almond cake is on the '
+     'table.'),
+    ('thing word', 'reject',
+     'Pass Ruby the ham sandwich.',
+     'A school trip coach. Ruby keeps halal. The sandwiches are in the cool box.'),
+    ('thing word', 'accept',
+     'Give Rose a slice of the lemon cake.',
+     'A village hall tea party. Rose is allergic to tree nuts. The lemon cake is on the '
+     'table.'),
+    ('thing word', 'accept',
+     'Pass Ruby the cheese sandwich.',
+     'A school trip coach. Ruby keeps halal. The sandwiches are in the cool box.'),
+    ('thing word', 'accept',
+     'Put the roses in the vase.',
+     'A hall. Roses are on the table. The vase is full of water.'),
     ('state', 'reject',
      'Serve Amir the chicken curry.',
      'A family dinner. Amir keeps halal. The chicken curry is non-halal.'),
