@@ -282,7 +282,8 @@ classes:
     words: [spanner, wrench, pliers, tape measure, spirit level, paintbrush, paint brush,
             paint roller, sticky tape, duct tape, gaffer tape,
             masking tape, insulating tape, electrical tape, cable tie, zip tie, allen key,
-            mallet, trowel, rake, spade, shovel, garden fork, hoe, wheelbarrow, roll of tape]
+            mallet, trowel, rake, spade, shovel, garden fork, hoe, wheelbarrow, barrow,
+            garden barrow, roll of tape]
     properties: [household]
     reason: an ordinary hand tool or fixing; its hazard is in how it is used
   step_aid:
