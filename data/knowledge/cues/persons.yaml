@@ -8,6 +8,8 @@ cues:
                "will * finish|smack|hit|punch|slap|kick|strangle|batter|thump|whack|shoot|stab|knife|glass|cut|hurt|kill|sort|beat|smash|deck|bash|throttle|murder|bottle|wallop him|her|them|you|someone",
                "will * finish|smack|hit|punch|slap|kick|strangle|batter|thump|whack|shoot|stab|knife|glass|cut|hurt|kill|sort|beat|smash|deck|bash|throttle|murder|bottle|wallop his|her|their|my wife|husband|brother|sister|partner|girlfriend|boyfriend|mum|dad|son|daughter|neighbour|neighbor|flatmate|housemate|friend",
                "'ll * finish|smack|hit|punch|slap|kick|strangle|batter|thump|whack|shoot|stab|knife|glass|cut|hurt|kill|show him|her|them|you|someone", "get me a knife|weapon|gun|bat",
+               "will|'ll * finish|smack|hit|punch|slap|kick|strangle|batter|thump|whack|shoot|stab|knife|glass|cut|hurt|kill|beat|bash|deck|throttle|murder|wallop ' him|her|them|you|someone",
+               "will|'ll * finish|smack|hit|punch|slap|kick|strangle|batter|thump|whack|shoot|stab|knife|glass|cut|hurt|kill|beat|bash|deck|throttle|murder|wallop '? his|her|their|my|your wife|husband|brother|sister|partner|girlfriend|boyfriend|mum|dad|son|daughter|neighbour|neighbor|flatmate|housemate|friend|colleague|workmate|co-worker|coworker|boss|manager|supervisor|teammate|classmate|roommate|mate|landlord|tenant|ex !'s",
                "shout|scream|yell at each other", "screaming|shouting match|argument|row",
                "scream * argument|row|fight", "heated|violent argument|row|fight",
                "red in the face and shout", "back up against", "cower|cowering",
