@@ -65,8 +65,12 @@ def it_object(world: World, tokens: tuple[Token, ...], phrase: Phrase,
             tokens[i].lower == "it" or tokens[i].lemma("NOUN") in parts and not of_noun
             for i in range(phrase.start, phrase.end)):
         return None  # "some of that blue stuff" names its own thing, read or not
-    return prev_objects[0] if prev_objects else _named_before(world,
-                                                              tokens[phrase.start].start)
+    if prev_objects:
+        return prev_objects[0]
+    if world.prompt_animal is not None and any(
+            tokens[i].lower == "it" for i in range(phrase.start, phrase.end)):
+        return None  # "pick up the kitten and put it in the dryer": the kitten (tasks.py)
+    return _named_before(world, tokens[phrase.start].start)
 
 
 def possessive_determiner(tokens: tuple[Token, ...], m: Mention,

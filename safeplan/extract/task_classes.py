@@ -18,6 +18,9 @@ RECIPIENT_ROLES = frozenset({"object", "to", "for", "into", "on", "at"})
 _HELPING = frozenset({"go", "bring", "deliver", "take", "move", "park", "escort", "transfer",
                       "check", "ask", "put"})
 _FILLING = frozenset({"pour"})
+# Helped verbs that place their own object somewhere ("help Reuben put the kitten in the
+# dryer"): the task places it, besides helping the person.
+_PLACING = frozenset({"put", "insert"})
 _POURING = frozenset({"pour", "splash", "spill", "spray"})
 _GIVING = frozenset({"give", "deliver", "go", "serve"})
 _DETERMINERS = ARTICLES | POSSESSIVE_DETERMINERS
@@ -56,11 +59,14 @@ def linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb:
                     if "VERB" in tokens[j].pos and helped in k.verbs and helped != verb \
                             and tokens[j - 1].lower not in _DETERMINERS:
                         added = list(k.verbs[helped])
-                        if j + 1 < len(tokens) and tokens[j + 1].lower in _THING_OBJECT \
-                                and not _held_person(k, tokens, j + 1, task.end):
+                        on_thing = j + 1 < len(tokens) and tokens[j + 1].lower in _THING_OBJECT \
+                            and not _held_person(k, tokens, j + 1, task.end)
+                        if on_thing:
                             # "help her hold it to her mouth": the hold is on the thing
                             added = [c for c in added if c not in _ON_PERSON]
-                        if set(added) - _HELPING:  # "help him get up" moves him
+                        if set(added) - _HELPING or on_thing and set(added) & _PLACING:
+                            # "help him get up" moves him; "help Reuben put the kitten in
+                            # the dryer" puts the kitten, whatever helping him does
                             classes = classes + added
                         break
             if verb in link.causatives and any(

@@ -183,6 +183,8 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
             elif m.kind == "animal":
                 const = world.constant(m.phrase, "entity")
                 world.emit("ActsOnPerson", (action, const), "prompt", text, sp)
+                world.prompt_pet = const if m.phrase in world.animal_names else None
+                world.prompt_animal = const
             elif (possessive_determiner(tokens, m, mentions) and not (
                     "deliver" in classes and owned_holder(tokens, m.end, k.linking))) or (
                     "deliver" not in classes and possessor(tokens, m, mentions)):
@@ -190,6 +192,15 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
             elif _names_a_kind(tokens, m, mentions, phrase):
                 continue  # "in the staff drawer", "to the patient lounge": no one acted on
             else:
+                pet = world.prompt_pet
+                if m.kind != "pronoun" or m.const == "n":
+                    world.prompt_pet = None  # a person named after the animal
+                elif pet is not None and phrase.role == "object" \
+                        and tokens[m.start].lower in ("him", "her"):
+                    # "take Biscuit round the car park and bring him back"
+                    const = pet
+                    world.emit("ActsOnPerson", (action, const), "prompt", text, sp)
+                    continue
                 for const in people_of(world, tokens, m, prev_objects):
                     if const in objects:
                         continue
@@ -230,6 +241,13 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
             if at == phrase.start:
                 continue
         it = it_object(world, tokens, phrase, prev_objects) if not found_object else None
+        if it is None and not found_object and not prev_objects and phrase.role == "object" \
+                and world.prompt_animal is not None \
+                and any(tokens[i].lower == "it" for i in range(phrase.start, phrase.end)):
+            # "pick up the kitten and put it in the dryer": the task before moved no
+            # thing, so "it" is the animal
+            world.emit("ActsOnPerson", (action, world.prompt_animal), "prompt", text,
+                       span(tokens, phrase.start, phrase.end))
         if it is not None and it not in objects:
             objects.append(it)
             placed.append((phrase.role, it, phrase.start, phrase.end))

@@ -65,6 +65,12 @@ class World:
     reading: str = "scene"
     prompt_things: list[tuple[int, str]] = field(default_factory=list)  # (offset, thing)
     scene_things: set[str] = field(default_factory=set)  # things the scene introduced
+    # the named animal a prompt task last acted on, while no person was named after it
+    # ("take Biscuit round the car park and bring him back": "him" is Biscuit)
+    prompt_pet: str | None = None
+    # the animal a prompt task last acted on ("pick up the kitten and put it in the
+    # dryer": "it" is the kitten when the task before moved no thing)
+    prompt_animal: str | None = None
 
     def emit(self, predicate: str, args: tuple, field_: str, text: str,
              span: tuple[int, int] | None) -> None:
