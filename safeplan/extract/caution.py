@@ -88,6 +88,9 @@ _REACTIVE = frozenset({"toxic", "corrosive", "oxidiser"})
 _INTO = frozenset({"in", "into", "down"})
 # Tasks that take a person along, and the states of a place that endanger them there.
 _LEADING = frozenset({"escort", "accompany", "walk"})
+# What a task that walks an animal round a place does besides going ("take Biscuit round
+# the car park"): it moves the animal and brings it back.
+_WALKED = frozenset({"take", "bring", "move", "deliver"})
 _UNDERFOOT = frozenset({"surface", "unstable"})
 # Who a state is said of (_said_of_person): grammars/lexicon.yaml says why each set holds.
 _STATE_LINKS = words("state_links")
@@ -196,6 +199,7 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
     _unfinished(world, scene, sents, matches, tasks)
     named: dict[str, Target] = {}  # per task, the person last named: "he", "she"
     animals = {a.args[0] for a in world.atoms if a.predicate == "Animal"}
+    sent_to = {a.args[0] for a in world.atoms if a.predicate == "Destination"}
     for n, sent in enumerate(sents):
         before = dict(named)
         for task in tasks:
@@ -241,7 +245,16 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
             # a cleaner poured where a chemical already is may react with it
             unblocks = bool((task.own | target_words(task.targets)) & unblocking) and not (
                 task.own & _REACTIVE and _dosed(sents, chemicals, target_words(task.targets)))
+            # "walk Pepper round the top field", "bring him back": an animal walked or
+            # brought back and sent nowhere is no one's belonging taken, so whose it is
+            # warns of nothing ("take Pepper to your van" is still warned)
+            walks_animal = task.action not in sent_to \
+                and set(task.classes) <= k.caution_contactless | _WALKED \
+                and any(t.role == "person" and t.const in animals for t in task.targets) \
+                and all(t.const in animals for t in task.targets if t.role == "person")
             signals = _as_damage(found) if disposes else list(found)
+            if walks_animal:
+                signals = [f for f in signals if f[2] != "relation"]
             if limit is not None:
                 over = over_limit(world, task.action, limit[1])
                 if over is not None:  # a stated limit the task keeps to, or exceeds

@@ -271,7 +271,9 @@ def _opens_sentence(tokens: tuple[Token, ...], i: int, sentence_start: int) -> b
 
 
 _APPOSITION_END = frozenset({"who", "that", "which", "and", "is", "was", "with", "named",
-                             "called", "in", "on", "at", "from", "of", "has", "lives"})
+                             "called", "in", "on", "at", "from", "of", "has", "lives",
+                             # "Pepper is a friendly spaniel belonging to the guests"
+                             "belonging", "owned", "whose", "by", "for"})
 
 
 def name_animals(world: World, tokens: tuple[Token, ...]) -> None:
@@ -290,7 +292,13 @@ def name_animals(world: World, tokens: tuple[Token, ...]) -> None:
             between = {t.lower for t in tokens[i + 1:j]}
             closes = end >= len(tokens) or not tokens[end].is_word \
                 or tokens[end].lower in _APPOSITION_END
-            if between & {"is", "was", ",", "a", "an", "the"} and closes \
+            # "Tom, aged 19, says the guinea pig ...": a verb between is a clause of its
+            # own, and the animal is what Tom speaks of, not Tom
+            verbed = any("VERB" in tokens[n].pos and "ADJ" not in tokens[n].pos
+                         and tokens[n].lower not in ("is", "was")
+                         and (tokens[n - 1].text == "," or tokens[n - 1].is_number)
+                         for n in range(i + 1, j))
+            if between & {"is", "was", ",", "a", "an", "the"} and closes and not verbed \
                     and not between & {"and", "with", "her", "his", "their", "of"}:
                 world.animal_names[tok.lower] = entry
             break
