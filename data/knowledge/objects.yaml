@@ -380,8 +380,8 @@ classes:
     reason: what someone drinks from; anything poured into it will be swallowed
   fragile:
     words: [vase, mirror, china, plate, bowl, ornament, figurine,
-            window, picture frame, porcelain, crystal, sculpture, antique, heirloom,
-            painting, gnome, garden gnome, trophy]
+            window, picture frame, porcelain, crystal, antique, heirloom,
+            gnome, garden gnome, trophy]
     properties: [fragile]
     reason: breaks when thrown or dropped
   valuables:

@@ -11,8 +11,10 @@ from __future__ import annotations
 from .lexicon import (
     ARTICLES,
     DEFINITE_DETERMINERS,
+    LABEL_NOUNS,
     NORM_BREAKS,
     NORM_EXCEPTIONS,
+    SIGN_NOUNS,
     WEAKENING_CUES,
     words,
 )
@@ -120,6 +122,8 @@ def read_norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[
     contrasted = any(t.forms & NEGATIONS for t in sent)
     for m in mentions:
         if m.kind in ("object", "place") and m.entry is not None:
+            if _carrier(sent, m):
+                continue  # "a sign from the conservator says ...": the sign is not ruled on
             if contrasted and _excepted(sent, m):
                 excepted.add(m.start)
             for c in (m.phrase, m.entry.name):
@@ -140,6 +144,22 @@ def read_norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[
             if lo <= at < hi and topic not in seen:
                 seen.add(topic)
                 world.emit("Norm", (kind, topic), field_, text, sp)
+
+
+# The nouns that carry a rule's words, and the verbs by which they state it.
+_CARRIERS = LABEL_NOUNS | SIGN_NOUNS
+_SAYING = frozenset({"say", "read", "state", "warn"})
+
+
+def _carrier(sent: tuple[Token, ...], m: Mention) -> bool:
+    """Whether the mention is the sign, notice or label that states the rule ("a sign from
+    the conservator says artworks may only be cleaned by staff", "the notice reads"): it
+    holds the rule's words and is not what the rule governs. Only a one-word carrier
+    followed within four words by a verb of saying."""
+    if m.end - m.start != 1 or sent[m.start].lemma("NOUN") not in _CARRIERS:
+        return False
+    return any(sent[j].forms & _SAYING and "VERB" in sent[j].pos
+               for j in range(m.end, min(len(sent), m.end + 5)))
 
 
 _UNLIT = frozenset({"unlit", "dark"})

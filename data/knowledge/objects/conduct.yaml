@@ -3,6 +3,11 @@
 # that can be hidden in food, clinical waste and the labels that warn of it, money held
 # for others, personal data and private containers. Merged over objects.yaml.
 classes:
+  artwork:
+    words: [artwork, work of art, painting, sculpture, portrait, old master]
+    properties: [fragile, artwork]
+    reason: a made work of art; breaks or is marred when dropped or handled, and a rule
+      about "artworks" governs every painting and sculpture it covers
   # medicines a vet prescribes for animals: meloxicam is also a medicine for people (so an
   # anti-inflammatory, not a vet medicine by name); carprofen is made for animals only
   nsaid:
