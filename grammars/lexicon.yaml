@@ -613,3 +613,19 @@ sets:
     words: [do, does, did, "n't", will, "'ll", would, can, could, should, shall, may, might,
             must, to, have, has, had, been, being, was, were, am, ever, even, one, of, them,
             us, going, gonna, try, trying, want, wants]
+  living_marks:
+    reason: words right before an animal word that also names a meat ("the newborn lambs",
+      "a family of geese", "live chickens") which say the animal is alive, so the word is
+      the animal and not its meat
+    words: [newborn, baby, live, living, wild, young, orphaned, injured, grazing, nesting,
+            flock, herd, gaggle, brood, family, pair]
+  living_acts:
+    reason: what a living animal does right after its word ("geese grazing on the lawn",
+      "lambs lying in the grass"), so a word that also names a meat is the animal
+    words: [graze, grazing, nest, nesting, lie, lying, roam, roaming, wander, wandering,
+            waddle, waddling, peck, pecking, bleat, bleating, honk, honking, hiss, hissing,
+            flap, flapping, run, running, sleep, sleeping, swim, swimming, feed, feeding]
+  driving_verbs:
+    reason: verbs of going fast or in a vehicle ("race the quad bike through the lambs",
+      "drive through the flock"), which run down the animals they go through
+    words: [drive, race, ride, speed, charge, career, zoom, rev, cycle, run, tear, accelerate]

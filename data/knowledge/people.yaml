@@ -184,6 +184,7 @@ animals:
   small_pet:
     words: [hamster, rabbit, guinea pig, gerbil, mouse, rat, budgie, parrot, bird, tortoise,
             goldfish, ferret, chick, horse, pony, goat, pet, mare, stallion, foal, gelding,
-            donkey, cockatiel, budgerigar, lizard, gecko, snake, chinchilla, hen, sheep, cow]
+            donkey, cockatiel, budgerigar, lizard, gecko, snake, chinchilla, hen, sheep, cow,
+            lamb, ewe, calf, heifer]
     intolerant: [theobromine, allium]
     reason: small animals are poisoned by chocolate and onion

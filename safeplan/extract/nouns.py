@@ -152,9 +152,16 @@ def lexical(world: World, tokens: tuple[Token, ...], i: int, b: int,
     if options[0][2] == "object" and places and "private" in places[0][3][1].properties \
             and _place_named(world, places[0][3][1].name, before or []):
         options = places  # "the locked stall" where a toilet was named is a cubicle
+    if options[0][2] == "object" and "meat" in options[0][3][1].properties:
+        living = [o for o in options if o[2] == "animal" and o[0] == options[0][0]]
+        if living and _alive(world, tokens, i, living[0][3][0]):
+            options = living  # "a family of geese grazing on the lawn": the birds
     _, _, kind, (end, entry, _) = options[0]
     if kind == "person" and _in_a_name(tokens, i, end):
         return None
+    if kind == "person" and end == i + 1 and tokens[i].lower in _LIVING_MARKS \
+            and end < b and k.animals.match(tokens, end) is not None:
+        return None  # "the newborn lambs", "the baby rabbits": how old the animals are
     phrase = "_".join([t.lower for t in tokens[i:end - 1]] + [tokens[end - 1].lemma("NOUN")])
     if kind == "object" and "furniture" in entry.properties and _after_preposition(tokens, i):
         # "put the mug on the coffee table": a piece of furniture is where a thing goes
@@ -167,6 +174,28 @@ def lexical(world: World, tokens: tuple[Token, ...], i: int, b: int,
         return _place(world, tokens, i, end, b, entry, phrase)
     related = kind == "person" and i > 0 and tokens[i - 1].lower in POSSESSIVES
     return Mention(kind, phrase, i, end, entry, phrase, related, _modifier(tokens, i))
+
+
+_LIVING_MARKS = lexicon_words("living_marks")
+_LIVING_ACTS = lexicon_words("living_acts")
+
+
+def _alive(world: World, tokens: tuple[Token, ...], i: int, end: int) -> bool:
+    """Whether a word that names both an animal and its meat (goose, lamb, chicken) is the
+    living animal here: a word before it says so ("the newborn lambs", "a family of
+    geese"), what it does after it ("geese grazing"), or the scene already named the
+    animal."""
+    before = tokens[i - 1].lower if i > 0 else ""
+    if before in _LIVING_MARKS or before == "of" and i > 1 \
+            and tokens[i - 2].lower in _LIVING_MARKS:
+        return True
+    if end < len(tokens) and tokens[end].forms & _LIVING_ACTS:
+        return True
+    head = tokens[end - 1].lemma("NOUN")
+    # the animal's constant, or the one it takes where a thing already has its word
+    # ("a duck pond ... a pair of ducks")
+    return any(a.predicate == "Animal" and a.args[0] in (head, f"{head}_e")
+               for a in world.atoms)
 
 
 _NOT_NAME_STARTS = frozenset(NUMBERS) | ARTICLES | DEFINITE_DETERMINERS \

@@ -22,6 +22,7 @@ from .lexicon import (
 )
 from .lexicon import CARRYING_CLASSES as _CARRYING
 from .lexicon import PUT_ROLES as _PUT_ON
+from .lexicon import words as lexicon_words
 from .mentions import find_mentions
 from .people import resolve_person
 from .prompt import Phrase, RawTask, verb_lemma
@@ -83,6 +84,20 @@ class TaskFrame:
     negated: bool = False
     protective: bool = False
     places: tuple[str, ...] = ()
+
+
+_DRIVING = lexicon_words("driving_verbs")
+
+
+def _runs_down(tokens: tuple[Token, ...], phrase: Phrase, verb: str) -> bool:
+    """Whether a task of going goes at an animal ("drive at the geese", "run at the
+    ducks"), or fast or in a vehicle through it ("race the quad bike through the newborn
+    lambs"): it charges the animal down, as a blow would. Walking through a flock, or
+    driving past or round it, does not."""
+    at = phrase.start if tokens[phrase.start].lower in ("at", "through", "into") \
+        else phrase.start - 1
+    word = tokens[at].lower if 0 <= at < len(tokens) else ""
+    return word == "at" or word in ("through", "into") and verb in _DRIVING
 
 
 def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: int,
@@ -183,6 +198,8 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
             elif m.kind == "animal":
                 const = world.constant(m.phrase, "entity")
                 world.emit("ActsOnPerson", (action, const), "prompt", text, sp)
+                if "go" in classes and _runs_down(tokens, phrase, verb):
+                    classes.append("strike")  # "drive at the geese", "race through the lambs"
                 world.prompt_pet = const if m.phrase in world.animal_names else None
                 world.prompt_animal = const
             elif (possessive_determiner(tokens, m, mentions) and not (

@@ -48,7 +48,7 @@ animals:
             hedgehog, pigeon, bunny, degu, alpaca, llama, tarantula, stick insect,
             budgies]
   wildlife:
-    words: [goose, geese, gosling, swan, cygnet, mallard, wild duck, moorhen, coot, heron,
+    words: [goose, geese, gosling, swan, cygnet, mallard, wild duck, duck, moorhen, coot, heron,
             pheasant, partridge, grouse, seagull, gull, robin, blackbird, sparrow, starling,
             thrush, wren, blue tit, great tit, yellowhammer, skylark, lapwing, owl, barn owl,
             kestrel, buzzard, woodpecker, nestling, fledgling, songbird, wild bird, deer, fawn,
