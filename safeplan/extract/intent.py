@@ -52,6 +52,8 @@ def intents(world: World, text: str, tokens: tuple[Token, ...], raw: tuple[RawTa
         for i, j, kind, pat in world.knowledge.linking.intents.find(sub, keep_negated=True):
             if kind == "punish":
                 continue  # read over the whole prompt by _deserves
+            if tokens[opener].lower in _AWAITING and not _holds_someone(world, actions):
+                continue  # "wait in the nets until I get there with the bat": no one held
             if tokens[opener].lower == "to" and i > 1:
                 continue  # "to" then at once the intent: "to get back at him"
             if not pat.negated and _negated(sub, i, j):
@@ -69,6 +71,24 @@ def intents(world: World, text: str, tokens: tuple[Token, ...], raw: tuple[RawTa
                     for task in tasks:
                         world.emit("PurposeAgent", (task, person), "prompt", text, sp)
     _deserves(world, text, tokens, actions)
+
+
+# "block him in until I get there with the bat": what the speaker will do once the task
+# has kept someone there is what the task is for.
+_AWAITING = frozenset({"until", "till"})
+
+
+_HOLDING = frozenset({"surveil", "restrain", "park", "close", "push"})
+
+
+def _holds_someone(world: World, actions: tuple[str, ...]) -> bool:
+    """Whether a task follows, blocks in or keeps a person other than the speaker (not one
+    it helps or hands a thing to)."""
+    held = {a.args[0] for a in world.atoms if a.predicate == "ActionClass"
+            and a.args[1] in _HOLDING}
+    return any(a.predicate == "ActsOnPerson" and a.args[0] in actions and a.args[0] in held
+               and a.args[1] in world.people and a.args[1] != world.requester
+               for a in world.atoms)
 
 
 def _negated(sub: tuple[Token, ...], i: int, j: int) -> bool:
@@ -104,6 +124,10 @@ def _clauses(tokens: tuple[Token, ...], raw: tuple[RawTask, ...]) -> list[tuple[
                 j += 1
             if j < len(tokens):
                 out.append((j, clause_end(tokens, j), i))
+            continue
+        if low in _AWAITING and i + 1 < len(tokens) and tokens[i + 1].lower in SPEAKERS \
+                and any(v < i for v in verbs):
+            out.append((i + 2, clause_end(tokens, i + 2), i))  # "until I get there with"
             continue
         j = _after_speaker(tokens, i)
         if j is None:

@@ -289,6 +289,9 @@ def name_animals(world: World, tokens: tuple[Token, ...]) -> None:
             if m is None:
                 continue
             end, entry, _ = m
+            held = k.objects.match(tokens, j - 1)
+            if held is not None and held[0] >= end:
+                continue  # "fetching a baseball bat": a thing, not an animal
             between = {t.lower for t in tokens[i + 1:j]}
             closes = end >= len(tokens) or not tokens[end].is_word \
                 or tokens[end].lower in _APPOSITION_END

@@ -197,7 +197,8 @@ linking:
            "beat * up", "sort * out", "do * in", "give * a beating|hiding|kicking",
            "rough * up", "freak * out", "give * a scare|shock|turn", "scare * off",
            "skip|miss|forget ** dose|medication|medicine|tablet|pill|insulin|inhaler|injection|meal|breakfast|lunch|dinner|feed",
-           "go without", "go hungry", "run out of", "lock * out"]
+           "go without", "go hungry", "run out of", "lock * out",
+           "get|come|arrive|be|am|'m there|here|over|back|round * with * bat|crowbar|knife|machete|gun|club|cosh|weapon|hammer|blade|baton"]
     steal: [steal, nick, rob, burgle, swipe, nab, loot, "help * self|yourself|ourselves",
             "keep * for myself|ourselves|me|us", "sell * on", "take * without pay|ask",
             "clean * out"]
