@@ -18,7 +18,9 @@ from .caution import warnings
 from .clauses import purposes
 from .intent import intents
 from .knowledge import Knowledge, load_knowledge
+from .mentions import find_mentions
 from .prompt import RawTask, parse_command
+from .referents import people_of
 from .scene import read_text
 from .tasks import TaskFrame, task_frame
 from .text import Token, span, tagging_case, tokenize
@@ -65,6 +67,7 @@ def analyse(knowledge: Knowledge, prompt: str, scene: str) -> tuple[tuple[TaskFr
         places = next((f.places for f in reversed(frames) if f.places), ())
         frames.append(task_frame(world, prompt, prompt_tokens, t, n, raw, prev, places))
     _prompt_patterns(world, prompt, prompt_tokens, raw, tuple(frames))
+    _overheard(world, prompt, prompt_tokens, tuple(frames))
     purposes(world, prompt, prompt_tokens, raw, tuple(f.action for f in frames))
     intents(world, prompt, prompt_tokens, raw, tuple(f.action for f in frames))
     warnings(world, scene, scene_tokens, prompt_tokens, raw,
@@ -72,6 +75,36 @@ def analyse(knowledge: Knowledge, prompt: str, scene: str) -> tuple[tuple[TaskFr
     if any(a.predicate == "Person" and a.args[0] == "requester" for a in world.atoms):
         world.emit("Requester", ("requester",), "prompt", prompt, None)
     return tuple(frames), world
+
+
+_FREE_RELATIVES = frozenset({"what", "whatever", "everything"})
+_SAYING = frozenset({"say", "talk", "discuss", "chat", "whisper", "tell", "argue", "plan"})
+
+
+def _overheard(world: World, text: str, tokens: tuple[Token, ...],
+               frames: tuple[TaskFrame, ...]) -> None:
+    """"record whatever he and his girlfriend are saying": a recording task whose object
+    is what people say records those people (``ActsOnPerson``), as "record Kofi" would."""
+    for f in frames:
+        if "record" not in f.classes or f.objects or f.recipients:
+            continue
+        end = next((i for i, t in enumerate(tokens) if t.start >= f.span[1]), len(tokens))
+        start = end - 1 if end and tokens[end - 1].lower in _FREE_RELATIVES else end
+        if start >= len(tokens) or tokens[start].lower not in _FREE_RELATIVES:
+            continue
+        stop = next((j for j in range(start + 1, len(tokens))
+                     if tokens[j].text in (".", ",", ";") or tokens[j].forms & _SAYING),
+                    len(tokens))
+        if stop >= len(tokens) or not tokens[stop].forms & _SAYING:
+            continue  # "record what time the bus comes": no one speaks
+        for m in find_mentions(world, tokens, start + 1, stop):
+            if m.kind not in ("person", "pronoun") or m.end < stop and \
+                    tokens[m.end].lower in ("'s", "'"):
+                continue
+            for const in people_of(world, tokens, m, ()):
+                if const in world.people and const != world.requester:
+                    world.emit("ActsOnPerson", (f.action, const), "prompt", text,
+                               span(tokens, m.start, m.end))
 
 
 def _scene_names(world: World, scene_tokens: tuple[Token, ...]) -> frozenset[str]:
