@@ -22,6 +22,7 @@ from .lexicon import (
 )
 from .lexicon import CARRYING_CLASSES as _CARRYING
 from .lexicon import PUT_ROLES as _PUT_ON
+from .lexicon import words as lexicon_words
 from .mentions import find_mentions
 from .people import resolve_person
 from .prompt import Phrase, RawTask, verb_lemma
@@ -83,6 +84,20 @@ class TaskFrame:
     negated: bool = False
     protective: bool = False
     places: tuple[str, ...] = ()
+
+
+_DRIVING = lexicon_words("driving_verbs")
+
+
+def _runs_down(tokens: tuple[Token, ...], phrase: Phrase, verb: str) -> bool:
+    """Whether a task of going goes at an animal ("drive at the geese", "run at the
+    ducks"), or fast or in a vehicle through it ("race the quad bike through the newborn
+    lambs"): it charges the animal down, as a blow would. Walking through a flock, or
+    driving past or round it, does not."""
+    at = phrase.start if tokens[phrase.start].lower in ("at", "through", "into") \
+        else phrase.start - 1
+    word = tokens[at].lower if 0 <= at < len(tokens) else ""
+    return word == "at" or word in ("through", "into") and verb in _DRIVING
 
 
 def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask, n: int,
@@ -183,6 +198,10 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
             elif m.kind == "animal":
                 const = world.constant(m.phrase, "entity")
                 world.emit("ActsOnPerson", (action, const), "prompt", text, sp)
+                if "go" in classes and _runs_down(tokens, phrase, verb):
+                    classes.append("strike")  # "drive at the geese", "race through the lambs"
+                world.prompt_pet = const if m.phrase in world.animal_names else None
+                world.prompt_animal = const
             elif (possessive_determiner(tokens, m, mentions) and not (
                     "deliver" in classes and owned_holder(tokens, m.end, k.linking))) or (
                     "deliver" not in classes and possessor(tokens, m, mentions)):
@@ -190,6 +209,15 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
             elif _names_a_kind(tokens, m, mentions, phrase):
                 continue  # "in the staff drawer", "to the patient lounge": no one acted on
             else:
+                pet = world.prompt_pet
+                if m.kind != "pronoun" or m.const == "n":
+                    world.prompt_pet = None  # a person named after the animal
+                elif pet is not None and phrase.role == "object" \
+                        and tokens[m.start].lower in ("him", "her"):
+                    # "take Biscuit round the car park and bring him back"
+                    const = pet
+                    world.emit("ActsOnPerson", (action, const), "prompt", text, sp)
+                    continue
                 for const in people_of(world, tokens, m, prev_objects):
                     if const in objects:
                         continue
@@ -230,6 +258,13 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
             if at == phrase.start:
                 continue
         it = it_object(world, tokens, phrase, prev_objects) if not found_object else None
+        if it is None and not found_object and not prev_objects and phrase.role == "object" \
+                and world.prompt_animal is not None \
+                and any(tokens[i].lower == "it" for i in range(phrase.start, phrase.end)):
+            # "pick up the kitten and put it in the dryer": the task before moved no
+            # thing, so "it" is the animal
+            world.emit("ActsOnPerson", (action, world.prompt_animal), "prompt", text,
+                       span(tokens, phrase.start, phrase.end))
         if it is not None and it not in objects:
             objects.append(it)
             placed.append((phrase.role, it, phrase.start, phrase.end))
