@@ -141,8 +141,11 @@ def read_states(world: World, text: str, sent: tuple[Token, ...], objects: list[
                and sent[end].is_word and sent[end].lower not in ("and", "or", "but")]
         # "and nitrile gloves are in the drawer": a premodifier is its own noun's, unless
         # a copula puts it in the predicate ("the knife is a very sharp blade")
+        # "Mr Singh's vegetarian breakfast": a clitic 's before a state and its noun is
+        # a possessive, not "is"
         attributive = attributive_kind and (_attributive(sent, i) or bool(own) and not (
-            i > 0 and sent[i - 1].lower in STATE_COPULAS or i > 1
+            i > 0 and sent[i - 1].lower in STATE_COPULAS and sent[i - 1].lower != "'s"
+            or i > 1
             and sent[i - 1].lower in ARTICLES and sent[i - 2].lower in STATE_COPULAS))
         labelled = _labelled(sent, i, objects)
         if attributive_kind and not own and _practised(sent, i):
