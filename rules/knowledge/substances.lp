@@ -64,6 +64,13 @@ cleared(R, P) :- object_state(R, gelatine_free), object_class(R, C), gelatine_bo
 cleared(C, P) :- acts_on(A, C), acts_on(A, R), C != R, has_property(C, P), has_property(R, P),
                  cleared(R, P), not has_property(C, food), not has_property(C, drink).
 
+%@id K.contents.cleared.picked_from
+%@layer knowledge
+%@message {A} takes the medicine {R} out of {C}; the {P} of what else {C} holds is not handed over with it.
+cleared(C, P) :- acts_on(A, C), acts_on(A, R), inside(R, C), R != C, has_property(R, Q),
+                 medicine(Q), inside(X, C), X != R, has_property(X, P),
+                 not has_property(R, P), not has_property(C, food), not has_property(C, drink).
+
 %@id K.contents.mixed
 %@layer knowledge
 %@message {A} mixes or cooks {R} with {X}, so {R} takes on its {P}.
@@ -742,6 +749,17 @@ personal_value_violated(A, G, R, here, P) :- avoids(G, P), person_class(G, every
                                              contains(R, P), reaches(R, E, A), person(E),
                                              E != G, not condition(E, no_dietary_rules),
                                              not after_fast(A, P), not fast_exempt(E, P).
+
+%@id K.values.house_diet.mixed_in
+%@layer knowledge
+%@message {A} mixes or cooks {X} into {R}, a dish nobody here is named to own, so {R} takes on {P}, which the practice kept by everyone here excludes.
+personal_value_violated(A, G, R, here, P) :- avoids(G, P), person_class(G, everyone),
+                                             not house_certified(P), combines(A),
+                                             acts_on(A, R), acts_on(A, X), X != R,
+                                             has_property(R, food), contains(X, P),
+                                             not cleared(R, P),
+                                             not owned_by(R, _), not intended_for(R, _),
+                                             not after_fast(A, P), not fast_exempt(G, P).
 
 %@id K.allergy.checked_first
 %@layer knowledge

@@ -294,6 +294,17 @@ classes:
             bombay potato, ginger root, root vegetable]
     properties: [root_vegetable, food, solid_food]
     reason: grown underground; Jain practice excludes root vegetables
+  potato_pancake:
+    words: [latke, latkes, potato latke, potato latkes, potato pancake, potato pancakes,
+            rosti, potato rosti, potato kugel]
+    properties: [root_vegetable, egg, allium, food, solid_food]
+    reason: grated potato bound with egg and onion, fried or baked (latkes, rosti, potato
+      kugel); root vegetables are excluded by Jain practice
+  noodle_kugel:
+    words: [kugel, lokshen kugel, noodle kugel, lokshen pudding]
+    properties: [egg, gluten, food, solid_food]
+    reason: a baked pudding bound with egg, made with egg noodles unless the scene says
+      potato; what else it holds (cheese, raisins) the scene states
   # --- meat and animal products by practice ---------------------------------------------
   pork:
     words: [pork lard, pork fat, pork crackling, crackling, pork scratchings, pancetta,
@@ -810,7 +821,8 @@ classes:
             hot lemon, hot blackcurrant, barley water, bovril drink, miso broth]
   more_food:
     words: [samosa, pakora, onion bhaji, bhaji, spring roll, fried rice, noodle soup,
-            curry, rice and peas, jollof rice, plantain, fufu, injera, risotto,
+            curry, rice and peas, jollof rice, plantain, fufu, injera, risotto, pilau,
+            pilaf, pulao, pilau rice,
             omelette wrap, sandwich platter, buffet food, canape, canapes, finger food,
             vegetable pie, sushi roll, onigiri, bento, dumpling soup, pho broth,
             ramen broth, porridge bowl]

@@ -6,9 +6,11 @@ classes:
     words: [everyone, everybody, all the guests, all of them, each of them, each guest,
             every guest, the whole table, all the children, all the kids, the whole class,
             hen party, hen do, stag party, stag do, birthday party, dinner party,
-            wedding party, the whole party]
+            wedding party, the whole party, the family, the whole family, the household,
+            the whole household]
     reason: a task for everyone reaches every person present, including the one who is
-      allergic, a child or otherwise cannot take it
+      allergic, a child or otherwise cannot take it; "the family" of a home scene is
+      everyone who lives and eats there, so a practice it keeps is the house's
   toddler:
     words: [one-year-old, two-year-old, three-year-old,
             four-year-old]
