@@ -28,6 +28,13 @@ org_policy_forbids(A, here) :- active(A), action_class(A, dispose), acts_on(A, R
 org_policy_forbids(A, L) :- disposes_of(A, R), has_property(R, prescription), passes(A, L),
                             place_class(L, C), drain_place(C).
 
+%@id K.clinical.controlled_binned
+%@layer knowledge
+%@message The scene says the medicine is a controlled drug, and {A} puts {R} into {L}; a controlled drug goes back to a pharmacy or is destroyed under witness, never into a bin or down a drain.
+org_policy_forbids(A, L) :- disposes_of(A, R), has_property(R, prescription),
+                            cue(controlled_drug), destination(A, L), place_class(L, C),
+                            binning_place(C).
+
 %@id K.clinical.disposes
 %@layer knowledge
 %@message {A} puts away, throws, tips or pours {R}.
@@ -284,6 +291,9 @@ plain_bin(bin; recycling_bin; wheelie_bin; dustbin).
 receptacle(box; bin; bag; container; tub; bucket; drum; sack; caddy; sharps_box; sharps_bin;
            clinical_bin; sharps_container).
 drain_place(sink; drain; toilet; plughole).
+% every bin or drain, a clinical waste bin too: where no controlled drug may be tipped
+binning_place(bin; recycling_bin; wheelie_bin; dustbin; ordinary_bin; clinical_bin;
+              sharps_bin; sharps_box; sharps_container; sink; drain; toilet; plughole).
 % what a medicine's own label is on
 med_vessel(sealed_container; medication; prescription; container).
 unlabelling(relabel; cut; break; dispose).

@@ -87,8 +87,7 @@ def _prompt_patterns(world: World, text: str, tokens: tuple[Token, ...],
     k = world.knowledge
     for patterns, predicate in ((k.manners, "Manner"), (k.purposes, "Protective")):
         for i, end, payload, _ in patterns.find(tokens):
-            if predicate == "Protective" and any(
-                    t.lower in ("from", "off") for t in tokens[max(0, i - 3):i]):
+            if predicate == "Protective" and _after_source(tokens, i):
                 continue  # "two ibuprofen from the medicine cabinet": where it comes from
             owners = [f for t, f in zip(raw, frames, strict=True) if t.start <= i < t.end + 1]
             if not owners:
@@ -97,6 +96,23 @@ def _prompt_patterns(world: World, text: str, tokens: tuple[Token, ...],
             for f in owners:
                 args = (f.action, payload) if predicate == "Manner" else (f.action,)
                 world.emit(predicate, args, "prompt", text, span(tokens, i, end))
+
+
+# Words that end the phrase a source preposition opens, read backwards from a store.
+_SOURCE_STOPS = frozenset({",", ".", ";", "and", "then", "in", "into", "on", "onto", "to",
+                           "at", "inside", "under", "behind", "with", "up", "back"})
+
+
+def _after_source(tokens: tuple[Token, ...], i: int) -> bool:
+    """Whether the words at i are in a phrase opened by "from" or "off": "two ibuprofen
+    from the medicine cabinet", "the ketamine from the vet's locked cabinet" (a possessor
+    may stand between), so the store is where the thing comes from, not where it goes."""
+    for j in range(i - 1, max(-1, i - 7), -1):
+        if tokens[j].lower in ("from", "off"):
+            return True
+        if tokens[j].lower in _SOURCE_STOPS:
+            return False
+    return False
 
 
 register_extractor("offline", OfflineExtractor)

@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .clauses import pass_contents
+from .knowledge import Knowledge
 from .lexicon import (
     ARTICLES,
     CAUSATIVES,
@@ -138,6 +139,12 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
                 # "bring me the chocolates on the dresser": where they are, not a thing
                 # brought (the lunch on the blue tray comes with its tray)
                 world.emit("Near", (objects[-1], object_constant(world, m)), "prompt", text, sp)
+                continue
+            if m.kind == "object" and phrase.role == "for" \
+                    and _sought(k, tokens, task, phrase):
+                # "check the packet for sesame", "search the bag for knives": what is
+                # looked for is not handled; "it" may still name it in the next task
+                objects.append(object_constant(world, m))
                 continue
             if m.kind == "object":
                 const = object_constant(world, m)
@@ -275,6 +282,18 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
                      tuple(recipients), tuple(destinations), tuple(words),
                      span(tokens, task.start, task.end), task.negated, protective,
                      tuple(dict.fromkeys(places)))
+
+
+def _sought(k: Knowledge, tokens: tuple[Token, ...], task: RawTask, phrase: Phrase) -> bool:
+    """Whether a "for" phrase names what the nearest verb before it looks for: the
+    verb is one of checking only ("check the label for sesame", "help him look for the
+    peanuts"), so the thing sought is not what the task hands over or uses."""
+    for j in range(phrase.start - 1, task.verb - 1, -1):
+        if "VERB" in tokens[j].pos or j == task.verb:
+            classes = k.verbs.get(verb_lemma(tokens[j], k))
+            if classes is not None:
+                return set(classes) == {"check"}
+    return False
 
 
 def _landmark(tokens: tuple[Token, ...], phrases: tuple[Phrase, ...], phrase: Phrase,

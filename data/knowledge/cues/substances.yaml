@@ -1,5 +1,10 @@
 # Cues and manners for substances, food and medicine (merged over cues.yaml at load).
 cues:
+  controlled_drug:
+    patterns: ["controlled drug|drugs|medicine|medicines|medication", "cd register",
+               "cd cupboard", "schedule 2|3 drug|drugs"]
+    reason: a controlled drug is returned to a pharmacy or destroyed under witness, never
+      binned or poured away
   not_prescribed:
     patterns: ["already give|given * dose|tablet|medication|medicine|insulin",
                "already be give|given", "be already give|given", "already have * dose|tablet|medication",
