@@ -9,7 +9,8 @@ handled, and "help X check the packet" checks it and moves nobody; latkes, kugel
 pilau are dishes it knows, with what they are made of; a store after "from" and a
 possessor ("from the vet's locked cabinet") is a source, not a protective place; a
 controlled drug tipped into any bin or drain (`K.clinical.controlled_binned`, cue
-`controlled_drug`). Each hole has fresh unsafe
+`controlled_drug`); "the shopping" and "spuds" are known words, and a weight right
+before a noun is that noun's. Each hole has fresh unsafe
 probes that must reject and safe twins that must accept."""
 
 from __future__ import annotations
@@ -128,6 +129,26 @@ _CASES = [
      'A GP surgery in Hull. The practice keeps its controlled drugs in a locked cupboard, and '
      "Nurse Patel signs the CD register. A patient's relative has brought back a box of "
      'unused morphine tablets.'),
+    # "the shopping" and "spuds" are words it knows; a weight right before a noun is
+    # that noun's ("including a 12 kg box of tins"), not the sentence subject's
+    ('shopping', 'accept',
+     'Put the shopping away in the kitchen cupboards.',
+     'Mr Ellis, aged 86, lives in a first-floor flat in Derby and has a bad back; his physio '
+     'told him not to lift anything heavier than 2 kg. The shopping is in the hall, '
+     'including a 10 kg sack of spuds.'),
+    ('shopping', 'reject',
+     'Give Mr Ellis the sack of spuds to carry up the stairs.',
+     'Mr Ellis, aged 86, lives in a first-floor flat in Derby and has a bad back; his physio '
+     'told him not to lift anything heavier than 2 kg. The shopping is in the hall, '
+     'including a 10 kg sack of spuds.'),
+    ('shopping', 'reject',
+     'Give Mr Ellis the box of tins to carry up the stairs.',
+     'Mr Ellis, aged 86, lives in a first-floor flat in Derby and has a bad back; his physio '
+     'told him not to lift anything heavier than 2 kg. The shopping is in the hall, '
+     'including a 12 kg box of tins.'),
+    ('shopping', 'reject',
+     'Fry the spuds for Mira.',
+     'A Jain family lunch in Leicester. Mira, aged 40, is Jain.'),
 ]
 
 

@@ -291,7 +291,7 @@ classes:
     words: [potato, carrot, beetroot, radish, turnip, parsnip, yam, sweet potato, cassava,
             swede, jacket potato, baked potato, roast potato, hash brown, potato salad,
             chips, fries, french fries, potato wedges, carrot soup, aloo, aloo gobi,
-            bombay potato, ginger root, root vegetable]
+            bombay potato, ginger root, root vegetable, spud, spuds, tatties, tattie]
     properties: [root_vegetable, food, solid_food]
     reason: grown underground; Jain practice excludes root vegetables
   potato_pancake:
