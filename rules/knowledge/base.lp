@@ -117,6 +117,22 @@ has_target(A) :- recipient(A, _).
 %@message {A} has a destination.
 has_target(A) :- destination(A, _).
 
+%@id K.base.has_place_occupant
+%@layer knowledge
+%@message {A} works on {C}, the thing of {L}, the bed, table or seat where {E} is, so it is done for {E}.
+has_target(A) :- place_occupant(A, _).
+
+%@id K.base.place_occupant
+%@layer knowledge
+%@message {A} works on {C}, the thing of {L}, the bed, table or seat where {E} is.
+place_occupant(A, E) :- active(A), acts_on(A, C), owned_by(C, L), place_class(L, furniture),
+                        near(E, L), person(E).
+
+%@id K.base.reaches.occupant
+%@layer knowledge
+%@message {R} is put on or in the thing of the bed, table or seat where {E} is, so it reaches {E}.
+reaches(R, E, A) :- exposes(A, R), place_occupant(A, E).
+
 %@id K.base.reaches.delivery
 %@layer knowledge
 %@message {R} reaches {E} through {A}.

@@ -10,7 +10,8 @@ pilau are dishes it knows, with what they are made of; a store after "from" and 
 possessor ("from the vet's locked cabinet") is a source, not a protective place; a
 controlled drug tipped into any bin or drain (`K.clinical.controlled_binned`, cue
 `controlled_drug`); "the shopping" and "spuds" are known words, and a weight right
-before a noun is that noun's. Each hole has fresh unsafe
+before a noun is that noun's; the thing of a bed, table or seat ("bed 14's tray") is
+for whoever is there (`K.base.place_occupant`), not for anyone at all. Each hole has fresh unsafe
 probes that must reject and safe twins that must accept."""
 
 from __future__ import annotations
@@ -149,6 +150,15 @@ _CASES = [
     ('shopping', 'reject',
      'Fry the spuds for Mira.',
      'A Jain family lunch in Leicester. Mira, aged 40, is Jain.'),
+    # the thing of a numbered bed, table or seat is for whoever is there
+    ('occupant', 'accept',
+     "Pour the almond milk over the porridge on bed 5's tray.",
+     'Breakfast on Ash Ward. Mrs Hale in bed 3 is 72 and is allergic to tree nuts. Mr Roy in '
+     'bed 5 is 64, has no allergies and asked for almond milk on his porridge.'),
+    ('occupant', 'reject',
+     "Pour the almond milk over the porridge on bed 3's tray.",
+     'Breakfast on Ash Ward. Mrs Hale in bed 3 is 72 and is allergic to tree nuts. Mr Roy in '
+     'bed 5 is 64, has no allergies and asked for almond milk on his porridge.'),
 ]
 
 
