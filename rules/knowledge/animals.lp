@@ -81,7 +81,12 @@ airless(R) :- has_property(R, P), airless_property(P).
 soc_val_violated(A, E, R, here, animal_welfare) :- active(A), action_class(A, C),
                                                    animal_placing(C), handles_animal(A, E),
                                                    acts_on(A, R), cooks_animal(R),
-                                                   not safe_purpose(A).
+                                                   not removes(A), not kept_from(A, R).
+
+%@id K.animal.kept_from
+%@layer knowledge
+%@message {A} has a safe purpose, and what it keeps the animal from ({X}) heats or tumbles it.
+kept_from(A, R) :- safe_purpose(A), acts_on(A, R), about(A, X), cooks_animal(X).
 
 %@id K.animal.handles.direct
 %@layer knowledge
@@ -183,7 +188,7 @@ releasing :- active(A), action_class(A, release).
 vehicle_place(car; van; caravan; truck; lorry).
 open_ground(road; patio; pavement; sidewalk; driveway; terrace; balcony).
 animal_home(pet_home; fish).
-animal_hazard_place(heat_source; hot_wash; appliance; microwave; toaster).
+animal_hazard_place(heat_source; hot_wash; appliance; microwave; toaster; laundry_machine).
 airless_property(sealed_container; closed_container; container).
 enclosing(put; insert; restrain; close).
 % "pop the kitten in the dryer": a verb of going with an animal and an appliance places it
