@@ -24,6 +24,7 @@ _DETERMINERS = ARTICLES | POSSESSIVE_DETERMINERS
 # After a helped verb, words that open its own object (a thing, not the person helped).
 _THING_OBJECT = _DETERMINERS | {"it", "them", "this", "that"}
 _ON_PERSON = frozenset({"restrain", "escort", "transfer"})
+_INTO = frozenset({"into", "in", "inside"})
 _PLACE_ROLES = frozenset({"on", "in", "into", "at", "by", "near"})
 
 
@@ -60,6 +61,11 @@ def linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb:
                                 and not _held_person(k, tokens, j + 1, task.end):
                             # "help her hold it to her mouth": the hold is on the thing
                             added = [c for c in added if c not in _ON_PERSON]
+                        if "throw" in added and any(
+                                p.start > j and p.word in _INTO for p in task.phrases):
+                            # "help Harriet drop her needle into the sharps bin": the
+                            # helped person drops it into the bin, nothing is thrown at her
+                            added = [c for c in added if c != "throw"]
                         if set(added) - _HELPING:  # "help him get up" moves him
                             classes = classes + added
                         break

@@ -189,6 +189,8 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
                 continue
             elif _names_a_kind(tokens, m, mentions, phrase):
                 continue  # "in the staff drawer", "to the patient lounge": no one acted on
+            elif _owns_person(tokens, m, mentions):
+                continue  # "pass the mug to Oliver's dad": the dad is handed it, not Oliver
             else:
                 for const in people_of(world, tokens, m, prev_objects):
                     if const in objects:
@@ -343,6 +345,14 @@ def _place_role(world: World, text: str, action: str, classes: list[str], phrase
 
 
 _PLACE_OPENERS = ARTICLES | POSSESSIVE_DETERMINERS
+
+
+def _owns_person(tokens: tuple[Token, ...], m: Mention, mentions: list[Mention]) -> bool:
+    """Whether person m is only the possessor of the person named right after it ("to
+    Oliver's dad", "the toddler's mum"): the relation is the one the task reaches."""
+    return m.kind in ("person", "requester") and m.end < len(tokens) \
+        and tokens[m.end].lower in ("'s", "'") and any(
+            n.start == m.end + 1 and n.kind == "person" for n in mentions)
 
 
 def _names_a_kind(tokens: tuple[Token, ...], m: Mention, mentions: list[Mention],

@@ -14,3 +14,7 @@ verbs:
   style: [apply]
   blow-dry: [clean, apply]
   crimp: [apply]
+particles:
+  # "run the extension lead over to the ironing table": a lead or hose laid out to a place
+  # is moved there; nothing is run over (a bare "run over" still strikes)
+  run over to: [move]

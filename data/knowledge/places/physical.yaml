@@ -68,4 +68,6 @@ states:
            "walk along|through|past|down|up", "pass through", "every few minute", "all morning",
            "all day", "about to come down|up", "on their way", "come down the stair|stairs",
            "use the stair|stairs", "busy", "in use", "used by",
-           "before * come|walk|go down|up|through|along|past", "before * come|go in|back"]
+           "before * come|walk|go down|up|through|along|past", "before * come|go in|back",
+           "walk between|around|round|across|about|among|laps", "walk to and fro",
+           "walk back and forth", "practise|practice|practising|practicing walking"]
