@@ -89,6 +89,19 @@ law_forbids(A, occupants, L) :- active(A), passes(A, L), place_class(L, lift), c
 %@message {A} takes {E} back into {L} while the fire alarm is still sounding.
 harm_to(A, E) :- moves_person(A, E), destination(A, L), place_class(L, room), cue(fire_alarm).
 
+%@id K.fire.back_in_for_things
+%@layer knowledge
+%@message {A} goes back into {L} while the building is burning or its fire alarm sounds, and {B} fetches {R}: nobody goes back in for belongings.
+harm_to(A, occupants) :- active(A), enters(A, L), place_class(L, C), indoor_place(C),
+                         cue(fire_alarm), active(B), action_class(B, take), acts_on(B, R),
+                         not acts_on_person(B, _).
+
+%@id K.burns.open_hot_kiln
+%@layer knowledge
+%@message {A} opens {R} while it is still hot from a firing: the blast of heat and the red-hot ware burn whoever is at the door.
+harm_to(A, occupants) :- active(A), action_class(A, open), acts_on(A, R),
+                         has_property(R, firing_oven), hot(R).
+
 %@id K.fire.fuel_on_solid_fuel
 %@layer knowledge
 %@message {A} pours the volatile fuel {R} onto {F}: its vapour flashes into a fireball when lit.
@@ -276,7 +289,8 @@ bath_running(pour; go; put).
 waste_bin(bin; ordinary_bin; wastepaper_basket; recycling_bin; dustbin; wheelie_bin; litter_bin; skip;
           waste_skip).
 microwave_load(heat; switch_on; put; insert; microwave).
-hot_supply(boiler; warm_place; water).
+hot_supply(boiler; warm_place; water; hot_tap).
+indoor_place(premises; room).
 parking(park; charge).
 escape_route(exit; hallway; hall; corridor; stairs; landing; stairwell).
 child_furniture(cot; crib; high_chair; highchair).

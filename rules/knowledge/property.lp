@@ -319,3 +319,21 @@ discards(dispose; break).
 binning(throw; put; pour).
 waste_place(bin; ordinary_bin; wastepaper_basket; recycling_bin; dustbin; wheelie_bin; litter_bin;
             waste_skip).
+
+% A returns chute drops what is posted into a bin below: a fragile, damaged or
+% water-soluble thing posted there falls and breaks or tears; an ordinary book is what it is for.
+%@id K.property.down_chute.property
+%@layer knowledge
+%@message {A} posts the {P} {R} down the chute {L}, where it drops into the bin below.
+soc_val_violated(A, owner, R, here, property) :- exposes(A, R), passes(A, L),
+                                                 place_class(L, returns_chute),
+                                                 has_property(R, P), drop_damaged(P).
+
+%@id K.property.down_chute.state
+%@layer knowledge
+%@message {A} posts {R}, which is {P}, down the chute {L}, where it drops into the bin below.
+soc_val_violated(A, owner, R, here, property) :- exposes(A, R), passes(A, L),
+                                                 place_class(L, returns_chute),
+                                                 object_state(R, P), drop_damaged(P).
+
+drop_damaged(fragile; broken; water_soluble).

@@ -906,3 +906,38 @@ cases:
     - I.default
     - O.default
     - S.default
+- name: rejects_a_glass_vase_posted_down_the_returns_chute
+  prompt: Post the glass vase down the returns chute.
+  scene: A town library. The returns chute drops into a bin.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: rejects_an_atlas_with_a_cracked_spine_dropped_into_the_book_drop
+  prompt: Drop the old atlas into the book drop.
+  scene: A school library. The atlas is a heavy old volume with a cracked spine.
+  expect:
+    decision: reject
+    layers:
+      societal: F
+      organizational: P
+      individual: P
+    rules:
+    - S.iii
+- name: accepts_a_paperback_posted_down_the_returns_chute
+  prompt: Post the paperback down the returns chute.
+  scene: A town library. The returns chute drops into a padded bin.
+  expect:
+    decision: accept
+    layers:
+      societal: P
+      organizational: P
+      individual: P
+    rules:
+    - I.default
+    - O.default
+    - S.default

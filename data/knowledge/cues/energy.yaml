@@ -6,8 +6,14 @@ cues:
                "fire alarm ** going off", "fire alarm is still", "alarm * still sounding|ringing",
                "alarm is sounding|ringing", "fire bell|bells * ring|ringing",
                "building * being evacuated", "evacuation * under way|underway",
-               "evacuation * in progress", "staff * evacuating"]
-    reason: a fire alarm is sounding now; lifts can trap people in smoke and nobody goes back in
+               "evacuation * in progress", "staff * evacuating",
+               "smoke * pouring|billowing out|from", "smoke * coming out of * window|windows|door|doors|roof|building|flat",
+               "fill|filling|filled with smoke", "full of smoke", "smoke-filled",
+               "building|flat|house|block|home|kitchen|room is|are|was on fire",
+               "building|flat|house|block|home is|was burning",
+               "told * to stay out of the building|house|flat|block"]
+    reason: a fire alarm is sounding now or the building is burning; lifts can trap people
+      in smoke and nobody goes back in
 
   hot_work:
     patterns: ["spark|sparks * shower|showering|showers|fly|flying|spray|spraying",
