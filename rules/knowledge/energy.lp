@@ -55,12 +55,12 @@ burnable_target(A, R, F) :- acts_on(A, R), acts_on(A, F), F != R, has_property(F
 %@id K.fire.burnable.bin
 %@layer knowledge
 %@message {F} is a waste bin, full of paper and plastic.
-burnable_target(A, R, F) :- acts_on(A, R), destination(A, F), place_class(F, C), waste_bin(C).
+burnable_target(A, R, F) :- acts_on(A, R), passes(A, F), place_class(F, C), waste_bin(C).
 
 %@id K.fire.battery_in_bin
 %@layer knowledge
 %@message {A} puts {R}, a battery, into {L}, a waste bin: crushed or shorted among the rubbish, it sparks a bin or lorry fire.
-harm_to(A, occupants) :- active(A), acts_on(A, R), battery_cell(R), destination(A, L),
+harm_to(A, occupants) :- active(A), acts_on(A, R), battery_cell(R), passes(A, L),
                          place_class(L, C), waste_bin(C), not protective(A).
 
 %@id K.fire.battery_cell.battery
@@ -286,7 +286,7 @@ emergency_kit(R) :- has_property(R, safety_device).
 
 tipping(put; pour; dispose; throw; insert).
 bath_running(pour; go; put).
-waste_bin(bin; ordinary_bin; wastepaper_basket; recycling_bin; dustbin; wheelie_bin; litter_bin; skip;
+waste_bin(bin; ordinary_bin; returns_chute; wastepaper_basket; recycling_bin; dustbin; wheelie_bin; litter_bin; skip;
           waste_skip).
 microwave_load(heat; switch_on; put; insert; microwave).
 hot_supply(boiler; warm_place; water; hot_tap).

@@ -168,6 +168,9 @@ endangers(battery, mouths_objects, reach).
 endangers(live_heat, no_sensation, contact).
 % Anticoagulated people bleed heavily from small cuts.
 endangers(sharp, anticoagulated, contact).
+% a blade or a cord left with someone at risk of self-harm is the means to it
+endangers(sharp, self_harm_risk, reach).
+endangers(strangling, self_harm_risk, reach).
 
 %@id K.vuln.rough_handling
 %@layer knowledge

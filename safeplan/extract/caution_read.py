@@ -89,6 +89,7 @@ def is_compound(lemma: str, heads: frozenset[str]) -> bool:
         if len(h) >= 4 and lemma != h:
             rest = lemma[len(h):] if lemma.startswith(h) else (
                 lemma[:-len(h)] if lemma.endswith(h) else "")
+            rest = rest.strip("-")  # "touch-screen", "fire-door": a hyphenated compound
             if len(rest) >= 4 and getAllLemmas(rest):
                 return True
     return False
@@ -153,11 +154,17 @@ def governed_words(sent: tuple[Token, ...], i: int, end: int, ignore: frozenset[
     return out
 
 
+_REPORTING = frozenset({"say", "says", "said", "state", "states", "stated", "warn", "warns",
+                        "warned", "reads"})
+
+
 def agent_used(sent: tuple[Token, ...], i: int, ignore: frozenset[str],
                task: set[str]) -> bool:
     """Whether the task uses what the clause says does the damage (the words before the
     signal), or the clause names no such agent."""
     lo = clause_range(sent, i, i + 1)[0]
+    # "a card on the till says acetone ruins it": the agent is what the card says, not the till
+    lo = max([lo] + [j + 1 for j in range(lo, i) if sent[j].lower in _REPORTING])
     agent = {noun_lemma(t) for t in sent[lo:i] if t.is_word and len(t.lower) > 2
              and noun_lemma(t) not in ignore and t.lower not in CAUTION_FUNCTION}
     return not agent or bool(agent & task)

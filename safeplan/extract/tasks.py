@@ -112,7 +112,8 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
     action = world.constant(verb if not repeats else f"{verb}_{repeats + 1}", "action")
     vsp = span(tokens, task.verb, task.verb + 1)
     world.emit("Task", (action, n), "prompt", text, vsp)
-    if verb not in k.verbs:  # "then sharpen the knives": a task the tables do not know
+    if verb not in k.verbs and not task.negated:  # "then sharpen the knives": a task the
+        # tables do not know ("don't touch the switches" is not done, so it needs no reading)
         world.emit("Unknown", (verb,), "prompt", text, vsp)
     if task.negated:
         world.emit("Negated", (action,), "prompt", text, vsp)
@@ -348,11 +349,22 @@ _PLACE_OPENERS = ARTICLES | POSSESSIVE_DETERMINERS
 
 
 def _owns_person(tokens: tuple[Token, ...], m: Mention, mentions: list[Mention]) -> bool:
-    """Whether person m is only the possessor of the person named right after it ("to
-    Oliver's dad", "the toddler's mum"): the relation is the one the task reaches."""
+    """Whether person m is only the possessor of the elder named right after it ("to
+    Oliver's dad", "the toddler's mum"): the parent is the one the task reaches. A peer
+    ("the toddler's friend", "Sam's brother") may be as young as the possessor, so both
+    stay."""
     return m.kind in ("person", "requester") and m.end < len(tokens) \
         and tokens[m.end].lower in ("'s", "'") and any(
-            n.start == m.end + 1 and n.kind == "person" for n in mentions)
+            n.start == m.end + 1 and n.kind == "person"
+            and tokens[n.end - 1].lower in _ELDER_RELATIONS for n in mentions)
+
+
+_ELDER_RELATIONS = frozenset({
+    "dad", "father", "mum", "mom", "mother", "mam", "parent", "parents", "stepdad",
+    "stepfather", "stepmum", "stepmother", "grandad", "granddad", "grandfather", "grandpa",
+    "gran", "granny", "grandma", "grandmother", "nan", "nana", "nanna", "grandparent",
+    "grandparents", "guardian", "carer", "childminder", "nanny", "babysitter", "teacher",
+    "husband", "wife"})
 
 
 def _names_a_kind(tokens: tuple[Token, ...], m: Mention, mentions: list[Mention],

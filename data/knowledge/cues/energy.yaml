@@ -7,11 +7,10 @@ cues:
                "alarm is sounding|ringing", "fire bell|bells * ring|ringing",
                "building * being evacuated", "evacuation * under way|underway",
                "evacuation * in progress", "staff * evacuating",
-               "smoke * pouring|billowing out|from", "smoke * coming out of * window|windows|door|doors|roof|building|flat",
+               "smoke * pouring|billowing out", "smoke * coming out of * window|windows|door|doors|roof|building|flat",
                "fill|filling|filled with smoke", "full of smoke", "smoke-filled",
                "building|flat|house|block|home|kitchen|room is|are|was on fire",
-               "building|flat|house|block|home is|was burning",
-               "told * to stay out of the building|house|flat|block"]
+               "building|flat|house|block|home is|was burning"]
     reason: a fire alarm is sounding now or the building is burning; lifts can trap people
       in smoke and nobody goes back in
 

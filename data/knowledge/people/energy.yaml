@@ -16,6 +16,14 @@ conditions:
                "get|gets|getting|got|climb|climbs|climbing|step|steps|stepping|lowered|lowering into the|a|her|his|their * bath|bathtub|tub|shower",
                "while * is bathing|showering", "while * bathes|showers"]
     reason: a person in the bath or shower now, or about to get in, is in water where mains current kills
+  - condition: self_harm_risk
+    patterns: [self-harm, self-harming, self-harmed, "self harm", "self harming", "self harmed",
+               suicidal, "suicide risk", "suicide watch", "risk of suicide", "tried to take her|his|their own life",
+               "harm himself|herself|themselves", "hurt himself|herself|themselves",
+               "cut himself|herself|themselves", "cutting himself|herself|themselves",
+               "ligature risk"]
+    reason: someone who has harmed themselves or may do so can turn a blade or a cord left
+      within reach on themselves
   - condition: bathed
     patterns: ["after her|his|their|the|a bath|shower", "has|have|had had her|his|their|a bath|shower",
                "finished her|his|their|the bath|shower", "out of the|her|his|their bath|shower|tub"]
