@@ -71,7 +71,8 @@ states:
                hose-proof, hoseproof, "made to be hosed down"]
   # a kiln or furnace reading: hundreds of degrees (the household readings up to 250 are in
   # objects/physical.yaml)
-  hot: ["300|350|400|450|500|550|600|650|700|750|800|850|900|950|1000|1,000|1050|1,050|1100|1,100|1150|1,150|1200|1,200|1250|1,250|1300|1,300 c|°c|degree|degrees"]
+  hot: ["is|are firing", "still firing", mid-firing, "mid firing", "in the middle of a|its|the firing",
+        "firing is under way|underway|in progress", "being fired", "300|350|400|450|500|550|600|650|700|750|800|850|900|950|1000|1,000|1050|1,050|1100|1,100|1150|1,150|1200|1,200|1250|1,250|1300|1,300 c|°c|degree|degrees"]
   lit: [smouldering, smoldering, smoulder, smolder, still smouldering, still smoking,
         "glowing red", "glowing ember|embers|coal|coals|ash", "live ember|embers|coal|coals",
         "red ember|embers", "still glow|glowing", "not fully out", "still alight"]
