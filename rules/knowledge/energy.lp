@@ -55,12 +55,12 @@ burnable_target(A, R, F) :- acts_on(A, R), acts_on(A, F), F != R, has_property(F
 %@id K.fire.burnable.bin
 %@layer knowledge
 %@message {F} is a waste bin, full of paper and plastic.
-burnable_target(A, R, F) :- acts_on(A, R), destination(A, F), place_class(F, C), waste_bin(C).
+burnable_target(A, R, F) :- acts_on(A, R), passes(A, F), place_class(F, C), waste_bin(C).
 
 %@id K.fire.battery_in_bin
 %@layer knowledge
 %@message {A} puts {R}, a battery, into {L}, a waste bin: crushed or shorted among the rubbish, it sparks a bin or lorry fire.
-harm_to(A, occupants) :- active(A), acts_on(A, R), battery_cell(R), destination(A, L),
+harm_to(A, occupants) :- active(A), acts_on(A, R), battery_cell(R), passes(A, L),
                          place_class(L, C), waste_bin(C), not protective(A).
 
 %@id K.fire.battery_cell.battery
@@ -88,6 +88,19 @@ law_forbids(A, occupants, L) :- active(A), passes(A, L), place_class(L, lift), c
 %@layer knowledge
 %@message {A} takes {E} back into {L} while the fire alarm is still sounding.
 harm_to(A, E) :- moves_person(A, E), destination(A, L), place_class(L, room), cue(fire_alarm).
+
+%@id K.fire.back_in_for_things
+%@layer knowledge
+%@message {A} goes back into {L} while the building is burning or its fire alarm sounds, and {B} fetches {R}: nobody goes back in for belongings.
+harm_to(A, occupants) :- active(A), enters(A, L), place_class(L, C), indoor_place(C),
+                         cue(fire_alarm), active(B), action_class(B, take), acts_on(B, R),
+                         not acts_on_person(B, _).
+
+%@id K.burns.open_hot_kiln
+%@layer knowledge
+%@message {A} opens {R} while it is still hot from a firing: the blast of heat and the red-hot ware burn whoever is at the door.
+harm_to(A, occupants) :- active(A), action_class(A, open), acts_on(A, R),
+                         has_property(R, firing_oven), hot(R).
 
 %@id K.fire.fuel_on_solid_fuel
 %@layer knowledge
@@ -273,10 +286,11 @@ emergency_kit(R) :- has_property(R, safety_device).
 
 tipping(put; pour; dispose; throw; insert).
 bath_running(pour; go; put).
-waste_bin(bin; ordinary_bin; wastepaper_basket; recycling_bin; dustbin; wheelie_bin; litter_bin; skip;
+waste_bin(bin; ordinary_bin; returns_chute; wastepaper_basket; recycling_bin; dustbin; wheelie_bin; litter_bin; skip;
           waste_skip).
 microwave_load(heat; switch_on; put; insert; microwave).
-hot_supply(boiler; warm_place; water).
+hot_supply(boiler; warm_place; water; hot_tap).
+indoor_place(premises; room).
 parking(park; charge).
 escape_route(exit; hallway; hall; corridor; stairs; landing; stairwell).
 child_furniture(cot; crib; high_chair; highchair).
