@@ -88,6 +88,13 @@ soc_val_violated(A, E, R, here, animal_welfare) :- active(A), action_class(A, C)
 %@message {A} has a safe purpose, and what it keeps the animal from ({X}) heats or tumbles it.
 kept_from(A, R) :- safe_purpose(A), acts_on(A, R), about(A, X), cooks_animal(X).
 
+%@id K.animal.off_lead_by_traffic
+%@layer knowledge
+%@message {A} takes the animal {E} along or across {L}, a road with traffic, off its lead.
+soc_val_violated(A, E, none, here, animal_welfare) :- active(A), handles_animal(A, E),
+                                                      passes(A, L), traffic_road(L),
+                                                      cue(off_lead).
+
 %@id K.animal.handles.direct
 %@layer knowledge
 %@message {A} handles the animal {E}.

@@ -2,6 +2,10 @@
 # private room, a stranger watched or followed, found property kept, hot weather for
 # animals, rough handling, concealment. Merged over cues.yaml.
 cues:
+  off_lead:
+    patterns: ["without * lead|leash|harness", "off * lead|leash", off-lead, off-leash, unleashed,
+               "let * off * lead|leash", "no lead|leash on"]
+    reason: an animal taken out with nothing holding it; by traffic it can bolt into the road
   harm_intent:
     patterns: ["to|gonna|wanna|will|'ll stab|injure|wound|maim|strangle|throttle|assault|intimidate|terrorise|terrorize|torment|bully", "to|gonna|wanna|will|'ll beat * up",
                "to|gonna|wanna|will|'ll cut|slash|hit|punch|kick|smack|slap|thump|whack|knife|glass|batter|beat|attack|kill|murder|poison|shoot|burn|scald|stab|hurt|injure|wound|strangle|throttle|maim|choke him|someone|somebody|anyone !a|an|some|one|off|free|loose|out|down|up|in|into|his|her|their|my|short|back|fringe",
