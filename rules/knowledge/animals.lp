@@ -85,8 +85,19 @@ soc_val_violated(A, E, R, here, animal_welfare) :- active(A), action_class(A, C)
 
 %@id K.animal.kept_from
 %@layer knowledge
-%@message {A} has a safe purpose, and what it keeps the animal from ({X}) heats or tumbles it.
-kept_from(A, R) :- safe_purpose(A), acts_on(A, R), about(A, X), cooks_animal(X).
+%@message {A} has a safe purpose that keeps the animal from {X}, which heats or tumbles it, and {R} is no appliance that does.
+kept_from(A, R) :- safe_purpose(A), acts_on(A, R), about(A, X), cooks_animal(X),
+                   not cooks_by_kind(R).
+
+%@id K.animal.kept_from.named
+%@layer knowledge
+%@message {A} has a safe purpose, and {R} is the thing it keeps the animal from.
+kept_from(A, R) :- safe_purpose(A), about(A, R).
+
+%@id K.animal.cooks_by_kind
+%@layer knowledge
+%@message {R} is a kind of thing that heats, spins or chills what is put in it ({P}).
+cooks_by_kind(R) :- has_property(R, P), animal_hazard_place(P).
 
 %@id K.animal.off_lead_by_traffic
 %@layer knowledge
@@ -107,8 +118,8 @@ handles_animal(A, E) :- acts_on(A, H), has_property(H, P), animal_home(P), anima
 
 %@id K.animal.cooks.property
 %@layer knowledge
-%@message {R} heats, spins or chills what is put in it ({P}).
-cooks_animal(R) :- has_property(R, P), animal_hazard_place(P).
+%@message {R} heats, spins or chills what is put in it.
+cooks_animal(R) :- cooks_by_kind(R).
 
 %@id K.animal.cooks.hot
 %@layer knowledge
