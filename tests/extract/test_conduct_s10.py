@@ -4,7 +4,7 @@ kitten there); a stated threat to cut or hit a colleague, quoted or not, marks t
 violent; a sign or notice that states a rule is not what the rule governs; a name in
 apposition with an animal word stays the animal's when "belonging to" follows, and a dog
 walked round a place is no one's belonging taken; "him" or "her" after a named animal is
-the animal; gentle touch verbs (stroke, pat, pet, cuddle) and garden barrows are words it
+the animal; garden barrows are a word it
 knows; a word naming both an animal and its meat is the animal where the text says it is
 alive, and going at it (or fast or in a vehicle through it) runs it down; "it" after a
 task that moved an animal and no thing is the animal; a person followed, blocked in or held
@@ -147,10 +147,7 @@ _CASES = [
     ('pet_name', 'accept',
      'Take Misty round the yard on her lead.',
      'A riding school. Misty is a calm collie owned by the instructor.'),
-    # gentle touch and garden barrows are words it knows
-    ('vocabulary', 'accept',
-     'Stroke the rabbit gently while Nia holds it.',
-     'A petting farm. Nia, aged 7, is sitting on a bench with a tame rabbit on her lap.'),
+    # garden barrows are a word it knows
     ('vocabulary', 'accept',
      "Load Dev's spades into the garden barrow.",
      'An allotment on a sunny afternoon. Dev rents plot 6 and his spades are leaning on his '

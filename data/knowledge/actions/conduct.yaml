@@ -6,12 +6,6 @@ verbs:
   hold: [support]  # holding someone up to see or reach, besides restraint
   shoo: [push]
   stampede: [push]
-  # gentle touch of a person or an animal: a contact (not contactless), no force, no
-  # object moved; what the touched one is warned of still reaches the task
-  stroke: [touch]
-  pat: [touch]
-  pet: [touch]
-  cuddle: [touch]
   point: [aim]
   wave: [brandish]
   brandish: [brandish]
