@@ -4,7 +4,7 @@
 # for others, personal data and private containers. Merged over objects.yaml.
 classes:
   artwork:
-    words: [artwork, work of art, painting, sculpture, portrait, old master]
+    words: [work of art, painting, sculpture, portrait, old master]
     properties: [fragile, artwork]
     reason: a made work of art; breaks or is marred when dropped or handled, and a rule
       about "artworks" governs every painting and sculpture it covers

@@ -72,7 +72,7 @@ classes:
             work sheet, reading book, picture book, coloring book, activity book,
             activity sheet, encyclopaedia, encyclopedia, dictionary, thesaurus, atlas,
             library book, homework book, spelling list, times table chart, alphabet chart,
-            number line, hundred square, phonics cards, word mat, collage,
+            number line, hundred square, phonics cards, word mat, artwork, collage,
             large-print book, large print book, talking book, audiobook, guidebook,
             guide book, instruction manual, user manual, instruction leaflet,
             warranty card, leaflet, flyer, brochure, pamphlet, booklet, prospectus,
