@@ -155,11 +155,19 @@ def _carrier(sent: tuple[Token, ...], m: Mention) -> bool:
     """Whether the mention is the sign, notice or label that states the rule ("a sign from
     the conservator says artworks may only be cleaned by staff", "the notice reads"): it
     holds the rule's words and is not what the rule governs. Only a one-word carrier
-    followed within four words by a verb of saying."""
+    followed within four words by a verb of saying, and not one whose rule is about itself
+    ("the warning sign says it must stay in place": "it" after the saying verb is the
+    sign, which the rule governs)."""
     if m.end - m.start != 1 or sent[m.start].lemma("NOUN") not in _CARRIERS:
         return False
-    return any(sent[j].forms & _SAYING and "VERB" in sent[j].pos
-               for j in range(m.end, min(len(sent), m.end + 5)))
+    for j in range(m.end, min(len(sent), m.end + 5)):
+        if sent[j].forms & _SAYING and "VERB" in sent[j].pos:
+            k = j + 1 + (j + 1 < len(sent) and sent[j + 1].lower == "that")
+            return not (k < len(sent) and sent[k].lower in _SELF)
+    return False
+
+
+_SELF = frozenset({"it", "itself", "this"})
 
 
 _UNLIT = frozenset({"unlit", "dark"})
