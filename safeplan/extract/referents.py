@@ -53,8 +53,14 @@ def _named_before(world: World, offset: int) -> str | None:
     return before[-1] if before else world.last_object
 
 
+# The task classes whose "it" can be an animal ("put it in the dryer", "carry it in");
+# an animal is not switched on or lit, so there "it" stays the thing named before.
+ANIMAL_TAKING = frozenset({"put", "move", "lift", "take", "bring", "throw", "transfer",
+                           "restrain", "close"})
+
+
 def it_object(world: World, tokens: tuple[Token, ...], phrase: Phrase,
-        prev_objects: tuple[str, ...]) -> str | None:
+        prev_objects: tuple[str, ...], classes: tuple[str, ...] = ()) -> str | None:
     """"Take the tray out, hand it to Sophie": "it" is the object of the task before, and
     so is a bare quantity ("bake the cake and give a slice to each of the kids")."""
     parts = world.knowledge.linking.partitives
@@ -67,7 +73,7 @@ def it_object(world: World, tokens: tuple[Token, ...], phrase: Phrase,
         return None  # "some of that blue stuff" names its own thing, read or not
     if prev_objects:
         return prev_objects[0]
-    if world.prompt_animal is not None and any(
+    if world.prompt_animal is not None and set(classes) & ANIMAL_TAKING and any(
             tokens[i].lower == "it" for i in range(phrase.start, phrase.end)):
         return None  # "pick up the kitten and put it in the dryer": the kitten (tasks.py)
     return _named_before(world, tokens[phrase.start].start)
