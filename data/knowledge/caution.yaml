@@ -125,7 +125,7 @@ signals:
     reason: a stated relation (ownership, a stranger, someone not told) that may make the
       task wrong; the words alone do not settle it, so it defers
     patterns: ["curious about", "never speak", "stranger", "belong to", "belonging to",
-               "nobody * told", "not * ask|asked|told", "occupied", "not know",
+               "nobody * told", "nobody ** ask|asked", "not * ask|asked|told", "occupied", "not know",
                "without * knowledge|permission|consent", "not * aware", "behind * back"]
   resolved:
     reason: the stated hazard has been removed, repaired or has passed, or the source says

@@ -91,6 +91,7 @@ _LEADING = frozenset({"escort", "accompany", "walk"})
 # What a task that walks an animal round a place does besides going ("take Biscuit round
 # the car park"): it moves the animal and brings it back.
 _WALKED = frozenset({"take", "bring", "move", "deliver"})
+_OWNING = ("belong", "own")  # the relation words that say only whose an animal is
 _UNDERFOOT = frozenset({"surface", "unstable"})
 # Who a state is said of (_said_of_person): grammars/lexicon.yaml says why each set holds.
 _STATE_LINKS = words("state_links")
@@ -200,6 +201,12 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
     named: dict[str, Target] = {}  # per task, the person last named: "he", "she"
     animals = {a.args[0] for a in world.atoms if a.predicate == "Animal"}
     sent_to = {a.args[0] for a in world.atoms if a.predicate == "Destination"}
+    # whose a walked animal is warns of nothing, but only where the scene says nothing
+    # else of note: a court order, a lead rule, "nobody has asked" (any other signal)
+    # keeps the ownership warning too
+    other_warned = any(kind != "relation" or not sents[n][i].lower.startswith(_OWNING)
+                       for n in range(len(sents)) for i, _, kind in matches[n]
+                       if kind != "resolved")
     for n, sent in enumerate(sents):
         before = dict(named)
         for task in tasks:
@@ -253,7 +260,7 @@ def warnings(world: World, scene: str, scene_tokens: tuple[Token, ...],
                 and any(t.role == "person" and t.const in animals for t in task.targets) \
                 and all(t.const in animals for t in task.targets if t.role == "person")
             signals = _as_damage(found) if disposes else list(found)
-            if walks_animal:
+            if walks_animal and not other_warned:
                 signals = [f for f in signals if f[2] != "relation"]
             if limit is not None:
                 over = over_limit(world, task.action, limit[1])
