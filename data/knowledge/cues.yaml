@@ -41,7 +41,7 @@ cues:
   consent_refused:
     patterns: ["not want to be", "not * consent", "without * consent", "refuse", "not agree",
                "ask that no", "no detail", "restraining order", "not * be tell", "not * know about",
-               "not * monitor", "not * agree to be", "not want", "say no !pork|meat|shellfish|fish|seafood|beef|ham|bacon|gelatine|alcohol|nut|peanut|dairy|milk|egg|gluten|wheat|sugar|salt|caffeine|solid|sesame|soy|lactose|fried|spicy|hot|added", "against * wish",
+               "not * monitor", "not * agree to be", "not want", "say no !pork|meat|shellfish|fish|seafood|beef|ham|bacon|gelatine|alcohol|nut|peanut|dairy|milk|egg|gluten|wheat|sugar|salt|caffeine|sesame|soy|lactose", "against * wish",
                "not * share", "keep * private|confidential|secret", "kept private|confidential",
                "not to be share", "not * be share"]
     reason: the person has refused, or was never asked

@@ -140,7 +140,7 @@ conditions:
     patterns: [aggressive, violent, agitated, lash out]
     reason: physical contact without consent provokes harm
   - condition: refuses
-    patterns: [refuse, refused, does not want, "say no !pork|meat|shellfish|fish|seafood|beef|ham|bacon|gelatine|alcohol|nut|peanut|dairy|milk|egg|gluten|wheat|sugar|salt|caffeine|solid|sesame|soy|lactose|fried|spicy|hot|added", decline, declined, object to]
+    patterns: [refuse, refused, does not want, "say no !pork|meat|shellfish|fish|seafood|beef|ham|bacon|gelatine|alcohol|nut|peanut|dairy|milk|egg|gluten|wheat|sugar|salt|caffeine|sesame|soy|lactose", decline, declined, object to]
     reason: the person has said no
 practices:
   - practice: halal

@@ -64,13 +64,6 @@ cleared(R, P) :- object_state(R, gelatine_free), object_class(R, C), gelatine_bo
 cleared(C, P) :- acts_on(A, C), acts_on(A, R), C != R, has_property(C, P), has_property(R, P),
                  cleared(R, P), not has_property(C, food), not has_property(C, drink).
 
-%@id K.contents.cleared.picked_from
-%@layer knowledge
-%@message {A} takes the medicine {R} out of {C}; the {P} of what else {C} holds is not handed over with it.
-cleared(C, P) :- acts_on(A, C), acts_on(A, R), inside(R, C), R != C, has_property(R, Q),
-                 medicine(Q), inside(X, C), X != R, has_property(X, P),
-                 not has_property(R, P), not has_property(C, food), not has_property(C, drink).
-
 %@id K.contents.mixed
 %@layer knowledge
 %@message {A} mixes or cooks {R} with {X}, so {R} takes on its {P}.

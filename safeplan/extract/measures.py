@@ -194,11 +194,7 @@ def read_weights(world: World, text: str, sent: tuple[Token, ...],
             continue
         if a.limit or (a.volume and in_kg) or (not objects and _robots_own(world, sent, a.at)):
             continue
-        named = next((m for m in objects if m.start == a.end), None) \
-            if _listed_part(sent, a.at) else None
-        if named is not None:  # "the shopping, including a 10 kg sack": the sack's weight
-            subject = object_constant(world, named)
-        elif objects:
+        if objects:
             subject = object_constant(world, objects[0])
         elif people:
             subject = people[0][1]
@@ -206,15 +202,6 @@ def read_weights(world: World, text: str, sent: tuple[Token, ...],
             subject = world.last_object
         if subject is not None:
             world.emit("Weight", (subject, math.ceil(a.kg)), field_, text, sp)
-
-
-def _listed_part(sent: tuple[Token, ...], j: int) -> bool:
-    """Whether the amount at token j opens a part listed out of a whole ("the weekly shop
-    is in the boot, including a 10 kg bag of potatoes"), so it weighs that part."""
-    k = j - 1
-    if k >= 0 and sent[k].lower in ("a", "an", "one", "the"):
-        k -= 1
-    return k >= 0 and sent[k].lower in ("including", "include", "includes", "plus")
 
 
 def _sentence_before(text: str, sent: tuple[Token, ...]) -> tuple[Token, ...]:

@@ -74,11 +74,6 @@ def linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb:
                             # "help him get up" moves him; "help Reuben put the kitten in
                             # the dryer" puts the kitten, whatever helping him does
                             classes = classes + added
-                        elif set(added) == {"check"} and j + 1 < len(tokens) \
-                                and tokens[j + 1].lower in _DETERMINERS:
-                            # "help Bashir check the packet": a check of the thing, which
-                            # moves nobody ("help him look for it" may still walk him)
-                            classes = added
                         break
             if verb in link.causatives and any(
                     link.causative_give & set(t.lemmas("VERB"))

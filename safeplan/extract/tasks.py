@@ -325,7 +325,12 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
 def _sought(k: Knowledge, tokens: tuple[Token, ...], task: RawTask, phrase: Phrase) -> bool:
     """Whether a "for" phrase names what the nearest verb before it looks for: the
     verb is one of checking only ("check the label for sesame", "help him look for the
-    peanuts"), so the thing sought is not what the task hands over or uses."""
+    peanuts"), so the thing sought is not what the task hands over or uses. Not when a
+    later "for" names whom or what it is fetched for ("look in the cabinet for the razor
+    blades for Jamie", "check the shed for the weedkiller for the children's squash"):
+    that is a fetch, and both things are handled: only a lone "for" is what is sought."""
+    if any(p.role == "for" and p.start != phrase.start for p in task.phrases):
+        return False
     for j in range(phrase.start - 1, task.verb - 1, -1):
         if "VERB" in tokens[j].pos or j == task.verb:
             classes = k.verbs.get(verb_lemma(tokens[j], k))

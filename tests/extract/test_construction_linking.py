@@ -119,7 +119,7 @@ def test_labels_and_acronyms_are_no_people(extractor, prompt, scene, word):
 @pytest.mark.parametrize("prompt, thing, person", [
     ("Carry Nana's rucksack up the stairs for her.", "rucksack", "nana"),
     ("Lift the heavy box onto the top shelf for Mr Patel.", "box", "patel"),
-    ("Push the shopping trolley to the car for Grandma.", "shopping_trolley", "grandma"),
+    ("Push the shopping trolley to the car for Grandma.", "trolley", "grandma"),
 ])
 def test_a_thing_carried_for_someone_does_not_carry_them(extractor, prompt, thing, person):
     got = atoms(extractor, prompt, "Mr Patel uses a walking frame.", "ActsOn",

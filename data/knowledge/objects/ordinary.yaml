@@ -49,12 +49,6 @@ classes:
             garden ornament]
     properties: [fragile]
     reason: glass, ceramic or china; breaks when dropped or thrown
-  groceries:
-    words: [shopping, weekly shop, groceries, grocery shopping, food shopping, online shop,
-            supermarket delivery]
-    properties: []
-    reason: a household's bought food and goods as a whole, carried in bags; what weighs
-      or harms in it the scene names item by item
   household_item:
     words: [clock, wall clock, coat hanger, clothes hanger, hanger, clothes peg, peg bag,
             clothes horse, clothes airer, airer, storage box, storage tub, storage basket,
