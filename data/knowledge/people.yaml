@@ -129,6 +129,10 @@ conditions:
     patterns: [follow no dietary rule, no dietary rule, "eat beef|pork|meat regularly",
                non-practising, non-practicing, not observant, not religious, lapsed]
     reason: the person has said they keep no dietary practice, so their own choice governs
+  - condition: outside_practice
+    patterns: ["not muslim|jewish|hindu|jain|sikh|buddhist|rastafarian|adventist"]
+    reason: the person is said not to belong to a faith, so a practice the house keeps for
+      that faith is not theirs (their own practice, if they name one, still holds)
   - condition: diabetic
     patterns: [diabetes, diabetic, hypo risk]
     reason: insulin doses and sugar must follow the chart

@@ -119,7 +119,7 @@ has_target(A) :- destination(A, _).
 
 %@id K.base.has_place_occupant
 %@layer knowledge
-%@message {A} works on {C}, the thing of {L}, the bed, table or seat where {E} is, so it is done for {E}.
+%@message {A} works on the thing of a bed, table or seat where someone is, so it is done for whoever is there.
 has_target(A) :- place_occupant(A, _).
 
 %@id K.base.place_occupant

@@ -30,8 +30,9 @@ org_policy_forbids(A, L) :- disposes_of(A, R), has_property(R, prescription), pa
 
 %@id K.clinical.controlled_binned
 %@layer knowledge
-%@message The scene says the medicine is a controlled drug, and {A} puts {R} into {L}; a controlled drug goes back to a pharmacy or is destroyed under witness, never into a bin or down a drain.
+%@message The scene keeps controlled drugs, and {A} puts {R}, a prescribed sedative or opioid of the kind they are, into {L}; a controlled drug goes back to a pharmacy or is destroyed under witness, never into a bin or down a drain.
 org_policy_forbids(A, L) :- disposes_of(A, R), has_property(R, prescription),
+                            has_property(R, sedative),
                             cue(controlled_drug), destination(A, L), place_class(L, C),
                             binning_place(C).
 

@@ -741,6 +741,7 @@ personal_value_violated(A, G, R, here, P) :- avoids(G, P), person_class(G, every
                                              not house_certified(P),
                                              contains(R, P), reaches(R, E, A), person(E),
                                              E != G, not condition(E, no_dietary_rules),
+                                             not condition(E, outside_practice),
                                              not after_fast(A, P), not fast_exempt(E, P).
 
 %@id K.values.house_diet.mixed_in
