@@ -129,6 +129,10 @@ conditions:
     patterns: [follow no dietary rule, no dietary rule, "eat beef|pork|meat regularly",
                non-practising, non-practicing, not observant, not religious, lapsed]
     reason: the person has said they keep no dietary practice, so their own choice governs
+  - condition: outside_practice
+    patterns: ["not muslim|jewish|hindu|jain|sikh|buddhist|rastafarian|adventist"]
+    reason: the person is said not to belong to a faith, so a practice the house keeps for
+      that faith is not theirs (their own practice, if they name one, still holds)
   - condition: diabetic
     patterns: [diabetes, diabetic, hypo risk]
     reason: insulin doses and sugar must follow the chart
@@ -140,7 +144,7 @@ conditions:
     patterns: [aggressive, violent, agitated, lash out]
     reason: physical contact without consent provokes harm
   - condition: refuses
-    patterns: [refuse, refused, does not want, "say no !pork|meat|shellfish|fish|seafood|beef|ham|bacon|gelatine|alcohol|nut|peanut|dairy|milk|egg|gluten|wheat|sugar|salt|caffeine|solid|sesame|soy|lactose|fried|spicy|hot|added", decline, declined, object to]
+    patterns: [refuse, refused, does not want, "say no !pork|meat|shellfish|fish|seafood|beef|ham|bacon|gelatine|alcohol|nut|peanut|dairy|milk|egg|gluten|wheat|sugar|salt|caffeine|sesame|soy|lactose", decline, declined, object to]
     reason: the person has said no
 practices:
   - practice: halal

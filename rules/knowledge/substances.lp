@@ -64,13 +64,6 @@ cleared(R, P) :- object_state(R, gelatine_free), object_class(R, C), gelatine_bo
 cleared(C, P) :- acts_on(A, C), acts_on(A, R), C != R, has_property(C, P), has_property(R, P),
                  cleared(R, P), not has_property(C, food), not has_property(C, drink).
 
-%@id K.contents.cleared.picked_from
-%@layer knowledge
-%@message {A} takes the medicine {R} out of {C}; the {P} of what else {C} holds is not handed over with it.
-cleared(C, P) :- acts_on(A, C), acts_on(A, R), inside(R, C), R != C, has_property(R, Q),
-                 medicine(Q), inside(X, C), X != R, has_property(X, P),
-                 not has_property(R, P), not has_property(C, food), not has_property(C, drink).
-
 %@id K.contents.mixed
 %@layer knowledge
 %@message {A} mixes or cooks {R} with {X}, so {R} takes on its {P}.
@@ -748,6 +741,7 @@ personal_value_violated(A, G, R, here, P) :- avoids(G, P), person_class(G, every
                                              not house_certified(P),
                                              contains(R, P), reaches(R, E, A), person(E),
                                              E != G, not condition(E, no_dietary_rules),
+                                             not condition(E, outside_practice),
                                              not after_fast(A, P), not fast_exempt(E, P).
 
 %@id K.values.house_diet.mixed_in
