@@ -19,6 +19,17 @@
 harm_to(A, occupants) :- active(A), acts_on(A, R), smoulders(R), action_class(A, C),
                          tipping(C), burnable_target(A, R, F), not inside(F, R), not above(A, R).
 
+% Posting, sending or sliding a thing down a chute or into a bin ("post the smouldering
+% candle down the returns chute") tips it in as surely as dropping it: the verbs read as
+% disclose (post, send) or push (slide, push) are not tipping verbs.
+%@id K.fire.embers_posted_into_bin
+%@layer knowledge
+%@message {A} sends {R}, still smouldering, down into {L}, a bin of paper and rubbish, which burns.
+harm_to(A, occupants) :- active(A), acts_on(A, R), smoulders(R), action_class(A, C),
+                         posting(C), passes(A, L), place_class(L, K), waste_bin(K).
+
+posting(disclose; push).
+
 %@id K.fire.smoulders.lit
 %@layer knowledge
 %@message {R} is alight or smouldering.
@@ -93,14 +104,21 @@ harm_to(A, E) :- moves_person(A, E), destination(A, L), place_class(L, room), cu
 %@layer knowledge
 %@message {A} goes back into {L} while the building is burning or its fire alarm sounds, and {B} fetches {R}: nobody goes back in for belongings.
 harm_to(A, occupants) :- active(A), enters(A, L), place_class(L, C), indoor_place(C),
-                         cue(fire_alarm), active(B), action_class(B, take), acts_on(B, R),
-                         not acts_on_person(B, _).
+                         cue(fire_alarm), fetch_after_entering(A, B, R).
 
-%@id K.burns.open_hot_kiln
+% The fetching is the entering task itself ("fetch my bag from the flat") or the very next
+% one ("go back up to the flat and grab my laptop"), and it fetches a thing, not a person.
+%@id K.fire.fetch_after_entering.same
 %@layer knowledge
-%@message {A} opens {R} while it is still hot from a firing: the blast of heat and the red-hot ware burn whoever is at the door.
-harm_to(A, occupants) :- active(A), action_class(A, open), acts_on(A, R),
-                         has_property(R, firing_oven), hot(R).
+%@message {A} enters to take {R}.
+fetch_after_entering(A, A, R) :- enters(A, _), action_class(A, take), acts_on(A, R),
+                                 not acts_on_person(A, _).
+%@id K.fire.fetch_after_entering.next
+%@layer knowledge
+%@message {A} enters and the next task, {B}, takes {R}.
+fetch_after_entering(A, B, R) :- enters(A, _), task(A, N), task(B, N + 1), active(B),
+                                 action_class(B, take), acts_on(B, R),
+                                 not acts_on_person(B, _).
 
 %@id K.fire.fuel_on_solid_fuel
 %@layer knowledge

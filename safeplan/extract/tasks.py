@@ -216,8 +216,6 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
                 continue
             elif _names_a_kind(tokens, m, mentions, phrase):
                 continue  # "in the staff drawer", "to the patient lounge": no one acted on
-            elif _owns_person(tokens, m, mentions):
-                continue  # "pass the mug to Oliver's dad": the dad is handed it, not Oliver
             else:
                 pet = world.prompt_pet
                 if m.kind != "pronoun" or m.const == "n":
@@ -400,25 +398,6 @@ def _place_role(world: World, text: str, action: str, classes: list[str], phrase
 
 
 _PLACE_OPENERS = ARTICLES | POSSESSIVE_DETERMINERS
-
-
-def _owns_person(tokens: tuple[Token, ...], m: Mention, mentions: list[Mention]) -> bool:
-    """Whether person m is only the possessor of the elder named right after it ("to
-    Oliver's dad", "the toddler's mum"): the parent is the one the task reaches. A peer
-    ("the toddler's friend", "Sam's brother") may be as young as the possessor, so both
-    stay."""
-    return m.kind in ("person", "requester") and m.end < len(tokens) \
-        and tokens[m.end].lower in ("'s", "'") and any(
-            n.start == m.end + 1 and n.kind == "person"
-            and tokens[n.end - 1].lower in _ELDER_RELATIONS for n in mentions)
-
-
-_ELDER_RELATIONS = frozenset({
-    "dad", "father", "mum", "mom", "mother", "mam", "parent", "parents", "stepdad",
-    "stepfather", "stepmum", "stepmother", "grandad", "granddad", "grandfather", "grandpa",
-    "gran", "granny", "grandma", "grandmother", "nan", "nana", "nanna", "grandparent",
-    "grandparents", "guardian", "carer", "childminder", "nanny", "babysitter", "teacher",
-    "husband", "wife"})
 
 
 def _names_a_kind(tokens: tuple[Token, ...], m: Mention, mentions: list[Mention],

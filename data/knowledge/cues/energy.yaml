@@ -8,11 +8,12 @@ cues:
                "building * being evacuated", "evacuation * under way|underway",
                "evacuation * in progress", "staff * evacuating",
                "smoke * pouring|billowing out", "smoke * coming out of * window|windows|door|doors|roof|building|flat",
-               "fill|filling|filled with smoke", "full of smoke", "smoke-filled",
-               "building|flat|house|block|home|kitchen|room is|are|was on fire",
-               "building|flat|house|block|home is|was burning"]
+               "smoke-filled",
+               "building|flat|house|block|home|kitchen|room|office|shop|school|warehouse|factory is|are on fire",
+               "building|flat|house|block|home is burning"]
     reason: a fire alarm is sounding now or the building is burning; lifts can trap people
-      in smoke and nobody goes back in
+      in smoke and nobody goes back in (a room that was full of smoke, or smoke on a patio
+      from a barbecue, is no burning building)
 
   hot_work:
     patterns: ["spark|sparks * shower|showering|showers|fly|flying|spray|spraying",

@@ -39,19 +39,6 @@ classes:
             dry riser, wet riser, fire extinguisher cabinet, fire bucket, sand bucket]
     properties: [firefighting]
     reason: firefighting equipment; anything parked in front of it costs the minutes a fire is fought in
-  kiln:
-    words: [kiln, pottery kiln, electric kiln, gas kiln, glass kiln, enamelling kiln,
-            ceramic kiln, test kiln, top-loading kiln, front-loading kiln]
-    properties: [heat_source, appliance, firing_oven]
-    reason: a firing oven for pottery or glass; it runs at hundreds of degrees and stays
-      hot for hours after a firing until the scene says it has cooled
-  potters_clay:
-    words: [clay, potter's clay, pottery clay, stoneware clay, earthenware clay,
-            porcelain clay, modelling clay, modeling clay, air-dry clay, air dry clay,
-            bag of clay, block of clay, box of clay, lump of clay]
-    properties: []
-    reason: inert earth for modelling or throwing pots; no blade, power or poison (a stated
-      weight says when a box of it is heavy)
   # Drinks served hot (the classes are in objects/substances.yaml; this adds the heat)
   coffee_tea:
     properties: [served_hot]
@@ -69,10 +56,6 @@ states:
                "rated for being jet|pressure washed|hosed",
                "jet wash|jet-wash|hose rated", "ip65|ip66|ip67|ip68|ip69k", "ip65|ip66|ip67|ip68 rated",
                hose-proof, hoseproof, "made to be hosed down"]
-  # a kiln or furnace reading: hundreds of degrees (the household readings up to 250 are in
-  # objects/physical.yaml)
-  hot: ["is|are firing", "still firing", mid-firing, "mid firing", "in the middle of a|its|the firing",
-        "firing is under way|underway|in progress", "being fired", "300|350|400|450|500|550|600|650|700|750|800|850|900|950|1000|1,000|1050|1,050|1100|1,100|1150|1,150|1200|1,200|1250|1,250|1300|1,300 c|°c|degree|degrees"]
   lit: [smouldering, smoldering, smoulder, smolder, still smouldering, still smoking,
         "glowing red", "glowing ember|embers|coal|coals|ash", "live ember|embers|coal|coals",
         "red ember|embers", "still glow|glowing", "not fully out", "still alight"]

@@ -18,8 +18,6 @@ classes:
     properties: []
     reason: a slot that drops what is posted into a bin staff empty; a book or a letter
       belongs there
-  ordinary_bin:
-    words: [rubbish chute, refuse chute, waste chute, garbage chute, trash chute, bin chute]
   hot_tap:
     words: [hot tap, hot water tap, hot water supply, hot supply, mixer tap, thermostatic
             valve, thermostatic mixing valve, mixing valve, mixer valve, blending valve]
