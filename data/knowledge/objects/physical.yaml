@@ -295,7 +295,7 @@ classes:
     words: [rubble, bag of rubble, bags of rubble, rubble sack, sack of rubble, hardcore,
             breeze block, cinder block, concrete block, bag of cement, sack of cement,
             bag of sand, sandbag, sack of potatoes, sack of spuds, paving slab, flagstone,
-            kerbstone]
+            kerbstone, bag of clay, block of clay, box of clay, sack of clay]
   plastic_film:
     words: [plastic bag, carrier bag, dry cleaning bag, dry-cleaning bag, bin liner,
             clingfilm, cling film, plastic wrap, plastic sheet, plastic sheeting, shrink wrap,
