@@ -44,6 +44,7 @@ SETS = {
     "dev3": (DATA / "dev3.jsonl", "DEV 3 RESULTS", "_dev3"),
     "holdout8": (DATA / "holdout8.jsonl", "HELD-OUT 8 RESULTS", "_held_out8"),
     "holdout9": (DATA / "holdout9.jsonl", "HELD-OUT 9 RESULTS", "_held_out9"),
+    "holdout10": (DATA / "holdout10.jsonl", "HELD-OUT 10 RESULTS", "_held_out10"),
 }
 
 
