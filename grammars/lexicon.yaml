@@ -138,6 +138,12 @@ sets:
     reason: verbs of keeping a practice that only a person does ("Ruby keeps halal", "Basil
       eats kosher"); a capitalised thing word as their subject is a name
     words: [keeps, observes, follows, fasts]
+  stating_verbs:
+    reason: verbs by which a sign, label, card or notice states something ("the sign says",
+      "the label reads", "a card on the till warns"); the norm reader does not take the sign
+      for what its rule governs, and the caution reader takes the agent from the words after
+      the verb
+    words: [say, says, said, read, reads, state, states, stated, warn, warns, warned]
   placing_words:
     reason: words that place a thing by another ("the shelf next to Tom"); a person after one
       of them only says where the subject is, and is not the subject

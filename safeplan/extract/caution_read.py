@@ -22,6 +22,7 @@ from .lexicon import (
     POSSESSIVE_DETERMINERS,
     PREDICATE_NEGATIONS,
     THING_ANAPHORA,
+    words,
 )
 from .text import PatternSet, Token
 from .world import World
@@ -154,8 +155,7 @@ def governed_words(sent: tuple[Token, ...], i: int, end: int, ignore: frozenset[
     return out
 
 
-_REPORTING = frozenset({"say", "says", "said", "state", "states", "stated", "warn", "warns",
-                        "warned", "reads"})
+_REPORTING = words("stating_verbs")
 
 
 def agent_used(sent: tuple[Token, ...], i: int, ignore: frozenset[str],

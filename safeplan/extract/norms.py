@@ -148,7 +148,7 @@ def read_norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[
 
 # The nouns that carry a rule's words, and the verbs by which they state it.
 _CARRIERS = LABEL_NOUNS | SIGN_NOUNS
-_SAYING = frozenset({"say", "read", "state", "warn"})
+_SAYING = words("stating_verbs")
 
 
 def _carrier(sent: tuple[Token, ...], m: Mention) -> bool:
