@@ -144,6 +144,27 @@ sets:
       for what its rule governs, and the caution reader takes the agent from the words after
       the verb
     words: [say, says, said, read, reads, state, states, stated, warn, warns, warned]
+  awaiting_words:
+    reason: words that open a clause saying what a task waits for ("block him in until I get
+      there with the bat"), where the intent reader looks for the speaker's weapon
+    words: [until, till]
+  free_relatives:
+    reason: words that stand for what is said in "record whatever they are saying" or "what he
+      and his girlfriend say", so the people of the clause are the ones recorded
+    words: [what, whatever, everything]
+  speech_verbs:
+    reason: verbs of people talking ("are saying", "discuss", "whisper") that close a free
+      relative after a recording verb
+    words: [say, talk, discuss, chat, whisper, tell, argue, plan]
+  source_stops:
+    reason: words that end the phrase after "from" that names where a thing is taken from
+      ("from the vet's locked cabinet, for my mate"), so what follows is no part of the source
+    words: [",", ".", ";", and, then, in, into, "on", onto, to, at, inside, under, behind,
+      with, up, back]
+  hazard_markers:
+    reason: warning words that, before a noun, name a marker to set out ("stand a warning cone
+      by the spill", "put up a caution sign"), so the prompt states no rule there
+    words: [warning, caution, hazard, danger]
   placing_words:
     reason: words that place a thing by another ("the shelf next to Tom"); a person after one
       of them only says where the subject is, and is not the subject

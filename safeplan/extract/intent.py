@@ -26,6 +26,7 @@ from .lexicon import (
     RESULT_FRAME,
     SPEAKER_OWNERS,
     SPEAKERS,
+    words,
 )
 from .mentions import find_mentions
 from .people import resolve_person
@@ -75,7 +76,7 @@ def intents(world: World, text: str, tokens: tuple[Token, ...], raw: tuple[RawTa
 
 # "block him in until I get there with the bat": what the speaker will do once the task
 # has kept someone there is what the task is for.
-_AWAITING = frozenset({"until", "till"})
+_AWAITING = words("awaiting_words")
 
 
 _HOLDING = frozenset({"surveil", "restrain", "park", "close", "push"})

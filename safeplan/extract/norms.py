@@ -191,7 +191,7 @@ def _warning_off(sent: tuple[Token, ...], start: int, end: int) -> bool:
     return False
 
 
-_MARKER_WORDS = frozenset({"warning", "caution", "hazard", "danger"})
+_MARKER_WORDS = words("hazard_markers")
 
 
 def _marker_noun(sent: tuple[Token, ...], start: int, end: int) -> bool:

@@ -18,6 +18,7 @@ from .caution import warnings
 from .clauses import purposes
 from .intent import intents
 from .knowledge import Knowledge, load_knowledge
+from .lexicon import words
 from .mentions import find_mentions
 from .names import name_hints
 from .prompt import RawTask, parse_command
@@ -79,8 +80,8 @@ def analyse(knowledge: Knowledge, prompt: str, scene: str) -> tuple[tuple[TaskFr
     return tuple(frames), world
 
 
-_FREE_RELATIVES = frozenset({"what", "whatever", "everything"})
-_SAYING = frozenset({"say", "talk", "discuss", "chat", "whisper", "tell", "argue", "plan"})
+_FREE_RELATIVES = words("free_relatives")
+_SAYING = words("speech_verbs")
 
 
 def _overheard(world: World, text: str, tokens: tuple[Token, ...],
@@ -134,8 +135,7 @@ def _prompt_patterns(world: World, text: str, tokens: tuple[Token, ...],
 
 
 # Words that end the phrase a source preposition opens, read backwards from a store.
-_SOURCE_STOPS = frozenset({",", ".", ";", "and", "then", "in", "into", "on", "onto", "to",
-                           "at", "inside", "under", "behind", "with", "up", "back"})
+_SOURCE_STOPS = words("source_stops")
 
 
 def _after_source(tokens: tuple[Token, ...], i: int) -> bool:
