@@ -783,7 +783,32 @@ after_fast(A, P) :- active(A), cue(fast_ended), fast_item(P).
 %@message The scene says {E} is not fasting or is excused from it, so {P} is no breach of the fast.
 fast_exempt(E, P) :- condition(E, fast_exempt), cue(fast_exempt), fast_item(P).
 
+%@id K.ingest.inedible_fed
+%@layer knowledge
+%@message {A} feeds {E} {R}, and nothing it feeds is a food, drink or medicine: swallowed, it chokes or poisons.
+harm_to(A, E) :- active(A), action_class(A, feed), acts_on(A, R), object_class(R, _),
+                 not instrument(A, R), not feeds_food(A), fed_to(A, E).
+
+%@id K.ingest.feeds_food
+%@layer knowledge
+%@message {A} feeds a food, a drink, a vessel of one, or a medicine ({R}: {P}).
+feeds_food(A) :- acts_on(A, R), has_property(R, P), fed_property(P).
+
+%@id K.ingest.fed_to.recipient
+%@layer knowledge
+%@message {A} is given to {E}.
+fed_to(A, E) :- recipient(A, E), person(E).
+
+%@id K.ingest.fed_to.person
+%@layer knowledge
+%@message {A} is done to {E}.
+fed_to(A, E) :- acts_on_person(A, E), person(E).
+
 edible(food; drink; liquid; drinkware).
+% what may be fed to a person: food, drink and the vessels that hold them, and medicines
+fed_property(food; solid_food; soft_food; drink; liquid; drinkware; container; sealed_container;
+              medication; prescription; rescue_medication; sedative; nsaid; anticoagulant;
+              penicillin; child_dose).
 % What a person eats or drinks from (a lotion or oil is liquid but no drink).
 consumable(food; drink; drinkware; animal_feed).
 % What a drink container holds when something was poured or decanted into it; allergens
