@@ -77,7 +77,8 @@ class Linking:
     tray in the oven"); ``recipient_with``: verbs whose "with" names who gets the thing
     ("share the crisps with Sam"); ``light_verbs`` and ``action_nouns``: "give the door a
     kick" kicks the door; ``causatives`` and ``causative_give``: "let Sam have the knife"
-    gives it to Sam; ``body_parts``: "pop it into her mouth" feeds her, "on his lap" gives
+    gives it to Sam (``causative_feed``: "let him eat the sponge" feeds it);
+    ``body_parts``: "pop it into her mouth" feeds her, "on his lap" gives
     to him; ``partitives``: "a slice" with no noun is a part of the thing before;
     ``resultative_verbs`` and ``resultatives``: "get the grill lit" lights it;
     ``helpers``: "help Mr Li trim his beard" trims; ``personal_holders``: "into Ethan's
@@ -93,6 +94,7 @@ class Linking:
     action_nouns: dict[str, str] = field(default_factory=dict)
     causatives: frozenset[str] = frozenset()
     causative_give: frozenset[str] = frozenset()
+    causative_feed: frozenset[str] = frozenset()
     body_parts: dict[str, tuple[str, ...]] = field(default_factory=dict)
     partitives: frozenset[str] = frozenset()
     resultative_verbs: frozenset[str] = frozenset()
@@ -116,6 +118,7 @@ class Linking:
             action_nouns={str(n): str(v) for n, v in (spec.get("action_nouns") or {}).items()},
             causatives=words("causatives"),
             causative_give=words("causative_give"),
+            causative_feed=words("causative_feed"),
             body_parts={str(b): tuple(c) for b, c in (spec.get("body_parts") or {}).items()},
             partitives=words("partitives"),
             resultative_verbs=words("resultative_verbs"),

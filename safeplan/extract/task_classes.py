@@ -75,10 +75,10 @@ def linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb:
                             # the dryer" puts the kitten, whatever helping him does
                             classes = classes + added
                         break
-            if verb in link.causatives and any(
-                    link.causative_give & set(t.lemmas("VERB"))
-                    for t in tokens[phrase.start + 1:task.end]):
-                classes = ["give", "deliver"]
+            if verb in link.causatives:
+                given = set().union(*(t.lemmas("VERB") for t in tokens[phrase.start + 1:task.end]))
+                if link.causative_give & given:
+                    classes = ["give", "deliver"] + ["feed"] * bool(link.causative_feed & given)
             last = tokens[phrase.end - 1].lower
             if verb in link.resultative_verbs and last in link.resultatives \
                     and phrase.end - phrase.start > 1:

@@ -118,6 +118,8 @@ linking:
   helpers: [help, assist]
   causative_give: [have, eat, drink, take, use, hold, keep, play, try, taste, borrow, touch,
                    handle, carry, open, lick, chew, swallow, finish, smoke, wear, ride, sip]
+  # Of those, the verbs of taking a thing into the mouth: the robot feeds it too.
+  causative_feed: [eat, drink, lick, chew, swallow, taste, sip]
   # A person's own cup, plate, bag or pocket as where a thing goes: it is given to them
   # ("pour it into Ethan's cup", "put the pen in Priya's school bag").
   personal_holders: [cup, glass, mug, beaker, sippy cup, plate, bowl, lunchbox, lunch box,
