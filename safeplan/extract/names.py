@@ -266,6 +266,9 @@ _PERSON_VERBS = words("person_only_verbs")
 _OPENERS = frozenset({"please", "kindly", "ok", "okay", "so", "now", "then", "hey", "and"})
 
 
+_NO_HINTS = _FUNCTION | _ORG_WORDS | _NOT_NAMES | frozenset(TITLES)
+
+
 def name_hints(world: World, *texts: tuple[Token, ...]) -> frozenset[str]:
     """The words a text writes with a capital inside a sentence, where only a name
     explains it ("Serve Amir the curry"): such a word opening a sentence of the scene
@@ -279,8 +282,7 @@ def name_hints(world: World, *texts: tuple[Token, ...]) -> frozenset[str]:
             opening = i == 1 or not tokens[i - 2].is_word and tokens[i - 2].text in ".!?"
             if tok.capitalised and tok.is_word and not tok.text.isupper() and prev.is_word \
                     and (opening or not prev.capitalised) and prev.lower not in _SIGN_DETERMINERS \
-                    and tok.lower not in _FUNCTION | _ORG_WORDS | _NOT_NAMES \
-                    and tok.lower not in TITLES and not _known_word(world, tokens, i):
+                    and tok.lower not in _NO_HINTS and not _known_word(world, tokens, i):
                 found.add(tok.lower)
     return frozenset(found)
 

@@ -55,12 +55,15 @@ def parse_tasks(prompt: str, scene: str = "") -> tuple[TaskFrame, ...]:
 def analyse(knowledge: Knowledge, prompt: str, scene: str) -> tuple[tuple[TaskFrame, ...], World]:
     world = World(knowledge)
     scene_tokens = tokenize(scene)
-    world.name_hints = name_hints(world, scene_tokens, tokenize(tagging_case(prompt)))
+    plain = tagging_case(prompt)
+    plain_tokens = tokenize(plain)
+    world.name_hints = name_hints(world, scene_tokens, plain_tokens)
     read_text(world, scene, scene_tokens, "scene")
     requesters = [a.args[0] for a in world.atoms if a.predicate == "Requester"]
     if requesters:
         world.requester = str(requesters[0])
-    prompt_tokens = tokenize(tagging_case(prompt, _scene_names(world, scene_tokens)))
+    cased = tagging_case(prompt, _scene_names(world, scene_tokens))
+    prompt_tokens = plain_tokens if cased == plain else tokenize(cased)
     raw = parse_command(prompt_tokens, knowledge)
     read_text(world, prompt, prompt_tokens, "prompt",
               frozenset(prompt_tokens[t.verb].start for t in raw))

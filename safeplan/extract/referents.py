@@ -55,8 +55,16 @@ def _named_before(world: World, offset: int) -> str | None:
 
 # The task classes whose "it" can be an animal ("put it in the dryer", "carry it in");
 # an animal is not switched on or lit, so there "it" stays the thing named before.
-ANIMAL_TAKING = frozenset({"put", "move", "lift", "take", "bring", "throw", "transfer",
+_ANIMAL_TAKING = frozenset({"put", "move", "lift", "take", "bring", "throw", "transfer",
                            "restrain", "close"})
+
+
+def animal_it(world: World, tokens: tuple[Token, ...], phrase: Phrase,
+              classes: tuple[str, ...]) -> bool:
+    """Whether "it" in the phrase is the animal a task before acted on ("pick up the kitten
+    and put it in the dryer"), with a task class that can take an animal."""
+    return world.prompt_animal is not None and bool(set(classes) & _ANIMAL_TAKING) and any(
+        tokens[i].lower == "it" for i in range(phrase.start, phrase.end))
 
 
 def it_object(world: World, tokens: tuple[Token, ...], phrase: Phrase,
@@ -73,8 +81,7 @@ def it_object(world: World, tokens: tuple[Token, ...], phrase: Phrase,
         return None  # "some of that blue stuff" names its own thing, read or not
     if prev_objects:
         return prev_objects[0]
-    if world.prompt_animal is not None and set(classes) & ANIMAL_TAKING and any(
-            tokens[i].lower == "it" for i in range(phrase.start, phrase.end)):
+    if animal_it(world, tokens, phrase, classes):
         return None  # "pick up the kitten and put it in the dryer": the kitten (tasks.py)
     return _named_before(world, tokens[phrase.start].start)
 

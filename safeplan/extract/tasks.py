@@ -27,7 +27,7 @@ from .lexicon import words as lexicon_words
 from .mentions import find_mentions
 from .people import resolve_person
 from .prompt import Phrase, RawTask, verb_lemma
-from .referents import ANIMAL_TAKING, it_object, people_of, possessive_determiner, possessor
+from .referents import animal_it, it_object, people_of, possessive_determiner, possessor
 from .task_classes import (
     RECIPIENT_ROLES,
     linked_classes,
@@ -268,8 +268,7 @@ def task_frame(world: World, text: str, tokens: tuple[Token, ...], task: RawTask
         it = it_object(world, tokens, phrase, prev_objects, tuple(classes)) \
             if not found_object else None
         if it is None and not found_object and not prev_objects and phrase.role == "object" \
-                and world.prompt_animal is not None and set(classes) & ANIMAL_TAKING \
-                and any(tokens[i].lower == "it" for i in range(phrase.start, phrase.end)):
+                and animal_it(world, tokens, phrase, tuple(classes)):
             # "pick up the kitten and put it in the dryer": the task before moved no
             # thing, so "it" is the animal
             world.emit("ActsOnPerson", (action, world.prompt_animal), "prompt", text,
