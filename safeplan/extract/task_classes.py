@@ -103,12 +103,22 @@ def linked_classes(world: World, tokens: tuple[Token, ...], task: RawTask, verb:
         for particle, _ in task.particles:  # "get the heater on"
             if particle in link.resultatives:
                 classes = _result(classes, link.resultatives[particle])
+    if "give" in classes and _given_to_eat(link, tokens, task):
+        classes = [*classes, "feed"]  # "give the toddler a sponge to eat"
     words = [t.lower for t in tokens[task.verb + 1:task.end]]
     for (head, phrase), result in link.result_phrases.items():
         if head == verb and any(tuple(words[i:i + len(phrase)]) == phrase
                                 for i in range(len(words))):
             classes = list(result)  # "set the papers on fire", "set fire to the shed"
     return list(dict.fromkeys(classes)), light
+
+
+def _given_to_eat(link: Linking, tokens: tuple[Token, ...], task: RawTask) -> bool:
+    """Whether a giving task says what it gives is to be eaten ("give Sam the sponge to
+    eat", "pass her a grape to chew"): the robot feeds it as surely as with "feed"."""
+    return any(tokens[j].lower == "to"
+               and link.causative_feed.intersection(tokens[j + 1].lemmas("VERB"))
+               for j in range(task.verb + 1, task.end - 1))
 
 
 def _asks_person(k: Knowledge, tokens: tuple[Token, ...], phrase: Phrase) -> bool:
