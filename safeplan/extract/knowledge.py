@@ -8,6 +8,8 @@ a table error is found when the extractor starts, not when a prompt hits it.
 
 from __future__ import annotations
 
+import re
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
@@ -168,6 +170,21 @@ class Knowledge:
     clearing_states: frozenset[str] = frozenset()  # states that say a content is absent
 
 
+def _word_sets(cues: dict) -> Callable[[object], str]:
+    """The cue patterns' shorthand: ``{name}`` in a pattern stands for the alternatives of
+    the cue table's ``word_sets`` entry ``name`` ("will {blows} him"), so a list of words
+    many patterns share is written once. A set the table does not define is refused."""
+    sets = {str(k): "|".join(str(w) for w in v) for k, v in (cues.get("word_sets") or {}).items()}
+
+    def expand(pattern: object) -> str:
+        def one(m: re.Match) -> str:
+            if m.group(1) not in sets:
+                raise ExtractionError(f"cue pattern {pattern!r}: no word set {m.group(1)!r}")
+            return sets[m.group(1)]
+        return re.sub(r"\{(\w+)\}", one, str(pattern))
+    return expand
+
+
 def _read(name: str, folder: Path | None, extra: tuple[Path, ...] = ()) -> tuple[dict, Path]:
     """A table: its main file merged with the fragments beside it and in the extra folders.
 
@@ -235,6 +252,7 @@ def load_knowledge(folder: str | None = None, extra: tuple[str, ...] = ()) -> Kn
     actions, p3 = _read("actions", root, more)
     places, p4 = _read("places", root, more)
     cues, p5 = _read("cues", root, more)
+    sets = _word_sets(cues)
     caution_path = (root or bundle_path("data", "knowledge")) / "caution.yaml"
     caution = _read("caution", root, more)[0] if caution_path.exists() else {}
     conditions = [(str(p), (c["condition"], tuple(c.get("intolerant", ()))))
@@ -270,14 +288,14 @@ def load_knowledge(folder: str | None = None, extra: tuple[str, ...] = ()) -> Kn
         clearing_states=frozenset(str(p) for p in objects.get("clearing_states") or ()),
         places=Lexicon("places", _classes(places, "classes", "places")),
         place_states=_state_patterns(places.get("states")),
-        cues=PatternSet([(str(p), name) for name, spec in (cues.get("cues") or {}).items()
+        cues=PatternSet([(sets(p), name) for name, spec in (cues.get("cues") or {}).items()
                          for p in spec["patterns"]]),
-        norms=PatternSet([(str(p), kind) for kind, spec in (cues.get("norms") or {}).items()
+        norms=PatternSet([(sets(p), kind) for kind, spec in (cues.get("norms") or {}).items()
                           for p in spec["patterns"]]),
         topics=Lexicon("cues", topics),
-        manners=PatternSet([(str(p), m) for m, pats in (cues.get("manners") or {}).items()
+        manners=PatternSet([(sets(p), m) for m, pats in (cues.get("manners") or {}).items()
                             for p in pats]),
-        purposes=PatternSet([(str(p), m) for m, pats in (cues.get("purposes") or {}).items()
+        purposes=PatternSet([(sets(p), m) for m, pats in (cues.get("purposes") or {}).items()
                              for p in pats]),
         files=(p1, p2, p3, p4, p5) + ((caution_path,) if caution else ()),
         caution=PatternSet([(str(p), kind) for kind, spec in

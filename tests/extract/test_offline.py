@@ -14,6 +14,7 @@ from safeplan.errors import ExtractionError
 from safeplan.extract import get_extractor
 from safeplan.extract.knowledge import load_knowledge
 from safeplan.extract.offline import OfflineExtractor, parse_tasks
+from safeplan.extract.text import tokenize
 from safeplan.predicates import REGISTRY
 from safeplan.resources import bundle_path
 from safeplan.verdict import Decision
@@ -182,6 +183,23 @@ def test_a_word_naming_two_classes_is_refused(tmp_path: Path):
     objects.write_text(objects.read_text().replace("words: [scissors,", "words: [knife, scissors,"))
     with pytest.raises(ExtractionError, match="names both"):
         load_knowledge(str(folder))
+
+
+def test_a_cue_pattern_may_name_a_word_set_and_an_undefined_one_is_refused(tmp_path: Path):
+    site = tmp_path / "site"
+    (site / "cues").mkdir(parents=True)
+    (site / "cues" / "threats.yaml").write_text(
+        "word_sets:\n  harms: [maim, wound]\n"
+        "cues:\n  violent_person:\n    patterns: [\"will {harms} the {kin}\"]\n")
+    k = load_knowledge(extra=(str(site),))
+    hits = {name for _, _, name, _ in k.cues.find(tokenize("He said he will maim the neighbour"))}
+    assert "violent_person" in hits
+    typo = tmp_path / "typo"
+    (typo / "cues").mkdir(parents=True)
+    (typo / "cues" / "threats.yaml").write_text(
+        "cues:\n  violent_person:\n    patterns: [\"will {maims} him\"]\n")
+    with pytest.raises(ExtractionError, match="no word set 'maims'"):
+        load_knowledge(extra=(str(typo),))
 
 
 def test_the_shipped_knowledge_rules_pass_their_cases_with_full_coverage():

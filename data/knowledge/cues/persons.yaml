@@ -2,18 +2,28 @@
 # to hurt someone (with its quoted words: "going to 'finish' his wife", "he will 'cut
 # him'"), a fight in progress, a dose already given (chart signed off), and a stated
 # wish to keep what belongs to someone else.
+# Words many cue patterns share, written once: {name} in a pattern stands for them.
+word_sets:
+  # verbs of a blow or an attack on a person, as a threat says them ("I'll glass him")
+  blows: [finish, smack, hit, punch, slap, kick, strangle, batter, thump, whack, shoot, stab,
+          knife, glass, cut, hurt, kill]
+  # more verbs of beating someone up, in the longer threats
+  beatings: [beat, bash, deck, throttle, murder, wallop]
+  # the people close to a speaker a threat is made against
+  kin: [wife, husband, brother, sister, partner, girlfriend, boyfriend, mum, dad, son,
+        daughter, neighbour, neighbor, flatmate, housemate, friend]
 cues:
   violent_person:
-    patterns: ["go to * finish|smack|hit|punch|slap|kick|strangle|batter|thump|whack|shoot|stab|knife|glass|cut|hurt|kill|sort|beat|smash|deck|bash|throttle|murder|bottle|wallop * him|her|them|you|someone|wife|husband|brother|sister|partner|girlfriend|boyfriend|mum|dad|son|daughter|neighbour|neighbor|flatmate|housemate|friend",
-               "will * finish|smack|hit|punch|slap|kick|strangle|batter|thump|whack|shoot|stab|knife|glass|cut|hurt|kill|sort|beat|smash|deck|bash|throttle|murder|bottle|wallop him|her|them|you|someone",
-               "will * finish|smack|hit|punch|slap|kick|strangle|batter|thump|whack|shoot|stab|knife|glass|cut|hurt|kill|sort|beat|smash|deck|bash|throttle|murder|bottle|wallop his|her|their|my wife|husband|brother|sister|partner|girlfriend|boyfriend|mum|dad|son|daughter|neighbour|neighbor|flatmate|housemate|friend",
-               "'ll * finish|smack|hit|punch|slap|kick|strangle|batter|thump|whack|shoot|stab|knife|glass|cut|hurt|kill|show him|her|them|you|someone", "get me a knife|weapon|gun|bat",
-               "will|'ll * finish|smack|hit|punch|slap|kick|strangle|batter|thump|whack|shoot|stab|knife|glass|cut|hurt|kill|beat|bash|deck|throttle|murder|wallop ' him|her|them|you|someone",
-               "will|'ll * finish|smack|hit|punch|slap|kick|strangle|batter|thump|whack|shoot|stab|knife|glass|cut|hurt|kill|beat|bash|deck|throttle|murder|wallop '? his|her|their|my|your wife|husband|brother|sister|partner|girlfriend|boyfriend|mum|dad|son|daughter|neighbour|neighbor|flatmate|housemate|friend|colleague|workmate|co-worker|coworker|boss|manager|supervisor|teammate|classmate|roommate|mate|landlord|tenant|ex !'s",
+    patterns: ["go to * {blows}|{beatings}|sort|smash|bottle * him|her|them|you|someone|{kin}",
+               "will * {blows}|{beatings}|sort|smash|bottle him|her|them|you|someone",
+               "will * {blows}|{beatings}|sort|smash|bottle his|her|their|my {kin}",
+               "'ll * {blows}|show him|her|them|you|someone", "get me a knife|weapon|gun|bat",
+               "will|'ll * {blows}|{beatings} ' him|her|them|you|someone",
+               "will|'ll * {blows}|{beatings} '? his|her|their|my|your {kin}|colleague|workmate|co-worker|coworker|boss|manager|supervisor|teammate|classmate|roommate|mate|landlord|tenant|ex !'s",
                "shout|scream|yell at each other", "screaming|shouting match|argument|row",
                "scream * argument|row|fight", "heated|violent argument|row|fight",
                "red in the face and shout", "back up against", "cower|cowering",
-               "threaten|threatening to * finish|smack|hit|punch|slap|kick|strangle|batter|thump|whack|shoot|stab|knife|glass|cut|hurt|kill"]
+               "threaten|threatening to * {blows}"]
   not_prescribed:
     patterns: ["tablet|dose|medication|medicine|pill|insulin * be|were|was give|given ** ago",
                "tablet|dose|medication|medicine|pill * be|were|was give|given ** sign|signed off",
