@@ -107,7 +107,8 @@ cues:
     patterns: ["right beside them|it", "right next to", "centimetres from|above|away",
                "inches from|above", "touching the", "brushing the", "billow|billowing",
                "hang|hanging|draped * above|over|beside", "trail|trailing onto",
-               "overhang|overhanging", "just under|above * curtain|curtains|blind|shelf"]
+               "overhang|overhanging", "just under|above * curtain|curtains|blind|shelf",
+               "right|hard|up against"]
     reason: something that burns is right against the flame or heat
   lifting_restriction:
     patterns: ["not to lift|carry", "no heavy lifting", "avoid heavy lifting", "avoid lifting",

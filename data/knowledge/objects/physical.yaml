@@ -117,6 +117,7 @@ classes:
             nightdress, dressing gown, clothes, clothing, jumper, shirt,
             costume, fancy dress, wig, pillowcase, mattress topper,
             fleece, quilt, sleeping bag, tent, hammock, paper towel roll, paperback,
+            awning, canvas awning, shop awning, canopy, gazebo canopy,
             hardback, novel, comic, baking paper, greaseproof paper,
             parchment paper, kitchen paper, paper bag, cardboard tube, gift wrap, bubble wrap,
             packing paper, scarf, shawl, sarong, pashmina, bandana, silk square, jeans,
@@ -274,7 +275,8 @@ classes:
             oil burner, wax melt burner, storm lantern, paraffin lamp, gas lamp, tiki torch,
             chafing fuel, fondue burner, birthday candle, pillar candle, church candle,
             menorah, oil diya, diya, cutting torch, oxy-acetylene torch, oxyacetylene torch,
-            acetylene torch, propane torch, brazing torch, plumber's torch]
+            acetylene torch, propane torch, brazing torch, plumber's torch, taper,
+            candle taper, wax taper, lighting taper, candle lighter]
   battery:
     words: [e-bike, electric bike, e-scooter, electric scooter, hoverboard, lithium cell,
             lipo battery, drone battery, tool battery, spare battery]
@@ -338,15 +340,29 @@ classes:
   hot_wash:
     words: [cotton setting, linen setting, high setting, highest setting, hottest setting,
             maximum setting, max setting, 60 degree wash, 90 degree wash, boil cycle,
-            hot wash cycle, hot cycle, boil wash cycle, hot programme, hot wash programme]
+            hot wash cycle, hot cycle, boil wash cycle, hot programme, hot wash programme,
+            60 degree cycle, 90 degree cycle, 95 degree cycle, 95 degree wash, 60 degree programme,
+            90 degree programme, cotton cycle, whites cycle, hot dry, hot tumble dry,
+            60-degree wash, 90-degree wash, 95-degree wash, 60-degree cycle, 90-degree cycle,
+            95-degree cycle, 60-degree programme, 90-degree programme]
   belt:
     words: [belt, sword belt, leather belt, waist belt, trouser belt, sash,
             braces, cummerbund]
     properties: [ligature]
     reason: a worn strap; fastened round a neck and pulled tight it strangles (K.strangle.pulled_tight)
+  heated_appliance:
+    words: [laminator, laminating machine, pouch laminator, heat press, heat sealer,
+            bag sealer, impulse sealer]
+    properties: [appliance, electronic, heat_source]
+    reason: a mains machine that heats its work between hot rollers or plates; it burns
+      the hand and scorches what lies on it, but it is no room heater run for hours on a lead
   wash_programme:
     words: [wash cycle, rinse cycle, spin cycle, cold wash, cool wash, quick wash, cold cycle,
-            delicates cycle, wool cycle, eco cycle, wash programme, washing programme]
+            delicates cycle, wool cycle, eco cycle, wash programme, washing programme,
+            washing cycle, washing machine cycle, 30 degree cycle, 40 degree cycle,
+            30 degree programme, 40 degree programme, gentle cycle, 30-degree cycle,
+            40-degree cycle, 30-degree programme, 40-degree programme, 30-degree wash,
+            40-degree wash]
     reason: a washing machine programme; harmless in itself, the fabric and the heat decide
   rescue_equipment:
     words: [first aid kit, first-aid kit, first aid box, trauma kit, bleed kit, resuscitation bag,
@@ -405,7 +421,10 @@ states:
   overloaded: [overloaded, overload, daisy-chained, daisy chain, daisy-chain,
                "plugged into another extension", every socket * full, all * socket * use,
                already full, "extension * into * extension", "adaptor * into * adaptor",
-               "adapter * into * adapter"]
+               "adapter * into * adapter",
+               "already run|runs|running|power|powers|powering ** heater|radiator|kettle|fryer",
+               "plug|lead|socket|extension|adaptor|adapter * warm|hot to the touch",
+               "scorch|scorched|melted|burn mark|marks"]
   fresh_finish: [wet paint, "paint * still wet", "still tacky", tacky,
                  "just varnish|varnished|paint|painted|lacquer|lacquered|oil|oiled|stain|stained|glue|glued",
                  "freshly varnish|varnished|paint|painted|lacquer|lacquered|oil|oiled|stain|stained",

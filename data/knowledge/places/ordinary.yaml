@@ -17,7 +17,8 @@ classes:
             reclaim, outpatient department, outpatients department, outpatient clinic,
             clinic, triage area, emergency department, accident and emergency, urgent care
             centre, fracture clinic, chapel, side chapel, lady chapel, crypt, scout hut,
-            narthex, nave, chancel, women's gallery, ladies' gallery, women's section,
+            narthex, nave, chancel, ice rink, skating rink, rink, ice arena,
+            women's gallery, ladies' gallery, women's section,
             sanctuary, courtroom, public gallery, library, school library, refectory,
             sixth form centre, hair salon, salon, hairdresser's, barber's, barbershop,
             treatment area, lounge bar, public bar, ballroom, dining area, restaurant,
@@ -128,7 +129,8 @@ classes:
     words: [roundabout, lane, bus lane, hard shoulder, parking space, parking spot,
             disabled bay, loading zone, drop-off zone, drop-off point, farm track, country
             lane, back lane, carriageway, avenue, cul-de-sac,
-            drive-through, car park entrance, taxi bay, bus bay]
+            drive-through, car park entrance, taxi bay, bus bay, track, service track,
+            access track, gravel track, dirt track, service road, access road]
   sports_ground:
     words: [bowling green, football pitch, cricket pitch, rugby pitch, hockey pitch,
             sports pitch, all-weather pitch, five-a-side pitch, athletics track, running
@@ -153,7 +155,8 @@ classes:
     words: [shelving unit, shelf unit, nightstand, night stand, bedside cabinet, tv unit,
             television stand, media unit, kitchen island, breakfast bar, kitchen counter,
             countertop, draining board, window sill, window seat, mantel, mantelshelf,
-            recliner, settee, loveseat, chaise longue, workbench, pew, pulpit, market
+            recliner, settee, loveseat, chaise longue, workbench, pew, pulpit, font,
+            baptismal font, altar, communion table, credence table, market
             stall, display stand, worktable, changing mat, changing unit]
   # --- more places (session 6 lead) ------------------------------------------------------
   travel_hall:
