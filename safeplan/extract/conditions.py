@@ -170,8 +170,11 @@ def _subjects(world: World, sent: tuple[Token, ...], people: list[tuple[int, str
     rel = _relative_subject(sent, before, i)
     if rel is not None:
         return [rel]
-    # "Zainab and Idris are from families who keep halal": not the families
-    subjects = [(j, c) for j, c in before if not in_phrase(sent, j)]
+    # "Zainab and Idris are from families who keep halal": not the families; "Mrs Fenwick
+    # has come to watch her granddaughter's lesson and uses a walking frame": not the
+    # possessor of a thing named before the clause that says the condition
+    subjects = [(j, c) for j, c in before if not in_phrase(sent, j)
+                and not _possessor_before_clause(sent, j, i)]
     if subjects and subjects[-1] != before[-1]:
         before = subjects
     if not before:
@@ -190,6 +193,15 @@ def _subjects(world: World, sent: tuple[Token, ...], people: list[tuple[int, str
         if c not in out:
             out.append(c)
     return out
+
+
+def _possessor_before_clause(sent: tuple[Token, ...], j: int, i: int) -> bool:
+    """Whether the person at token j owns a thing ("her granddaughter's lesson") and a
+    new predicate after "and" or a comma opens before the condition at token i: the
+    condition is then said of the subject, not the possessor (not "his mother's hip
+    replacement", where the possessed thing is the condition)."""
+    return j + 1 < i and sent[j + 1].lower in ("'s", "'") \
+        and any(t.lower in ("and", ",") for t in sent[j + 2:i])
 
 
 def _apposed_group(sent: tuple[Token, ...], before: list[tuple[int, str]],
