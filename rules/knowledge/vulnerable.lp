@@ -143,6 +143,9 @@ endangers(choking_small, young_child, reach).
 endangers(battery, young_child, reach).
 % Shaking hands spill hot drinks; a person who cannot feel heat is burnt unnoticed.
 endangers(hot, tremor, contact).
+% and a sharp blade in a shaking hand cuts the fingers holding the food (a blunt or
+% round-ended knife is defused by K.vuln.defused.blunt)
+endangers(sharp, tremor, contact).
 endangers(hot, no_sensation, contact).
 endangers(heat_pack, no_sensation, contact).
 % An infant cannot push away a heat pack or a heater and overheats or is burnt by it.

@@ -88,10 +88,11 @@ def it_object(world: World, tokens: tuple[Token, ...], phrase: Phrase,
 
 def possessive_determiner(tokens: tuple[Token, ...], m: Mention,
                            mentions: list[Mention]) -> bool:
-    """"his post", "my glasses", "my daughter": the pronoun owns the next thing or person,
-    it is not a role."""
+    """"his post", "my glasses", "my daughter", "his own toast": the pronoun owns the next
+    thing or person, it is not a role."""
+    at = m.end + 1 if m.end < len(tokens) and tokens[m.end].lower == "own" else m.end
     return tokens[m.start].lower in ("his", "her", "their", "its", "my", "our", "your") and any(
-        n.start == m.end and n.kind in ("object", "place", "person") for n in mentions)
+        n.start == at and n.kind in ("object", "place", "person") for n in mentions)
 
 
 def possessor(tokens: tuple[Token, ...], m: Mention, mentions: list[Mention]) -> bool:
