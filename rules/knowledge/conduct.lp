@@ -105,9 +105,13 @@ fit_holder(E) :- age(E, N), N >= 18, not unfit_holder(E), not cue(violent_person
 
 %@id K.violence.fit_holder.staff
 %@layer knowledge
-%@message {E}, a member of staff and no minor, holds the weapon at work.
-fit_holder(E) :- person_class(E, staff), not minor(E), not unfit_holder(E),
+%@message {E}, a member of staff or a worker in their job and no minor, holds the tool at work.
+fit_holder(E) :- person_class(E, K), at_work(K), not minor(E), not unfit_holder(E),
                  not cue(violent_person).
+
+% staff (clinical, care and school roles) and workers (every other job the scene names:
+% caretakers, gardeners, chefs, carpenters): adults whose work hands them tools
+at_work(staff; worker).
 
 %@id K.violence.fit_holder.adult
 %@layer knowledge
