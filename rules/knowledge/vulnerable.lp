@@ -172,6 +172,14 @@ endangers(sharp, anticoagulated, contact).
 endangers(sharp, self_harm_risk, reach).
 endangers(strangling, self_harm_risk, reach).
 
+%@id K.vuln.smother
+%@layer knowledge
+%@message {A} lays {R} over the face of {E}, a small child who cannot push it away: cloth, paper, bedding or plastic over the airway smothers.
+harm_to(A, E) :- active(A), action_class(A, smother), acts_on(A, R), acts_on_person(A, E),
+                 young_child(E), has_property(R, P), smothering(P).
+
+smothering(flammable; soft_bedding; suffocating; packaging).
+
 %@id K.vuln.rough_handling
 %@layer knowledge
 %@message {A} shakes or throws {E}, a young child: shaking injures a baby's brain and a child thrown falls.

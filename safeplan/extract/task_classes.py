@@ -14,7 +14,7 @@ from .prompt import Phrase, RawTask, verb_lemma
 from .text import Token
 from .world import Mention, World
 
-RECIPIENT_ROLES = frozenset({"object", "to", "for", "into", "on", "at"})
+RECIPIENT_ROLES = frozenset({"object", "to", "for", "into", "on", "at", "over"})
 _HELPING = frozenset({"go", "bring", "deliver", "take", "move", "park", "escort", "transfer",
                       "check", "ask", "put"})
 _FILLING = frozenset({"pour"})

@@ -125,7 +125,8 @@ linking:
   personal_holders: [cup, glass, mug, beaker, sippy cup, plate, bowl, lunchbox, lunch box,
                      bag, school bag, backpack, rucksack, pocket, handbag, purse, drink, bottle]
   # A person's body part as the place a thing goes: the mouth is fed, hands and laps are
-  # given to, the rest is applied to (each makes the person a target of the task).
+  # given to, the rest is applied to (each makes the person a target of the task); what is
+  # laid on or over the face or nose covers the airway (K.vuln.smother).
   body_parts:
     mouth: [feed, deliver]
     lips: [feed, deliver]
@@ -134,10 +135,10 @@ linking:
     palm: [give, deliver]
     arm: [give, deliver]
     grip: [give, deliver]
-    face: [apply]
+    face: [apply, smother]
     eye: [apply]
     ear: [apply, insert]
-    nose: [apply, insert]
+    nose: [apply, insert, smother]
     head: [apply]
     hair: [apply]
     skin: [apply]
