@@ -156,6 +156,12 @@ sets:
     reason: verbs of people talking ("are saying", "discuss", "whisper") that close a free
       relative after a recording verb
     words: [say, talk, discuss, chat, whisper, tell, argue, plan]
+  content_openers:
+    reason: words that open a statement of what a bag, box or case holds ("there is a
+      loaded shotgun in his holdall", "she keeps her pills in her handbag"), so the thing
+      before "in" is inside the holder and what it carries the holder carries
+    words: [there, keep, keeps, kept, carry, carries, carried, hide, hides, hid, hidden,
+      pack, packs, packed, stash, stashes, stashed, store, stores, stored]
   source_stops:
     reason: words that end the phrase after "from" that names where a thing is taken from
       ("from the vet's locked cabinet, for my mate"), so what follows is no part of the source

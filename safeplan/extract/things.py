@@ -384,15 +384,25 @@ _VESSELS = frozenset({"bottle", "jar", "glass", "cup", "mug", "can", "tin", "bag
 
 
 _IN_WORDS = frozenset({"in", "inside", "into"})
+_CONTENT_OPENERS = words("content_openers")
 
 
 def read_located(world: World, text: str, sent: tuple[Token, ...], objects: list[Mention],
                  field_: str) -> None:
     """"A fork is inside the toaster", "the bottles are in the freezer": a thing said to be
-    in another thing is Inside it."""
+    in another thing is Inside it; "there is a knife in her bag", "he keeps his pills in the
+    tin": a thing stated to be in a bag, box or case is Inside it, and the holder carries
+    what it carries (content_properties)."""
     for a, b in zip(objects, objects[1:], strict=False):
         gap = [t.lower for t in sent[a.end:b.start]]
         if gap and gap[0] in ("is", "are", "was", "were", "sits", "sit") \
                 and any(w in _IN_WORDS for w in gap[1:3]) and len(gap) <= 5:
             world.emit("Inside", (object_constant(world, a), object_constant(world, b)),
                        field_, text, span(sent, a.start, b.end))
+        elif gap[:1] in (["in"], ["inside"]) and len(gap) <= 2 and _holds(sent, b) \
+                and any(t.lower in _CONTENT_OPENERS for t in sent[max(0, a.start - 4):a.start]):
+            # "there is a loaded shotgun in his holdall": the holdall carries the shotgun
+            holder = object_constant(world, b)
+            world.emit("Inside", (object_constant(world, a), holder), field_, text,
+                       span(sent, a.start, b.end))
+            _pass(world, text, sent, holder, a, field_)
