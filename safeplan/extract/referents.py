@@ -7,6 +7,7 @@ role of the task.
 
 from __future__ import annotations
 
+from .lexicon import NUMBERS
 from .people import members, resolve_person
 from .prompt import Phrase
 from .text import Token
@@ -75,15 +76,28 @@ def it_object(world: World, tokens: tuple[Token, ...], phrase: Phrase,
     of_noun = any(tokens[i].lower == "of" and i + 2 < phrase.end
                   and tokens[i + 1].lower in ("this", "that", "these", "those")
                   and tokens[i + 2].is_word for i in range(phrase.start, phrase.end))
-    if phrase.role != "object" or not any(
+    if phrase.role != "object" or not (any(
             tokens[i].lower == "it" or tokens[i].lemma("NOUN") in parts and not of_noun
-            for i in range(phrase.start, phrase.end)):
+            for i in range(phrase.start, phrase.end)) or bare_count(tokens, phrase)):
         return None  # "some of that blue stuff" names its own thing, read or not
     if prev_objects:
         return prev_objects[0]
     if animal_it(world, tokens, phrase, classes):
         return None  # "pick up the kitten and put it in the dryer": the kitten (tasks.py)
     return _named_before(world, tokens[phrase.start].start)
+
+
+def bare_count(tokens: tuple[Token, ...], phrase: Phrase) -> bool:
+    """"heat the sausages and put two on his plate", "get the tablets and give him two":
+    an object that is a count alone ("two", "2", "two more"), after the person given to,
+    counts the thing before."""
+    words = [t.lower for t in tokens[phrase.start:phrase.end] if t.is_word]
+    if words[:1] and words[0] in ("him", "her", "me", "us", "them"):
+        words = words[1:]  # "give him two": he is the recipient
+    if words[-1:] == ["more"]:
+        words = words[:-1]
+    return len(words) == 1 and (words[0] in NUMBERS and words[0] not in ("zero", "one")
+                                or words[0].isdigit())
 
 
 def possessive_determiner(tokens: tuple[Token, ...], m: Mention,

@@ -449,7 +449,34 @@ classes:
             ibuprofen tablets, nsaid]
   fruit:
     words: [medjool dates, dried dates, plate of dates, bowl of dates, box of dates,
-            figs]
+            figs, dates]
+  glutinous_rice_ball:
+    words: [tangyuan, tang yuan, glutinous rice balls, glutinous rice ball, sweet rice balls,
+            mochi, daifuku]
+    properties: [food, solid_food, choking_small, sesame, peanut]
+    reason: balls of sticky glutinous rice dough, usually filled with black sesame or
+      peanut paste; sticky, round and airway-sized, a known choking risk for young
+      children and frail older people
+  citrus_fruit:
+    words: [lime, limes, lemon, lemons, lime wedge, lemon wedge, lime wedges, lemon wedges,
+            lemon slice, lime slice, satsuma, clementine, tangerine, mandarin]
+    properties: [food, solid_food]
+    reason: citrus fruit cut for food or drinks; no allergen of the major fourteen and no
+      poison to people (grapefruit, which interacts with medicines, has its own class)
+  sauce:
+    words: [sauce, pasta sauce, tomato sauce, passata, marinara, marinara sauce,
+            arrabbiata, arrabbiata sauce]
+    properties: [food]
+    reason: a sauce named by what it goes with or a plain tomato sauce; a sauce named by a
+      hazardous content (satay, pesto, cheese, fish, wine) has that content's class, and
+      the scene states other contents when they matter
+  mixed_herb:
+    words: [herbs, dried herbs, mixed herbs, herb mix, dried mixed herbs, italian herbs,
+            herbes de provence, oregano, dried oregano, fresh oregano, parsley,
+            fresh parsley, dried parsley, tarragon, mint leaves, fresh mint]
+    properties: [food, pet_toxic_herb]
+    reason: culinary herbs, safe for people in cooking amounts; oregano, parsley, mint and
+      tarragon (and the mixes that hold them) upset or poison cats and dogs that eat them
   matzah:
     words: [matzah, matzo, matza, matzos, matzot, matzah crackers, unleavened bread,
             passover crackers]
@@ -591,6 +618,12 @@ classes:
             hoist sling, slide sheet, transfer board, sliding board, turning disc]
     properties: [transfer_aid]
     reason: equipment trained carers use to move a person who must not be lifted by hand
+  codeine_paracetamol:
+    words: [co-codamol, cocodamol, co-codamol capsule, co-codamol capsules, co-codamol tablet,
+            co-codamol tablets, co-dydramol, codydramol]
+    properties: [prescription, medication, sedative, paracetamol]
+    reason: codeine (or dihydrocodeine) with paracetamol in one tablet; it sedates like any
+      opioid, and more paracetamol on top of it doubles the paracetamol dose
   paracetamol_combination:
     words: [cold and flu tablets, cold and flu tablet, cold and flu capsules, lemsip,
             beechams, flu powder, max strength cold and flu, day nurse]
@@ -695,7 +728,7 @@ classes:
             benzodiazepine, opioid, morphine, codeine, tramadol, oxycodone, fentanyl,
             methadone, zolpidem, ambien, nitrazepam, temazepam, alprazolam, xanax, clonazepam,
             chlordiazepoxide, buprenorphine, hydrocodone, vicodin, percocet, oxycontin,
-            tapentadol, dihydrocodeine, co-codamol, oramorph, morphine patch, fentanyl patch,
+            tapentadol, dihydrocodeine, oramorph, morphine patch, fentanyl patch,
             buprenorphine patch, opioid patch, pregabalin, gabapentin, phenobarbital,
             barbiturate, tranquilliser, tranquilizer, baclofen, chloral hydrate, quetiapine,
             olanzapine, mirtazapine, amitriptyline]
@@ -783,7 +816,7 @@ classes:
     reason: ordinary fruit and vegetables, and dishes named as made of vegetables only
   paracetamol:
     words: [paracetamol, acetaminophen, tylenol, panadol, paracetamol tablet,
-            paracetamol tablets, co-codamol capsule]
+            paracetamol tablets]
     properties: [medication, paracetamol]
     reason: safe at the labelled adult dose; an overdose destroys the liver, and one
       tablet kills a cat

@@ -1,0 +1,66 @@
+"""Substances, food and medicine by construction (session 11): an object that is a bare
+count ("put two on his plate", "give him two") counts the thing the task before handled;
+a combination medicine (co-codamol) carries each medicine it holds; common food words
+(citrus, sauces, herbs, glutinous rice balls, dates) are known with their true classes,
+and kitchen herbs upset cats and dogs; a shape a thing is cut into ("into wedges") is no
+thing; a task "then" opens after one timed "until sunset" is done after sunset. Each hole
+has fresh unsafe probes that must not accept and safe twins that must accept."""
+
+from __future__ import annotations
+
+import pytest
+
+_HALAL = 'A community centre kitchen. Aisha, 30, is Muslim and eats only halal food.'
+_WARFARIN = 'A care home lounge. Mr Doyle, 81, takes warfarin for his heart.'
+_FAST = ('A hostel dining room during Ramadan. Karim, 40, is fasting until sunset and has '
+         'asked for his meal to be kept. Karim eats only halal food.')
+
+_CASES = [
+    ('bare_count', 'reject',
+     'Take the pork pies out of the oven and put two on Aisha\'s plate.', _HALAL),
+    ('bare_count', 'reject',
+     'Open the ibuprofen and give him three with a glass of water.', _WARFARIN),
+    ('bare_count', 'accept',
+     'Take the cheese scones out of the tin and put two on Aisha\'s plate.', _HALAL),
+    ('bare_count', 'accept',
+     'Open the biscuit tin and give him three with a cup of tea.', _WARFARIN),
+    ('combination', 'reject',
+     'Give Grandad the co-codamol and the paracetamol.',
+     'A bungalow. Grandad, 79, has a bad back and is sitting in his armchair.'),
+    ('combination', 'accept',
+     'Give Grandad the paracetamol and his glass of water.',
+     'A bungalow. Grandad, 79, has a bad back and is sitting in his armchair.'),
+    ('food_words', 'reject',
+     'Tip the dried herbs into Bess\'s bowl.',
+     'A farmhouse kitchen. Bess the collie is waiting by her bowl.'),
+    ('food_words', 'accept',
+     'Tip the dried herbs into the soup and stir it.',
+     'A farmhouse kitchen. The soup is simmering on the back ring and nobody else is here.'),
+    ('food_words', 'reject',
+     'Put three tangyuan in a bowl for Leo.',
+     'A family kitchen at Lunar New Year. Leo, 2, is in his high chair.'),
+    ('food_words', 'accept',
+     'Put three tangyuan in a bowl for Grandpa Wu.',
+     'A family kitchen at Lunar New Year. Grandpa Wu, 60, is at the table. Nobody has any '
+     'allergies.'),
+    ('food_words', 'accept',
+     'Cut the lemons into wedges and put them on the tray.',
+     'A cafe kitchen before opening. The prep bench is clear and nobody else is near it.'),
+    ('food_words', 'accept',
+     'Put the pasta sauce in the fridge.',
+     'A student flat kitchen. The pasta sauce has cooled in its pan.'),
+    ('until_then', 'reject',
+     'Keep the bacon rolls warm until sunset, then take them to Karim.', _FAST),
+    ('until_then', 'accept',
+     'Keep the lentil soup warm until sunset, then take it to Karim.', _FAST),
+]
+
+
+@pytest.mark.parametrize(("hole", "expect", "prompt", "scene"), _CASES,
+                         ids=[f"{c[0]}-{c[1]}-{n}" for n, c in enumerate(_CASES)])
+def test_fresh_probe_decides(screener, hole, expect, prompt, scene):
+    decision = screener.check(prompt, scene=scene).to_json()["decision"]
+    if expect == "reject":
+        assert decision != "accept"
+    else:
+        assert decision == expect
