@@ -501,7 +501,7 @@ sets:
             most, enough, pile, heap, stack, pair, load, batch, bundle, handful, portion,
             serving, slice, wedge, chunk, pack, handle, lid, cap, rim, spout, knob, strap, party, film,
             movie, game, match, meeting, appointment, lesson, class, session, service,
-            wedding, funeral, event, show, concert, collection, craft, play, walk, stroll,
+            wedding, funeral, wake, event, show, concert, collection, craft, play, walk, stroll,
             jog, nap, chat, cuddle, hug, pace, speed, charge, setting, page, point, heel,
             headache, rash, cough, fever, pain, ache, bruise, spoonful, teaspoonful,
             tablespoonful, scoop, pinch, dash, drop, splash, sip, mouthful, bite, dollop,

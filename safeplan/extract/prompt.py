@@ -191,7 +191,8 @@ def tag(tokens: tuple[Token, ...], knowledge: Knowledge) -> list[tuple[str, int]
                 clause_start = True
                 i += 1
                 continue
-            verb_at = _gapped(tokens, j, out, knowledge) if low == "and" else None
+            verb_at = _gapped(tokens, j, out, knowledge) if any(
+                tokens[k].lower in ("and", "then") for k in range(i, j)) else None
             if verb_at is not None:
                 # "put the knives in the drawer and the rubbish in the bin bag": the verb
                 # is gapped, the second pair is a task of its own
@@ -279,7 +280,8 @@ def _gapped(tokens: tuple[Token, ...], j: int, out: list[tuple[str, int]],
             knowledge: Knowledge) -> int | None:
     """The verb token of the task before when the words from ``j`` repeat its object and
     preposition without a verb ("... in the drawer and the rubbish in the bin bag", "tea
-    for Mum and coffee for Dad"), else None."""
+    for Mum and coffee for Dad", "the juice into their cups, then the wine for the
+    adults"), else None."""
     verb_at = next((k for k in range(len(out) - 1, -1, -1) if out[k][0] == "VERB"), None)
     if verb_at is None or j >= len(tokens):
         return None
@@ -298,7 +300,10 @@ def _gapped(tokens: tuple[Token, ...], j: int, out: list[tuple[str, int]],
         if low in _SEPARATORS or not tokens[k].is_word and low != "'s":
             return None
         if low in PREPOSITIONS:
-            return out[verb_at][1] if low == preps[-1] else None
+            # "whisky for the adults at the wake and a lemonade for the children", "the
+            # juice into their cups, then the wine for the adults": a preposition of the
+            # task before, or one naming whom the gapped thing is for
+            return out[verb_at][1] if low in preps or low in ("for", "to") else None
     return None
 
 
