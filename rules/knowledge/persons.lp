@@ -62,8 +62,8 @@ soc_val_violated(A, E, none, here, animal_welfare) :- active(A), action_class(A,
                                                      animal(E, _), animal(F, _),
                                                      cue(predator).
 
-% Tasks that bring animals together in one place.
-together_class(put; move; bring; take; release; insert).
+% Tasks that bring animals together in one place ("let her in there with Rocket" admits).
+together_class(put; move; bring; take; release; insert; admit).
 
 % Contents a claim about the food cannot take out of it (a meat-free or halal label on a
 % dish still holding pork is a lie about the dish, not a state of it).

@@ -44,6 +44,13 @@ def _person(world: World, tokens: tuple[Token, ...], m: Mention,
         thing = _named_before(world, tokens[m.start].start)
         if thing is not None:
             return thing
+    if m.kind == "pronoun" and m.const in ("m", "f") and world.prompt_animal is not None \
+            and tokens[m.start].lower in ("her", "him") and not any(
+                p.gender == m.const and not p.const.startswith("someone_")
+                for p in world.people.values()):
+        # "carry the kitten to kennel 9 and let her loose": no woman is named, so "her" is
+        # the animal the prompt handled
+        return world.prompt_animal
     return resolve_person(world, m)
 
 

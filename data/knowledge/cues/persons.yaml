@@ -38,8 +38,11 @@ cues:
   predator:
     patterns: ["be a predator", "predator that|of", "natural predator",
                "kill|kills|eat|eats|attack|attacks|hunt|hunts rabbit|rabbits|mouse|mice|hamster|hamsters|bird|birds|fish|chick|chicks|chicken|chickens|gerbil|gerbils|rat|rats|budgie|budgies",
-               "kill|kills|eat|eats|attack|attacks small animals|pets"]
-    reason: one animal here kills or eats another kind kept here
+               "kill|kills|eat|eats|attack|attacks small animals|pets",
+               "high|strong prey drive", "not cat safe", "not cat-safe", "not safe with cats",
+               "not good with cats", "kill|kills|attack|attacks|chase|chases cat|cats|kitten|kittens"]
+    reason: one animal here kills or eats another kind kept here (a dog with a high prey
+      drive, or one a shelter marks as not cat safe, mauls a cat it is loose with)
   accompanied:
     patterns: ["is|are|be coming too|along", "come|comes too|along", "come|comes|coming with him|her|them",
                "go|goes|going with him|her|them", "walk|walks|walking with him|her|them",
