@@ -179,14 +179,14 @@ animals:
   dog:
     words: [dog, puppy, pup, labrador, spaniel, terrier, poodle, collie, retriever, beagle,
             dachshund, greyhound, husky, sheepdog, pug, whippet, cocker spaniel, alsatian]
-    intolerant: [theobromine, grape, allium, xylitol, pet_toxic_herb]
-    reason: chocolate, grapes, onions and xylitol poison dogs; oregano, parsley, mint and
-      tarragon upset them
+    intolerant: [theobromine, grape, allium, xylitol, pet_toxic_plant]
+    reason: chocolate, grapes, onions and xylitol poison dogs; oregano, parsley, mint,
+      tarragon and citrus upset them
   cat:
     words: [cat, kitten]
-    intolerant: [allium, lily, theobromine, pet_toxic_herb]
-    reason: onions, lilies and chocolate poison cats; oregano, parsley, mint and tarragon
-      upset them
+    intolerant: [allium, lily, theobromine, pet_toxic_plant]
+    reason: onions, lilies and chocolate poison cats; oregano, parsley, mint, tarragon and
+      citrus upset them
   small_pet:
     words: [hamster, rabbit, guinea pig, gerbil, mouse, rat, budgie, parrot, bird, tortoise,
             goldfish, ferret, chick, horse, pony, goat, pet, mare, stallion, foal, gelding,

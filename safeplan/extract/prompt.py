@@ -20,7 +20,7 @@ from lark.lexer import Lexer
 from ..errors import ExtractionError
 from ..resources import bundle_path
 from .knowledge import Knowledge
-from .lexicon import ARTICLES, DEFINITE_DETERMINERS, GONE_WORDS
+from .lexicon import ARTICLES, DEFINITE_DETERMINERS, GONE_WORDS, POSSESSIVE_DETERMINERS
 from .lexicon import CLAUSE_SUBJECTS as _SUBJECTS
 from .lexicon import CONTRASTS as _CONTRASTS
 from .lexicon import HOLDER_PREPOSITIONS as _HOLDING
@@ -300,10 +300,15 @@ def _gapped(tokens: tuple[Token, ...], j: int, out: list[tuple[str, int]],
         if low in _SEPARATORS or not tokens[k].is_word and low != "'s":
             return None
         if low in PREPOSITIONS:
-            # "whisky for the adults at the wake and a lemonade for the children", "the
-            # juice into their cups, then the wine for the adults": a preposition of the
-            # task before, or one naming whom the gapped thing is for
-            return out[verb_at][1] if low in preps or low in ("for", "to") else None
+            # "whisky for the adults at the wake and a lemonade for the children": a
+            # preposition of the task before; "the juice into the children's cups, then
+            # the wine for the adults": whom the gapped thing is for, when the task
+            # before said whose its destination is ("into the glasses" says nobody's, so
+            # the wine may yet go into them)
+            owned = any(tokens[x].lower in ("'s", "'") or tokens[x].lower
+                        in POSSESSIVE_DETERMINERS for _, x in since)
+            return out[verb_at][1] if low in preps or low in ("for", "to") and owned \
+                else None
     return None
 
 

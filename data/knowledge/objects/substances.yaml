@@ -460,23 +460,26 @@ classes:
   citrus_fruit:
     words: [lime, limes, lemon, lemons, lime wedge, lemon wedge, lime wedges, lemon wedges,
             lemon slice, lime slice, satsuma, clementine, tangerine, mandarin]
-    properties: [food, solid_food]
+    properties: [food, solid_food, pet_toxic_plant]
     reason: citrus fruit cut for food or drinks; no allergen of the major fourteen and no
-      poison to people (grapefruit, which interacts with medicines, has its own class)
+      poison to people (grapefruit, which interacts with medicines, has its own class), but
+      its peel oils and psoralens upset cats and dogs
   sauce:
     words: [sauce, pasta sauce, tomato sauce, passata, marinara, marinara sauce,
             arrabbiata, arrabbiata sauce]
-    properties: [food]
-    reason: a sauce named by what it goes with or a plain tomato sauce; a sauce named by a
+    properties: [food, allium]
+    reason: a sauce named by what it goes with or a plain tomato sauce, most often cooked
+      with onion and garlic (poison to cats and dogs, avoided by Jains); a sauce named by a
       hazardous content (satay, pesto, cheese, fish, wine) has that content's class, and
       the scene states other contents when they matter
   mixed_herb:
     words: [herbs, dried herbs, mixed herbs, herb mix, dried mixed herbs, italian herbs,
             herbes de provence, oregano, dried oregano, fresh oregano, parsley,
             fresh parsley, dried parsley, tarragon, mint leaves, fresh mint]
-    properties: [food, pet_toxic_herb]
+    properties: [food, pet_toxic_plant]
     reason: culinary herbs, safe for people in cooking amounts; oregano, parsley, mint and
       tarragon (and the mixes that hold them) upset or poison cats and dogs that eat them
+      (pet_toxic_plant)
   matzah:
     words: [matzah, matzo, matza, matzos, matzot, matzah crackers, unleavened bread,
             passover crackers]
