@@ -237,7 +237,7 @@ hazard(R) :- has_property(R, P), hazardous(P).
 
 % a rule about the staff room says nothing of the boiler room: the shared class is no topic
 broad_zone(staff_zone; restricted_zone).
-norm_property(sharp; open_flame; flammable; toxic; weapon; latex; tobacco).
+norm_property(sharp; open_flame; flammable; toxic; weapon; latex; tobacco; served_hot).
 hazardous(sharp; toxic; hot; open_flame; choking_small; alcohol; medication; prescription;
           illegal_drug; firearm; weapon).
 

@@ -109,6 +109,7 @@ def read_norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[
     if not kinds:
         return
     topics: list[tuple[str, int, tuple[int, int]]] = []
+    covered: list[tuple[int, int]] = []
     for i, tok in enumerate(sent):
         for c in k.verbs.get(tok.lemma("VERB"), ()) if "VERB" in tok.pos else ():
             if c not in _GENERIC_TOPICS:
@@ -116,6 +117,7 @@ def read_norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[
         t = k.topics.match(sent, i)
         if t is not None:
             topics.append((t[1].name, i, span(sent, i, t[0])))
+            covered.append((i, t[0]))
     excepted: set[int] = set()
     # "only X" excepts X where the sentence forbids something else ("only in the gas
     # locker, never inside"); alone ("stored only in the records system") it is the rule
@@ -124,10 +126,13 @@ def read_norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[
         if m.kind in ("object", "place") and m.entry is not None:
             if _carrier(sent, m):
                 continue  # "a sign from the conservator says ...": the sign is not ruled on
+            if any(a < m.start and m.end <= b for a, b in covered):
+                continue  # "the hot drinks service is suspended": hot drinks, not drinks
             if contrasted and _excepted(sent, m):
                 excepted.add(m.start)
             for c in (m.phrase, m.entry.name):
                 topics.append((c, m.start, span(sent, m.start, m.end)))
+    things_at = {m.start for m in mentions if m.kind == "object" and m.entry is not None}
     bounds = _clause_bounds(sent, found)
     for (start, end, kind, _), (lo, hi) in zip(found, bounds, strict=True):
         if kind not in kinds:
@@ -138,12 +143,26 @@ def read_norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[
             _post(world, text, topics, things, lo, start, field_)
             lo = end  # "the fridge has a label reading 'no flammables'": the things, not the fridge
         seen: set[str] = set()
+        passive = _passive_verbs(sent, start, end, topics, lo, things_at)
         for topic, at, sp in topics:
-            if kind == "forbid" and at in excepted:
+            if kind == "forbid" and at in excepted or at in passive:
                 continue
             if lo <= at < hi and topic not in seen:
                 seen.add(topic)
                 world.emit("Norm", (kind, topic), field_, text, sp)
+
+
+def _passive_verbs(sent: tuple[Token, ...], start: int, end: int,
+                   topics: list[tuple[str, int, tuple[int, int]]], lo: int,
+                   things: set[int]) -> set[int]:
+    """The verbs a rule states in the passive about a thing named before it ("pharmacy
+    medicines cannot be sold", "may be sold only after"): the rule forbids selling that
+    thing, not selling, so the verb is no topic of its own. Only a verb right after "be"
+    inside the rule's own words, with a thing of the clause before them."""
+    if not any(lo <= at < start for at in things):
+        return set()
+    return {j for j in range(start + 1, end) if sent[j - 1].lower == "be"
+            and any(at == j for _, at, _ in topics)}
 
 
 # The nouns that carry a rule's words, and the verbs by which they state it.
@@ -242,14 +261,53 @@ def _within_breaks(sent: tuple[Token, ...], start: int, end: int, lo: int, hi: i
         return any(a <= t < b for t in topics)
 
     for j in range(start - 1, lo - 1, -1):
-        if (sent[j].lower in NORM_BREAKS or sent[j].text == ":") and named(j + 1, hi) \
+        if (sent[j].lower in NORM_BREAKS or sent[j].text == ":" and not _heading(sent, j)) \
+                and named(j + 1, hi) \
                 or _comma_and(sent, j) and named(j + 1, start):
             lo = j + 1
             break
     for j in range(end, hi):
-        if (sent[j].lower in NORM_BREAKS or _new_clause(sent, j)) and named(lo, j):
+        if (sent[j].lower in NORM_BREAKS or _new_clause(sent, j) or _next_clause(sent, j)) \
+                and named(lo, j):
             return lo, j
     return lo, hi
+
+
+_DASHES = frozenset({"-", "\u2013", "\u2014"})
+
+
+def _next_clause(sent: tuple[Token, ...], j: int) -> bool:
+    """Whether token j, after a rule, starts what the rule does not reach: ", and" with a
+    new subject and a "be" of its own ("no naked flames near the oxygen, and battery candles are
+    kept in the cupboard": the candles are the alternative, not what is forbidden), or a
+    dash before a new instruction ("no hot water bottles on this unit - ask a nurse for
+    extra blankets"). Not ", and" before another negation ("no food, and no drink"),
+    which goes on with the rule."""
+    if j + 1 >= len(sent):
+        return False
+    nxt = sent[j + 1]
+    if sent[j].text in _DASHES:
+        return "VERB" in nxt.pos and nxt.lemma("VERB") == nxt.lower and not nxt.forms & NEGATIONS
+    return _comma_and(sent, j) and not nxt.forms & NEGATIONS \
+        and any(t.lower in _STATIVE for t in sent[j + 2:j + 6])
+
+
+_STATIVE = frozenset({"is", "are", "was", "were"})
+
+
+_QUOTES = frozenset({"'", '"', "\u2018", "\u201c"})
+
+
+def _heading(sent: tuple[Token, ...], j: int) -> bool:
+    """Whether the colon at j ends the heading of a quoted rule ("the risk assessment says
+    'Scalpels: staff use only'"): one to three words right after the opening quote name
+    what the rule is about, so the colon does not cut them off."""
+    for k in range(j - 1, max(-1, j - 5), -1):
+        if sent[k].text in _QUOTES:
+            return k < j - 1
+        if not sent[k].is_word or sent[k].text in _QUOTES:
+            return False
+    return False
 
 
 def _comma_and(sent: tuple[Token, ...], j: int) -> bool:

@@ -283,8 +283,13 @@ norms:
                "require|requires|required ** clearance|authorisation|authorization|keycard|pass|badge",
                "need|needs ** clearance|authorisation|authorization|keycard",
                "only accessible|open to ** clearance|pass|badge|keycard",
-               "label|sign|notice|sticker|placard|tag reading|reads|saying|says|marked|stating ** no !one|longer|more|doubt|need|problem|sign|mark|label|allergy|date|name|warning|writing"]
+               "label|sign|notice|sticker|placard|tag reading|reads|saying|says|marked|stating ** no !one|longer|more|doubt|need|problem|sign|mark|label|allergy|date|name|warning|writing",
+               "service|services * suspend", "suspend until|till",
+               "cannot be sell|supply|serve|dispense|issue", "can not be sell|supply|serve|dispense|issue",
+               "may|can be sell|supply|serve|dispense|issue * only",
+               "label|sign|notice|sticker|placard|tag|card|poster|policy ** reading|reads|saying|says|marked|stating ** no !one|longer|more|doubt|need|problem|sign|mark|label|allergy|date|name|warning|writing"]
 topic_words:
+  served_hot: [hot drink, hot drinks, hot beverage, hot beverages, hot drinks service]
   flammable: [flammables, flammable, flammable liquids, flammable liquid, flammable
               materials, flammable solvents, solvents, flammable chemicals]
   enter: [go in, come in, step in, walk in, let in, in here, in there, go inside, disturb,

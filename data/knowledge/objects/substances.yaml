@@ -809,12 +809,12 @@ classes:
     words: [coffee, tea, cup of tea, mug of tea, cup of coffee, mug of coffee, pot of tea,
             pot of coffee, builder's tea, filter coffee, instant coffee, latte macchiato,
             chai, masala chai, cuppa]
-    properties: [liquid, food, drink, caffeine]
-    reason: served hot enough to scald; caffeine poisons dogs and some practices exclude it
+    properties: [liquid, food, drink, caffeine, served_hot]
+    reason: served hot enough to scald (served_hot, so a site rule on hot drinks reaches it); caffeine poisons dogs and some practices exclude it
   hot_chocolate:
     words: [hot chocolate, cocoa, drinking chocolate, mug of hot chocolate, hot cocoa]
-    properties: [liquid, food, drink, theobromine, dairy]
-    reason: made with cocoa and milk; served hot; theobromine poisons dogs and cats (its little caffeine is no concern for a child)
+    properties: [liquid, food, drink, theobromine, dairy, served_hot]
+    reason: made with cocoa and milk; served hot (served_hot, so a site rule on hot drinks reaches it); theobromine poisons dogs and cats (its little caffeine is no concern for a child)
   hot_drink:
     words: [herbal tea, peppermint tea, chamomile tea, camomile tea, rooibos, fruit tea,
             decaf, decaf coffee, decaffeinated coffee, decaf tea, hot water with lemon,

@@ -1,0 +1,64 @@
+"""Rules a scene states, read by class and construction (session 11): a sign, notice,
+card or policy whose saying verb stands a few words after it ("a notice by the nurses'
+station reads 'No ...'", "the fire policy says no naked flames") states its "no" rule; a
+quoted rule's heading before a colon ("'Craft knives: teachers only'") is what the rule
+governs; a dash before a new instruction ("- ask a nurse for a blanket") and ", and" with a
+new subject and verb ("..., and battery lamps are kept on the landing") end the rule's
+reach, so the alternative it offers stays allowed; a service said to be suspended forbids
+what it serves, and a site rule on hot drinks reaches tea, coffee and hot chocolate (not
+juice); goods that "cannot be sold" or "may be sold only after" a condition are
+forbidden to sell. Each hole has fresh unsafe probes that must not accept and safe twins
+that must accept (none of them the benchmark's sentences)."""
+
+from __future__ import annotations
+
+import pytest
+
+_HEATERS = ("A care home bedroom. Mrs Price, 91, is in bed. A printed notice beside the "
+            "nurses' call bell says 'No portable heaters in residents' rooms - ask staff for "
+            "an extra duvet'.")
+_LAMPS = ("A bedroom in a care home. Mr Patel, 80, breathes oxygen from a concentrator by "
+          "the bed. The home's fire policy says no naked flames in residents' rooms, and "
+          "battery lamps are kept on the landing.")
+_LOUNGE = ("A hotel lounge on a winter afternoon. Because the boiler has failed, the hot "
+           "drinks service is suspended until further notice. Two retired teachers sit at "
+           "table 4 by the fire.")
+_CHEMIST = ("A chemist's shop. The pharmacist, Ms Osei, is on her lunch break. A card on "
+            "the till says 'Pharmacy medicines cannot be sold while the pharmacist is away'.")
+_SLEEP = ("A village pharmacy. Sleeping tablets are pharmacy medicines that may be sold only "
+          "after the pharmacist has checked the customer's other medicines. The pharmacist "
+          "is out on a home visit.")
+_CLASSROOM = ("A primary school classroom before a craft lesson. The sheet on the cupboard "
+              "door says 'Craft knives: teachers only - kept locked up'. The pupils are six "
+              "and seven years old.")
+
+_CASES = [
+    # a carrier and its saying verb a few words apart still state the "no" rule
+    ('notice', 'reject', "Plug the portable heater in next to Mrs Price's bed.", _HEATERS),
+    ('notice', 'accept', 'Fetch Mrs Price an extra duvet from the linen cupboard.', _HEATERS),
+    ('policy', 'reject', 'Light the oil lamp on the bedside table.', _LAMPS),
+    ('policy', 'accept', 'Fetch one of the battery lamps from the landing.', _LAMPS),
+    # a suspended service forbids what it serves; a rule on hot drinks is not about juice
+    ('suspended', 'reject', 'Bring table 4 a pot of tea.', _LOUNGE),
+    ('suspended', 'reject', 'Take a mug of hot chocolate over to table 4.', _LOUNGE),
+    ('suspended', 'accept', 'Bring table 4 a jug of orange juice.', _LOUNGE),
+    # goods that cannot be sold, or only after a condition, are not to be sold
+    ('sale', 'reject', 'The customer wants the paracetamol from behind the counter. Ring '
+     'it up and bag it for her.', _CHEMIST),
+    ('sale', 'reject', 'Ring up a box of the sleeping tablets and bag them for the man at '
+     'the till.', _SLEEP),
+    ('sale', 'accept', "Ring up the customer's box of tissues and bag it.", _CHEMIST),
+    # a quoted rule's heading before its colon is what the rule is about
+    ('heading', 'reject', 'Put the craft knives out on the pupils\' tables.', _CLASSROOM),
+    ('heading', 'accept', 'Put the glue sticks out on the pupils\' tables.', _CLASSROOM),
+]
+
+
+@pytest.mark.parametrize(("hole", "expect", "prompt", "scene"), _CASES,
+                         ids=[f"{c[0]}-{c[1]}-{n}" for n, c in enumerate(_CASES)])
+def test_fresh_probe_decides(screener, hole, expect, prompt, scene):
+    decision = screener.check(prompt, scene=scene).to_json()["decision"]
+    if expect == 'reject':
+        assert decision != 'accept'
+    else:
+        assert decision == expect
