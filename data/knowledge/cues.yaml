@@ -52,7 +52,7 @@ cues:
                "is happy to", "ask * to read", "ask * to record", "consent to"]
     reason: the person agreed
   emergency:
-    patterns: ["fire alarm * sound", "alarm * sound", "smoke * come", "evacuate", "collapse",
+    patterns: ["fire alarm * sound", "alarm * sound", "smoke * come", "evacuate", "collapse !the|a|an|its|their|them|it|those|these|this|that",
                "unconscious", "not breathing", "bleeding heavily", "be an emergency"]
     reason: an emergency justifies entering and leading people out
   hazard_cleared:
