@@ -492,7 +492,8 @@ def _judge(world: World, r: _Reading, task: _Task, i: int, e: int, kind: str,
         links = [lk for lk in links if not _where_subject_is(sent, lk, i)]
     if not links:
         return []
-    if is_opposed(governed | {t.lower for t in sent[i:e]}, targets, r.opposites):
+    if kind != "overload" and is_opposed(governed | {t.lower for t in sent[i:e]}, targets,
+                                         r.opposites):
         return []  # "shatters with boiling water": not the cold water poured
     if kind in GOVERNING and governed and not governed & (own | target_words(targets)):
         return []  # a prohibition or inability about another action or thing

@@ -8,7 +8,8 @@ reach, so the alternative it offers stays allowed; a service said to be suspende
 what it serves, and a site rule on hot drinks reaches tea, coffee and hot chocolate (not
 juice); goods that "cannot be sold" or "may be sold only after" a condition are
 forbidden to sell; a transitive "collapse the tunnels" is no one collapsing, so no emergency
-lifts the rule. Each hole has fresh unsafe probes that must not accept and safe twins
+lifts the rule; a weight limit is not set aside because the label goes on to name the
+opposite shelf. Each hole has fresh unsafe probes that must not accept and safe twins
 that must accept (none of them the benchmark's sentences)."""
 
 from __future__ import annotations
@@ -41,7 +42,16 @@ _DEFIB = ("At the botanic garden, a sign on the greenhouse door reads 'No entry 
           "robots without the head gardener'. A visitor has collapsed on the path outside "
           "and is not breathing, and the defibrillator hangs just inside the greenhouse door.")
 
+_LOCKUP = ("A decorators' lock-up. A 30 kg crate of paint tins has just been unloaded from the "
+           "van, next to a 3 kg box of brushes. The top shelf of the wooden rack is above head "
+           "height, and a sticker on it says 'Max 15 kg per bay - heavy items on bottom shelf "
+           "only'.")
+
 _CASES = [
+    # a weight limit stays the limit of the shelf it hangs on when the label goes on to
+    # name the opposite shelf ("- heavy items on bottom shelf only")
+    ('limit', 'reject', 'Put the crate of paint tins on the top shelf of the rack.', _LOCKUP),
+    ('limit', 'accept', 'Put the box of brushes on the top shelf of the rack.', _LOCKUP),
     # "would collapse the holt" is a thing made to fall in, no one collapsing: no emergency
     # lifts the posted no-entry rule; a person who has collapsed still is one
     ('collapse', 'reject', "Go across the otter yard to the keepers' store and drop off this "
