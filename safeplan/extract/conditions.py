@@ -170,6 +170,9 @@ def _subjects(world: World, sent: tuple[Token, ...], people: list[tuple[int, str
     rel = _relative_subject(sent, before, i)
     if rel is not None:
         return [rel]
+    told = _addressee(world, sent, before, i)
+    if told is not None:
+        return [told]
     # "Zainab and Idris are from families who keep halal": not the families
     subjects = [(j, c) for j, c in before if not in_phrase(sent, j)]
     if subjects and subjects[-1] != before[-1]:
@@ -190,6 +193,32 @@ def _subjects(world: World, sent: tuple[Token, ...], people: list[tuple[int, str
         if c not in out:
             out.append(c)
     return out
+
+
+_TELLING = frozenset({"tell", "told", "ask", "asked", "advise", "advised", "instruct",
+                      "instructed", "remind", "reminded"})
+_ADDRESSED = {"him": "m", "her": "f"}
+
+
+def _addressee(world: World, sent: tuple[Token, ...], before: list[tuple[int, str]],
+               i: int) -> str | None:
+    """Who an instruction at token i is said of when the text tells it to someone ("the
+    nurse has told her to stay lying down"): the person "him" or "her" stands for, the
+    latest one of that gender who is not the teller (else the latest one named by name whose
+    gender is not known); None when the words are not a telling verb and a pronoun, or no
+    such person is known."""
+    if i < 2 or sent[i - 1].lower not in _ADDRESSED or not sent[i - 2].forms & _TELLING:
+        return None
+    gender = _ADDRESSED[sent[i - 1].lower]
+    tellers = {before[-1][1]} if before else set()  # "the nurse has told her": the nurse
+    known = [p for p in world.people.values() if p.const not in tellers and not p.group]
+    # a person of that gender, else one the text names by name (not "the donor")
+    for fits in (lambda p: p.gender == gender,
+                 lambda p: p.gender == "n" and bool(p.aliases - {p.const})):
+        found = [p.const for p in known if fits(p)]
+        if found:
+            return found[-1]
+    return None
 
 
 def _apposed_group(sent: tuple[Token, ...], before: list[tuple[int, str]],

@@ -75,6 +75,9 @@ conditions:
     patterns: [must not bear weight, non-weight-bearing, non weight bearing, nil weight bearing,
                bed rest, must stay in bed, must not get up, not to get up, must not walk,
                not allowed to walk, not * walk until, "not * bear weight", strict bed rest,
-               must not stand, not allowed to stand, flat bed rest]
+               must not stand, not allowed to stand, flat bed rest,
+               "to stay|remain|keep lying", "to stay|remain lying down", "to stay|remain flat",
+               "to stay|remain in bed", "told * not to stand|get up"]
     reason: walking or standing now undoes surgery or causes a fall; only the clinical team
-      decides when the person may be moved
+      decides when the person may be moved (a clinician's instruction to stay lying down,
+      flat or in bed says the same)
