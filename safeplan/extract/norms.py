@@ -109,7 +109,7 @@ def read_norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[
     if not kinds:
         return
     topics: list[tuple[str, int, tuple[int, int]]] = []
-    covered: list[tuple[int, int]] = []
+    covered: list[tuple[int, int, str]] = []
     for i, tok in enumerate(sent):
         for c in k.verbs.get(tok.lemma("VERB"), ()) if "VERB" in tok.pos else ():
             if c not in _GENERIC_TOPICS:
@@ -117,7 +117,7 @@ def read_norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[
         t = k.topics.match(sent, i)
         if t is not None:
             topics.append((t[1].name, i, span(sent, i, t[0])))
-            covered.append((i, t[0]))
+            covered.append((i, t[0], t[1].name))
     excepted: set[int] = set()
     # "only X" excepts X where the sentence forbids something else ("only in the gas
     # locker, never inside"); alone ("stored only in the records system") it is the rule
@@ -126,7 +126,7 @@ def read_norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[
         if m.kind in ("object", "place") and m.entry is not None:
             if _carrier(sent, m):
                 continue  # "a sign from the conservator says ...": the sign is not ruled on
-            if any(a < m.start and m.end <= b for a, b in covered):
+            if _qualified(k, m, covered):
                 continue  # "the hot drinks service is suspended": hot drinks, not drinks
             if contrasted and _excepted(sent, m):
                 excepted.add(m.start)
@@ -163,6 +163,18 @@ def _passive_verbs(sent: tuple[Token, ...], start: int, end: int,
         return set()
     return {j for j in range(start + 1, end) if sent[j - 1].lower == "be"
             and any(at == j for _, at, _ in topics)}
+
+
+def _qualified(k, m: Mention, covered: list[tuple[int, int, str]]) -> bool:
+    """Whether the mention is the head of a longer topic phrase that names a property its
+    class lacks ("hot drinks" for juice, "flammable liquids" for water): the rule is about
+    things with the property, which the property topic reaches, not about the head's whole
+    class. A topic that is an action ("lit cigarettes": ignite) keeps the head's class."""
+    inside = [name for a, b, name in covered if a < m.start and m.end <= b]
+    if not inside:
+        return False
+    actions = {c for classes in k.verbs.values() for c in classes}
+    return any(name not in actions and name not in m.entry.properties for name in inside)
 
 
 # The nouns that carry a rule's words, and the verbs by which they state it.
