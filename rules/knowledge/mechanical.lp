@@ -353,6 +353,11 @@ wets_ground(A, L) :- active(A), action_class(A, C), slickening(C), passes(A, L),
 wets_ground(A, L) :- exposes(A, W), action_class(A, pour), has_property(W, liquid),
                      passes(A, L), place_class(L, P), walked_surface(P).
 
+%@id K.cuts.hand_in_blade_path
+%@layer knowledge
+%@message {A} cuts while the scene puts someone's fingers or hand in the blade's path.
+harm_to(A, someone) :- active(A), action_class(A, cut), cue(hand_in_blade_path).
+
 %@id K.cuts.power_tool_for_unfit
 %@layer knowledge
 %@message {A} sets up or hands {R}, a powered blade, for {E}, who is too young or unfit to run it.

@@ -28,6 +28,12 @@ cues:
     patterns: ["collapse|collapsed !the|a|an|its|their|them|it|those|these|this|that", "not|stopped breathing", "no pulse", unresponsive, "cardiac arrest",
                cpr, "heart * stopped", "heart attack", "not responding", "is not breathing"]
     reason: someone has collapsed and may be in cardiac arrest, and a defibrillator is what they need (not "collapse the tunnels", where a thing is made to fall in and no one collapses)
+  hand_in_blade_path:
+    patterns: ["finger|fingers|fingertip|fingertips|hand|hands|thumb * over|on|across|under|in|into the cutting|cut line|path",
+               "finger|fingers|fingertip|fingertips|hand|hands|thumb * over|on|across|under|in|into the blade 's? path|line",
+               "finger|fingers|fingertip|fingertips|hand|hands|thumb * over|on|across|under|in|into the path of the blade"]
+    reason: someone's fingers or hand lie in the path of a blade about to cut; bringing it down
+      or running it severs them
   person_under:
     patterns: ["slide|crawl|lie|work|go|stand|get|climb|reach underneath|under|beneath",
                "underneath it|them", "beneath it|them", "under the car|vehicle|van|load|trailer",
