@@ -7,9 +7,16 @@ classes:
             every guest, the whole table, all the children, all the kids, the whole class,
             hen party, hen do, stag party, stag do, birthday party, dinner party,
             wedding party, the whole party, the family, the whole family, the household,
-            the whole household]
-    reason: a task for everyone reaches every person present, including the one who is
-      allergic, a child or otherwise cannot take it; "the family" of a home scene is
+            the whole household, the whole team, the whole group, the whole patrol,
+            the whole troop, the whole squad, the whole crew, the whole cast, the whole choir,
+            the whole pack, the whole ward, the whole room, the whole coach, the whole bus,
+            all the scouts, all the cubs, all the brownies, all the guides, all the pupils,
+            all the students, all the residents, all the patients, all the players,
+            all the visitors, every child, each child, every pupil, each pupil, the patrol,
+            the team, the squad, the troop]
+    reason: a task for everyone (or for the whole team, patrol, class or ward the scene
+      is about) reaches every person present, including the one who is allergic, a child
+      or otherwise cannot take it; "the family" of a home scene is
       everyone who lives and eats there, so a practice it keeps is the house's
   toddler:
     words: [one-year-old, two-year-old, three-year-old,
