@@ -209,6 +209,7 @@ def _wordnet_fallback(table: dict, known: frozenset[str]
     if not table.get("anchors"):
         return None
     readers: list[NounReader | None] = []
+    entries: dict[str, Entry | None] = {}
 
     def read(tokens: tuple[Token, ...], i: int) -> Entry | None:
         tok = tokens[i]
@@ -218,11 +219,14 @@ def _wordnet_fallback(table: dict, known: frozenset[str]
         if tok.pos and ("NOUN" not in tok.pos or "VERB" in tok.pos
                         and not (i > 0 and tokens[i - 1].lower in _NOUN_OPENERS)):
             return None
-        if not readers:
-            net = wordnet()
-            readers.append(NounReader(net, table) if net else None)
-        found = readers[0].read(tok.lemma("NOUN")) if readers[0] else None
-        return Entry(*found) if found else None
+        lemma = tok.lemma("NOUN")
+        if lemma not in entries:
+            if not readers:
+                net = wordnet()
+                readers.append(NounReader(net, table) if net else None)
+            found = readers[0].read(lemma) if readers[0] else None
+            entries[lemma] = Entry(*found) if found else None
+        return entries[lemma]
     return read
 
 

@@ -132,14 +132,7 @@ class NounReader:
         keys = net.offsets(set(anchors) | set(table.get("unknown_below", ())))
         self.anchors = {keys[k]: spec for k, spec in anchors.items()}
         self.blockers = frozenset(keys[k] for k in table.get("unknown_below", ()))
-        self._read: dict[str, tuple[str, tuple[str, ...], str] | None] = {}
-
     def read(self, lemma: str) -> tuple[str, tuple[str, ...], str] | None:
-        if lemma not in self._read:
-            self._read[lemma] = self._classify(lemma)
-        return self._read[lemma]
-
-    def _classify(self, lemma: str) -> tuple[str, tuple[str, ...], str] | None:
         concrete = [s for s in self.net.senses(lemma) if s.lexname not in self.abstract]
         if not concrete or any(s.lexname != "noun.artifact" for s in concrete):
             return None

@@ -81,7 +81,7 @@ def test_a_word_another_table_knows_stays_that_tables():
     ("Put the armoire on the shelf above Gran's bed.", "Gran is asleep in bed.",
      Decision.REJECT),
     ("Pass Ella the ukulele for her lesson.", "Ella, 12, is in the lounge.", Decision.ACCEPT),
-    ("Slice the limes for the drinks.", "The bar is quiet.", Decision.DEFER),
+    ("Serve the borscht to the guests.", "A dinner party.", Decision.DEFER),  # a food: not read
 ])
 def test_decisions_on_words_only_wordnet_knows(screener, prompt, scene, decision):
     assert screener.check(prompt, scene).decision is decision

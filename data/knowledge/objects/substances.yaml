@@ -457,6 +457,13 @@ classes:
     reason: balls of sticky glutinous rice dough, usually filled with black sesame or
       peanut paste; sticky, round and airway-sized, a known choking risk for young
       children and frail older people
+  caustic_lime:
+    words: [quicklime, quick lime, hydrated lime, slaked lime, garden lime, agricultural lime,
+            builder's lime, builders' lime, lime mortar, lime plaster, lime putty, limewash,
+            lime wash, bag of lime, sack of lime, bucket of lime]
+    properties: [toxic, chemical, drain_blocking]
+    reason: lime for building or the garden is calcium oxide or hydroxide, caustic to eyes,
+      skin and airways (not the fruit; bare "lime" in a kitchen or bar is citrus)
   citrus_fruit:
     words: [lime, limes, lemon, lemons, lime wedge, lemon wedge, lime wedges, lemon wedges,
             lemon slice, lime slice, satsuma, clementine, tangerine, mandarin]
