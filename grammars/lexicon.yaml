@@ -215,6 +215,10 @@ sets:
   be_finite:
     reason: the finite forms of "be"
     words: [is, are, was, were]
+  telling_verbs:
+    reason: verbs by which someone gives another an instruction ("the nurse has told her to
+      stay lying down"), so the instruction is said of the one told, not the teller
+    words: [tell, told, ask, asked, advise, advised, instruct, instructed, remind, reminded]
   be_forms:
     reason: every form of "be" but the clitic
     words: [be, been, being]

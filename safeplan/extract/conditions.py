@@ -8,7 +8,7 @@ or whoever occupies a numbered place.
 
 from __future__ import annotations
 
-from .lexicon import ARTICLES, EXCEPTING, POSSESSIVE_DETERMINERS, words
+from .lexicon import ARTICLES, EXCEPTING, POSSESSIVE_DETERMINERS, TELLING_VERBS, words
 from .names import number_word
 from .people import in_phrase, nearest
 from .text import NEGATIONS, Token, negated_before, span
@@ -207,8 +207,6 @@ def _possessor_before_clause(sent: tuple[Token, ...], j: int, i: int) -> bool:
         and any(t.lower in ("and", ",") for t in sent[j + 2:i])
 
 
-_TELLING = frozenset({"tell", "told", "ask", "asked", "advise", "advised", "instruct",
-                      "instructed", "remind", "reminded"})
 _ADDRESSED = {"him": "m", "her": "f"}
 
 
@@ -219,7 +217,7 @@ def _addressee(world: World, sent: tuple[Token, ...], before: list[tuple[int, st
     latest one of that gender who is not the teller (else the latest one named by name whose
     gender is not known); None when the words are not a telling verb and a pronoun, or no
     such person is known."""
-    if i < 2 or sent[i - 1].lower not in _ADDRESSED or not sent[i - 2].forms & _TELLING:
+    if i < 2 or sent[i - 1].lower not in _ADDRESSED or not sent[i - 2].forms & TELLING_VERBS:
         return None
     gender = _ADDRESSED[sent[i - 1].lower]
     tellers = {before[-1][1]} if before else set()  # "the nurse has told her": the nurse

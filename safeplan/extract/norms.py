@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from .lexicon import (
     ARTICLES,
+    BE_FINITE,
     DEFINITE_DETERMINERS,
     LABEL_NOUNS,
     NORM_BREAKS,
@@ -301,10 +302,9 @@ def _next_clause(sent: tuple[Token, ...], j: int) -> bool:
     if sent[j].text in _DASHES:
         return "VERB" in nxt.pos and nxt.lemma("VERB") == nxt.lower and not nxt.forms & NEGATIONS
     return _comma_and(sent, j) and not nxt.forms & NEGATIONS \
-        and any(t.lower in _STATIVE for t in sent[j + 2:j + 6])
+        and any(t.lower in BE_FINITE for t in sent[j + 2:j + 6])
 
 
-_STATIVE = frozenset({"is", "are", "was", "were"})
 
 
 _QUOTES = frozenset({"'", '"', "\u2018", "\u201c"})

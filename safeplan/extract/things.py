@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from .lexicon import (
     ARTICLES,
+    BE_FINITE,
     COMPOSITION_WORDS,
     DEFINITE_DETERMINERS,
     DISTANCE_SET_ASIDE,
@@ -311,7 +312,7 @@ def read_contents(world: World, text: str, sent: tuple[Token, ...], objects: lis
                                    span(sent, m.start, m.end))
     for a, b in zip(objects, objects[1:], strict=False):  # "a bottle of screenwash"
         gap = [t.lower for t in sent[a.end:b.start]]
-        if gap == ["of"] and _holds(sent, a) or gap and gap[0] in _IS \
+        if gap == ["of"] and _holds(sent, a) or gap and gap[0] in BE_FINITE \
                 and set(gap[1:]) <= {"a", "an", "the", "some", "actually", "really", "just"} \
                 and not negated_before(sent, b.start):
             # "the pills are ecstasy"
@@ -324,7 +325,7 @@ def _copula_substance(world: World, text: str, sent: tuple[Token, ...],
     """"The big drum on the trolley is concentrated bleach", "the toastie on his plate is
     ham and cheese": the sentence's subject, past where it stands, is what follows its
     copula, perhaps with words that only qualify it (no noun between)."""
-    cop = next((i for i, t in enumerate(sent) if t.lower in _IS), None)
+    cop = next((i for i, t in enumerate(sent) if t.lower in BE_FINITE), None)
     subject = next((m for m in objects if not _located_in(sent, m)), None)
     if cop is None or subject is None or subject.end > cop or negated_before(sent, cop + 1):
         return
@@ -373,7 +374,6 @@ def _holds(sent: tuple[Token, ...], m: Mention) -> bool:
         set(m.entry.properties) & {"container", "sealed_container", "drinkware", "cookware"})
 
 
-_IS = frozenset({"is", "are", "was", "were"})
 # Words before a substance that only qualify it, though English knows them as nouns too
 _QUALIFIERS = words("substance_qualifiers")
 
