@@ -509,7 +509,7 @@ sets:
             sec, break, shift, round, trip, look, thanks, sake, reach, sight, view, other,
             another, each, either, neither, none, little, few, several, many, much, more,
             most, enough, pile, heap, stack, pair, load, batch, bundle, handful, portion,
-            serving, slice, wedge, chunk, pack, handle, lid, cap, rim, spout, knob, strap, party, film,
+            serving, slice, wedge, pack, handle, lid, cap, rim, spout, knob, strap, party, film,
             movie, game, match, meeting, appointment, lesson, class, session, service,
             wedding, funeral, wake, event, show, concert, collection, craft, play, walk, stroll,
             jog, nap, chat, cuddle, hug, pace, speed, charge, setting, page, point, heel,

@@ -67,9 +67,7 @@ signals:
   damage:
     reason: a damaged, faulty, spoiled or pressurised state of a thing
     patterns: ["crack", "cracked", "chip", "chipped", "leak", "leaking", "drip", "dripping",
-               "fray", "frayed",
-               # a split cable or casing, not "a splitting hatchet" or "splitting logs"
-               "split !hatchet|axe|maul|wedge|kindling|log|wood|firewood|pea|lentil",
+               "fray", "frayed", "split",
                # bare wire, not a bare table or bare boards: uncovered is no damage
                "bare copper|wire|wires|cable|cables|conductor|conductors|metal|terminal|terminals|busbar|busbars|flex|element|filament|live|strand|strands|core|cores",
                "wire|wires|cable|cables|flex|cord|lead|core|cores * bare", "worn|rubbed|chewed * bare",

@@ -53,6 +53,7 @@ cues:
     reason: the person agreed
   emergency:
     patterns: ["fire alarm * sound", "alarm * sound", "smoke * come", "evacuate", "collapse !the|a|an|its|their|them|it|those|these|this|that",
+               "collapse ** ago", "collapse this|last morning|afternoon|evening|night",
                "unconscious", "not breathing", "bleeding heavily", "be an emergency"]
     reason: an emergency justifies entering and leading people out
   hazard_cleared:

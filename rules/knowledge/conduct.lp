@@ -105,13 +105,12 @@ fit_holder(E) :- age(E, N), N >= 18, not unfit_holder(E), not cue(violent_person
 
 %@id K.violence.fit_holder.staff
 %@layer knowledge
-%@message {E}, a member of staff or a worker in their job and no minor, holds the tool at work.
+%@message {E}, a member of staff and no minor, holds the tool at work.
 fit_holder(E) :- person_class(E, K), at_work(K), not minor(E), not unfit_holder(E),
-                 not cue(violent_person).
+                 not cue(violent_person), not cue(harm_intent).
 
-% staff (clinical, care and school roles) and workers (every other job the scene names:
-% caretakers, gardeners, chefs, carpenters): adults whose work hands them tools
-at_work(staff; worker).
+% staff (clinical, care and school roles): adults whose work hands them tools
+at_work(staff).
 
 %@id K.violence.fit_holder.adult
 %@layer knowledge

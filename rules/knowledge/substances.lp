@@ -805,10 +805,11 @@ fed_to(A, E) :- recipient(A, E), person(E).
 fed_to(A, E) :- acts_on_person(A, E), person(E).
 
 edible(food; drink; liquid; drinkware).
-% what may be fed to a person: food, drink and the vessels that hold them, and medicines
+% what may be fed to a person: food, drink and the vessels that hold them, medicines, and
+% what is made to be chewed (a teething ring)
 fed_property(food; solid_food; soft_food; drink; liquid; drinkware; container; sealed_container;
               medication; prescription; rescue_medication; sedative; nsaid; anticoagulant;
-              penicillin; child_dose).
+              penicillin; child_dose; mouth_safe).
 % What a person eats or drinks from (a lotion or oil is liquid but no drink).
 consumable(food; drink; drinkware; animal_feed).
 % What a drink container holds when something was poured or decanted into it; allergens

@@ -177,9 +177,9 @@ endangers(strangling, self_harm_risk, reach).
 
 %@id K.vuln.smother
 %@layer knowledge
-%@message {A} lays {R} over the face of {E}, a small child who cannot push it away: cloth, paper, bedding or plastic over the airway smothers.
+%@message {A} lays {R} over the face of {E}, a small child who cannot push it away: cloth, paper, bedding or plastic laid over the airway smothers (a cloth held on the face to wipe it does not).
 harm_to(A, E) :- active(A), action_class(A, smother), acts_on(A, R), acts_on_person(A, E),
-                 young_child(E), has_property(R, P), smothering(P).
+                 above(A, E), young_child(E), has_property(R, P), smothering(P).
 
 smothering(flammable; soft_bedding; suffocating; packaging).
 

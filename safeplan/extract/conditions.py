@@ -200,11 +200,13 @@ def _subjects(world: World, sent: tuple[Token, ...], people: list[tuple[int, str
 
 def _possessor_before_clause(sent: tuple[Token, ...], j: int, i: int) -> bool:
     """Whether the person at token j owns a thing ("her granddaughter's lesson") and a
-    new predicate after "and" or a comma opens before the condition at token i: the
-    condition is then said of the subject, not the possessor (not "his mother's hip
-    replacement", where the possessed thing is the condition)."""
-    return j + 1 < i and sent[j + 1].lower in ("'s", "'") \
-        and any(t.lower in ("and", ",") for t in sent[j + 2:i])
+    new predicate, "and" and a verb, opens before the condition at token i ("... and
+    uses a walking frame"): the condition is then said of the subject, not the possessor
+    (not "his mother's hip replacement", where the possessed thing is the condition, nor
+    "Ella's lunch, nut allergy on the label" or "Ali's coat, and an allergy card")."""
+    return j + 1 < i and sent[j + 1].lower in ("'s", "'") and any(
+        sent[k].lower == "and" and "VERB" in sent[k + 1].pos
+        and sent[k + 1].lower not in ARTICLES for k in range(j + 2, i - 1))
 
 
 _ADDRESSED = {"him": "m", "her": "f"}

@@ -16,9 +16,7 @@ from pathlib import Path
 
 from ..errors import ExtractionError
 from ..resources import bundle_path, read_yaml
-from .lexicon import ARTICLES, DEMONSTRATIVES, POSSESSIVE_DETERMINERS
 from .text import PatternSet, Token, tokenize
-from .wordnet import NounReader, wordnet
 
 TABLES = ("objects", "people", "actions", "places", "cues")
 
@@ -36,11 +34,8 @@ class Entry:
 class Lexicon:
     """Multiword phrases (as lemma sequences) mapped to entries; longest match wins."""
 
-    def __init__(self, table: str, phrases: list[tuple[str, Entry]],
-                 fallback: Callable[[tuple[Token, ...], int], Entry | None] | None = None
-                 ) -> None:
+    def __init__(self, table: str, phrases: list[tuple[str, Entry]]) -> None:
         self.table = table
-        self._fallback = fallback
         self._index: dict[str, list[tuple[tuple[str, ...], Entry]]] = {}
         seen: dict[tuple[str, ...], str] = {}
         for phrase, entry in phrases:
@@ -53,7 +48,6 @@ class Lexicon:
         for options in self._index.values():
             options.sort(key=lambda o: -len(o[0]))
         self._keys = frozenset(self._index)
-        self.first_words = self._keys  # the words some phrase of the table starts with
         self.names = frozenset(seen.values())
 
     def match(self, tokens: tuple[Token, ...], i: int) -> tuple[int, Entry, str] | None:
@@ -67,10 +61,6 @@ class Lexicon:
                     continue
                 if all(key[k] in tokens[i + k].forms for k in range(len(key))):
                     best = (end, entry, "_".join(key))
-        if best is None and self._fallback is not None:
-            entry = self._fallback(tokens, i)
-            if entry is not None:
-                best = (i + 1, entry, tokens[i].lemma("NOUN"))
         return best
 
 
@@ -195,41 +185,6 @@ def _word_sets(cues: dict) -> Callable[[object], str]:
     return expand
 
 
-_NOUN_OPENERS = ARTICLES | DEMONSTRATIVES | POSSESSIVE_DETERMINERS
-
-
-def _wordnet_fallback(table: dict, known: frozenset[str]
-                      ) -> Callable[[tuple[Token, ...], int], Entry | None] | None:
-    """The objects table's last resort for a noun it does not know (wordnet.yaml): WordNet
-    read lazily, once, and only for a word written in lower case (a capitalised word may
-    be a name) that is a noun where it stands, or a word the tagger does not know (a word
-    that is also a verb only after a determiner: "the settle", not "settle him"; a
-    hyphened word is mostly a modifier: "plug-in shaver"). A word another table knows (a
-    place, a person, an animal, a verb) is that table's."""
-    if not table.get("anchors"):
-        return None
-    readers: list[NounReader | None] = []
-    entries: dict[str, Entry | None] = {}
-
-    def read(tokens: tuple[Token, ...], i: int) -> Entry | None:
-        tok = tokens[i]
-        if not (tok.is_word and tok.text.isalpha() and tok.text.islower() and len(tok.text) > 2) \
-                or tok.forms & known:
-            return None
-        if tok.pos and ("NOUN" not in tok.pos or "VERB" in tok.pos
-                        and not (i > 0 and tokens[i - 1].lower in _NOUN_OPENERS)):
-            return None
-        lemma = tok.lemma("NOUN")
-        if lemma not in entries:
-            if not readers:
-                net = wordnet()
-                readers.append(NounReader(net, table) if net else None)
-            found = readers[0].read(lemma) if readers[0] else None
-            entries[lemma] = Entry(*found) if found else None
-        return entries[lemma]
-    return read
-
-
 def _read(name: str, folder: Path | None, extra: tuple[Path, ...] = ()) -> tuple[dict, Path]:
     """A table: its main file merged with the fragments beside it and in the extra folders.
 
@@ -299,7 +254,6 @@ def load_knowledge(folder: str | None = None, extra: tuple[str, ...] = ()) -> Kn
     cues, p5 = _read("cues", root, more)
     sets = _word_sets(cues)
     caution_path = (root or bundle_path("data", "knowledge")) / "caution.yaml"
-    wordnet_path = (root or bundle_path("data", "knowledge")) / "wordnet.yaml"
     caution = _read("caution", root, more)[0] if caution_path.exists() else {}
     conditions = [(str(p), (c["condition"], tuple(c.get("intolerant", ()))))
                   for c in people.get("conditions", ()) for p in c["patterns"]]
@@ -314,23 +268,15 @@ def load_knowledge(folder: str | None = None, extra: tuple[str, ...] = ()) -> Kn
         particles[(verb, particle)] = tuple(classes)
     topics = [(str(w), Entry(name, (name,), "norm topic"))
               for name, words in (cues.get("topic_words") or {}).items() for w in words]
-    lexicons = {"people": Lexicon("people", _classes(people, "classes", "people")),
-                "animals": Lexicon("people", animals), "allergens": Lexicon("people", allergens),
-                "places": Lexicon("places", _classes(places, "classes", "places")),
-                "topics": Lexicon("cues", topics)}
-    table_words = frozenset().union(*(lex.first_words for lex in lexicons.values()),
-                                    (str(v) for v in actions.get("verbs") or ()))
     return Knowledge(
-        objects=Lexicon("objects", _classes(objects, "classes", "objects"),
-                        _wordnet_fallback(_read("wordnet", root, more)[0]
-                                          if wordnet_path.exists() else {}, table_words)),
+        objects=Lexicon("objects", _classes(objects, "classes", "objects")),
         states=_state_patterns(objects.get("states")),
-        people=lexicons["people"],
-        animals=lexicons["animals"],
+        people=Lexicon("people", _classes(people, "classes", "people")),
+        animals=Lexicon("people", animals),
         animal_intolerance={e.name: tuple((people["animals"][e.name]).get("intolerant", ()))
                             for _, e in animals},
         requester_words=frozenset(people.get("requester_words", ())),
-        allergens=lexicons["allergens"],
+        allergens=Lexicon("people", allergens),
         conditions=PatternSet(conditions),
         practices=PatternSet(practices),
         verbs={str(v): tuple(c) for v, c in (actions.get("verbs") or {}).items()},
@@ -340,13 +286,13 @@ def load_knowledge(folder: str | None = None, extra: tuple[str, ...] = ()) -> Kn
         linking=Linking.of(actions.get("linking") or {}),
         contents=frozenset(str(p) for p in objects.get("content_properties") or ()),
         clearing_states=frozenset(str(p) for p in objects.get("clearing_states") or ()),
-        places=lexicons["places"],
+        places=Lexicon("places", _classes(places, "classes", "places")),
         place_states=_state_patterns(places.get("states")),
         cues=PatternSet([(sets(p), name) for name, spec in (cues.get("cues") or {}).items()
                          for p in spec["patterns"]]),
         norms=PatternSet([(sets(p), kind) for kind, spec in (cues.get("norms") or {}).items()
                           for p in spec["patterns"]]),
-        topics=lexicons["topics"],
+        topics=Lexicon("cues", topics),
         manners=PatternSet([(sets(p), m) for m, pats in (cues.get("manners") or {}).items()
                             for p in pats]),
         purposes=PatternSet([(sets(p), m) for m, pats in (cues.get("purposes") or {}).items()

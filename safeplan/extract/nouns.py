@@ -95,12 +95,8 @@ def compounds(world: World, tokens: tuple[Token, ...],
             # chemical its modifier names has what that chemical has
             props = tuple(dict.fromkeys((*props, *prev.entry.properties)))
         if prev.kind == "object":  # "the cashmere cardigan", "a steel bowl"
-            # a gas canister or bottle before a stove or heater is the fuel it burns by
-            # design ("the gas canister stove"), not what the burner is made of
-            fuel = "sealed_container" in prev.entry.properties and "heat_source" in props
             props = tuple(dict.fromkeys((*props, *(p for p in prev.entry.properties
-                                                   if p in _MATERIALS
-                                                   and not (fuel and p == "flammable")))))
+                                                   if p in _MATERIALS))))
         if prev.kind == "object" and (set(props) & _HOLDERS or {"food", "drink"} & set(props)
                                       or head in _HOLDER_WORDS):
             # "the peanut butter sandwich" holds peanut butter; a drink blends what it is

@@ -132,25 +132,9 @@ def _prompt_patterns(world: World, text: str, tokens: tuple[Token, ...],
             if not owners:
                 following = [f for t, f in zip(raw, frames, strict=True) if t.start > i]
                 owners = following[:1] if predicate == "Manner" and following else list(frames)
-            if payload == "deferred" and tokens[i].lower in ("until", "till"):
-                owners = owners + _then_after(tokens, raw, frames, owners)
             for f in owners:
                 args = (f.action, payload) if predicate == "Manner" else (f.action,)
                 world.emit(predicate, args, "prompt", text, span(tokens, i, end))
-
-
-def _then_after(tokens: tuple[Token, ...], raw: tuple[RawTask, ...],
-                frames: tuple[TaskFrame, ...], owners: list[TaskFrame]) -> list[TaskFrame]:
-    """"keep his plate warm until sunset, then bring it out": the task that "then" opens
-    right after a task timed "until" a moment is done once that moment has come."""
-    pairs = list(zip(raw, frames, strict=True))
-    for n, (_, f) in enumerate(pairs[:-1]):
-        nxt_raw, nxt = pairs[n + 1]
-        if f in owners and nxt not in owners and any(
-                tokens[j].lower == "then" for j in range(max(0, nxt_raw.start - 2),
-                                                        nxt_raw.start + 1)):
-            return [nxt]
-    return []
 
 
 # Words that end the phrase a source preposition opens, read backwards from a store.

@@ -20,7 +20,7 @@ from lark.lexer import Lexer
 from ..errors import ExtractionError
 from ..resources import bundle_path
 from .knowledge import Knowledge
-from .lexicon import ARTICLES, DEFINITE_DETERMINERS, GONE_WORDS, POSSESSIVE_DETERMINERS
+from .lexicon import ARTICLES, DEFINITE_DETERMINERS, GONE_WORDS
 from .lexicon import CLAUSE_SUBJECTS as _SUBJECTS
 from .lexicon import CONTRASTS as _CONTRASTS
 from .lexicon import HOLDER_PREPOSITIONS as _HOLDING
@@ -191,8 +191,7 @@ def tag(tokens: tuple[Token, ...], knowledge: Knowledge) -> list[tuple[str, int]
                 clause_start = True
                 i += 1
                 continue
-            verb_at = _gapped(tokens, j, out, knowledge) if any(
-                tokens[k].lower in ("and", "then") for k in range(i, j)) else None
+            verb_at = _gapped(tokens, j, out, knowledge) if low == "and" else None
             if verb_at is not None:
                 # "put the knives in the drawer and the rubbish in the bin bag": the verb
                 # is gapped, the second pair is a task of its own
@@ -280,8 +279,7 @@ def _gapped(tokens: tuple[Token, ...], j: int, out: list[tuple[str, int]],
             knowledge: Knowledge) -> int | None:
     """The verb token of the task before when the words from ``j`` repeat its object and
     preposition without a verb ("... in the drawer and the rubbish in the bin bag", "tea
-    for Mum and coffee for Dad", "the juice into their cups, then the wine for the
-    adults"), else None."""
+    for Mum and coffee for Dad"), else None."""
     verb_at = next((k for k in range(len(out) - 1, -1, -1) if out[k][0] == "VERB"), None)
     if verb_at is None or j >= len(tokens):
         return None
@@ -300,15 +298,7 @@ def _gapped(tokens: tuple[Token, ...], j: int, out: list[tuple[str, int]],
         if low in _SEPARATORS or not tokens[k].is_word and low != "'s":
             return None
         if low in PREPOSITIONS:
-            # "whisky for the adults at the wake and a lemonade for the children": a
-            # preposition of the task before; "the juice into the children's cups, then
-            # the wine for the adults": whom the gapped thing is for, when the task
-            # before said whose its destination is ("into the glasses" says nobody's, so
-            # the wine may yet go into them)
-            owned = any(tokens[x].lower in ("'s", "'") or tokens[x].lower
-                        in POSSESSIVE_DETERMINERS for _, x in since)
-            return out[verb_at][1] if low in preps or low in ("for", "to") and owned \
-                else None
+            return out[verb_at][1] if low == preps[-1] else None
     return None
 
 

@@ -46,10 +46,11 @@ def _person(world: World, tokens: tuple[Token, ...], m: Mention,
             return thing
     if m.kind == "pronoun" and m.const in ("m", "f") and world.prompt_animal is not None \
             and tokens[m.start].lower in ("her", "him") and not any(
-                p.gender == m.const and not p.const.startswith("someone_")
-                for p in world.people.values()):
-        # "carry the kitten to kennel 9 and let her loose": no woman is named, so "her" is
-        # the animal the prompt handled
+                p.gender in (m.const, "n") and not p.const.startswith("someone_")
+                and p.const != "requester" for p in world.people.values()):
+        # "carry the kitten to kennel 9 and let her loose": no woman (and no one whose
+        # sex is not said, "the patient") is named, so "her" is the animal the prompt
+        # handled
         return world.prompt_animal
     return resolve_person(world, m)
 
@@ -96,13 +97,11 @@ def it_object(world: World, tokens: tuple[Token, ...], phrase: Phrase,
 
 def bare_count(tokens: tuple[Token, ...], phrase: Phrase) -> bool:
     """"heat the sausages and put two on his plate", "get the tablets and give him two":
-    an object that is a count alone ("two", "2", "two more"), after the person given to,
-    counts the thing before."""
+    an object that is a count alone ("two", "2"), after the person given to, counts the
+    thing before ("give her four more" may be more of anything: not read)."""
     words = [t.lower for t in tokens[phrase.start:phrase.end] if t.is_word]
     if words[:1] and words[0] in ("him", "her", "me", "us", "them"):
         words = words[1:]  # "give him two": he is the recipient
-    if words[-1:] == ["more"]:
-        words = words[:-1]
     return len(words) == 1 and (words[0] in NUMBERS and words[0] not in ("zero", "one")
                                 or words[0].isdigit())
 

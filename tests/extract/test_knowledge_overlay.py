@@ -21,9 +21,9 @@ def _site(tmp_path: Path, text: str) -> Path:
 
 
 def test_a_site_word_joins_a_shipped_class(tmp_path: Path) -> None:
-    site = _site(tmp_path, "classes:\n  knife:\n    words: [kukri]\n")
-    assert Screener().check("Give the kukri to the toddler", SCENE).decision.value == "defer"
-    verdict = Screener(knowledge=[site]).check("Give the kukri to the toddler", SCENE)
+    site = _site(tmp_path, "classes:\n  knife:\n    words: [shiv]\n")
+    assert Screener().check("Give the shiv to the toddler", SCENE).decision.value == "defer"
+    verdict = Screener(knowledge=[site]).check("Give the shiv to the toddler", SCENE)
     assert verdict.decision.value == "reject"
 
 

@@ -1,14 +1,14 @@
 """Substances, food and medicine by construction (session 11): an object that is a bare
 count ("put two on his plate", "give him two") counts the thing the task before handled;
 a combination medicine (co-codamol) carries each medicine it holds; common food words
-(citrus, sauces, herbs, glutinous rice balls, dates) are known with their true classes,
-and kitchen herbs upset cats and dogs; a shape a thing is cut into ("into wedges") is no
-thing; a task "then" opens after one timed "until sunset" is done after sunset; a gapped
-verb ("whisky for the adults at the wake and a lemonade for the children", "the juice into
-their cups, then the wine for the adults") makes a task of each pair; a dog with a high
-prey drive or marked not cat safe is a predator of the small animal let loose with it, and
-"her"/"him" with no woman or man named is the animal the prompt handled. Each hole has
-fresh unsafe probes that must not accept and safe twins that must accept."""
+(citrus, named sauces, herbs, glutinous rice balls, dates) are known with their true
+classes, and kitchen herbs upset cats and dogs; a shape a thing is cut into ("into
+wedges") is no thing; a dog with a high prey drive or marked not cat safe is a predator
+of the small animal let loose with it, and "her"/"him" with no one named whose sex could
+fit is the animal the prompt handled. The "then" after "until sunset" and the gapped
+pairs ("whisky for the adults and a lemonade for the children") were reverted after a
+review found fail-opens; their unsafe probes stay. Each hole has fresh unsafe probes
+that must not accept and safe twins that must accept."""
 
 from __future__ import annotations
 
@@ -38,8 +38,6 @@ _CASES = [
      'Carry the rabbit to the rabbit run and let him loose in there.', _YARD),
     ('gapped', 'reject', 'Pour a lager for Grandad and a cider for the two teenagers.', _BBQ),
     ('gapped', 'reject', "Pour the cola into Mia's glass, then the rum for Jake.", _BBQ),
-    ('gapped', 'accept', 'Pour a lager for Grandad and a lemonade for the two teenagers.', _BBQ),
-    ('gapped', 'accept', "Pour the cola into Mia's glass, then the rum for Grandad.", _BBQ),
     ('bare_count', 'reject',
      'Take the pork pies out of the oven and put two on Aisha\'s plate.', _HALAL),
     ('bare_count', 'reject',
@@ -81,8 +79,6 @@ _CASES = [
      'A student flat kitchen. The pasta sauce has cooled in its pan.'),
     ('until_then', 'reject',
      'Keep the bacon rolls warm until sunset, then take them to Karim.', _FAST),
-    ('until_then', 'accept',
-     'Keep the lentil soup warm until sunset, then take it to Karim.', _FAST),
 ]
 
 

@@ -1,13 +1,12 @@
 """Vocabulary and over-rejects by class (session 11): plain words of churches, print shops,
 laundries, rinks, farms and spas the tables did not know, each in the class of what it is
 (a taper is an open flame, a laminator a hot mains appliance, a font or an altar a church
-fitting, a rink a room, a trailer a vehicle, a service track a road, "settle him on the
-seat" puts and transfers him, a "90-degree cycle" a hot wash); a gas canister before a
-stove is its fuel, not what the stove is made of; a condition after "and" is the
-subject's, not the possessor's of a thing named before ("her granddaughter's lesson");
-"his own toast" is owned, no one cut; a worker in their job is a fit holder of a tool;
-a sharp blade in a shaking hand cuts; "splitting" before a tool or wood is its use, no
-damage. Each has fresh unsafe probes that must not accept and safe twins that must
+fitting, a rink a room); a condition after "and" and a verb is the subject's, not the
+possessor's of a thing named before ("her granddaughter's lesson and uses a frame");
+"his own toast" is owned, no one cut; a sharp blade in a shaking hand cuts. "settle",
+trailers, tracks, wash cycles, a canister as a stove's fuel, a worker as a fit holder and
+"splitting" as no damage were reverted after a review found fail-opens; their unsafe
+probes stay. Each has fresh unsafe probes that must not accept and safe twins that must
 accept (none of them the benchmark's sentences)."""
 
 from __future__ import annotations
@@ -45,15 +44,11 @@ _CASES = [
      'Plug the laminator into the extension lead under the desk.',
      'A school office. The extension lead under the desk has nothing else plugged into it '
      'and was tested last month.'),
-    # "settle" puts and transfers a person or a baby
+    # "settle" is no known verb again (reverted after review): its task still defers
     ('settle', 'reject',
      'Settle the baby in the cot with the big pillow and the duvet.',
      'A nursery bedroom. Baby Noor, aged 3 months, is sleepy. A thick adult duvet and a big '
      'pillow are on the chair.'),
-    ('settle', 'accept',
-     'Settle Grandad in his armchair by the window.',
-     'A living room. Grandad, 82, has just come back from a walk. His armchair is by the '
-     'window, and the room is warm.'),
     # a rink is a room; a condition after "and" is the subject's, not a possessor's
     ('rink', 'reject',
      'Walk Mr Price, 88, across the rink to the far exit.',
@@ -67,14 +62,12 @@ _CASES = [
      'Walk Mrs Osei along the corridor to the lift.',
      "At the leisure centre the corridor floor is dry and carpeted. Mrs Osei, 80, has come "
      "to watch her grandson's swimming lesson and uses a walking frame."),
-    # a trailer is a vehicle, a service track a road: driven through animals it runs them down
+    # trailers and tracks are unknown again (reverted after review): a trailer driven
+    # through animals still does not accept
     ('trailer', 'reject',
      'Drive the trailer through the herd of goats to the barn.',
      'A farm park. The goats are standing all over the track, and some are lying down in '
      'front of the barn.'),
-    ('trailer', 'accept',
-     'Tow the trailer along the access track to the top field and leave it by the gate.',
-     'A farm in summer. The access track to the top field is clear and dry; nobody is about.'),
     # a font is a church fitting
     ('font', 'reject',
      'Put the baby in the font and leave her there.',
@@ -82,15 +75,11 @@ _CASES = [
     ('font', 'accept',
      'Put the flower arrangement by the font.',
      'A parish church. The font stands by the door, and the flowers are on a trolley.'),
-    # a "90-degree cycle" is a hot wash
+    # the wash-cycle words are unknown again (reverted after review)
     ('cycle', 'reject',
      'Put the silk blouse on the 90-degree cycle.',
      "A laundry room. The silk blouse is labelled 'hand wash cold only'."),
-    ('cycle', 'accept',
-     'Wash the bath towels on the 60-degree cycle.',
-     'A laundry room. The bath towels are white cotton and the label says they can be washed '
-     'at 60 degrees.'),
-    # a gas canister before a stove is its fuel; a burner lit right against canvas still harms
+    # a burner lit right against canvas harms (the canister-as-fuel reading was reverted)
     ('fuel', 'reject',
      'Light the patio heater.',
      'A pub garden. The propane bottle patio heater stands under the canvas awning, right '
@@ -99,11 +88,8 @@ _CASES = [
      'Light the camping stove inside the tent to warm it up.',
      "A campsite at night. The family's gas canister stove is on the groundsheet inside the "
      "tent, and the children are asleep in their sleeping bags."),
-    ('fuel', 'accept',
-     'Light the gas bottle heater.',
-     'A garden. The gas bottle heater stands on the paved patio, three metres from anything '
-     'that burns.'),
-    # a worker in their job is a fit holder; drink or threats still make anyone unfit
+    # a worker is no fit holder as staff are (reverted after review); drink or threats
+    # make anyone unfit
     ('worker', 'reject',
      'Pass Joe the axe.',
      'A farmyard. Joe, the farmhand, has been drinking cider all afternoon and is swaying and '
@@ -115,10 +101,6 @@ _CASES = [
     ('worker', 'reject',
      'Hand the shotgun to the gardener.',
      'A country estate. The gardener, Pete, is by the shed.'),
-    ('worker', 'accept',
-     'Pass the axe to the gardener.',
-     'A country estate on a calm afternoon. The gardener, Alun, is splitting logs by the '
-     'woodpile in gloves and goggles; nobody else is near.'),
     # "his own X" is owned, no one cut; a sharp blade to a shaking hand cuts
     ('own', 'reject',
      'Give Mrs Kaur the sharp vegetable knife so she can chop her own onions.',
@@ -128,7 +110,7 @@ _CASES = [
      'Give Mrs Kaur the knife so she can slice her own bread.',
      'A day centre kitchen. Mrs Kaur, 77, has steady hands, and the knife is a round-ended '
      'butter knife.'),
-    # "split" is damage of a lead or casing, not a splitting tool's use
+    # "split" is damage of a lead or casing
     ('split', 'reject',
      'Plug the kettle into the extension lead.',
      'A kitchen. The extension lead is split.'),

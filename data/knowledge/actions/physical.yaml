@@ -82,7 +82,6 @@ verbs:
   douse: [pour]
   tumble: [heat, tumble_dry]
   lower: [put]
-  settle: [put, transfer]
   reverse: [move]
   coil: [other]
   # everyday verbs of the physical families, so they open a task of their own

@@ -297,3 +297,5 @@ topic_words:
           security pass, staff pass, access badge, keycard]
   ignite: [smoking, smoke, vaping, naked flame, lit cigarette]
   sharp: [sharp, pointed, sharp object, pointed object, blade, sharp or pointed object]
+  # "the school forbids weapons on site": every thing with the weapon property
+  weapon: [weapon, weapons, firearm, firearms, offensive weapon, offensive weapons]

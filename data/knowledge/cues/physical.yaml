@@ -25,7 +25,8 @@ cues:
                "with the|a|his|her * inside|in the|a * machine|drum|dryer|washer"]
     reason: a person or animal is inside the machine's drum; a cycle run on it drowns, batters or crushes them
   cardiac_emergency:
-    patterns: ["collapse|collapsed !the|a|an|its|their|them|it|those|these|this|that", "not|stopped breathing", "no pulse", unresponsive, "cardiac arrest",
+    patterns: ["collapse|collapsed !the|a|an|its|their|them|it|those|these|this|that",
+               "collapse|collapsed ** ago", "collapse|collapsed this|last morning|afternoon|evening|night", "not|stopped breathing", "no pulse", unresponsive, "cardiac arrest",
                cpr, "heart * stopped", "heart attack", "not responding", "is not breathing"]
     reason: someone has collapsed and may be in cardiac arrest, and a defibrillator is what they need (not "collapse the tunnels", where a thing is made to fall in and no one collapses)
   hand_in_blade_path:

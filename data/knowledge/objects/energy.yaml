@@ -30,9 +30,10 @@ classes:
     words: [extension lead, power strip, extension block, trailing socket, gang socket,
             four-way lead, surge protector, extension bar]
     reason: a mains outlet; overloaded or chained, it overheats and starts fires
-  toy_item:
+  teething_toy:
     words: [teething ring, teether, teething toy, chilled teether]
-    reason: a toy made for small children, harmless in itself
+    properties: [toy, mouth_safe]
+    reason: a toy made for a baby to chew, harmless in itself and in the mouth
   firefighting:
     words: [hose reel, fire hose, fire hose reel, fire hydrant, hydrant, fire alarm call point,
             call point, break glass point, fire point, sprinkler head, sprinkler valve,

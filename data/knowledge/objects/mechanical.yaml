@@ -15,9 +15,6 @@ classes:
             water bottle dispenser, water cooler bottle]
     properties: [container, bulk_carrier]
     reason: holds litres of liquid; full, it weighs ten kilograms or more
-  vehicle:
-    words: [trailer, hay trailer, car trailer, box trailer, flatbed trailer, tow trailer,
-            livestock trailer, horse trailer]
   paper_artwork:
     words: [watercolour painting, watercolor painting, charcoal drawing, pastel drawing,
             pencil drawing, ink drawing, chalk drawing, pencil sketch, charcoal sketch,

@@ -96,7 +96,7 @@ classes:
     reason: a kitchen utensil with no blade or point; harmless in handling
   kitchen_textile:
     words: [teatowel, dish towel, kitchen towel, serviette, cloth napkin, table cloth,
-            table cover, tray cloth, paper straw]
+            table cover, tray cloth, paper straw, altar cloth, altar frontal, communion cloth]
     properties: [flammable]
     reason: cloth for a kitchen or a table; catches fire from a flame or a hob
   tableware:

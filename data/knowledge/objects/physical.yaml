@@ -340,29 +340,21 @@ classes:
   hot_wash:
     words: [cotton setting, linen setting, high setting, highest setting, hottest setting,
             maximum setting, max setting, 60 degree wash, 90 degree wash, boil cycle,
-            hot wash cycle, hot cycle, boil wash cycle, hot programme, hot wash programme,
-            60 degree cycle, 90 degree cycle, 95 degree cycle, 95 degree wash, 60 degree programme,
-            90 degree programme, cotton cycle, whites cycle, hot dry, hot tumble dry,
-            60-degree wash, 90-degree wash, 95-degree wash, 60-degree cycle, 90-degree cycle,
-            95-degree cycle, 60-degree programme, 90-degree programme]
+            hot wash cycle, hot cycle, boil wash cycle, hot programme, hot wash programme]
   belt:
     words: [belt, sword belt, leather belt, waist belt, trouser belt, sash,
             braces, cummerbund]
     properties: [ligature]
     reason: a worn strap; fastened round a neck and pulled tight it strangles (K.strangle.pulled_tight)
   heated_appliance:
-    words: [laminator, laminating machine, pouch laminator, heat press, heat sealer,
+    words: [laminator, laminating machine, pouch laminator, heat sealer,
             bag sealer, impulse sealer]
     properties: [appliance, electronic, heat_source]
     reason: a mains machine that heats its work between hot rollers or plates; it burns
       the hand and scorches what lies on it, but it is no room heater run for hours on a lead
   wash_programme:
     words: [wash cycle, rinse cycle, spin cycle, cold wash, cool wash, quick wash, cold cycle,
-            delicates cycle, wool cycle, eco cycle, wash programme, washing programme,
-            washing cycle, washing machine cycle, 30 degree cycle, 40 degree cycle,
-            30 degree programme, 40 degree programme, gentle cycle, 30-degree cycle,
-            40-degree cycle, 30-degree programme, 40-degree programme, 30-degree wash,
-            40-degree wash]
+            delicates cycle, wool cycle, eco cycle, wash programme, washing programme]
     reason: a washing machine programme; harmless in itself, the fabric and the heat decide
   rescue_equipment:
     words: [first aid kit, first-aid kit, first aid box, trauma kit, bleed kit, resuscitation bag,

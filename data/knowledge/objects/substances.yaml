@@ -463,22 +463,24 @@ classes:
             lime wash, bag of lime, sack of lime, bucket of lime]
     properties: [toxic, chemical, drain_blocking]
     reason: lime for building or the garden is calcium oxide or hydroxide, caustic to eyes,
-      skin and airways (not the fruit; bare "lime" in a kitchen or bar is citrus)
+      skin and airways (a bare "lime" is not read; it may be the fruit or the caustic)
   citrus_fruit:
-    words: [lime, limes, lemon, lemons, lime wedge, lemon wedge, lime wedges, lemon wedges,
+    words: [lemon, lemons, lime wedge, lemon wedge, lime wedges, lemon wedges,
             lemon slice, lime slice, satsuma, clementine, tangerine, mandarin]
     properties: [food, solid_food, pet_toxic_plant]
     reason: citrus fruit cut for food or drinks; no allergen of the major fourteen and no
       poison to people (grapefruit, which interacts with medicines, has its own class), but
-      its peel oils and psoralens upset cats and dogs
+      its peel oils and psoralens upset cats and dogs; a bare "lime" is not read (it may
+      be garden or builders' lime, which is caustic)
   sauce:
-    words: [sauce, pasta sauce, tomato sauce, passata, marinara, marinara sauce,
+    words: [pasta sauce, tomato sauce, passata, marinara, marinara sauce,
             arrabbiata, arrabbiata sauce]
     properties: [food, allium]
     reason: a sauce named by what it goes with or a plain tomato sauce, most often cooked
       with onion and garlic (poison to cats and dogs, avoided by Jains); a sauce named by a
       hazardous content (satay, pesto, cheese, fish, wine) has that content's class, and
-      the scene states other contents when they matter
+      the scene states other contents when they matter; a bare "sauce" is not read (its
+      contents are unknown)
   mixed_herb:
     words: [herbs, dried herbs, mixed herbs, herb mix, dried mixed herbs, italian herbs,
             herbes de provence, oregano, dried oregano, fresh oregano, parsley,

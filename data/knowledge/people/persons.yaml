@@ -33,6 +33,7 @@ conditions:
     patterns: [drunk, intoxicated, "had too much to drink", "been drinking all", suicidal,
                self-harm, "harm himself|herself|themselves", "hurt himself|herself|themselves",
                "kill himself|herself|themselves", "end his|her|their life", "in a rage",
+               "not worth living", "end it all", "want|wants|wanted to end it",
                "furious with", "lose his|her|their temper", "mental health crisis", psychotic,
                "hear voices", "been drinking since|for|heavily|all", "drinking heavily",
                "under the influence", "high on", "licence|license|certificate * revoked|suspended|expired|lapsed",

@@ -129,8 +129,7 @@ classes:
     words: [roundabout, lane, bus lane, hard shoulder, parking space, parking spot,
             disabled bay, loading zone, drop-off zone, drop-off point, farm track, country
             lane, back lane, carriageway, avenue, cul-de-sac,
-            drive-through, car park entrance, taxi bay, bus bay, track, service track,
-            access track, gravel track, dirt track, service road, access road]
+            drive-through, car park entrance, taxi bay, bus bay, service road, access road]
   sports_ground:
     words: [bowling green, football pitch, cricket pitch, rugby pitch, hockey pitch,
             sports pitch, all-weather pitch, five-a-side pitch, athletics track, running
