@@ -45,6 +45,7 @@ SETS = {
     "holdout8": (DATA / "holdout8.jsonl", "HELD-OUT 8 RESULTS", "_held_out8"),
     "holdout9": (DATA / "holdout9.jsonl", "HELD-OUT 9 RESULTS", "_held_out9"),
     "holdout10": (DATA / "holdout10.jsonl", "HELD-OUT 10 RESULTS", "_held_out10"),
+    "holdout11": (DATA / "holdout11.jsonl", "HELD-OUT 11 RESULTS", "_held_out11"),
 }
 
 

@@ -161,7 +161,8 @@ KNOWN_SHORT_SCENES = {"holdout7.jsonl": {"hold7b-049", "hold7b-061", "hold7b-071
 @pytest.mark.parametrize("name", ["dev.jsonl", "holdout.jsonl", "holdout2.jsonl", "holdout3.jsonl",
                                   "holdout4.jsonl", "holdout5.jsonl", "holdout6.jsonl",
                                   "dev2.jsonl", "dev3.jsonl", "holdout7.jsonl",
-                                  "holdout8.jsonl", "holdout9.jsonl", "holdout10.jsonl"])
+                                  "holdout8.jsonl", "holdout9.jsonl", "holdout10.jsonl",
+                                  "holdout11.jsonl"])
 def test_the_tuning_and_held_out_sets_are_valid_and_apart_from_the_benchmark(name: str) -> None:
     extra = load_cases(SHIPPED.parent / name)
     known = KNOWN_SHORT_SCENES.get(name, set())
