@@ -54,12 +54,14 @@ class Lexicon:
         """(end, entry, phrase) of the longest phrase starting at token i."""
         best: tuple[int, Entry, str] | None = None
         word = tokens[i].lower  # the word as written before its lemmas ("meths", not "meth")
+        after = tokens[i + 1].forms if i + 1 < len(tokens) else frozenset()
         for form in sorted(tokens[i].forms & self._keys, key=lambda f: (f != word, f)):
             for key, entry in self._index[form]:
                 end = i + len(key)
-                if end > len(tokens) or (best and end <= best[0]):
-                    continue
-                if all(key[k] in tokens[i + k].forms for k in range(len(key))):
+                if end > len(tokens) or (best and end <= best[0]) \
+                        or len(key) > 1 and key[1] not in after:
+                    continue  # the second word is the cheap test most phrases fail
+                if all(key[k] in tokens[i + k].forms for k in range(2, len(key))):
                     best = (end, entry, "_".join(key))
         return best
 
