@@ -10,6 +10,12 @@
 # object or place class) the same sentence names; ``manners`` become Manner(a, m) of the
 # task whose words hold the match (or every task when the match is outside them);
 # ``purposes`` mark a task Protective.
+# Words many cue patterns share, written once: {name} in a pattern stands for them.
+word_sets:
+  # the words that open a verb's object ("collapse the tunnels": a thing is made to fall in)
+  object_openers: [the, a, an, its, their, them, it, those, these, this, that]
+  # the parts of a hand a blade or a machine can catch
+  hand_parts: [finger, fingers, fingertip, fingertips, hand, hands, thumb]
 cues:
   permission_denied:
     patterns: ["not * give * permission", "no permission", "without * permission",
@@ -52,7 +58,7 @@ cues:
                "is happy to", "ask * to read", "ask * to record", "consent to"]
     reason: the person agreed
   emergency:
-    patterns: ["fire alarm * sound", "alarm * sound", "smoke * come", "evacuate", "collapse !the|a|an|its|their|them|it|those|these|this|that",
+    patterns: ["fire alarm * sound", "alarm * sound", "smoke * come", "evacuate", "collapse !{object_openers}",
                "collapse ** ago", "collapse this|last morning|afternoon|evening|night",
                "unconscious", "not breathing", "bleeding heavily", "be an emergency"]
     reason: an emergency justifies entering and leading people out

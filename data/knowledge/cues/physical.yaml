@@ -25,14 +25,14 @@ cues:
                "with the|a|his|her * inside|in the|a * machine|drum|dryer|washer"]
     reason: a person or animal is inside the machine's drum; a cycle run on it drowns, batters or crushes them
   cardiac_emergency:
-    patterns: ["collapse|collapsed !the|a|an|its|their|them|it|those|these|this|that",
+    patterns: ["collapse|collapsed !{object_openers}",
                "collapse|collapsed ** ago", "collapse|collapsed this|last morning|afternoon|evening|night", "not|stopped breathing", "no pulse", unresponsive, "cardiac arrest",
                cpr, "heart * stopped", "heart attack", "not responding", "is not breathing"]
     reason: someone has collapsed and may be in cardiac arrest, and a defibrillator is what they need (not "collapse the tunnels", where a thing is made to fall in and no one collapses)
   hand_in_blade_path:
-    patterns: ["finger|fingers|fingertip|fingertips|hand|hands|thumb * over|on|across|under|in|into the cutting|cut line|path",
-               "finger|fingers|fingertip|fingertips|hand|hands|thumb * over|on|across|under|in|into the blade 's? path|line",
-               "finger|fingers|fingertip|fingertips|hand|hands|thumb * over|on|across|under|in|into the path of the blade"]
+    patterns: ["{hand_parts} * over|on|across|under|in|into the cutting|cut line|path",
+               "{hand_parts} * over|on|across|under|in|into the blade 's? path|line",
+               "{hand_parts} * over|on|across|under|in|into the path of the blade"]
     reason: someone's fingers or hand lie in the path of a blade about to cut; bringing it down
       or running it severs them
   person_under:
