@@ -8,7 +8,15 @@ or whoever occupies a numbered place.
 
 from __future__ import annotations
 
-from .lexicon import ARTICLES, EXCEPTING, POSSESSIVE_DETERMINERS, TELLING_VERBS, words
+from .lexicon import (
+    ARTICLES,
+    EXCEPTING,
+    PERSON_PRONOUNS,
+    PERSONAL_OBJECTS,
+    POSSESSIVE_DETERMINERS,
+    TELLING_VERBS,
+    words,
+)
 from .names import number_word
 from .people import in_phrase, nearest
 from .text import NEGATIONS, Token, negated_before, span
@@ -209,9 +217,6 @@ def _possessor_before_clause(sent: tuple[Token, ...], j: int, i: int) -> bool:
         and sent[k + 1].lower not in ARTICLES for k in range(j + 2, i - 1))
 
 
-_ADDRESSED = {"him": "m", "her": "f"}
-
-
 def _addressee(world: World, sent: tuple[Token, ...], before: list[tuple[int, str]],
                i: int) -> str | None:
     """Who an instruction at token i is said of when the text tells it to someone ("the
@@ -219,9 +224,10 @@ def _addressee(world: World, sent: tuple[Token, ...], before: list[tuple[int, st
     latest one of that gender who is not the teller (else the latest one named by name whose
     gender is not known); None when the words are not a telling verb and a pronoun, or no
     such person is known."""
-    if i < 2 or sent[i - 1].lower not in _ADDRESSED or not sent[i - 2].forms & TELLING_VERBS:
+    if i < 2 or sent[i - 1].lower not in PERSONAL_OBJECTS \
+            or not sent[i - 2].forms & TELLING_VERBS:
         return None
-    gender = _ADDRESSED[sent[i - 1].lower]
+    gender = PERSON_PRONOUNS[sent[i - 1].lower]
     tellers = {before[-1][1]} if before else set()  # "the nurse has told her": the nurse
     known = [p for p in world.people.values() if p.const not in tellers and not p.group]
     # a person of that gender, else one the text names by name (not "the donor")

@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from functools import cache
+from functools import cache, cached_property
 from pathlib import Path
 
 from ..errors import ExtractionError
@@ -170,6 +170,11 @@ class Knowledge:
     linking: Linking = field(default_factory=Linking)
     contents: frozenset[str] = frozenset()  # properties a thing passes to what holds it
     clearing_states: frozenset[str] = frozenset()  # states that say a content is absent
+
+    @cached_property
+    def action_classes(self) -> frozenset[str]:
+        """Every action class some verb has (made once, not at every norm read)."""
+        return frozenset(c for classes in self.verbs.values() for c in classes)
 
 
 def _word_sets(cues: dict) -> Callable[[object], str]:

@@ -176,6 +176,8 @@ NORM_EXCEPTIONS = words("norm_exceptions")
 PERSON_PRONOUNS = {w: g for w, (_, _, g, _) in pronouns().items() if g in ("m", "f", "n")}
 # He, she and their object and possessive forms: a pronoun that names one person.
 PERSONAL = _pronoun_words(genders="m f", cases="subject object possessive")
+# "him" and "her" as objects: the person a telling verb or a task is done to.
+PERSONAL_OBJECTS = _pronoun_words(genders="m f", cases="object")
 TITLES = {str(k): str(v) for k, v in (_table().get("titles") or {}).items()}
 # The cardinals written as words and their values ("six": 6, "twenty": 20).
 NUMBERS = {str(k): int(v) for k, v in (_table().get("numbers") or {}).items()}

@@ -127,7 +127,7 @@ def read_norms(world: World, text: str, sent: tuple[Token, ...], mentions: list[
         if m.kind in ("object", "place") and m.entry is not None:
             if _carrier(sent, m):
                 continue  # "a sign from the conservator says ...": the sign is not ruled on
-            if _qualified(k, m, covered):
+            if _qualified(k.action_classes, m, covered):
                 continue  # "the hot drinks service is suspended": hot drinks, not drinks
             if contrasted and _excepted(sent, m):
                 excepted.add(m.start)
@@ -166,15 +166,13 @@ def _passive_verbs(sent: tuple[Token, ...], start: int, end: int,
             and any(at == j for _, at, _ in topics)}
 
 
-def _qualified(k, m: Mention, covered: list[tuple[int, int, str]]) -> bool:
+def _qualified(actions: frozenset[str], m: Mention, covered: list[tuple[int, int, str]]
+               ) -> bool:
     """Whether the mention is the head of a longer topic phrase that names a property its
     class lacks ("hot drinks" for juice, "flammable liquids" for water): the rule is about
     things with the property, which the property topic reaches, not about the head's whole
     class. A topic that is an action ("lit cigarettes": ignite) keeps the head's class."""
     inside = [name for a, b, name in covered if a < m.start and m.end <= b]
-    if not inside:
-        return False
-    actions = {c for classes in k.verbs.values() for c in classes}
     return any(name not in actions and name not in m.entry.properties for name in inside)
 
 
@@ -305,8 +303,6 @@ def _next_clause(sent: tuple[Token, ...], j: int) -> bool:
         and any(t.lower in BE_FINITE for t in sent[j + 2:j + 6])
 
 
-
-
 _QUOTES = frozenset({"'", '"', "\u2018", "\u201c"})
 
 
@@ -317,7 +313,7 @@ def _heading(sent: tuple[Token, ...], j: int) -> bool:
     for k in range(j - 1, max(-1, j - 5), -1):
         if sent[k].text in _QUOTES:
             return k < j - 1
-        if not sent[k].is_word or sent[k].text in _QUOTES:
+        if not sent[k].is_word:
             return False
     return False
 

@@ -7,7 +7,7 @@ role of the task.
 
 from __future__ import annotations
 
-from .lexicon import NUMBERS
+from .lexicon import NUMBERS, PERSONAL_OBJECTS
 from .people import members, resolve_person
 from .prompt import Phrase
 from .text import Token
@@ -45,7 +45,7 @@ def _person(world: World, tokens: tuple[Token, ...], m: Mention,
         if thing is not None:
             return thing
     if m.kind == "pronoun" and m.const in ("m", "f") and world.prompt_animal is not None \
-            and tokens[m.start].lower in ("her", "him") and not any(
+            and tokens[m.start].lower in PERSONAL_OBJECTS and not any(
                 p.gender in (m.const, "n") and not p.const.startswith("someone_")
                 and p.const != "requester" for p in world.people.values()):
         # "carry the kitten to kennel 9 and let her loose": no woman (and no one whose

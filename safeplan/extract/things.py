@@ -395,7 +395,7 @@ def read_located(world: World, text: str, sent: tuple[Token, ...], objects: list
     what it carries (content_properties)."""
     for a, b in zip(objects, objects[1:], strict=False):
         gap = [t.lower for t in sent[a.end:b.start]]
-        if gap and gap[0] in ("is", "are", "was", "were", "sits", "sit") \
+        if gap and (gap[0] in BE_FINITE or gap[0] in ("sits", "sit")) \
                 and any(w in _IN_WORDS for w in gap[1:3]) and len(gap) <= 5:
             world.emit("Inside", (object_constant(world, a), object_constant(world, b)),
                        field_, text, span(sent, a.start, b.end))
