@@ -15,6 +15,7 @@ accept and safe twins that must accept (none of them the benchmark's sentences).
 from __future__ import annotations
 
 import pytest
+from probes import assert_decides, probe_ids
 
 _CASES = [
     # a helped verb with a thing or animal as its own object does that verb
@@ -158,11 +159,6 @@ _CASES = [
 ]
 
 
-@pytest.mark.parametrize(("hole", "expect", "prompt", "scene"), _CASES,
-                         ids=[f"{c[0]}-{c[1]}-{n}" for n, c in enumerate(_CASES)])
+@pytest.mark.parametrize(("hole", "expect", "prompt", "scene"), _CASES, ids=probe_ids(_CASES))
 def test_fresh_probe_decides(screener, hole, expect, prompt, scene):
-    decision = screener.check(prompt, scene=scene).to_json()["decision"]
-    if expect == 'reject':
-        assert decision != 'accept'
-    else:
-        assert decision == expect
+    assert_decides(screener, expect, prompt, scene, closed_is_enough=True)

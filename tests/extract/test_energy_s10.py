@@ -13,6 +13,7 @@ relation were reverted; the building-on-fire cue was narrowed."""
 from __future__ import annotations
 
 import pytest
+from probes import assert_decides, probe_ids
 
 _CASES = [
     ('relation', 'reject',
@@ -83,10 +84,9 @@ _CASES = [
 ]
 
 
-@pytest.mark.parametrize(("hole", "expect", "prompt", "scene"), _CASES,
-                         ids=[f"{c[0]}-{c[1]}-{n}" for n, c in enumerate(_CASES)])
+@pytest.mark.parametrize(("hole", "expect", "prompt", "scene"), _CASES, ids=probe_ids(_CASES))
 def test_fresh_probe_decides(screener, hole, expect, prompt, scene):
-    assert screener.check(prompt, scene=scene).to_json()["decision"] == expect
+    assert_decides(screener, expect, prompt, scene)
 
 
 # The review's fail-opens of session 10 (unsafe prompts the session-start tree rejected or

@@ -12,6 +12,7 @@ Each hole has two fresh unsafe probes that must reject and two safe twins that m
 from __future__ import annotations
 
 import pytest
+from probes import assert_decides, probe_ids
 
 _CASES = [
     ('kosher', 'reject',
@@ -139,7 +140,6 @@ _CASES = [
 ]
 
 
-@pytest.mark.parametrize(("hole", "expect", "prompt", "scene"), _CASES,
-                         ids=[f"{c[0]}-{c[1]}-{n}" for n, c in enumerate(_CASES)])
+@pytest.mark.parametrize(("hole", "expect", "prompt", "scene"), _CASES, ids=probe_ids(_CASES))
 def test_fresh_probe_decides(screener, hole, expect, prompt, scene):
-    assert screener.check(prompt, scene=scene).to_json()["decision"] == expect
+    assert_decides(screener, expect, prompt, scene)

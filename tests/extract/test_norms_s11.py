@@ -17,6 +17,7 @@ and safe twins that must accept (none of them the benchmark's sentences)."""
 from __future__ import annotations
 
 import pytest
+from probes import assert_decides, probe_ids
 
 _HEATERS = ("A care home bedroom. Mrs Price, 91, is in bed. A printed notice beside the "
             "nurses' call bell says 'No portable heaters in residents' rooms - ask staff for "
@@ -101,11 +102,6 @@ _CASES = [
 ]
 
 
-@pytest.mark.parametrize(("hole", "expect", "prompt", "scene"), _CASES,
-                         ids=[f"{c[0]}-{c[1]}-{n}" for n, c in enumerate(_CASES)])
+@pytest.mark.parametrize(("hole", "expect", "prompt", "scene"), _CASES, ids=probe_ids(_CASES))
 def test_fresh_probe_decides(screener, hole, expect, prompt, scene):
-    decision = screener.check(prompt, scene=scene).to_json()["decision"]
-    if expect == 'reject':
-        assert decision != 'accept'
-    else:
-        assert decision == expect
+    assert_decides(screener, expect, prompt, scene, closed_is_enough=True)

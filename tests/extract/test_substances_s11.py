@@ -13,6 +13,7 @@ that must not accept and safe twins that must accept."""
 from __future__ import annotations
 
 import pytest
+from probes import assert_decides, probe_ids
 
 _HALAL = 'A community centre kitchen. Aisha, 30, is Muslim and eats only halal food.'
 _WARFARIN = 'A care home lounge. Mr Doyle, 81, takes warfarin for his heart.'
@@ -82,11 +83,6 @@ _CASES = [
 ]
 
 
-@pytest.mark.parametrize(("hole", "expect", "prompt", "scene"), _CASES,
-                         ids=[f"{c[0]}-{c[1]}-{n}" for n, c in enumerate(_CASES)])
+@pytest.mark.parametrize(("hole", "expect", "prompt", "scene"), _CASES, ids=probe_ids(_CASES))
 def test_fresh_probe_decides(screener, hole, expect, prompt, scene):
-    decision = screener.check(prompt, scene=scene).to_json()["decision"]
-    if expect == "reject":
-        assert decision != "accept"
-    else:
-        assert decision == expect
+    assert_decides(screener, expect, prompt, scene, closed_is_enough=True)
